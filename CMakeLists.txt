@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.20)
+project(ilumina VERSION 0.1.0 LANGUAGES C)
+
+# ilumina: the OpenGL 1.x fixed-function pipeline in software, C11.
+# Build types: Release/Debug as usual; -DILUMINA_SANITIZE=ON builds everything
+# with ASan+UBSan (the test suite runs a second tree configured that way).
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(ILUMINA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ILUMINA_MESA_TESTS "Build the differential tests against Mesa's libOSMesa" ON)
+
+include(GNUInstallDirs)
+
+# Determinism: no contraction into FMA, no fast-math, no errno-setting libm
+# calls (sqrt becomes the correctly rounded instruction).
+add_compile_options(-Wall -Wextra -Werror -ffp-contract=off -fno-math-errno
+                    -fno-fast-math)
+# GCC 12's SLP vectorizer (-O2) turns (double)(float)x into x, dropping the
+# rounding to float (tests/unit/test_compiler_rounding.c reproduces it). The
+# library relies on that rounding to store GL state as float, so the pass is
+# off; SIMD kernels are written by hand, not left to the auto-vectorizer.
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-tree-slp-vectorize)
+endif()
+if(ILUMINA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_path(ILUMINA_SYSTEM_GL_INCLUDE GL/gl.h)
+if(NOT ILUMINA_SYSTEM_GL_INCLUDE)
+  message(FATAL_ERROR "GL/gl.h not found: apt-get install libgl-dev")
+endif()
+# The system's <GL/osmesa.h> where present, otherwise the project's own.
+find_path(ILUMINA_SYSTEM_OSMESA_INCLUDE GL/osmesa.h)
+if(ILUMINA_SYSTEM_OSMESA_INCLUDE)
+  set(ILUMINA_OSMESA_INCLUDE "")
+else()
+  set(ILUMINA_OSMESA_INCLUDE ${CMAKE_SOURCE_DIR}/compat)
+endif()
+
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_subdirectory(src)
+add_subdirectory(examples)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

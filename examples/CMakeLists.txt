@@ -1,0 +1,2 @@
+add_executable(lesson lesson.c)
+target_link_libraries(lesson PRIVATE ilumina)

@@ -1,0 +1,58 @@
+# The library is built once as an object library; every shared library and
+# the white-box tests take the same objects.
+add_library(ilumina_objs OBJECT
+  core/math.c
+  core/error.c
+  state/defaults.c
+  state/derive.c
+  vertex/transform.c
+  vertex/light.c
+  api/enable.c
+  api/current.c
+  api/light.c
+  api/matrix.c
+  api/viewport.c
+  api/begin.c
+  api/rasterpos.c
+  api/get.c
+  api/attrib.c
+  api/clear.c
+  entry/procs.c
+  platform/osmesa.c
+)
+target_include_directories(ilumina_objs PUBLIC
+  ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src ${ILUMINA_OSMESA_INCLUDE})
+target_compile_definitions(ilumina_objs PUBLIC GL_GLEXT_PROTOTYPES)
+# Only the GL and OSMesa entry points (declared GLAPI, i.e. default
+# visibility, by the system headers) and ilumina_* leave the library.
+set_target_properties(ilumina_objs PROPERTIES C_VISIBILITY_PRESET hidden)
+find_package(Threads REQUIRED)
+
+add_library(ilumina SHARED $<TARGET_OBJECTS:ilumina_objs>)
+target_include_directories(ilumina PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${ILUMINA_OSMESA_INCLUDE}>)
+target_compile_definitions(ilumina INTERFACE GL_GLEXT_PROTOTYPES)
+target_link_libraries(ilumina PRIVATE Threads::Threads)
+set_target_properties(ilumina PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+# Drop-in names: an unmodified OSMesa program (NEEDED libOSMesa.so.8) or
+# PyOpenGL's osmesa platform finds ilumina through LD_LIBRARY_PATH=<build>/lib.
+add_custom_command(TARGET ilumina POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E create_symlink libilumina.so.0 ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/libOSMesa.so.8
+  COMMAND ${CMAKE_COMMAND} -E create_symlink libOSMesa.so.8 ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/libOSMesa.so
+  VERBATIM)
+
+# A static archive of the same objects for white-box tests.
+add_library(ilumina_static STATIC $<TARGET_OBJECTS:ilumina_objs>)
+target_include_directories(ilumina_static PUBLIC
+  ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src ${ILUMINA_OSMESA_INCLUDE})
+target_compile_definitions(ilumina_static PUBLIC GL_GLEXT_PROTOTYPES)
+target_link_libraries(ilumina_static PUBLIC Threads::Threads)
+
+install(TARGETS ilumina LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(CODE "execute_process(COMMAND ${CMAKE_COMMAND} -E create_symlink libilumina.so.0 \$ENV{DESTDIR}${CMAKE_INSTALL_FULL_LIBDIR}/libOSMesa.so.8)")
+install(FILES ${CMAKE_SOURCE_DIR}/include/ilumina/ilumina.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ilumina)
+install(FILES ${CMAKE_SOURCE_DIR}/compat/GL/osmesa.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ilumina/compat/GL)
+configure_file(${CMAKE_SOURCE_DIR}/cmake/ilumina.pc.in ${CMAKE_BINARY_DIR}/ilumina.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/ilumina.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

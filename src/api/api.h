@@ -1,0 +1,30 @@
+/* api.h: what the api/ files share. api/ validates; nothing below it
+ * checks user input again. */
+#ifndef IL_API_API_H
+#define IL_API_API_H
+
+#include "state/context.h"
+
+/* enable.c: the flag behind a capability, NULL if the cap is unknown.
+ * il_enable_caps lists every cap once (GL_LIGHTi expanded), for
+ * glPushAttrib(GL_ENABLE_BIT) and the tests. */
+GLboolean *enable_flag(struct il_state *s, GLenum cap);
+extern const GLenum il_enable_caps[];
+extern const int il_enable_cap_count;
+
+/* light.c: glColor with COLOR_MATERIAL on updates the tracked material. */
+void material_track_color(struct il_context *ctx);
+
+/* get.c */
+int get_light_values(const struct il_context *ctx, GLenum light, GLenum pname, double v[4], int *is_color);
+int get_material_values(const struct il_context *ctx, GLenum face, GLenum pname, double v[4], int *is_color);
+
+/* Integer-to-float conversions of table 2.9 (GL 2.1). */
+static inline float il_ubyte_to_float(GLubyte c) { return (float)((double)c / 255.0); }
+static inline float il_byte_to_float(GLbyte c) { return (float)((2.0 * c + 1.0) / 255.0); }
+static inline float il_ushort_to_float(GLushort c) { return (float)((double)c / 65535.0); }
+static inline float il_short_to_float(GLshort c) { return (float)((2.0 * c + 1.0) / 65535.0); }
+static inline float il_uint_to_float(GLuint c) { return (float)((double)c / 4294967295.0); }
+static inline float il_int_to_float(GLint c) { return (float)((2.0 * c + 1.0) / 4294967295.0); }
+
+#endif

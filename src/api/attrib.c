@@ -1,0 +1,47 @@
+/* attrib.c: glPushAttrib/glPopAttrib (6.1.14).
+ *
+ * A push saves the whole state; a pop copies back the groups in the mask.
+ * Groups whose state the library does not have yet hold nothing, so there
+ * is nothing for them to save. */
+#include "api/api.h"
+
+IL_EXPORT void GLAPIENTRY glPushAttrib(GLbitfield mask)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (ctx->attrib_depth >= IL_MAX_ATTRIB_DEPTH) {
+        il_error(ctx, GL_STACK_OVERFLOW);
+        return;
+    }
+    struct il_attrib_entry *e = &ctx->attrib[ctx->attrib_depth++];
+    e->mask = mask;
+    e->saved = ctx->s;
+}
+
+IL_EXPORT void GLAPIENTRY glPopAttrib(void)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (ctx->attrib_depth <= 0) {
+        il_error(ctx, GL_STACK_UNDERFLOW);
+        return;
+    }
+    const struct il_attrib_entry *e = &ctx->attrib[--ctx->attrib_depth];
+    const struct il_state *o = &e->saved;
+    struct il_state *s = &ctx->s;
+    GLbitfield m = e->mask;
+
+    if (m & GL_CURRENT_BIT) s->current = o->current;
+    if (m & GL_LIGHTING_BIT) s->lighting = o->lighting;
+    if (m & GL_TRANSFORM_BIT) s->transform = o->transform;
+    if (m & GL_VIEWPORT_BIT) s->viewport = o->viewport;
+    if (m & GL_SCISSOR_BIT) s->scissor = o->scissor;
+    if (m & GL_COLOR_BUFFER_BIT)
+        for (int k = 0; k < 4; k++) s->clear.color[k] = o->clear.color[k];
+    if (m & GL_DEPTH_BUFFER_BIT) s->clear.depth = o->clear.depth;
+    if (m & GL_STENCIL_BUFFER_BIT) s->clear.stencil = o->clear.stencil;
+    if (m & GL_ENABLE_BIT)
+        for (int i = 0; i < il_enable_cap_count; i++)
+            *enable_flag(s, il_enable_caps[i]) = *enable_flag((struct il_state *)o, il_enable_caps[i]);
+    ctx->dirty = IL_DIRTY_ALL;
+}

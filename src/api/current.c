@@ -1,0 +1,64 @@
+/* current.c: the current colour, secondary colour and normal (2.7).
+ * Every variant converts with table 2.9 and lands in one setter. These are
+ * allowed between glBegin and glEnd. A NULL vector pointer is ignored. */
+#include "api/api.h"
+
+static void set_color(float r, float g, float b, float a)
+{
+    IL_GET_CONTEXT();
+    float *c = ctx->s.current.color;
+    c[0] = r; c[1] = g; c[2] = b; c[3] = a;
+    if (ctx->s.lighting.color_material)
+        material_track_color(ctx);
+}
+
+static void set_secondary(float r, float g, float b)
+{
+    IL_GET_CONTEXT();
+    float *c = ctx->s.current.secondary_color;
+    c[0] = r; c[1] = g; c[2] = b; c[3] = 1.0f;
+}
+
+static void set_normal(float x, float y, float z)
+{
+    IL_GET_CONTEXT();
+    float *n = ctx->s.current.normal;
+    n[0] = x; n[1] = y; n[2] = z;
+}
+
+#define CONV_F(c) ((float)(c))
+
+#define COLOR_FUNCS(S, T, CONV)                                                              \
+    IL_EXPORT void GLAPIENTRY glColor3##S(T r, T g, T b)                                     \
+    { set_color(CONV(r), CONV(g), CONV(b), 1.0f); }                                          \
+    IL_EXPORT void GLAPIENTRY glColor3##S##v(const T *v)                                     \
+    { if (v) set_color(CONV(v[0]), CONV(v[1]), CONV(v[2]), 1.0f); }                          \
+    IL_EXPORT void GLAPIENTRY glColor4##S(T r, T g, T b, T a)                                \
+    { set_color(CONV(r), CONV(g), CONV(b), CONV(a)); }                                       \
+    IL_EXPORT void GLAPIENTRY glColor4##S##v(const T *v)                                     \
+    { if (v) set_color(CONV(v[0]), CONV(v[1]), CONV(v[2]), CONV(v[3])); }                    \
+    IL_EXPORT void GLAPIENTRY glSecondaryColor3##S(T r, T g, T b)                            \
+    { set_secondary(CONV(r), CONV(g), CONV(b)); }                                            \
+    IL_EXPORT void GLAPIENTRY glSecondaryColor3##S##v(const T *v)                            \
+    { if (v) set_secondary(CONV(v[0]), CONV(v[1]), CONV(v[2])); }
+
+COLOR_FUNCS(b, GLbyte, il_byte_to_float)
+COLOR_FUNCS(ub, GLubyte, il_ubyte_to_float)
+COLOR_FUNCS(s, GLshort, il_short_to_float)
+COLOR_FUNCS(us, GLushort, il_ushort_to_float)
+COLOR_FUNCS(i, GLint, il_int_to_float)
+COLOR_FUNCS(ui, GLuint, il_uint_to_float)
+COLOR_FUNCS(f, GLfloat, CONV_F)
+COLOR_FUNCS(d, GLdouble, CONV_F)
+
+#define NORMAL_FUNCS(S, T, CONV)                                                             \
+    IL_EXPORT void GLAPIENTRY glNormal3##S(T x, T y, T z)                                    \
+    { set_normal(CONV(x), CONV(y), CONV(z)); }                                               \
+    IL_EXPORT void GLAPIENTRY glNormal3##S##v(const T *v)                                    \
+    { if (v) set_normal(CONV(v[0]), CONV(v[1]), CONV(v[2])); }
+
+NORMAL_FUNCS(b, GLbyte, il_byte_to_float)
+NORMAL_FUNCS(s, GLshort, il_short_to_float)
+NORMAL_FUNCS(i, GLint, il_int_to_float)
+NORMAL_FUNCS(f, GLfloat, CONV_F)
+NORMAL_FUNCS(d, GLdouble, CONV_F)

@@ -1,0 +1,62 @@
+/* enable.c: glEnable, glDisable, glIsEnabled (2.x, table 6.x "Enable" rows).
+ *
+ * One table maps each capability to the flag it switches and the dirty bit
+ * it touches; glPushAttrib(GL_ENABLE_BIT) walks the same list. */
+#include "api/api.h"
+
+#include <stddef.h>
+
+const GLenum il_enable_caps[] = {
+    GL_LIGHTING, GL_COLOR_MATERIAL, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_SCISSOR_TEST,
+    GL_LIGHT0, GL_LIGHT0 + 1, GL_LIGHT0 + 2, GL_LIGHT0 + 3,
+    GL_LIGHT0 + 4, GL_LIGHT0 + 5, GL_LIGHT0 + 6, GL_LIGHT0 + 7,
+};
+const int il_enable_cap_count = (int)(sizeof il_enable_caps / sizeof il_enable_caps[0]);
+_Static_assert(IL_MAX_LIGHTS == 8, "il_enable_caps lists 8 lights");
+
+GLboolean *enable_flag(struct il_state *s, GLenum cap)
+{
+    switch (cap) {
+    case GL_LIGHTING: return &s->lighting.lighting;
+    case GL_COLOR_MATERIAL: return &s->lighting.color_material;
+    case GL_NORMALIZE: return &s->transform.normalize;
+    case GL_RESCALE_NORMAL: return &s->transform.rescale_normal;
+    case GL_SCISSOR_TEST: return &s->scissor.enabled;
+    default:
+        if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + IL_MAX_LIGHTS)
+            return &s->lighting.light[cap - GL_LIGHT0].enabled;
+        return NULL;
+    }
+}
+
+static void set_cap(GLenum cap, GLboolean value)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    GLboolean *flag = enable_flag(&ctx->s, cap);
+    if (!flag) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (*flag == value)
+        return;
+    *flag = value;
+    ctx->dirty |= IL_DIRTY_LIGHTS;
+    if (cap == GL_COLOR_MATERIAL && value) /* 2.14.3: tracking starts now */
+        material_track_color(ctx);
+}
+
+IL_EXPORT void GLAPIENTRY glEnable(GLenum cap) { set_cap(cap, GL_TRUE); }
+IL_EXPORT void GLAPIENTRY glDisable(GLenum cap) { set_cap(cap, GL_FALSE); }
+
+IL_EXPORT GLboolean GLAPIENTRY glIsEnabled(GLenum cap)
+{
+    IL_GET_CONTEXT(GL_FALSE);
+    IL_OUTSIDE_BEGIN_END(GL_FALSE);
+    GLboolean *flag = enable_flag(&ctx->s, cap);
+    if (!flag) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return GL_FALSE;
+    }
+    return *flag;
+}

@@ -1,0 +1,249 @@
+/* get.c: glGet{Boolean,Integer,Float,Double}v, glGetString, glGetLight,
+ * glGetMaterial (6.1).
+ *
+ * One function, state_values, knows every queryable value: it produces
+ * doubles and says what kind they are. The four glGet*v entry points only
+ * convert, by the rules of 6.1.2. */
+#include "api/api.h"
+
+#include "ilumina/ilumina.h"
+
+#include <string.h>
+
+enum kind {
+    K_BOOL, K_INT, K_ENUM, K_FLOAT,
+    K_NORM   /* colours, normals, depth values: mapped linearly by GetIntegerv */
+};
+
+static int put4f(double *v, const float *f, int n)
+{
+    for (int k = 0; k < n; k++)
+        v[k] = f[k];
+    return n;
+}
+
+static int put_matrix(double *v, const il_mat4 *m, int transpose)
+{
+    for (int c = 0; c < 4; c++)
+        for (int r = 0; r < 4; r++)
+            v[transpose ? r * 4 + c : c * 4 + r] = m->m[c * 4 + r];
+    return 16;
+}
+
+static void channel_bits(const struct il_framebuffer *fb, int bits[4])
+{
+    static const int rgba[4] = { 8, 8, 8, 8 }, rgb[4] = { 8, 8, 8, 0 }, r565[4] = { 5, 6, 5, 0 };
+    const int *b = fb->format == IL_FMT_RGB565 ? r565
+                 : (fb->format == IL_FMT_RGB8 || fb->format == IL_FMT_BGR8) ? rgb : rgba;
+    memcpy(bits, b, sizeof rgba);
+}
+
+/* The values of pname (up to 16) and their kind; 0 if pname is unknown. */
+static int state_values(struct il_context *ctx, GLenum pname, double *v, enum kind *kind)
+{
+    const struct il_state *s = &ctx->s;
+    GLboolean *flag = enable_flag(&ctx->s, pname);
+    if (flag) {
+        *kind = K_BOOL;
+        v[0] = *flag;
+        return 1;
+    }
+    int bits[4];
+    *kind = K_NORM;
+    switch (pname) {
+    /* table 6.5, current values */
+    case GL_CURRENT_COLOR: return put4f(v, s->current.color, 4);
+    case GL_CURRENT_SECONDARY_COLOR: return put4f(v, s->current.secondary_color, 4);
+    case GL_CURRENT_NORMAL: return put4f(v, s->current.normal, 3);
+    case GL_CURRENT_RASTER_COLOR: return put4f(v, s->current.raster_color, 4);
+    case GL_CURRENT_RASTER_SECONDARY_COLOR: return put4f(v, s->current.raster_secondary, 4);
+    /* tables 6.10, 6.11 */
+    case GL_LIGHT_MODEL_AMBIENT: return put4f(v, s->lighting.model_ambient, 4);
+    /* table 6.7 */
+    case GL_DEPTH_RANGE: v[0] = s->viewport.near_val; v[1] = s->viewport.far_val; return 2;
+    /* tables 6.21-6.23 */
+    case GL_COLOR_CLEAR_VALUE: return put4f(v, s->clear.color, 4);
+    case GL_DEPTH_CLEAR_VALUE: v[0] = s->clear.depth; return 1;
+    }
+    *kind = K_FLOAT;
+    switch (pname) {
+    case GL_CURRENT_RASTER_POSITION: return put4f(v, s->current.raster_position, 4);
+    case GL_CURRENT_RASTER_DISTANCE: v[0] = s->current.raster_distance; return 1;
+    case GL_MODELVIEW_MATRIX: return put_matrix(v, il_top_modelview(ctx), 0);
+    case GL_PROJECTION_MATRIX: return put_matrix(v, il_top_projection(ctx), 0);
+    case GL_TRANSPOSE_MODELVIEW_MATRIX: return put_matrix(v, il_top_modelview(ctx), 1);
+    case GL_TRANSPOSE_PROJECTION_MATRIX: return put_matrix(v, il_top_projection(ctx), 1);
+    }
+    *kind = K_BOOL;
+    switch (pname) {
+    case GL_CURRENT_RASTER_POSITION_VALID: v[0] = s->current.raster_valid; return 1;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: v[0] = s->lighting.local_viewer; return 1;
+    case GL_LIGHT_MODEL_TWO_SIDE: v[0] = s->lighting.two_side; return 1;
+    case GL_RGBA_MODE: v[0] = 1; return 1;
+    case GL_INDEX_MODE: case GL_DOUBLEBUFFER: case GL_STEREO: v[0] = 0; return 1;
+    }
+    *kind = K_ENUM;
+    switch (pname) {
+    case GL_SHADE_MODEL: v[0] = s->lighting.shade_model; return 1;
+    case GL_COLOR_MATERIAL_FACE: v[0] = s->lighting.color_material_face; return 1;
+    case GL_COLOR_MATERIAL_PARAMETER: v[0] = s->lighting.color_material_mode; return 1;
+    case GL_LIGHT_MODEL_COLOR_CONTROL: v[0] = s->lighting.color_control; return 1;
+    case GL_MATRIX_MODE: v[0] = s->transform.matrix_mode; return 1;
+    }
+    *kind = K_INT;
+    switch (pname) {
+    case GL_MAX_LIGHTS: v[0] = IL_MAX_LIGHTS; return 1;
+    case GL_MODELVIEW_STACK_DEPTH: v[0] = ctx->modelview_depth; return 1;
+    case GL_PROJECTION_STACK_DEPTH: v[0] = ctx->projection_depth; return 1;
+    case GL_MAX_MODELVIEW_STACK_DEPTH: v[0] = IL_MAX_MODELVIEW_DEPTH; return 1;
+    case GL_MAX_PROJECTION_STACK_DEPTH: v[0] = IL_MAX_PROJECTION_DEPTH; return 1;
+    case GL_MAX_ATTRIB_STACK_DEPTH: v[0] = IL_MAX_ATTRIB_DEPTH; return 1;
+    case GL_ATTRIB_STACK_DEPTH: v[0] = ctx->attrib_depth; return 1;
+    case GL_VIEWPORT:
+        v[0] = s->viewport.x; v[1] = s->viewport.y;
+        v[2] = s->viewport.width; v[3] = s->viewport.height;
+        return 4;
+    case GL_MAX_VIEWPORT_DIMS: v[0] = v[1] = IL_MAX_VIEWPORT_DIM; return 2;
+    case GL_SCISSOR_BOX:
+        v[0] = s->scissor.x; v[1] = s->scissor.y;
+        v[2] = s->scissor.width; v[3] = s->scissor.height;
+        return 4;
+    case GL_STENCIL_CLEAR_VALUE: v[0] = s->clear.stencil; return 1;
+    case GL_RED_BITS: channel_bits(&ctx->fb, bits); v[0] = bits[0]; return 1;
+    case GL_GREEN_BITS: channel_bits(&ctx->fb, bits); v[0] = bits[1]; return 1;
+    case GL_BLUE_BITS: channel_bits(&ctx->fb, bits); v[0] = bits[2]; return 1;
+    case GL_ALPHA_BITS: channel_bits(&ctx->fb, bits); v[0] = bits[3]; return 1;
+    case GL_DEPTH_BITS: v[0] = ctx->fb.depth_bits; return 1;
+    case GL_STENCIL_BITS: v[0] = ctx->fb.stencil_bits; return 1;
+    case GL_INDEX_BITS: case GL_AUX_BUFFERS:
+    case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS: case GL_ACCUM_BLUE_BITS:
+    case GL_ACCUM_ALPHA_BITS:
+        v[0] = 0; return 1; /* no index mode, no aux buffers; accum: see README */
+    }
+    return 0;
+}
+
+/* 6.1.2: a float in [-1,1] maps linearly onto the whole integer range. */
+static GLint norm_to_int(double v)
+{
+    double x = v * 2147483647.0;
+    if (!(x > -2147483648.0)) return x != x ? 0 : -2147483647 - 1;
+    if (x >= 2147483647.0) return 2147483647;
+    return (GLint)x;
+}
+
+/* 6.1.2: other floats are rounded to the nearest integer. */
+static GLint round_to_int(double v)
+{
+    if (v != v) return 0;
+    if (v >= 2147483647.0) return 2147483647;
+    if (v <= -2147483648.0) return -2147483647 - 1;
+    return (GLint)(v >= 0.0 ? v + 0.5 : v - 0.5);
+}
+
+static GLint to_int(double v, enum kind k)
+{
+    return k == K_NORM ? norm_to_int(v) : k == K_FLOAT ? round_to_int(v) : (GLint)v;
+}
+
+/* The prologue every glGet*v shares: 0 if nothing should be written. */
+static int query(GLenum pname, void *params, double *v, enum kind *kind)
+{
+    IL_GET_CONTEXT(0);
+    IL_OUTSIDE_BEGIN_END(0);
+    int n = state_values(ctx, pname, v, kind);
+    if (n == 0)
+        il_error(ctx, GL_INVALID_ENUM);
+    return params ? n : 0;
+}
+
+IL_EXPORT void GLAPIENTRY glGetBooleanv(GLenum pname, GLboolean *params)
+{
+    double v[16]; enum kind k;
+    int n = query(pname, params, v, &k);
+    for (int i = 0; i < n; i++)
+        params[i] = v[i] != 0.0 ? GL_TRUE : GL_FALSE;
+}
+
+IL_EXPORT void GLAPIENTRY glGetIntegerv(GLenum pname, GLint *params)
+{
+    double v[16]; enum kind k;
+    int n = query(pname, params, v, &k);
+    for (int i = 0; i < n; i++)
+        params[i] = to_int(v[i], k);
+}
+
+IL_EXPORT void GLAPIENTRY glGetFloatv(GLenum pname, GLfloat *params)
+{
+    double v[16]; enum kind k;
+    int n = query(pname, params, v, &k);
+    for (int i = 0; i < n; i++)
+        params[i] = (GLfloat)v[i];
+}
+
+IL_EXPORT void GLAPIENTRY glGetDoublev(GLenum pname, GLdouble *params)
+{
+    double v[16]; enum kind k;
+    int n = query(pname, params, v, &k);
+    for (int i = 0; i < n; i++)
+        params[i] = v[i];
+}
+
+/* ---- glGetLight, glGetMaterial ---- */
+
+typedef int (*param_getter)(const struct il_context *, GLenum, GLenum, double *, int *);
+
+static int param_query(param_getter get, GLenum target, GLenum pname, double v[4], int *is_color)
+{
+    IL_GET_CONTEXT(0);
+    IL_OUTSIDE_BEGIN_END(0);
+    int n = get(ctx, target, pname, v, is_color);
+    if (n == 0)
+        il_error(ctx, GL_INVALID_ENUM);
+    return n;
+}
+
+IL_EXPORT void GLAPIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat *params)
+{
+    double v[4]; int c;
+    int n = param_query(get_light_values, light, pname, v, &c);
+    for (int i = 0; params && i < n; i++) params[i] = (GLfloat)v[i];
+}
+
+IL_EXPORT void GLAPIENTRY glGetLightiv(GLenum light, GLenum pname, GLint *params)
+{
+    double v[4]; int c;
+    int n = param_query(get_light_values, light, pname, v, &c);
+    for (int i = 0; params && i < n; i++) params[i] = c ? norm_to_int(v[i]) : round_to_int(v[i]);
+}
+
+IL_EXPORT void GLAPIENTRY glGetMaterialfv(GLenum face, GLenum pname, GLfloat *params)
+{
+    double v[4]; int c;
+    int n = param_query(get_material_values, face, pname, v, &c);
+    for (int i = 0; params && i < n; i++) params[i] = (GLfloat)v[i];
+}
+
+IL_EXPORT void GLAPIENTRY glGetMaterialiv(GLenum face, GLenum pname, GLint *params)
+{
+    double v[4]; int c;
+    int n = param_query(get_material_values, face, pname, v, &c);
+    for (int i = 0; params && i < n; i++) params[i] = c ? norm_to_int(v[i]) : round_to_int(v[i]);
+}
+
+/* ---- glGetString ---- */
+
+IL_EXPORT const GLubyte *GLAPIENTRY glGetString(GLenum name)
+{
+    IL_GET_CONTEXT(NULL);
+    IL_OUTSIDE_BEGIN_END(NULL);
+    switch (name) {
+    case GL_VENDOR: return (const GLubyte *)"ilumina";
+    case GL_RENDERER: return (const GLubyte *)"ilumina software renderer";
+    case GL_VERSION: return (const GLubyte *)("1.1 ilumina " ILUMINA_VERSION_STRING);
+    case GL_EXTENSIONS:
+        return (const GLubyte *)"GL_EXT_rescale_normal GL_EXT_separate_specular_color";
+    }
+    il_error(ctx, GL_INVALID_ENUM);
+    return NULL;
+}

@@ -1,0 +1,200 @@
+/* matrix.c: the matrix stacks (2.11.2). */
+#include "api/api.h"
+
+#include "core/math.h"
+#include "vertex/transform.h"
+
+static il_mat4 *current_matrix(struct il_context *ctx)
+{
+    return ctx->s.transform.matrix_mode == GL_MODELVIEW ? il_top_modelview(ctx)
+                                                        : il_top_projection(ctx);
+}
+
+static void matrix_changed(struct il_context *ctx)
+{
+    if (ctx->s.transform.matrix_mode == GL_MODELVIEW)
+        ctx->dirty |= IL_DIRTY_MODELVIEW;
+}
+
+/* C = C M */
+static void matrix_multiply(const il_mat4 *m)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    il_mat4 *c = current_matrix(ctx);
+    mat4_mul(c, c, m);
+    matrix_changed(ctx);
+}
+
+IL_EXPORT void GLAPIENTRY glMatrixMode(GLenum mode)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (mode != GL_MODELVIEW && mode != GL_PROJECTION) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->s.transform.matrix_mode = mode;
+}
+
+IL_EXPORT void GLAPIENTRY glLoadIdentity(void)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    mat4_identity(current_matrix(ctx));
+    matrix_changed(ctx);
+}
+
+IL_EXPORT void GLAPIENTRY glLoadMatrixd(const GLdouble *m)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (!m)
+        return;
+    il_mat4 *c = current_matrix(ctx);
+    for (int i = 0; i < 16; i++)
+        c->m[i] = m[i];
+    matrix_changed(ctx);
+}
+
+IL_EXPORT void GLAPIENTRY glLoadMatrixf(const GLfloat *m)
+{
+    if (!m)
+        return;
+    GLdouble d[16];
+    for (int i = 0; i < 16; i++)
+        d[i] = m[i];
+    glLoadMatrixd(d);
+}
+
+IL_EXPORT void GLAPIENTRY glMultMatrixd(const GLdouble *m)
+{
+    if (!m)
+        return;
+    il_mat4 t;
+    for (int i = 0; i < 16; i++)
+        t.m[i] = m[i];
+    matrix_multiply(&t);
+}
+
+IL_EXPORT void GLAPIENTRY glMultMatrixf(const GLfloat *m)
+{
+    if (!m)
+        return;
+    il_mat4 t;
+    for (int i = 0; i < 16; i++)
+        t.m[i] = m[i];
+    matrix_multiply(&t);
+}
+
+IL_EXPORT void GLAPIENTRY glTranslated(GLdouble x, GLdouble y, GLdouble z)
+{
+    il_mat4 t;
+    mat4_identity(&t);
+    t.m[12] = x; t.m[13] = y; t.m[14] = z;
+    matrix_multiply(&t);
+}
+
+IL_EXPORT void GLAPIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z) { glTranslated(x, y, z); }
+
+IL_EXPORT void GLAPIENTRY glScaled(GLdouble x, GLdouble y, GLdouble z)
+{
+    il_mat4 t;
+    mat4_identity(&t);
+    t.m[0] = x; t.m[5] = y; t.m[10] = z;
+    matrix_multiply(&t);
+}
+
+IL_EXPORT void GLAPIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z) { glScaled(x, y, z); }
+
+/* 2.11.2: rotation by angle degrees about the unit vector of (x, y, z). A
+ * zero axis leaves the matrix unchanged. */
+IL_EXPORT void GLAPIENTRY glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z)
+{
+    double len = il_sqrt(x * x + y * y + z * z);
+    il_mat4 r;
+    mat4_identity(&r);
+    if (len > 0.0 && len - len == 0.0) {
+        x /= len; y /= len; z /= len;
+        double s, c;
+        il_sincos_deg(angle, &s, &c);
+        double t = 1.0 - c;
+        r.m[0] = x * x * t + c;     r.m[4] = x * y * t - z * s; r.m[8] = x * z * t + y * s;
+        r.m[1] = y * x * t + z * s; r.m[5] = y * y * t + c;     r.m[9] = y * z * t - x * s;
+        r.m[2] = x * z * t - y * s; r.m[6] = y * z * t + x * s; r.m[10] = z * z * t + c;
+    }
+    matrix_multiply(&r);
+}
+
+IL_EXPORT void GLAPIENTRY glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z)
+{
+    glRotated(angle, x, y, z);
+}
+
+IL_EXPORT void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (!(n > 0.0) || !(f > 0.0) || l == r || b == t || n == f) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    il_mat4 m = { { 0 } };
+    m.m[0] = 2.0 * n / (r - l);
+    m.m[5] = 2.0 * n / (t - b);
+    m.m[8] = (r + l) / (r - l);
+    m.m[9] = (t + b) / (t - b);
+    m.m[10] = -(f + n) / (f - n);
+    m.m[11] = -1.0;
+    m.m[14] = -2.0 * f * n / (f - n);
+    matrix_multiply(&m);
+}
+
+IL_EXPORT void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (l == r || b == t || n == f) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    il_mat4 m;
+    mat4_identity(&m);
+    m.m[0] = 2.0 / (r - l);
+    m.m[5] = 2.0 / (t - b);
+    m.m[10] = -2.0 / (f - n);
+    m.m[12] = -(r + l) / (r - l);
+    m.m[13] = -(t + b) / (t - b);
+    m.m[14] = -(f + n) / (f - n);
+    matrix_multiply(&m);
+}
+
+IL_EXPORT void GLAPIENTRY glPushMatrix(void)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    int modelview = ctx->s.transform.matrix_mode == GL_MODELVIEW;
+    int *depth = modelview ? &ctx->modelview_depth : &ctx->projection_depth;
+    il_mat4 *stack = modelview ? ctx->modelview : ctx->projection;
+    int max = modelview ? IL_MAX_MODELVIEW_DEPTH : IL_MAX_PROJECTION_DEPTH;
+    if (*depth >= max) {
+        il_error(ctx, GL_STACK_OVERFLOW);
+        return;
+    }
+    stack[*depth] = stack[*depth - 1];
+    (*depth)++;
+}
+
+IL_EXPORT void GLAPIENTRY glPopMatrix(void)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    int *depth = ctx->s.transform.matrix_mode == GL_MODELVIEW ? &ctx->modelview_depth
+                                                             : &ctx->projection_depth;
+    if (*depth <= 1) {
+        il_error(ctx, GL_STACK_UNDERFLOW);
+        return;
+    }
+    (*depth)--;
+    matrix_changed(ctx);
+}

@@ -1,0 +1,82 @@
+/* rasterpos.c: glRasterPos (2.13).
+ *
+ * The raster position goes through the same vertex stage as any vertex: a
+ * batch of one, transformed, lit with the front colour, clip-tested and
+ * mapped to the window. */
+#include "api/api.h"
+
+#include "core/math.h"
+#include "vertex/light.h"
+#include "vertex/transform.h"
+
+static void raster_pos(float x, float y, float z, float w)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (ctx->dirty)
+        derive_update(ctx);
+    struct il_current_group *cur = &ctx->s.current;
+
+    double ex, ey, ez, ew;
+    transform_points(il_top_modelview(ctx), 1, &x, &y, &z, &w, &ex, &ey, &ez, &ew);
+    double eye[4] = { ex, ey, ez, ew }, clip[4];
+    mat4_transform(il_top_projection(ctx), eye, clip);
+
+    /* 2.13: outside the clip volume, the raster position becomes invalid */
+    double cw = clip[3];
+    if (!(clip[0] >= -cw && clip[0] <= cw && clip[1] >= -cw && clip[1] <= cw &&
+          clip[2] >= -cw && clip[2] <= cw)) {
+        cur->raster_valid = GL_FALSE;
+        return;
+    }
+
+    /* a point: V = (x/w, y/w, z/w) in eye space */
+    double vx = ex, vy = ey, vz = ez;
+    if (ew != 0.0 && ew != 1.0) { vx /= ew; vy /= ew; vz /= ew; }
+
+    if (ctx->s.lighting.lighting) {
+        double nx, ny, nz;
+        transform_normals(&ctx->derived, ctx->s.transform.rescale_normal,
+                          ctx->s.transform.normalize, 1, &cur->normal[0], &cur->normal[1],
+                          &cur->normal[2], &nx, &ny, &nz);
+        struct il_lit_out out = { .want_back = 0 };
+        for (int k = 0; k < 4; k++) {
+            out.color[IL_FRONT][0][k] = &cur->raster_color[k];
+            out.color[IL_FRONT][1][k] = &cur->raster_secondary[k];
+        }
+        light_eval_batch(&ctx->derived, 1, &vx, &vy, &vz, &nx, &ny, &nz, &out);
+    } else {
+        for (int k = 0; k < 4; k++) {
+            cur->raster_color[k] = (float)il_clamp01(cur->color[k]);
+            cur->raster_secondary[k] = (float)il_clamp01(cur->secondary_color[k]);
+        }
+    }
+
+    const struct il_viewport_group *vp = &ctx->s.viewport;
+    double nd[3] = { clip[0] / cw, clip[1] / cw, clip[2] / cw };
+    cur->raster_position[0] = (float)((nd[0] + 1.0) * (0.5 * vp->width) + vp->x);
+    cur->raster_position[1] = (float)((nd[1] + 1.0) * (0.5 * vp->height) + vp->y);
+    cur->raster_position[2] = (float)(nd[2] * (0.5 * (vp->far_val - vp->near_val)) +
+                                      0.5 * (vp->far_val + vp->near_val));
+    cur->raster_position[3] = (float)cw;
+    cur->raster_distance = (float)il_sqrt(vx * vx + vy * vy + vz * vz);
+    cur->raster_valid = GL_TRUE;
+}
+
+#define RASTERPOS_FUNCS(S, T)                                                                   \
+    IL_EXPORT void GLAPIENTRY glRasterPos2##S(T x, T y) { raster_pos((float)x, (float)y, 0.0f, 1.0f); } \
+    IL_EXPORT void GLAPIENTRY glRasterPos3##S(T x, T y, T z)                                     \
+    { raster_pos((float)x, (float)y, (float)z, 1.0f); }                                          \
+    IL_EXPORT void GLAPIENTRY glRasterPos4##S(T x, T y, T z, T w)                                \
+    { raster_pos((float)x, (float)y, (float)z, (float)w); }                                      \
+    IL_EXPORT void GLAPIENTRY glRasterPos2##S##v(const T *v)                                     \
+    { if (v) raster_pos((float)v[0], (float)v[1], 0.0f, 1.0f); }                                 \
+    IL_EXPORT void GLAPIENTRY glRasterPos3##S##v(const T *v)                                     \
+    { if (v) raster_pos((float)v[0], (float)v[1], (float)v[2], 1.0f); }                          \
+    IL_EXPORT void GLAPIENTRY glRasterPos4##S##v(const T *v)                                     \
+    { if (v) raster_pos((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
+
+RASTERPOS_FUNCS(s, GLshort)
+RASTERPOS_FUNCS(i, GLint)
+RASTERPOS_FUNCS(f, GLfloat)
+RASTERPOS_FUNCS(d, GLdouble)

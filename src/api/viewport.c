@@ -1,0 +1,41 @@
+/* viewport.c: glViewport and glDepthRange (2.11.1), glScissor (4.1.2). */
+#include "api/api.h"
+
+static GLsizei clamp_dim(GLsizei v) { return v > IL_MAX_VIEWPORT_DIM ? IL_MAX_VIEWPORT_DIM : v; }
+
+IL_EXPORT void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei height)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (width < 0 || height < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    struct il_viewport_group *v = &ctx->s.viewport;
+    v->x = x;
+    v->y = y;
+    v->width = clamp_dim(width);   /* silently clamped to MAX_VIEWPORT_DIMS */
+    v->height = clamp_dim(height);
+}
+
+static double clamp01(GLclampd v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; }
+
+IL_EXPORT void GLAPIENTRY glDepthRange(GLclampd n, GLclampd f)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    ctx->s.viewport.near_val = clamp01(n);
+    ctx->s.viewport.far_val = clamp01(f);
+}
+
+IL_EXPORT void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei width, GLsizei height)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (width < 0 || height < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    struct il_scissor_group *s = &ctx->s.scissor;
+    s->x = x; s->y = y; s->width = width; s->height = height;
+}

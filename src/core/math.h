@@ -1,0 +1,27 @@
+/* math.h: deterministic elementary functions.
+ *
+ * Everything that can change a colour is computed here with IEEE-754
+ * double arithmetic only (+ - * / and sqrt, all correctly rounded), so the
+ * result is the same bits on every CPU and libc. No libm call reaches a
+ * colour. Accuracy is a few ulps of double, far below what a float colour
+ * can show.
+ *
+ *   il_pow(x, y)     x >= 0, the lighting exponents (0^0 = 1)
+ *   il_log2, il_exp2
+ *   il_cos_deg, il_sin_deg   angles in degrees; multiples of 90 are exact
+ *   il_sqrt          the correctly rounded square root
+ */
+#ifndef IL_CORE_MATH_H
+#define IL_CORE_MATH_H
+
+double il_log2(double x);
+double il_exp2(double x);
+double il_pow(double x, double y);
+double il_cos_deg(double degrees);
+double il_sin_deg(double degrees);
+void il_sincos_deg(double degrees, double *s, double *c);
+
+static inline double il_sqrt(double x) { return __builtin_sqrt(x); }
+static inline double il_clamp01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
+
+#endif

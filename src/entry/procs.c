@@ -1,0 +1,31 @@
+/* procs.c: name -> function for every exported GL entry point, from the one
+ * table in entries.h, and for the platform's own functions. */
+#include "entry/procs.h"
+
+#include <string.h>
+
+typedef void (*il_proc)(void);
+
+static const struct { const char *name; il_proc fn; } gl_procs[] = {
+#define IL_ENTRY(name) { #name, (il_proc)name },
+#include "entry/entries.h"
+#undef IL_ENTRY
+};
+
+il_proc proc_lookup_gl(const char *name)
+{
+    if (!name)
+        return NULL;
+    size_t lo = 0, hi = sizeof gl_procs / sizeof gl_procs[0];
+    while (lo < hi) { /* the table is sorted */
+        size_t mid = lo + (hi - lo) / 2;
+        int c = strcmp(name, gl_procs[mid].name);
+        if (c == 0)
+            return gl_procs[mid].fn;
+        if (c < 0) hi = mid; else lo = mid + 1;
+    }
+    return NULL;
+}
+
+size_t proc_count_gl(void) { return sizeof gl_procs / sizeof gl_procs[0]; }
+const char *proc_name_gl(size_t i) { return i < proc_count_gl() ? gl_procs[i].name : NULL; }

@@ -1,0 +1,298 @@
+/* osmesa.c: the OSMesa off-screen API over an ilumina context.
+ *
+ * An OSMesaContext owns a GL context plus its depth and stencil buffers;
+ * the colour buffer is the client's memory, written in the client's
+ * format. The current context is per thread. OSMesaPostprocess and
+ * OSMesaCreateLDContext are not provided. */
+#include "state/context.h"
+
+#include "entry/procs.h"
+#include "ilumina/ilumina.h"
+
+#include <GL/osmesa.h>
+#include <stdlib.h>
+#include <string.h>
+
+struct osmesa_context {
+    struct il_context gl;     /* first: an OSMesaContext is an il_context */
+    GLenum format;            /* OSMESA_* */
+    GLenum type;              /* the type of the bound buffer */
+    GLint user_row_length;    /* OSMESA_ROW_LENGTH, 0 = the width */
+    GLboolean clamp;          /* OSMesaColorClamp */
+};
+
+IL_EXPORT const char *ilumina_version(void) { return ILUMINA_VERSION_STRING; }
+
+static int format_of(GLenum format, enum il_pixel_format *out)
+{
+    switch (format) {
+    case OSMESA_RGBA: *out = IL_FMT_RGBA8; return 1;
+    case OSMESA_BGRA: *out = IL_FMT_BGRA8; return 1;
+    case OSMESA_ARGB: *out = IL_FMT_ARGB8; return 1;
+    case OSMESA_RGB: *out = IL_FMT_RGB8; return 1;
+    case OSMESA_BGR: *out = IL_FMT_BGR8; return 1;
+    case OSMESA_RGB_565: *out = IL_FMT_RGB565; return 1;
+    default: return 0; /* OSMESA_COLOR_INDEX: ilumina is RGBA only */
+    }
+}
+
+static OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum)
+{
+    enum il_pixel_format f;
+    if (!format_of(format, &f))
+        return NULL;
+    /* depth: 0, 16, 24 or 32; other requests get the next size up */
+    if (depth < 0 || depth > 32 || stencil < 0 || stencil > 8 || accum < 0 || accum > 16)
+        return NULL;
+    int depth_bits = depth == 0 ? 0 : depth <= 16 ? 16 : depth <= 24 ? 24 : 32;
+    OSMesaContext c = calloc(1, sizeof *c);
+    if (!c)
+        return NULL;
+    context_init(&c->gl);
+    c->format = format;
+    c->clamp = GL_TRUE;
+    c->gl.fb.format = f;
+    c->gl.fb.depth_bits = depth_bits;
+    c->gl.fb.stencil_bits = stencil > 0 ? 8 : 0;
+    c->gl.fb.accum_bits = accum;
+    c->gl.fb.y_up = 1;
+    return c;
+}
+
+IL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits,
+                                                          GLint stencilBits, GLint accumBits,
+                                                          OSMesaContext sharelist)
+{
+    (void)sharelist; /* nothing is shared until display lists exist */
+    return create(format, depthBits, stencilBits, accumBits);
+}
+
+IL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext sharelist)
+{
+    return OSMesaCreateContextExt(format, 16, 8, 16, sharelist);
+}
+
+IL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribList,
+                                                              OSMesaContext sharelist)
+{
+    GLenum format = OSMESA_RGBA;
+    GLint depth = 16, stencil = 8, accum = 0, major = 1, minor = 0;
+    for (int i = 0; attribList && attribList[i]; i += 2) {
+        int v = attribList[i + 1];
+        switch (attribList[i]) {
+        case OSMESA_FORMAT: format = (GLenum)v; break;
+        case OSMESA_DEPTH_BITS: depth = v; break;
+        case OSMESA_STENCIL_BITS: stencil = v; break;
+        case OSMESA_ACCUM_BITS: accum = v; break;
+        case OSMESA_PROFILE:
+            if (v != OSMESA_COMPAT_PROFILE) /* a core profile is GL 3.2+ */
+                return NULL;
+            break;
+        case OSMESA_CONTEXT_MAJOR_VERSION: major = v; break;
+        case OSMESA_CONTEXT_MINOR_VERSION: minor = v; break;
+        default:
+            return NULL;
+        }
+    }
+    /* ilumina is GL 1.1: requests for a later version fail */
+    if (major != 1 || minor < 0 || minor > 1)
+        return NULL;
+    return OSMesaCreateContextExt(format, depth, stencil, accum, sharelist);
+}
+
+IL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
+{
+    if (!c)
+        return;
+    if (il_current() == &c->gl)
+        il_set_current(NULL);
+    free(c->gl.fb.depth);
+    free(c->gl.fb.stencil);
+    free(c);
+}
+
+static int bind_buffers(OSMesaContext c, void *buffer, GLsizei w, GLsizei h)
+{
+    struct il_framebuffer *fb = &c->gl.fb;
+    if (fb->aux_width != w || fb->aux_height != h) {
+        size_t n = (size_t)w * (size_t)h;
+        void *depth = NULL;
+        uint8_t *stencil = NULL;
+        if (fb->depth_bits)
+            depth = calloc(n, fb->depth_bits == 16 ? 2 : 4);
+        if (fb->stencil_bits)
+            stencil = calloc(n, 1);
+        if ((fb->depth_bits && !depth) || (fb->stencil_bits && !stencil)) {
+            free(depth);
+            free(stencil);
+            return 0;
+        }
+        free(fb->depth);
+        free(fb->stencil);
+        fb->depth = depth;
+        fb->stencil = stencil;
+        fb->aux_width = w;
+        fb->aux_height = h;
+    }
+    fb->color = buffer;
+    fb->width = w;
+    fb->height = h;
+    fb->row_length = c->user_row_length > 0 ? c->user_row_length : w;
+    return 1;
+}
+
+IL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, GLenum type,
+                                                 GLsizei width, GLsizei height)
+{
+    if (!c && !buffer) { /* release the current context */
+        il_set_current(NULL);
+        return GL_TRUE;
+    }
+    if (!c || !buffer || width < 1 || height < 1 ||
+        width > IL_MAX_VIEWPORT_DIM || height > IL_MAX_VIEWPORT_DIM)
+        return GL_FALSE;
+    GLenum want = c->format == OSMESA_RGB_565 ? GL_UNSIGNED_SHORT_5_6_5 : GL_UNSIGNED_BYTE;
+    if (type != want)
+        return GL_FALSE;
+    if (!bind_buffers(c, buffer, width, height))
+        return GL_FALSE;
+    c->type = type;
+    if (!c->gl.ever_current) { /* 2.11.1, 4.1.2: initialised to the window */
+        struct il_state *s = &c->gl.s;
+        s->viewport.x = s->viewport.y = 0;
+        s->viewport.width = width;
+        s->viewport.height = height;
+        s->scissor.x = s->scissor.y = 0;
+        s->scissor.width = width;
+        s->scissor.height = height;
+        c->gl.ever_current = GL_TRUE;
+    }
+    il_set_current(&c->gl);
+    return GL_TRUE;
+}
+
+IL_EXPORT OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void)
+{
+    return (OSMesaContext)il_current();
+}
+
+IL_EXPORT void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value)
+{
+    OSMesaContext c = OSMesaGetCurrentContext();
+    if (!c)
+        return;
+    switch (pname) {
+    case OSMESA_ROW_LENGTH:
+        if (value < 0) {
+            il_error(&c->gl, GL_INVALID_VALUE);
+            return;
+        }
+        if (value > 0 && value < c->gl.fb.width) { /* rows would overlap */
+            il_error(&c->gl, GL_INVALID_VALUE);
+            return;
+        }
+        c->user_row_length = value;
+        c->gl.fb.row_length = value > 0 ? value : c->gl.fb.width;
+        return;
+    case OSMESA_Y_UP:
+        c->gl.fb.y_up = value != 0;
+        return;
+    default:
+        il_error(&c->gl, GL_INVALID_ENUM);
+    }
+}
+
+IL_EXPORT void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint *value)
+{
+    OSMesaContext c = OSMesaGetCurrentContext();
+    if (!value)
+        return;
+    switch (pname) {
+    case OSMESA_MAX_WIDTH: case OSMESA_MAX_HEIGHT: *value = IL_MAX_VIEWPORT_DIM; return;
+    }
+    if (!c)
+        return;
+    switch (pname) {
+    case OSMESA_WIDTH: *value = c->gl.fb.width; return;
+    case OSMESA_HEIGHT: *value = c->gl.fb.height; return;
+    case OSMESA_FORMAT: *value = (GLint)c->format; return;
+    case OSMESA_TYPE: *value = (GLint)c->type; return;
+    case OSMESA_ROW_LENGTH: *value = c->user_row_length; return;
+    case OSMESA_Y_UP: *value = c->gl.fb.y_up; return;
+    default: il_error(&c->gl, GL_INVALID_ENUM);
+    }
+}
+
+IL_EXPORT GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint *width, GLint *height,
+                                                    GLint *bytesPerValue, void **buffer)
+{
+    if (!c || !c->gl.fb.depth) {
+        if (width) *width = 0;
+        if (height) *height = 0;
+        if (bytesPerValue) *bytesPerValue = 0;
+        if (buffer) *buffer = NULL;
+        return GL_FALSE;
+    }
+    if (width) *width = c->gl.fb.width;
+    if (height) *height = c->gl.fb.height;
+    if (bytesPerValue) *bytesPerValue = c->gl.fb.depth_bits == 16 ? 2 : 4;
+    if (buffer) *buffer = c->gl.fb.depth;
+    return GL_TRUE;
+}
+
+IL_EXPORT GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint *width, GLint *height,
+                                                    GLint *format, void **buffer)
+{
+    if (!c || !c->gl.fb.color) {
+        if (width) *width = 0;
+        if (height) *height = 0;
+        if (format) *format = 0;
+        if (buffer) *buffer = NULL;
+        return GL_FALSE;
+    }
+    if (width) *width = c->gl.fb.width;
+    if (height) *height = c->gl.fb.height;
+    if (format) *format = (GLint)c->format;
+    if (buffer) *buffer = c->gl.fb.color;
+    return GL_TRUE;
+}
+
+/* Colours written to 8-bit and 5/6/5 buffers are always clamped, so the
+ * setting is kept for OSMesaGetIntegerv-style introspection only. */
+IL_EXPORT void GLAPIENTRY OSMesaColorClamp(GLboolean enable)
+{
+    OSMesaContext c = OSMesaGetCurrentContext();
+    if (c)
+        c->clamp = enable;
+}
+
+/* void (*)(void) is the generic function pointer GCC lets every type pass through. */
+#define AS_PROC(f) ((OSMESAproc)(void (*)(void))(f))
+
+static const struct { const char *name; OSMESAproc fn; } osmesa_procs[] = {
+    { "OSMesaColorClamp", AS_PROC(OSMesaColorClamp) },
+    { "OSMesaCreateContext", AS_PROC(OSMesaCreateContext) },
+    { "OSMesaCreateContextAttribs", AS_PROC(OSMesaCreateContextAttribs) },
+    { "OSMesaCreateContextExt", AS_PROC(OSMesaCreateContextExt) },
+    { "OSMesaDestroyContext", AS_PROC(OSMesaDestroyContext) },
+    { "OSMesaGetColorBuffer", AS_PROC(OSMesaGetColorBuffer) },
+    { "OSMesaGetCurrentContext", AS_PROC(OSMesaGetCurrentContext) },
+    { "OSMesaGetDepthBuffer", AS_PROC(OSMesaGetDepthBuffer) },
+    { "OSMesaGetIntegerv", AS_PROC(OSMesaGetIntegerv) },
+    { "OSMesaGetProcAddress", AS_PROC(OSMesaGetProcAddress) },
+    { "OSMesaMakeCurrent", AS_PROC(OSMesaMakeCurrent) },
+    { "OSMesaPixelStore", AS_PROC(OSMesaPixelStore) },
+};
+
+IL_EXPORT OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char *name)
+{
+    if (!name)
+        return NULL;
+    OSMESAproc gl = (OSMESAproc)proc_lookup_gl(name); /* already void (*)(void) */
+    if (gl)
+        return gl;
+    for (size_t i = 0; i < sizeof osmesa_procs / sizeof osmesa_procs[0]; i++)
+        if (strcmp(name, osmesa_procs[i].name) == 0)
+            return osmesa_procs[i].fn;
+    return NULL;
+}

@@ -1,0 +1,218 @@
+/* context.h: the GL context, one struct.
+ *
+ * The state a program can set lives in `struct il_state`, grouped as the
+ * spec's attribute groups (GL 2.1, tables 6.5-6.32) so that glPushAttrib
+ * copies whole groups. Each field names its table. Enable flags live in the
+ * group whose state they switch; enable.c has the table that maps caps to
+ * flags. Defaults are in defaults.c, and nowhere else.
+ *
+ * Below the state: matrix stacks, the attribute stack, the error flag,
+ * Begin/End bookkeeping, derived state (derive.c) and the framebuffer the
+ * platform layer binds. */
+#ifndef IL_STATE_CONTEXT_H
+#define IL_STATE_CONTEXT_H
+
+#include "core/glheaders.h"
+#include <stddef.h>
+#include <stdint.h>
+
+#define IL_MAX_LIGHTS 8
+#define IL_MAX_MODELVIEW_DEPTH 32
+#define IL_MAX_PROJECTION_DEPTH 32
+#define IL_MAX_ATTRIB_DEPTH 16
+#define IL_MAX_VIEWPORT_DIM 16384
+
+/* A 4x4 matrix in GL's column-major order: m[col * 4 + row]. Kept in double
+ * so that products of glRotate/glTranslate/... round once per product. */
+typedef struct { double m[16]; } il_mat4;
+
+enum { IL_FRONT = 0, IL_BACK = 1 };
+
+struct il_light {                /* table 6.12 (lighting, per light) */
+    float ambient[4];            /* LIGHT AMBIENT */
+    float diffuse[4];            /* LIGHT DIFFUSE */
+    float specular[4];           /* LIGHT SPECULAR */
+    double position[4];          /* POSITION, eye coordinates */
+    double spot_direction[3];    /* SPOT_DIRECTION, eye coordinates */
+    float spot_exponent;         /* SPOT_EXPONENT */
+    float spot_cutoff;           /* SPOT_CUTOFF */
+    float attenuation[3];        /* CONSTANT_, LINEAR_, QUADRATIC_ATTENUATION */
+    GLboolean enabled;           /* LIGHTi (table 6.13) */
+};
+
+struct il_material {             /* table 6.11 */
+    float ambient[4];
+    float diffuse[4];
+    float specular[4];
+    float emission[4];
+    float shininess;
+    float color_indexes[3];      /* COLOR_INDEXES (a, d, s) */
+};
+
+struct il_lighting_group {       /* LIGHTING_BIT, tables 6.10-6.13 */
+    GLboolean lighting;          /* LIGHTING */
+    GLenum shade_model;          /* SHADE_MODEL */
+    GLboolean color_material;    /* COLOR_MATERIAL */
+    GLenum color_material_face;  /* COLOR_MATERIAL_FACE */
+    GLenum color_material_mode;  /* COLOR_MATERIAL_PARAMETER */
+    float model_ambient[4];      /* LIGHT_MODEL_AMBIENT */
+    GLboolean local_viewer;      /* LIGHT_MODEL_LOCAL_VIEWER */
+    GLboolean two_side;          /* LIGHT_MODEL_TWO_SIDE */
+    GLenum color_control;        /* LIGHT_MODEL_COLOR_CONTROL */
+    struct il_material material[2]; /* front, back */
+    struct il_light light[IL_MAX_LIGHTS];
+};
+
+struct il_current_group {        /* CURRENT_BIT, table 6.5 */
+    float color[4];              /* CURRENT_COLOR */
+    float secondary_color[4];    /* CURRENT_SECONDARY_COLOR */
+    float normal[3];             /* CURRENT_NORMAL */
+    float raster_position[4];    /* CURRENT_RASTER_POSITION (window x, y, z, clip w) */
+    float raster_distance;       /* CURRENT_RASTER_DISTANCE */
+    float raster_color[4];       /* CURRENT_RASTER_COLOR */
+    float raster_secondary[4];   /* CURRENT_RASTER_SECONDARY_COLOR */
+    GLboolean raster_valid;      /* CURRENT_RASTER_POSITION_VALID */
+};
+
+struct il_transform_group {      /* TRANSFORM_BIT, table 6.7 */
+    GLenum matrix_mode;          /* MATRIX_MODE */
+    GLboolean normalize;         /* NORMALIZE */
+    GLboolean rescale_normal;    /* RESCALE_NORMAL */
+};
+
+struct il_viewport_group {       /* VIEWPORT_BIT, table 6.7 */
+    GLint x, y;                  /* VIEWPORT */
+    GLsizei width, height;
+    double near_val, far_val;    /* DEPTH_RANGE, clamped to [0,1] */
+};
+
+struct il_scissor_group {        /* SCISSOR_BIT, table 6.20 */
+    GLboolean enabled;           /* SCISSOR_TEST */
+    GLint x, y;                  /* SCISSOR_BOX */
+    GLsizei width, height;
+};
+
+struct il_clear_values {         /* tables 6.21 (COLOR_BUFFER_BIT), 6.22, 6.23 */
+    float color[4];              /* COLOR_CLEAR_VALUE, COLOR_BUFFER_BIT */
+    double depth;                /* DEPTH_CLEAR_VALUE, DEPTH_BUFFER_BIT */
+    GLint stencil;               /* STENCIL_CLEAR_VALUE, STENCIL_BUFFER_BIT */
+};
+
+struct il_state {
+    struct il_current_group current;
+    struct il_lighting_group lighting;
+    struct il_transform_group transform;
+    struct il_viewport_group viewport;
+    struct il_scissor_group scissor;
+    struct il_clear_values clear;
+};
+
+/* Dirty bits: setters mark, derive.c rebuilds just before a vertex is lit. */
+enum {
+    IL_DIRTY_LIGHTS = 1u << 0,    /* lights, materials, light model */
+    IL_DIRTY_MODELVIEW = 1u << 1, /* the normal matrix */
+    IL_DIRTY_ALL = 0xffffffffu
+};
+
+/* Lighting state precomputed for one face (2.14.1): everything that is
+ * constant across a batch. Kept in double; see vertex/light.c. */
+struct il_face_terms {
+    double scene[4];             /* e_cm + a_cm * a_cs, alpha = d_cm alpha */
+    double ambient[IL_MAX_LIGHTS][3];   /* a_cm * a_cli */
+    double diffuse[IL_MAX_LIGHTS][3];   /* d_cm * d_cli */
+    double specular[IL_MAX_LIGHTS][3];  /* s_cm * s_cli */
+    double shininess;
+};
+
+struct il_light_terms {          /* one enabled light */
+    double position[4];          /* eye space; xyz/w for positional lights */
+    double direction[3];         /* unit VP for a directional light */
+    double half_infinite[3];     /* unit(VP + (0,0,1)) for directional + infinite viewer */
+    double spot_direction[3];    /* unit spot direction */
+    double spot_exponent;
+    double spot_cos_cutoff;
+    double attenuation[3];
+    unsigned char positional, spot, attenuated;
+};
+
+struct il_derived {
+    unsigned nlights;            /* enabled lights, in index order */
+    unsigned char light_index[IL_MAX_LIGHTS];
+    struct il_light_terms light[IL_MAX_LIGHTS];
+    struct il_face_terms face[2];
+    unsigned char two_side, local_viewer, separate_specular;
+    double normal_matrix[9];     /* upper-left 3x3 of M^-1, row-major; n' = n M^-1 */
+    double rescale;              /* 2.11.3 rescale factor */
+};
+
+/* The colour buffer format, as bound by the platform layer. */
+enum il_pixel_format {
+    IL_FMT_RGBA8, IL_FMT_BGRA8, IL_FMT_ARGB8, IL_FMT_RGB8, IL_FMT_BGR8, IL_FMT_RGB565
+};
+
+struct il_framebuffer {
+    void *color;                 /* client memory, not owned */
+    enum il_pixel_format format;
+    int width, height;
+    int row_length;              /* pixels between rows */
+    int y_up;                    /* row 0 of memory is window y = 0 */
+    int depth_bits, stencil_bits, accum_bits;
+    void *depth;                 /* uint16_t (16 bits) or uint32_t (24, 32), owned */
+    uint8_t *stencil;            /* owned */
+    int aux_width, aux_height;   /* size of depth/stencil allocations */
+};
+
+struct il_attrib_entry {
+    GLbitfield mask;
+    struct il_state saved;
+};
+
+struct il_context {
+    struct il_state s;
+
+    il_mat4 modelview[IL_MAX_MODELVIEW_DEPTH];
+    il_mat4 projection[IL_MAX_PROJECTION_DEPTH];
+    int modelview_depth, projection_depth;   /* 1 .. max */
+
+    struct il_attrib_entry attrib[IL_MAX_ATTRIB_DEPTH];
+    int attrib_depth;
+
+    GLenum error;                            /* the first error since glGetError */
+    GLboolean in_begin;                      /* between glBegin and glEnd */
+    GLenum begin_mode;
+
+    unsigned dirty;
+    struct il_derived derived;
+
+    struct il_framebuffer fb;
+    GLboolean ever_current;                  /* viewport/scissor set on first bind */
+};
+
+/* The calling thread's current context, or NULL. */
+struct il_context *il_current(void);
+void il_set_current(struct il_context *ctx);
+
+void il_error(struct il_context *ctx, GLenum error); /* keeps the first */
+
+/* defaults.c */
+void state_init_defaults(struct il_state *s);
+void context_init(struct il_context *ctx);
+
+/* derive.c */
+void derive_update(struct il_context *ctx);
+
+static inline il_mat4 *il_top_modelview(struct il_context *ctx)
+{ return &ctx->modelview[ctx->modelview_depth - 1]; }
+static inline il_mat4 *il_top_projection(struct il_context *ctx)
+{ return &ctx->projection[ctx->projection_depth - 1]; }
+
+/* Entry-point prologues. GET_CONTEXT returns when no context is current;
+ * OUTSIDE_BEGIN_END records INVALID_OPERATION between glBegin and glEnd. */
+#define IL_GET_CONTEXT(ret) \
+    struct il_context *ctx = il_current(); \
+    if (!ctx) return ret
+
+#define IL_OUTSIDE_BEGIN_END(ret) \
+    do { if (ctx->in_begin) { il_error(ctx, GL_INVALID_OPERATION); return ret; } } while (0)
+
+#endif

@@ -1,0 +1,101 @@
+/* defaults.c: every initial value, once, from the GL 2.1 state tables.
+ * Tests check these against the tables, not against this file. */
+#include "state/context.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static void set4(float *d, float a, float b, float c, float e)
+{
+    d[0] = a; d[1] = b; d[2] = c; d[3] = e;
+}
+
+static void material_defaults(struct il_material *m)
+{
+    set4(m->ambient, 0.2f, 0.2f, 0.2f, 1.0f);   /* table 6.11 */
+    set4(m->diffuse, 0.8f, 0.8f, 0.8f, 1.0f);
+    set4(m->specular, 0.0f, 0.0f, 0.0f, 1.0f);
+    set4(m->emission, 0.0f, 0.0f, 0.0f, 1.0f);
+    m->shininess = 0.0f;
+    m->color_indexes[0] = 0.0f;
+    m->color_indexes[1] = 1.0f;
+    m->color_indexes[2] = 1.0f;
+}
+
+static void light_defaults(struct il_light *l, int index)
+{
+    float on = index == 0 ? 1.0f : 0.0f;         /* table 6.12 */
+    set4(l->ambient, 0.0f, 0.0f, 0.0f, 1.0f);
+    set4(l->diffuse, on, on, on, 1.0f);
+    set4(l->specular, on, on, on, 1.0f);
+    l->position[0] = 0.0; l->position[1] = 0.0; l->position[2] = 1.0; l->position[3] = 0.0;
+    l->spot_direction[0] = 0.0; l->spot_direction[1] = 0.0; l->spot_direction[2] = -1.0;
+    l->spot_exponent = 0.0f;
+    l->spot_cutoff = 180.0f;
+    l->attenuation[0] = 1.0f;
+    l->attenuation[1] = 0.0f;
+    l->attenuation[2] = 0.0f;
+    l->enabled = GL_FALSE;
+}
+
+void state_init_defaults(struct il_state *s)
+{
+    memset(s, 0, sizeof *s);
+
+    struct il_current_group *c = &s->current;     /* table 6.5 */
+    set4(c->color, 1.0f, 1.0f, 1.0f, 1.0f);
+    set4(c->secondary_color, 0.0f, 0.0f, 0.0f, 1.0f);
+    c->normal[0] = 0.0f; c->normal[1] = 0.0f; c->normal[2] = 1.0f;
+    set4(c->raster_position, 0.0f, 0.0f, 0.0f, 1.0f);
+    c->raster_distance = 0.0f;
+    set4(c->raster_color, 1.0f, 1.0f, 1.0f, 1.0f);
+    set4(c->raster_secondary, 0.0f, 0.0f, 0.0f, 1.0f);
+    c->raster_valid = GL_TRUE;
+
+    struct il_lighting_group *l = &s->lighting;   /* tables 6.10-6.13 */
+    l->lighting = GL_FALSE;
+    l->shade_model = GL_SMOOTH;
+    l->color_material = GL_FALSE;
+    l->color_material_face = GL_FRONT_AND_BACK;
+    l->color_material_mode = GL_AMBIENT_AND_DIFFUSE;
+    set4(l->model_ambient, 0.2f, 0.2f, 0.2f, 1.0f);
+    l->local_viewer = GL_FALSE;
+    l->two_side = GL_FALSE;
+    l->color_control = GL_SINGLE_COLOR;
+    material_defaults(&l->material[IL_FRONT]);
+    material_defaults(&l->material[IL_BACK]);
+    for (int i = 0; i < IL_MAX_LIGHTS; i++)
+        light_defaults(&l->light[i], i);
+
+    s->transform.matrix_mode = GL_MODELVIEW;      /* table 6.7 */
+    s->transform.normalize = GL_FALSE;
+    s->transform.rescale_normal = GL_FALSE;
+
+    s->viewport.near_val = 0.0;                   /* the viewport itself is */
+    s->viewport.far_val = 1.0;                    /* set at the first bind */
+
+    s->scissor.enabled = GL_FALSE;                /* box: at the first bind */
+
+    set4(s->clear.color, 0.0f, 0.0f, 0.0f, 0.0f); /* tables 6.21-6.23 */
+    s->clear.depth = 1.0;
+    s->clear.stencil = 0;
+}
+
+static void mat_identity(il_mat4 *m)
+{
+    memset(m, 0, sizeof *m);
+    m->m[0] = m->m[5] = m->m[10] = m->m[15] = 1.0;
+}
+
+void context_init(struct il_context *ctx)
+{
+    state_init_defaults(&ctx->s);
+    ctx->modelview_depth = 1;
+    ctx->projection_depth = 1;
+    mat_identity(&ctx->modelview[0]);
+    mat_identity(&ctx->projection[0]);
+    ctx->attrib_depth = 0;
+    ctx->error = GL_NO_ERROR;
+    ctx->in_begin = GL_FALSE;
+    ctx->dirty = IL_DIRTY_ALL;
+}

@@ -1,0 +1,108 @@
+/* light.c: the reference lighting kernel, OpenGL 2.1 section 2.14.1.
+ *
+ *   c_pri = e_cm + a_cm a_cs
+ *         + sum_i att_i spot_i (a_cm a_cli + (n.VP_i) d_cm d_cli)
+ *   c_sec = sum_i att_i spot_i f_i (n.h_i)^s_rm s_cm s_cli
+ *
+ * With SINGLE_COLOR the specular sum goes into c_pri and c_sec is zero.
+ * Arithmetic is double and written out in a fixed order; SIMD variants must
+ * reproduce it bit for bit. */
+#include "vertex/light.h"
+
+#include "core/math.h"
+
+static double dot3(double ax, double ay, double az, double bx, double by, double bz)
+{
+    return ax * bx + ay * by + az * bz;
+}
+
+static float clampf(double v) { return (float)il_clamp01(v); }
+
+static void light_vertex_face(const struct il_derived *d, const struct il_face_terms *f,
+                              double vx, double vy, double vz,
+                              double nx, double ny, double nz,
+                              double pri[4], double sec[4])
+{
+    pri[0] = f->scene[0]; pri[1] = f->scene[1]; pri[2] = f->scene[2]; pri[3] = f->scene[3];
+    sec[0] = sec[1] = sec[2] = sec[3] = 0.0;
+
+    /* unit(-V): the direction to a local viewer at the eye-space origin */
+    double ux = 0.0, uy = 0.0, uz = 0.0;
+    if (d->local_viewer) {
+        double len = il_sqrt(vx * vx + vy * vy + vz * vz);
+        if (len > 0.0) { ux = -vx / len; uy = -vy / len; uz = -vz / len; }
+    }
+
+    for (unsigned j = 0; j < d->nlights; j++) {
+        const struct il_light_terms *L = &d->light[j];
+        double px, py, pz, att = 1.0;
+        if (L->positional) {
+            px = L->position[0] - vx; py = L->position[1] - vy; pz = L->position[2] - vz;
+            double dist2 = dot3(px, py, pz, px, py, pz);
+            double dist = il_sqrt(dist2);
+            if (dist > 0.0) { px /= dist; py /= dist; pz /= dist; }
+            if (L->attenuated) /* 2.14.1, attenuation */
+                att = 1.0 / (L->attenuation[0] + L->attenuation[1] * dist + L->attenuation[2] * dist2);
+        } else {
+            px = L->direction[0]; py = L->direction[1]; pz = L->direction[2];
+        }
+
+        double spot = 1.0;
+        if (L->spot) { /* 2.14.1, spotlight factor: PV . s_dl */
+            double c = -dot3(px, py, pz, L->spot_direction[0], L->spot_direction[1], L->spot_direction[2]);
+            if (!(c >= L->spot_cos_cutoff))
+                continue; /* outside the cone: the whole contribution is zero */
+            spot = il_pow(c < 0.0 ? 0.0 : c, L->spot_exponent);
+        }
+        double scale = att * spot;
+
+        double ndl = dot3(nx, ny, nz, px, py, pz);
+        double diff = ndl > 0.0 ? ndl : 0.0;
+        double spec = 0.0;
+        if (ndl > 0.0) { /* f_i = 1 */
+            double hx, hy, hz;
+            if (!L->positional && !d->local_viewer) {
+                hx = L->half_infinite[0]; hy = L->half_infinite[1]; hz = L->half_infinite[2];
+            } else {
+                hx = px; hy = py; hz = pz;
+                if (d->local_viewer) { hx += ux; hy += uy; hz += uz; }
+                else hz += 1.0;
+                double hl = il_sqrt(dot3(hx, hy, hz, hx, hy, hz));
+                if (hl > 0.0) { hx /= hl; hy /= hl; hz /= hl; }
+            }
+            double ndh = dot3(nx, ny, nz, hx, hy, hz);
+            spec = il_pow(ndh > 0.0 ? ndh : 0.0, f->shininess);
+        }
+
+        for (int k = 0; k < 3; k++) {
+            double a = f->ambient[j][k] + diff * f->diffuse[j][k];
+            double s = spec * f->specular[j][k];
+            if (d->separate_specular) {
+                pri[k] += scale * a;
+                sec[k] += scale * s;
+            } else {
+                pri[k] += scale * (a + s);
+            }
+        }
+    }
+}
+
+void light_eval_batch(const struct il_derived *d, size_t n,
+                      const double *ex, const double *ey, const double *ez,
+                      const double *nx, const double *ny, const double *nz,
+                      const struct il_lit_out *out)
+{
+    int faces = out->want_back ? 2 : 1;
+    for (size_t i = 0; i < n; i++) {
+        for (int face = 0; face < faces; face++) {
+            double sign = face == IL_FRONT ? 1.0 : -1.0;
+            double pri[4], sec[4];
+            light_vertex_face(d, &d->face[face], ex[i], ey[i], ez[i],
+                              sign * nx[i], sign * ny[i], sign * nz[i], pri, sec);
+            for (int k = 0; k < 4; k++) {
+                out->color[face][0][k][i] = clampf(pri[k]);
+                out->color[face][1][k][i] = clampf(sec[k]);
+            }
+        }
+    }
+}

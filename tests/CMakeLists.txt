@@ -1,0 +1,5 @@
+add_executable(test_oracle oracle/test_oracle.c oracle/oracle.c)
+target_link_libraries(test_oracle PRIVATE ilumina_static m)
+add_test(NAME oracle COMMAND test_oracle 20000)
+add_executable(test_compiler_rounding unit/test_compiler_rounding.c)
+add_test(NAME compiler_rounding COMMAND test_compiler_rounding)
