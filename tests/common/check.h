@@ -5,6 +5,9 @@
 #define IL_TEST_CHECK_H
 
 #include <math.h>
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
 #include <stdio.h>
 #include <stdlib.h>
 
