@@ -18,10 +18,11 @@ option(ILUMINA_MESA_TESTS "Build the differential tests against Mesa's libOSMesa
 
 include(GNUInstallDirs)
 
-# Determinism: no contraction into FMA, no fast-math, no errno-setting libm
-# calls (sqrt becomes the correctly rounded instruction).
-add_compile_options(-Wall -Wextra -Werror -ffp-contract=off -fno-math-errno
-                    -fno-fast-math)
+# Determinism: no contraction into FMA, no fast-math (never passed), and no
+# errno-setting libm calls, so sqrt is the correctly rounded instruction and
+# the library imports no libm function at all (tests/unit/test_exports.sh).
+# Do not add -fno-fast-math: it resets -fno-math-errno.
+add_compile_options(-Wall -Wextra -Werror -ffp-contract=off -fno-math-errno)
 # GCC 12's SLP vectorizer (-O2) turns (double)(float)x into x, dropping the
 # rounding to float (tests/unit/test_compiler_rounding.c reproduces it). The
 # library relies on that rounding to store GL state as float, so the pass is

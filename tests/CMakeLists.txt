@@ -8,3 +8,53 @@ foreach(t defaults errors attrib osmesa lighting)
   target_link_libraries(test_${t} PRIVATE ilumina m)
   add_test(NAME ${t} COMMAND test_${t})
 endforeach()
+add_executable(test_math unit/test_math.c)
+target_link_libraries(test_math PRIVATE ilumina_static m)
+add_test(NAME math COMMAND test_math)
+add_test(NAME exports COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_exports.sh
+         $<TARGET_FILE:ilumina> ${CMAKE_SOURCE_DIR}/src/entry/entries.h)
+
+# Differential tests against Mesa's libOSMesa: the same probe source built
+# twice, outputs compared by compare.c with the documented differences.
+if(ILUMINA_MESA_TESTS)
+  find_library(ILUMINA_MESA_OSMESA NAMES libOSMesa.so.8 OSMesa
+               PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} /usr/lib64 /usr/lib NO_DEFAULT_PATH)
+  if(NOT ILUMINA_MESA_OSMESA OR NOT ILUMINA_SYSTEM_OSMESA_INCLUDE)
+    if(ILUMINA_REQUIRE_MESA)
+      message(FATAL_ERROR "Mesa's libOSMesa not found: apt-get install libosmesa6-dev")
+    endif()
+    message(WARNING "Mesa's libOSMesa not found: the differential tests are not built")
+  else()
+    add_executable(probe_ilumina diff/probe.c)
+    target_link_libraries(probe_ilumina PRIVATE ilumina m)
+    add_executable(probe_mesa diff/probe.c)
+    target_include_directories(probe_mesa PRIVATE ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
+    target_link_libraries(probe_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
+    add_executable(diff_compare diff/compare.c)
+    target_link_libraries(diff_compare PRIVATE m)
+    add_test(NAME mesa_differential
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/diff/run.sh
+                     $<TARGET_FILE:probe_ilumina> $<TARGET_FILE:probe_mesa>
+                     $<TARGET_FILE:diff_compare> ${CMAKE_CURRENT_SOURCE_DIR}/diff/known-differences.txt)
+    # llvmpipe's own allocations are not ilumina's to answer for
+    set_tests_properties(mesa_differential PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
+  endif()
+endif()
+
+# Drop-in use: an unmodified program linked against Mesa's libOSMesa runs on
+# ilumina through LD_LIBRARY_PATH, and prints exactly what the ilumina-linked
+# build of the same source prints.
+if(TARGET probe_mesa)
+  add_test(NAME dropin_osmesa
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/diff/dropin.sh ${CMAKE_BINARY_DIR}/lib
+                   $<TARGET_FILE:probe_ilumina> $<TARGET_FILE:probe_mesa>)
+endif()
+
+# PyOpenGL (Debian's python3-opengl) with PYOPENGL_PLATFORM=osmesa.
+find_program(ILUMINA_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(ILUMINA_SYSTEM_PYTHON)
+  add_test(NAME pyopengl_osmesa
+           COMMAND ${ILUMINA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pyopengl_osmesa.py)
+  set_tests_properties(pyopengl_osmesa PROPERTIES SKIP_RETURN_CODE 77
+    ENVIRONMENT "PYOPENGL_PLATFORM=osmesa;LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib")
+endif()

@@ -1,0 +1,55 @@
+"""PyOpenGL's osmesa platform on ilumina, unmodified.
+
+Run as: PYOPENGL_PLATFORM=osmesa LD_LIBRARY_PATH=<build>/lib python3 this.py
+PyOpenGL loads libOSMesa by name and takes every gl* symbol from it; it
+calls glGetError after each call. Exits 77 (skipped) without PyOpenGL.
+"""
+import sys
+
+try:
+    from OpenGL import GL, arrays, osmesa
+except ImportError:
+    print("PyOpenGL is not installed: skipped")
+    sys.exit(77)
+
+failures = 0
+
+
+def check(cond, what):
+    global failures
+    if not cond:
+        failures += 1
+        print("check failed:", what)
+
+
+ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 16, 0, 0, None)
+check(bool(ctx), "context")
+buf = arrays.GLubyteArray.zeros((4, 4, 4))
+check(osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, 4, 4), "make current")
+check(bool(osmesa.OSMesaGetCurrentContext()), "a current context is reported")
+version = GL.glGetString(GL.GL_VERSION)
+check(b"ilumina" in version, "running on ilumina: %r" % version)
+
+# the default light and material, normal facing the light:
+# 0.2 * 0.2 (scene ambient) + 0.8 (diffuse) = 0.84
+GL.glEnable(GL.GL_LIGHTING)
+GL.glEnable(GL.GL_LIGHT0)
+GL.glNormal3f(0, 0, 1)
+GL.glRasterPos3f(0, 0, 0)
+c = [float(x) for x in GL.glGetFloatv(GL.GL_CURRENT_RASTER_COLOR)]
+check(all(abs(a - b) < 1e-6 for a, b in zip(c, [0.84, 0.84, 0.84, 1.0])), "lit colour %r" % c)
+
+GL.glClearColor(1, 0.5, 0, 1)
+GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+check(list(buf[3][3]) == [255, 128, 0, 255], "cleared pixel %r" % list(buf[3][3]))
+
+# errors surface as PyOpenGL exceptions, raised from glGetError
+try:
+    GL.glLightf(GL.GL_LIGHT0, GL.GL_SPOT_CUTOFF, 100.0)
+    check(False, "GL_INVALID_VALUE not raised")
+except GL.GLError as e:
+    check(e.err == GL.GL_INVALID_VALUE, "error %r" % e.err)
+
+osmesa.OSMesaDestroyContext(ctx)
+print("test_pyopengl_osmesa: %d passed, %d failed" % (6 - failures, failures))
+sys.exit(1 if failures else 0)
