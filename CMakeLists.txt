@@ -15,6 +15,7 @@ endif()
 
 option(ILUMINA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ILUMINA_MESA_TESTS "Build the differential tests against Mesa's libOSMesa" ON)
+option(ILUMINA_REQUIRE_MESA "Fail the configuration if Mesa's libOSMesa is missing" OFF)
 
 include(GNUInstallDirs)
 

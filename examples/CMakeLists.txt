@@ -1,2 +1,2 @@
 add_executable(lesson lesson.c)
-target_link_libraries(lesson PRIVATE ilumina)
+target_link_libraries(lesson PRIVATE ilumina m)

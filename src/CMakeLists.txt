@@ -51,8 +51,14 @@ target_compile_definitions(ilumina_static PUBLIC GL_GLEXT_PROTOTYPES)
 target_link_libraries(ilumina_static PUBLIC Threads::Threads)
 
 install(TARGETS ilumina LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(CODE "execute_process(COMMAND ${CMAKE_COMMAND} -E create_symlink libilumina.so.0 \$ENV{DESTDIR}${CMAKE_INSTALL_FULL_LIBDIR}/libOSMesa.so.8)")
+# The drop-in names, made at install time so that --prefix and DESTDIR apply.
+install(CODE "
+  set(dir \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}\")
+  execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink libilumina.so.0 \${dir}/libOSMesa.so.8)
+  execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink libOSMesa.so.8 \${dir}/libOSMesa.so)")
 install(FILES ${CMAKE_SOURCE_DIR}/include/ilumina/ilumina.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ilumina)
 install(FILES ${CMAKE_SOURCE_DIR}/compat/GL/osmesa.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ilumina/compat/GL)
+# The .pc file finds its prefix from where it is installed, so --prefix works.
+file(RELATIVE_PATH ILUMINA_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
 configure_file(${CMAKE_SOURCE_DIR}/cmake/ilumina.pc.in ${CMAKE_BINARY_DIR}/ilumina.pc @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/ilumina.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

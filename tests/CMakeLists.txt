@@ -55,6 +55,30 @@ find_program(ILUMINA_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(ILUMINA_SYSTEM_PYTHON)
   add_test(NAME pyopengl_osmesa
            COMMAND ${ILUMINA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pyopengl_osmesa.py)
-  set_tests_properties(pyopengl_osmesa PROPERTIES SKIP_RETURN_CODE 77
-    ENVIRONMENT "PYOPENGL_PLATFORM=osmesa;LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib")
+  set(pyenv "PYOPENGL_PLATFORM=osmesa;LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib")
+  if(ILUMINA_SANITIZE)
+    # a sanitized library inside an unsanitized python needs the runtimes
+    # first; python's own allocations are not ours to leak-check
+    execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE asan OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libubsan.so
+                    OUTPUT_VARIABLE ubsan OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND pyenv "LD_PRELOAD=${asan}:${ubsan}" "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+  set_tests_properties(pyopengl_osmesa PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${pyenv}")
+endif()
+
+# The main example checks every colour against its hand formula.
+add_test(NAME lesson COMMAND lesson)
+
+# cmake --install, then build the example against the installed tree.
+find_program(ILUMINA_PKG_CONFIG pkg-config)
+if(ILUMINA_PKG_CONFIG)
+  add_test(NAME install COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_install.sh
+           ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+  set(extra "")
+  if(ILUMINA_SANITIZE)
+    set(extra "-fsanitize=address,undefined")
+  endif()
+  set_tests_properties(install PROPERTIES ENVIRONMENT "EXTRA_LDFLAGS=${extra}")
 endif()

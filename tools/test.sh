@@ -1,0 +1,24 @@
+#!/bin/sh
+# test.sh: build ilumina and run the whole test suite, twice: an optimized
+# build, and a build with AddressSanitizer and UndefinedBehaviorSanitizer.
+# Installs what it needs on Debian 12 when run as root (Mesa's libOSMesa is
+# the reference the differential tests compare with).
+set -eu
+cd "$(dirname "$0")/.."
+. tools/packages.sh
+need_packages cmake gcc libc6-dev make binutils pkg-config libgl-dev libosmesa6-dev python3 python3-opengl
+jobs=$(nproc)
+status=0
+for config in release asan; do
+    dir=build
+    flags="-DCMAKE_BUILD_TYPE=Release"
+    if [ "$config" = asan ]; then
+        dir=build-asan
+        flags="-DCMAKE_BUILD_TYPE=Debug -DILUMINA_SANITIZE=ON"
+    fi
+    echo "== $config build ($dir)"
+    cmake -S . -B "$dir" $flags -DILUMINA_REQUIRE_MESA=ON > /dev/null
+    cmake --build "$dir" -j "$jobs" > /dev/null
+    (cd "$dir" && ctest --output-on-failure -j "$jobs") || status=1
+done
+exit $status
