@@ -43,5 +43,9 @@ IL_EXPORT void GLAPIENTRY glPopAttrib(void)
     if (m & GL_ENABLE_BIT)
         for (int i = 0; i < il_enable_cap_count; i++)
             *enable_flag(s, il_enable_caps[i]) = *enable_flag((struct il_state *)o, il_enable_caps[i]);
+    /* 2.14.3: while COLOR_MATERIAL is on, the tracked parameters are the
+     * current colour, whatever the pop brought back */
+    if (s->lighting.color_material)
+        material_track_color(ctx);
     ctx->dirty = IL_DIRTY_ALL;
 }

@@ -29,9 +29,20 @@ static int is_color_pname(GLenum pname)
            pname == GL_EMISSION || pname == GL_AMBIENT_AND_DIFFUSE;
 }
 
-static double int_param(GLint v, int color)
+/* Gather n parameters as doubles; integer colours map by table 2.9. */
+static void gather_floats(double v[4], const GLfloat *p, int n)
 {
-    return color ? (double)il_int_to_float(v) : (double)v;
+    v[0] = v[1] = v[2] = v[3] = 0.0;
+    for (int k = 0; k < n; k++)
+        v[k] = p[k];
+}
+
+static void gather_ints(double v[4], const GLint *p, int n, GLenum pname)
+{
+    int color = is_color_pname(pname);
+    v[0] = v[1] = v[2] = v[3] = 0.0;
+    for (int k = 0; k < n; k++)
+        v[k] = color ? (double)il_int_to_float(p[k]) : (double)p[k];
 }
 
 static void light_store(struct il_context *ctx, struct il_light *l, GLenum pname, const double *v)
@@ -101,23 +112,19 @@ IL_EXPORT void GLAPIENTRY glLighti(GLenum light, GLenum pname, GLint param)
 
 IL_EXPORT void GLAPIENTRY glLightfv(GLenum light, GLenum pname, const GLfloat *params)
 {
+    double v[4];
     if (!params)
         return;
-    double v[4] = { 0, 0, 0, 0 };
-    int n = light_pname_count(pname);
-    for (int k = 0; k < n; k++)
-        v[k] = params[k];
+    gather_floats(v, params, light_pname_count(pname));
     light_set(light, pname, v, 0);
 }
 
 IL_EXPORT void GLAPIENTRY glLightiv(GLenum light, GLenum pname, const GLint *params)
 {
+    double v[4];
     if (!params)
         return;
-    double v[4] = { 0, 0, 0, 0 };
-    int n = light_pname_count(pname);
-    for (int k = 0; k < n; k++)
-        v[k] = int_param(params[k], is_color_pname(pname));
+    gather_ints(v, params, light_pname_count(pname), pname);
     light_set(light, pname, v, 0);
 }
 
@@ -167,21 +174,21 @@ IL_EXPORT void GLAPIENTRY glLightModeli(GLenum pname, GLint param)
 
 IL_EXPORT void GLAPIENTRY glLightModelfv(GLenum pname, const GLfloat *params)
 {
+    double v[4];
     if (!params)
         return;
-    double v[4] = { params[0], 0, 0, 0 };
-    if (pname == GL_LIGHT_MODEL_AMBIENT)
-        for (int k = 1; k < 4; k++) v[k] = params[k];
+    gather_floats(v, params, pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1);
     light_model_set(pname, v, 0);
 }
 
 IL_EXPORT void GLAPIENTRY glLightModeliv(GLenum pname, const GLint *params)
 {
+    double v[4];
     if (!params)
         return;
-    double v[4] = { (double)params[0], 0, 0, 0 };
-    if (pname == GL_LIGHT_MODEL_AMBIENT)
-        for (int k = 0; k < 4; k++) v[k] = il_int_to_float(params[k]);
+    /* the ambient colour maps by table 2.9; the other values are taken as is */
+    gather_ints(v, params, pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1,
+                pname == GL_LIGHT_MODEL_AMBIENT ? GL_AMBIENT : pname);
     light_model_set(pname, v, 0);
 }
 
@@ -289,23 +296,19 @@ IL_EXPORT void GLAPIENTRY glMateriali(GLenum face, GLenum pname, GLint param)
 
 IL_EXPORT void GLAPIENTRY glMaterialfv(GLenum face, GLenum pname, const GLfloat *params)
 {
+    double v[4];
     if (!params)
         return;
-    double v[4] = { 0, 0, 0, 0 };
-    int n = material_pname_count(pname);
-    for (int k = 0; k < n; k++)
-        v[k] = params[k];
+    gather_floats(v, params, material_pname_count(pname));
     material_set(face, pname, v, 0);
 }
 
 IL_EXPORT void GLAPIENTRY glMaterialiv(GLenum face, GLenum pname, const GLint *params)
 {
+    double v[4];
     if (!params)
         return;
-    double v[4] = { 0, 0, 0, 0 };
-    int n = material_pname_count(pname);
-    for (int k = 0; k < n; k++)
-        v[k] = int_param(params[k], is_color_pname(pname));
+    gather_ints(v, params, material_pname_count(pname), pname);
     material_set(face, pname, v, 0);
 }
 

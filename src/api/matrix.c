@@ -81,10 +81,10 @@ IL_EXPORT void GLAPIENTRY glMultMatrixf(const GLfloat *m)
 {
     if (!m)
         return;
-    il_mat4 t;
+    GLdouble d[16];
     for (int i = 0; i < 16; i++)
-        t.m[i] = m[i];
-    matrix_multiply(&t);
+        d[i] = m[i];
+    glMultMatrixd(d);
 }
 
 IL_EXPORT void GLAPIENTRY glTranslated(GLdouble x, GLdouble y, GLdouble z)

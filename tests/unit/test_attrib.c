@@ -145,6 +145,18 @@ int main(void)
     GLfloat m[16]; glGetFloatv(GL_MODELVIEW_MATRIX, m);
     CHECK(m[12] == 1 && m[13] == 2 && m[14] == 3, "modelview untouched by glPopAttrib");
 
+    /* a pop that turns COLOR_MATERIAL back on makes the tracked material
+     * the current colour, even though the colour itself was not popped */
+    glColorMaterial(GL_FRONT, GL_AMBIENT);
+    glEnable(GL_COLOR_MATERIAL);
+    glPushAttrib(GL_ENABLE_BIT);
+    glDisable(GL_COLOR_MATERIAL);
+    glColor3f(0.125f, 0.25f, 0.5f);
+    glPopAttrib();
+    GLfloat ma[4]; glGetMaterialfv(GL_FRONT, GL_AMBIENT, ma);
+    CHECK(ma[0] == 0.125f && ma[2] == 0.5f, "tracking resumes after pop: %g %g", ma[0], ma[2]);
+    glDisable(GL_COLOR_MATERIAL);
+
     /* a light restored by glPopAttrib lights with its restored values */
     glLoadIdentity();
     glEnable(GL_LIGHTING); glEnable(GL_LIGHT0);
