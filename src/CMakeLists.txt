@@ -7,6 +7,12 @@ add_library(ilumina_objs OBJECT
   state/derive.c
   vertex/transform.c
   vertex/light.c
+  vertex/batch.c
+  vertex/pipeline.c
+  raster/framebuffer.c
+  raster/fragment.c
+  raster/triangle.c
+  raster/line.c
   api/enable.c
   api/current.c
   api/light.c
@@ -17,6 +23,10 @@ add_library(ilumina_objs OBJECT
   api/get.c
   api/attrib.c
   api/clear.c
+  api/vertex.c
+  api/rasterstate.c
+  api/readpixels.c
+  api/feedback.c
   entry/procs.c
   platform/osmesa.c
 )

@@ -15,6 +15,9 @@ extern const int il_enable_cap_count;
 /* light.c: glColor with COLOR_MATERIAL on updates the tracked material. */
 void material_track_color(struct il_context *ctx);
 
+/* feedback.c: glRasterPos in SELECT mode records a hit at window z */
+void select_raster_hit(struct il_context *ctx, double z);
+
 /* get.c */
 int get_light_values(const struct il_context *ctx, GLenum light, GLenum pname, double v[4], int *is_color);
 int get_material_values(const struct il_context *ctx, GLenum face, GLenum pname, double v[4], int *is_color);

@@ -36,9 +36,18 @@ IL_EXPORT void GLAPIENTRY glPopAttrib(void)
     if (m & GL_TRANSFORM_BIT) s->transform = o->transform;
     if (m & GL_VIEWPORT_BIT) s->viewport = o->viewport;
     if (m & GL_SCISSOR_BIT) s->scissor = o->scissor;
-    if (m & GL_COLOR_BUFFER_BIT)
+    if (m & GL_POLYGON_BIT) s->polygon = o->polygon;
+    if (m & GL_LINE_BIT) s->line = o->line;
+    if (m & GL_POINT_BIT) s->point = o->point;
+    if (m & GL_FOG_BIT) s->fog = o->fog;
+    if (m & GL_COLOR_BUFFER_BIT) {
         for (int k = 0; k < 4; k++) s->clear.color[k] = o->clear.color[k];
-    if (m & GL_DEPTH_BUFFER_BIT) s->clear.depth = o->clear.depth;
+        s->color = o->color;
+    }
+    if (m & GL_DEPTH_BUFFER_BIT) {
+        s->clear.depth = o->clear.depth;
+        s->depth = o->depth;
+    }
     if (m & GL_STENCIL_BUFFER_BIT) s->clear.stencil = o->clear.stencil;
     if (m & GL_ENABLE_BIT)
         for (int i = 0; i < il_enable_cap_count; i++)

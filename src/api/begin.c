@@ -1,9 +1,11 @@
-/* begin.c: the bookkeeping of glBegin/glEnd (2.6.1, 2.6.3).
+/* begin.c: glBegin and glEnd (2.6.1, 2.6.3).
  *
- * Until the rasterizer lands, a Begin/End pair records its mode and
- * enforces which commands are allowed inside it; glVertex is not yet part
- * of the library. */
+ * glBegin starts a batch; glVertex fills it; glEnd lights what is still
+ * unlit and sends the batch through the pipeline. */
 #include "api/api.h"
+
+#include "vertex/batch.h"
+#include "vertex/pipeline.h"
 
 IL_EXPORT void GLAPIENTRY glBegin(GLenum mode)
 {
@@ -15,6 +17,7 @@ IL_EXPORT void GLAPIENTRY glBegin(GLenum mode)
     }
     ctx->in_begin = GL_TRUE;
     ctx->begin_mode = mode;
+    batch_reset(ctx->batch);
 }
 
 IL_EXPORT void GLAPIENTRY glEnd(void)
@@ -25,4 +28,11 @@ IL_EXPORT void GLAPIENTRY glEnd(void)
         return;
     }
     ctx->in_begin = GL_FALSE;
+    if (ctx->batch->failed) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+    } else if (ctx->batch->n > 0 && ctx->fb.color) {
+        batch_light_pending(ctx);
+        pipeline_draw(ctx, ctx->begin_mode);
+    }
+    batch_reset(ctx->batch);
 }

@@ -3,13 +3,18 @@
  * allowed between glBegin and glEnd. A NULL vector pointer is ignored. */
 #include "api/api.h"
 
+#include "vertex/batch.h"
+
 static void set_color(float r, float g, float b, float a)
 {
     IL_GET_CONTEXT();
     float *c = ctx->s.current.color;
     c[0] = r; c[1] = g; c[2] = b; c[3] = a;
-    if (ctx->s.lighting.color_material)
+    if (ctx->s.lighting.color_material) {
+        if (ctx->in_begin) /* earlier vertices keep the material they had */
+            batch_light_pending(ctx);
         material_track_color(ctx);
+    }
 }
 
 static void set_secondary(float r, float g, float b)

@@ -8,11 +8,15 @@
 
 const GLenum il_enable_caps[] = {
     GL_LIGHTING, GL_COLOR_MATERIAL, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_SCISSOR_TEST,
+    GL_CULL_FACE, GL_DEPTH_TEST, GL_POLYGON_OFFSET_POINT, GL_POLYGON_OFFSET_LINE,
+    GL_POLYGON_OFFSET_FILL, GL_LINE_STIPPLE, GL_COLOR_SUM,
+    GL_CLIP_PLANE0, GL_CLIP_PLANE0 + 1, GL_CLIP_PLANE0 + 2, GL_CLIP_PLANE0 + 3,
+    GL_CLIP_PLANE0 + 4, GL_CLIP_PLANE0 + 5,
     GL_LIGHT0, GL_LIGHT0 + 1, GL_LIGHT0 + 2, GL_LIGHT0 + 3,
     GL_LIGHT0 + 4, GL_LIGHT0 + 5, GL_LIGHT0 + 6, GL_LIGHT0 + 7,
 };
 const int il_enable_cap_count = (int)(sizeof il_enable_caps / sizeof il_enable_caps[0]);
-_Static_assert(IL_MAX_LIGHTS == 8, "il_enable_caps lists 8 lights");
+_Static_assert(IL_MAX_LIGHTS == 8 && IL_MAX_CLIP_PLANES == 6, "il_enable_caps lists 8 lights, 6 planes");
 
 GLboolean *enable_flag(struct il_state *s, GLenum cap)
 {
@@ -22,9 +26,18 @@ GLboolean *enable_flag(struct il_state *s, GLenum cap)
     case GL_NORMALIZE: return &s->transform.normalize;
     case GL_RESCALE_NORMAL: return &s->transform.rescale_normal;
     case GL_SCISSOR_TEST: return &s->scissor.enabled;
+    case GL_CULL_FACE: return &s->polygon.cull;
+    case GL_DEPTH_TEST: return &s->depth.test;
+    case GL_POLYGON_OFFSET_POINT: return &s->polygon.offset_point;
+    case GL_POLYGON_OFFSET_LINE: return &s->polygon.offset_line;
+    case GL_POLYGON_OFFSET_FILL: return &s->polygon.offset_fill;
+    case GL_LINE_STIPPLE: return &s->line.stipple;
+    case GL_COLOR_SUM: return &s->fog.color_sum;
     default:
         if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + IL_MAX_LIGHTS)
             return &s->lighting.light[cap - GL_LIGHT0].enabled;
+        if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + IL_MAX_CLIP_PLANES)
+            return &s->transform.clip_enabled[cap - GL_CLIP_PLANE0];
         return NULL;
     }
 }

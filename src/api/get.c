@@ -65,6 +65,17 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_COLOR_CLEAR_VALUE: return put4f(v, s->clear.color, 4);
     case GL_DEPTH_CLEAR_VALUE: v[0] = s->clear.depth; return 1;
     }
+    *kind = K_BOOL;
+    switch (pname) {
+    case GL_COLOR_WRITEMASK: for (int k = 0; k < 4; k++) v[k] = s->color.mask[k]; return 4;
+    case GL_DEPTH_WRITEMASK: v[0] = s->depth.mask; return 1;
+    case GL_EDGE_FLAG: v[0] = s->current.edge_flag; return 1;
+    case GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION: v[0] = 1; return 1;
+    case GL_PACK_SWAP_BYTES: v[0] = ctx->pack.swap_bytes; return 1;
+    case GL_PACK_LSB_FIRST: v[0] = ctx->pack.lsb_first; return 1;
+    case GL_UNPACK_SWAP_BYTES: v[0] = ctx->unpack.swap_bytes; return 1;
+    case GL_UNPACK_LSB_FIRST: v[0] = ctx->unpack.lsb_first; return 1;
+    }
     *kind = K_FLOAT;
     switch (pname) {
     case GL_CURRENT_RASTER_POSITION: return put4f(v, s->current.raster_position, 4);
@@ -73,6 +84,18 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_PROJECTION_MATRIX: return put_matrix(v, il_top_projection(ctx), 0);
     case GL_TRANSPOSE_MODELVIEW_MATRIX: return put_matrix(v, il_top_modelview(ctx), 1);
     case GL_TRANSPOSE_PROJECTION_MATRIX: return put_matrix(v, il_top_projection(ctx), 1);
+    case GL_TEXTURE_MATRIX: return put_matrix(v, il_top_texture(ctx), 0);
+    case GL_TRANSPOSE_TEXTURE_MATRIX: return put_matrix(v, il_top_texture(ctx), 1);
+    case GL_CURRENT_TEXTURE_COORDS: return put4f(v, s->current.texcoord, 4);
+    case GL_CURRENT_RASTER_TEXTURE_COORDS: return put4f(v, s->current.raster_texcoord, 4);
+    case GL_POLYGON_OFFSET_FACTOR: v[0] = s->polygon.offset_factor; return 1;
+    case GL_POLYGON_OFFSET_UNITS: v[0] = s->polygon.offset_units; return 1;
+    case GL_LINE_WIDTH: v[0] = s->line.width; return 1;
+    case GL_POINT_SIZE: v[0] = s->point.size; return 1;
+    /* non-antialiased widths and sizes: whole numbers from 1 to the maximum */
+    case GL_LINE_WIDTH_RANGE: case GL_ALIASED_LINE_WIDTH_RANGE: v[0] = 1; v[1] = IL_MAX_LINE_WIDTH; return 2;
+    case GL_POINT_SIZE_RANGE: case GL_ALIASED_POINT_SIZE_RANGE: v[0] = 1; v[1] = IL_MAX_POINT_SIZE; return 2;
+    case GL_LINE_WIDTH_GRANULARITY: case GL_POINT_SIZE_GRANULARITY: v[0] = 1; return 1;
     }
     *kind = K_BOOL;
     switch (pname) {
@@ -89,6 +112,13 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_COLOR_MATERIAL_PARAMETER: v[0] = s->lighting.color_material_mode; return 1;
     case GL_LIGHT_MODEL_COLOR_CONTROL: v[0] = s->lighting.color_control; return 1;
     case GL_MATRIX_MODE: v[0] = s->transform.matrix_mode; return 1;
+    case GL_CULL_FACE_MODE: v[0] = s->polygon.cull_mode; return 1;
+    case GL_FRONT_FACE: v[0] = s->polygon.front_face; return 1;
+    case GL_POLYGON_MODE: v[0] = s->polygon.mode[0]; v[1] = s->polygon.mode[1]; return 2;
+    case GL_DEPTH_FUNC: v[0] = s->depth.func; return 1;
+    case GL_PROVOKING_VERTEX: v[0] = s->lighting.provoking_vertex; return 1;
+    case GL_RENDER_MODE: v[0] = ctx->render_mode; return 1;
+    case GL_FEEDBACK_BUFFER_TYPE: v[0] = ctx->feedback.type ? ctx->feedback.type : GL_2D; return 1;
     }
     *kind = K_INT;
     switch (pname) {
@@ -109,6 +139,28 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
         v[2] = s->scissor.width; v[3] = s->scissor.height;
         return 4;
     case GL_STENCIL_CLEAR_VALUE: v[0] = s->clear.stencil; return 1;
+    case GL_LINE_STIPPLE_PATTERN: v[0] = s->line.stipple_pattern; return 1;
+    case GL_LINE_STIPPLE_REPEAT: v[0] = s->line.stipple_repeat; return 1;
+    case GL_MAX_CLIP_PLANES: v[0] = IL_MAX_CLIP_PLANES; return 1;
+    case GL_TEXTURE_STACK_DEPTH: v[0] = ctx->texture_depth; return 1;
+    case GL_MAX_TEXTURE_STACK_DEPTH: v[0] = IL_MAX_TEXTURE_DEPTH; return 1;
+    case GL_SUBPIXEL_BITS: v[0] = 8; return 1;
+    case GL_FEEDBACK_BUFFER_SIZE: v[0] = ctx->feedback.size; return 1;
+    case GL_SELECTION_BUFFER_SIZE: v[0] = ctx->select.size; return 1;
+    case GL_NAME_STACK_DEPTH: v[0] = ctx->select.depth; return 1;
+    case GL_MAX_NAME_STACK_DEPTH: v[0] = IL_MAX_NAME_DEPTH; return 1;
+    case GL_PACK_ROW_LENGTH: v[0] = ctx->pack.row_length; return 1;
+    case GL_PACK_IMAGE_HEIGHT: v[0] = ctx->pack.image_height; return 1;
+    case GL_PACK_SKIP_ROWS: v[0] = ctx->pack.skip_rows; return 1;
+    case GL_PACK_SKIP_PIXELS: v[0] = ctx->pack.skip_pixels; return 1;
+    case GL_PACK_SKIP_IMAGES: v[0] = ctx->pack.skip_images; return 1;
+    case GL_PACK_ALIGNMENT: v[0] = ctx->pack.alignment; return 1;
+    case GL_UNPACK_ROW_LENGTH: v[0] = ctx->unpack.row_length; return 1;
+    case GL_UNPACK_IMAGE_HEIGHT: v[0] = ctx->unpack.image_height; return 1;
+    case GL_UNPACK_SKIP_ROWS: v[0] = ctx->unpack.skip_rows; return 1;
+    case GL_UNPACK_SKIP_PIXELS: v[0] = ctx->unpack.skip_pixels; return 1;
+    case GL_UNPACK_SKIP_IMAGES: v[0] = ctx->unpack.skip_images; return 1;
+    case GL_UNPACK_ALIGNMENT: v[0] = ctx->unpack.alignment; return 1;
     case GL_RED_BITS: channel_bits(&ctx->fb, bits); v[0] = bits[0]; return 1;
     case GL_GREEN_BITS: channel_bits(&ctx->fb, bits); v[0] = bits[1]; return 1;
     case GL_BLUE_BITS: channel_bits(&ctx->fb, bits); v[0] = bits[2]; return 1;
@@ -242,7 +294,8 @@ IL_EXPORT const GLubyte *GLAPIENTRY glGetString(GLenum name)
     case GL_RENDERER: return (const GLubyte *)"ilumina software renderer";
     case GL_VERSION: return (const GLubyte *)("1.1 ilumina " ILUMINA_VERSION_STRING);
     case GL_EXTENSIONS:
-        return (const GLubyte *)"GL_EXT_rescale_normal GL_EXT_separate_specular_color";
+        return (const GLubyte *)"GL_ARB_provoking_vertex GL_EXT_provoking_vertex GL_EXT_rescale_normal "
+                                "GL_EXT_separate_specular_color";
     }
     il_error(ctx, GL_INVALID_ENUM);
     return NULL;

@@ -6,6 +6,7 @@
  * directions are taken to eye space by the modelview in force now. */
 #include "api/api.h"
 
+#include "vertex/batch.h"
 #include "vertex/transform.h"
 
 #include <string.h>
@@ -254,12 +255,15 @@ static void material_set(GLenum face, GLenum pname, const double *v, int scalar)
         return;
     }
     struct il_lighting_group *lg = &ctx->s.lighting;
+    if (pname == GL_SHININESS && !((float)v[0] >= 0.0f && (float)v[0] <= 128.0f)) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    /* vertices given so far are lit with the material they were given with */
+    if (ctx->in_begin)
+        batch_light_pending(ctx);
     if (pname == GL_SHININESS) {
         float s = (float)v[0];
-        if (!(s >= 0.0f && s <= 128.0f)) {
-            il_error(ctx, GL_INVALID_VALUE);
-            return;
-        }
         for (int f = 0; f < 2; f++)
             if (faces & (1u << f)) lg->material[f].shininess = s;
     } else if (pname == GL_COLOR_INDEXES) {

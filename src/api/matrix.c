@@ -6,8 +6,21 @@
 
 static il_mat4 *current_matrix(struct il_context *ctx)
 {
-    return ctx->s.transform.matrix_mode == GL_MODELVIEW ? il_top_modelview(ctx)
-                                                        : il_top_projection(ctx);
+    switch (ctx->s.transform.matrix_mode) {
+    case GL_MODELVIEW: return il_top_modelview(ctx);
+    case GL_PROJECTION: return il_top_projection(ctx);
+    default: return il_top_texture(ctx);
+    }
+}
+
+/* The current stack: its matrices, depth and capacity. */
+static il_mat4 *current_stack(struct il_context *ctx, int **depth, int *max)
+{
+    switch (ctx->s.transform.matrix_mode) {
+    case GL_MODELVIEW: *depth = &ctx->modelview_depth; *max = IL_MAX_MODELVIEW_DEPTH; return ctx->modelview;
+    case GL_PROJECTION: *depth = &ctx->projection_depth; *max = IL_MAX_PROJECTION_DEPTH; return ctx->projection;
+    default: *depth = &ctx->texture_depth; *max = IL_MAX_TEXTURE_DEPTH; return ctx->texture;
+    }
 }
 
 static void matrix_changed(struct il_context *ctx)
@@ -30,7 +43,7 @@ IL_EXPORT void GLAPIENTRY glMatrixMode(GLenum mode)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
-    if (mode != GL_MODELVIEW && mode != GL_PROJECTION) {
+    if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) {
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
@@ -173,10 +186,8 @@ IL_EXPORT void GLAPIENTRY glPushMatrix(void)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
-    int modelview = ctx->s.transform.matrix_mode == GL_MODELVIEW;
-    int *depth = modelview ? &ctx->modelview_depth : &ctx->projection_depth;
-    il_mat4 *stack = modelview ? ctx->modelview : ctx->projection;
-    int max = modelview ? IL_MAX_MODELVIEW_DEPTH : IL_MAX_PROJECTION_DEPTH;
+    int *depth, max;
+    il_mat4 *stack = current_stack(ctx, &depth, &max);
     if (*depth >= max) {
         il_error(ctx, GL_STACK_OVERFLOW);
         return;
@@ -189,8 +200,8 @@ IL_EXPORT void GLAPIENTRY glPopMatrix(void)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
-    int *depth = ctx->s.transform.matrix_mode == GL_MODELVIEW ? &ctx->modelview_depth
-                                                             : &ctx->projection_depth;
+    int *depth, max;
+    current_stack(ctx, &depth, &max);
     if (*depth <= 1) {
         il_error(ctx, GL_STACK_UNDERFLOW);
         return;

@@ -24,4 +24,14 @@ void il_sincos_deg(double degrees, double *s, double *c);
 static inline double il_sqrt(double x) { return __builtin_sqrt(x); }
 static inline double il_clamp01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
 
+
+/* floor without libm: exact for every double */
+static inline double il_floor(double x)
+{
+    if (!(x > -4503599627370496.0 && x < 4503599627370496.0))
+        return x; /* already whole, or NaN/Inf */
+    double t = (double)(long long)x;
+    return t > x ? t - 1.0 : t;
+}
+
 #endif

@@ -7,6 +7,7 @@
 #include "state/context.h"
 
 #include "entry/procs.h"
+#include "vertex/batch.h"
 #include "ilumina/ilumina.h"
 
 #include <GL/osmesa.h>
@@ -48,6 +49,11 @@ static OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint acc
     OSMesaContext c = calloc(1, sizeof *c);
     if (!c)
         return NULL;
+    c->gl.batch = batch_create();
+    if (!c->gl.batch) {
+        free(c);
+        return NULL;
+    }
     context_init(&c->gl);
     c->format = format;
     c->clamp = GL_TRUE;
@@ -108,6 +114,7 @@ IL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
         il_set_current(NULL);
     free(c->gl.fb.depth);
     free(c->gl.fb.stencil);
+    batch_destroy(c->gl.batch);
     free(c);
 }
 

@@ -21,6 +21,11 @@
 #define IL_MAX_PROJECTION_DEPTH 32
 #define IL_MAX_ATTRIB_DEPTH 16
 #define IL_MAX_VIEWPORT_DIM 16384
+#define IL_MAX_TEXTURE_DEPTH 10
+#define IL_MAX_CLIP_PLANES 6
+#define IL_MAX_NAME_DEPTH 64
+#define IL_MAX_LINE_WIDTH 64
+#define IL_MAX_POINT_SIZE 64
 
 /* A 4x4 matrix in GL's column-major order: m[col * 4 + row]. Kept in double
  * so that products of glRotate/glTranslate/... round once per product. */
@@ -59,6 +64,7 @@ struct il_lighting_group {       /* LIGHTING_BIT, tables 6.10-6.13 */
     GLboolean local_viewer;      /* LIGHT_MODEL_LOCAL_VIEWER */
     GLboolean two_side;          /* LIGHT_MODEL_TWO_SIDE */
     GLenum color_control;        /* LIGHT_MODEL_COLOR_CONTROL */
+    GLenum provoking_vertex;     /* PROVOKING_VERTEX (EXT/ARB_provoking_vertex) */
     struct il_material material[2]; /* front, back */
     struct il_light light[IL_MAX_LIGHTS];
 };
@@ -72,12 +78,52 @@ struct il_current_group {        /* CURRENT_BIT, table 6.5 */
     float raster_color[4];       /* CURRENT_RASTER_COLOR */
     float raster_secondary[4];   /* CURRENT_RASTER_SECONDARY_COLOR */
     GLboolean raster_valid;      /* CURRENT_RASTER_POSITION_VALID */
+    float texcoord[4];           /* CURRENT_TEXTURE_COORDS */
+    float raster_texcoord[4];    /* CURRENT_RASTER_TEXTURE_COORDS */
+    GLboolean edge_flag;         /* EDGE_FLAG */
 };
 
 struct il_transform_group {      /* TRANSFORM_BIT, table 6.7 */
     GLenum matrix_mode;          /* MATRIX_MODE */
     GLboolean normalize;         /* NORMALIZE */
     GLboolean rescale_normal;    /* RESCALE_NORMAL */
+    double clip_plane[IL_MAX_CLIP_PLANES][4]; /* CLIP_PLANEi, eye coordinates */
+    GLboolean clip_enabled[IL_MAX_CLIP_PLANES];
+};
+
+struct il_polygon_group {        /* POLYGON_BIT, table 6.14 */
+    GLboolean cull;              /* CULL_FACE */
+    GLenum cull_mode;            /* CULL_FACE_MODE */
+    GLenum front_face;           /* FRONT_FACE */
+    GLenum mode[2];              /* POLYGON_MODE, front and back */
+    float offset_factor;         /* POLYGON_OFFSET_FACTOR */
+    float offset_units;          /* POLYGON_OFFSET_UNITS */
+    GLboolean offset_point, offset_line, offset_fill; /* POLYGON_OFFSET_{POINT,LINE,FILL} */
+};
+
+struct il_line_group {           /* LINE_BIT, table 6.13 */
+    float width;                 /* LINE_WIDTH */
+    GLboolean stipple;           /* LINE_STIPPLE */
+    GLushort stipple_pattern;    /* LINE_STIPPLE_PATTERN */
+    GLint stipple_repeat;        /* LINE_STIPPLE_REPEAT */
+};
+
+struct il_point_group {          /* POINT_BIT, table 6.12 */
+    float size;                  /* POINT_SIZE */
+};
+
+struct il_depth_group {          /* DEPTH_BUFFER_BIT, table 6.21 */
+    GLboolean test;              /* DEPTH_TEST */
+    GLenum func;                 /* DEPTH_FUNC */
+    GLboolean mask;              /* DEPTH_WRITEMASK */
+};
+
+struct il_color_buffer_group {   /* COLOR_BUFFER_BIT, table 6.22 */
+    GLboolean mask[4];           /* COLOR_WRITEMASK */
+};
+
+struct il_fog_group {            /* FOG_BIT, table 6.9 */
+    GLboolean color_sum;         /* COLOR_SUM */
 };
 
 struct il_viewport_group {       /* VIEWPORT_BIT, table 6.7 */
@@ -105,6 +151,18 @@ struct il_state {
     struct il_viewport_group viewport;
     struct il_scissor_group scissor;
     struct il_clear_values clear;
+    struct il_polygon_group polygon;
+    struct il_line_group line;
+    struct il_point_group point;
+    struct il_depth_group depth;
+    struct il_color_buffer_group color;
+    struct il_fog_group fog;
+};
+
+/* Pixel storage modes (table 6.17, client state). */
+struct il_pixel_store {
+    GLboolean swap_bytes, lsb_first;
+    GLint row_length, image_height, skip_rows, skip_pixels, skip_images, alignment;
 };
 
 /* Dirty bits: setters mark, derive.c rebuilds just before a vertex is lit. */
@@ -167,6 +225,8 @@ struct il_attrib_entry {
     struct il_state saved;
 };
 
+struct il_batch;
+
 struct il_context {
     struct il_state s;
 
@@ -177,9 +237,35 @@ struct il_context {
     struct il_attrib_entry attrib[IL_MAX_ATTRIB_DEPTH];
     int attrib_depth;
 
+    il_mat4 texture[IL_MAX_TEXTURE_DEPTH];
+    int texture_depth;
+
+    struct il_pixel_store pack, unpack;
+
     GLenum error;                            /* the first error since glGetError */
     GLboolean in_begin;                      /* between glBegin and glEnd */
     GLenum begin_mode;
+    struct il_batch *batch;                  /* the vertices of this glBegin/glEnd */
+
+    unsigned line_stipple_counter;           /* 3.4.2, reset at each new line */
+    GLenum render_mode;                      /* RENDER_MODE */
+    struct il_feedback {                     /* glFeedbackBuffer, 5.3 */
+        GLfloat *buffer;
+        GLsizei size;
+        GLenum type;
+        GLsizei count;                       /* values written, or would have been */
+        GLboolean overflow;
+    } feedback;
+    struct il_select {                       /* glSelectBuffer, 5.2 */
+        GLuint *buffer;
+        GLsizei size;
+        GLsizei count;                       /* values written */
+        GLint hits;
+        GLboolean overflow, hit;
+        double zmin, zmax;
+        GLuint names[IL_MAX_NAME_DEPTH];
+        int depth;
+    } select;
 
     unsigned dirty;
     struct il_derived derived;
@@ -205,6 +291,8 @@ static inline il_mat4 *il_top_modelview(struct il_context *ctx)
 { return &ctx->modelview[ctx->modelview_depth - 1]; }
 static inline il_mat4 *il_top_projection(struct il_context *ctx)
 { return &ctx->projection[ctx->projection_depth - 1]; }
+static inline il_mat4 *il_top_texture(struct il_context *ctx)
+{ return &ctx->texture[ctx->texture_depth - 1]; }
 
 /* Entry-point prologues. GET_CONTEXT returns when no context is current;
  * OUTSIDE_BEGIN_END records INVALID_OPERATION between glBegin and glEnd. */

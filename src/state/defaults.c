@@ -51,6 +51,9 @@ void state_init_defaults(struct il_state *s)
     set4(c->raster_color, 1.0f, 1.0f, 1.0f, 1.0f);
     set4(c->raster_secondary, 0.0f, 0.0f, 0.0f, 1.0f);
     c->raster_valid = GL_TRUE;
+    set4(c->texcoord, 0.0f, 0.0f, 0.0f, 1.0f);
+    set4(c->raster_texcoord, 0.0f, 0.0f, 0.0f, 1.0f);
+    c->edge_flag = GL_TRUE;
 
     struct il_lighting_group *l = &s->lighting;   /* tables 6.10-6.13 */
     l->lighting = GL_FALSE;
@@ -62,6 +65,7 @@ void state_init_defaults(struct il_state *s)
     l->local_viewer = GL_FALSE;
     l->two_side = GL_FALSE;
     l->color_control = GL_SINGLE_COLOR;
+    l->provoking_vertex = GL_LAST_VERTEX_CONVENTION;
     material_defaults(&l->material[IL_FRONT]);
     material_defaults(&l->material[IL_BACK]);
     for (int i = 0; i < IL_MAX_LIGHTS; i++)
@@ -75,6 +79,28 @@ void state_init_defaults(struct il_state *s)
     s->viewport.far_val = 1.0;                    /* set at the first bind */
 
     s->scissor.enabled = GL_FALSE;                /* box: at the first bind */
+    /* clip planes: (0,0,0,0), disabled (memset) */
+
+    s->polygon.cull = GL_FALSE;                   /* table 6.14 */
+    s->polygon.cull_mode = GL_BACK;
+    s->polygon.front_face = GL_CCW;
+    s->polygon.mode[0] = s->polygon.mode[1] = GL_FILL;
+    s->polygon.offset_factor = 0.0f;
+    s->polygon.offset_units = 0.0f;
+
+    s->line.width = 1.0f;                         /* table 6.13 */
+    s->line.stipple = GL_FALSE;
+    s->line.stipple_pattern = 0xffff;
+    s->line.stipple_repeat = 1;
+
+    s->point.size = 1.0f;                         /* table 6.12 */
+
+    s->depth.test = GL_FALSE;                     /* table 6.21 */
+    s->depth.func = GL_LESS;
+    s->depth.mask = GL_TRUE;
+
+    for (int k = 0; k < 4; k++)                   /* table 6.22 */
+        s->color.mask[k] = GL_TRUE;
 
     set4(s->clear.color, 0.0f, 0.0f, 0.0f, 0.0f); /* tables 6.21-6.23 */
     s->clear.depth = 1.0;
@@ -92,8 +118,14 @@ void context_init(struct il_context *ctx)
     state_init_defaults(&ctx->s);
     ctx->modelview_depth = 1;
     ctx->projection_depth = 1;
+    ctx->texture_depth = 1;
     mat_identity(&ctx->modelview[0]);
     mat_identity(&ctx->projection[0]);
+    mat_identity(&ctx->texture[0]);
+    struct il_pixel_store ps = { GL_FALSE, GL_FALSE, 0, 0, 0, 0, 0, 4 }; /* table 6.17 */
+    ctx->pack = ps;
+    ctx->unpack = ps;
+    ctx->render_mode = GL_RENDER;                 /* table 6.31 */
     ctx->attrib_depth = 0;
     ctx->error = GL_NO_ERROR;
     ctx->in_begin = GL_FALSE;

@@ -99,3 +99,35 @@ void transform_normals(const struct il_derived *d, int rescale, int normalize, s
         ox[i] = x; oy[i] = y; oz[i] = z;
     }
 }
+
+int mat4_inverse(const il_mat4 *m, il_mat4 *out)
+{
+    /* Gauss-Jordan with partial pivoting on [M | I], rows r: a[r][c] = m[c*4+r] */
+    double a[4][8];
+    for (int r = 0; r < 4; r++)
+        for (int c = 0; c < 4; c++) {
+            a[r][c] = m->m[c * 4 + r];
+            a[r][c + 4] = r == c ? 1.0 : 0.0;
+        }
+    for (int c = 0; c < 4; c++) {
+        int piv = c;
+        for (int r = c + 1; r < 4; r++) {
+            double x = a[r][c] < 0 ? -a[r][c] : a[r][c], y = a[piv][c] < 0 ? -a[piv][c] : a[piv][c];
+            if (x > y) piv = r;
+        }
+        if (a[piv][c] == 0.0 || a[piv][c] != a[piv][c])
+            return 0;
+        if (piv != c)
+            for (int k = 0; k < 8; k++) { double t = a[c][k]; a[c][k] = a[piv][k]; a[piv][k] = t; }
+        double p = a[c][c];
+        for (int k = 0; k < 8; k++) a[c][k] /= p;
+        for (int r = 0; r < 4; r++) {
+            if (r == c) continue;
+            double f = a[r][c];
+            for (int k = 0; k < 8; k++) a[r][k] -= f * a[c][k];
+        }
+    }
+    for (int r = 0; r < 4; r++)
+        for (int c = 0; c < 4; c++) out->m[c * 4 + r] = a[r][c + 4];
+    return 1;
+}

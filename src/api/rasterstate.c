@@ -1,0 +1,158 @@
+/* rasterstate.c: the state that controls rasterization and the depth and
+ * colour writes: glCullFace, glFrontFace, glPolygonMode, glPolygonOffset
+ * (3.5), glLineWidth, glLineStipple (3.4), glPointSize (3.3), glDepthFunc,
+ * glDepthMask, glColorMask (4.1, 4.2), glClipPlane (2.12) and
+ * glProvokingVertex (ARB/EXT_provoking_vertex). */
+#include "api/api.h"
+
+#include "vertex/transform.h"
+
+#include <string.h>
+
+IL_EXPORT void GLAPIENTRY glCullFace(GLenum mode)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->s.polygon.cull_mode = mode;
+}
+
+IL_EXPORT void GLAPIENTRY glFrontFace(GLenum mode)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (mode != GL_CW && mode != GL_CCW) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->s.polygon.front_face = mode;
+}
+
+IL_EXPORT void GLAPIENTRY glPolygonMode(GLenum face, GLenum mode)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if ((face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) ||
+        (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL)) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (face != GL_BACK) ctx->s.polygon.mode[0] = mode;
+    if (face != GL_FRONT) ctx->s.polygon.mode[1] = mode;
+}
+
+IL_EXPORT void GLAPIENTRY glPolygonOffset(GLfloat factor, GLfloat units)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    ctx->s.polygon.offset_factor = factor;
+    ctx->s.polygon.offset_units = units;
+}
+
+IL_EXPORT void GLAPIENTRY glLineWidth(GLfloat width)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (!(width > 0.0f)) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    ctx->s.line.width = width;
+}
+
+IL_EXPORT void GLAPIENTRY glLineStipple(GLint factor, GLushort pattern)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    ctx->s.line.stipple_repeat = factor < 1 ? 1 : factor > 256 ? 256 : factor; /* clamped (3.4.2) */
+    ctx->s.line.stipple_pattern = pattern;
+}
+
+IL_EXPORT void GLAPIENTRY glPointSize(GLfloat size)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (!(size > 0.0f)) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    ctx->s.point.size = size;
+}
+
+IL_EXPORT void GLAPIENTRY glDepthFunc(GLenum func)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (func < GL_NEVER || func > GL_ALWAYS) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->s.depth.func = func;
+}
+
+IL_EXPORT void GLAPIENTRY glDepthMask(GLboolean flag)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    ctx->s.depth.mask = flag ? GL_TRUE : GL_FALSE;
+}
+
+IL_EXPORT void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    GLboolean *m = ctx->s.color.mask;
+    m[0] = r ? GL_TRUE : GL_FALSE; m[1] = g ? GL_TRUE : GL_FALSE;
+    m[2] = b ? GL_TRUE : GL_FALSE; m[3] = a ? GL_TRUE : GL_FALSE;
+}
+
+/* 2.12: the plane is taken to eye space by the inverse of the modelview in
+ * force now: p_eye = p M^-1. */
+IL_EXPORT void GLAPIENTRY glClipPlane(GLenum plane, const GLdouble *equation)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + IL_MAX_CLIP_PLANES) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (!equation)
+        return;
+    il_mat4 inv;
+    double *out = ctx->s.transform.clip_plane[plane - GL_CLIP_PLANE0];
+    if (!mat4_inverse(il_top_modelview(ctx), &inv)) {
+        memset(out, 0, 4 * sizeof *out); /* singular: no point is clipped by 0 >= 0 */
+        return;
+    }
+    for (int c = 0; c < 4; c++) /* row vector times the inverse */
+        out[c] = equation[0] * inv.m[c * 4 + 0] + equation[1] * inv.m[c * 4 + 1] +
+                 equation[2] * inv.m[c * 4 + 2] + equation[3] * inv.m[c * 4 + 3];
+}
+
+IL_EXPORT void GLAPIENTRY glGetClipPlane(GLenum plane, GLdouble *equation)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + IL_MAX_CLIP_PLANES) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (equation)
+        memcpy(equation, ctx->s.transform.clip_plane[plane - GL_CLIP_PLANE0], 4 * sizeof *equation);
+}
+
+IL_EXPORT void GLAPIENTRY glProvokingVertex(GLenum mode)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (mode != GL_FIRST_VERTEX_CONVENTION && mode != GL_LAST_VERTEX_CONVENTION) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->s.lighting.provoking_vertex = mode;
+}
+
+IL_EXPORT void GLAPIENTRY glProvokingVertexEXT(GLenum mode) { glProvokingVertex(mode); }

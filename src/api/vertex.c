@@ -1,0 +1,66 @@
+/* vertex.c: glVertex, glEdgeFlag and glTexCoord (2.7).
+ * glVertex outside glBegin/glEnd has no effect (2.6.3). */
+#include "api/api.h"
+
+#include "vertex/batch.h"
+
+static void vertex(float x, float y, float z, float w)
+{
+    IL_GET_CONTEXT();
+    if (ctx->in_begin)
+        batch_add(ctx, x, y, z, w);
+}
+
+#define VERTEX_FUNCS(S, T)                                                                        \
+    IL_EXPORT void GLAPIENTRY glVertex2##S(T x, T y) { vertex((float)x, (float)y, 0.0f, 1.0f); }   \
+    IL_EXPORT void GLAPIENTRY glVertex3##S(T x, T y, T z) { vertex((float)x, (float)y, (float)z, 1.0f); } \
+    IL_EXPORT void GLAPIENTRY glVertex4##S(T x, T y, T z, T w)                                     \
+    { vertex((float)x, (float)y, (float)z, (float)w); }                                            \
+    IL_EXPORT void GLAPIENTRY glVertex2##S##v(const T *v) { if (v) vertex((float)v[0], (float)v[1], 0.0f, 1.0f); } \
+    IL_EXPORT void GLAPIENTRY glVertex3##S##v(const T *v)                                          \
+    { if (v) vertex((float)v[0], (float)v[1], (float)v[2], 1.0f); }                                \
+    IL_EXPORT void GLAPIENTRY glVertex4##S##v(const T *v)                                          \
+    { if (v) vertex((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
+
+VERTEX_FUNCS(s, GLshort)
+VERTEX_FUNCS(i, GLint)
+VERTEX_FUNCS(f, GLfloat)
+VERTEX_FUNCS(d, GLdouble)
+
+static void texcoord(float s, float t, float r, float q)
+{
+    IL_GET_CONTEXT();
+    float *c = ctx->s.current.texcoord;
+    c[0] = s; c[1] = t; c[2] = r; c[3] = q;
+}
+
+#define TEXCOORD_FUNCS(S, T)                                                                      \
+    IL_EXPORT void GLAPIENTRY glTexCoord1##S(T s) { texcoord((float)s, 0.0f, 0.0f, 1.0f); }       \
+    IL_EXPORT void GLAPIENTRY glTexCoord2##S(T s, T t) { texcoord((float)s, (float)t, 0.0f, 1.0f); } \
+    IL_EXPORT void GLAPIENTRY glTexCoord3##S(T s, T t, T r) { texcoord((float)s, (float)t, (float)r, 1.0f); } \
+    IL_EXPORT void GLAPIENTRY glTexCoord4##S(T s, T t, T r, T q)                                   \
+    { texcoord((float)s, (float)t, (float)r, (float)q); }                                          \
+    IL_EXPORT void GLAPIENTRY glTexCoord1##S##v(const T *v) { if (v) texcoord((float)v[0], 0.0f, 0.0f, 1.0f); } \
+    IL_EXPORT void GLAPIENTRY glTexCoord2##S##v(const T *v)                                        \
+    { if (v) texcoord((float)v[0], (float)v[1], 0.0f, 1.0f); }                                     \
+    IL_EXPORT void GLAPIENTRY glTexCoord3##S##v(const T *v)                                        \
+    { if (v) texcoord((float)v[0], (float)v[1], (float)v[2], 1.0f); }                              \
+    IL_EXPORT void GLAPIENTRY glTexCoord4##S##v(const T *v)                                        \
+    { if (v) texcoord((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
+
+TEXCOORD_FUNCS(s, GLshort)
+TEXCOORD_FUNCS(i, GLint)
+TEXCOORD_FUNCS(f, GLfloat)
+TEXCOORD_FUNCS(d, GLdouble)
+
+IL_EXPORT void GLAPIENTRY glEdgeFlag(GLboolean flag)
+{
+    IL_GET_CONTEXT();
+    ctx->s.current.edge_flag = flag ? GL_TRUE : GL_FALSE;
+}
+
+IL_EXPORT void GLAPIENTRY glEdgeFlagv(const GLboolean *flag)
+{
+    if (flag)
+        glEdgeFlag(*flag);
+}

@@ -1,0 +1,22 @@
+/* framebuffer.h: reading and writing the bound buffers, in the client's
+ * pixel format (OSMesa) and orientation. Window y = 0 is the bottom row;
+ * with Y_UP off it is the last row in memory. */
+#ifndef IL_RASTER_FRAMEBUFFER_H
+#define IL_RASTER_FRAMEBUFFER_H
+
+#include "state/context.h"
+
+int fb_bytes_per_pixel(enum il_pixel_format f);
+/* c in [0,1]: 8 bits per channel with round to nearest (2.14.9), or 5/6/5 */
+void fb_pack(enum il_pixel_format f, const float c[4], uint8_t out[4]);
+void fb_write(const struct il_framebuffer *fb, int x, int y, const uint8_t px[4], const GLboolean mask[4]);
+void fb_write_span(const struct il_framebuffer *fb, int x0, int x1, int y, const uint8_t px[4]);
+/* The stored colour as [0,1] values (alpha 1 where the format has none). */
+void fb_read(const struct il_framebuffer *fb, int x, int y, float c[4]);
+
+uint32_t fb_depth_max(const struct il_framebuffer *fb);      /* 2^bits - 1 */
+uint32_t fb_depth_fixed(const struct il_framebuffer *fb, double z); /* z in [0,1] */
+uint32_t fb_depth_get(const struct il_framebuffer *fb, int x, int y);
+void fb_depth_put(const struct il_framebuffer *fb, int x, int y, uint32_t z);
+
+#endif

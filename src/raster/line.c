@@ -1,0 +1,114 @@
+/* line.c: line segments (3.4) and points (3.3), non-antialiased.
+ *
+ * Lines follow the diamond-exit rule of 3.4.1: the segment from a to b
+ * produces the fragment of each pixel whose diamond |x - xc| + |y - yc| < 1/2
+ * it leaves, and not the one b lies in. The diamond is closed at its bottom
+ * (minor-axis) corner, so a line exactly on a pixel boundary still draws.
+ * Wide lines replicate each fragment across the minor axis (3.4.2).
+ * Points are squares of the rounded size (3.3.1). */
+#include "raster/raster.h"
+
+#include "core/math.h"
+
+static double round_size(double s, double max)
+{
+    double r = il_floor(s + 0.5);
+    return r < 1.0 ? 1.0 : r > max ? max : r;
+}
+
+static void shade(const struct il_wvert *a, const struct il_wvert *b, double t, double zoff,
+                  double *z, float colors[2][4])
+{
+    double ia = (1.0 - t) / a->w, ib = t / b->w, q = ia + ib;
+    for (int c = 0; c < 2; c++)
+        for (int k = 0; k < 4; k++)
+            colors[c][k] = (float)((ia * a->color[c][k] + ib * b->color[c][k]) / q);
+    *z = il_clamp01((1.0 - t) * a->z + t * b->z + zoff);
+}
+
+/* Where, past the column centre, a line of slope m through the centre's
+ * column at minor offset d (-1/2 <= d < 1/2) leaves the diamond. */
+static double diamond_exit(double d, double m)
+{
+    if (1.0 + m > 0.0) {
+        double s = (0.5 - d) / (1.0 + m);
+        if (d + m * s >= 0.0)
+            return s;
+    }
+    return (0.5 + d) / (1.0 - m);
+}
+
+void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b, int first,
+                 double zoffset)
+{
+    if (first)
+        ctx->line_stipple_counter = 0;
+    double dx = b->x - a->x, dy = b->y - a->y;
+    int xmajor = (dx < 0 ? -dx : dx) >= (dy < 0 ? -dy : dy);
+    /* major axis u, minor axis v; mirror u so that the line runs to +u */
+    double ua = xmajor ? a->x : a->y, ub = xmajor ? b->x : b->y;
+    double va = xmajor ? a->y : a->x, vb = xmajor ? b->y : b->x;
+    double sign = ub >= ua ? 1.0 : -1.0;
+    ua *= sign;
+    ub *= sign;
+    double du = ub - ua;
+    if (!(du > 0.0))
+        return; /* a point: b is in the diamond a leaves, so nothing */
+    double m = (vb - va) / du;
+
+    const struct il_line_group *lg = &ctx->s.line;
+    int width = (int)round_size(lg->width, IL_MAX_LINE_WIDTH);
+    struct il_rect r = raster_bounds(ctx);
+    int64_t ilo = (int64_t)il_floor(ua - 0.5), ihi = (int64_t)il_floor(ub + 0.5);
+    for (int64_t i = ilo; i <= ihi; i++) {
+        double uc = (double)i + 0.5;
+        double vline = va + (uc - ua) * m;
+        double j = il_floor(vline);
+        double e = uc + diamond_exit(vline - (j + 0.5), m);
+        if (!(ua < e && ub >= e))
+            continue;
+        if (lg->stipple) { /* 3.4.2: one stipple bit per major-axis step */
+            int bit = (int)((ctx->line_stipple_counter / (unsigned)lg->stipple_repeat) & 15u);
+            ctx->line_stipple_counter++;
+            if (!((lg->stipple_pattern >> bit) & 1))
+                continue;
+        }
+        double t = (uc - ua) / du;
+        t = t < 0.0 ? 0.0 : t > 1.0 ? 1.0 : t;
+        double z;
+        float colors[2][4];
+        shade(a, b, t, zoffset, &z, colors);
+        int64_t col = sign > 0 ? i : -i - 1; /* back from the mirrored column */
+        int64_t j0 = width == 1 ? (int64_t)j : (int64_t)il_floor(vline - width * 0.5 + 0.5);
+        for (int64_t k = j0; k < j0 + width; k++) {
+            int64_t x = xmajor ? col : k, y = xmajor ? k : col;
+            if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1)
+                fragment_write(ctx, (int)x, (int)y, z, colors);
+        }
+    }
+}
+
+void raster_point(struct il_context *ctx, const struct il_wvert *v, double zoffset)
+{
+    int size = (int)round_size(ctx->s.point.size, IL_MAX_POINT_SIZE);
+    /* 3.3.1: odd sizes centre on the pixel the point is in, even sizes on
+     * the nearest pixel corner */
+    double x0 = size & 1 ? il_floor(v->x) - (size - 1) / 2 : il_floor(v->x + 0.5) - size / 2;
+    double y0 = size & 1 ? il_floor(v->y) - (size - 1) / 2 : il_floor(v->y + 0.5) - size / 2;
+    struct il_rect r = raster_bounds(ctx);
+    double z = il_clamp01(v->z + zoffset);
+    for (int dy = 0; dy < size; dy++)
+        for (int dx = 0; dx < size; dx++) {
+            double x = x0 + dx, y = y0 + dy;
+            if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1)
+                fragment_write(ctx, (int)x, (int)y, z, v->color);
+        }
+}
+
+static void raster_polygon(struct il_context *ctx, const struct il_wvert *v, int n, double zoffset)
+{
+    for (int i = 1; i + 1 < n; i++) /* a fan: polygons are convex (2.6.1) */
+        raster_triangle(ctx, &v[0], &v[i], &v[i + 1], zoffset);
+}
+
+const struct il_sink raster_sink = { raster_point, raster_line, raster_polygon };

@@ -1,0 +1,25 @@
+/* raster.h: rasterization (chapter 3) and the per-fragment operations
+ * (chapter 4) into the bound framebuffer. */
+#ifndef IL_RASTER_RASTER_H
+#define IL_RASTER_RASTER_H
+
+#include "vertex/pipeline.h"
+
+/* Sub-pixel precision of triangle setup: coordinates snap to 1/256 pixel. */
+#define IL_SUBPIXEL_BITS 8
+
+void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
+                     const struct il_wvert *c, double zoffset);
+void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
+                 int first, double zoffset);
+void raster_point(struct il_context *ctx, const struct il_wvert *v, double zoffset);
+
+/* The region fragments may land in: the framebuffer, cut by the scissor. */
+struct il_rect { int x0, y0, x1, y1; };
+struct il_rect raster_bounds(const struct il_context *ctx);
+
+/* One fragment at window (x, y), inside raster_bounds: colour sum, depth
+ * test, masks, write. colors: primary and secondary, in [0,1]. */
+void fragment_write(struct il_context *ctx, int x, int y, double z, const float colors[2][4]);
+
+#endif

@@ -1,0 +1,92 @@
+/* triangle.c: polygon rasterization (3.5.1).
+ *
+ * Vertices snap to 1/256 pixel (IL_SUBPIXEL_BITS); edge functions are exact
+ * 64-bit integers evaluated at pixel centres (x + 1/2, y + 1/2). A centre on
+ * an edge belongs to the triangle only if the edge is a top or a left edge,
+ * so triangles sharing an edge never both draw, nor both miss, a pixel.
+ * Colours are interpolated perspective-correctly; depth linearly in window
+ * space, as 3.5.1 prescribes. */
+#include "raster/raster.h"
+
+#include "core/math.h"
+
+#define ONE (1 << IL_SUBPIXEL_BITS)
+
+static int64_t snap(double v) { return (int64_t)il_floor(v * ONE + 0.5); }
+
+struct edge {
+    int64_t a, b, c;     /* E(x, y) = a x + b y + c, in fixed point */
+    int64_t bias;        /* 0 for top-left edges, 1 otherwise: E - bias >= 0 is inside */
+};
+
+/* Edge from p to q of a counter-clockwise triangle (window y up): the inside
+ * is on the left. Left edges go down (dy < 0); top edges are horizontal and
+ * go left (dy == 0, dx < 0). */
+static void edge_setup(struct edge *e, int64_t px, int64_t py, int64_t qx, int64_t qy)
+{
+    int64_t dx = qx - px, dy = qy - py;
+    e->a = -dy;
+    e->b = dx;
+    e->c = dy * px - dx * py;
+    e->bias = (dy < 0 || (dy == 0 && dx < 0)) ? 0 : 1;
+}
+
+void raster_triangle(struct il_context *ctx, const struct il_wvert *v0, const struct il_wvert *v1,
+                     const struct il_wvert *v2, double zoffset)
+{
+    int64_t x0 = snap(v0->x), y0 = snap(v0->y), x1 = snap(v1->x), y1 = snap(v1->y);
+    int64_t x2 = snap(v2->x), y2 = snap(v2->y);
+    int64_t area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+    if (area == 0)
+        return;
+    if (area < 0) { /* make it counter-clockwise */
+        const struct il_wvert *t = v1; v1 = v2; v2 = t;
+        int64_t tx = x1, ty = y1; x1 = x2; y1 = y2; x2 = tx; y2 = ty;
+        area = -area;
+    }
+    struct edge e0, e1, e2; /* e0 is opposite v0, and so on */
+    edge_setup(&e0, x1, y1, x2, y2);
+    edge_setup(&e1, x2, y2, x0, y0);
+    edge_setup(&e2, x0, y0, x1, y1);
+
+    struct il_rect r = raster_bounds(ctx);
+    int64_t minx = x0 < x1 ? (x0 < x2 ? x0 : x2) : (x1 < x2 ? x1 : x2);
+    int64_t maxx = x0 > x1 ? (x0 > x2 ? x0 : x2) : (x1 > x2 ? x1 : x2);
+    int64_t miny = y0 < y1 ? (y0 < y2 ? y0 : y2) : (y1 < y2 ? y1 : y2);
+    int64_t maxy = y0 > y1 ? (y0 > y2 ? y0 : y2) : (y1 > y2 ? y1 : y2);
+    /* pixels whose centres can lie inside: centre = px * ONE + ONE/2 */
+    int64_t bx0 = (minx - ONE / 2 + ONE - 1) >> IL_SUBPIXEL_BITS, bx1 = ((maxx - ONE / 2) >> IL_SUBPIXEL_BITS) + 1;
+    int64_t by0 = (miny - ONE / 2 + ONE - 1) >> IL_SUBPIXEL_BITS, by1 = ((maxy - ONE / 2) >> IL_SUBPIXEL_BITS) + 1;
+    if (bx0 < r.x0) bx0 = r.x0;
+    if (by0 < r.y0) by0 = r.y0;
+    if (bx1 > r.x1) bx1 = r.x1;
+    if (by1 > r.y1) by1 = r.y1;
+    if (bx0 >= bx1 || by0 >= by1)
+        return;
+
+    /* perspective: interpolate c/w and 1/w */
+    double iw[3] = { 1.0 / v0->w, 1.0 / v1->w, 1.0 / v2->w };
+    const struct il_wvert *v[3] = { v0, v1, v2 };
+    double inv_area = 1.0 / (double)area;
+    for (int64_t py = by0; py < by1; py++) {
+        int64_t cy = py * ONE + ONE / 2, cx = bx0 * ONE + ONE / 2;
+        int64_t w0 = e0.a * cx + e0.b * cy + e0.c;
+        int64_t w1 = e1.a * cx + e1.b * cy + e1.c;
+        int64_t w2 = e2.a * cx + e2.b * cy + e2.c;
+        for (int64_t px = bx0; px < bx1; px++, w0 += e0.a * ONE, w1 += e1.a * ONE, w2 += e2.a * ONE) {
+            if (w0 - e0.bias < 0 || w1 - e1.bias < 0 || w2 - e2.bias < 0)
+                continue;
+            double l[3] = { (double)w0 * inv_area, (double)w1 * inv_area, (double)w2 * inv_area };
+            double z = l[0] * v0->z + l[1] * v1->z + l[2] * v2->z + zoffset;
+            double q = l[0] * iw[0] + l[1] * iw[1] + l[2] * iw[2];
+            float colors[2][4];
+            for (int c = 0; c < 2; c++)
+                for (int k = 0; k < 4; k++) {
+                    double s = l[0] * iw[0] * v[0]->color[c][k] + l[1] * iw[1] * v[1]->color[c][k] +
+                               l[2] * iw[2] * v[2]->color[c][k];
+                    colors[c][k] = (float)(s / q);
+                }
+            fragment_write(ctx, (int)px, (int)py, il_clamp01(z), colors);
+        }
+    }
+}

@@ -1,0 +1,139 @@
+/* batch.c: see batch.h. */
+#include "vertex/batch.h"
+
+#include "core/math.h"
+#include "vertex/light.h"
+#include "vertex/transform.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+struct il_batch *batch_create(void)
+{
+    return calloc(1, sizeof(struct il_batch));
+}
+
+static void free_arrays(struct il_batch *b)
+{
+    for (int k = 0; k < 4; k++) {
+        free(b->obj[k]); free(b->color[k]); free(b->tex[k]); free(b->eye[k]);
+        for (int f = 0; f < 2; f++)
+            for (int c = 0; c < 2; c++) free(b->out[f][c][k]);
+    }
+    for (int k = 0; k < 3; k++) { free(b->normal[k]); free(b->secondary[k]); }
+    free(b->edge);
+}
+
+void batch_destroy(struct il_batch *b)
+{
+    if (!b)
+        return;
+    free_arrays(b);
+    free(b);
+}
+
+void batch_reset(struct il_batch *b)
+{
+    b->n = b->lit = 0;
+    b->failed = 0;
+}
+
+static int grow1(void **p, size_t elem, size_t cap)
+{
+    void *q = realloc(*p, elem * cap);
+    if (!q)
+        return 0;
+    *p = q;
+    return 1;
+}
+
+static int grow(struct il_batch *b)
+{
+    size_t cap = b->cap ? b->cap * 2 : 256;
+    if (cap > ((size_t)1 << 40))
+        return 0;
+    int ok = 1;
+    for (int k = 0; k < 4; k++) {
+        ok &= grow1((void **)&b->obj[k], sizeof(float), cap);
+        ok &= grow1((void **)&b->color[k], sizeof(float), cap);
+        ok &= grow1((void **)&b->tex[k], sizeof(float), cap);
+        ok &= grow1((void **)&b->eye[k], sizeof(double), cap);
+        for (int f = 0; f < 2; f++)
+            for (int c = 0; c < 2; c++) ok &= grow1((void **)&b->out[f][c][k], sizeof(float), cap);
+    }
+    for (int k = 0; k < 3; k++) {
+        ok &= grow1((void **)&b->normal[k], sizeof(float), cap);
+        ok &= grow1((void **)&b->secondary[k], sizeof(float), cap);
+    }
+    ok &= grow1((void **)&b->edge, 1, cap);
+    if (ok)
+        b->cap = cap; /* arrays that did grow keep their larger size */
+    return ok;
+}
+
+void batch_add(struct il_context *ctx, float x, float y, float z, float w)
+{
+    struct il_batch *b = ctx->batch;
+    if (b->failed)
+        return;
+    if (b->n == b->cap && !grow(b)) {
+        b->failed = 1; /* reported as GL_OUT_OF_MEMORY at glEnd */
+        return;
+    }
+    const struct il_current_group *cur = &ctx->s.current;
+    size_t i = b->n++;
+    b->obj[0][i] = x; b->obj[1][i] = y; b->obj[2][i] = z; b->obj[3][i] = w;
+    for (int k = 0; k < 3; k++) b->normal[k][i] = cur->normal[k];
+    for (int k = 0; k < 4; k++) b->color[k][i] = cur->color[k];
+    for (int k = 0; k < 3; k++) b->secondary[k][i] = cur->secondary_color[k];
+    for (int k = 0; k < 4; k++) b->tex[k][i] = cur->texcoord[k];
+    b->edge[i] = cur->edge_flag;
+}
+
+void batch_light_pending(struct il_context *ctx)
+{
+    struct il_batch *b = ctx->batch;
+    if (b->failed || b->lit >= b->n)
+        return;
+    size_t s = b->lit, n = b->n - s;
+    if (ctx->dirty)
+        derive_update(ctx);
+    transform_points(il_top_modelview(ctx), n, b->obj[0] + s, b->obj[1] + s, b->obj[2] + s, b->obj[3] + s,
+                     b->eye[0] + s, b->eye[1] + s, b->eye[2] + s, b->eye[3] + s);
+    if (ctx->s.lighting.lighting) {
+        /* lighting needs V as a point and n in eye space; reuse scratch
+         * space on the stack in chunks */
+        enum { CHUNK = 256 };
+        double vx[CHUNK], vy[CHUNK], vz[CHUNK], nx[CHUNK], ny[CHUNK], nz[CHUNK];
+        for (size_t c = 0; c < n; c += CHUNK) {
+            size_t m = n - c < CHUNK ? n - c : CHUNK, o = s + c;
+            for (size_t i = 0; i < m; i++) {
+                double w = b->eye[3][o + i];
+                double inv = (w != 0.0 && w != 1.0) ? w : 1.0;
+                vx[i] = b->eye[0][o + i] / inv;
+                vy[i] = b->eye[1][o + i] / inv;
+                vz[i] = b->eye[2][o + i] / inv;
+            }
+            transform_normals(&ctx->derived, ctx->s.transform.rescale_normal, ctx->s.transform.normalize,
+                              m, b->normal[0] + o, b->normal[1] + o, b->normal[2] + o, nx, ny, nz);
+            struct il_lit_out out = { .want_back = ctx->derived.two_side };
+            for (int f = 0; f < 2; f++)
+                for (int k2 = 0; k2 < 2; k2++)
+                    for (int k = 0; k < 4; k++) out.color[f][k2][k] = b->out[f][k2][k] + o;
+            light_eval_batch(&ctx->derived, m, vx, vy, vz, nx, ny, nz, &out);
+            if (!out.want_back) /* one-sided: the back face shows the front colour */
+                for (int k2 = 0; k2 < 2; k2++)
+                    for (int k = 0; k < 4; k++)
+                        memcpy(b->out[1][k2][k] + o, b->out[0][k2][k] + o, m * sizeof(float));
+        }
+    } else {
+        for (size_t i = s; i < b->n; i++) {
+            for (int k = 0; k < 4; k++)
+                b->out[0][0][k][i] = b->out[1][0][k][i] = (float)il_clamp01(b->color[k][i]);
+            for (int k = 0; k < 3; k++)
+                b->out[0][1][k][i] = b->out[1][1][k][i] = (float)il_clamp01(b->secondary[k][i]);
+            b->out[0][1][3][i] = b->out[1][1][3][i] = 0.0f;
+        }
+    }
+    b->lit = b->n;
+}

@@ -1,0 +1,36 @@
+/* batch.h: the vertices of one glBegin/glEnd, structure of arrays.
+ *
+ * glVertex appends the vertex with the current attributes. Lighting runs
+ * over pending vertices in one batch call; a state change that lighting
+ * depends on (glMaterial, or glColor under COLOR_MATERIAL) first lights the
+ * vertices already given, so each vertex is lit with the state in force
+ * when it was specified. */
+#ifndef IL_VERTEX_BATCH_H
+#define IL_VERTEX_BATCH_H
+
+#include "state/context.h"
+
+enum { IL_BATCH_FLOATS = 4 + 3 + 4 + 3 + 4 + 16 }; /* obj, normal, colour, secondary, tex, lit */
+
+struct il_batch {
+    size_t n, cap, lit;          /* vertices; capacity; [0, lit) have colours */
+    float *obj[4];               /* object coordinates */
+    float *normal[3];
+    float *color[4];             /* current colour at glVertex */
+    float *secondary[3];
+    float *tex[4];               /* current texture coordinates */
+    float *out[2][2][4];         /* lit colours [face][primary/secondary][rgba] */
+    double *eye[4];              /* eye coordinates */
+    unsigned char *edge;
+    int failed;                  /* an allocation failed: the primitive is dropped */
+};
+
+struct il_batch *batch_create(void);
+void batch_destroy(struct il_batch *b);
+void batch_reset(struct il_batch *b);
+/* Append a vertex with the context's current attributes. */
+void batch_add(struct il_context *ctx, float x, float y, float z, float w);
+/* Transform and light the vertices not lit yet. */
+void batch_light_pending(struct il_context *ctx);
+
+#endif

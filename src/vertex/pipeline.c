@@ -1,0 +1,387 @@
+/* pipeline.c: see pipeline.h. */
+#include "vertex/pipeline.h"
+
+#include "core/math.h"
+#include "vertex/batch.h"
+#include "vertex/transform.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* Window coordinates beyond +-2^21 would overflow the rasterizer's fixed
+ * point; a viewport reaching that far gets extra clip planes at the band. */
+#define GUARD_BAND 2097152.0
+
+struct stage {
+    struct il_context *ctx;
+    const struct il_sink *sink;
+    struct il_batch *b;
+    double planes[4 + IL_MAX_CLIP_PLANES][4];  /* user (eye space) and guard band (clip space) */
+    int user_planes, guard_planes;
+    int flat, first_convention;
+};
+
+/* ---- clipping ---- */
+
+static double plane_distance(const struct stage *st, int p, const struct il_cvert *v)
+{
+    const double *c = v->clip;
+    switch (p) { /* 2.12: -w <= x, y, z <= w */
+    case 0: return c[3] + c[0];
+    case 1: return c[3] - c[0];
+    case 2: return c[3] + c[1];
+    case 3: return c[3] - c[1];
+    case 4: return c[3] + c[2];
+    case 5: return c[3] - c[2];
+    }
+    p -= 6;
+    if (p < st->user_planes) { /* 2.12: (p1 p2 p3 p4) . eye >= 0 */
+        const double *q = st->planes[p], *e = v->eye;
+        return q[0] * e[0] + q[1] * e[1] + q[2] * e[2] + q[3] * e[3];
+    }
+    const double *q = st->planes[p];
+    return q[0] * c[0] + q[1] * c[1] + q[2] * c[2] + q[3] * c[3];
+}
+
+static int plane_count(const struct stage *st) { return 6 + st->user_planes + st->guard_planes; }
+
+/* The point where in -> out crosses the plane, always interpolated from the
+ * inside vertex so that an edge shared by two primitives clips to the same
+ * point whichever way it is traversed. */
+static void clip_point(const struct il_cvert *in, const struct il_cvert *out, double din, double dout,
+                       struct il_cvert *r)
+{
+    double t = din / (din - dout);
+    for (int k = 0; k < 4; k++) {
+        r->clip[k] = in->clip[k] + t * (out->clip[k] - in->clip[k]);
+        r->eye[k] = in->eye[k] + t * (out->eye[k] - in->eye[k]);
+        r->tex[k] = (float)(in->tex[k] + t * ((double)out->tex[k] - in->tex[k]));
+    }
+    for (int f = 0; f < 2; f++)
+        for (int c = 0; c < 2; c++)
+            for (int k = 0; k < 4; k++)
+                r->color[f][c][k] = (float)(in->color[f][c][k] +
+                                            t * ((double)out->color[f][c][k] - in->color[f][c][k]));
+}
+
+/* Sutherland-Hodgman over every plane. The edge from v[i] to v[i+1] carries
+ * v[i].edge; an edge created along a clip plane is not a boundary edge. */
+static int clip_polygon(const struct stage *st, struct il_cvert *v, int n, struct il_cvert *tmp)
+{
+    for (int p = 0; p < plane_count(st) && n > 0; p++) {
+        int any_out = 0;
+        for (int i = 0; i < n && !any_out; i++)
+            any_out = !(plane_distance(st, p, &v[i]) >= 0.0);
+        if (!any_out)
+            continue;
+        int m = 0;
+        double d0 = plane_distance(st, p, &v[0]), di = d0;
+        for (int i = 0; i < n; i++) {
+            int j = i + 1 == n ? 0 : i + 1;
+            double dj = j == 0 ? d0 : plane_distance(st, p, &v[j]);
+            int in_i = di >= 0.0, in_j = dj >= 0.0;
+            if (in_i)
+                tmp[m++] = v[i];
+            if (in_i != in_j) {
+                struct il_cvert *r = &tmp[m++];
+                if (in_i) {
+                    clip_point(&v[i], &v[j], di, dj, r);
+                    r->edge = 0;
+                } else {
+                    clip_point(&v[j], &v[i], dj, di, r);
+                    r->edge = v[i].edge;
+                }
+            }
+            di = dj;
+        }
+        memcpy(v, tmp, (size_t)m * sizeof *v);
+        n = m;
+    }
+    return n;
+}
+
+/* Parametric clipping of a segment; 0 if nothing is left. */
+static int clip_line(const struct stage *st, struct il_cvert *a, struct il_cvert *b)
+{
+    for (int p = 0; p < plane_count(st); p++) {
+        double da = plane_distance(st, p, a), db = plane_distance(st, p, b);
+        int ia = da >= 0.0, ib = db >= 0.0;
+        if (ia && ib)
+            continue;
+        if (!ia && !ib)
+            return 0;
+        struct il_cvert r;
+        if (ia) {
+            clip_point(a, b, da, db, &r);
+            *b = r;
+        } else {
+            clip_point(b, a, db, da, &r);
+            *a = r;
+        }
+    }
+    return 1;
+}
+
+static int point_inside(const struct stage *st, const struct il_cvert *v)
+{
+    for (int p = 0; p < plane_count(st); p++)
+        if (!(plane_distance(st, p, v) >= 0.0))
+            return 0;
+    return 1;
+}
+
+/* ---- projection ---- */
+
+void pipeline_project(const struct il_context *ctx, const struct il_cvert *c, int face, struct il_wvert *w)
+{
+    const struct il_viewport_group *vp = &ctx->s.viewport;
+    double cw = c->clip[3];
+    double nx = c->clip[0] / cw, ny = c->clip[1] / cw, nz = c->clip[2] / cw;
+    w->x = (nx + 1.0) * (0.5 * vp->width) + vp->x;      /* 2.11.1 */
+    w->y = (ny + 1.0) * (0.5 * vp->height) + vp->y;
+    w->z = nz * (0.5 * (vp->far_val - vp->near_val)) + 0.5 * (vp->far_val + vp->near_val);
+    w->w = cw;
+    memcpy(w->color, c->color[face], sizeof w->color);
+    memcpy(w->tex, c->tex, sizeof w->tex);
+    w->edge = c->edge;
+}
+
+/* ---- primitives ---- */
+
+static void load(const struct stage *st, size_t i, struct il_cvert *c)
+{
+    const struct il_batch *b = st->b;
+    double t[4], tt[4];
+    for (int k = 0; k < 4; k++) {
+        c->eye[k] = b->eye[k][i];
+        t[k] = b->tex[k][i];
+    }
+    mat4_transform(il_top_projection(st->ctx), c->eye, c->clip);
+    mat4_transform(il_top_texture(st->ctx), t, tt); /* 2.11.4 */
+    for (int k = 0; k < 4; k++)
+        c->tex[k] = (float)tt[k];
+    for (int f = 0; f < 2; f++)
+        for (int k2 = 0; k2 < 2; k2++)
+            for (int k = 0; k < 4; k++) c->color[f][k2][k] = b->out[f][k2][k][i];
+    c->edge = b->edge[i];
+}
+
+/* 2.14.7: flat shading gives every vertex the provoking vertex's colours. */
+static void take_colors(struct il_cvert *c, const struct il_cvert *provoking)
+{
+    memcpy(c->color, provoking->color, sizeof c->color);
+}
+
+static void stage_point(struct stage *st, size_t i)
+{
+    struct il_cvert c;
+    load(st, i, &c);
+    if (!point_inside(st, &c) || !(c.clip[3] > 0.0))
+        return;
+    struct il_wvert w;
+    pipeline_project(st->ctx, &c, IL_FRONT, &w);
+    st->sink->point(st->ctx, &w, 0.0);
+}
+
+static void stage_line(struct stage *st, size_t i, size_t j, size_t provoking, int first)
+{
+    struct il_cvert a, b;
+    load(st, i, &a);
+    load(st, j, &b);
+    if (st->flat) {
+        const struct il_cvert *p = provoking == i ? &a : &b;
+        struct il_cvert pc = *p;
+        take_colors(&a, &pc);
+        take_colors(&b, &pc);
+    }
+    if (!clip_line(st, &a, &b) || !(a.clip[3] > 0.0) || !(b.clip[3] > 0.0))
+        return;
+    struct il_wvert wa, wb;
+    pipeline_project(st->ctx, &a, IL_FRONT, &wa);
+    pipeline_project(st->ctx, &b, IL_FRONT, &wb);
+    st->sink->line(st->ctx, &wa, &wb, first, 0.0);
+}
+
+/* 3.5.5: the depth slope of a polygon, for glPolygonOffset. */
+static double polygon_offset(const struct il_context *ctx, const struct il_wvert *v, int n, int enabled)
+{
+    if (!enabled)
+        return 0.0;
+    double m = 0.0;
+    for (int i = 1; i + 1 < n; i++) { /* the first triangle with an area */
+        double ax = v[i].x - v[0].x, ay = v[i].y - v[0].y, az = v[i].z - v[0].z;
+        double bx = v[i + 1].x - v[0].x, by = v[i + 1].y - v[0].y, bz = v[i + 1].z - v[0].z;
+        double area = ax * by - ay * bx;
+        if (area == 0.0)
+            continue;
+        double dzdx = (az * by - ay * bz) / area, dzdy = (ax * bz - az * bx) / area;
+        dzdx = dzdx < 0 ? -dzdx : dzdx;
+        dzdy = dzdy < 0 ? -dzdy : dzdy;
+        m = dzdx > dzdy ? dzdx : dzdy;
+        break;
+    }
+    int bits = ctx->fb.depth_bits ? ctx->fb.depth_bits : 16;
+    double r = 1.0 / (double)((1ull << bits) - 1); /* one step of the depth buffer */
+    return m * ctx->s.polygon.offset_factor + r * ctx->s.polygon.offset_units;
+}
+
+/* all_edges: strips and fans, whose edges are all boundary edges (2.6.2) */
+static void stage_polygon(struct stage *st, const size_t *idx, int n, size_t provoking, int all_edges)
+{
+    enum { SMALL = 32 };
+    struct il_cvert small[2][SMALL], *v = small[0], *tmp = small[1];
+    struct il_wvert wsmall[SMALL], *w = wsmall;
+    void *heap = NULL;
+    int cap = n + plane_count(st) + 1;
+    if (cap > SMALL) {
+        heap = malloc((size_t)cap * (2 * sizeof *v + sizeof *w));
+        if (!heap) {
+            il_error(st->ctx, GL_OUT_OF_MEMORY);
+            return;
+        }
+        v = heap;
+        tmp = v + cap;
+        w = (struct il_wvert *)(tmp + cap);
+    }
+    for (int i = 0; i < n; i++) {
+        load(st, idx[i], &v[i]);
+        if (all_edges)
+            v[i].edge = 1;
+    }
+    if (st->flat) {
+        struct il_cvert pc;
+        load(st, provoking, &pc);
+        for (int i = 0; i < n; i++)
+            take_colors(&v[i], &pc);
+    }
+    n = clip_polygon(st, v, n, tmp);
+    for (int i = 0; i < n; i++)
+        if (!(v[i].clip[3] > 0.0))
+            n = 0;
+    if (n >= 3) {
+        struct il_context *ctx = st->ctx;
+        const struct il_polygon_group *pg = &ctx->s.polygon;
+        /* 3.5.1: facing from the signed area in window coordinates */
+        double area = 0.0;
+        for (int i = 0; i < n; i++)
+            pipeline_project(ctx, &v[i], IL_FRONT, &w[i]);
+        for (int i = 0; i < n; i++) {
+            int j = i + 1 == n ? 0 : i + 1;
+            area += w[i].x * w[j].y - w[j].x * w[i].y;
+        }
+        int front = (area >= 0.0) == (pg->front_face == GL_CCW);
+        int culled = pg->cull && (pg->cull_mode == GL_FRONT_AND_BACK ||
+                                  (pg->cull_mode == GL_FRONT) == front);
+        if (!culled) {
+            /* 2.14.1: a back-facing polygon takes the back colours when
+             * two-sided lighting is on */
+            if (!front && ctx->s.lighting.lighting && ctx->s.lighting.two_side)
+                for (int i = 0; i < n; i++)
+                    memcpy(w[i].color, v[i].color[IL_BACK], sizeof w[i].color);
+            GLenum mode = pg->mode[front ? 0 : 1];
+            if (mode == GL_FILL) {
+                st->sink->polygon(ctx, w, n, polygon_offset(ctx, w, n, pg->offset_fill));
+            } else if (mode == GL_LINE) { /* 3.5.4: boundary edges as independent lines */
+                double zoff = polygon_offset(ctx, w, n, pg->offset_line);
+                for (int i = 0; i < n; i++)
+                    if (w[i].edge)
+                        st->sink->line(ctx, &w[i], &w[i + 1 == n ? 0 : i + 1], 1, zoff);
+            } else { /* GL_POINT: vertices that start a boundary edge */
+                double zoff = polygon_offset(ctx, w, n, pg->offset_point);
+                for (int i = 0; i < n; i++)
+                    if (w[i].edge)
+                        st->sink->point(ctx, &w[i], zoff);
+            }
+        }
+    }
+    free(heap);
+}
+
+static void stage_triangle(struct stage *st, size_t a, size_t b, size_t c, size_t provoking, int all_edges)
+{
+    size_t idx[3] = { a, b, c };
+    stage_polygon(st, idx, 3, provoking, all_edges);
+}
+
+static void stage_quad(struct stage *st, size_t a, size_t b, size_t c, size_t d, size_t provoking, int all_edges)
+{
+    size_t idx[4] = { a, b, c, d };
+    stage_polygon(st, idx, 4, provoking, all_edges);
+}
+
+static void setup_planes(struct stage *st)
+{
+    struct il_context *ctx = st->ctx;
+    st->user_planes = 0;
+    for (int i = 0; i < IL_MAX_CLIP_PLANES; i++)
+        if (ctx->s.transform.clip_enabled[i])
+            memcpy(st->planes[st->user_planes++], ctx->s.transform.clip_plane[i], sizeof st->planes[0]);
+    /* guard band: x_w >= -G, x_w <= G, likewise y, written in clip space */
+    const struct il_viewport_group *vp = &ctx->s.viewport;
+    st->guard_planes = 0;
+    double hw = 0.5 * vp->width, hh = 0.5 * vp->height;
+    double lo_x = vp->x, hi_x = vp->x + (double)vp->width, lo_y = vp->y, hi_y = vp->y + (double)vp->height;
+    double *q;
+    if (lo_x < -GUARD_BAND) { q = st->planes[st->user_planes + st->guard_planes++]; q[0] = hw; q[1] = 0; q[2] = 0; q[3] = hw + vp->x + GUARD_BAND; }
+    if (hi_x > GUARD_BAND) { q = st->planes[st->user_planes + st->guard_planes++]; q[0] = -hw; q[1] = 0; q[2] = 0; q[3] = GUARD_BAND - vp->x - hw; }
+    if (lo_y < -GUARD_BAND) { q = st->planes[st->user_planes + st->guard_planes++]; q[0] = 0; q[1] = hh; q[2] = 0; q[3] = hh + vp->y + GUARD_BAND; }
+    if (hi_y > GUARD_BAND) { q = st->planes[st->user_planes + st->guard_planes++]; q[0] = 0; q[1] = -hh; q[2] = 0; q[3] = GUARD_BAND - vp->y - hh; }
+}
+
+void pipeline_draw(struct il_context *ctx, GLenum mode)
+{
+    struct il_batch *b = ctx->batch;
+    struct stage st = { .ctx = ctx, .b = b };
+    st.sink = ctx->render_mode == GL_FEEDBACK ? &feedback_sink
+            : ctx->render_mode == GL_SELECT ? &select_sink : &raster_sink;
+    st.flat = ctx->s.lighting.shade_model == GL_FLAT;
+    st.first_convention = ctx->s.lighting.provoking_vertex == GL_FIRST_VERTEX_CONVENTION;
+    setup_planes(&st);
+    size_t n = b->n, i;
+    int first = st.first_convention;
+    switch (mode) { /* 2.6.1, table 2.12 and ARB_provoking_vertex */
+    case GL_POINTS:
+        for (i = 0; i < n; i++) stage_point(&st, i);
+        break;
+    case GL_LINES:
+        for (i = 0; i + 1 < n; i += 2) stage_line(&st, i, i + 1, first ? i : i + 1, 1);
+        break;
+    case GL_LINE_STRIP:
+    case GL_LINE_LOOP:
+        for (i = 0; i + 1 < n; i++) stage_line(&st, i, i + 1, first ? i : i + 1, i == 0);
+        if (mode == GL_LINE_LOOP && n >= 2)
+            stage_line(&st, n - 1, 0, first ? n - 1 : 0, n == 2);
+        break;
+    case GL_TRIANGLES:
+        for (i = 0; i + 2 < n; i += 3) stage_triangle(&st, i, i + 1, i + 2, first ? i : i + 2, 0);
+        break;
+    case GL_TRIANGLE_STRIP:
+        for (i = 0; i + 2 < n; i++) {
+            size_t p = first ? i : i + 2;
+            if (i & 1) stage_triangle(&st, i + 1, i, i + 2, p, 1);
+            else stage_triangle(&st, i, i + 1, i + 2, p, 1);
+        }
+        break;
+    case GL_TRIANGLE_FAN:
+        for (i = 1; i + 1 < n; i++) stage_triangle(&st, 0, i, i + 1, first ? i : i + 1, 1);
+        break;
+    case GL_QUADS:
+        for (i = 0; i + 3 < n; i += 4) stage_quad(&st, i, i + 1, i + 2, i + 3, first ? i : i + 3, 0);
+        break;
+    case GL_QUAD_STRIP:
+        for (i = 0; i + 3 < n; i += 2) stage_quad(&st, i, i + 1, i + 3, i + 2, first ? i : i + 3, 1);
+        break;
+    case GL_POLYGON:
+        if (n >= 3 && n < ((size_t)1 << 28)) {
+            size_t small[64], *idx = n <= 64 ? small : malloc(n * sizeof *idx);
+            if (!idx) {
+                il_error(ctx, GL_OUT_OF_MEMORY);
+                break;
+            }
+            for (i = 0; i < n; i++) idx[i] = i;
+            stage_polygon(&st, idx, (int)n, 0, 0);
+            if (idx != small) free(idx);
+        }
+        break;
+    }
+}
