@@ -82,3 +82,20 @@ if(ILUMINA_PKG_CONFIG)
   endif()
   set_tests_properties(install PROPERTIES ENVIRONMENT "EXTRA_LDFLAGS=${extra}")
 endif()
+
+# Images against Mesa llvmpipe: the same scenes built twice, compared with
+# the bounds of issue 3 (coverage identical on >= 99.75% of pixels, colours
+# within +-1 on >= 99%).
+if(TARGET probe_mesa)
+  add_executable(scenes_ilumina diff/scenes.c)
+  target_link_libraries(scenes_ilumina PRIVATE ilumina m)
+  add_executable(scenes_mesa diff/scenes.c)
+  target_include_directories(scenes_mesa PRIVATE ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
+  target_link_libraries(scenes_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
+  add_executable(scenecmp diff/scenecmp.c)
+  add_test(NAME mesa_images
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/diff/images.sh $<TARGET_FILE:scenes_ilumina>
+                   $<TARGET_FILE:scenes_mesa> $<TARGET_FILE:scenecmp>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/diff/known-differences.txt)
+  set_tests_properties(mesa_images PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
+endif()

@@ -11,12 +11,12 @@ const GLenum il_enable_caps[] = {
     GL_CULL_FACE, GL_DEPTH_TEST, GL_POLYGON_OFFSET_POINT, GL_POLYGON_OFFSET_LINE,
     GL_POLYGON_OFFSET_FILL, GL_LINE_STIPPLE, GL_COLOR_SUM,
     GL_CLIP_PLANE0, GL_CLIP_PLANE0 + 1, GL_CLIP_PLANE0 + 2, GL_CLIP_PLANE0 + 3,
-    GL_CLIP_PLANE0 + 4, GL_CLIP_PLANE0 + 5,
+    GL_CLIP_PLANE0 + 4, GL_CLIP_PLANE0 + 5, GL_CLIP_PLANE0 + 6, GL_CLIP_PLANE0 + 7,
     GL_LIGHT0, GL_LIGHT0 + 1, GL_LIGHT0 + 2, GL_LIGHT0 + 3,
     GL_LIGHT0 + 4, GL_LIGHT0 + 5, GL_LIGHT0 + 6, GL_LIGHT0 + 7,
 };
 const int il_enable_cap_count = (int)(sizeof il_enable_caps / sizeof il_enable_caps[0]);
-_Static_assert(IL_MAX_LIGHTS == 8 && IL_MAX_CLIP_PLANES == 6, "il_enable_caps lists 8 lights, 6 planes");
+_Static_assert(IL_MAX_LIGHTS == 8 && IL_MAX_CLIP_PLANES == 8, "il_enable_caps lists 8 lights and 8 planes");
 
 GLboolean *enable_flag(struct il_state *s, GLenum cap)
 {

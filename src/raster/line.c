@@ -2,9 +2,11 @@
  *
  * Lines follow the diamond-exit rule of 3.4.1: the segment from a to b
  * produces the fragment of each pixel whose diamond |x - xc| + |y - yc| < 1/2
- * it leaves, and not the one b lies in. The diamond is closed at its bottom
- * (minor-axis) corner, so a line exactly on a pixel boundary still draws.
- * Wide lines replicate each fragment across the minor axis (3.4.2).
+ * it leaves, and not the one b lies in. The diamond is closed at its top
+ * (minor-axis) corner, so a line exactly on a pixel boundary still draws,
+ * into the pixel below or to the left of it (as Mesa does). Wide lines
+ * replicate each fragment across the minor axis (3.4.2): the w pixels whose
+ * centres lie in [v - w/2, v + w/2), the same rule for every width.
  * Points are squares of the rounded size (3.3.1). */
 #include "raster/raster.h"
 
@@ -16,18 +18,21 @@ static double round_size(double s, double max)
     return r < 1.0 ? 1.0 : r > max ? max : r;
 }
 
+/* Perspective-correct along the segment, relative to a (see triangle.c). */
 static void shade(const struct il_wvert *a, const struct il_wvert *b, double t, double zoff,
                   double *z, float colors[2][4])
 {
     double ia = (1.0 - t) / a->w, ib = t / b->w, q = ia + ib;
     for (int c = 0; c < 2; c++)
-        for (int k = 0; k < 4; k++)
-            colors[c][k] = (float)((ia * a->color[c][k] + ib * b->color[c][k]) / q);
-    *z = il_clamp01((1.0 - t) * a->z + t * b->z + zoff);
+        for (int k = 0; k < 4; k++) {
+            double ca = a->color[c][k];
+            colors[c][k] = (float)(ca + ib * (b->color[c][k] - ca) / q);
+        }
+    *z = il_clamp01(a->z + t * (b->z - a->z) + zoff);
 }
 
 /* Where, past the column centre, a line of slope m through the centre's
- * column at minor offset d (-1/2 <= d < 1/2) leaves the diamond. */
+ * column at minor offset d (-1/2 < d <= 1/2) leaves the diamond. */
 static double diamond_exit(double d, double m)
 {
     if (1.0 + m > 0.0) {
@@ -43,11 +48,12 @@ void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct 
 {
     if (first)
         ctx->line_stipple_counter = 0;
-    double dx = b->x - a->x, dy = b->y - a->y;
+    double ax = raster_snap(a->x), ay = raster_snap(a->y), bx = raster_snap(b->x), by = raster_snap(b->y);
+    double dx = bx - ax, dy = by - ay;
     int xmajor = (dx < 0 ? -dx : dx) >= (dy < 0 ? -dy : dy);
     /* major axis u, minor axis v; mirror u so that the line runs to +u */
-    double ua = xmajor ? a->x : a->y, ub = xmajor ? b->x : b->y;
-    double va = xmajor ? a->y : a->x, vb = xmajor ? b->y : b->x;
+    double ua = xmajor ? ax : ay, ub = xmajor ? bx : by;
+    double va = xmajor ? ay : ax, vb = xmajor ? by : bx;
     double sign = ub >= ua ? 1.0 : -1.0;
     ua *= sign;
     ub *= sign;
@@ -63,7 +69,7 @@ void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct 
     for (int64_t i = ilo; i <= ihi; i++) {
         double uc = (double)i + 0.5;
         double vline = va + (uc - ua) * m;
-        double j = il_floor(vline);
+        double j = -il_floor(-(vline - 1.0)); /* ceil(v - 1): the centre in [v - 1/2, v + 1/2) */
         double e = uc + diamond_exit(vline - (j + 0.5), m);
         if (!(ua < e && ub >= e))
             continue;
@@ -79,7 +85,7 @@ void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct 
         float colors[2][4];
         shade(a, b, t, zoffset, &z, colors);
         int64_t col = sign > 0 ? i : -i - 1; /* back from the mirrored column */
-        int64_t j0 = width == 1 ? (int64_t)j : (int64_t)il_floor(vline - width * 0.5 + 0.5);
+        int64_t j0 = width == 1 ? (int64_t)j : (int64_t)-il_floor(-(vline - width * 0.5 - 0.5));
         for (int64_t k = j0; k < j0 + width; k++) {
             int64_t x = xmajor ? col : k, y = xmajor ? k : col;
             if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1)
@@ -93,8 +99,9 @@ void raster_point(struct il_context *ctx, const struct il_wvert *v, double zoffs
     int size = (int)round_size(ctx->s.point.size, IL_MAX_POINT_SIZE);
     /* 3.3.1: odd sizes centre on the pixel the point is in, even sizes on
      * the nearest pixel corner */
-    double x0 = size & 1 ? il_floor(v->x) - (size - 1) / 2 : il_floor(v->x + 0.5) - size / 2;
-    double y0 = size & 1 ? il_floor(v->y) - (size - 1) / 2 : il_floor(v->y + 0.5) - size / 2;
+    double vx = raster_snap(v->x), vy = raster_snap(v->y);
+    double x0 = size & 1 ? il_floor(vx) - (size - 1) / 2 : il_floor(vx + 0.5) - size / 2;
+    double y0 = size & 1 ? il_floor(vy) - (size - 1) / 2 : il_floor(vy + 0.5) - size / 2;
     struct il_rect r = raster_bounds(ctx);
     double z = il_clamp01(v->z + zoffset);
     for (int dy = 0; dy < size; dy++)

@@ -5,8 +5,12 @@
 
 #include "vertex/pipeline.h"
 
-/* Sub-pixel precision of triangle setup: coordinates snap to 1/256 pixel. */
+/* Sub-pixel precision: every primitive's window x and y snap to 1/256 pixel
+ * before rasterization. */
 #define IL_SUBPIXEL_BITS 8
+
+/* v snapped to the sub-pixel grid */
+double raster_snap(double v);
 
 void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
                      const struct il_wvert *c, double zoffset);

@@ -14,6 +14,8 @@
 
 static int64_t snap(double v) { return (int64_t)il_floor(v * ONE + 0.5); }
 
+double raster_snap(double v) { return (double)snap(v) / ONE; }
+
 struct edge {
     int64_t a, b, c;     /* E(x, y) = a x + b y + c, in fixed point */
     int64_t bias;        /* 0 for top-left edges, 1 otherwise: E - bias >= 0 is inside */
@@ -76,15 +78,16 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *v0, const st
         for (int64_t px = bx0; px < bx1; px++, w0 += e0.a * ONE, w1 += e1.a * ONE, w2 += e2.a * ONE) {
             if (w0 - e0.bias < 0 || w1 - e1.bias < 0 || w2 - e2.bias < 0)
                 continue;
-            double l[3] = { (double)w0 * inv_area, (double)w1 * inv_area, (double)w2 * inv_area };
-            double z = l[0] * v0->z + l[1] * v1->z + l[2] * v2->z + zoffset;
-            double q = l[0] * iw[0] + l[1] * iw[1] + l[2] * iw[2];
+            /* written relative to v0, so that an attribute equal at the three
+             * vertices (a flat colour, a constant depth) is that value exactly */
+            double l1 = (double)w1 * inv_area, l2 = (double)w2 * inv_area, l0 = (double)w0 * inv_area;
+            double z = v0->z + l1 * (v1->z - v0->z) + l2 * (v2->z - v0->z) + zoffset;
+            double p1 = l1 * iw[1], p2 = l2 * iw[2], q = l0 * iw[0] + p1 + p2;
             float colors[2][4];
             for (int c = 0; c < 2; c++)
                 for (int k = 0; k < 4; k++) {
-                    double s = l[0] * iw[0] * v[0]->color[c][k] + l[1] * iw[1] * v[1]->color[c][k] +
-                               l[2] * iw[2] * v[2]->color[c][k];
-                    colors[c][k] = (float)(s / q);
+                    double c0 = v[0]->color[c][k];
+                    colors[c][k] = (float)(c0 + (p1 * (v[1]->color[c][k] - c0) + p2 * (v[2]->color[c][k] - c0)) / q);
                 }
             fragment_write(ctx, (int)px, (int)py, il_clamp01(z), colors);
         }

@@ -47,7 +47,8 @@ static int load_known(const char *path, struct known *k)
     int n = 0;
     char buf[1024];
     while (n < MAXKNOWN && fgets(buf, sizeof buf, f)) {
-        if (buf[0] == '#' || buf[0] == '\n') continue;
+        if (buf[0] == '#' || buf[0] == '\n' || strncmp(buf, "scene:", 6) == 0)
+            continue; /* image scenes are scenecmp's */
         int used = 0;
         if (sscanf(buf, "%95s %n", k[n].pattern, &used) != 1) continue;
         snprintf(k[n].reason, sizeof k[n].reason, "%s", buf + used);

@@ -8,6 +8,7 @@
  * Keys name the kind of case, so that documented Mesa departures from the
  * spec (tests/diff/known-differences.txt) can be matched by pattern. The
  * comparison is done by compare.c. */
+#define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
@@ -94,6 +95,29 @@ static void state_defaults(void)
     geti("state.depth_bits", GL_DEPTH_BITS, 1);
     geti("state.stencil_bits", GL_STENCIL_BITS, 1);
     geti("state.current_color_int", GL_CURRENT_COLOR, 4);
+    geti("state.quads_follow_provoking_vertex", GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION, 1);
+    geti("state.provoking_vertex", GL_PROVOKING_VERTEX, 1);
+    geti("state.cull_face_mode", GL_CULL_FACE_MODE, 1);
+    geti("state.front_face", GL_FRONT_FACE, 1);
+    geti("state.polygon_mode", GL_POLYGON_MODE, 2);
+    getf("state.polygon_offset", GL_POLYGON_OFFSET_FACTOR, 1);
+    getf("state.line_width", GL_LINE_WIDTH, 1);
+    geti("state.line_stipple_pattern", GL_LINE_STIPPLE_PATTERN, 1);
+    geti("state.line_stipple_repeat", GL_LINE_STIPPLE_REPEAT, 1);
+    getf("state.point_size", GL_POINT_SIZE, 1);
+    geti("state.depth_func", GL_DEPTH_FUNC, 1);
+    geti("state.depth_writemask", GL_DEPTH_WRITEMASK, 1);
+    geti("state.color_writemask", GL_COLOR_WRITEMASK, 4);
+    geti("state.render_mode", GL_RENDER_MODE, 1);
+    geti("state.edge_flag", GL_EDGE_FLAG, 1);
+    getf("state.current_texcoord", GL_CURRENT_TEXTURE_COORDS, 4);
+    geti("state.pack_alignment", GL_PACK_ALIGNMENT, 1);
+    geti("state.unpack_alignment", GL_UNPACK_ALIGNMENT, 1);
+    geti("state.texture_stack_depth", GL_TEXTURE_STACK_DEPTH, 1);
+    geti("state.name_stack_depth", GL_NAME_STACK_DEPTH, 1);
+    geti("state.clip_plane0", GL_CLIP_PLANE0, 1);
+    geti("state.cull_face", GL_CULL_FACE, 1);
+    geti("state.depth_test", GL_DEPTH_TEST, 1);
     static const GLenum lp[] = { GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION, GL_SPOT_DIRECTION,
                                  GL_SPOT_EXPONENT, GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION,
                                  GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION };
@@ -218,6 +242,31 @@ static void errors(void)
     glViewport(0, 0, -1, 1); err("error.viewport_negative");
     glScissor(0, 0, 1, -1); err("error.scissor_negative");
     glClear(0x80000000u); err("error.clear_bad_bits");
+    glCullFace(GL_LINE); err("error.cull_face_bad");
+    glFrontFace(GL_FRONT); err("error.front_face_bad");
+    glPolygonMode(GL_LEFT, GL_LINE); err("error.polygon_mode_bad_face");
+    glPolygonMode(GL_FRONT, GL_FRONT); err("error.polygon_mode_bad_mode");
+    glLineWidth(0); err("error.line_width_zero");
+    glLineWidth(-1); err("error.line_width_negative");
+    glPointSize(0); err("error.point_size_zero");
+    glDepthFunc(GL_FRONT); err("error.depth_func_bad");
+    glClipPlane(GL_CLIP_PLANE0 + 8, (const GLdouble[4]){ 0, 0, 0, 0 }); err("error.clip_plane_bad");
+    glRenderMode(GL_FRONT); err("error.render_mode_bad");
+    glFeedbackBuffer(-1, GL_3D, NULL); err("error.feedback_size_negative");
+    static GLfloat fbuf[8]; glFeedbackBuffer(4, GL_FRONT, fbuf); err("error.feedback_type_bad");
+    glSelectBuffer(-1, NULL); err("error.select_size_negative");
+    glReadPixels(0, 0, -1, 1, GL_RGBA, GL_UNSIGNED_BYTE, NULL); err("error.read_pixels_negative");
+    glReadPixels(0, 0, 1, 1, GL_FRONT, GL_UNSIGNED_BYTE, NULL); err("error.read_pixels_bad_format");
+    glReadPixels(0, 0, 1, 1, GL_RGBA, GL_FRONT, NULL); err("error.read_pixels_bad_type");
+    glPixelStorei(GL_PACK_ALIGNMENT, 3); err("error.pixel_store_alignment");
+    glPixelStorei(GL_PACK_ROW_LENGTH, -1); err("error.pixel_store_negative");
+    glPixelStorei(0x1234, 1); err("error.pixel_store_bad");
+    glMatrixMode(GL_TEXTURE); glPopMatrix(); err("error.texture_pop_underflow"); glMatrixMode(GL_MODELVIEW);
+    glBegin(GL_POINTS); glCullFace(GL_BACK); glEnd(); err("error.cull_face_inside_begin");
+    glBegin(GL_POINTS); glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, NULL); glEnd(); err("error.read_pixels_inside_begin");
+    glBegin(GL_POINTS); glRenderMode(GL_RENDER); glEnd(); err("error.render_mode_inside_begin");
+    glBegin(GL_POINTS); glVertex2f(0, 0); glEdgeFlag(GL_FALSE); glTexCoord2f(1, 1); glEnd(); err("error.vertex_attribs_inside_begin");
+    glEdgeFlag(GL_TRUE); glTexCoord4f(0, 0, 0, 1);
     float out[16];
     glGetFloatv(0x1234, out); err("error.get_bad_pname");
     glGetMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, out); err("error.get_material_both_faces");

@@ -1,0 +1,458 @@
+/* scenes.c: the image scenes of the differential test, one GL program built
+ * twice (against ilumina and against Mesa's libOSMesa). Each scene is drawn
+ * into a fresh 160x120 RGBA buffer, cleared to a colour no scene draws, and
+ * written as OUTDIR/NAME.rgba (raw, bottom row first). scenecmp.c compares.
+ *
+ * Together the scenes cover issue 3: every primitive mode, clipping (the
+ * frustum and user planes), flat and smooth shading, both provoking-vertex
+ * conventions, faces, culling, two-sided lighting, polygon modes with edge
+ * flags, polygon offset, lines (widths, stipple), points (sizes), the depth
+ * test, scissor, colour mask, perspective, and lit meshes. */
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+#define W 160
+#define H 120
+
+static unsigned char pixels[W * H * 4];
+static const char *outdir;
+
+static void begin_scene(void)
+{
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glViewport(0, 0, W, H);
+    glClearColor(0.0f, 0.0f, 0.2f, 1.0f); /* background: (0, 0, 51, 255) */
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+static void end_scene(const char *name)
+{
+    glFinish();
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    glPopAttrib();
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s.rgba", outdir, name);
+    FILE *f = fopen(path, "wb");
+    if (f) {
+        fwrite(pixels, 1, sizeof pixels, f);
+        fclose(f);
+    }
+}
+
+static void ortho(void)
+{
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, W, 0, H, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+}
+
+static void sphere(double r, int slices, int stacks)
+{
+    for (int i = 0; i < stacks; i++) {
+        double t0 = M_PI * i / stacks - M_PI / 2, t1 = M_PI * (i + 1) / stacks - M_PI / 2;
+        glBegin(GL_QUAD_STRIP);
+        for (int j = 0; j <= slices; j++) {
+            double p = 2 * M_PI * j / slices;
+            double x0 = cos(t0) * cos(p), y0 = sin(t0), z0 = cos(t0) * sin(p);
+            double x1 = cos(t1) * cos(p), y1 = sin(t1), z1 = cos(t1) * sin(p);
+            glNormal3d(x1, y1, z1);
+            glVertex3d(r * x1, r * y1, r * z1);
+            glNormal3d(x0, y0, z0);
+            glVertex3d(r * x0, r * y0, r * z0);
+        }
+        glEnd();
+    }
+}
+
+static void perspective(void)
+{
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glFrustum(-1.333, 1.333, -1, 1, 2, 20);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glTranslatef(0, 0, -6);
+}
+
+static void rainbow_vertex(int i, float x, float y)
+{
+    static const float c[6][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }, { 1, 1, 0 }, { 0, 1, 1 }, { 1, 0, 1 } };
+    glColor3fv(c[i % 6]);
+    glVertex2f(x, y);
+}
+
+/* ---- the scenes ----
+ * sphere() winds its quads clockwise as seen from outside, so with
+ * two-sided lighting the visible faces are back faces, lit with -n and the
+ * back material: a test of the back colours. */
+
+static void triangles(GLenum shade)
+{
+    ortho();
+    glShadeModel(shade);
+    glBegin(GL_TRIANGLES);
+    rainbow_vertex(0, 10, 10); rainbow_vertex(1, 70, 20); rainbow_vertex(2, 30, 100);
+    rainbow_vertex(3, 80, 10); rainbow_vertex(4, 150, 60); rainbow_vertex(5, 90, 110);
+    glEnd();
+}
+
+static void strips_and_fans(GLenum shade, GLenum convention)
+{
+    ortho();
+    glShadeModel(shade);
+    glProvokingVertexEXT(convention);
+    glBegin(GL_TRIANGLE_STRIP);
+    for (int i = 0; i < 8; i++) rainbow_vertex(i, 8 + i * 9.3f, (i & 1) ? 55 : 12);
+    glEnd();
+    glBegin(GL_TRIANGLE_FAN);
+    rainbow_vertex(0, 120, 30);
+    for (int i = 0; i < 7; i++) rainbow_vertex(i + 1, 120 + 30 * (float)cos(i * 0.5), 30 + 25 * (float)sin(i * 0.5));
+    glEnd();
+    glBegin(GL_POLYGON);
+    for (int i = 0; i < 6; i++) rainbow_vertex(i, 140 + 15 * (float)cos(i * M_PI / 3), 90 + 15 * (float)sin(i * M_PI / 3));
+    glEnd();
+}
+
+/* Quads apart: which vertex provokes a quad under the first-vertex convention
+ * is implementation-dependent (QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION). */
+static void quads(GLenum shade, GLenum convention)
+{
+    ortho();
+    glShadeModel(shade);
+    glProvokingVertexEXT(convention);
+    glBegin(GL_QUAD_STRIP);
+    for (int i = 0; i < 8; i++) rainbow_vertex(i, 10 + (i / 2) * 18.7f, (i & 1) ? 110 : 70);
+    glEnd();
+    glBegin(GL_QUADS);
+    rainbow_vertex(0, 90, 70); rainbow_vertex(1, 120, 72); rainbow_vertex(2, 118, 105); rainbow_vertex(3, 92, 100);
+    rainbow_vertex(4, 10, 10); rainbow_vertex(5, 60, 12); rainbow_vertex(0, 58, 50); rainbow_vertex(1, 12, 48);
+    glEnd();
+}
+
+static void lines(void)
+{
+    ortho();
+    glBegin(GL_LINES);
+    for (int i = 0; i < 12; i++) {
+        double a = i * M_PI / 12;
+        rainbow_vertex(i, 40, 60);
+        rainbow_vertex(i + 1, 40 + 35 * (float)cos(a), 60 + 35 * (float)sin(a));
+    }
+    glEnd();
+    glBegin(GL_LINE_STRIP);
+    for (int i = 0; i < 10; i++) rainbow_vertex(i, 85 + i * 7.3f, 20 + (i & 1) * 30.5f);
+    glEnd();
+    glBegin(GL_LINE_LOOP);
+    for (int i = 0; i < 5; i++) rainbow_vertex(i, 120 + 25 * (float)cos(i * 1.2566), 85 + 25 * (float)sin(i * 1.2566));
+    glEnd();
+}
+
+static void wide_lines_and_points(void)
+{
+    ortho();
+    glLineWidth(3);
+    glBegin(GL_LINES);
+    rainbow_vertex(0, 10, 10); rainbow_vertex(1, 150, 30);
+    rainbow_vertex(2, 20, 40); rainbow_vertex(3, 40, 110);
+    glEnd();
+    glLineWidth(1);
+    glEnable(GL_LINE_STIPPLE);
+    glLineStipple(2, 0xf0f0);
+    glBegin(GL_LINE_STRIP);
+    rainbow_vertex(4, 50, 60); rainbow_vertex(5, 150, 70); rainbow_vertex(0, 150, 110);
+    glEnd();
+    glDisable(GL_LINE_STIPPLE);
+    static const float sizes[5] = { 1, 2, 3, 4, 7 };
+    for (int i = 0; i < 5; i++) {
+        glPointSize(sizes[i]);
+        glBegin(GL_POINTS);
+        rainbow_vertex(i, 70.3f + 15 * i, 90.6f);
+        rainbow_vertex(i + 1, 70.5f + 15 * i, 100.5f);
+        glEnd();
+    }
+}
+
+static void polygon_modes(void)
+{
+    ortho();
+    glPolygonMode(GL_FRONT, GL_LINE);
+    glPolygonMode(GL_BACK, GL_POINT);
+    glPointSize(3);
+    glBegin(GL_QUADS); /* front: counter-clockwise; the edge flag hides one edge */
+    rainbow_vertex(0, 10, 10);
+    rainbow_vertex(1, 70, 12);
+    glEdgeFlag(GL_FALSE);
+    rainbow_vertex(2, 68, 70);
+    glEdgeFlag(GL_TRUE);
+    rainbow_vertex(3, 12, 68);
+    glEnd();
+    glBegin(GL_TRIANGLES); /* back: clockwise */
+    rainbow_vertex(0, 90, 10); rainbow_vertex(1, 110, 70); rainbow_vertex(2, 150, 12);
+    glEnd();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glBegin(GL_POLYGON);
+    for (int i = 0; i < 7; i++) rainbow_vertex(i, 80 + 30 * (float)cos(i * 0.8976), 95 + 20 * (float)sin(i * 0.8976));
+    glEnd();
+}
+
+static void culling(void)
+{
+    ortho();
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glBegin(GL_TRIANGLES);
+    rainbow_vertex(0, 10, 10); rainbow_vertex(1, 60, 10); rainbow_vertex(2, 35, 60);  /* front */
+    rainbow_vertex(0, 70, 10); rainbow_vertex(1, 95, 60); rainbow_vertex(2, 120, 10); /* back: culled */
+    glEnd();
+    glFrontFace(GL_CW);
+    glBegin(GL_TRIANGLES);
+    rainbow_vertex(3, 10, 70); rainbow_vertex(4, 35, 115); rainbow_vertex(5, 60, 70); /* front now */
+    glEnd();
+    glCullFace(GL_FRONT);
+    glBegin(GL_TRIANGLES);
+    rainbow_vertex(3, 90, 70); rainbow_vertex(4, 140, 70); rainbow_vertex(5, 115, 115); /* back: kept */
+    glEnd();
+}
+
+static void clipping(void)
+{
+    perspective();
+    glShadeModel(GL_SMOOTH);
+    glBegin(GL_TRIANGLES); /* crosses the near plane and the sides */
+    glColor3f(1, 0, 0); glVertex3f(-4, -1, 3);
+    glColor3f(0, 1, 0); glVertex3f(3, -1.5f, -2);
+    glColor3f(0, 0, 1); glVertex3f(0, 3, -1);
+    glEnd();
+    GLdouble plane[4] = { 1, 0.3, 0, 0.2 };
+    glClipPlane(GL_CLIP_PLANE0, plane);
+    glEnable(GL_CLIP_PLANE0);
+    glShadeModel(GL_FLAT);
+    glBegin(GL_QUADS);
+    glColor3f(1, 1, 0); glVertex3f(-3, -2, -1);
+    glColor3f(0, 1, 1); glVertex3f(-1, -2, -1);
+    glColor3f(1, 0, 1); glVertex3f(-1, 0, -1);
+    glColor3f(1, 1, 1); glVertex3f(-3, 0, -1);
+    glEnd();
+    glBegin(GL_LINES);
+    glColor3f(1, 1, 1); glVertex3f(-2, 1.5f, 0); glVertex3f(2, 1.8f, 0);
+    glEnd();
+}
+
+static void depth_test(GLenum func)
+{
+    ortho();
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    glBegin(GL_QUADS); /* a ramp in depth */
+    glColor3f(0.5f, 0.5f, 0.5f);
+    glVertex3f(10, 10, -0.9f); glVertex3f(150, 10, 0.9f); glVertex3f(150, 110, 0.9f); glVertex3f(10, 110, -0.9f);
+    glEnd();
+    glDepthFunc(func);
+    glBegin(GL_TRIANGLES); /* crosses the ramp */
+    glColor3f(1, 0, 0); glVertex3f(20, 20, 0.8f);
+    glColor3f(0, 1, 0); glVertex3f(140, 30, -0.8f);
+    glColor3f(0, 0, 1); glVertex3f(80, 100, 0.0f);
+    glEnd();
+}
+
+static void offset_and_masks(void)
+{
+    ortho();
+    glEnable(GL_DEPTH_TEST);
+    glColor3f(0.2f, 0.6f, 0.2f);
+    glBegin(GL_QUADS); glVertex2f(10, 10); glVertex2f(150, 10); glVertex2f(150, 110); glVertex2f(10, 110); glEnd();
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(0, -2);
+    glColor3f(0.9f, 0.2f, 0.2f);
+    glBegin(GL_TRIANGLES); glVertex2f(20, 20); glVertex2f(140, 30); glVertex2f(60, 100); glEnd();
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glColor3f(0.2f, 0.2f, 0.9f); /* coplanar without offset: GL_LESS fails */
+    glBegin(GL_TRIANGLES); glVertex2f(100, 20); glVertex2f(150, 100); glVertex2f(70, 90); glEnd();
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(30, 40, 60, 30);
+    glColorMask(GL_TRUE, GL_FALSE, GL_TRUE, GL_TRUE);
+    glColor3f(1, 1, 1);
+    glBegin(GL_TRIANGLES); glVertex2f(0, 0); glVertex2f(160, 0); glVertex2f(80, 120); glEnd();
+}
+
+static void lit_spheres(int two_side, GLenum shade)
+{
+    perspective();
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING);
+    glShadeModel(shade);
+    glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, two_side);
+    for (int i = 0; i < 8; i++) {
+        GLenum l = GL_LIGHT0 + i;
+        float a = (float)(i * M_PI / 4);
+        float pos[4] = { 3 * cosf(a), 3 * sinf(a), 2, i & 1 };
+        float col[4] = { 0.3f + 0.1f * (i % 3), 0.2f + 0.1f * (i % 4), 0.4f - 0.05f * i, 1 };
+        glLightfv(l, GL_POSITION, pos);
+        glLightfv(l, GL_DIFFUSE, col);
+        glLightfv(l, GL_SPECULAR, col);
+        if (i == 2) {
+            float dir[3] = { -pos[0], -pos[1], -2 };
+            glLightfv(l, GL_SPOT_DIRECTION, dir);
+            glLightf(l, GL_SPOT_CUTOFF, 25);
+            glLightf(l, GL_SPOT_EXPONENT, 10);
+        }
+        if (i == 3) glLightf(l, GL_QUADRATIC_ATTENUATION, 0.05f);
+        glEnable(l);
+    }
+    float spec[4] = { 0.8f, 0.8f, 0.8f, 1 }, back[4] = { 0.1f, 0.6f, 0.9f, 1 };
+    glMaterialfv(GL_FRONT, GL_SPECULAR, spec);
+    glMaterialf(GL_FRONT, GL_SHININESS, 40);
+    glMaterialfv(GL_BACK, GL_DIFFUSE, back);
+    glPushMatrix();
+    glTranslatef(-1.4f, 0, 0);
+    sphere(1.1, 24, 12);
+    glPopMatrix();
+    glPushMatrix();
+    glTranslatef(1.4f, 0, 0);
+    GLdouble cut[4] = { 0, -1, 0, 0.3 }; /* opens the sphere: its inside shows */
+    glClipPlane(GL_CLIP_PLANE1, cut);
+    glEnable(GL_CLIP_PLANE1);
+    glEnable(GL_NORMALIZE);
+    glScalef(1.1f, 1.1f, 1.1f);
+    sphere(1.0, 24, 12);
+    glPopMatrix();
+    glDisable(GL_CLIP_PLANE1);
+}
+
+static void color_material_scene(void)
+{
+    perspective();
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_COLOR_MATERIAL);
+    glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
+    glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+    float spec[4] = { 1, 1, 1, 1 };
+    glMaterialfv(GL_FRONT, GL_SPECULAR, spec);
+    glMaterialf(GL_FRONT, GL_SHININESS, 20);
+    glBegin(GL_QUADS);
+    for (int i = 0; i < 8; i++)
+        for (int j = 0; j < 6; j++) {
+            float x = -2.6f + i * 0.65f, y = -1.9f + j * 0.65f;
+            glColor3f(i / 8.0f, j / 6.0f, 0.5f);
+            glNormal3f(0.1f * (i - 4), 0.1f * (j - 3), 1);
+            glVertex3f(x, y, 0); glVertex3f(x + 0.6f, y, 0); glVertex3f(x + 0.6f, y + 0.6f, 0); glVertex3f(x, y + 0.6f, 0);
+        }
+    glEnd();
+}
+
+/* A scene drawn straight into a client buffer of another OSMesa format and
+ * orientation; the test program turns the client's bytes into RGBA rows,
+ * bottom first, the same way for both libraries. */
+static void format_scene(GLenum format, int y_up, const char *name)
+{
+    static unsigned char client[W * H * 4];
+    memset(client, 0, sizeof client);
+    GLenum type = format == OSMESA_RGB_565 ? GL_UNSIGNED_SHORT_5_6_5 : GL_UNSIGNED_BYTE;
+    OSMesaContext c = OSMesaCreateContextExt(format, 24, 0, 0, NULL);
+    if (!c || !OSMesaMakeCurrent(c, client, type, W, H))
+        return;
+    OSMesaPixelStore(OSMESA_Y_UP, y_up);
+    begin_scene();
+    lit_spheres(1, GL_SMOOTH);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+    triangles(GL_SMOOTH);
+    glFinish();
+    glPopAttrib();
+    int bpp = format == OSMESA_RGB_565 ? 2 : (format == OSMESA_RGB || format == OSMESA_BGR) ? 3 : 4;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            const unsigned char *p = client + ((size_t)(y_up ? y : H - 1 - y) * W + (size_t)x) * (size_t)bpp;
+            unsigned char *q = pixels + ((size_t)y * W + (size_t)x) * 4, r, g, b, a = 255;
+            switch (format) {
+            case OSMESA_BGRA: b = p[0]; g = p[1]; r = p[2]; a = p[3]; break;
+            case OSMESA_ARGB: a = p[0]; r = p[1]; g = p[2]; b = p[3]; break;
+            case OSMESA_RGB: r = p[0]; g = p[1]; b = p[2]; break;
+            case OSMESA_BGR: b = p[0]; g = p[1]; r = p[2]; break;
+            case OSMESA_RGB_565: {
+                unsigned v = (unsigned)(p[0] | p[1] << 8);
+                r = (unsigned char)((v >> 11) * 255 / 31);
+                g = (unsigned char)(((v >> 5) & 63) * 255 / 63);
+                b = (unsigned char)((v & 31) * 255 / 31);
+                break;
+            }
+            default: r = p[0]; g = p[1]; b = p[2]; a = p[3];
+            }
+            q[0] = r; q[1] = g; q[2] = b; q[3] = a;
+        }
+    /* the background in these formats: as the scene's, after the format */
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s.rgba", outdir, name);
+    FILE *f = fopen(path, "wb");
+    if (f) {
+        fwrite(pixels, 1, sizeof pixels, f);
+        fclose(f);
+    }
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(c);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc != 2) {
+        fprintf(stderr, "usage: scenes OUTDIR\n");
+        return 2;
+    }
+    outdir = argv[1];
+    static unsigned char buffer[W * H * 4];
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    if (!c || !OSMesaMakeCurrent(c, buffer, GL_UNSIGNED_BYTE, W, H))
+        return 2;
+    begin_scene(); triangles(GL_SMOOTH); end_scene("triangles_smooth");
+    begin_scene(); triangles(GL_FLAT); end_scene("triangles_flat");
+    begin_scene(); strips_and_fans(GL_SMOOTH, GL_LAST_VERTEX_CONVENTION); end_scene("strips_smooth");
+    begin_scene(); strips_and_fans(GL_FLAT, GL_LAST_VERTEX_CONVENTION); end_scene("strips_flat_last");
+    begin_scene(); strips_and_fans(GL_FLAT, GL_FIRST_VERTEX_CONVENTION); end_scene("strips_flat_first");
+    begin_scene(); quads(GL_SMOOTH, GL_LAST_VERTEX_CONVENTION); end_scene("quads_smooth");
+    begin_scene(); quads(GL_FLAT, GL_LAST_VERTEX_CONVENTION); end_scene("quads_flat_last");
+    begin_scene(); quads(GL_FLAT, GL_FIRST_VERTEX_CONVENTION); end_scene("quads_flat_first");
+    begin_scene(); lines(); end_scene("lines");
+    begin_scene(); wide_lines_and_points(); end_scene("wide_lines_points");
+    begin_scene(); polygon_modes(); end_scene("polygon_modes");
+    begin_scene(); culling(); end_scene("culling");
+    begin_scene(); clipping(); end_scene("clipping");
+    static const GLenum funcs[8] = { GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS };
+    static const char *names[8] = { "never", "less", "equal", "lequal", "greater", "notequal", "gequal", "always" };
+    for (int i = 0; i < 8; i++) {
+        char name[32];
+        snprintf(name, sizeof name, "depth_%s", names[i]);
+        begin_scene(); depth_test(funcs[i]); end_scene(name);
+    }
+    begin_scene(); offset_and_masks(); end_scene("offset_scissor_mask");
+    begin_scene(); lit_spheres(0, GL_SMOOTH); end_scene("lit_spheres");
+    begin_scene(); lit_spheres(1, GL_SMOOTH); end_scene("lit_spheres_two_side");
+    begin_scene(); lit_spheres(1, GL_FLAT); end_scene("lit_spheres_flat");
+    begin_scene(); color_material_scene(); end_scene("color_material_separate_specular");
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(c);
+    format_scene(OSMESA_BGRA, 1, "format_bgra");
+    format_scene(OSMESA_ARGB, 0, "format_argb_y_down");
+    format_scene(OSMESA_RGB, 1, "format_rgb");
+    format_scene(OSMESA_BGR, 0, "format_bgr_y_down");
+    format_scene(OSMESA_RGB_565, 1, "format_rgb565");
+    format_scene(OSMESA_RGBA, 0, "format_rgba_y_down");
+    return 0;
+}
