@@ -92,8 +92,9 @@ int main(int argc, char **argv)
         double cov = 100.0 * cov_same / (W * H), col = 100.0 * col_ok / (W * H);
         int ok = cov >= 99.75 && col >= 99.0;
         printf("%-34s %8.3f%% %8.3f%% %7d %8d %s%s\n", scene, cov, col, maxd, covered,
-               ok ? "" : doc ? "documented:" : "FAIL", ok ? "" : doc ? reason : "");
-        if (ok || doc) passed++; else failed++;
+               ok ? (doc ? "FAIL: documented difference no longer occurs" : "") : doc ? "documented:" : "FAIL",
+               ok ? "" : doc ? reason : "");
+        if (ok != doc) passed++; else failed++;
         free(names[i]);
     }
     if (count == 0) { printf("no scenes\n"); return 1; }
