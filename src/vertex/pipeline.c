@@ -265,10 +265,8 @@ static void stage_polygon(struct stage *st, const size_t *idx, int n, size_t pro
         double area = 0.0;
         for (int i = 0; i < n; i++)
             pipeline_project(ctx, &v[i], IL_FRONT, &w[i]);
-        for (int i = 0; i < n; i++) {
-            int j = i + 1 == n ? 0 : i + 1;
-            area += w[i].x * w[j].y - w[j].x * w[i].y;
-        }
+        for (int i = 1; i + 1 < n; i++) /* relative to w[0], so small polygons far out keep their sign */
+            area += (w[i].x - w[0].x) * (w[i + 1].y - w[0].y) - (w[i + 1].x - w[0].x) * (w[i].y - w[0].y);
         int front = (area >= 0.0) == (pg->front_face == GL_CCW);
         int culled = pg->cull && (pg->cull_mode == GL_FRONT_AND_BACK ||
                                   (pg->cull_mode == GL_FRONT) == front);

@@ -10,6 +10,9 @@
  *    GL_CURRENT_RASTER_COLOR / GL_CURRENT_RASTER_SECONDARY_COLOR.
  *  - Both faces are also lit by the library's batch kernel (white box: the
  *    same code that lights primitives) and compared, front and back.
+ *  - A small triangle at the vertex is drawn in GL_FEEDBACK mode
+ *    (GL_3D_COLOR): its first vertex's colour is the front or, for a back
+ *    face under two-sided lighting, the back primary colour.
  *
  * Required: max error <= 1e-5, which is also below half a colour step.
  * Usage: test_oracle [cases] [seed] */
@@ -81,7 +84,8 @@ static void copy4(double d[4], const float s[4]) { for (int k = 0; k < 4; k++) d
 
 /* One random scene; returns 0 if it was too close to a discontinuity. */
 static int run_case(struct oscene *os, double front[2][4], double back[2][4],
-                    float got_raster[2][4], float got_kernel[2][2][4], int *two_side_out)
+                    float got_raster[2][4], float got_kernel[2][2][4], int *two_side_out,
+                    float got_feedback[4], int *feedback_back)
 {
     memset(os, 0, sizeof *os);
     glDisable(GL_COLOR_MATERIAL);
@@ -227,6 +231,25 @@ static int run_case(struct oscene *os, double front[2][4], double back[2][4],
         for (int c = 0; c < 2; c++)
             for (int k = 0; k < 4; k++) out.color[f][c][k] = &got_kernel[f][c][k];
     light_eval_batch(&ctx->derived, 1, &ex, &ey, &ez, &nx, &ny, &nz, &out);
+
+    /* feedback: a small triangle whose first vertex is v */
+    static GLfloat fb[64];
+    glFeedbackBuffer(64, GL_3D_COLOR, fb);
+    glRenderMode(GL_FEEDBACK);
+    glBegin(GL_TRIANGLES);
+    glVertex4fv(v);
+    glVertex4f(v[0] + 0.05f * v[3], v[1], v[2], v[3]);
+    glVertex4f(v[0], v[1] + 0.05f * v[3], v[2], v[3]);
+    glEnd();
+    int nfb = glRenderMode(GL_RENDER);
+    /* POLYGON_TOKEN 3, then x y z r g b a per vertex */
+    CHECK(nfb == 23 && fb[0] == GL_POLYGON_TOKEN && fb[1] == 3, "feedback polygon: %d values", nfb);
+    if (nfb != 23)
+        return 0;
+    /* relative to vertex 0: the triangle is a thousandth of a pixel */
+    double area = ((double)fb[9] - fb[2]) * ((double)fb[17] - fb[3]) - ((double)fb[16] - fb[2]) * ((double)fb[10] - fb[3]);
+    *feedback_back = two_side && area < 0;
+    memcpy(got_feedback, &fb[5], 4 * sizeof(float));
     return 1;
 }
 
@@ -242,14 +265,15 @@ int main(int argc, char **argv)
     glOrtho(-100, 100, -100, 100, -100, 100);
     glEnable(GL_LIGHTING);
 
-    double max_err = 0, max_err_back = 0;
+    double max_err = 0, max_err_back = 0, max_err_feedback = 0;
+    int feedback_backs = 0;
     int done = 0, skipped = 0, over_half_step = 0;
     while (done < cases) {
         struct oscene os;
         double front[2][4], back[2][4];
-        float raster[2][4], kernel[2][2][4];
-        int two_side;
-        if (!run_case(&os, front, back, raster, kernel, &two_side)) {
+        float raster[2][4], kernel[2][2][4], feedback[4];
+        int two_side, feedback_back;
+        if (!run_case(&os, front, back, raster, kernel, &two_side, feedback, &feedback_back)) {
             skipped++;
             continue;
         }
@@ -267,16 +291,26 @@ int main(int argc, char **argv)
                 if (e3 > max_err_back) max_err_back = e3;
                 if (e1 > 0.5 / 255 || e2 > 0.5 / 255 || e3 > 0.5 / 255) over_half_step++;
             }
+        const double *want = feedback_back ? back[0] : front[0];
+        for (int k = 0; k < 4; k++) {
+            double e = fabs(feedback[k] - want[k]);
+            if (e > max_err_feedback) max_err_feedback = e;
+            if (e > 0.5 / 255) over_half_step++;
+        }
+        feedback_backs += feedback_back;
         CHECK(case_err <= 1e-5, "case %d: front error %g (raster %g %g %g %g, oracle %g %g %g %g)",
               done, case_err, raster[0][0], raster[0][1], raster[0][2], raster[0][3],
               front[0][0], front[0][1], front[0][2], front[0][3]);
         (void)two_side;
     }
     CHECK(max_err_back <= 1e-5, "back-face max error %g", max_err_back);
+    CHECK(max_err_feedback <= 1e-5, "feedback max error %g", max_err_feedback);
+    CHECK(feedback_backs > cases / 10, "only %d back faces through feedback", feedback_backs);
     CHECK_EQ_INT(over_half_step, 0);
     CHECK_EQ_INT(glGetError(), GL_NO_ERROR);
-    printf("oracle: %d cases (%d near-discontinuity draws redrawn), max error front %.3g, back %.3g\n",
-           done, skipped, max_err, max_err_back);
+    printf("oracle: %d cases (%d near-discontinuity draws redrawn), max error: raster position and "
+           "kernel front %.3g, kernel back %.3g, feedback %.3g (%d back faces)\n",
+           done, skipped, max_err, max_err_back, max_err_feedback, feedback_backs);
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
     return check_finish("test_oracle");

@@ -162,6 +162,54 @@ int main(void)
     glGetDoublev(GL_MODELVIEW_MATRIX, dm);
     CHECK(dm[0] == 1.0 && dm[1] == 0.0 && dm[15] == 1.0, "double identity");
 
+    /* issue 3's state: tables 6.5, 6.7, 6.12-6.14, 6.17, 6.21, 6.22, 6.31 */
+    const float tc[4] = { 0, 0, 0, 1 };
+    expect_floats(GL_CURRENT_TEXTURE_COORDS, 4, tc);
+    expect_floats(GL_CURRENT_RASTER_TEXTURE_COORDS, 4, tc);
+    expect_bool(GL_EDGE_FLAG, GL_TRUE);
+    expect_floats(GL_TEXTURE_MATRIX, 16, ident);
+    expect_int(GL_TEXTURE_STACK_DEPTH, 1);
+    GLint maxplanes = 0;
+    glGetIntegerv(GL_MAX_CLIP_PLANES, &maxplanes);
+    CHECK(maxplanes >= 6, "GL_MAX_CLIP_PLANES %d", maxplanes);
+    for (int i = 0; i < maxplanes; i++) {
+        GLdouble eq[4] = { 9, 9, 9, 9 };
+        glGetClipPlane(GL_CLIP_PLANE0 + i, eq);
+        CHECK(eq[0] == 0 && eq[1] == 0 && eq[2] == 0 && eq[3] == 0, "clip plane %d", i);
+        CHECK(!glIsEnabled(GL_CLIP_PLANE0 + i), "clip plane %d enabled", i);
+    }
+    expect_bool(GL_CULL_FACE, GL_FALSE);
+    expect_int(GL_CULL_FACE_MODE, GL_BACK);
+    expect_int(GL_FRONT_FACE, GL_CCW);
+    GLint pm[2];
+    glGetIntegerv(GL_POLYGON_MODE, pm);
+    CHECK(pm[0] == GL_FILL && pm[1] == GL_FILL, "polygon mode");
+    expect_floats(GL_POLYGON_OFFSET_FACTOR, 1, zero1);
+    expect_floats(GL_POLYGON_OFFSET_UNITS, 1, zero1);
+    expect_bool(GL_POLYGON_OFFSET_FILL, GL_FALSE);
+    expect_bool(GL_POLYGON_OFFSET_LINE, GL_FALSE);
+    expect_bool(GL_POLYGON_OFFSET_POINT, GL_FALSE);
+    expect_floats(GL_LINE_WIDTH, 1, one1);
+    expect_bool(GL_LINE_STIPPLE, GL_FALSE);
+    expect_int(GL_LINE_STIPPLE_PATTERN, 0xffff);
+    expect_int(GL_LINE_STIPPLE_REPEAT, 1);
+    expect_floats(GL_POINT_SIZE, 1, one1);
+    expect_bool(GL_DEPTH_TEST, GL_FALSE);
+    expect_int(GL_DEPTH_FUNC, GL_LESS);
+    expect_bool(GL_DEPTH_WRITEMASK, GL_TRUE);
+    GLboolean cm[4] = { 0, 0, 0, 0 };
+    glGetBooleanv(GL_COLOR_WRITEMASK, cm);
+    CHECK(cm[0] && cm[1] && cm[2] && cm[3], "colour writemask");
+    expect_bool(GL_COLOR_SUM, GL_FALSE);
+    expect_int(GL_RENDER_MODE, GL_RENDER);
+    expect_int(GL_NAME_STACK_DEPTH, 0);
+    expect_int(GL_PROVOKING_VERTEX, GL_LAST_VERTEX_CONVENTION);
+    expect_int(GL_PACK_ALIGNMENT, 4); expect_int(GL_UNPACK_ALIGNMENT, 4);
+    expect_int(GL_PACK_ROW_LENGTH, 0); expect_int(GL_UNPACK_ROW_LENGTH, 0);
+    expect_int(GL_PACK_SKIP_ROWS, 0); expect_int(GL_PACK_SKIP_PIXELS, 0);
+    expect_bool(GL_PACK_SWAP_BYTES, GL_FALSE); expect_bool(GL_UNPACK_LSB_FIRST, GL_FALSE);
+    expect_int(GL_SUBPIXEL_BITS, 8);
+
     /* strings */
     const char *ver = (const char *)glGetString(GL_VERSION);
     CHECK(ver && strncmp(ver, "1.", 2) == 0, "GL_VERSION %s", ver ? ver : "(null)");

@@ -9,7 +9,7 @@
 #include <string.h>
 
 /* A fingerprint of the state the calls below could touch. */
-struct snapshot { float f[512]; int n; };
+struct snapshot { float f[640]; int n; };
 
 static void snap(struct snapshot *s)
 {
@@ -45,6 +45,26 @@ static void snap(struct snapshot *s)
     }
     s->f[s->n++] = glIsEnabled(GL_LIGHTING);
     s->f[s->n++] = glIsEnabled(GL_LIGHT3);
+    static const GLenum rp[] = { GL_CULL_FACE_MODE, GL_FRONT_FACE, GL_DEPTH_FUNC, GL_PACK_ALIGNMENT,
+                                 GL_PACK_ROW_LENGTH, GL_PACK_SKIP_ROWS, GL_UNPACK_ALIGNMENT,
+                                 GL_PROVOKING_VERTEX, GL_TEXTURE_STACK_DEPTH, GL_LINE_STIPPLE_REPEAT };
+    for (unsigned k = 0; k < sizeof rp / sizeof rp[0]; k++) {
+        GLint v = 0;
+        glGetIntegerv(rp[k], &v);
+        s->f[s->n++] = (float)v;
+    }
+    GLint pm[2];
+    glGetIntegerv(GL_POLYGON_MODE, pm);
+    s->f[s->n++] = (float)pm[0];
+    s->f[s->n++] = (float)pm[1];
+    glGetFloatv(GL_LINE_WIDTH, &s->f[s->n++]);
+    glGetFloatv(GL_POINT_SIZE, &s->f[s->n++]);
+    for (int i = 0; i < 6; i++) {
+        GLdouble eq[4];
+        glGetClipPlane(GL_CLIP_PLANE0 + i, eq);
+        for (int k = 0; k < 4; k++) s->f[s->n++] = (float)eq[k];
+        s->f[s->n++] = glIsEnabled(GL_CLIP_PLANE0 + i);
+    }
     glGetError(); /* the queries themselves must not have failed; checked below */
 }
 
@@ -189,6 +209,44 @@ int main(void)
     /* glClear */
     EXPECT_REJECTED(glClear(0x80000000u), GL_INVALID_VALUE);
 
+    /* rasterization state (3.3-3.5, 4.1, 2.12) */
+    EXPECT_REJECTED(glCullFace(GL_LEFT), GL_INVALID_ENUM);
+    EXPECT_REJECTED(glFrontFace(GL_FRONT), GL_INVALID_ENUM);
+    EXPECT_REJECTED(glPolygonMode(GL_LEFT, GL_LINE), GL_INVALID_ENUM);
+    EXPECT_REJECTED(glPolygonMode(GL_FRONT, GL_SMOOTH), GL_INVALID_ENUM);
+    EXPECT_REJECTED(glLineWidth(0.0f), GL_INVALID_VALUE);
+    EXPECT_REJECTED(glLineWidth(NAN), GL_INVALID_VALUE);
+    EXPECT_REJECTED(glPointSize(-1.0f), GL_INVALID_VALUE);
+    EXPECT_REJECTED(glDepthFunc(GL_NEVER - 1), GL_INVALID_ENUM);
+    EXPECT_REJECTED(glDepthFunc(GL_ALWAYS + 1), GL_INVALID_ENUM);
+    GLdouble plane[4] = { 1, 0, 0, 0 };
+    GLint maxplanes = 0;
+    glGetIntegerv(GL_MAX_CLIP_PLANES, &maxplanes);
+    EXPECT_REJECTED(glClipPlane(GL_CLIP_PLANE0 + (GLenum)maxplanes, plane), GL_INVALID_ENUM);
+    EXPECT_REJECTED(glEnable(GL_CLIP_PLANE0 + (GLenum)maxplanes), GL_INVALID_ENUM);
+    EXPECT_REJECTED(glProvokingVertex(GL_FRONT), GL_INVALID_ENUM);
+    EXPECT_REJECTED(glMatrixMode(GL_TEXTURE + 1), GL_INVALID_ENUM);
+    glMatrixMode(GL_TEXTURE);
+    EXPECT_REJECTED(glPopMatrix(), GL_STACK_UNDERFLOW);
+    glMatrixMode(GL_MODELVIEW);
+    glLineStipple(0, 0xaaaa); /* the factor is clamped to [1, 256], no error */
+    GLint rep = 0;
+    glGetIntegerv(GL_LINE_STIPPLE_REPEAT, &rep);
+    CHECK_EQ_INT(rep, 1);
+    CHECK_ERROR(GL_NO_ERROR);
+
+    /* pixel store and glReadPixels (4.3) */
+    unsigned char pix[16];
+    EXPECT_REJECTED(glPixelStorei(GL_PACK_ALIGNMENT, 3), GL_INVALID_VALUE);
+    EXPECT_REJECTED(glPixelStorei(GL_UNPACK_ALIGNMENT, 0), GL_INVALID_VALUE);
+    EXPECT_REJECTED(glPixelStorei(GL_PACK_ROW_LENGTH, -1), GL_INVALID_VALUE);
+    EXPECT_REJECTED(glPixelStoref(GL_PACK_SKIP_ROWS, -2.0f), GL_INVALID_VALUE);
+    EXPECT_REJECTED(glPixelStorei(GL_TEXTURE_2D, 1), GL_INVALID_ENUM);
+    EXPECT_REJECTED(glReadPixels(0, 0, -1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pix), GL_INVALID_VALUE);
+    EXPECT_REJECTED(glReadPixels(0, 0, 1, 1, GL_COLOR_INDEX + 100, GL_UNSIGNED_BYTE, pix), GL_INVALID_ENUM);
+    EXPECT_REJECTED(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_BITMAP, pix), GL_INVALID_ENUM);
+    EXPECT_REJECTED(glReadPixels(0, 0, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, pix), GL_INVALID_OPERATION); /* no stencil */
+
     /* Begin/End (2.6.3) */
     EXPECT_REJECTED(glBegin(GL_POLYGON + 1), GL_INVALID_ENUM);
     EXPECT_REJECTED(glEnd(), GL_INVALID_OPERATION);
@@ -197,6 +255,9 @@ int main(void)
     glNormal3f(0, 1, 0);
     glColor3f(1, 0, 0);
     glSecondaryColor3f(0, 1, 0);
+    glEdgeFlag(GL_TRUE);
+    glTexCoord2f(0, 0);
+    glVertex3f(0, 0, 0);
     glLightfv(GL_LIGHT0, GL_AMBIENT, v4);      /* not allowed: INVALID_OPERATION */
     glEnd();
     CHECK_ERROR(GL_INVALID_OPERATION);
@@ -240,6 +301,18 @@ int main(void)
     INSIDE(glFlush());
     INSIDE(glFinish());
     INSIDE(glBegin(GL_POINTS));
+    INSIDE(glCullFace(GL_FRONT));
+    INSIDE(glPolygonMode(GL_FRONT, GL_LINE));
+    INSIDE(glLineWidth(2));
+    INSIDE(glPointSize(2));
+    INSIDE(glDepthFunc(GL_LEQUAL));
+    INSIDE(glColorMask(1, 1, 1, 1));
+    INSIDE(glClipPlane(GL_CLIP_PLANE0, plane));
+    INSIDE(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, pix));
+    INSIDE(glPixelStorei(GL_PACK_ALIGNMENT, 1));
+    INSIDE(glRenderMode(GL_RENDER));
+    INSIDE(glInitNames());
+    INSIDE(glPassThrough(1));
     glBegin(GL_POINTS);
     CHECK(glGetError() == GL_NO_ERROR, "glGetError inside Begin/End returns 0");
     glEnd();
