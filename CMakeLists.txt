@@ -49,6 +49,9 @@ else()
   set(ILUMINA_OSMESA_INCLUDE ${CMAKE_SOURCE_DIR}/compat)
 endif()
 
+# libpng for the gallery (and its test); without it only the text lesson builds.
+find_package(PNG)
+
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

@@ -99,3 +99,11 @@ if(TARGET probe_mesa)
                    ${CMAKE_CURRENT_SOURCE_DIR}/diff/known-differences.txt)
   set_tests_properties(mesa_images PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
 endif()
+
+# The gallery renders, and its contact sheet is the one in docs/, pixel for
+# pixel: the output is deterministic (and docs/ is current).
+if(TARGET gallery)
+  add_executable(pngcmp unit/pngcmp.c)
+  target_link_libraries(pngcmp PRIVATE PNG::PNG)
+  add_test(NAME gallery COMMAND sh -c "d=$(mktemp -d) && $<TARGET_FILE:gallery> $d > /dev/null && $<TARGET_FILE:pngcmp> $d/contact-sheet.png ${CMAKE_SOURCE_DIR}/docs/gallery.png; r=$?; rm -rf $d; exit $r")
+endif()

@@ -6,7 +6,7 @@
 set -eu
 cd "$(dirname "$0")/.."
 . tools/packages.sh
-need_packages cmake gcc libc6-dev make binutils pkg-config libgl-dev libosmesa6-dev python3 python3-opengl
+need_packages cmake gcc libc6-dev make binutils pkg-config libgl-dev libpng-dev libosmesa6-dev python3 python3-opengl
 jobs=$(nproc)
 status=0
 for config in release asan; do
@@ -17,7 +17,7 @@ for config in release asan; do
         flags="-DCMAKE_BUILD_TYPE=Debug -DILUMINA_SANITIZE=ON"
     fi
     echo "== $config build ($dir)"
-    cmake -S . -B "$dir" $flags -DILUMINA_REQUIRE_MESA=ON > /dev/null
+    cmake -S . -B "$dir" $flags -DBUILD_TESTING=ON -DILUMINA_REQUIRE_MESA=ON > /dev/null
     cmake --build "$dir" -j "$jobs" > /dev/null
     (cd "$dir" && ctest --output-on-failure -j "$jobs") || status=1
 done
