@@ -348,7 +348,7 @@ void pipeline_draw(struct il_context *ctx, GLenum mode)
     case GL_LINE_LOOP:
         for (i = 0; i + 1 < n; i++) stage_line(&st, i, i + 1, first ? i : i + 1, i == 0);
         if (mode == GL_LINE_LOOP && n >= 2)
-            stage_line(&st, n - 1, 0, first ? n - 1 : 0, n == 2);
+            stage_line(&st, n - 1, 0, first ? n - 1 : 0, 0); /* the pattern continues */
         break;
     case GL_TRIANGLES:
         for (i = 0; i + 2 < n; i += 3) stage_triangle(&st, i, i + 1, i + 2, first ? i : i + 2, 0);

@@ -91,6 +91,14 @@ static void test_primitives(void)
                 fabsf(fb[head + 3 + 2 * v] - clipped[3 + 2 * w]) < 1e-4f) found++;
     CHECK_EQ_INT(found, 3);
 
+    /* a line loop closes with a LINE_TOKEN: the stipple pattern continues */
+    glFeedbackBuffer(512, GL_2D, fb);
+    glRenderMode(GL_FEEDBACK);
+    glBegin(GL_LINE_LOOP); glVertex2f(1, 1); glVertex2f(5, 1); glEnd();
+    n = glRenderMode(GL_RENDER);
+    const float loop[] = { GL_LINE_RESET_TOKEN, 1, 1, 5, 1, GL_LINE_TOKEN, 5, 1, 1, 1 };
+    expect(fb, n, loop, 10, "two-vertex line loop");
+
     /* polygon mode and culling shape what feedback sees */
     glFeedbackBuffer(512, GL_2D, fb);
     glRenderMode(GL_FEEDBACK);
