@@ -26,14 +26,17 @@ static GLubyte tile[TILE * TILE * 4];
 
 /* ---- geometry ---- */
 
-/* A unit sphere, quads wound counter-clockwise seen from outside. */
-static void sphere(int slices, int stacks)
+/* A unit sphere, quads wound counter-clockwise seen from outside; with
+ * rainbow, each vertex also gets a colour from its longitude. */
+static void sphere_colored(int slices, int stacks, int rainbow)
 {
     for (int i = 0; i < stacks; i++) {
         double t0 = M_PI * i / stacks - M_PI / 2, t1 = M_PI * (i + 1) / stacks - M_PI / 2;
         glBegin(GL_QUAD_STRIP);
         for (int j = 0; j <= slices; j++) {
             double p = 2 * M_PI * j / slices;
+            if (rainbow)
+                glColor3d(0.5 + 0.5 * cos(p), 0.5 + 0.5 * cos(p - 2.1), 0.5 + 0.5 * cos(p + 2.1));
             double x0 = cos(t0) * cos(p), y0 = sin(t0), z0 = -cos(t0) * sin(p);
             double x1 = cos(t1) * cos(p), y1 = sin(t1), z1 = -cos(t1) * sin(p);
             glNormal3d(x1, y1, z1); glVertex3d(x1, y1, z1);
@@ -42,6 +45,8 @@ static void sphere(int slices, int stacks)
         glEnd();
     }
 }
+
+static void sphere(int slices, int stacks) { sphere_colored(slices, stacks, 0); }
 
 /* A floor in the y = 0 plane, [-s, s]^2, finely divided so that per-vertex
  * lighting can show a spot or an attenuated pool of light. */
@@ -283,23 +288,7 @@ static void two_sided(void)
     at(1.25f, 0, 0, 1.1f, opened_sphere);
 }
 
-static void rainbow_sphere(void)
-{
-    int slices = 48, stacks = 24;
-    for (int i = 0; i < stacks; i++) {
-        double t0 = M_PI * i / stacks - M_PI / 2, t1 = M_PI * (i + 1) / stacks - M_PI / 2;
-        glBegin(GL_QUAD_STRIP);
-        for (int j = 0; j <= slices; j++) {
-            double p = 2 * M_PI * j / slices;
-            glColor3d(0.5 + 0.5 * cos(p), 0.5 + 0.5 * cos(p - 2.1), 0.5 + 0.5 * cos(p + 2.1));
-            double x0 = cos(t0) * cos(p), y0 = sin(t0), z0 = -cos(t0) * sin(p);
-            double x1 = cos(t1) * cos(p), y1 = sin(t1), z1 = -cos(t1) * sin(p);
-            glNormal3d(x1, y1, z1); glVertex3d(x1, y1, z1);
-            glNormal3d(x0, y0, z0); glVertex3d(x0, y0, z0);
-        }
-        glEnd();
-    }
-}
+static void rainbow_sphere(void) { sphere_colored(48, 24, 1); }
 
 static void color_material(void)
 {

@@ -39,11 +39,8 @@ static void begin_scene(void)
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
-static void end_scene(const char *name)
+static void write_scene(const char *name)
 {
-    glFinish();
-    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
-    glPopAttrib();
     char path[512];
     snprintf(path, sizeof path, "%s/%s.rgba", outdir, name);
     FILE *f = fopen(path, "wb");
@@ -51,6 +48,14 @@ static void end_scene(const char *name)
         fwrite(pixels, 1, sizeof pixels, f);
         fclose(f);
     }
+}
+
+static void end_scene(const char *name)
+{
+    glFinish();
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    glPopAttrib();
+    write_scene(name);
 }
 
 static void ortho(void)
@@ -398,14 +403,7 @@ static void format_scene(GLenum format, int y_up, const char *name)
             }
             q[0] = r; q[1] = g; q[2] = b; q[3] = a;
         }
-    /* the background in these formats: as the scene's, after the format */
-    char path[512];
-    snprintf(path, sizeof path, "%s/%s.rgba", outdir, name);
-    FILE *f = fopen(path, "wb");
-    if (f) {
-        fwrite(pixels, 1, sizeof pixels, f);
-        fclose(f);
-    }
+    write_scene(name);
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
 }
