@@ -27,6 +27,10 @@ add_library(ilumina_objs OBJECT
   api/rasterstate.c
   api/readpixels.c
   api/feedback.c
+  api/arrays.c
+  api/lists.c
+  api/pixels.c
+  api/eval.c
   entry/procs.c
   platform/osmesa.c
 )

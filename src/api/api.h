@@ -5,6 +5,8 @@
 
 #include "state/context.h"
 
+#include "api/lists.h"
+
 /* enable.c: the flag behind a capability, NULL if the cap is unknown.
  * il_enable_caps lists every cap once (GL_LIGHTi expanded), for
  * glPushAttrib(GL_ENABLE_BIT) and the tests. */
@@ -17,6 +19,36 @@ void material_track_color(struct il_context *ctx);
 
 /* feedback.c: glRasterPos in SELECT mode records a hit at window z */
 void select_raster_hit(struct il_context *ctx, double z);
+
+/* begin.c: a primitive from glBegin, vertex arrays or a display list */
+int begin_primitive(struct il_context *ctx, GLenum mode);
+void end_primitive(struct il_context *ctx);
+
+/* current.c */
+void current_attr_set(struct il_context *ctx, enum il_attr a, const float *v);
+
+/* pixels.c: the parts of glBitmap/glDrawPixels a display list replays */
+void bitmap_draw(struct il_context *ctx, GLsizei w, GLsizei h, GLfloat xorig, GLfloat yorig,
+                 GLfloat xmove, GLfloat ymove, const GLubyte *bits);
+void pixels_draw_unpacked(struct il_context *ctx, GLsizei w, GLsizei h, GLenum format, const void *image);
+
+/* pixels.c: the pixel transfer operations (3.6.5) */
+void pixel_transfer_rgba(const struct il_context *ctx, float c[4]);
+double pixel_transfer_depth(const struct il_context *ctx, double z);
+
+/* feedback.c: a BITMAP_TOKEN or DRAW_PIXEL_TOKEN at the raster position */
+void feedback_raster_token(struct il_context *ctx, GLenum token);
+
+/* arrays.c: -1 if cap is not a client array */
+int client_array_enabled(const struct il_context *ctx, GLenum cap);
+
+/* eval.c: the flags of MAPn_* and AUTO_NORMAL (for enable.c) */
+GLboolean *eval_enable_flag(struct il_state *s, GLenum cap);
+void eval_free_maps(struct il_context *ctx);
+/* eval.c: maps from control points already copied */
+void eval_map1(struct il_context *ctx, GLenum target, double u1, double u2, int order, const double *points);
+void eval_map2(struct il_context *ctx, GLenum target, double u1, double u2, int uorder, double v1,
+               double v2, int vorder, const double *points);
 
 /* get.c */
 int get_light_values(const struct il_context *ctx, GLenum light, GLenum pname, double v[4], int *is_color);

@@ -5,9 +5,12 @@
  * is nothing for them to save. */
 #include "api/api.h"
 
+#include "api/lists.h"
+
 IL_EXPORT void GLAPIENTRY glPushAttrib(GLbitfield mask)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_PUSHATTRIB, IL_A_U(mask));
     IL_OUTSIDE_BEGIN_END();
     if (ctx->attrib_depth >= IL_MAX_ATTRIB_DEPTH) {
         il_error(ctx, GL_STACK_OVERFLOW);
@@ -21,6 +24,7 @@ IL_EXPORT void GLAPIENTRY glPushAttrib(GLbitfield mask)
 IL_EXPORT void GLAPIENTRY glPopAttrib(void)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_POPATTRIB);
     IL_OUTSIDE_BEGIN_END();
     if (ctx->attrib_depth <= 0) {
         il_error(ctx, GL_STACK_UNDERFLOW);
@@ -40,6 +44,10 @@ IL_EXPORT void GLAPIENTRY glPopAttrib(void)
     if (m & GL_LINE_BIT) s->line = o->line;
     if (m & GL_POINT_BIT) s->point = o->point;
     if (m & GL_FOG_BIT) s->fog = o->fog;
+    if (m & GL_LIST_BIT) s->list = o->list;
+    if (m & GL_PIXEL_MODE_BIT) s->pixel = o->pixel;
+    if (m & GL_HINT_BIT) s->hint = o->hint;
+    if (m & GL_EVAL_BIT) s->eval = o->eval;
     if (m & GL_COLOR_BUFFER_BIT) {
         for (int k = 0; k < 4; k++) s->clear.color[k] = o->clear.color[k];
         s->color = o->color;

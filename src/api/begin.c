@@ -1,32 +1,29 @@
 /* begin.c: glBegin and glEnd (2.6.1, 2.6.3).
  *
  * glBegin starts a batch; glVertex fills it; glEnd lights what is still
- * unlit and sends the batch through the pipeline. */
+ * unlit and sends the batch through the pipeline. Vertex arrays and
+ * display lists draw through begin_primitive/end_primitive. */
 #include "api/api.h"
+
+#include "api/lists.h"
 
 #include "vertex/batch.h"
 #include "vertex/pipeline.h"
 
-IL_EXPORT void GLAPIENTRY glBegin(GLenum mode)
+int begin_primitive(struct il_context *ctx, GLenum mode)
 {
-    IL_GET_CONTEXT();
-    IL_OUTSIDE_BEGIN_END();
     if (mode > GL_POLYGON) { /* GL_POINTS (0) .. GL_POLYGON (9) */
         il_error(ctx, GL_INVALID_ENUM);
-        return;
+        return 0;
     }
     ctx->in_begin = GL_TRUE;
     ctx->begin_mode = mode;
     batch_reset(ctx->batch);
+    return 1;
 }
 
-IL_EXPORT void GLAPIENTRY glEnd(void)
+void end_primitive(struct il_context *ctx)
 {
-    IL_GET_CONTEXT();
-    if (!ctx->in_begin) {
-        il_error(ctx, GL_INVALID_OPERATION);
-        return;
-    }
     ctx->in_begin = GL_FALSE;
     if (ctx->batch->failed) {
         il_error(ctx, GL_OUT_OF_MEMORY);
@@ -35,4 +32,23 @@ IL_EXPORT void GLAPIENTRY glEnd(void)
         pipeline_draw(ctx, ctx->begin_mode);
     }
     batch_reset(ctx->batch);
+}
+
+IL_EXPORT void GLAPIENTRY glBegin(GLenum mode)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_BEGIN, IL_A_E(mode));
+    IL_OUTSIDE_BEGIN_END();
+    begin_primitive(ctx, mode);
+}
+
+IL_EXPORT void GLAPIENTRY glEnd(void)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_END);
+    if (!ctx->in_begin) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    end_primitive(ctx);
 }

@@ -5,6 +5,8 @@
  * glFinish have no queue to drain. */
 #include "api/api.h"
 
+#include "api/lists.h"
+
 #include "core/math.h"
 #include "raster/framebuffer.h"
 #include "raster/raster.h"
@@ -14,6 +16,7 @@
 IL_EXPORT void GLAPIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_CLEARCOLOR, IL_A_F(r), IL_A_F(g), IL_A_F(b), IL_A_F(a));
     IL_OUTSIDE_BEGIN_END();
     float *c = ctx->s.clear.color;
     c[0] = (float)il_clamp01(r); c[1] = (float)il_clamp01(g);
@@ -23,6 +26,7 @@ IL_EXPORT void GLAPIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLcla
 IL_EXPORT void GLAPIENTRY glClearDepth(GLclampd depth)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_CLEARDEPTH, IL_A_D(depth));
     IL_OUTSIDE_BEGIN_END();
     ctx->s.clear.depth = il_clamp01(depth);
 }
@@ -30,6 +34,7 @@ IL_EXPORT void GLAPIENTRY glClearDepth(GLclampd depth)
 IL_EXPORT void GLAPIENTRY glClearStencil(GLint s)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_CLEARSTENCIL, IL_A_I(s));
     IL_OUTSIDE_BEGIN_END();
     ctx->s.clear.stencil = s;
 }
@@ -74,6 +79,7 @@ static void clear_stencil(struct il_context *ctx, struct il_rect r)
 IL_EXPORT void GLAPIENTRY glClear(GLbitfield mask)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_CLEAR, IL_A_U(mask));
     IL_OUTSIDE_BEGIN_END();
     if (mask & ~(GLbitfield)(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT |
                              GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT)) {

@@ -3,11 +3,18 @@
  * allowed between glBegin and glEnd. A NULL vector pointer is ignored. */
 #include "api/api.h"
 
+#include "api/lists.h"
+
 #include "vertex/batch.h"
 
 static void set_color(float r, float g, float b, float a)
 {
     IL_GET_CONTEXT();
+    if (il_recording(ctx)) {
+        list_attr(ctx, IL_ATTR_COLOR, (const float[4]){ r, g, b, a });
+        if (ctx->list_mode == GL_COMPILE)
+            return;
+    }
     float *c = ctx->s.current.color;
     c[0] = r; c[1] = g; c[2] = b; c[3] = a;
     if (ctx->s.lighting.color_material) {
@@ -20,6 +27,11 @@ static void set_color(float r, float g, float b, float a)
 static void set_secondary(float r, float g, float b)
 {
     IL_GET_CONTEXT();
+    if (il_recording(ctx)) {
+        list_attr(ctx, IL_ATTR_SECONDARY, (const float[3]){ r, g, b });
+        if (ctx->list_mode == GL_COMPILE)
+            return;
+    }
     float *c = ctx->s.current.secondary_color;
     c[0] = r; c[1] = g; c[2] = b; c[3] = 1.0f;
 }
@@ -27,6 +39,11 @@ static void set_secondary(float r, float g, float b)
 static void set_normal(float x, float y, float z)
 {
     IL_GET_CONTEXT();
+    if (il_recording(ctx)) {
+        list_attr(ctx, IL_ATTR_NORMAL, (const float[3]){ x, y, z });
+        if (ctx->list_mode == GL_COMPILE)
+            return;
+    }
     float *n = ctx->s.current.normal;
     n[0] = x; n[1] = y; n[2] = z;
 }
@@ -67,3 +84,17 @@ NORMAL_FUNCS(s, GLshort, il_short_to_float)
 NORMAL_FUNCS(i, GLint, il_int_to_float)
 NORMAL_FUNCS(f, GLfloat, CONV_F)
 NORMAL_FUNCS(d, GLdouble, CONV_F)
+
+/* A current attribute set directly (display-list replay), without the
+ * colour-material tracking glColor does. */
+void current_attr_set(struct il_context *ctx, enum il_attr a, const float *v)
+{
+    struct il_current_group *c = &ctx->s.current;
+    switch (a) {
+    case IL_ATTR_COLOR: for (int k = 0; k < 4; k++) c->color[k] = v[k]; break;
+    case IL_ATTR_SECONDARY: for (int k = 0; k < 3; k++) c->secondary_color[k] = v[k]; break;
+    case IL_ATTR_NORMAL: for (int k = 0; k < 3; k++) c->normal[k] = v[k]; break;
+    case IL_ATTR_TEXCOORD: for (int k = 0; k < 4; k++) c->texcoord[k] = v[k]; break;
+    default: c->edge_flag = v[0] != 0.0f; break;
+    }
+}

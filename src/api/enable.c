@@ -4,6 +4,8 @@
  * it touches; glPushAttrib(GL_ENABLE_BIT) walks the same list. */
 #include "api/api.h"
 
+#include "api/lists.h"
+
 #include <stddef.h>
 
 const GLenum il_enable_caps[] = {
@@ -12,6 +14,10 @@ const GLenum il_enable_caps[] = {
     GL_POLYGON_OFFSET_FILL, GL_LINE_STIPPLE, GL_COLOR_SUM,
     GL_CLIP_PLANE0, GL_CLIP_PLANE0 + 1, GL_CLIP_PLANE0 + 2, GL_CLIP_PLANE0 + 3,
     GL_CLIP_PLANE0 + 4, GL_CLIP_PLANE0 + 5, GL_CLIP_PLANE0 + 6, GL_CLIP_PLANE0 + 7,
+    GL_AUTO_NORMAL, GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4, GL_MAP1_INDEX, GL_MAP1_COLOR_4, GL_MAP1_NORMAL,
+    GL_MAP1_TEXTURE_COORD_1, GL_MAP1_TEXTURE_COORD_2, GL_MAP1_TEXTURE_COORD_3, GL_MAP1_TEXTURE_COORD_4,
+    GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_MAP2_INDEX, GL_MAP2_COLOR_4, GL_MAP2_NORMAL,
+    GL_MAP2_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4,
     GL_LIGHT0, GL_LIGHT0 + 1, GL_LIGHT0 + 2, GL_LIGHT0 + 3,
     GL_LIGHT0 + 4, GL_LIGHT0 + 5, GL_LIGHT0 + 6, GL_LIGHT0 + 7,
 };
@@ -38,13 +44,14 @@ GLboolean *enable_flag(struct il_state *s, GLenum cap)
             return &s->lighting.light[cap - GL_LIGHT0].enabled;
         if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + IL_MAX_CLIP_PLANES)
             return &s->transform.clip_enabled[cap - GL_CLIP_PLANE0];
-        return NULL;
+        return eval_enable_flag(s, cap);
     }
 }
 
 static void set_cap(GLenum cap, GLboolean value)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, value ? OP_ENABLE : OP_DISABLE, IL_A_E(cap));
     IL_OUTSIDE_BEGIN_END();
     GLboolean *flag = enable_flag(&ctx->s, cap);
     if (!flag) {
@@ -67,9 +74,10 @@ IL_EXPORT GLboolean GLAPIENTRY glIsEnabled(GLenum cap)
     IL_GET_CONTEXT(GL_FALSE);
     IL_OUTSIDE_BEGIN_END(GL_FALSE);
     GLboolean *flag = enable_flag(&ctx->s, cap);
-    if (!flag) {
+    int client = client_array_enabled(ctx, cap); /* client arrays answer glIsEnabled too */
+    if (!flag && client < 0) {
         il_error(ctx, GL_INVALID_ENUM);
         return GL_FALSE;
     }
-    return *flag;
+    return flag ? *flag : (GLboolean)client;
 }

@@ -4,8 +4,12 @@
  * primitives to the sinks below instead of the rasterizer. */
 #include "api/api.h"
 
+#include "api/lists.h"
+
 #include "core/math.h"
 #include "vertex/pipeline.h"
+
+#include <string.h>
 
 /* ---- feedback ---- */
 
@@ -62,6 +66,24 @@ static void feedback_polygon(struct il_context *ctx, const struct il_wvert *v, i
 }
 
 const struct il_sink feedback_sink = { feedback_point, feedback_line, feedback_polygon };
+
+/* 5.3: glBitmap, glDrawPixels and glCopyPixels write a token and the
+ * raster position as a vertex */
+void feedback_raster_token(struct il_context *ctx, GLenum token)
+{
+    const struct il_current_group *c = &ctx->s.current;
+    struct il_wvert v;
+    v.x = c->raster_position[0];
+    v.y = c->raster_position[1];
+    v.z = c->raster_position[2];
+    v.w = c->raster_position[3];
+    memcpy(v.color[0], c->raster_color, sizeof v.color[0]);
+    memcpy(v.color[1], c->raster_secondary, sizeof v.color[1]);
+    memcpy(v.tex, c->raster_texcoord, sizeof v.tex);
+    v.edge = 1;
+    fb_put(ctx, (GLfloat)token);
+    fb_vertex(ctx, &v);
+}
 
 /* ---- selection ---- */
 
@@ -198,6 +220,7 @@ IL_EXPORT void GLAPIENTRY glFeedbackBuffer(GLsizei size, GLenum type, GLfloat *b
 IL_EXPORT void GLAPIENTRY glPassThrough(GLfloat token)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_PASSTHROUGH, IL_A_F(token));
     IL_OUTSIDE_BEGIN_END();
     if (ctx->render_mode == GL_FEEDBACK) {
         fb_put(ctx, (GLfloat)GL_PASS_THROUGH_TOKEN);
@@ -225,6 +248,7 @@ IL_EXPORT void GLAPIENTRY glSelectBuffer(GLsizei size, GLuint *buffer)
 IL_EXPORT void GLAPIENTRY glInitNames(void)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_INITNAMES);
     IL_OUTSIDE_BEGIN_END();
     if (ctx->render_mode != GL_SELECT)
         return;
@@ -235,6 +259,7 @@ IL_EXPORT void GLAPIENTRY glInitNames(void)
 IL_EXPORT void GLAPIENTRY glLoadName(GLuint name)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_LOADNAME, IL_A_U(name));
     IL_OUTSIDE_BEGIN_END();
     if (ctx->render_mode != GL_SELECT)
         return;
@@ -249,6 +274,7 @@ IL_EXPORT void GLAPIENTRY glLoadName(GLuint name)
 IL_EXPORT void GLAPIENTRY glPushName(GLuint name)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_PUSHNAME, IL_A_U(name));
     IL_OUTSIDE_BEGIN_END();
     if (ctx->render_mode != GL_SELECT)
         return;
@@ -263,6 +289,7 @@ IL_EXPORT void GLAPIENTRY glPushName(GLuint name)
 IL_EXPORT void GLAPIENTRY glPopName(void)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_POPNAME);
     IL_OUTSIDE_BEGIN_END();
     if (ctx->render_mode != GL_SELECT)
         return;

@@ -39,6 +39,37 @@ static void channel_bits(const struct il_framebuffer *fb, int bits[4])
 }
 
 /* The values of pname (up to 16) and their kind; 0 if pname is unknown. */
+/* Table 6.6: the state of client array `which` for a *_SIZE, *_TYPE, ...
+ * query, or 0. */
+static int array_values(const struct il_context *ctx, GLenum pname, double *v, enum kind *kind)
+{
+    static const struct { GLenum size, type, stride, count; int which; } q[] = {
+        { GL_VERTEX_ARRAY_SIZE, GL_VERTEX_ARRAY_TYPE, GL_VERTEX_ARRAY_STRIDE, GL_VERTEX_ARRAY_COUNT_EXT, IL_ARRAY_VERTEX },
+        { 0, GL_NORMAL_ARRAY_TYPE, GL_NORMAL_ARRAY_STRIDE, GL_NORMAL_ARRAY_COUNT_EXT, IL_ARRAY_NORMAL },
+        { GL_COLOR_ARRAY_SIZE, GL_COLOR_ARRAY_TYPE, GL_COLOR_ARRAY_STRIDE, GL_COLOR_ARRAY_COUNT_EXT, IL_ARRAY_COLOR },
+        { GL_SECONDARY_COLOR_ARRAY_SIZE, GL_SECONDARY_COLOR_ARRAY_TYPE, GL_SECONDARY_COLOR_ARRAY_STRIDE, 0, IL_ARRAY_SECONDARY },
+        { 0, GL_INDEX_ARRAY_TYPE, GL_INDEX_ARRAY_STRIDE, GL_INDEX_ARRAY_COUNT_EXT, IL_ARRAY_INDEX },
+        { GL_TEXTURE_COORD_ARRAY_SIZE, GL_TEXTURE_COORD_ARRAY_TYPE, GL_TEXTURE_COORD_ARRAY_STRIDE, GL_TEXTURE_COORD_ARRAY_COUNT_EXT, IL_ARRAY_TEXCOORD },
+        { 0, 0, GL_EDGE_FLAG_ARRAY_STRIDE, GL_EDGE_FLAG_ARRAY_COUNT_EXT, IL_ARRAY_EDGEFLAG },
+    };
+    for (unsigned i = 0; i < sizeof q / sizeof q[0]; i++) {
+        const struct il_array *a = &ctx->client.array[q[i].which];
+        if (!pname)
+            break;
+        if (pname == q[i].size) { *kind = K_INT; v[0] = a->size; return 1; }
+        if (pname == q[i].type) { *kind = K_ENUM; v[0] = a->type; return 1; }
+        if (pname == q[i].stride) { *kind = K_INT; v[0] = a->stride; return 1; }
+        if (pname == q[i].count) { *kind = K_INT; v[0] = a->count; return 1; }
+    }
+    int enabled = client_array_enabled(ctx, pname);
+    if (enabled >= 0) {
+        *kind = K_BOOL;
+        v[0] = enabled;
+        return 1;
+    }
+    return 0;
+}
+
 static int state_values(struct il_context *ctx, GLenum pname, double *v, enum kind *kind)
 {
     const struct il_state *s = &ctx->s;
@@ -48,6 +79,9 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
         v[0] = *flag;
         return 1;
     }
+    int n = array_values(ctx, pname, v, kind);
+    if (n)
+        return n;
     int bits[4];
     *kind = K_NORM;
     switch (pname) {
@@ -71,10 +105,12 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_DEPTH_WRITEMASK: v[0] = s->depth.mask; return 1;
     case GL_EDGE_FLAG: v[0] = s->current.edge_flag; return 1;
     case GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION: v[0] = 1; return 1;
-    case GL_PACK_SWAP_BYTES: v[0] = ctx->pack.swap_bytes; return 1;
-    case GL_PACK_LSB_FIRST: v[0] = ctx->pack.lsb_first; return 1;
-    case GL_UNPACK_SWAP_BYTES: v[0] = ctx->unpack.swap_bytes; return 1;
-    case GL_UNPACK_LSB_FIRST: v[0] = ctx->unpack.lsb_first; return 1;
+    case GL_MAP_COLOR: v[0] = s->pixel.map_color; return 1;
+    case GL_MAP_STENCIL: v[0] = s->pixel.map_stencil; return 1;
+    case GL_PACK_SWAP_BYTES: v[0] = ctx->client.pack.swap_bytes; return 1;
+    case GL_PACK_LSB_FIRST: v[0] = ctx->client.pack.lsb_first; return 1;
+    case GL_UNPACK_SWAP_BYTES: v[0] = ctx->client.unpack.swap_bytes; return 1;
+    case GL_UNPACK_LSB_FIRST: v[0] = ctx->client.unpack.lsb_first; return 1;
     }
     *kind = K_FLOAT;
     switch (pname) {
@@ -96,6 +132,20 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_LINE_WIDTH_RANGE: case GL_ALIASED_LINE_WIDTH_RANGE: v[0] = 1; v[1] = IL_MAX_LINE_WIDTH; return 2;
     case GL_POINT_SIZE_RANGE: case GL_ALIASED_POINT_SIZE_RANGE: v[0] = 1; v[1] = IL_MAX_POINT_SIZE; return 2;
     case GL_LINE_WIDTH_GRANULARITY: case GL_POINT_SIZE_GRANULARITY: v[0] = 1; return 1;
+    case GL_RED_SCALE: case GL_GREEN_SCALE: case GL_BLUE_SCALE: case GL_ALPHA_SCALE:
+        v[0] = s->pixel.scale[pname == GL_RED_SCALE ? 0 : pname == GL_GREEN_SCALE ? 1 : pname == GL_BLUE_SCALE ? 2 : 3];
+        return 1;
+    case GL_RED_BIAS: case GL_GREEN_BIAS: case GL_BLUE_BIAS: case GL_ALPHA_BIAS:
+        v[0] = s->pixel.bias[pname == GL_RED_BIAS ? 0 : pname == GL_GREEN_BIAS ? 1 : pname == GL_BLUE_BIAS ? 2 : 3];
+        return 1;
+    case GL_DEPTH_SCALE: v[0] = s->pixel.depth_scale; return 1;
+    case GL_DEPTH_BIAS: v[0] = s->pixel.depth_bias; return 1;
+    case GL_ZOOM_X: v[0] = s->pixel.zoom_x; return 1;
+    case GL_ZOOM_Y: v[0] = s->pixel.zoom_y; return 1;
+    case GL_MAP1_GRID_DOMAIN: v[0] = s->eval.grid1_u1; v[1] = s->eval.grid1_u2; return 2;
+    case GL_MAP2_GRID_DOMAIN:
+        v[0] = s->eval.grid2_u1; v[1] = s->eval.grid2_u2; v[2] = s->eval.grid2_v1; v[3] = s->eval.grid2_v2;
+        return 4;
     }
     *kind = K_BOOL;
     switch (pname) {
@@ -119,6 +169,13 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_PROVOKING_VERTEX: v[0] = s->lighting.provoking_vertex; return 1;
     case GL_RENDER_MODE: v[0] = ctx->render_mode; return 1;
     case GL_FEEDBACK_BUFFER_TYPE: v[0] = ctx->feedback.type ? ctx->feedback.type : GL_2D; return 1;
+    case GL_LIST_MODE: v[0] = ctx->list_compiling ? ctx->list_mode : 0; return 1;
+    case GL_PERSPECTIVE_CORRECTION_HINT: v[0] = s->hint.perspective; return 1;
+    case GL_POINT_SMOOTH_HINT: v[0] = s->hint.point; return 1;
+    case GL_LINE_SMOOTH_HINT: v[0] = s->hint.line; return 1;
+    case GL_POLYGON_SMOOTH_HINT: v[0] = s->hint.polygon; return 1;
+    case GL_FOG_HINT: v[0] = s->hint.fog; return 1;
+    case GL_GENERATE_MIPMAP_HINT: v[0] = s->hint.mipmap; return 1;
     }
     *kind = K_INT;
     switch (pname) {
@@ -149,18 +206,28 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_SELECTION_BUFFER_SIZE: v[0] = ctx->select.size; return 1;
     case GL_NAME_STACK_DEPTH: v[0] = ctx->select.depth; return 1;
     case GL_MAX_NAME_STACK_DEPTH: v[0] = IL_MAX_NAME_DEPTH; return 1;
-    case GL_PACK_ROW_LENGTH: v[0] = ctx->pack.row_length; return 1;
-    case GL_PACK_IMAGE_HEIGHT: v[0] = ctx->pack.image_height; return 1;
-    case GL_PACK_SKIP_ROWS: v[0] = ctx->pack.skip_rows; return 1;
-    case GL_PACK_SKIP_PIXELS: v[0] = ctx->pack.skip_pixels; return 1;
-    case GL_PACK_SKIP_IMAGES: v[0] = ctx->pack.skip_images; return 1;
-    case GL_PACK_ALIGNMENT: v[0] = ctx->pack.alignment; return 1;
-    case GL_UNPACK_ROW_LENGTH: v[0] = ctx->unpack.row_length; return 1;
-    case GL_UNPACK_IMAGE_HEIGHT: v[0] = ctx->unpack.image_height; return 1;
-    case GL_UNPACK_SKIP_ROWS: v[0] = ctx->unpack.skip_rows; return 1;
-    case GL_UNPACK_SKIP_PIXELS: v[0] = ctx->unpack.skip_pixels; return 1;
-    case GL_UNPACK_SKIP_IMAGES: v[0] = ctx->unpack.skip_images; return 1;
-    case GL_UNPACK_ALIGNMENT: v[0] = ctx->unpack.alignment; return 1;
+    case GL_CLIENT_ATTRIB_STACK_DEPTH: v[0] = ctx->client_attrib_depth; return 1;
+    case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: v[0] = IL_MAX_CLIENT_ATTRIB_DEPTH; return 1;
+    case GL_LIST_BASE: v[0] = s->list.base; return 1;
+    case GL_LIST_INDEX: v[0] = ctx->list_compiling ? ctx->list_new_name : 0; return 1;
+    case GL_MAX_LIST_NESTING: v[0] = 64; return 1;
+    case GL_INDEX_SHIFT: v[0] = s->pixel.index_shift; return 1;
+    case GL_INDEX_OFFSET: v[0] = s->pixel.index_offset; return 1;
+    case GL_MAP1_GRID_SEGMENTS: v[0] = s->eval.grid1_n; return 1;
+    case GL_MAP2_GRID_SEGMENTS: v[0] = s->eval.grid2_un; v[1] = s->eval.grid2_vn; return 2;
+    case GL_MAX_EVAL_ORDER: v[0] = IL_MAX_EVAL_ORDER; return 1;
+    case GL_PACK_ROW_LENGTH: v[0] = ctx->client.pack.row_length; return 1;
+    case GL_PACK_IMAGE_HEIGHT: v[0] = ctx->client.pack.image_height; return 1;
+    case GL_PACK_SKIP_ROWS: v[0] = ctx->client.pack.skip_rows; return 1;
+    case GL_PACK_SKIP_PIXELS: v[0] = ctx->client.pack.skip_pixels; return 1;
+    case GL_PACK_SKIP_IMAGES: v[0] = ctx->client.pack.skip_images; return 1;
+    case GL_PACK_ALIGNMENT: v[0] = ctx->client.pack.alignment; return 1;
+    case GL_UNPACK_ROW_LENGTH: v[0] = ctx->client.unpack.row_length; return 1;
+    case GL_UNPACK_IMAGE_HEIGHT: v[0] = ctx->client.unpack.image_height; return 1;
+    case GL_UNPACK_SKIP_ROWS: v[0] = ctx->client.unpack.skip_rows; return 1;
+    case GL_UNPACK_SKIP_PIXELS: v[0] = ctx->client.unpack.skip_pixels; return 1;
+    case GL_UNPACK_SKIP_IMAGES: v[0] = ctx->client.unpack.skip_images; return 1;
+    case GL_UNPACK_ALIGNMENT: v[0] = ctx->client.unpack.alignment; return 1;
     case GL_RED_BITS: channel_bits(&ctx->fb, bits); v[0] = bits[0]; return 1;
     case GL_GREEN_BITS: channel_bits(&ctx->fb, bits); v[0] = bits[1]; return 1;
     case GL_BLUE_BITS: channel_bits(&ctx->fb, bits); v[0] = bits[2]; return 1;
@@ -294,8 +361,8 @@ IL_EXPORT const GLubyte *GLAPIENTRY glGetString(GLenum name)
     case GL_RENDERER: return (const GLubyte *)"ilumina software renderer";
     case GL_VERSION: return (const GLubyte *)("1.1 ilumina " ILUMINA_VERSION_STRING);
     case GL_EXTENSIONS:
-        return (const GLubyte *)"GL_ARB_provoking_vertex GL_EXT_provoking_vertex GL_EXT_rescale_normal "
-                                "GL_EXT_separate_specular_color";
+        return (const GLubyte *)"GL_ARB_provoking_vertex GL_ARB_window_pos GL_EXT_provoking_vertex "
+                                "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_vertex_array";
     }
     il_error(ctx, GL_INVALID_ENUM);
     return NULL;

@@ -6,6 +6,8 @@
  * directions are taken to eye space by the modelview in force now. */
 #include "api/api.h"
 
+#include "api/lists.h"
+
 #include "vertex/batch.h"
 #include "vertex/transform.h"
 
@@ -101,21 +103,33 @@ static void light_set(GLenum light, GLenum pname, const double *v, int scalar)
 
 IL_EXPORT void GLAPIENTRY glLightf(GLenum light, GLenum pname, GLfloat param)
 {
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_LIGHTF, IL_A_E(light), IL_A_E(pname), IL_A_F(param));
     double v[4] = { param, 0, 0, 0 };
     light_set(light, pname, v, 1);
 }
 
 IL_EXPORT void GLAPIENTRY glLighti(GLenum light, GLenum pname, GLint param)
 {
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_LIGHTF, IL_A_E(light), IL_A_E(pname), IL_A_F(param));
     double v[4] = { (double)param, 0, 0, 0 };
     light_set(light, pname, v, 1);
 }
+
+/* A vector parameter recorded whole: count values of p, zeros after. */
+#define RECORD_V4(ctx, op, a0, a1, p, count, field)                                               \
+    IL_LIST_RECORD(ctx, op, IL_A_E(a0), IL_A_E(a1),                                                \
+                   (union il_arg){ .field = (count) > 0 ? (p)[0] : 0 }, (union il_arg){ .field = (count) > 1 ? (p)[1] : 0 }, \
+                   (union il_arg){ .field = (count) > 2 ? (p)[2] : 0 }, (union il_arg){ .field = (count) > 3 ? (p)[3] : 0 })
 
 IL_EXPORT void GLAPIENTRY glLightfv(GLenum light, GLenum pname, const GLfloat *params)
 {
     double v[4];
     if (!params)
         return;
+    IL_GET_CONTEXT();
+    RECORD_V4(ctx, OP_LIGHTFV, light, pname, params, light_pname_count(pname), f);
     gather_floats(v, params, light_pname_count(pname));
     light_set(light, pname, v, 0);
 }
@@ -125,6 +139,8 @@ IL_EXPORT void GLAPIENTRY glLightiv(GLenum light, GLenum pname, const GLint *par
     double v[4];
     if (!params)
         return;
+    IL_GET_CONTEXT();
+    RECORD_V4(ctx, OP_LIGHTIV, light, pname, params, light_pname_count(pname), i);
     gather_ints(v, params, light_pname_count(pname), pname);
     light_set(light, pname, v, 0);
 }
@@ -163,12 +179,16 @@ static void light_model_set(GLenum pname, const double *v, int scalar)
 
 IL_EXPORT void GLAPIENTRY glLightModelf(GLenum pname, GLfloat param)
 {
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_LIGHTMODELF, IL_A_E(pname), IL_A_F(param));
     double v[4] = { param, 0, 0, 0 };
     light_model_set(pname, v, 1);
 }
 
 IL_EXPORT void GLAPIENTRY glLightModeli(GLenum pname, GLint param)
 {
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_LIGHTMODELF, IL_A_E(pname), IL_A_F(param));
     double v[4] = { (double)param, 0, 0, 0 };
     light_model_set(pname, v, 1);
 }
@@ -178,6 +198,8 @@ IL_EXPORT void GLAPIENTRY glLightModelfv(GLenum pname, const GLfloat *params)
     double v[4];
     if (!params)
         return;
+    IL_GET_CONTEXT();
+    RECORD_V4(ctx, OP_LIGHTMODELFV, pname, 0, params, pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1, f);
     gather_floats(v, params, pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1);
     light_model_set(pname, v, 0);
 }
@@ -187,6 +209,8 @@ IL_EXPORT void GLAPIENTRY glLightModeliv(GLenum pname, const GLint *params)
     double v[4];
     if (!params)
         return;
+    IL_GET_CONTEXT();
+    RECORD_V4(ctx, OP_LIGHTMODELIV, pname, 0, params, pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1, i);
     /* the ambient colour maps by table 2.9; the other values are taken as is */
     gather_ints(v, params, pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1,
                 pname == GL_LIGHT_MODEL_AMBIENT ? GL_AMBIENT : pname);
@@ -288,12 +312,16 @@ static void material_set(GLenum face, GLenum pname, const double *v, int scalar)
 
 IL_EXPORT void GLAPIENTRY glMaterialf(GLenum face, GLenum pname, GLfloat param)
 {
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_MATERIALF, IL_A_E(face), IL_A_E(pname), IL_A_F(param));
     double v[4] = { param, 0, 0, 0 };
     material_set(face, pname, v, 1);
 }
 
 IL_EXPORT void GLAPIENTRY glMateriali(GLenum face, GLenum pname, GLint param)
 {
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_MATERIALF, IL_A_E(face), IL_A_E(pname), IL_A_F(param));
     double v[4] = { (double)param, 0, 0, 0 };
     material_set(face, pname, v, 1);
 }
@@ -303,6 +331,8 @@ IL_EXPORT void GLAPIENTRY glMaterialfv(GLenum face, GLenum pname, const GLfloat 
     double v[4];
     if (!params)
         return;
+    IL_GET_CONTEXT();
+    RECORD_V4(ctx, OP_MATERIALFV, face, pname, params, material_pname_count(pname), f);
     gather_floats(v, params, material_pname_count(pname));
     material_set(face, pname, v, 0);
 }
@@ -312,6 +342,8 @@ IL_EXPORT void GLAPIENTRY glMaterialiv(GLenum face, GLenum pname, const GLint *p
     double v[4];
     if (!params)
         return;
+    IL_GET_CONTEXT();
+    RECORD_V4(ctx, OP_MATERIALIV, face, pname, params, material_pname_count(pname), i);
     gather_ints(v, params, material_pname_count(pname), pname);
     material_set(face, pname, v, 0);
 }
@@ -319,6 +351,7 @@ IL_EXPORT void GLAPIENTRY glMaterialiv(GLenum face, GLenum pname, const GLint *p
 IL_EXPORT void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_COLORMATERIAL, IL_A_E(face), IL_A_E(mode));
     IL_OUTSIDE_BEGIN_END();
     if (!face_mask(face) || !material_bits(mode)) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -333,6 +366,7 @@ IL_EXPORT void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode)
 IL_EXPORT void GLAPIENTRY glShadeModel(GLenum mode)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_SHADEMODEL, IL_A_E(mode));
     IL_OUTSIDE_BEGIN_END();
     if (mode != GL_FLAT && mode != GL_SMOOTH) {
         il_error(ctx, GL_INVALID_ENUM);

@@ -1,6 +1,8 @@
 /* matrix.c: the matrix stacks (2.11.2). */
 #include "api/api.h"
 
+#include "api/lists.h"
+
 #include "core/math.h"
 #include "vertex/transform.h"
 
@@ -42,6 +44,7 @@ static void matrix_multiply(const il_mat4 *m)
 IL_EXPORT void GLAPIENTRY glMatrixMode(GLenum mode)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_MATRIXMODE, IL_A_E(mode));
     IL_OUTSIDE_BEGIN_END();
     if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -53,17 +56,24 @@ IL_EXPORT void GLAPIENTRY glMatrixMode(GLenum mode)
 IL_EXPORT void GLAPIENTRY glLoadIdentity(void)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_LOADIDENTITY);
     IL_OUTSIDE_BEGIN_END();
     mat4_identity(current_matrix(ctx));
     matrix_changed(ctx);
 }
 
+#define RECORD_M16(ctx, op, m)                                                                   \
+    IL_LIST_RECORD(ctx, op, IL_A_D(m[0]), IL_A_D(m[1]), IL_A_D(m[2]), IL_A_D(m[3]), IL_A_D(m[4]),   \
+                   IL_A_D(m[5]), IL_A_D(m[6]), IL_A_D(m[7]), IL_A_D(m[8]), IL_A_D(m[9]), IL_A_D(m[10]), \
+                   IL_A_D(m[11]), IL_A_D(m[12]), IL_A_D(m[13]), IL_A_D(m[14]), IL_A_D(m[15]))
+
 IL_EXPORT void GLAPIENTRY glLoadMatrixd(const GLdouble *m)
 {
     IL_GET_CONTEXT();
-    IL_OUTSIDE_BEGIN_END();
     if (!m)
         return;
+    RECORD_M16(ctx, OP_LOADMATRIX, m);
+    IL_OUTSIDE_BEGIN_END();
     il_mat4 *c = current_matrix(ctx);
     for (int i = 0; i < 16; i++)
         c->m[i] = m[i];
@@ -84,6 +94,8 @@ IL_EXPORT void GLAPIENTRY glMultMatrixd(const GLdouble *m)
 {
     if (!m)
         return;
+    IL_GET_CONTEXT();
+    RECORD_M16(ctx, OP_MULTMATRIX, m);
     il_mat4 t;
     for (int i = 0; i < 16; i++)
         t.m[i] = m[i];
@@ -102,6 +114,8 @@ IL_EXPORT void GLAPIENTRY glMultMatrixf(const GLfloat *m)
 
 IL_EXPORT void GLAPIENTRY glTranslated(GLdouble x, GLdouble y, GLdouble z)
 {
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_TRANSLATE, IL_A_D(x), IL_A_D(y), IL_A_D(z));
     il_mat4 t;
     mat4_identity(&t);
     t.m[12] = x; t.m[13] = y; t.m[14] = z;
@@ -112,6 +126,8 @@ IL_EXPORT void GLAPIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z) { glTran
 
 IL_EXPORT void GLAPIENTRY glScaled(GLdouble x, GLdouble y, GLdouble z)
 {
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_SCALE, IL_A_D(x), IL_A_D(y), IL_A_D(z));
     il_mat4 t;
     mat4_identity(&t);
     t.m[0] = x; t.m[5] = y; t.m[10] = z;
@@ -124,6 +140,8 @@ IL_EXPORT void GLAPIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z) { glScaled(x
  * zero axis leaves the matrix unchanged. */
 IL_EXPORT void GLAPIENTRY glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z)
 {
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_ROTATE, IL_A_D(angle), IL_A_D(x), IL_A_D(y), IL_A_D(z));
     double len = il_sqrt(x * x + y * y + z * z);
     il_mat4 r;
     mat4_identity(&r);
@@ -147,6 +165,7 @@ IL_EXPORT void GLAPIENTRY glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat
 IL_EXPORT void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_FRUSTUM, IL_A_D(l), IL_A_D(r), IL_A_D(b), IL_A_D(t), IL_A_D(n), IL_A_D(f));
     IL_OUTSIDE_BEGIN_END();
     if (!(n > 0.0) || !(f > 0.0) || l == r || b == t || n == f) {
         il_error(ctx, GL_INVALID_VALUE);
@@ -166,6 +185,7 @@ IL_EXPORT void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble
 IL_EXPORT void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_ORTHO, IL_A_D(l), IL_A_D(r), IL_A_D(b), IL_A_D(t), IL_A_D(n), IL_A_D(f));
     IL_OUTSIDE_BEGIN_END();
     if (l == r || b == t || n == f) {
         il_error(ctx, GL_INVALID_VALUE);
@@ -185,6 +205,7 @@ IL_EXPORT void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t
 IL_EXPORT void GLAPIENTRY glPushMatrix(void)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_PUSHMATRIX);
     IL_OUTSIDE_BEGIN_END();
     int *depth, max;
     il_mat4 *stack = current_stack(ctx, &depth, &max);
@@ -199,6 +220,7 @@ IL_EXPORT void GLAPIENTRY glPushMatrix(void)
 IL_EXPORT void GLAPIENTRY glPopMatrix(void)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_POPMATRIX);
     IL_OUTSIDE_BEGIN_END();
     int *depth, max;
     current_stack(ctx, &depth, &max);

@@ -5,6 +5,8 @@
  * mapped to the window. */
 #include "api/api.h"
 
+#include "api/lists.h"
+
 #include "core/math.h"
 #include "vertex/light.h"
 #include "vertex/transform.h"
@@ -12,6 +14,7 @@
 static void raster_pos(float x, float y, float z, float w)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_RASTERPOS, IL_A_F(x), IL_A_F(y), IL_A_F(z), IL_A_F(w));
     IL_OUTSIDE_BEGIN_END();
     if (ctx->dirty)
         derive_update(ctx);

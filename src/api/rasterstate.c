@@ -5,6 +5,8 @@
  * glProvokingVertex (ARB/EXT_provoking_vertex). */
 #include "api/api.h"
 
+#include "api/lists.h"
+
 #include "vertex/transform.h"
 
 #include <string.h>
@@ -12,6 +14,7 @@
 IL_EXPORT void GLAPIENTRY glCullFace(GLenum mode)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_CULLFACE, IL_A_E(mode));
     IL_OUTSIDE_BEGIN_END();
     if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -23,6 +26,7 @@ IL_EXPORT void GLAPIENTRY glCullFace(GLenum mode)
 IL_EXPORT void GLAPIENTRY glFrontFace(GLenum mode)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_FRONTFACE, IL_A_E(mode));
     IL_OUTSIDE_BEGIN_END();
     if (mode != GL_CW && mode != GL_CCW) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -34,6 +38,7 @@ IL_EXPORT void GLAPIENTRY glFrontFace(GLenum mode)
 IL_EXPORT void GLAPIENTRY glPolygonMode(GLenum face, GLenum mode)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_POLYGONMODE, IL_A_E(face), IL_A_E(mode));
     IL_OUTSIDE_BEGIN_END();
     if ((face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) ||
         (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL)) {
@@ -47,6 +52,7 @@ IL_EXPORT void GLAPIENTRY glPolygonMode(GLenum face, GLenum mode)
 IL_EXPORT void GLAPIENTRY glPolygonOffset(GLfloat factor, GLfloat units)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_POLYGONOFFSET, IL_A_F(factor), IL_A_F(units));
     IL_OUTSIDE_BEGIN_END();
     ctx->s.polygon.offset_factor = factor;
     ctx->s.polygon.offset_units = units;
@@ -55,6 +61,7 @@ IL_EXPORT void GLAPIENTRY glPolygonOffset(GLfloat factor, GLfloat units)
 IL_EXPORT void GLAPIENTRY glLineWidth(GLfloat width)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_LINEWIDTH, IL_A_F(width));
     IL_OUTSIDE_BEGIN_END();
     if (!(width > 0.0f)) {
         il_error(ctx, GL_INVALID_VALUE);
@@ -66,6 +73,7 @@ IL_EXPORT void GLAPIENTRY glLineWidth(GLfloat width)
 IL_EXPORT void GLAPIENTRY glLineStipple(GLint factor, GLushort pattern)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_LINESTIPPLE, IL_A_I(factor), IL_A_U(pattern));
     IL_OUTSIDE_BEGIN_END();
     ctx->s.line.stipple_repeat = factor < 1 ? 1 : factor > 256 ? 256 : factor; /* clamped (3.4.2) */
     ctx->s.line.stipple_pattern = pattern;
@@ -74,6 +82,7 @@ IL_EXPORT void GLAPIENTRY glLineStipple(GLint factor, GLushort pattern)
 IL_EXPORT void GLAPIENTRY glPointSize(GLfloat size)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_POINTSIZE, IL_A_F(size));
     IL_OUTSIDE_BEGIN_END();
     if (!(size > 0.0f)) {
         il_error(ctx, GL_INVALID_VALUE);
@@ -85,6 +94,7 @@ IL_EXPORT void GLAPIENTRY glPointSize(GLfloat size)
 IL_EXPORT void GLAPIENTRY glDepthFunc(GLenum func)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_DEPTHFUNC, IL_A_E(func));
     IL_OUTSIDE_BEGIN_END();
     if (func < GL_NEVER || func > GL_ALWAYS) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -96,6 +106,7 @@ IL_EXPORT void GLAPIENTRY glDepthFunc(GLenum func)
 IL_EXPORT void GLAPIENTRY glDepthMask(GLboolean flag)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_DEPTHMASK, IL_A_U(flag));
     IL_OUTSIDE_BEGIN_END();
     ctx->s.depth.mask = flag ? GL_TRUE : GL_FALSE;
 }
@@ -103,6 +114,7 @@ IL_EXPORT void GLAPIENTRY glDepthMask(GLboolean flag)
 IL_EXPORT void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_COLORMASK, IL_A_U(r), IL_A_U(g), IL_A_U(b), IL_A_U(a));
     IL_OUTSIDE_BEGIN_END();
     GLboolean *m = ctx->s.color.mask;
     m[0] = r ? GL_TRUE : GL_FALSE; m[1] = g ? GL_TRUE : GL_FALSE;
@@ -114,6 +126,9 @@ IL_EXPORT void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLb
 IL_EXPORT void GLAPIENTRY glClipPlane(GLenum plane, const GLdouble *equation)
 {
     IL_GET_CONTEXT();
+    if (equation)
+        IL_LIST_RECORD(ctx, OP_CLIPPLANE, IL_A_E(plane), IL_A_D(equation[0]), IL_A_D(equation[1]),
+                       IL_A_D(equation[2]), IL_A_D(equation[3]));
     IL_OUTSIDE_BEGIN_END();
     if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + IL_MAX_CLIP_PLANES) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -147,6 +162,7 @@ IL_EXPORT void GLAPIENTRY glGetClipPlane(GLenum plane, GLdouble *equation)
 IL_EXPORT void GLAPIENTRY glProvokingVertex(GLenum mode)
 {
     IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_PROVOKINGVERTEX, IL_A_E(mode));
     IL_OUTSIDE_BEGIN_END();
     if (mode != GL_FIRST_VERTEX_CONVENTION && mode != GL_LAST_VERTEX_CONVENTION) {
         il_error(ctx, GL_INVALID_ENUM);

@@ -19,12 +19,12 @@ static void pixel_store(GLenum pname, double v)
     switch (pname) {
     case GL_PACK_SWAP_BYTES: case GL_PACK_LSB_FIRST: case GL_PACK_ROW_LENGTH: case GL_PACK_IMAGE_HEIGHT:
     case GL_PACK_SKIP_ROWS: case GL_PACK_SKIP_PIXELS: case GL_PACK_SKIP_IMAGES: case GL_PACK_ALIGNMENT:
-        p = &ctx->pack;
+        p = &ctx->client.pack;
         break;
     case GL_UNPACK_SWAP_BYTES: case GL_UNPACK_LSB_FIRST: case GL_UNPACK_ROW_LENGTH:
     case GL_UNPACK_IMAGE_HEIGHT: case GL_UNPACK_SKIP_ROWS: case GL_UNPACK_SKIP_PIXELS:
     case GL_UNPACK_SKIP_IMAGES: case GL_UNPACK_ALIGNMENT:
-        p = &ctx->unpack;
+        p = &ctx->client.unpack;
         break;
     default:
         il_error(ctx, GL_INVALID_ENUM);
@@ -145,7 +145,7 @@ IL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei 
     if (!pixels || width == 0 || height == 0 || !fb->color)
         return;
     /* 4.3.2 / 3.6.1: the layout of the client's rectangle */
-    const struct il_pixel_store *p = &ctx->pack;
+    const struct il_pixel_store *p = &ctx->client.pack;
     size_t group = (size_t)ncomp * (size_t)size;
     size_t row_pixels = p->row_length > 0 ? (size_t)p->row_length : (size_t)width;
     size_t a = (size_t)p->alignment, row_bytes = row_pixels * group;
@@ -165,14 +165,16 @@ IL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei 
                 continue;
             uint8_t *dst = row + (size_t)i * group;
             float c[4];
-            if (comp[0] < 5)
+            if (comp[0] < 5) {
                 fb_read(fb, (int)wx, (int)wy, c);
+                pixel_transfer_rgba(ctx, c); /* 4.3.2: the transfer operations apply */
+            }
             for (int k = 0; k < ncomp; k++) {
                 double v;
                 int idx = 0;
                 switch (comp[k]) {
                 case 4: v = il_clamp01((double)c[0] + c[1] + c[2]); break;
-                case 5: v = fb_depth_get(fb, (int)wx, (int)wy) / zmax; break;
+                case 5: v = pixel_transfer_depth(ctx, fb_depth_get(fb, (int)wx, (int)wy) / zmax); break;
                 case 6: v = fb->stencil[(size_t)wy * (size_t)fb->width + (size_t)wx]; idx = 1; break;
                 default: v = c[comp[k]];
                 }

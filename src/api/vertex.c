@@ -2,11 +2,18 @@
  * glVertex outside glBegin/glEnd has no effect (2.6.3). */
 #include "api/api.h"
 
+#include "api/lists.h"
+
 #include "vertex/batch.h"
 
 static void vertex(float x, float y, float z, float w)
 {
     IL_GET_CONTEXT();
+    if (il_recording(ctx)) {
+        list_vertex(ctx, x, y, z, w);
+        if (ctx->list_mode == GL_COMPILE)
+            return;
+    }
     if (ctx->in_begin)
         batch_add(ctx, x, y, z, w);
 }
@@ -30,6 +37,11 @@ VERTEX_FUNCS(d, GLdouble)
 static void texcoord(float s, float t, float r, float q)
 {
     IL_GET_CONTEXT();
+    if (il_recording(ctx)) {
+        list_attr(ctx, IL_ATTR_TEXCOORD, (const float[4]){ s, t, r, q });
+        if (ctx->list_mode == GL_COMPILE)
+            return;
+    }
     float *c = ctx->s.current.texcoord;
     c[0] = s; c[1] = t; c[2] = r; c[3] = q;
 }
@@ -56,6 +68,11 @@ TEXCOORD_FUNCS(d, GLdouble)
 IL_EXPORT void GLAPIENTRY glEdgeFlag(GLboolean flag)
 {
     IL_GET_CONTEXT();
+    if (il_recording(ctx)) {
+        list_attr(ctx, IL_ATTR_EDGE, (const float[1]){ flag ? 1.0f : 0.0f });
+        if (ctx->list_mode == GL_COMPILE)
+            return;
+    }
     ctx->s.current.edge_flag = flag ? GL_TRUE : GL_FALSE;
 }
 

@@ -7,6 +7,7 @@
 #include "state/context.h"
 
 #include "entry/procs.h"
+#include "api/api.h"
 #include "vertex/batch.h"
 #include "ilumina/ilumina.h"
 
@@ -37,7 +38,7 @@ static int format_of(GLenum format, enum il_pixel_format *out)
     }
 }
 
-static OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum)
+static OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum, OSMesaContext share)
 {
     enum il_pixel_format f;
     if (!format_of(format, &f))
@@ -50,10 +51,14 @@ static OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint acc
     if (!c)
         return NULL;
     c->gl.batch = batch_create();
-    if (!c->gl.batch) {
+    c->gl.lists = share ? share->gl.lists : lists_create();
+    if (!c->gl.batch || !c->gl.lists) {
+        batch_destroy(c->gl.batch);
         free(c);
         return NULL;
     }
+    if (share)
+        lists_retain(share->gl.lists); /* display lists are shared (5.4) */
     context_init(&c->gl);
     c->format = format;
     c->clamp = GL_TRUE;
@@ -69,8 +74,7 @@ IL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint d
                                                           GLint stencilBits, GLint accumBits,
                                                           OSMesaContext sharelist)
 {
-    (void)sharelist; /* nothing is shared until display lists exist */
-    return create(format, depthBits, stencilBits, accumBits);
+    return create(format, depthBits, stencilBits, accumBits, sharelist);
 }
 
 IL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext sharelist)
@@ -115,6 +119,9 @@ IL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
     free(c->gl.fb.depth);
     free(c->gl.fb.stencil);
     batch_destroy(c->gl.batch);
+    lists_context_end(&c->gl);
+    eval_free_maps(&c->gl);
+    lists_release(c->gl.lists);
     free(c);
 }
 

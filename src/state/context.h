@@ -126,6 +126,38 @@ struct il_fog_group {            /* FOG_BIT, table 6.9 */
     GLboolean color_sum;         /* COLOR_SUM */
 };
 
+struct il_list_group {           /* LIST_BIT, table 6.31 */
+    GLuint base;                 /* LIST_BASE */
+};
+
+struct il_pixel_group {          /* PIXEL_MODE_BIT, table 6.18 */
+    GLboolean map_color, map_stencil;        /* MAP_COLOR, MAP_STENCIL */
+    GLint index_shift, index_offset;         /* INDEX_SHIFT, INDEX_OFFSET */
+    float scale[4], bias[4];                 /* RED_SCALE .. ALPHA_BIAS */
+    float depth_scale, depth_bias;           /* DEPTH_SCALE, DEPTH_BIAS */
+    float zoom_x, zoom_y;                    /* ZOOM_X, ZOOM_Y */
+};
+
+struct il_hint_group {           /* HINT_BIT, table 6.32 */
+    GLenum perspective, point, line, polygon, fog, mipmap;
+};
+
+#define IL_MAX_EVAL_ORDER 30
+struct il_map {                  /* one evaluator map (5.1, table 6.25) */
+    int uorder, vorder;
+    double u1, u2, v1, v2;
+    double *points;              /* uorder * vorder * k values, owned */
+};
+enum { IL_MAP_VERTEX3, IL_MAP_VERTEX4, IL_MAP_INDEX, IL_MAP_COLOR4, IL_MAP_NORMAL,
+       IL_MAP_TEX1, IL_MAP_TEX2, IL_MAP_TEX3, IL_MAP_TEX4, IL_MAP_COUNT };
+
+struct il_eval_group {           /* EVAL_BIT, table 6.25 */
+    GLboolean map1[IL_MAP_COUNT], map2[IL_MAP_COUNT]; /* MAP1_x, MAP2_x enables */
+    GLboolean auto_normal;       /* AUTO_NORMAL */
+    int grid1_n; double grid1_u1, grid1_u2;           /* MAP1_GRID_DOMAIN, _SEGMENTS */
+    int grid2_un, grid2_vn; double grid2_u1, grid2_u2, grid2_v1, grid2_v2;
+};
+
 struct il_viewport_group {       /* VIEWPORT_BIT, table 6.7 */
     GLint x, y;                  /* VIEWPORT */
     GLsizei width, height;
@@ -157,6 +189,10 @@ struct il_state {
     struct il_depth_group depth;
     struct il_color_buffer_group color;
     struct il_fog_group fog;
+    struct il_list_group list;
+    struct il_pixel_group pixel;
+    struct il_hint_group hint;
+    struct il_eval_group eval;
 };
 
 /* Pixel storage modes (table 6.17, client state). */
@@ -164,6 +200,27 @@ struct il_pixel_store {
     GLboolean swap_bytes, lsb_first;
     GLint row_length, image_height, skip_rows, skip_pixels, skip_images, alignment;
 };
+
+/* A client vertex array (2.8, table 6.6). */
+struct il_array {
+    GLboolean enabled;           /* *_ARRAY */
+    GLint size;                  /* *_ARRAY_SIZE */
+    GLenum type;                 /* *_ARRAY_TYPE */
+    GLsizei stride;              /* *_ARRAY_STRIDE, as given (0: packed) */
+    GLsizei count;               /* *_ARRAY_COUNT_EXT */
+    const void *pointer;         /* *_ARRAY_POINTER */
+};
+
+enum { IL_ARRAY_VERTEX, IL_ARRAY_NORMAL, IL_ARRAY_COLOR, IL_ARRAY_SECONDARY, IL_ARRAY_INDEX,
+       IL_ARRAY_TEXCOORD, IL_ARRAY_EDGEFLAG, IL_ARRAY_COUNT };
+
+/* Client state: glPushClientAttrib's two groups. */
+struct il_client_state {
+    struct il_pixel_store pack, unpack;         /* CLIENT_PIXEL_STORE_BIT */
+    struct il_array array[IL_ARRAY_COUNT];      /* CLIENT_VERTEX_ARRAY_BIT */
+};
+
+#define IL_MAX_CLIENT_ATTRIB_DEPTH 16
 
 /* Dirty bits: setters mark, derive.c rebuilds just before a vertex is lit. */
 enum {
@@ -226,6 +283,8 @@ struct il_attrib_entry {
 };
 
 struct il_batch;
+struct il_lists;
+struct il_list;
 
 struct il_context {
     struct il_state s;
@@ -240,7 +299,9 @@ struct il_context {
     il_mat4 texture[IL_MAX_TEXTURE_DEPTH];
     int texture_depth;
 
-    struct il_pixel_store pack, unpack;
+    struct il_client_state client;
+    struct { GLbitfield mask; struct il_client_state saved; } client_attrib[IL_MAX_CLIENT_ATTRIB_DEPTH];
+    int client_attrib_depth;
 
     GLenum error;                            /* the first error since glGetError */
     GLboolean in_begin;                      /* between glBegin and glEnd */
@@ -248,6 +309,16 @@ struct il_context {
     struct il_batch *batch;                  /* the vertices of this glBegin/glEnd */
 
     unsigned line_stipple_counter;           /* 3.4.2, reset at each new line */
+
+    struct il_map map1[IL_MAP_COUNT], map2[IL_MAP_COUNT]; /* evaluator maps (not attribute state) */
+
+    struct il_lists *lists;                  /* the display lists (shared) */
+    struct il_list *list_new;                /* the list being compiled */
+    GLuint list_new_name;
+    GLboolean list_compiling;                /* between glNewList and glEndList */
+    GLenum list_mode;                        /* GL_COMPILE or GL_COMPILE_AND_EXECUTE */
+    int list_replaying;                      /* depth of glCallList being executed */
+
     GLenum render_mode;                      /* RENDER_MODE */
     struct il_feedback {                     /* glFeedbackBuffer, 5.3 */
         GLfloat *buffer;

@@ -102,6 +102,20 @@ void state_init_defaults(struct il_state *s)
     for (int k = 0; k < 4; k++)                   /* table 6.22 */
         s->color.mask[k] = GL_TRUE;
 
+    for (int k = 0; k < 4; k++) {                 /* table 6.18 */
+        s->pixel.scale[k] = 1.0f;
+        s->pixel.bias[k] = 0.0f;
+    }
+    s->pixel.depth_scale = 1.0f;
+    s->pixel.zoom_x = s->pixel.zoom_y = 1.0f;
+
+    s->hint.perspective = s->hint.point = s->hint.line = GL_DONT_CARE; /* table 6.32 */
+    s->hint.polygon = s->hint.fog = s->hint.mipmap = GL_DONT_CARE;
+
+    s->eval.grid1_n = 1; s->eval.grid1_u2 = 1.0;  /* table 6.25 */
+    s->eval.grid2_un = s->eval.grid2_vn = 1;
+    s->eval.grid2_u2 = s->eval.grid2_v2 = 1.0;
+
     set4(s->clear.color, 0.0f, 0.0f, 0.0f, 0.0f); /* tables 6.21-6.23 */
     s->clear.depth = 1.0;
     s->clear.stencil = 0;
@@ -123,8 +137,8 @@ void context_init(struct il_context *ctx)
     mat_identity(&ctx->projection[0]);
     mat_identity(&ctx->texture[0]);
     struct il_pixel_store ps = { GL_FALSE, GL_FALSE, 0, 0, 0, 0, 0, 4 }; /* table 6.17 */
-    ctx->pack = ps;
-    ctx->unpack = ps;
+    ctx->client.pack = ps;
+    ctx->client.unpack = ps;
     ctx->render_mode = GL_RENDER;                 /* table 6.31 */
     ctx->attrib_depth = 0;
     ctx->error = GL_NO_ERROR;

@@ -137,3 +137,18 @@ void batch_light_pending(struct il_context *ctx)
     }
     b->lit = b->n;
 }
+
+size_t batch_reserve(struct il_context *ctx, size_t n)
+{
+    struct il_batch *b = ctx->batch;
+    if (b->failed)
+        return (size_t)-1;
+    while (b->cap - b->n < n)
+        if (!grow(b)) {
+            b->failed = 1;
+            return (size_t)-1;
+        }
+    size_t s = b->n;
+    b->n += n;
+    return s;
+}

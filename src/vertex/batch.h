@@ -30,6 +30,9 @@ void batch_destroy(struct il_batch *b);
 void batch_reset(struct il_batch *b);
 /* Append a vertex with the context's current attributes. */
 void batch_add(struct il_context *ctx, float x, float y, float z, float w);
+/* Room for n more vertices, filled by the caller: returns the first new
+ * index, or (size_t)-1 if memory ran out (the batch is then failed). */
+size_t batch_reserve(struct il_context *ctx, size_t n);
 /* Transform and light the vertices not lit yet. */
 void batch_light_pending(struct il_context *ctx);
 

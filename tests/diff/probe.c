@@ -206,6 +206,11 @@ static void state_setters(void)
     glEnable(GL_LIGHT5);
     glShadeModel(GL_FLAT);
     glPopAttrib();
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    glProvokingVertexEXT(GL_FIRST_VERTEX_CONVENTION);
+    glPopAttrib();
+    geti("state.set.pop_provoking_vertex", GL_PROVOKING_VERTEX, 1);
+    glProvokingVertexEXT(GL_LAST_VERTEX_CONVENTION);
     geti("state.set.pop_light5", GL_LIGHT5, 1);
     geti("state.set.pop_shade_model", GL_SHADE_MODEL, 1);
     err("error.after_setters");

@@ -55,6 +55,9 @@ static void end_scene(const char *name)
     glFinish();
     glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
     glPopAttrib();
+    /* Mesa 22.3's glPopAttrib does not restore PROVOKING_VERTEX (see
+     * known-differences.txt): reset it, so no scene inherits another's */
+    glProvokingVertexEXT(GL_LAST_VERTEX_CONVENTION);
     write_scene(name);
 }
 
@@ -363,6 +366,199 @@ static void color_material_scene(void)
     glEnd();
 }
 
+/* ---- issue 4: arrays, lists, pixel rectangles, evaluators ---- */
+
+static float mesh_v[25 * 13][3], mesh_n[25 * 13][3];
+static unsigned char mesh_c[25 * 13][4];
+static GLushort mesh_i[24 * 12 * 6];
+
+static void build_mesh(void)
+{
+    for (int i = 0; i <= 12; i++)
+        for (int j = 0; j <= 24; j++) {
+            double t = M_PI * i / 12 - M_PI / 2, p = 2 * M_PI * j / 24;
+            float *v = mesh_v[i * 25 + j], *n = mesh_n[i * 25 + j];
+            n[0] = (float)(cos(t) * cos(p)); n[1] = (float)sin(t); n[2] = (float)(-cos(t) * sin(p));
+            for (int k = 0; k < 3; k++) v[k] = 1.1f * n[k];
+            unsigned char *c = mesh_c[i * 25 + j];
+            c[0] = (unsigned char)(128 + 127 * cos(p)); c[1] = (unsigned char)(20 * i); c[2] = 200; c[3] = 255;
+        }
+    int k = 0;
+    for (int i = 0; i < 12; i++)
+        for (int j = 0; j < 24; j++) {
+            GLushort a0 = (GLushort)(i * 25 + j), a1 = (GLushort)(a0 + 1), b0 = (GLushort)(a0 + 25), b1 = (GLushort)(b0 + 1);
+            mesh_i[k++] = a0; mesh_i[k++] = a1; mesh_i[k++] = b1;
+            mesh_i[k++] = a0; mesh_i[k++] = b1; mesh_i[k++] = b0;
+        }
+}
+
+static void lit_setup(void)
+{
+    perspective();
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    float pos[4] = { 1, 1, 2, 0 }, spec[4] = { 0.7f, 0.7f, 0.7f, 1 };
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glMaterialfv(GL_FRONT, GL_SPECULAR, spec);
+    glMaterialf(GL_FRONT, GL_SHININESS, 30);
+}
+
+static void arrays_scene(void)
+{
+    lit_setup();
+    glEnable(GL_COLOR_MATERIAL); /* the colour array drives the material per vertex */
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, mesh_v);
+    glNormalPointer(GL_FLOAT, 0, mesh_n);
+    glColorPointer(4, GL_UNSIGNED_BYTE, 0, mesh_c);
+    glPushMatrix();
+    glTranslatef(-1.3f, 0, 0);
+    glDrawElements(GL_TRIANGLES, 24 * 12 * 6, GL_UNSIGNED_SHORT, mesh_i);
+    glPopMatrix();
+    glDisable(GL_COLOR_MATERIAL);
+    glDisableClientState(GL_COLOR_ARRAY);
+    /* 2.8: after a draw the values the colour array set are indeterminate */
+    float grey[4] = { 0.7f, 0.7f, 0.6f, 1 };
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, grey);
+    glPushMatrix();
+    glTranslatef(1.3f, 0, 0);
+    glDrawArrays(GL_POINTS, 0, 25 * 13);
+    glDrawRangeElements(GL_LINE_STRIP, 0, 50, 50, GL_UNSIGNED_SHORT, mesh_i);
+    glPopMatrix();
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+}
+
+static void interleaved_scene(void)
+{
+    ortho();
+    static const GLenum formats[6] = { GL_V2F, GL_C4UB_V2F, GL_C3F_V3F, GL_C4F_N3F_V3F, GL_T2F_C3F_V3F, GL_T2F_C4UB_V3F };
+    static float data[6][4 * 16];
+    for (int f = 0; f < 6; f++) {
+        float x0 = 8 + (f % 3) * 50.0f, y0 = 10 + (f / 3) * 55.0f;
+        const float quad[4][2] = { { x0, y0 }, { x0 + 44, y0 }, { x0 + 44, y0 + 45 }, { x0, y0 + 45 } };
+        for (int v = 0; v < 4; v++) {
+            float *d = data[f] + v * 16;
+            unsigned char ub[4] = { (unsigned char)(60 * v), (unsigned char)(200 - 40 * f), 150, 255 };
+            float col[4] = { v / 3.0f, 1 - f / 6.0f, 0.5f, 1 };
+            int k = 0;
+            if (formats[f] == GL_T2F_C3F_V3F || formats[f] == GL_T2F_C4UB_V3F) { d[k++] = 0; d[k++] = 0; }
+            if (formats[f] == GL_C4UB_V2F || formats[f] == GL_T2F_C4UB_V3F) { memcpy(&d[k], ub, 4); k++; }
+            if (formats[f] == GL_C3F_V3F || formats[f] == GL_T2F_C3F_V3F) { memcpy(&d[k], col, 12); k += 3; }
+            if (formats[f] == GL_C4F_N3F_V3F) { memcpy(&d[k], col, 16); k += 4; d[k++] = 0; d[k++] = 0; d[k++] = 1; }
+            d[k++] = quad[v][0]; d[k++] = quad[v][1];
+            if (formats[f] != GL_V2F && formats[f] != GL_C4UB_V2F) d[k++] = 0;
+        }
+        glColor3f(1, 1, 0);
+        glInterleavedArrays(formats[f], 16 * sizeof(float), data[f]);
+        glDrawArrays(GL_QUADS, 0, 4);
+    }
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+}
+
+static void lists_scene(void)
+{
+    lit_setup();
+    GLuint base = glGenLists(2);
+    glNewList(base, GL_COMPILE);
+    float red[4] = { 0.9f, 0.2f, 0.1f, 1 }, green[4] = { 0.2f, 0.8f, 0.3f, 1 };
+    glBegin(GL_TRIANGLES);
+    for (int t = 0; t < 24 * 12 * 2; t++) {
+        if (t == 24 * 12)
+            glMaterialfv(GL_FRONT, GL_DIFFUSE, green); /* between vertices, inside the list */
+        for (int k = 0; k < 3; k++) {
+            int v = mesh_i[t * 3 + k];
+            glNormal3fv(mesh_n[v]);
+            glVertex3fv(mesh_v[v]);
+        }
+    }
+    glEnd();
+    glEndList();
+    glNewList(base + 1, GL_COMPILE_AND_EXECUTE); /* a list that changes state and calls another */
+    glMaterialfv(GL_FRONT, GL_DIFFUSE, red);
+    glPushMatrix();
+    glTranslatef(-1.3f, 0, 0);
+    glCallList(base);
+    glPopMatrix();
+    glEndList();
+    glPushMatrix();
+    glTranslatef(2.6f, 0, 0);
+    glRotatef(90, 0, 1, 0);
+    glCallList(base + 1);
+    glPopMatrix();
+    glDeleteLists(base, 2);
+}
+
+static const GLubyte glyph_F[13] = { 0xc0, 0xc0, 0xc0, 0xc0, 0xc0, 0xc0, 0xff, 0xff, 0xc0, 0xc0, 0xc0, 0xff, 0xff };
+
+static void pixels_scene(void)
+{
+    ortho();
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glColor3f(1, 1, 0.5f);
+    glRasterPos2i(5, 100);
+    for (int i = 0; i < 10; i++)
+        glBitmap(8, 13, 0, 0, 10, 0, glyph_F);
+    glWindowPos2i(5, 80);
+    glColor3f(0.5f, 1, 1);
+    glBitmap(8, 13, 0, 0, 10, 0, glyph_F);
+    static unsigned char img[16 * 12 * 4];
+    for (int y = 0; y < 12; y++)
+        for (int x = 0; x < 16; x++) {
+            unsigned char *p = img + (y * 16 + x) * 4;
+            p[0] = (unsigned char)(x * 16); p[1] = (unsigned char)(y * 20); p[2] = (unsigned char)((x ^ y) * 16); p[3] = 255;
+        }
+    glRasterPos2i(5, 5);
+    glDrawPixels(16, 12, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glPixelZoom(2, 3);
+    glRasterPos2i(30, 5);
+    glDrawPixels(16, 12, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glPixelZoom(-1.5f, 1);
+    glPixelTransferf(GL_RED_SCALE, 0.5f);
+    glPixelTransferf(GL_BLUE_BIAS, 0.3f);
+    glRasterPos2i(100, 5);
+    glDrawPixels(16, 12, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glPixelTransferf(GL_RED_SCALE, 1);
+    glPixelTransferf(GL_BLUE_BIAS, 0);
+    glPixelZoom(1, 1);
+    glRasterPos2i(110, 50);
+    glCopyPixels(30, 5, 32, 36, GL_COLOR);
+    glRasterPos2i(70, 60);
+    glDrawPixels(12, 16, GL_LUMINANCE, GL_UNSIGNED_BYTE, img);
+    glRectf(140, 100, 155, 115);
+}
+
+static void eval_scene(void)
+{
+    lit_setup();
+    GLfloat pts[4][4][3];
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++) {
+            pts[i][j][0] = -2 + 1.33f * j;
+            pts[i][j][1] = -1.5f + 1.0f * i;
+            pts[i][j][2] = ((i == 1 || i == 2) && (j == 1 || j == 2)) ? 1.5f : -0.5f;
+        }
+    glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 4, &pts[0][0][0]);
+    glEnable(GL_MAP2_VERTEX_3);
+    glEnable(GL_AUTO_NORMAL);
+    glMapGrid2f(16, 0, 1, 16, 0, 1);
+    glEvalMesh2(GL_FILL, 0, 16, 0, 16);
+    glDisable(GL_LIGHTING);
+    glColor3f(1, 1, 1);
+    GLfloat curve[4][3] = { { -2.5f, -1.8f, 0 }, { -1, 1.8f, 0 }, { 1, -1.8f, 0 }, { 2.5f, 1.8f, 0 } };
+    glMap1f(GL_MAP1_VERTEX_3, 0, 1, 3, 4, &curve[0][0]);
+    glEnable(GL_MAP1_VERTEX_3);
+    glBegin(GL_LINE_STRIP);
+    for (int i = 0; i <= 30; i++) glEvalCoord1f(i / 30.0f);
+    glEnd();
+}
+
 /* A scene drawn straight into a client buffer of another OSMesa format and
  * orientation; the test program turns the client's bytes into RGBA rows,
  * bottom first, the same way for both libraries. */
@@ -444,6 +640,12 @@ int main(int argc, char **argv)
     begin_scene(); lit_spheres(1, GL_SMOOTH); end_scene("lit_spheres_two_side");
     begin_scene(); lit_spheres(1, GL_FLAT); end_scene("lit_spheres_flat");
     begin_scene(); color_material_scene(); end_scene("color_material_separate_specular");
+    build_mesh();
+    begin_scene(); arrays_scene(); end_scene("arrays");
+    begin_scene(); interleaved_scene(); end_scene("interleaved_arrays");
+    begin_scene(); lists_scene(); end_scene("display_lists");
+    begin_scene(); pixels_scene(); end_scene("pixel_rectangles");
+    begin_scene(); eval_scene(); end_scene("evaluators");
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
     format_scene(OSMESA_BGRA, 1, "format_bgra");

@@ -1,0 +1,404 @@
+/* arrays.c: client vertex arrays (2.8), GL 1.1 with 1.2's
+ * glDrawRangeElements, 1.4's glMultiDraw* and glSecondaryColorPointer, and
+ * EXT_vertex_array; glPushClientAttrib/glPopClientAttrib (6.1.14).
+ *
+ * glArrayElement(i) is, as 2.8 defines it, the sequence glEdgeFlag,
+ * glTexCoord, glColor, glSecondaryColor, glNormal, glVertex with the i-th
+ * elements: it goes through those same entry points, so display lists
+ * dereference arrays when they compile them and colour material tracks a
+ * colour array. Array contents are the caller's memory; ilumina reads what
+ * the pointers, strides and counts describe. */
+#include "api/api.h"
+
+#include <string.h>
+
+static int type_bytes(GLenum type)
+{
+    switch (type) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
+    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: return 4;
+    case GL_DOUBLE: return 8;
+    default: return 0;
+    }
+}
+
+/* Component k of element i; normalized integer types map by table 2.9. */
+static float fetch(const struct il_array *a, GLint i, int k, int normalized)
+{
+    int tb = type_bytes(a->type);
+    size_t stride = a->stride ? (size_t)a->stride : (size_t)(a->size * tb);
+    const unsigned char *p = (const unsigned char *)a->pointer + (size_t)i * stride + (size_t)k * (size_t)tb;
+    switch (a->type) {
+    case GL_BYTE: { GLbyte v; memcpy(&v, p, 1); return normalized ? il_byte_to_float(v) : v; }
+    case GL_UNSIGNED_BYTE: return normalized ? il_ubyte_to_float(*p) : *p;
+    case GL_SHORT: { GLshort v; memcpy(&v, p, 2); return normalized ? il_short_to_float(v) : v; }
+    case GL_UNSIGNED_SHORT: { GLushort v; memcpy(&v, p, 2); return normalized ? il_ushort_to_float(v) : v; }
+    case GL_INT: { GLint v; memcpy(&v, p, 4); return normalized ? il_int_to_float(v) : (float)v; }
+    case GL_UNSIGNED_INT: { GLuint v; memcpy(&v, p, 4); return normalized ? il_uint_to_float(v) : (float)v; }
+    case GL_FLOAT: { GLfloat v; memcpy(&v, p, 4); return v; }
+    default: { GLdouble v; memcpy(&v, p, 8); return (float)v; }
+    }
+}
+
+static void array_element(struct il_context *ctx, GLint i)
+{
+    const struct il_array *a = ctx->client.array;
+    if (i < 0)
+        return;
+    if (a[IL_ARRAY_EDGEFLAG].enabled) {
+        size_t stride = a[IL_ARRAY_EDGEFLAG].stride ? (size_t)a[IL_ARRAY_EDGEFLAG].stride : 1;
+        glEdgeFlag(((const GLboolean *)a[IL_ARRAY_EDGEFLAG].pointer)[(size_t)i * stride]);
+    }
+    if (a[IL_ARRAY_TEXCOORD].enabled) {
+        float v[4] = { 0, 0, 0, 1 };
+        for (int k = 0; k < a[IL_ARRAY_TEXCOORD].size; k++) v[k] = fetch(&a[IL_ARRAY_TEXCOORD], i, k, 0);
+        glTexCoord4fv(v);
+    }
+    if (a[IL_ARRAY_COLOR].enabled) {
+        float v[4] = { 0, 0, 0, 1 };
+        for (int k = 0; k < a[IL_ARRAY_COLOR].size; k++) v[k] = fetch(&a[IL_ARRAY_COLOR], i, k, 1);
+        glColor4fv(v);
+    }
+    if (a[IL_ARRAY_SECONDARY].enabled) {
+        float v[3];
+        for (int k = 0; k < 3; k++) v[k] = fetch(&a[IL_ARRAY_SECONDARY], i, k, 1);
+        glSecondaryColor3fv(v);
+    }
+    if (a[IL_ARRAY_NORMAL].enabled) {
+        float v[3];
+        for (int k = 0; k < 3; k++) v[k] = fetch(&a[IL_ARRAY_NORMAL], i, k, 1);
+        glNormal3fv(v);
+    }
+    /* INDEX_ARRAY: colour indices mean nothing in RGBA mode */
+    if (a[IL_ARRAY_VERTEX].enabled) {
+        float v[4] = { 0, 0, 0, 1 };
+        for (int k = 0; k < a[IL_ARRAY_VERTEX].size; k++) v[k] = fetch(&a[IL_ARRAY_VERTEX], i, k, 0);
+        glVertex4fv(v);
+    }
+}
+
+/* ---- pointers ---- */
+
+static void set_pointer(int which, GLint size, GLenum type, GLsizei stride, GLsizei count, const void *ptr,
+                        int size_ok, int type_ok)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (!size_ok || stride < 0 || count < 0) { /* 2.8: and nothing changes */
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (!type_ok) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    struct il_array *a = &ctx->client.array[which];
+    a->size = size;
+    a->type = type;
+    a->stride = stride;
+    a->count = count;
+    a->pointer = ptr;
+}
+
+#define ONE_OF2(t, a, b) ((t) == (a) || (t) == (b))
+static int vertex_type(GLenum t) { return ONE_OF2(t, GL_SHORT, GL_INT) || ONE_OF2(t, GL_FLOAT, GL_DOUBLE); }
+static int normal_type(GLenum t) { return t == GL_BYTE || vertex_type(t); }
+static int color_type(GLenum t) { return type_bytes(t) != 0; }
+static int index_type(GLenum t) { return t == GL_UNSIGNED_BYTE || vertex_type(t); }
+
+IL_EXPORT void GLAPIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stride, const void *ptr)
+{ set_pointer(IL_ARRAY_VERTEX, size, type, stride, 0, ptr, size >= 2 && size <= 4, vertex_type(type)); }
+IL_EXPORT void GLAPIENTRY glNormalPointer(GLenum type, GLsizei stride, const void *ptr)
+{ set_pointer(IL_ARRAY_NORMAL, 3, type, stride, 0, ptr, 1, normal_type(type)); }
+IL_EXPORT void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride, const void *ptr)
+{ set_pointer(IL_ARRAY_COLOR, size, type, stride, 0, ptr, size == 3 || size == 4, color_type(type)); }
+IL_EXPORT void GLAPIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const void *ptr)
+{ set_pointer(IL_ARRAY_SECONDARY, size, type, stride, 0, ptr, size == 3, color_type(type)); }
+IL_EXPORT void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const void *ptr)
+{ set_pointer(IL_ARRAY_INDEX, 1, type, stride, 0, ptr, 1, index_type(type)); }
+IL_EXPORT void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void *ptr)
+{ set_pointer(IL_ARRAY_TEXCOORD, size, type, stride, 0, ptr, size >= 1 && size <= 4, vertex_type(type)); }
+IL_EXPORT void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const void *ptr)
+{ set_pointer(IL_ARRAY_EDGEFLAG, 1, GL_UNSIGNED_BYTE, stride, 0, ptr, 1, 1); }
+
+/* EXT_vertex_array: the same, with a count of elements */
+IL_EXPORT void GLAPIENTRY glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *ptr)
+{ set_pointer(IL_ARRAY_VERTEX, size, type, stride, count, ptr, size >= 2 && size <= 4, vertex_type(type)); }
+IL_EXPORT void GLAPIENTRY glNormalPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void *ptr)
+{ set_pointer(IL_ARRAY_NORMAL, 3, type, stride, count, ptr, 1, normal_type(type)); }
+IL_EXPORT void GLAPIENTRY glColorPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *ptr)
+{ set_pointer(IL_ARRAY_COLOR, size, type, stride, count, ptr, size == 3 || size == 4, color_type(type)); }
+IL_EXPORT void GLAPIENTRY glIndexPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void *ptr)
+{ set_pointer(IL_ARRAY_INDEX, 1, type, stride, count, ptr, 1, index_type(type)); }
+IL_EXPORT void GLAPIENTRY glTexCoordPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *ptr)
+{ set_pointer(IL_ARRAY_TEXCOORD, size, type, stride, count, ptr, size >= 1 && size <= 4, vertex_type(type)); }
+IL_EXPORT void GLAPIENTRY glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const GLboolean *ptr)
+{ set_pointer(IL_ARRAY_EDGEFLAG, 1, GL_UNSIGNED_BYTE, stride, count, ptr, 1, 1); }
+
+static int client_cap(GLenum cap)
+{
+    switch (cap) {
+    case GL_VERTEX_ARRAY: return IL_ARRAY_VERTEX;
+    case GL_NORMAL_ARRAY: return IL_ARRAY_NORMAL;
+    case GL_COLOR_ARRAY: return IL_ARRAY_COLOR;
+    case GL_SECONDARY_COLOR_ARRAY: return IL_ARRAY_SECONDARY;
+    case GL_INDEX_ARRAY: return IL_ARRAY_INDEX;
+    case GL_TEXTURE_COORD_ARRAY: return IL_ARRAY_TEXCOORD;
+    case GL_EDGE_FLAG_ARRAY: return IL_ARRAY_EDGEFLAG;
+    default: return -1;
+    }
+}
+
+int client_array_enabled(const struct il_context *ctx, GLenum cap)
+{
+    int w = client_cap(cap);
+    return w < 0 ? -1 : ctx->client.array[w].enabled;
+}
+
+static void client_state(GLenum cap, GLboolean on)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    int w = client_cap(cap);
+    if (w < 0) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->client.array[w].enabled = on;
+}
+
+IL_EXPORT void GLAPIENTRY glEnableClientState(GLenum cap) { client_state(cap, GL_TRUE); }
+IL_EXPORT void GLAPIENTRY glDisableClientState(GLenum cap) { client_state(cap, GL_FALSE); }
+
+IL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, void **params)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    const struct il_array *a = ctx->client.array;
+    void *p;
+    switch (pname) {
+    case GL_VERTEX_ARRAY_POINTER: p = (void *)a[IL_ARRAY_VERTEX].pointer; break;
+    case GL_NORMAL_ARRAY_POINTER: p = (void *)a[IL_ARRAY_NORMAL].pointer; break;
+    case GL_COLOR_ARRAY_POINTER: p = (void *)a[IL_ARRAY_COLOR].pointer; break;
+    case GL_SECONDARY_COLOR_ARRAY_POINTER: p = (void *)a[IL_ARRAY_SECONDARY].pointer; break;
+    case GL_INDEX_ARRAY_POINTER: p = (void *)a[IL_ARRAY_INDEX].pointer; break;
+    case GL_TEXTURE_COORD_ARRAY_POINTER: p = (void *)a[IL_ARRAY_TEXCOORD].pointer; break;
+    case GL_EDGE_FLAG_ARRAY_POINTER: p = (void *)a[IL_ARRAY_EDGEFLAG].pointer; break;
+    case GL_FEEDBACK_BUFFER_POINTER: p = ctx->feedback.buffer; break;
+    case GL_SELECTION_BUFFER_POINTER: p = ctx->select.buffer; break;
+    default:
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (params)
+        *params = p;
+}
+
+IL_EXPORT void GLAPIENTRY glGetPointervEXT(GLenum pname, void **params) { glGetPointerv(pname, params); }
+
+/* ---- drawing ---- */
+
+IL_EXPORT void GLAPIENTRY glArrayElement(GLint i)
+{
+    IL_GET_CONTEXT();
+    array_element(ctx, i);
+}
+
+IL_EXPORT void GLAPIENTRY glArrayElementEXT(GLint i) { glArrayElement(i); }
+
+static int draw_check(struct il_context *ctx, GLenum mode, GLsizei count)
+{
+    if (mode > GL_POLYGON) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return 0;
+    }
+    if (count < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return 0;
+    }
+    if (ctx->in_begin) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return 0;
+    }
+    return 1;
+}
+
+static void draw_arrays(struct il_context *ctx, GLenum mode, GLint first, GLsizei count)
+{
+    glBegin(mode);
+    for (GLsizei i = 0; i < count; i++)
+        array_element(ctx, first + i);
+    glEnd();
+}
+
+IL_EXPORT void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count)
+{
+    IL_GET_CONTEXT();
+    if (!draw_check(ctx, mode, count) || first < 0)
+        return;
+    draw_arrays(ctx, mode, first, count);
+}
+
+IL_EXPORT void GLAPIENTRY glDrawArraysEXT(GLenum mode, GLint first, GLsizei count) { glDrawArrays(mode, first, count); }
+
+static int index_size(GLenum type)
+{
+    return type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : type == GL_UNSIGNED_INT ? 4 : 0;
+}
+
+static void draw_elements(struct il_context *ctx, GLenum mode, GLsizei count, GLenum type, const void *indices)
+{
+    glBegin(mode);
+    for (GLsizei i = 0; i < count; i++) {
+        GLuint e;
+        if (type == GL_UNSIGNED_BYTE) e = ((const GLubyte *)indices)[i];
+        else if (type == GL_UNSIGNED_SHORT) e = ((const GLushort *)indices)[i];
+        else e = ((const GLuint *)indices)[i];
+        array_element(ctx, e > 0x7fffffffu ? -1 : (GLint)e);
+    }
+    glEnd();
+}
+
+IL_EXPORT void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, const void *indices)
+{
+    IL_GET_CONTEXT();
+    if (!draw_check(ctx, mode, count))
+        return;
+    if (!index_size(type)) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (indices)
+        draw_elements(ctx, mode, count, type, indices);
+}
+
+IL_EXPORT void GLAPIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+                                              const void *indices)
+{
+    IL_GET_CONTEXT();
+    if (!draw_check(ctx, mode, count))
+        return;
+    if (end < start) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (!index_size(type)) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (indices) /* indices outside [start, end] are drawn all the same */
+        draw_elements(ctx, mode, count, type, indices);
+}
+
+IL_EXPORT void GLAPIENTRY glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount)
+{
+    IL_GET_CONTEXT();
+    if (primcount < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    for (GLsizei p = 0; first && count && p < primcount; p++)
+        if (draw_check(ctx, mode, count[p]) && first[p] >= 0)
+            draw_arrays(ctx, mode, first[p], count[p]);
+}
+
+IL_EXPORT void GLAPIENTRY glMultiDrawElements(GLenum mode, const GLsizei *count, GLenum type,
+                                              const void *const *indices, GLsizei primcount)
+{
+    IL_GET_CONTEXT();
+    if (primcount < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (!index_size(type)) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    for (GLsizei p = 0; count && indices && p < primcount; p++)
+        if (draw_check(ctx, mode, count[p]) && indices[p])
+            draw_elements(ctx, mode, count[p], type, indices[p]);
+}
+
+/* ---- glInterleavedArrays (2.8, table 2.5) ---- */
+
+IL_EXPORT void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const void *pointer)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    /* et ec en, st sc sv, tc, pc pn pv (in bytes), s (bytes) */
+    static const struct { GLenum f; int et, ec, en, st, sc, sv; GLenum tc; int pc, pn, pv, s; } t[] = {
+        { GL_V2F, 0, 0, 0, 0, 0, 2, 0, 0, 0, 0, 8 },
+        { GL_V3F, 0, 0, 0, 0, 0, 3, 0, 0, 0, 0, 12 },
+        { GL_C4UB_V2F, 0, 1, 0, 0, 4, 2, GL_UNSIGNED_BYTE, 0, 0, 4, 12 },
+        { GL_C4UB_V3F, 0, 1, 0, 0, 4, 3, GL_UNSIGNED_BYTE, 0, 0, 4, 16 },
+        { GL_C3F_V3F, 0, 1, 0, 0, 3, 3, GL_FLOAT, 0, 0, 12, 24 },
+        { GL_N3F_V3F, 0, 0, 1, 0, 0, 3, 0, 0, 0, 12, 24 },
+        { GL_C4F_N3F_V3F, 0, 1, 1, 0, 4, 3, GL_FLOAT, 0, 16, 28, 40 },
+        { GL_T2F_V3F, 1, 0, 0, 2, 0, 3, 0, 0, 0, 8, 20 },
+        { GL_T4F_V4F, 1, 0, 0, 4, 0, 4, 0, 0, 0, 16, 32 },
+        { GL_T2F_C4UB_V3F, 1, 1, 0, 2, 4, 3, GL_UNSIGNED_BYTE, 8, 0, 12, 24 },
+        { GL_T2F_C3F_V3F, 1, 1, 0, 2, 3, 3, GL_FLOAT, 8, 0, 20, 32 },
+        { GL_T2F_N3F_V3F, 1, 0, 1, 2, 0, 3, 0, 0, 8, 20, 32 },
+        { GL_T2F_C4F_N3F_V3F, 1, 1, 1, 2, 4, 3, GL_FLOAT, 8, 24, 36, 48 },
+        { GL_T4F_C4F_N3F_V4F, 1, 1, 1, 4, 4, 4, GL_FLOAT, 16, 32, 44, 60 },
+    };
+    int k = -1;
+    for (int i = 0; i < (int)(sizeof t / sizeof t[0]); i++)
+        if (t[i].f == format) k = i;
+    if (k < 0) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (stride < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    GLsizei s = stride ? stride : t[k].s;
+    const unsigned char *p = pointer;
+    struct il_array *a = ctx->client.array;
+    a[IL_ARRAY_EDGEFLAG].enabled = a[IL_ARRAY_INDEX].enabled = a[IL_ARRAY_SECONDARY].enabled = GL_FALSE;
+    a[IL_ARRAY_TEXCOORD].enabled = (GLboolean)t[k].et;
+    if (t[k].et) { a[IL_ARRAY_TEXCOORD].size = t[k].st; a[IL_ARRAY_TEXCOORD].type = GL_FLOAT; a[IL_ARRAY_TEXCOORD].stride = s; a[IL_ARRAY_TEXCOORD].pointer = p; }
+    a[IL_ARRAY_COLOR].enabled = (GLboolean)t[k].ec;
+    if (t[k].ec) { a[IL_ARRAY_COLOR].size = t[k].sc; a[IL_ARRAY_COLOR].type = t[k].tc; a[IL_ARRAY_COLOR].stride = s; a[IL_ARRAY_COLOR].pointer = p + t[k].pc; }
+    a[IL_ARRAY_NORMAL].enabled = (GLboolean)t[k].en;
+    if (t[k].en) { a[IL_ARRAY_NORMAL].size = 3; a[IL_ARRAY_NORMAL].type = GL_FLOAT; a[IL_ARRAY_NORMAL].stride = s; a[IL_ARRAY_NORMAL].pointer = p + t[k].pn; }
+    a[IL_ARRAY_VERTEX].enabled = GL_TRUE;
+    a[IL_ARRAY_VERTEX].size = t[k].sv; a[IL_ARRAY_VERTEX].type = GL_FLOAT; a[IL_ARRAY_VERTEX].stride = s;
+    a[IL_ARRAY_VERTEX].pointer = p + t[k].pv;
+}
+
+/* ---- the client attribute stack ---- */
+
+IL_EXPORT void GLAPIENTRY glPushClientAttrib(GLbitfield mask)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (ctx->client_attrib_depth >= IL_MAX_CLIENT_ATTRIB_DEPTH) {
+        il_error(ctx, GL_STACK_OVERFLOW);
+        return;
+    }
+    ctx->client_attrib[ctx->client_attrib_depth].mask = mask;
+    ctx->client_attrib[ctx->client_attrib_depth].saved = ctx->client;
+    ctx->client_attrib_depth++;
+}
+
+IL_EXPORT void GLAPIENTRY glPopClientAttrib(void)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (ctx->client_attrib_depth <= 0) {
+        il_error(ctx, GL_STACK_UNDERFLOW);
+        return;
+    }
+    ctx->client_attrib_depth--;
+    GLbitfield m = ctx->client_attrib[ctx->client_attrib_depth].mask;
+    const struct il_client_state *o = &ctx->client_attrib[ctx->client_attrib_depth].saved;
+    if (m & GL_CLIENT_PIXEL_STORE_BIT) {
+        ctx->client.pack = o->pack;
+        ctx->client.unpack = o->unpack;
+    }
+    if (m & GL_CLIENT_VERTEX_ARRAY_BIT)
+        memcpy(ctx->client.array, o->array, sizeof o->array);
+}

@@ -1,0 +1,699 @@
+/* lists.c: display lists (5.4). See lists.h for how they are kept. */
+#include "api/api.h"
+
+#include "api/lists.h"
+#include "vertex/batch.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define MAX_NESTING 64
+
+/* ---- a list ---- */
+
+/* One run of vertices: from glBegin (or the first vertex) to glEnd (or the
+ * first command that is not a vertex attribute). */
+struct il_geom {
+    GLenum mode;
+    unsigned char has_begin, has_end, sets_color;
+    size_t n, cap;
+    float *obj[4], *attr[IL_ATTR_COUNT][4];   /* attribute k's components */
+    size_t known_from[IL_ATTR_COUNT];         /* earlier vertices take the value current at replay */
+    float last[IL_ATTR_COUNT][4];             /* the current values after the run */
+    unsigned char sets[IL_ATTR_COUNT];
+};
+
+static const int attr_size[IL_ATTR_COUNT] = { 4, 3, 3, 4, 1 };
+
+struct il_list {
+    union il_arg *ops;          /* header .u = code | nargs << 16, then the arguments */
+    size_t n, cap;
+    void **owned;               /* blobs and geometry, freed with the list */
+    size_t n_owned, cap_owned;
+    int executing;              /* how many glCallList are running it */
+    int orphaned;               /* deleted or replaced while running */
+    /* compile-time state */
+    struct il_geom *open;
+    float cur[IL_ATTR_COUNT][4];
+    unsigned char known[IL_ATTR_COUNT];
+    int failed;                 /* an allocation failed: GL_OUT_OF_MEMORY at glEndList */
+};
+
+static void geom_free(struct il_geom *g);
+
+/* A list, its geometry's arrays, and the blobs it owns. */
+static void list_free(struct il_list *l)
+{
+    if (!l)
+        return;
+    for (size_t i = 0; i < l->n;) {
+        GLuint h = l->ops[i].u;
+        if ((h & 0xffff) == OP_GEOMETRY)
+            geom_free(l->ops[i + 1].p);
+        i += (h >> 16) + 1;
+    }
+    for (size_t i = 0; i < l->n_owned; i++)
+        free(l->owned[i]);
+    free(l->owned);
+    free(l->ops);
+    free(l);
+}
+
+static int own(struct il_list *l, void *p)
+{
+    if (l->n_owned == l->cap_owned) {
+        size_t cap = l->cap_owned ? l->cap_owned * 2 : 16;
+        void **q = realloc(l->owned, cap * sizeof *q);
+        if (!q)
+            return 0;
+        l->owned = q;
+        l->cap_owned = cap;
+    }
+    l->owned[l->n_owned++] = p;
+    return 1;
+}
+
+void *list_alloc(struct il_context *ctx, size_t bytes)
+{
+    struct il_list *l = ctx->list_new;
+    void *p = malloc(bytes ? bytes : 1);
+    if (!p || !own(l, p)) {
+        free(p);
+        l->failed = 1;
+        return NULL;
+    }
+    return p;
+}
+
+static void push_op(struct il_list *l, enum il_op_code code, int n, const union il_arg *args)
+{
+    if (l->n + (size_t)n + 1 > l->cap) {
+        size_t cap = l->cap ? l->cap * 2 : 64;
+        while (cap < l->n + (size_t)n + 1)
+            cap *= 2;
+        union il_arg *q = realloc(l->ops, cap * sizeof *q);
+        if (!q) {
+            l->failed = 1;
+            return;
+        }
+        l->ops = q;
+        l->cap = cap;
+    }
+    l->ops[l->n++].u = (GLuint)code | (GLuint)n << 16;
+    for (int i = 0; i < n; i++)
+        l->ops[l->n++] = args[i];
+}
+
+/* ---- the shared table ---- */
+
+struct il_lists {
+    int refs;
+    GLuint *names;              /* open addressing; 0 = empty */
+    struct il_list **lists;
+    size_t cap, count;
+    GLuint next;                /* where glGenLists starts looking */
+};
+
+struct il_lists *lists_create(void)
+{
+    struct il_lists *t = calloc(1, sizeof *t);
+    if (t) {
+        t->refs = 1;
+        t->next = 1;
+    }
+    return t;
+}
+
+void lists_retain(struct il_lists *t) { t->refs++; }
+
+void lists_release(struct il_lists *t)
+{
+    if (!t || --t->refs > 0)
+        return;
+    for (size_t i = 0; i < t->cap; i++)
+        if (t->names[i])
+            list_free(t->lists[i]);
+    free(t->names);
+    free(t->lists);
+    free(t);
+}
+
+static size_t slot(const struct il_lists *t, GLuint name)
+{
+    size_t mask = t->cap - 1, i = (name * 2654435761u) & mask;
+    while (t->names[i] && t->names[i] != name)
+        i = (i + 1) & mask;
+    return i;
+}
+
+static struct il_list *lookup(const struct il_lists *t, GLuint name)
+{
+    if (!t->cap || !name)
+        return NULL;
+    size_t i = slot(t, name);
+    return t->names[i] ? t->lists[i] : NULL;
+}
+
+static int grow_table(struct il_lists *t)
+{
+    size_t cap = t->cap ? t->cap * 2 : 64;
+    GLuint *names = calloc(cap, sizeof *names);
+    struct il_list **lists = calloc(cap, sizeof *lists);
+    if (!names || !lists) {
+        free(names);
+        free(lists);
+        return 0;
+    }
+    struct il_lists old = *t;
+    t->names = names;
+    t->lists = lists;
+    t->cap = cap;
+    for (size_t i = 0; i < old.cap; i++)
+        if (old.names[i]) {
+            size_t j = slot(t, old.names[i]);
+            t->names[j] = old.names[i];
+            t->lists[j] = old.lists[i];
+        }
+    free(old.names);
+    free(old.lists);
+    return 1;
+}
+
+/* A list that is running is freed when its last glCallList returns. */
+static void retire(struct il_list *l)
+{
+    if (!l)
+        return;
+    if (l->executing)
+        l->orphaned = 1;
+    else
+        list_free(l);
+}
+
+static void remove_name(struct il_lists *t, GLuint name)
+{
+    if (!t->cap)
+        return;
+    size_t i = slot(t, name), mask = t->cap - 1;
+    if (!t->names[i])
+        return;
+    retire(t->lists[i]);
+    t->names[i] = 0;
+    t->lists[i] = NULL;
+    t->count--;
+    /* re-seat the cluster after the hole */
+    for (size_t j = (i + 1) & mask; t->names[j]; j = (j + 1) & mask) {
+        GLuint n = t->names[j];
+        struct il_list *l = t->lists[j];
+        t->names[j] = 0;
+        t->lists[j] = NULL;
+        size_t k = slot(t, n);
+        t->names[k] = n;
+        t->lists[k] = l;
+    }
+}
+
+static int install(struct il_lists *t, GLuint name, struct il_list *l)
+{
+    if ((t->count + 1) * 2 > t->cap && !grow_table(t))
+        return 0;
+    size_t i = slot(t, name);
+    if (t->names[i]) {
+        retire(t->lists[i]);
+    } else {
+        t->names[i] = name;
+        t->count++;
+    }
+    t->lists[i] = l;
+    return 1;
+}
+
+/* ---- compiling ---- */
+
+static void close_geometry(struct il_list *l)
+{
+    l->open = NULL;
+}
+
+static int geom_grow(struct il_geom *g)
+{
+    size_t cap = g->cap ? g->cap * 2 : 64;
+    for (int k = 0; k < 4; k++) {
+        float *q = realloc(g->obj[k], cap * sizeof *q);
+        if (!q) return 0;
+        g->obj[k] = q;
+    }
+    for (int a = 0; a < IL_ATTR_COUNT; a++)
+        for (int k = 0; k < attr_size[a]; k++) {
+            float *q = realloc(g->attr[a][k], cap * sizeof *q);
+            if (!q) return 0;
+            g->attr[a][k] = q;
+        }
+    g->cap = cap;
+    return 1;
+}
+
+static void geom_free(struct il_geom *g)
+{
+    for (int k = 0; k < 4; k++) free(g->obj[k]);
+    for (int a = 0; a < IL_ATTR_COUNT; a++)
+        for (int k = 0; k < 4; k++) free(g->attr[a][k]);
+}
+
+static struct il_geom *open_geometry(struct il_context *ctx, GLenum mode, int has_begin)
+{
+    struct il_list *l = ctx->list_new;
+    struct il_geom *g = list_alloc(ctx, sizeof *g);
+    if (!g)
+        return NULL;
+    memset(g, 0, sizeof *g);
+    /* the arrays are freed by geom_free, through a destructor op below */
+    g->mode = mode;
+    g->has_begin = (unsigned char)has_begin;
+    for (int a = 0; a < IL_ATTR_COUNT; a++)
+        g->known_from[a] = l->known[a] ? 0 : (size_t)-1;
+    union il_arg arg = { .p = g };
+    push_op(l, OP_GEOMETRY, 1, &arg);
+    l->open = g;
+    return g;
+}
+
+void list_record(struct il_context *ctx, enum il_op_code code, int n, const union il_arg *args)
+{
+    struct il_list *l = ctx->list_new;
+    if (code == OP_BEGIN && !l->open) {
+        open_geometry(ctx, args[0].e, 1);
+        return;
+    }
+    if (code == OP_END && l->open) {
+        l->open->has_end = 1;
+        close_geometry(l);
+        return;
+    }
+    /* anything else inside glBegin/glEnd ends the run of vertices: it runs
+     * between them when the list is executed */
+    close_geometry(l);
+    push_op(l, code, n, args);
+    if (code == OP_CALLLIST || code == OP_CALLLISTS || code == OP_POPATTRIB ||
+        code == OP_EVALCOORD1 || code == OP_EVALCOORD2 || code == OP_EVALPOINT1 ||
+        code == OP_EVALPOINT2 || code == OP_EVALMESH1 || code == OP_EVALMESH2)
+        memset(l->known, 0, sizeof l->known); /* they may change the current values */
+}
+
+void list_attr(struct il_context *ctx, enum il_attr a, const float *v)
+{
+    struct il_list *l = ctx->list_new;
+    memcpy(l->cur[a], v, (size_t)attr_size[a] * sizeof *v);
+    l->known[a] = 1;
+    struct il_geom *g = l->open;
+    if (g) {
+        g->sets[a] = 1;
+        memcpy(g->last[a], v, (size_t)attr_size[a] * sizeof *v);
+        if (a == IL_ATTR_COLOR)
+            g->sets_color = 1;
+        if (g->known_from[a] > g->n)
+            g->known_from[a] = g->n;
+        return;
+    }
+    static const enum il_op_code op[IL_ATTR_COUNT] = { OP_COLOR, OP_SECONDARYCOLOR, OP_NORMAL, OP_TEXCOORD, OP_EDGEFLAG };
+    union il_arg args[4];
+    for (int k = 0; k < attr_size[a]; k++)
+        args[k].f = v[k];
+    push_op(l, op[a], attr_size[a], args);
+}
+
+void list_vertex(struct il_context *ctx, float x, float y, float z, float w)
+{
+    struct il_list *l = ctx->list_new;
+    struct il_geom *g = l->open ? l->open : open_geometry(ctx, GL_POINTS, 0);
+    if (!g)
+        return;
+    if (g->n == g->cap && !geom_grow(g)) {
+        l->failed = 1;
+        return;
+    }
+    size_t i = g->n++;
+    g->obj[0][i] = x; g->obj[1][i] = y; g->obj[2][i] = z; g->obj[3][i] = w;
+    for (int a = 0; a < IL_ATTR_COUNT; a++)
+        for (int k = 0; k < attr_size[a]; k++)
+            g->attr[a][k][i] = l->known[a] ? l->cur[a][k] : 0.0f;
+}
+
+/* ---- executing ---- */
+
+static void run_geometry(struct il_context *ctx, const struct il_geom *g)
+{
+    if (g->has_begin) {
+        if (ctx->in_begin)
+            il_error(ctx, GL_INVALID_OPERATION);
+        else
+            begin_primitive(ctx, g->mode);
+    }
+    struct il_current_group *cur = &ctx->s.current;
+    if (ctx->in_begin && g->n) {
+        int cm = ctx->s.lighting.color_material && g->sets_color;
+        if (cm) {
+            /* colour material tracks each colour: replay vertex by vertex */
+            for (size_t i = 0; i < g->n; i++) {
+                if (i >= g->known_from[IL_ATTR_COLOR])
+                    glColor4f(g->attr[0][0][i], g->attr[0][1][i], g->attr[0][2][i], g->attr[0][3][i]);
+                for (int a = 1; a < IL_ATTR_COUNT; a++)
+                    if (i >= g->known_from[a]) {
+                        float v[4];
+                        for (int k = 0; k < attr_size[a]; k++) v[k] = g->attr[a][k][i];
+                        current_attr_set(ctx, (enum il_attr)a, v);
+                    }
+                batch_add(ctx, g->obj[0][i], g->obj[1][i], g->obj[2][i], g->obj[3][i]);
+            }
+        } else {
+            struct il_batch *b = ctx->batch;
+            size_t s = batch_reserve(ctx, g->n);
+            if (s != (size_t)-1) {
+                for (int k = 0; k < 4; k++) memcpy(b->obj[k] + s, g->obj[k], g->n * sizeof(float));
+                float *dst[IL_ATTR_COUNT][4] = {
+                    { b->color[0], b->color[1], b->color[2], b->color[3] },
+                    { b->secondary[0], b->secondary[1], b->secondary[2], NULL },
+                    { b->normal[0], b->normal[1], b->normal[2], NULL },
+                    { b->tex[0], b->tex[1], b->tex[2], b->tex[3] },
+                    { NULL, NULL, NULL, NULL },
+                };
+                const float *now[IL_ATTR_COUNT] = { cur->color, cur->secondary_color, cur->normal, cur->texcoord, NULL };
+                for (int a = 0; a < IL_ATTR_EDGE; a++) {
+                    size_t from = g->known_from[a] < g->n ? g->known_from[a] : g->n;
+                    for (int k = 0; k < attr_size[a]; k++) {
+                        for (size_t i = 0; i < from; i++) dst[a][k][s + i] = now[a][k];
+                        memcpy(dst[a][k] + s + from, g->attr[a][k] + from, (g->n - from) * sizeof(float));
+                    }
+                }
+                size_t from = g->known_from[IL_ATTR_EDGE] < g->n ? g->known_from[IL_ATTR_EDGE] : g->n;
+                for (size_t i = 0; i < g->n; i++)
+                    b->edge[s + i] = i < from ? cur->edge_flag : g->attr[IL_ATTR_EDGE][0][i] != 0.0f;
+            }
+        }
+    }
+    for (int a = 0; a < IL_ATTR_COUNT; a++) /* the current values the run leaves */
+        if (g->sets[a])
+            current_attr_set(ctx, (enum il_attr)a, g->last[a]);
+    if (g->has_end) {
+        if (ctx->in_begin)
+            end_primitive(ctx);
+        else
+            il_error(ctx, GL_INVALID_OPERATION);
+    }
+}
+
+static void run_op(struct il_context *ctx, enum il_op_code code, const union il_arg *a)
+{
+#define F4(n) ((const GLfloat[4]){ a[n].f, a[n + 1].f, a[n + 2].f, a[n + 3].f })
+#define I4(n) ((const GLint[4]){ a[n].i, a[n + 1].i, a[n + 2].i, a[n + 3].i })
+    switch (code) {
+    case OP_ENABLE: glEnable(a[0].e); break;
+    case OP_DISABLE: glDisable(a[0].e); break;
+    case OP_LIGHTFV: glLightfv(a[0].e, a[1].e, F4(2)); break;
+    case OP_LIGHTIV: glLightiv(a[0].e, a[1].e, I4(2)); break;
+    case OP_LIGHTMODELFV: glLightModelfv(a[0].e, F4(1)); break;
+    case OP_LIGHTMODELIV: glLightModeliv(a[0].e, I4(1)); break;
+    case OP_MATERIALFV: glMaterialfv(a[0].e, a[1].e, F4(2)); break;
+    case OP_MATERIALIV: glMaterialiv(a[0].e, a[1].e, I4(2)); break;
+    case OP_COLORMATERIAL: glColorMaterial(a[0].e, a[1].e); break;
+    case OP_SHADEMODEL: glShadeModel(a[0].e); break;
+    case OP_MATRIXMODE: glMatrixMode(a[0].e); break;
+    case OP_LOADIDENTITY: glLoadIdentity(); break;
+    case OP_LOADMATRIX: case OP_MULTMATRIX: {
+        GLdouble m[16];
+        for (int k = 0; k < 16; k++) m[k] = a[k].d;
+        if (code == OP_LOADMATRIX) glLoadMatrixd(m); else glMultMatrixd(m);
+        break;
+    }
+    case OP_TRANSLATE: glTranslated(a[0].d, a[1].d, a[2].d); break;
+    case OP_ROTATE: glRotated(a[0].d, a[1].d, a[2].d, a[3].d); break;
+    case OP_SCALE: glScaled(a[0].d, a[1].d, a[2].d); break;
+    case OP_FRUSTUM: glFrustum(a[0].d, a[1].d, a[2].d, a[3].d, a[4].d, a[5].d); break;
+    case OP_ORTHO: glOrtho(a[0].d, a[1].d, a[2].d, a[3].d, a[4].d, a[5].d); break;
+    case OP_PUSHMATRIX: glPushMatrix(); break;
+    case OP_POPMATRIX: glPopMatrix(); break;
+    case OP_VIEWPORT: glViewport(a[0].i, a[1].i, a[2].i, a[3].i); break;
+    case OP_DEPTHRANGE: glDepthRange(a[0].d, a[1].d); break;
+    case OP_SCISSOR: glScissor(a[0].i, a[1].i, a[2].i, a[3].i); break;
+    case OP_CLEAR: glClear(a[0].u); break;
+    case OP_CLEARCOLOR: glClearColor(a[0].f, a[1].f, a[2].f, a[3].f); break;
+    case OP_CLEARDEPTH: glClearDepth(a[0].d); break;
+    case OP_CLEARSTENCIL: glClearStencil(a[0].i); break;
+    case OP_CULLFACE: glCullFace(a[0].e); break;
+    case OP_FRONTFACE: glFrontFace(a[0].e); break;
+    case OP_POLYGONMODE: glPolygonMode(a[0].e, a[1].e); break;
+    case OP_POLYGONOFFSET: glPolygonOffset(a[0].f, a[1].f); break;
+    case OP_LINEWIDTH: glLineWidth(a[0].f); break;
+    case OP_LINESTIPPLE: glLineStipple(a[0].i, (GLushort)a[1].u); break;
+    case OP_POINTSIZE: glPointSize(a[0].f); break;
+    case OP_DEPTHFUNC: glDepthFunc(a[0].e); break;
+    case OP_DEPTHMASK: glDepthMask((GLboolean)a[0].u); break;
+    case OP_COLORMASK: glColorMask((GLboolean)a[0].u, (GLboolean)a[1].u, (GLboolean)a[2].u, (GLboolean)a[3].u); break;
+    case OP_CLIPPLANE: glClipPlane(a[0].e, (const GLdouble[4]){ a[1].d, a[2].d, a[3].d, a[4].d }); break;
+    case OP_PROVOKINGVERTEX: glProvokingVertex(a[0].e); break;
+    case OP_PUSHATTRIB: glPushAttrib(a[0].u); break;
+    case OP_POPATTRIB: glPopAttrib(); break;
+    case OP_PASSTHROUGH: glPassThrough(a[0].f); break;
+    case OP_INITNAMES: glInitNames(); break;
+    case OP_LOADNAME: glLoadName(a[0].u); break;
+    case OP_PUSHNAME: glPushName(a[0].u); break;
+    case OP_POPNAME: glPopName(); break;
+    case OP_CALLLIST: list_call(ctx, a[0].u); break;
+    case OP_CALLLISTS: { /* names as unsigned offsets; the base applies now */
+        const GLuint *names = a[1].p;
+        for (GLint i = 0; i < a[0].i; i++)
+            list_call(ctx, ctx->s.list.base + names[i]);
+        break;
+    }
+    case OP_LISTBASE: glListBase(a[0].u); break;
+    case OP_RASTERPOS: glRasterPos4f(a[0].f, a[1].f, a[2].f, a[3].f); break;
+    case OP_WINDOWPOS: glWindowPos3f(a[0].f, a[1].f, a[2].f); break;
+    case OP_COLOR: glColor4f(a[0].f, a[1].f, a[2].f, a[3].f); break;
+    case OP_SECONDARYCOLOR: glSecondaryColor3f(a[0].f, a[1].f, a[2].f); break;
+    case OP_NORMAL: glNormal3f(a[0].f, a[1].f, a[2].f); break;
+    case OP_TEXCOORD: glTexCoord4f(a[0].f, a[1].f, a[2].f, a[3].f); break;
+    case OP_EDGEFLAG: glEdgeFlag(a[0].f != 0.0f); break;
+    case OP_BITMAP: bitmap_draw(ctx, a[0].i, a[1].i, a[2].f, a[3].f, a[4].f, a[5].f, a[6].p); break;
+    case OP_DRAWPIXELS: pixels_draw_unpacked(ctx, a[0].i, a[1].i, a[2].e, a[3].p); break;
+    case OP_COPYPIXELS: glCopyPixels(a[0].i, a[1].i, a[2].i, a[3].i, a[4].e); break;
+    case OP_PIXELZOOM: glPixelZoom(a[0].f, a[1].f); break;
+    case OP_PIXELTRANSFER: glPixelTransferf(a[0].e, a[1].f); break;
+    case OP_HINT: glHint(a[0].e, a[1].e); break;
+    case OP_MAP1: eval_map1(ctx, a[0].e, a[1].d, a[2].d, a[3].i, a[4].p); break;
+    case OP_MAP2: eval_map2(ctx, a[0].e, a[1].d, a[2].d, a[3].i, a[4].d, a[5].d, a[6].i, a[7].p); break;
+    case OP_MAPGRID1: glMapGrid1d(a[0].i, a[1].d, a[2].d); break;
+    case OP_MAPGRID2: glMapGrid2d(a[0].i, a[1].d, a[2].d, a[3].i, a[4].d, a[5].d); break;
+    case OP_EVALCOORD1: glEvalCoord1d(a[0].d); break;
+    case OP_EVALCOORD2: glEvalCoord2d(a[0].d, a[1].d); break;
+    case OP_EVALPOINT1: glEvalPoint1(a[0].i); break;
+    case OP_EVALPOINT2: glEvalPoint2(a[0].i, a[1].i); break;
+    case OP_EVALMESH1: glEvalMesh1(a[0].e, a[1].i, a[2].i); break;
+    case OP_EVALMESH2: glEvalMesh2(a[0].e, a[1].i, a[2].i, a[3].i, a[4].i); break;
+    case OP_BEGIN: glBegin(a[0].e); break;
+    case OP_END: glEnd(); break;
+    case OP_LIGHTF: glLightf(a[0].e, a[1].e, a[2].f); break;
+    case OP_LIGHTMODELF: glLightModelf(a[0].e, a[1].f); break;
+    case OP_MATERIALF: glMaterialf(a[0].e, a[1].e, a[2].f); break;
+    case OP_GEOMETRY: run_geometry(ctx, a[0].p); break;
+    }
+#undef F4
+#undef I4
+}
+
+void list_call(struct il_context *ctx, GLuint name)
+{
+    struct il_list *l = lookup(ctx->lists, name);
+    if (!l || ctx->list_replaying >= MAX_NESTING) /* 5.4: deeper calls are ignored */
+        return;
+    l->executing++;
+    ctx->list_replaying++;
+    for (size_t i = 0; i < l->n;) {
+        GLuint h = l->ops[i].u;
+        int n = (int)(h >> 16);
+        run_op(ctx, (enum il_op_code)(h & 0xffff), &l->ops[i + 1]);
+        i += (size_t)n + 1;
+    }
+    ctx->list_replaying--;
+    if (--l->executing == 0 && l->orphaned)
+        list_free(l);
+}
+
+/* ---- API ---- */
+
+IL_EXPORT void GLAPIENTRY glNewList(GLuint list, GLenum mode)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (list == 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (ctx->list_compiling) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    struct il_list *l = calloc(1, sizeof *l);
+    if (!l) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    ctx->list_new = l;
+    ctx->list_new_name = list;
+    ctx->list_mode = mode;
+    ctx->list_compiling = GL_TRUE;
+}
+
+IL_EXPORT void GLAPIENTRY glEndList(void)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (!ctx->list_compiling) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    struct il_list *l = ctx->list_new;
+    ctx->list_compiling = GL_FALSE;
+    ctx->list_new = NULL;
+    close_geometry(l);
+    if (l->failed || !install(ctx->lists, ctx->list_new_name, l)) {
+        list_free(l);
+        il_error(ctx, GL_OUT_OF_MEMORY);
+    }
+}
+
+IL_EXPORT void GLAPIENTRY glCallList(GLuint list)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_CALLLIST, IL_A_U(list));
+    list_call(ctx, list);
+}
+
+/* The offset of the i-th name of a glCallLists array, or -1 for a bad type. */
+static int64_t list_name(GLenum type, const void *lists, GLsizei i)
+{
+    const unsigned char *b = lists;
+    switch (type) {
+    case GL_BYTE: return ((const GLbyte *)lists)[i];
+    case GL_UNSIGNED_BYTE: return b[i];
+    case GL_SHORT: return ((const GLshort *)lists)[i];
+    case GL_UNSIGNED_SHORT: return ((const GLushort *)lists)[i];
+    case GL_INT: return ((const GLint *)lists)[i];
+    case GL_UNSIGNED_INT: return ((const GLuint *)lists)[i];
+    case GL_FLOAT: { float f = ((const GLfloat *)lists)[i]; return f >= 0 && f < 4294967296.0f ? (int64_t)f : 0; }
+    case GL_2_BYTES: return (int64_t)b[2 * i] << 8 | b[2 * i + 1];
+    case GL_3_BYTES: return (int64_t)b[3 * i] << 16 | (int64_t)b[3 * i + 1] << 8 | b[3 * i + 2];
+    case GL_4_BYTES:
+        return (int64_t)((uint32_t)b[4 * i] << 24 | (uint32_t)b[4 * i + 1] << 16 | (uint32_t)b[4 * i + 2] << 8 | b[4 * i + 3]);
+    default: return -1;
+    }
+}
+
+IL_EXPORT void GLAPIENTRY glCallLists(GLsizei n, GLenum type, const void *lists)
+{
+    IL_GET_CONTEXT();
+    if (n < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (list_name(type, &(GLint){ 0 }, 0) < 0 && type != GL_FLOAT) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (!lists || n == 0)
+        return;
+    if (il_recording(ctx)) { /* the names are dereferenced now, the base applied later */
+        GLuint *names = list_alloc(ctx, (size_t)n * sizeof *names);
+        if (names) {
+            for (GLsizei i = 0; i < n; i++) names[i] = (GLuint)list_name(type, lists, i);
+            union il_arg args[2] = { { .i = n }, { .p = names } };
+            list_record(ctx, OP_CALLLISTS, 2, args);
+        }
+        if (ctx->list_mode == GL_COMPILE)
+            return;
+    }
+    for (GLsizei i = 0; i < n; i++)
+        list_call(ctx, ctx->s.list.base + (GLuint)list_name(type, lists, i));
+}
+
+IL_EXPORT void GLAPIENTRY glListBase(GLuint base)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_LISTBASE, IL_A_U(base));
+    IL_OUTSIDE_BEGIN_END();
+    ctx->s.list.base = base;
+}
+
+IL_EXPORT GLuint GLAPIENTRY glGenLists(GLsizei range)
+{
+    IL_GET_CONTEXT(0);
+    IL_OUTSIDE_BEGIN_END(0);
+    if (range < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return 0;
+    }
+    if (range == 0)
+        return 0;
+    struct il_lists *t = ctx->lists;
+    /* the first run of `range` unused names from t->next on, then from 1 */
+    uint64_t start = t->next;
+    for (int wrapped = 0;;) {
+        if (start + (uint64_t)range - 1 > 0xffffffffull) {
+            if (wrapped++)
+                return 0; /* no such run: 0, no error (5.4) */
+            start = 1;
+            continue;
+        }
+        uint64_t used = 0;
+        for (uint64_t k = start; k < start + (uint64_t)range && !used; k++)
+            if (lookup(t, (GLuint)k))
+                used = k;
+        if (!used)
+            break;
+        start = used + 1;
+    }
+    for (uint64_t k = start; k < start + (uint64_t)range; k++) {
+        struct il_list *empty = calloc(1, sizeof *empty); /* the names are now lists (5.4) */
+        if (!empty || !install(t, (GLuint)k, empty)) {
+            free(empty);
+            for (uint64_t j = start; j < k; j++) remove_name(t, (GLuint)j);
+            il_error(ctx, GL_OUT_OF_MEMORY);
+            return 0;
+        }
+    }
+    t->next = (GLuint)(start + (uint64_t)range);
+    return (GLuint)start;
+}
+
+IL_EXPORT void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (range < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    for (uint64_t n = list; n < (uint64_t)list + (uint64_t)range && n <= 0xffffffffull; n++) {
+        if (ctx->lists->count == 0)
+            break;
+        remove_name(ctx->lists, (GLuint)n);
+    }
+}
+
+IL_EXPORT GLboolean GLAPIENTRY glIsList(GLuint list)
+{
+    IL_GET_CONTEXT(GL_FALSE);
+    IL_OUTSIDE_BEGIN_END(GL_FALSE);
+    return lookup(ctx->lists, list) != NULL;
+}
+
+void lists_context_end(struct il_context *ctx)
+{
+    if (ctx->list_new) {
+        list_free(ctx->list_new);
+        ctx->list_new = NULL;
+    }
+}

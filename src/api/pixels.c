@@ -1,0 +1,509 @@
+/* pixels.c: pixel rectangles (3.6-3.7, 4.3): glPixelTransfer, glPixelZoom,
+ * glDrawPixels, glCopyPixels, glBitmap; and glWindowPos (2.13, GL 1.4),
+ * glRect (2.10) and glHint (5.6).
+ *
+ * glDrawPixels unpacks the client's image with the UNPACK modes into RGBA
+ * (or depth, or stencil) values, applies the pixel transfer scale and bias,
+ * then draws one zoomed rectangle of fragments per pixel at the raster
+ * position. A display list keeps the unpacked image, so the unpack modes at
+ * compile time apply, as 5.4 says. Colour indices (COLOR_INDEX, BITMAP
+ * images) are not supported: ilumina is RGBA only. */
+#include "api/api.h"
+
+#include "core/math.h"
+#include "raster/framebuffer.h"
+#include "raster/raster.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+void select_raster_hit(struct il_context *ctx, double z);
+
+/* ---- state ---- */
+
+static void pixel_transfer(GLenum pname, double v)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_PIXELTRANSFER, IL_A_E(pname), IL_A_F(v));
+    IL_OUTSIDE_BEGIN_END();
+    struct il_pixel_group *p = &ctx->s.pixel;
+    switch (pname) {
+    case GL_MAP_COLOR: p->map_color = v != 0.0; return;
+    case GL_MAP_STENCIL: p->map_stencil = v != 0.0; return;
+    case GL_INDEX_SHIFT: p->index_shift = (GLint)(v > 1e9 ? 1e9 : v < -1e9 ? -1e9 : v); return;
+    case GL_INDEX_OFFSET: p->index_offset = (GLint)(v > 1e9 ? 1e9 : v < -1e9 ? -1e9 : v); return;
+    case GL_RED_SCALE: p->scale[0] = (float)v; return;
+    case GL_GREEN_SCALE: p->scale[1] = (float)v; return;
+    case GL_BLUE_SCALE: p->scale[2] = (float)v; return;
+    case GL_ALPHA_SCALE: p->scale[3] = (float)v; return;
+    case GL_RED_BIAS: p->bias[0] = (float)v; return;
+    case GL_GREEN_BIAS: p->bias[1] = (float)v; return;
+    case GL_BLUE_BIAS: p->bias[2] = (float)v; return;
+    case GL_ALPHA_BIAS: p->bias[3] = (float)v; return;
+    case GL_DEPTH_SCALE: p->depth_scale = (float)v; return;
+    case GL_DEPTH_BIAS: p->depth_bias = (float)v; return;
+    }
+    il_error(ctx, GL_INVALID_ENUM);
+}
+
+IL_EXPORT void GLAPIENTRY glPixelTransferf(GLenum pname, GLfloat param) { pixel_transfer(pname, param); }
+IL_EXPORT void GLAPIENTRY glPixelTransferi(GLenum pname, GLint param) { pixel_transfer(pname, param); }
+
+IL_EXPORT void GLAPIENTRY glPixelZoom(GLfloat x, GLfloat y)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_PIXELZOOM, IL_A_F(x), IL_A_F(y));
+    IL_OUTSIDE_BEGIN_END();
+    ctx->s.pixel.zoom_x = x;
+    ctx->s.pixel.zoom_y = y;
+}
+
+/* 3.6.5: colour scale and bias, then the colour maps (which, with no
+ * glPixelMap, hold their one initial entry, 0), then the clamp */
+void pixel_transfer_rgba(const struct il_context *ctx, float c[4])
+{
+    const struct il_pixel_group *p = &ctx->s.pixel;
+    for (int k = 0; k < 4; k++) {
+        double v = (double)c[k] * p->scale[k] + p->bias[k];
+        if (p->map_color)
+            v = 0.0;
+        c[k] = (float)il_clamp01(v);
+    }
+}
+
+double pixel_transfer_depth(const struct il_context *ctx, double z)
+{
+    return il_clamp01(z * ctx->s.pixel.depth_scale + ctx->s.pixel.depth_bias);
+}
+
+/* ---- unpacking (3.6.4) ---- */
+
+static int format_components(GLenum format)
+{
+    switch (format) {
+    case GL_RGBA: case GL_BGRA: return 4;
+    case GL_RGB: case GL_BGR: return 3;
+    case GL_LUMINANCE_ALPHA: return 2;
+    case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE:
+    case GL_DEPTH_COMPONENT: case GL_STENCIL_INDEX: return 1;
+    default: return 0;
+    }
+}
+
+static int type_bytes(GLenum type)
+{
+    switch (type) {
+    case GL_UNSIGNED_BYTE: case GL_BYTE: return 1;
+    case GL_UNSIGNED_SHORT: case GL_SHORT: return 2;
+    case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT: return 4;
+    default: return 0;
+    }
+}
+
+/* One component as [0,1] (or [-1,1]) by table 2.9, or raw for indices. */
+static double get_component(const unsigned char *p, GLenum type, int swap, int index)
+{
+    unsigned char b[4];
+    int n = type_bytes(type);
+    memcpy(b, p, (size_t)n);
+    if (swap)
+        for (int i = 0; i < n / 2; i++) { unsigned char t = b[i]; b[i] = b[n - 1 - i]; b[n - 1 - i] = t; }
+    switch (type) {
+    case GL_UNSIGNED_BYTE: return index ? b[0] : b[0] / 255.0;
+    case GL_BYTE: { int8_t v = (int8_t)b[0]; return index ? v : (2.0 * v + 1.0) / 255.0; }
+    case GL_UNSIGNED_SHORT: { uint16_t v; memcpy(&v, b, 2); return index ? v : v / 65535.0; }
+    case GL_SHORT: { int16_t v; memcpy(&v, b, 2); return index ? v : (2.0 * v + 1.0) / 65535.0; }
+    case GL_UNSIGNED_INT: { uint32_t v; memcpy(&v, b, 4); return index ? v : v / 4294967295.0; }
+    case GL_INT: { int32_t v; memcpy(&v, b, 4); return index ? v : (2.0 * v + 1.0) / 4294967295.0; }
+    default: { float v; memcpy(&v, b, 4); return v; }
+    }
+}
+
+/* Unpack a client image into floats: RGBA per pixel for colour formats,
+ * one value per pixel for depth and stencil. NULL if out of memory. */
+static float *unpack_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum format, GLenum type,
+                           const void *pixels)
+{
+    int nc = format_components(format), size = type_bytes(type);
+    int out_c = (format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX) ? 1 : 4;
+    float *img = malloc((size_t)w * (size_t)h * (size_t)out_c * sizeof *img + 1);
+    if (!img)
+        return NULL;
+    const struct il_pixel_store *u = &ctx->client.unpack;
+    size_t group = (size_t)nc * (size_t)size;
+    size_t row_pixels = u->row_length > 0 ? (size_t)u->row_length : (size_t)w;
+    size_t a = (size_t)u->alignment, row_bytes = row_pixels * group;
+    if ((size_t)size < a)
+        row_bytes = (row_bytes + a - 1) / a * a;
+    const unsigned char *base = (const unsigned char *)pixels + (size_t)u->skip_rows * row_bytes +
+                                (size_t)u->skip_pixels * group;
+    int swap = u->swap_bytes && size > 1, idx = format == GL_STENCIL_INDEX;
+    for (GLsizei j = 0; j < h; j++)
+        for (GLsizei i = 0; i < w; i++) {
+            const unsigned char *p = base + (size_t)j * row_bytes + (size_t)i * group;
+            float *o = img + ((size_t)j * (size_t)w + (size_t)i) * (size_t)out_c;
+            double v[4];
+            for (int k = 0; k < nc; k++)
+                v[k] = get_component(p + (size_t)k * (size_t)size, type, swap, idx);
+            switch (format) {
+            case GL_RGBA: o[0] = (float)v[0]; o[1] = (float)v[1]; o[2] = (float)v[2]; o[3] = (float)v[3]; break;
+            case GL_BGRA: o[0] = (float)v[2]; o[1] = (float)v[1]; o[2] = (float)v[0]; o[3] = (float)v[3]; break;
+            case GL_RGB: o[0] = (float)v[0]; o[1] = (float)v[1]; o[2] = (float)v[2]; o[3] = 1; break;
+            case GL_BGR: o[0] = (float)v[2]; o[1] = (float)v[1]; o[2] = (float)v[0]; o[3] = 1; break;
+            case GL_RED: o[0] = (float)v[0]; o[1] = o[2] = 0; o[3] = 1; break;
+            case GL_GREEN: o[1] = (float)v[0]; o[0] = o[2] = 0; o[3] = 1; break;
+            case GL_BLUE: o[2] = (float)v[0]; o[0] = o[1] = 0; o[3] = 1; break;
+            case GL_ALPHA: o[0] = o[1] = o[2] = 0; o[3] = (float)v[0]; break;
+            case GL_LUMINANCE: o[0] = o[1] = o[2] = (float)v[0]; o[3] = 1; break;
+            case GL_LUMINANCE_ALPHA: o[0] = o[1] = o[2] = (float)v[0]; o[3] = (float)v[1]; break;
+            default: o[0] = (float)v[0]; break; /* depth, stencil */
+            }
+        }
+    return img;
+}
+
+/* ---- drawing the fragments of a rectangle (3.6.5) ---- */
+
+/* Pixel (i, j) of a w x h image covers the window rectangle from
+ * (xr + zx i, yr + zy j) to (xr + zx (i+1), yr + zy (j+1)): the fragments
+ * whose centres lie inside. A centre on the boundary belongs to the pixel
+ * it starts, in the direction of drawing (so a negative zoom mirrors the
+ * rule, as llvmpipe does). The result is [*a, *b). */
+static void pixel_span(double start, double end, int64_t *a, int64_t *b)
+{
+    if (start <= end) { /* centres c with start <= c < end */
+        *a = (int64_t)-il_floor(-(start - 0.5));
+        *b = (int64_t)-il_floor(-(end - 0.5));
+    } else {            /* centres c with end < c <= start */
+        *a = (int64_t)il_floor(end - 0.5) + 1;
+        *b = (int64_t)il_floor(start - 0.5) + 1;
+    }
+}
+
+static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum format, const float *img)
+{
+    struct il_current_group *cur = &ctx->s.current;
+    if (!cur->raster_valid)
+        return;
+    if (ctx->render_mode != GL_RENDER) { /* 5.2, 5.3 */
+        if (ctx->render_mode == GL_SELECT)
+            select_raster_hit(ctx, cur->raster_position[2]);
+        else
+            feedback_raster_token(ctx, GL_DRAW_PIXEL_TOKEN);
+        return;
+    }
+    const struct il_framebuffer *fb = &ctx->fb;
+    if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil))
+        return;
+    struct il_rect r = raster_bounds(ctx);
+    double xr = cur->raster_position[0], yr = cur->raster_position[1];
+    double zx = ctx->s.pixel.zoom_x, zy = ctx->s.pixel.zoom_y;
+    float colors[2][4] = { { 0 } };
+    memcpy(colors[1], cur->raster_secondary, sizeof colors[1]);
+    for (GLsizei j = 0; j < h; j++) {
+        int64_t y0, y1;
+        pixel_span(yr + zy * j, yr + zy * (j + 1), &y0, &y1);
+        if (y0 < r.y0) y0 = r.y0;
+        if (y1 > r.y1) y1 = r.y1;
+        for (GLsizei i = 0; i < w && y0 < y1; i++) {
+            int64_t x0, x1;
+            pixel_span(xr + zx * i, xr + zx * (i + 1), &x0, &x1);
+            if (x0 < r.x0) x0 = r.x0;
+            if (x1 > r.x1) x1 = r.x1;
+            const float *px = img + ((size_t)j * (size_t)w + (size_t)i) * (format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX ? 1 : 4);
+            double z = cur->raster_position[2];
+            if (format == GL_STENCIL_INDEX) {
+                long long s = (long long)px[0];
+                s = ctx->s.pixel.index_shift >= 0 ? s << (ctx->s.pixel.index_shift & 31) : s >> ((-ctx->s.pixel.index_shift) & 31);
+                s += ctx->s.pixel.index_offset;
+                if (ctx->s.pixel.map_stencil)
+                    s = 0; /* the initial one-entry map */
+                for (int64_t y = y0; y < y1; y++)
+                    for (int64_t x = x0; x < x1; x++)
+                        fb->stencil[(size_t)y * (size_t)fb->width + (size_t)x] = (uint8_t)(s & 0xff);
+                continue;
+            }
+            if (format == GL_DEPTH_COMPONENT) {
+                z = pixel_transfer_depth(ctx, px[0]);
+                memcpy(colors[0], cur->raster_color, sizeof colors[0]);
+            } else {
+                memcpy(colors[0], px, sizeof colors[0]);
+            }
+            for (int64_t y = y0; y < y1; y++)
+                for (int64_t x = x0; x < x1; x++)
+                    fragment_write(ctx, (int)x, (int)y, z, colors);
+        }
+    }
+}
+
+/* The image, unpacked and transferred, drawn (also from display lists). */
+void pixels_draw_unpacked(struct il_context *ctx, GLsizei w, GLsizei h, GLenum format, const void *image)
+{
+    draw_image(ctx, w, h, format, image);
+}
+
+IL_EXPORT void GLAPIENTRY glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const void *pixels)
+{
+    IL_GET_CONTEXT();
+    if (w < 0 || h < 0) { /* these errors arise when compiling too (5.4) */
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (!format_components(format) || !type_bytes(type)) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (!il_recording(ctx))
+        IL_OUTSIDE_BEGIN_END();
+    if (!pixels || w == 0 || h == 0)
+        return;
+    float *img = unpack_image(ctx, w, h, format, type, pixels);
+    if (!img) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    if (format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX)
+        for (size_t k = 0; k < (size_t)w * (size_t)h; k++)
+            pixel_transfer_rgba(ctx, img + 4 * k);
+    GLenum kind = format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX ? format : GL_RGBA;
+    if (il_recording(ctx)) {
+        size_t bytes = (size_t)w * (size_t)h * (kind == GL_RGBA ? 4 : 1) * sizeof(float);
+        void *copy = list_alloc(ctx, bytes);
+        if (copy) {
+            memcpy(copy, img, bytes);
+            union il_arg args[4] = { { .i = w }, { .i = h }, { .e = kind }, { .p = copy } };
+            list_record(ctx, OP_DRAWPIXELS, 4, args);
+        }
+        if (ctx->list_mode == GL_COMPILE) {
+            free(img);
+            return;
+        }
+    }
+    draw_image(ctx, w, h, kind, img);
+    free(img);
+}
+
+IL_EXPORT void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_COPYPIXELS, IL_A_I(x), IL_A_I(y), IL_A_I(w), IL_A_I(h), IL_A_E(type));
+    IL_OUTSIDE_BEGIN_END();
+    if (w < 0 || h < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    const struct il_framebuffer *fb = &ctx->fb;
+    if ((type == GL_DEPTH && !fb->depth) || (type == GL_STENCIL && !fb->stencil)) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    if (w == 0 || h == 0 || !ctx->s.current.raster_valid)
+        return;
+    int nc = type == GL_COLOR ? 4 : 1;
+    float *img = calloc((size_t)w * (size_t)h * (size_t)nc + 1, sizeof *img);
+    if (!img) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    /* 4.3.3: read the whole rectangle first, then draw it (they may overlap);
+     * pixels outside the window read as 0 */
+    double zmax = fb->depth ? (double)fb_depth_max(fb) : 1.0;
+    for (GLsizei j = 0; j < h; j++)
+        for (GLsizei i = 0; i < w; i++) {
+            long long wx = (long long)x + i, wy = (long long)y + j;
+            float *o = img + ((size_t)j * (size_t)w + (size_t)i) * (size_t)nc;
+            if (wx < 0 || wy < 0 || wx >= fb->width || wy >= fb->height)
+                continue;
+            if (type == GL_COLOR) {
+                fb_read(fb, (int)wx, (int)wy, o);
+                pixel_transfer_rgba(ctx, o);
+            } else if (type == GL_DEPTH) {
+                o[0] = (float)(fb_depth_get(fb, (int)wx, (int)wy) / zmax);
+            } else {
+                o[0] = fb->stencil[(size_t)wy * (size_t)fb->width + (size_t)wx];
+            }
+        }
+    draw_image(ctx, w, h, type == GL_COLOR ? GL_RGBA : type == GL_DEPTH ? GL_DEPTH_COMPONENT : GL_STENCIL_INDEX, img);
+    free(img);
+}
+
+/* ---- glBitmap (3.7) ---- */
+
+void bitmap_draw(struct il_context *ctx, GLsizei w, GLsizei h, GLfloat xorig, GLfloat yorig, GLfloat xmove,
+                 GLfloat ymove, const GLubyte *bits)
+{
+    struct il_current_group *cur = &ctx->s.current;
+    if (!cur->raster_valid)
+        return;
+    if (ctx->render_mode == GL_SELECT) {
+        select_raster_hit(ctx, cur->raster_position[2]);
+    } else if (ctx->render_mode == GL_FEEDBACK) {
+        feedback_raster_token(ctx, GL_BITMAP_TOKEN);
+    } else if (bits) {
+        struct il_rect r = raster_bounds(ctx);
+        int64_t x0 = (int64_t)il_floor(cur->raster_position[0] - xorig);
+        int64_t y0 = (int64_t)il_floor(cur->raster_position[1] - yorig);
+        float colors[2][4];
+        memcpy(colors[0], cur->raster_color, sizeof colors[0]);
+        memcpy(colors[1], cur->raster_secondary, sizeof colors[1]);
+        size_t row = ((size_t)w + 7) / 8;
+        for (GLsizei j = 0; j < h; j++)
+            for (GLsizei i = 0; i < w; i++) {
+                if (!((bits[(size_t)j * row + (size_t)i / 8] >> (7 - i % 8)) & 1))
+                    continue;
+                int64_t x = x0 + i, y = y0 + j;
+                if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1)
+                    fragment_write(ctx, (int)x, (int)y, cur->raster_position[2], colors);
+            }
+    }
+    cur->raster_position[0] += xmove;
+    cur->raster_position[1] += ymove;
+}
+
+/* Unpack a bitmap (3.6.4 with LSB_FIRST) into rows of bytes, most
+ * significant bit first, each row (w + 7) / 8 bytes. */
+static GLubyte *unpack_bitmap(const struct il_pixel_store *u, GLsizei w, GLsizei h, const GLubyte *src)
+{
+    size_t row = ((size_t)w + 7) / 8;
+    GLubyte *out = calloc(row * (size_t)h + 1, 1);
+    if (!out)
+        return NULL;
+    size_t row_bits = u->row_length > 0 ? (size_t)u->row_length : (size_t)w;
+    size_t a = (size_t)u->alignment, stride = (row_bits + 7) / 8;
+    stride = (stride + a - 1) / a * a;
+    for (GLsizei j = 0; j < h; j++) {
+        const GLubyte *s = src + ((size_t)u->skip_rows + (size_t)j) * stride;
+        for (GLsizei i = 0; i < w; i++) {
+            size_t bit = (size_t)u->skip_pixels + (size_t)i;
+            int v = u->lsb_first ? (s[bit / 8] >> (bit % 8)) & 1 : (s[bit / 8] >> (7 - bit % 8)) & 1;
+            if (v)
+                out[(size_t)j * row + (size_t)i / 8] |= (GLubyte)(0x80 >> (i % 8));
+        }
+    }
+    return out;
+}
+
+IL_EXPORT void GLAPIENTRY glBitmap(GLsizei w, GLsizei h, GLfloat xorig, GLfloat yorig, GLfloat xmove,
+                                   GLfloat ymove, const GLubyte *bitmap)
+{
+    IL_GET_CONTEXT();
+    if (w < 0 || h < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (!il_recording(ctx))
+        IL_OUTSIDE_BEGIN_END();
+    GLubyte *bits = NULL;
+    if (bitmap && w > 0 && h > 0) {
+        bits = unpack_bitmap(&ctx->client.unpack, w, h, bitmap);
+        if (!bits) {
+            il_error(ctx, GL_OUT_OF_MEMORY);
+            return;
+        }
+    }
+    if (il_recording(ctx)) {
+        size_t bytes = ((size_t)w + 7) / 8 * (size_t)h;
+        void *copy = bits ? list_alloc(ctx, bytes) : NULL;
+        if (copy)
+            memcpy(copy, bits, bytes);
+        union il_arg args[7] = { { .i = w }, { .i = h }, { .f = xorig }, { .f = yorig }, { .f = xmove },
+                                 { .f = ymove }, { .p = copy } };
+        list_record(ctx, OP_BITMAP, 7, args);
+        if (ctx->list_mode == GL_COMPILE) {
+            free(bits);
+            return;
+        }
+    }
+    bitmap_draw(ctx, w, h, xorig, yorig, xmove, ymove, bits);
+    free(bits);
+}
+
+/* ---- glWindowPos (2.13, ARB_window_pos) ---- */
+
+static void window_pos(float x, float y, float z)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_WINDOWPOS, IL_A_F(x), IL_A_F(y), IL_A_F(z));
+    IL_OUTSIDE_BEGIN_END();
+    struct il_current_group *c = &ctx->s.current;
+    const struct il_viewport_group *vp = &ctx->s.viewport;
+    c->raster_position[0] = x;
+    c->raster_position[1] = y;
+    c->raster_position[2] = (float)(vp->near_val + il_clamp01(z) * (vp->far_val - vp->near_val));
+    c->raster_position[3] = 1.0f;
+    c->raster_valid = GL_TRUE;
+    c->raster_distance = 0.0f; /* no fog coordinate yet */
+    for (int k = 0; k < 4; k++) {
+        c->raster_color[k] = (float)il_clamp01(c->color[k]);
+        c->raster_secondary[k] = (float)il_clamp01(c->secondary_color[k]);
+        c->raster_texcoord[k] = c->texcoord[k];
+    }
+    if (ctx->render_mode == GL_SELECT)
+        select_raster_hit(ctx, c->raster_position[2]);
+}
+
+#define WINDOWPOS_FUNCS(S, T)                                                                    \
+    IL_EXPORT void GLAPIENTRY glWindowPos2##S(T x, T y) { window_pos((float)x, (float)y, 0.0f); }  \
+    IL_EXPORT void GLAPIENTRY glWindowPos3##S(T x, T y, T z) { window_pos((float)x, (float)y, (float)z); } \
+    IL_EXPORT void GLAPIENTRY glWindowPos2##S##v(const T *v) { if (v) window_pos((float)v[0], (float)v[1], 0.0f); } \
+    IL_EXPORT void GLAPIENTRY glWindowPos3##S##v(const T *v)                                     \
+    { if (v) window_pos((float)v[0], (float)v[1], (float)v[2]); }
+
+WINDOWPOS_FUNCS(s, GLshort)
+WINDOWPOS_FUNCS(i, GLint)
+WINDOWPOS_FUNCS(f, GLfloat)
+WINDOWPOS_FUNCS(d, GLdouble)
+
+/* ---- glRect (2.10): a polygon of four vertices at z = 0 ---- */
+
+static void rect(float x1, float y1, float x2, float y2)
+{
+    IL_GET_CONTEXT();
+    if (!il_recording(ctx) && ctx->in_begin) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    glBegin(GL_POLYGON);
+    glVertex2f(x1, y1);
+    glVertex2f(x2, y1);
+    glVertex2f(x2, y2);
+    glVertex2f(x1, y2);
+    glEnd();
+}
+
+#define RECT_FUNCS(S, T)                                                                         \
+    IL_EXPORT void GLAPIENTRY glRect##S(T x1, T y1, T x2, T y2) { rect((float)x1, (float)y1, (float)x2, (float)y2); } \
+    IL_EXPORT void GLAPIENTRY glRect##S##v(const T *a, const T *b)                               \
+    { if (a && b) rect((float)a[0], (float)a[1], (float)b[0], (float)b[1]); }
+
+RECT_FUNCS(s, GLshort)
+RECT_FUNCS(i, GLint)
+RECT_FUNCS(f, GLfloat)
+RECT_FUNCS(d, GLdouble)
+
+/* ---- glHint (5.6): recorded; ilumina has one way of doing each ---- */
+
+IL_EXPORT void GLAPIENTRY glHint(GLenum target, GLenum mode)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_HINT, IL_A_E(target), IL_A_E(mode));
+    IL_OUTSIDE_BEGIN_END();
+    if (mode != GL_DONT_CARE && mode != GL_FASTEST && mode != GL_NICEST) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    struct il_hint_group *h = &ctx->s.hint;
+    switch (target) {
+    case GL_PERSPECTIVE_CORRECTION_HINT: h->perspective = mode; return;
+    case GL_POINT_SMOOTH_HINT: h->point = mode; return;
+    case GL_LINE_SMOOTH_HINT: h->line = mode; return;
+    case GL_POLYGON_SMOOTH_HINT: h->polygon = mode; return;
+    case GL_FOG_HINT: h->fog = mode; return;
+    case GL_GENERATE_MIPMAP_HINT: h->mipmap = mode; return;
+    }
+    il_error(ctx, GL_INVALID_ENUM);
+}
