@@ -411,8 +411,8 @@ static void run_op(struct il_context *ctx, enum il_op_code code, const union il_
     case OP_DISABLE: glDisable(a[0].e); break;
     case OP_LIGHTFV: glLightfv(a[0].e, a[1].e, F4(2)); break;
     case OP_LIGHTIV: glLightiv(a[0].e, a[1].e, I4(2)); break;
-    case OP_LIGHTMODELFV: glLightModelfv(a[0].e, F4(1)); break;
-    case OP_LIGHTMODELIV: glLightModeliv(a[0].e, I4(1)); break;
+    case OP_LIGHTMODELFV: glLightModelfv(a[0].e, F4(2)); break; /* a[1] is unused */
+    case OP_LIGHTMODELIV: glLightModeliv(a[0].e, I4(2)); break;
     case OP_MATERIALFV: glMaterialfv(a[0].e, a[1].e, F4(2)); break;
     case OP_MATERIALIV: glMaterialiv(a[0].e, a[1].e, I4(2)); break;
     case OP_COLORMATERIAL: glColorMaterial(a[0].e, a[1].e); break;
