@@ -104,8 +104,8 @@ IL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribL
             return NULL;
         }
     }
-    /* ilumina is GL 1.1: requests for a later version fail */
-    if (major != 1 || minor < 0 || minor > 1)
+    /* ilumina says GL 1.0 (see GL_VERSION): requests for a later version fail */
+    if (major != 1 || minor != 0)
         return NULL;
     return OSMesaCreateContextExt(format, depth, stencil, accum, sharelist);
 }

@@ -127,6 +127,64 @@ int main(void)
         c = fixture_begin(16, 8);
     }
 
+    /* the groups issues 3 and 4 added: each restored by its bit alone */
+    struct { GLbitfield bit; const char *name; } groups[] = {
+        { GL_POLYGON_BIT, "POLYGON" }, { GL_LINE_BIT, "LINE" }, { GL_POINT_BIT, "POINT" },
+        { GL_DEPTH_BUFFER_BIT, "DEPTH_BUFFER" }, { GL_COLOR_BUFFER_BIT, "COLOR_BUFFER" },
+        { GL_HINT_BIT, "HINT" }, { GL_LIST_BIT, "LIST" }, { GL_PIXEL_MODE_BIT, "PIXEL_MODE" },
+        { GL_EVAL_BIT, "EVAL" }, { GL_FOG_BIT, "FOG" }, { GL_TRANSFORM_BIT, "TRANSFORM" },
+    };
+    for (unsigned g = 0; g < sizeof groups / sizeof groups[0]; g++) {
+        glPushAttrib(groups[g].bit);
+        glCullFace(GL_FRONT); glFrontFace(GL_CW); glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glPolygonOffset(1, 2); glEnable(GL_CULL_FACE); glEnable(GL_POLYGON_OFFSET_FILL);
+        glLineWidth(3); glLineStipple(2, 0x0f0f); glEnable(GL_LINE_STIPPLE);
+        glPointSize(4);
+        glDepthFunc(GL_GEQUAL); glDepthMask(GL_FALSE); glEnable(GL_DEPTH_TEST); glClearDepth(0.25);
+        glColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_TRUE); glClearColor(1, 0, 1, 0);
+        glHint(GL_FOG_HINT, GL_NICEST);
+        glListBase(77);
+        glPixelZoom(2, 2); glPixelTransferf(GL_RED_SCALE, 3); glPixelTransferi(GL_MAP_COLOR, 1);
+        glEnable(GL_MAP2_VERTEX_4); glMapGrid1f(5, 0, 2);
+        glEnable(GL_COLOR_SUM);
+        GLdouble plane[4] = { 1, 2, 3, 4 };
+        glClipPlane(GL_CLIP_PLANE3, plane); glEnable(GL_CLIP_PLANE3);
+        glPopAttrib();
+        GLint iv[4]; GLfloat fv[4]; GLboolean bv[4];
+        GLbitfield b = groups[g].bit;
+        glGetIntegerv(GL_CULL_FACE_MODE, iv);
+        CHECK((iv[0] == GL_BACK) == !!(b & GL_POLYGON_BIT), "%s: cull face mode", groups[g].name);
+        glGetIntegerv(GL_POLYGON_MODE, iv);
+        CHECK((iv[0] == GL_FILL) == !!(b & GL_POLYGON_BIT), "%s: polygon mode", groups[g].name);
+        CHECK(glIsEnabled(GL_CULL_FACE) == !(b & GL_POLYGON_BIT), "%s: cull enable", groups[g].name);
+        glGetFloatv(GL_LINE_WIDTH, fv);
+        CHECK((fv[0] == 1) == !!(b & GL_LINE_BIT), "%s: line width", groups[g].name);
+        CHECK(glIsEnabled(GL_LINE_STIPPLE) == !(b & GL_LINE_BIT), "%s: stipple enable", groups[g].name);
+        glGetFloatv(GL_POINT_SIZE, fv);
+        CHECK((fv[0] == 1) == !!(b & GL_POINT_BIT), "%s: point size", groups[g].name);
+        glGetIntegerv(GL_DEPTH_FUNC, iv);
+        glGetBooleanv(GL_DEPTH_WRITEMASK, bv);
+        CHECK((iv[0] == GL_LESS && bv[0]) == !!(b & GL_DEPTH_BUFFER_BIT), "%s: depth", groups[g].name);
+        glGetBooleanv(GL_COLOR_WRITEMASK, bv);
+        CHECK((bv[0] == GL_TRUE) == !!(b & GL_COLOR_BUFFER_BIT), "%s: colour mask", groups[g].name);
+        glGetIntegerv(GL_FOG_HINT, iv);
+        CHECK((iv[0] == GL_DONT_CARE) == !!(b & GL_HINT_BIT), "%s: hint", groups[g].name);
+        glGetIntegerv(GL_LIST_BASE, iv);
+        CHECK((iv[0] == 0) == !!(b & GL_LIST_BIT), "%s: list base", groups[g].name);
+        glGetFloatv(GL_ZOOM_X, fv);
+        GLboolean mc; glGetBooleanv(GL_MAP_COLOR, &mc);
+        CHECK((fv[0] == 1 && !mc) == !!(b & GL_PIXEL_MODE_BIT), "%s: pixel mode", groups[g].name);
+        glGetIntegerv(GL_MAP1_GRID_SEGMENTS, iv);
+        CHECK((iv[0] == 1 && !glIsEnabled(GL_MAP2_VERTEX_4)) == !!(b & GL_EVAL_BIT), "%s: eval", groups[g].name);
+        CHECK(glIsEnabled(GL_COLOR_SUM) == !(b & GL_FOG_BIT), "%s: colour sum", groups[g].name);
+        GLdouble eq[4]; glGetClipPlane(GL_CLIP_PLANE3, eq);
+        CHECK((eq[0] == 0 && !glIsEnabled(GL_CLIP_PLANE3)) == !!(b & GL_TRANSFORM_BIT), "%s: clip plane", groups[g].name);
+        CHECK_ERROR(GL_NO_ERROR);
+        /* back to the defaults */
+        OSMesaDestroyContext(c);
+        c = fixture_begin(16, 8);
+    }
+
     /* nesting: each level restores its own state */
     glShadeModel(GL_FLAT);
     glPushAttrib(GL_LIGHTING_BIT);

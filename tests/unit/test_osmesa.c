@@ -174,7 +174,7 @@ static void test_attribs(void)
 {
     int ok[] = { OSMESA_FORMAT, OSMESA_BGRA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
                  OSMESA_ACCUM_BITS, 16, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
-                 OSMESA_CONTEXT_MAJOR_VERSION, 1, OSMESA_CONTEXT_MINOR_VERSION, 1, 0 };
+                 OSMESA_CONTEXT_MAJOR_VERSION, 1, OSMESA_CONTEXT_MINOR_VERSION, 0, 0 };
     OSMesaContext c = OSMesaCreateContextAttribs(ok, NULL);
     CHECK(c != NULL, "compatible attribs");
     uint8_t buf[4];
@@ -185,6 +185,8 @@ static void test_attribs(void)
     OSMesaDestroyContext(c);
     int core[] = { OSMESA_PROFILE, OSMESA_CORE_PROFILE, 0 };
     CHECK(OSMesaCreateContextAttribs(core, NULL) == NULL, "core profile refused");
+    int v11[] = { OSMESA_CONTEXT_MAJOR_VERSION, 1, OSMESA_CONTEXT_MINOR_VERSION, 1, 0 };
+    CHECK(OSMesaCreateContextAttribs(v11, NULL) == NULL, "GL 1.1 refused while GL_VERSION is 1.0");
     int v3[] = { OSMESA_CONTEXT_MAJOR_VERSION, 3, 0 };
     CHECK(OSMesaCreateContextAttribs(v3, NULL) == NULL, "GL 3 refused");
     int unknown[] = { 0x4242, 1, 0 };

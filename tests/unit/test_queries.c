@@ -1,0 +1,178 @@
+/* test_queries.c: the GL 1.1 state tables (6.2), walked through all four
+ * glGet forms. For each variable of an implemented feature: the number of
+ * values written (and none past it), and 6.1.2's conversions between the
+ * forms: floats are the doubles rounded to float; booleans are value != 0;
+ * integers are rounded, except colours, normals and depth values, which map
+ * [-1, 1] linearly onto the integer range. The state is first moved off
+ * its defaults so the conversions see varied values. Variables of features
+ * ilumina does not have yet (texturing, fog, stencil and alpha tests,
+ * blending, ...) must be GL_INVALID_ENUM in every form: the queries tell
+ * the truth. */
+#include "../common/check.h"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+#include <string.h>
+
+struct q { GLenum pname; int count; int normalized; };
+
+static const struct q table[] = {
+    /* 6.5 current values */
+    { GL_CURRENT_COLOR, 4, 1 }, { GL_CURRENT_SECONDARY_COLOR, 4, 1 }, { GL_CURRENT_TEXTURE_COORDS, 4, 0 },
+    { GL_CURRENT_NORMAL, 3, 1 }, { GL_CURRENT_RASTER_POSITION, 4, 0 }, { GL_CURRENT_RASTER_DISTANCE, 1, 0 },
+    { GL_CURRENT_RASTER_COLOR, 4, 1 }, { GL_CURRENT_RASTER_SECONDARY_COLOR, 4, 1 },
+    { GL_CURRENT_RASTER_TEXTURE_COORDS, 4, 0 }, { GL_CURRENT_RASTER_POSITION_VALID, 1, 0 }, { GL_EDGE_FLAG, 1, 0 },
+    /* 6.6 vertex arrays */
+    { GL_VERTEX_ARRAY, 1, 0 }, { GL_VERTEX_ARRAY_SIZE, 1, 0 }, { GL_VERTEX_ARRAY_TYPE, 1, 0 }, { GL_VERTEX_ARRAY_STRIDE, 1, 0 },
+    { GL_NORMAL_ARRAY, 1, 0 }, { GL_NORMAL_ARRAY_TYPE, 1, 0 }, { GL_NORMAL_ARRAY_STRIDE, 1, 0 },
+    { GL_COLOR_ARRAY, 1, 0 }, { GL_COLOR_ARRAY_SIZE, 1, 0 }, { GL_COLOR_ARRAY_TYPE, 1, 0 }, { GL_COLOR_ARRAY_STRIDE, 1, 0 },
+    { GL_INDEX_ARRAY, 1, 0 }, { GL_INDEX_ARRAY_TYPE, 1, 0 }, { GL_INDEX_ARRAY_STRIDE, 1, 0 },
+    { GL_TEXTURE_COORD_ARRAY, 1, 0 }, { GL_TEXTURE_COORD_ARRAY_SIZE, 1, 0 }, { GL_TEXTURE_COORD_ARRAY_TYPE, 1, 0 },
+    { GL_TEXTURE_COORD_ARRAY_STRIDE, 1, 0 }, { GL_EDGE_FLAG_ARRAY, 1, 0 }, { GL_EDGE_FLAG_ARRAY_STRIDE, 1, 0 },
+    /* 6.7 transformation */
+    { GL_MODELVIEW_MATRIX, 16, 0 }, { GL_PROJECTION_MATRIX, 16, 0 }, { GL_TEXTURE_MATRIX, 16, 0 },
+    { GL_VIEWPORT, 4, 0 }, { GL_DEPTH_RANGE, 2, 1 }, { GL_MODELVIEW_STACK_DEPTH, 1, 0 },
+    { GL_PROJECTION_STACK_DEPTH, 1, 0 }, { GL_TEXTURE_STACK_DEPTH, 1, 0 }, { GL_MATRIX_MODE, 1, 0 },
+    { GL_NORMALIZE, 1, 0 }, { GL_RESCALE_NORMAL, 1, 0 }, { GL_CLIP_PLANE0, 1, 0 }, { GL_CLIP_PLANE5, 1, 0 },
+    /* 6.9, 6.10 lighting */
+    { GL_SHADE_MODEL, 1, 0 }, { GL_LIGHTING, 1, 0 }, { GL_COLOR_MATERIAL, 1, 0 },
+    { GL_COLOR_MATERIAL_PARAMETER, 1, 0 }, { GL_COLOR_MATERIAL_FACE, 1, 0 }, { GL_LIGHT_MODEL_AMBIENT, 4, 1 },
+    { GL_LIGHT_MODEL_LOCAL_VIEWER, 1, 0 }, { GL_LIGHT_MODEL_TWO_SIDE, 1, 0 }, { GL_LIGHT_MODEL_COLOR_CONTROL, 1, 0 },
+    { GL_LIGHT0, 1, 0 }, { GL_LIGHT7, 1, 0 }, { GL_COLOR_SUM, 1, 0 },
+    /* 6.12-6.14 rasterization */
+    { GL_POINT_SIZE, 1, 0 }, { GL_LINE_WIDTH, 1, 0 }, { GL_LINE_STIPPLE_PATTERN, 1, 0 }, { GL_LINE_STIPPLE_REPEAT, 1, 0 },
+    { GL_LINE_STIPPLE, 1, 0 }, { GL_CULL_FACE, 1, 0 }, { GL_CULL_FACE_MODE, 1, 0 }, { GL_FRONT_FACE, 1, 0 },
+    { GL_POLYGON_MODE, 2, 0 }, { GL_POLYGON_OFFSET_FACTOR, 1, 0 }, { GL_POLYGON_OFFSET_UNITS, 1, 0 },
+    { GL_POLYGON_OFFSET_POINT, 1, 0 }, { GL_POLYGON_OFFSET_LINE, 1, 0 }, { GL_POLYGON_OFFSET_FILL, 1, 0 },
+    /* 6.20-6.23 pixel operations and framebuffer control */
+    { GL_SCISSOR_TEST, 1, 0 }, { GL_SCISSOR_BOX, 4, 0 }, { GL_DEPTH_TEST, 1, 0 }, { GL_DEPTH_FUNC, 1, 0 },
+    { GL_COLOR_WRITEMASK, 4, 0 }, { GL_DEPTH_WRITEMASK, 1, 0 }, { GL_COLOR_CLEAR_VALUE, 4, 1 },
+    { GL_DEPTH_CLEAR_VALUE, 1, 1 }, { GL_STENCIL_CLEAR_VALUE, 1, 0 },
+    /* 6.17, 6.18 pixels */
+    { GL_UNPACK_SWAP_BYTES, 1, 0 }, { GL_UNPACK_LSB_FIRST, 1, 0 }, { GL_UNPACK_ROW_LENGTH, 1, 0 },
+    { GL_UNPACK_SKIP_ROWS, 1, 0 }, { GL_UNPACK_SKIP_PIXELS, 1, 0 }, { GL_UNPACK_ALIGNMENT, 1, 0 },
+    { GL_PACK_SWAP_BYTES, 1, 0 }, { GL_PACK_LSB_FIRST, 1, 0 }, { GL_PACK_ROW_LENGTH, 1, 0 },
+    { GL_PACK_SKIP_ROWS, 1, 0 }, { GL_PACK_SKIP_PIXELS, 1, 0 }, { GL_PACK_ALIGNMENT, 1, 0 },
+    { GL_MAP_COLOR, 1, 0 }, { GL_MAP_STENCIL, 1, 0 }, { GL_INDEX_SHIFT, 1, 0 }, { GL_INDEX_OFFSET, 1, 0 },
+    { GL_RED_SCALE, 1, 0 }, { GL_GREEN_SCALE, 1, 0 }, { GL_BLUE_SCALE, 1, 0 }, { GL_ALPHA_SCALE, 1, 0 },
+    { GL_DEPTH_SCALE, 1, 0 }, { GL_RED_BIAS, 1, 0 }, { GL_GREEN_BIAS, 1, 0 }, { GL_BLUE_BIAS, 1, 0 },
+    { GL_ALPHA_BIAS, 1, 0 }, { GL_DEPTH_BIAS, 1, 0 }, { GL_ZOOM_X, 1, 0 }, { GL_ZOOM_Y, 1, 0 },
+    /* 6.25 evaluators */
+    { GL_MAP1_VERTEX_3, 1, 0 }, { GL_MAP2_TEXTURE_COORD_4, 1, 0 }, { GL_AUTO_NORMAL, 1, 0 },
+    { GL_MAP1_GRID_DOMAIN, 2, 0 }, { GL_MAP2_GRID_DOMAIN, 4, 0 }, { GL_MAP1_GRID_SEGMENTS, 1, 0 },
+    { GL_MAP2_GRID_SEGMENTS, 2, 0 },
+    /* 6.26 hints */
+    { GL_PERSPECTIVE_CORRECTION_HINT, 1, 0 }, { GL_POINT_SMOOTH_HINT, 1, 0 }, { GL_LINE_SMOOTH_HINT, 1, 0 },
+    { GL_POLYGON_SMOOTH_HINT, 1, 0 }, { GL_FOG_HINT, 1, 0 },
+    /* 6.27, 6.28 implementation-dependent values */
+    { GL_MAX_LIGHTS, 1, 0 }, { GL_MAX_CLIP_PLANES, 1, 0 }, { GL_MAX_MODELVIEW_STACK_DEPTH, 1, 0 },
+    { GL_MAX_PROJECTION_STACK_DEPTH, 1, 0 }, { GL_MAX_TEXTURE_STACK_DEPTH, 1, 0 }, { GL_SUBPIXEL_BITS, 1, 0 },
+    { GL_MAX_LIST_NESTING, 1, 0 }, { GL_MAX_EVAL_ORDER, 1, 0 }, { GL_MAX_VIEWPORT_DIMS, 2, 0 },
+    { GL_MAX_ATTRIB_STACK_DEPTH, 1, 0 }, { GL_MAX_CLIENT_ATTRIB_STACK_DEPTH, 1, 0 }, { GL_MAX_NAME_STACK_DEPTH, 1, 0 },
+    { GL_ALIASED_POINT_SIZE_RANGE, 2, 0 }, { GL_POINT_SIZE_RANGE, 2, 0 }, { GL_POINT_SIZE_GRANULARITY, 1, 0 },
+    { GL_ALIASED_LINE_WIDTH_RANGE, 2, 0 }, { GL_LINE_WIDTH_RANGE, 2, 0 }, { GL_LINE_WIDTH_GRANULARITY, 1, 0 },
+    { GL_RGBA_MODE, 1, 0 }, { GL_INDEX_MODE, 1, 0 }, { GL_DOUBLEBUFFER, 1, 0 }, { GL_STEREO, 1, 0 },
+    { GL_AUX_BUFFERS, 1, 0 }, { GL_RED_BITS, 1, 0 }, { GL_GREEN_BITS, 1, 0 }, { GL_BLUE_BITS, 1, 0 },
+    { GL_ALPHA_BITS, 1, 0 }, { GL_INDEX_BITS, 1, 0 }, { GL_DEPTH_BITS, 1, 0 }, { GL_STENCIL_BITS, 1, 0 },
+    { GL_ACCUM_RED_BITS, 1, 0 },
+    /* 6.29-6.31 miscellaneous */
+    { GL_LIST_BASE, 1, 0 }, { GL_LIST_INDEX, 1, 0 }, { GL_LIST_MODE, 1, 0 }, { GL_ATTRIB_STACK_DEPTH, 1, 0 },
+    { GL_CLIENT_ATTRIB_STACK_DEPTH, 1, 0 }, { GL_NAME_STACK_DEPTH, 1, 0 }, { GL_RENDER_MODE, 1, 0 },
+    { GL_FEEDBACK_BUFFER_SIZE, 1, 0 }, { GL_FEEDBACK_BUFFER_TYPE, 1, 0 }, { GL_SELECTION_BUFFER_SIZE, 1, 0 },
+};
+
+/* GL 1.1 state of features not present yet: every form must say so */
+static const GLenum absent[] = {
+    GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D, GL_TEXTURE_GEN_S, GL_FOG, GL_FOG_COLOR, GL_FOG_MODE,
+    GL_ALPHA_TEST, GL_ALPHA_TEST_FUNC, GL_STENCIL_TEST, GL_STENCIL_FUNC, GL_BLEND, GL_BLEND_SRC,
+    GL_LOGIC_OP_MODE, GL_DITHER, GL_ACCUM_CLEAR_VALUE, GL_DRAW_BUFFER, GL_READ_BUFFER, GL_POINT_SMOOTH,
+    GL_LINE_SMOOTH, GL_POLYGON_SMOOTH, GL_POLYGON_STIPPLE, GL_MAX_TEXTURE_SIZE, GL_INDEX_WRITEMASK,
+    GL_PIXEL_MAP_I_TO_R_SIZE, GL_CURRENT_INDEX,
+};
+
+static void move_state(void)
+{
+    glColor4f(0.25f, -0.5f, 1.5f, 0.75f);
+    glSecondaryColor3f(0.1f, 0.2f, 0.3f);
+    glNormal3f(0.3f, -0.6f, 0.2f);
+    glTexCoord4f(1.5f, -2.25f, 3, 1);
+    glRasterPos3f(0.25f, 0.5f, 0.1f);
+    glMatrixMode(GL_MODELVIEW);
+    glRotatef(33, 1, 2, 3);
+    glTranslatef(0.4f, -2.6f, 7.5f);
+    glMatrixMode(GL_PROJECTION);
+    glFrustum(-1, 1.5, -1, 1, 1, 10);
+    glMatrixMode(GL_MODELVIEW);
+    glDepthRange(0.2, 0.7);
+    float amb[4] = { 0.3f, -0.2f, 0.9f, 1 };
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);
+    glPolygonOffset(1.5f, -2.5f);
+    glLineWidth(2.5f);
+    glPointSize(3.5f);
+    glClearColor(0.1f, 0.6f, 0.35f, 0.9f);
+    glClearDepth(0.3);
+    glPixelTransferf(GL_RED_SCALE, -1.5f);
+    glPixelTransferf(GL_DEPTH_BIAS, 0.75f);
+    glPixelZoom(-2.5f, 0.5f);
+    glMapGrid2d(3, -0.5, 2.5, 4, 1, 2);
+    glEnable(GL_CULL_FACE);
+    static float va[12];
+    glVertexPointer(3, GL_FLOAT, 16, va);
+    glEnableClientState(GL_VERTEX_ARRAY);
+}
+
+int main(void)
+{
+    static unsigned char buf[16 * 16 * 4];
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    if (!c || !OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, 16, 16)) return 2;
+    for (int pass = 0; pass < 2; pass++) {
+        if (pass) move_state();
+        for (unsigned i = 0; i < sizeof table / sizeof table[0]; i++) {
+            const struct q *t = &table[i];
+            GLdouble d[20]; GLfloat f[20]; GLint n[20]; GLboolean b[20];
+            for (int k = 0; k < 20; k++) { d[k] = -12345.5; f[k] = -12345.5f; n[k] = -12345; b[k] = 77; }
+            glGetDoublev(t->pname, d);
+            glGetFloatv(t->pname, f);
+            glGetIntegerv(t->pname, n);
+            glGetBooleanv(t->pname, b);
+            GLenum e = glGetError();
+            CHECK(e == GL_NO_ERROR, "pname 0x%x: error 0x%x", t->pname, e);
+            for (int k = 0; k < 20; k++) {
+                int inside = k < t->count;
+                CHECK(inside ? d[k] != -12345.5 : d[k] == -12345.5, "pname 0x%x: value %d %s", t->pname, k,
+                      inside ? "not written" : "written past the count");
+                CHECK(inside ? b[k] != 77 : b[k] == 77, "pname 0x%x: boolean %d", t->pname, k);
+                if (!inside) continue;
+                CHECK(f[k] == (GLfloat)d[k], "pname 0x%x[%d]: float %g, double %g", t->pname, k, f[k], d[k]);
+                CHECK(b[k] == (d[k] != 0.0 ? GL_TRUE : GL_FALSE), "pname 0x%x[%d]: boolean", t->pname, k);
+                double want = t->normalized ? d[k] * 2147483647.0 : d[k];
+                double tol = t->normalized ? 1.0 : 0.5;
+                if (want > 2147483647.0) want = 2147483647.0;
+                if (want < -2147483648.0) want = -2147483648.0;
+                CHECK(fabs((double)n[k] - want) <= tol, "pname 0x%x[%d]: integer %d for %.9g", t->pname, k, n[k], d[k]);
+            }
+        }
+    }
+    for (unsigned i = 0; i < sizeof absent / sizeof absent[0]; i++) {
+        GLdouble d = 9; GLfloat f = 9; GLint n = 9; GLboolean b = 9;
+        glGetDoublev(absent[i], &d); CHECK_ERROR(GL_INVALID_ENUM);
+        glGetFloatv(absent[i], &f); CHECK_ERROR(GL_INVALID_ENUM);
+        glGetIntegerv(absent[i], &n); CHECK_ERROR(GL_INVALID_ENUM);
+        glGetBooleanv(absent[i], &b); CHECK_ERROR(GL_INVALID_ENUM);
+        CHECK(d == 9 && f == 9 && n == 9 && b == 9, "0x%x: an absent query wrote", absent[i]);
+        glIsEnabled(absent[i]);
+        glGetError();
+    }
+    /* the extension string names what exists, and nothing of what does not */
+    const char *ext = (const char *)glGetString(GL_EXTENSIONS);
+    CHECK(ext && strstr(ext, "GL_EXT_vertex_array") && strstr(ext, "GL_ARB_window_pos") &&
+          !strstr(ext, "texture") && !strstr(ext, "blend") && !strstr(ext, "fog"), "extensions: %s", ext ? ext : "");
+    const char *ver = (const char *)glGetString(GL_VERSION);
+    CHECK(ver && strncmp(ver, "1.0 ", 4) == 0, "GL_VERSION %s: 1.1 needs texturing (issue 6)", ver ? ver : "");
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(c);
+    return check_finish("test_queries");
+}
