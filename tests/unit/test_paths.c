@@ -65,7 +65,7 @@ static int tsize(GLenum t)
     return t == GL_BYTE || t == GL_UNSIGNED_BYTE ? 1 : t == GL_SHORT || t == GL_UNSIGNED_SHORT ? 2 : t == GL_DOUBLE ? 8 : 4;
 }
 
-static void put(void *p, GLenum t, int v)
+static void put(void *p, GLenum t, long long v)
 {
     switch (t) {
     case GL_BYTE: { GLbyte x = (GLbyte)v; memcpy(p, &x, 1); break; }
@@ -81,7 +81,7 @@ static void put(void *p, GLenum t, int v)
 
 /* Scale integer data into each type's useful range: normals and colours of
  * integer types are normalized, so they get values spread over the type. */
-static int scaled(GLenum t, int v, int is_color)
+static long long scaled(GLenum t, long long v, int is_color)
 {
     if (!is_color) return v;
     switch (t) {
