@@ -32,6 +32,7 @@ add_library(ilumina_objs OBJECT
   api/pixels.c
   api/eval.c
   entry/procs.c
+  platform/glcontext.c
   platform/osmesa.c
 )
 target_include_directories(ilumina_objs PUBLIC
@@ -56,6 +57,32 @@ add_custom_command(TARGET ilumina POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E create_symlink libilumina.so.0 ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/libOSMesa.so.8
   COMMAND ${CMAKE_COMMAND} -E create_symlink libOSMesa.so.8 ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/libOSMesa.so
   VERBATIM)
+
+# libGL.so.1: the same objects plus GLX over Xlib (platform/glx.c). It is
+# also every name a glvnd-linked program or library may load (libGLX.so.0,
+# libOpenGL.so.0), so that freeglut, GLU and PyOpenGL bind to ilumina too.
+find_package(X11)
+if(X11_FOUND AND X11_Xext_FOUND)
+  add_library(ilumina_gl SHARED $<TARGET_OBJECTS:ilumina_objs> platform/glx.c)
+  target_include_directories(ilumina_gl PRIVATE
+    ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src ${ILUMINA_OSMESA_INCLUDE} ${X11_INCLUDE_DIR})
+  target_compile_definitions(ilumina_gl PRIVATE GL_GLEXT_PROTOTYPES)
+  set_target_properties(ilumina_gl PROPERTIES OUTPUT_NAME GL VERSION 1.7.0 SOVERSION 1
+                        C_VISIBILITY_PRESET hidden)
+  target_link_libraries(ilumina_gl PRIVATE ${X11_LIBRARIES} ${X11_Xext_LIB} Threads::Threads)
+  add_custom_command(TARGET ilumina_gl POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E create_symlink libGL.so.1 ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/libGLX.so.0
+    COMMAND ${CMAKE_COMMAND} -E create_symlink libGL.so.1 ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/libOpenGL.so.0
+    VERBATIM)
+  install(TARGETS ilumina_gl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/ilumina)
+  install(CODE "
+    set(dir \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/ilumina\")
+    execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink libGL.so.1 \${dir}/libGLX.so.0)
+    execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink libGL.so.1 \${dir}/libOpenGL.so.0)")
+  set(ILUMINA_HAVE_GLX ON PARENT_SCOPE)
+else()
+  message(STATUS "libX11/libXext not found: no libGL.so.1 (apt-get install libx11-dev libxext-dev)")
+endif()
 
 # A static archive of the same objects for white-box tests.
 add_library(ilumina_static STATIC $<TARGET_OBJECTS:ilumina_objs>)

@@ -17,6 +17,10 @@ extern const int il_enable_cap_count;
 /* light.c: glColor with COLOR_MATERIAL on updates the tracked material. */
 void material_track_color(struct il_context *ctx);
 
+/* attrib.c: copy the groups in mask from o into the context (glPopAttrib,
+ * glXCopyContext) */
+void attrib_restore(struct il_context *ctx, const struct il_state *o, GLbitfield mask);
+
 /* feedback.c: glRasterPos in SELECT mode records a hit at window z */
 void select_raster_hit(struct il_context *ctx, double z);
 

@@ -31,9 +31,12 @@ IL_EXPORT void GLAPIENTRY glPopAttrib(void)
         return;
     }
     const struct il_attrib_entry *e = &ctx->attrib[--ctx->attrib_depth];
-    const struct il_state *o = &e->saved;
+    attrib_restore(ctx, &e->saved, e->mask);
+}
+
+void attrib_restore(struct il_context *ctx, const struct il_state *o, GLbitfield m)
+{
     struct il_state *s = &ctx->s;
-    GLbitfield m = e->mask;
 
     if (m & GL_CURRENT_BIT) s->current = o->current;
     if (m & GL_LIGHTING_BIT) s->lighting = o->lighting;

@@ -2,7 +2,8 @@
  *
  * Clearing honours the scissor test. ilumina draws synchronously, so when
  * a command returns its pixels are in the client's buffer: glFlush and
- * glFinish have no queue to drain. */
+ * glFinish have no queue to drain, only the window system's presentation
+ * of a single-buffered window (platform/glx.c). */
 #include "api/api.h"
 
 #include "api/lists.h"
@@ -100,10 +101,14 @@ IL_EXPORT void GLAPIENTRY glFlush(void)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
+    if (ctx->winsys && ctx->winsys->flush)
+        ctx->winsys->flush(ctx, 0);
 }
 
 IL_EXPORT void GLAPIENTRY glFinish(void)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
+    if (ctx->winsys && ctx->winsys->flush)
+        ctx->winsys->flush(ctx, 1);
 }

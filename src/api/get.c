@@ -153,7 +153,8 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_LIGHT_MODEL_LOCAL_VIEWER: v[0] = s->lighting.local_viewer; return 1;
     case GL_LIGHT_MODEL_TWO_SIDE: v[0] = s->lighting.two_side; return 1;
     case GL_RGBA_MODE: v[0] = 1; return 1;
-    case GL_INDEX_MODE: case GL_DOUBLEBUFFER: case GL_STEREO: v[0] = 0; return 1;
+    case GL_INDEX_MODE: case GL_STEREO: v[0] = 0; return 1;
+    case GL_DOUBLEBUFFER: v[0] = ctx->doublebuffer; return 1;
     }
     *kind = K_ENUM;
     switch (pname) {

@@ -14,6 +14,8 @@ IL_EXPORT void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei he
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
+    if (ctx->winsys && ctx->winsys->viewport)
+        ctx->winsys->viewport(ctx); /* the window may have been resized */
     struct il_viewport_group *v = &ctx->s.viewport;
     v->x = x;
     v->y = y;

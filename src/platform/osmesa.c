@@ -8,7 +8,7 @@
 
 #include "entry/procs.h"
 #include "api/api.h"
-#include "vertex/batch.h"
+#include "platform/glcontext.h"
 #include "ilumina/ilumina.h"
 
 #include <GL/osmesa.h>
@@ -50,16 +50,10 @@ static OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint acc
     OSMesaContext c = calloc(1, sizeof *c);
     if (!c)
         return NULL;
-    c->gl.batch = batch_create();
-    c->gl.lists = share ? share->gl.lists : lists_create();
-    if (!c->gl.batch || !c->gl.lists) {
-        batch_destroy(c->gl.batch);
+    if (!gl_context_setup(&c->gl, share ? &share->gl : NULL)) {
         free(c);
         return NULL;
     }
-    if (share)
-        lists_retain(share->gl.lists); /* display lists are shared (5.4) */
-    context_init(&c->gl);
     c->format = format;
     c->clamp = GL_TRUE;
     c->gl.fb.format = f;
@@ -118,10 +112,7 @@ IL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
         il_set_current(NULL);
     free(c->gl.fb.depth);
     free(c->gl.fb.stencil);
-    batch_destroy(c->gl.batch);
-    lists_context_end(&c->gl);
-    eval_free_maps(&c->gl);
-    lists_release(c->gl.lists);
+    gl_context_teardown(&c->gl);
     free(c);
 }
 

@@ -285,6 +285,16 @@ struct il_attrib_entry {
 struct il_batch;
 struct il_lists;
 struct il_list;
+struct il_context;
+
+/* What the window system (platform/) does when GL asks: OSMesa has nothing
+ * to do, GLX shows single-buffered pixels on glFlush and looks at the
+ * window's size when the program sets a viewport (the usual reply to a
+ * resize). NULL members do nothing. */
+struct il_winsys {
+    void (*flush)(struct il_context *ctx, int finish);
+    void (*viewport)(struct il_context *ctx);
+};
 
 struct il_context {
     struct il_state s;
@@ -343,6 +353,8 @@ struct il_context {
 
     struct il_framebuffer fb;
     GLboolean ever_current;                  /* viewport/scissor set on first bind */
+    GLboolean doublebuffer;                  /* GL_DOUBLEBUFFER */
+    const struct il_winsys *winsys;          /* NULL: nothing to do */
 };
 
 /* The calling thread's current context, or NULL. */
