@@ -49,6 +49,9 @@ else()
   set(ILUMINA_OSMESA_INCLUDE ${CMAKE_SOURCE_DIR}/compat)
 endif()
 
+# Xlib for GLX (libGL.so.1); without it only libOSMesa is built.
+find_package(X11)
+
 # libpng for the gallery (and its test); without it only the text lesson builds.
 find_package(PNG)
 

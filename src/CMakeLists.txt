@@ -61,7 +61,6 @@ add_custom_command(TARGET ilumina POST_BUILD
 # libGL.so.1: the same objects plus GLX over Xlib (platform/glx.c). It is
 # also every name a glvnd-linked program or library may load (libGLX.so.0,
 # libOpenGL.so.0), so that freeglut, GLU and PyOpenGL bind to ilumina too.
-find_package(X11)
 if(X11_FOUND AND X11_Xext_FOUND)
   add_library(ilumina_gl SHARED $<TARGET_OBJECTS:ilumina_objs> platform/glx.c)
   target_include_directories(ilumina_gl PRIVATE
@@ -79,6 +78,15 @@ if(X11_FOUND AND X11_Xext_FOUND)
     set(dir \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/ilumina\")
     execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink libGL.so.1 \${dir}/libGLX.so.0)
     execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink libGL.so.1 \${dir}/libOpenGL.so.0)")
+  # ilumina-run, relative to where it lies: bin/ -> lib/ in the build tree,
+  # bin/ -> lib/ilumina/ when installed
+  file(RELATIVE_PATH ILUMINA_RUN_LIBDIR ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
+  configure_file(ilumina-run.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/ilumina-run @ONLY
+                 FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                 WORLD_READ WORLD_EXECUTE)
+  file(RELATIVE_PATH ILUMINA_RUN_LIBDIR /p/${CMAKE_INSTALL_BINDIR} /p/${CMAKE_INSTALL_LIBDIR}/ilumina)
+  configure_file(ilumina-run.in ${CMAKE_BINARY_DIR}/install/ilumina-run @ONLY)
+  install(PROGRAMS ${CMAKE_BINARY_DIR}/install/ilumina-run DESTINATION ${CMAKE_INSTALL_BINDIR})
   set(ILUMINA_HAVE_GLX ON PARENT_SCOPE)
 else()
   message(STATUS "libX11/libXext not found: no libGL.so.1 (apt-get install libx11-dev libxext-dev)")

@@ -66,7 +66,9 @@ enum surface_kind { SURF_WINDOW, SURF_PIXMAP, SURF_PBUFFER };
 struct glx_surface {
     struct glx_surface *next;
     struct glx_display *display;
-    XID id;                 /* what the program names it by */
+    XID id;                 /* what the program names it by: the X window or
+                               pixmap itself, or for a pbuffer a 1 x 1
+                               pixmap made to reserve the XID */
     Drawable target;        /* the X window or pixmap shown; None for a pbuffer */
     enum surface_kind kind;
     int implicit;           /* made by glXMakeCurrent for a plain window */
@@ -107,7 +109,6 @@ struct __GLXcontextRec {
     GLXDrawable draw_id, read_id;
     int current;            /* current in some thread */
     int destroyed;          /* glXDestroyContext while current */
-    XID id;
 };
 
 static pthread_mutex_t glx_lock = PTHREAD_MUTEX_INITIALIZER;
@@ -496,6 +497,8 @@ static void surface_free(struct glx_surface *s)
     surface_release_buffers(s);
     if (s->gc)
         XFreeGC(s->display->dpy, s->gc);
+    if (s->kind == SURF_PBUFFER)
+        XFreePixmap(s->display->dpy, s->id);
     free(s);
 }
 
@@ -967,7 +970,6 @@ static GLXContext create_context(struct glx_display *d, const struct __GLXFBConf
     }
     c->display = d;
     c->config = config;
-    c->id = XAllocID(d->dpy);
     return c;
 }
 
@@ -1071,7 +1073,7 @@ static GLXPixmap create_pixmap(struct glx_display *d, const struct __GLXFBConfig
     w = (int)width;
     h = (int)height;
     /* a pixmap shows what GL drew when GL is flushed: single-buffered */
-    struct glx_surface *s = surface_new(d, XAllocID(d->dpy), pixmap, SURF_PIXMAP, c, w, h);
+    struct glx_surface *s = surface_new(d, pixmap, pixmap, SURF_PIXMAP, c, w, h);
     if (!s)
         return None;
     read_pixmap(s);
@@ -1277,7 +1279,15 @@ GLX_EXPORT GLXWindow glXCreateWindow(Display *dpy, GLXFBConfig config, Window wi
     if (!d || !config || !is_config(d, config) || !XGetWindowAttributes(dpy, win, &wa) ||
         XVisualIDFromVisual(wa.visual) != config->visualid)
         return None; /* BadMatch */
-    struct glx_surface *s = surface_new(d, XAllocID(dpy), win, SURF_WINDOW, config, wa.width, wa.height);
+    struct glx_surface *s = surface_find(d, win);
+    if (s) { /* glXMakeCurrent met it first: it becomes this GLXWindow */
+        if (!s->implicit)
+            return None; /* BadAlloc: it has a GLXWindow already */
+        s->implicit = 0;
+        s->config = config;
+        return win;
+    }
+    s = surface_new(d, win, win, SURF_WINDOW, config, wa.width, wa.height);
     return s ? s->id : None;
 }
 
@@ -1320,9 +1330,12 @@ GLX_EXPORT GLXPbuffer glXCreatePbuffer(Display *dpy, GLXFBConfig config, const i
     }
     /* a pbuffer is drawn as configured and never shown; ilumina's smallest
      * is 1 x 1, which a request for 0 (the default) gets */
-    struct glx_surface *s = surface_new(d, XAllocID(dpy), None, SURF_PBUFFER, config, w, h);
-    if (!s)
+    Pixmap id = XCreatePixmap(dpy, RootWindow(dpy, config->screen), 1, 1, 1);
+    struct glx_surface *s = surface_new(d, id, None, SURF_PBUFFER, config, w, h);
+    if (!s) {
+        XFreePixmap(dpy, id);
         return None;
+    }
     s->preserved = preserved;
     s->largest = largest;
     return s->id;

@@ -1,0 +1,454 @@
+/* test_glx.c: ilumina's GLX, under Xvfb (tests/glx/xvfb.sh).
+ *
+ * What reaches the X server is read back with XGetImage, so every check
+ * of presentation is a check of what a user would see: nothing before
+ * glXSwapBuffers in a double-buffered window, everything after it, and a
+ * single-buffered window, a GLX pixmap showing on glFlush/glFinish. */
+#include "../common/check.h"
+
+#define GLX_GLXEXT_PROTOTYPES 1
+#include <GL/glx.h>
+#include <GL/glxext.h>
+#include <X11/Xlib.h>
+#include <X11/Xutil.h>
+#include <string.h>
+
+static Display *dpy;
+static int screen;
+
+static Window make_window(XVisualInfo *vi, int w, int h)
+{
+    XSetWindowAttributes wa = { 0 };
+    wa.colormap = XCreateColormap(dpy, RootWindow(dpy, screen), vi->visual, AllocNone);
+    wa.background_pixel = 0;
+    wa.border_pixel = 0;
+    wa.event_mask = StructureNotifyMask | ExposureMask;
+    Window win = XCreateWindow(dpy, RootWindow(dpy, screen), 0, 0, (unsigned)w, (unsigned)h, 0,
+                               vi->depth, InputOutput, vi->visual,
+                               CWColormap | CWBackPixel | CWBorderPixel | CWEventMask, &wa);
+    XMapWindow(dpy, win);
+    XEvent ev;
+    do
+        XNextEvent(dpy, &ev);
+    while (ev.type != MapNotify || ev.xmap.window != win);
+    return win;
+}
+
+/* The pixel the X server holds at window (x, y) from the top, as 0xRRGGBB. */
+static unsigned long server_pixel(Drawable d, int x, int y)
+{
+    XImage *img = XGetImage(dpy, d, x, y, 1, 1, AllPlanes, ZPixmap);
+    unsigned long p = img ? XGetPixel(img, 0, 0) & 0xffffff : 0xdeadbeef;
+    if (img)
+        XDestroyImage(img);
+    return p;
+}
+
+/* Every pixel of the window equals what glReadPixels returns (GL rows go up). */
+static int server_matches_gl(Drawable d, int w, int h)
+{
+    unsigned char *gl = malloc((size_t)w * (size_t)h * 4);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, gl);
+    XImage *img = XGetImage(dpy, d, 0, 0, (unsigned)w, (unsigned)h, AllPlanes, ZPixmap);
+    int bad = 0;
+    for (int y = 0; img && y < h; y++)
+        for (int x = 0; x < w; x++) {
+            const unsigned char *p = gl + ((size_t)(h - 1 - y) * (size_t)w + (size_t)x) * 4;
+            unsigned long want = (unsigned long)p[0] << 16 | (unsigned long)p[1] << 8 | p[2];
+            if ((XGetPixel(img, x, y) & 0xffffff) != want)
+                bad++;
+        }
+    if (img)
+        XDestroyImage(img);
+    free(gl);
+    return img && bad == 0;
+}
+
+static void lit_triangle(void)
+{
+    static const GLfloat pos[4] = { 1, 2, 3, 0 }, red[4] = { 1, 0.3f, 0.2f, 1 };
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, red);
+    glShadeModel(GL_SMOOTH);
+    glBegin(GL_TRIANGLES);
+    glNormal3f(0, 0, 1); glVertex2f(-0.9f, -0.9f);
+    glNormal3f(0.7f, 0, 0.7f); glVertex2f(0.9f, -0.8f);
+    glNormal3f(0, 0.7f, 0.7f); glVertex2f(0.1f, 0.9f);
+    glEnd();
+    glDisable(GL_LIGHTING);
+}
+
+static void test_queries(void)
+{
+    int eb = -1, evb = -1, major = 0, minor = 0;
+    CHECK(glXQueryExtension(dpy, &eb, &evb), "GLX is there without the server's extension");
+    CHECK(glXQueryVersion(dpy, &major, &minor) && major == 1 && minor == 4, "%d.%d", major, minor);
+    const char *ext = glXQueryExtensionsString(dpy, screen);
+    CHECK(ext && strstr(ext, "GLX_EXT_swap_control") && strstr(ext, "GLX_MESA_swap_control") &&
+          strstr(ext, "GLX_ARB_create_context"), "%s", ext ? ext : "NULL");
+    CHECK(glXGetClientString(dpy, GLX_VENDOR) && glXQueryServerString(dpy, screen, GLX_VERSION), "strings");
+    CHECK(glXGetClientString(dpy, 0x7777) == NULL, "unknown name");
+}
+
+static void test_visuals(void)
+{
+    int dbl[] = { GLX_RGBA, GLX_RED_SIZE, 1, GLX_DOUBLEBUFFER, GLX_DEPTH_SIZE, 1, None };
+    XVisualInfo *vi = glXChooseVisual(dpy, screen, dbl);
+    CHECK(vi != NULL, "a double-buffered RGBA visual with depth");
+    int v = -1;
+    CHECK(glXGetConfig(dpy, vi, GLX_DOUBLEBUFFER, &v) == Success && v == 1, "%d", v);
+    CHECK(glXGetConfig(dpy, vi, GLX_DEPTH_SIZE, &v) == Success && v >= 1, "%d", v);
+    CHECK(glXGetConfig(dpy, vi, GLX_RGBA, &v) == Success && v == 1, "%d", v);
+    CHECK(glXGetConfig(dpy, vi, GLX_RED_SIZE, &v) == Success && v == 8, "%d", v);
+    CHECK(glXGetConfig(dpy, vi, 0x7777, &v) == GLX_BAD_ATTRIBUTE, "unknown attribute");
+    XFree(vi);
+    int single[] = { GLX_RGBA, None };
+    vi = glXChooseVisual(dpy, screen, single);
+    CHECK(vi && glXGetConfig(dpy, vi, GLX_DOUBLEBUFFER, &v) == Success && v == 0,
+          "booleans default to False: %d", v);
+    XFree(vi);
+    int index[] = { GLX_BUFFER_SIZE, 8, None };
+    CHECK(glXChooseVisual(dpy, screen, index) == NULL, "colour index is refused");
+    int stereo[] = { GLX_RGBA, GLX_STEREO, None };
+    CHECK(glXChooseVisual(dpy, screen, stereo) == NULL, "no stereo");
+}
+
+static void test_fbconfigs(void)
+{
+    int n = 0;
+    GLXFBConfig *all = glXGetFBConfigs(dpy, screen, &n);
+    CHECK(all && n >= 4, "%d configs", n);
+    for (int i = 0; i < n; i++) {
+        int id, vid, rt, dt;
+        CHECK(glXGetFBConfigAttrib(dpy, all[i], GLX_FBCONFIG_ID, &id) == Success, "id");
+        CHECK(glXGetFBConfigAttrib(dpy, all[i], GLX_VISUAL_ID, &vid) == Success && vid != 0, "visual");
+        CHECK(glXGetFBConfigAttrib(dpy, all[i], GLX_RENDER_TYPE, &rt) == Success && rt == GLX_RGBA_BIT, "rgba");
+        CHECK(glXGetFBConfigAttrib(dpy, all[i], GLX_DRAWABLE_TYPE, &dt) == Success &&
+              (dt & GLX_WINDOW_BIT) && (dt & GLX_PIXMAP_BIT) && (dt & GLX_PBUFFER_BIT), "drawables");
+        XVisualInfo *vi = glXGetVisualFromFBConfig(dpy, all[i]);
+        CHECK(vi && (int)vi->visualid == vid && (vi->depth == 24 || vi->depth == 32), "visual of config");
+        XFree(vi);
+        int sel[] = { GLX_FBCONFIG_ID, id, GLX_DOUBLEBUFFER, 12345, None };
+        int m = 0;
+        GLXFBConfig *one = glXChooseFBConfig(dpy, screen, sel, &m);
+        CHECK(one && m == 1 && one[0] == all[i], "FBCONFIG_ID selects one, ignoring the rest");
+        XFree(one);
+    }
+    XFree(all);
+
+    int want[] = { GLX_DOUBLEBUFFER, True, GLX_DEPTH_SIZE, 16, GLX_STENCIL_SIZE, 1,
+                   GLX_RENDER_TYPE, GLX_RGBA_BIT, GLX_DRAWABLE_TYPE, GLX_WINDOW_BIT, None };
+    GLXFBConfig *c = glXChooseFBConfig(dpy, screen, want, &n);
+    CHECK(c && n > 0, "%d", n);
+    for (int i = 0; c && i < n; i++) {
+        int db, depth, stencil;
+        glXGetFBConfigAttrib(dpy, c[i], GLX_DOUBLEBUFFER, &db);
+        glXGetFBConfigAttrib(dpy, c[i], GLX_DEPTH_SIZE, &depth);
+        glXGetFBConfigAttrib(dpy, c[i], GLX_STENCIL_SIZE, &stencil);
+        CHECK(db == 1 && depth >= 16 && stencil >= 1, "%d %d %d", db, depth, stencil);
+    }
+    XFree(c);
+    int ci[] = { GLX_RENDER_TYPE, GLX_COLOR_INDEX_BIT, None };
+    CHECK(glXChooseFBConfig(dpy, screen, ci, &n) == NULL && n == 0, "colour index");
+    int bad[] = { 0x7777, 1, None };
+    CHECK(glXChooseFBConfig(dpy, screen, bad, &n) == NULL, "unknown attribute");
+    CHECK(glXGetFBConfigs(dpy, 99, &n) == NULL && n == 0, "no such screen");
+}
+
+static GLXFBConfig config_with(int doublebuffer, int alpha)
+{
+    int want[] = { GLX_DOUBLEBUFFER, doublebuffer, GLX_DEPTH_SIZE, 24, GLX_ALPHA_SIZE, alpha, None };
+    int n = 0;
+    GLXFBConfig *c = glXChooseFBConfig(dpy, screen, want, &n);
+    GLXFBConfig r = n > 0 ? c[0] : NULL;
+    XFree(c);
+    return r;
+}
+
+static void test_double_buffered(void)
+{
+    int attrs[] = { GLX_RGBA, GLX_DOUBLEBUFFER, GLX_DEPTH_SIZE, 24, None };
+    XVisualInfo *vi = glXChooseVisual(dpy, screen, attrs);
+    Window win = make_window(vi, 120, 90);
+    GLXContext ctx = glXCreateContext(dpy, vi, NULL, True);
+    CHECK(ctx && glXIsDirect(dpy, ctx), "context");
+    CHECK(glXMakeCurrent(dpy, win, ctx), "make current");
+    CHECK(glXGetCurrentContext() == ctx && glXGetCurrentDrawable() == win &&
+          glXGetCurrentReadDrawable() == win && glXGetCurrentDisplay() == dpy, "current");
+    GLint vp[4];
+    glGetIntegerv(GL_VIEWPORT, vp);
+    CHECK(vp[2] == 120 && vp[3] == 90, "the viewport starts as the window: %d x %d", vp[2], vp[3]);
+    GLboolean db = 0;
+    glGetBooleanv(GL_DOUBLEBUFFER, &db);
+    CHECK(db == GL_TRUE, "GL_DOUBLEBUFFER");
+    GLint depth = 0;
+    glGetIntegerv(GL_DEPTH_BITS, &depth);
+    CHECK_EQ_INT(depth, 24);
+
+    glClearColor(1, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glFlush();
+    XSync(dpy, False);
+    CHECK(server_pixel(win, 5, 5) == 0, "the back buffer is not shown before the swap: %06lx",
+          server_pixel(win, 5, 5));
+    glXSwapBuffers(dpy, win);
+    XSync(dpy, False);
+    CHECK(server_pixel(win, 5, 5) == 0xff0000, "shown after the swap: %06lx", server_pixel(win, 5, 5));
+
+    lit_triangle();
+    glXSwapBuffers(dpy, win);
+    CHECK(server_matches_gl(win, 120, 90), "the window holds exactly what GL drew");
+
+    /* resizing: the program answers with glViewport, as GLUT's default does */
+    XResizeWindow(dpy, win, 200, 150);
+    XSync(dpy, False);
+    glViewport(0, 0, 200, 150);
+    glClearColor(0, 0, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glXSwapBuffers(dpy, win);
+    XSync(dpy, False);
+    CHECK(server_pixel(win, 195, 145) == 0x0000ff, "the buffers follow the window: %06lx",
+          server_pixel(win, 195, 145));
+    unsigned w = 0, h = 0;
+    glXQueryDrawable(dpy, win, GLX_WIDTH, &w);
+    glXQueryDrawable(dpy, win, GLX_HEIGHT, &h);
+    CHECK(w == 200 && h == 150, "%u x %u", w, h);
+    lit_triangle();
+    glXSwapBuffers(dpy, win);
+    CHECK(server_matches_gl(win, 200, 150), "after the resize");
+
+    /* swap control */
+    glXSwapIntervalEXT(dpy, win, 2);
+    unsigned si = 0;
+    glXQueryDrawable(dpy, win, GLX_SWAP_INTERVAL_EXT, &si);
+    CHECK_EQ_INT(si, 2);
+    CHECK(glXSwapIntervalMESA(0) == 0 && glXGetSwapIntervalMESA() == 0, "MESA_swap_control");
+
+    /* destroyed while current: usable until released */
+    glXDestroyContext(dpy, ctx);
+    glClear(GL_COLOR_BUFFER_BIT);
+    CHECK_ERROR(GL_NO_ERROR);
+    CHECK(glXMakeCurrent(dpy, None, NULL), "release");
+    CHECK(glXGetCurrentContext() == NULL && glXGetCurrentDrawable() == None, "nothing current");
+    XDestroyWindow(dpy, win);
+    XFree(vi);
+}
+
+static void test_single_buffered(void)
+{
+    GLXFBConfig cfg = config_with(False, 0);
+    CHECK(cfg != NULL, "a single-buffered config");
+    XVisualInfo *vi = glXGetVisualFromFBConfig(dpy, cfg);
+    Window xwin = make_window(vi, 64, 48);
+    GLXWindow win = glXCreateWindow(dpy, cfg, xwin, NULL);
+    GLXContext ctx = glXCreateNewContext(dpy, cfg, GLX_RGBA_TYPE, NULL, True);
+    CHECK(win && ctx && glXMakeContextCurrent(dpy, win, win, ctx), "GLX 1.3 path");
+    GLboolean db = 1;
+    glGetBooleanv(GL_DOUBLEBUFFER, &db);
+    CHECK(db == GL_FALSE, "GL_DOUBLEBUFFER");
+    glClearColor(0, 1, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFlush();
+    XSync(dpy, False);
+    CHECK(server_pixel(xwin, 3, 3) == 0x00ff00, "glFlush shows a single-buffered window: %06lx",
+          server_pixel(xwin, 3, 3));
+    lit_triangle();
+    glFinish();
+    CHECK(server_matches_gl(xwin, 64, 48), "glFinish");
+    int v = 0;
+    CHECK(glXQueryContext(dpy, ctx, GLX_RENDER_TYPE, &v) == Success && v == GLX_RGBA_TYPE, "query context");
+    GLXContext other = glXCreateNewContext(dpy, cfg, GLX_RGBA_TYPE, NULL, True);
+    int pa[] = { GLX_PBUFFER_WIDTH, 4, GLX_PBUFFER_HEIGHT, 4, None };
+    GLXPbuffer rb = glXCreatePbuffer(dpy, cfg, pa);
+    CHECK(!glXMakeContextCurrent(dpy, win, rb, other), "a separate read drawable is refused");
+    CHECK(glXGetCurrentContext() == ctx, "and changes nothing");
+    glXMakeContextCurrent(dpy, None, None, NULL);
+    glXDestroyPbuffer(dpy, rb);
+    glXDestroyContext(dpy, other);
+    glXDestroyContext(dpy, ctx);
+    glXDestroyWindow(dpy, win);
+    XDestroyWindow(dpy, xwin);
+    XFree(vi);
+}
+
+static void test_pixmap_and_pbuffer(void)
+{
+    int attrs[] = { GLX_RGBA, GLX_DEPTH_SIZE, 1, None };
+    XVisualInfo *vi = glXChooseVisual(dpy, screen, attrs);
+    Pixmap pm = XCreatePixmap(dpy, RootWindow(dpy, screen), 40, 30, (unsigned)vi->depth);
+    GLXPixmap gp = glXCreateGLXPixmap(dpy, vi, pm);
+    GLXContext ctx = glXCreateContext(dpy, vi, NULL, True);
+    CHECK(gp && ctx && glXMakeCurrent(dpy, gp, ctx), "GLX pixmap");
+    glClearColor(1, 1, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    lit_triangle();
+    glFinish();
+    CHECK(server_pixel(pm, 1, 1) == 0xffff00, "the pixmap holds the drawing: %06lx", server_pixel(pm, 1, 1));
+    CHECK(server_matches_gl(pm, 40, 30), "all of it");
+    glXMakeCurrent(dpy, None, NULL);
+    glXDestroyGLXPixmap(dpy, gp);
+    XFreePixmap(dpy, pm);
+    glXDestroyContext(dpy, ctx);
+    XFree(vi);
+
+    GLXFBConfig cfg = config_with(False, 0);
+    int pa[] = { GLX_PBUFFER_WIDTH, 64, GLX_PBUFFER_HEIGHT, 32, None };
+    GLXPbuffer pb = glXCreatePbuffer(dpy, cfg, pa);
+    ctx = glXCreateNewContext(dpy, cfg, GLX_RGBA_TYPE, NULL, True);
+    CHECK(pb && ctx && glXMakeContextCurrent(dpy, pb, pb, ctx), "pbuffer");
+    unsigned w = 0, h = 0;
+    glXQueryDrawable(dpy, pb, GLX_WIDTH, &w);
+    glXQueryDrawable(dpy, pb, GLX_HEIGHT, &h);
+    CHECK(w == 64 && h == 32, "%u x %u", w, h);
+    glClearColor(0.5f, 0.25f, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    GLubyte px[4];
+    glReadPixels(63, 31, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK(px[0] == 128 && px[1] == 64 && px[2] == 255, "%u %u %u", px[0], px[1], px[2]);
+    int big[] = { GLX_PBUFFER_WIDTH, 1 << 20, GLX_PBUFFER_HEIGHT, 4, None };
+    CHECK(glXCreatePbuffer(dpy, cfg, big) == None, "too large");
+    glXMakeContextCurrent(dpy, None, None, NULL);
+    glXDestroyPbuffer(dpy, pb);
+    glXDestroyContext(dpy, ctx);
+}
+
+static void test_contexts(void)
+{
+    GLXFBConfig cfg = config_with(True, 0);
+    int pa[] = { GLX_PBUFFER_WIDTH, 8, GLX_PBUFFER_HEIGHT, 8, None };
+    GLXPbuffer pb = glXCreatePbuffer(dpy, cfg, pa);
+    GLXContext a = glXCreateNewContext(dpy, cfg, GLX_RGBA_TYPE, NULL, True);
+    GLXContext b = glXCreateNewContext(dpy, cfg, GLX_RGBA_TYPE, a, True);
+    GLXContext c = glXCreateNewContext(dpy, cfg, GLX_RGBA_TYPE, NULL, True);
+    glXMakeContextCurrent(dpy, pb, pb, a);
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glClearColor(0.25f, 0.5f, 0.75f, 1);
+    glEndList();
+    glCallList(list);
+    glXMakeContextCurrent(dpy, pb, pb, b);
+    CHECK(glIsList(list), "lists are shared");
+    glXMakeContextCurrent(dpy, pb, pb, c);
+    CHECK(!glIsList(list), "and only with the context shared");
+    glXMakeContextCurrent(dpy, None, None, NULL);
+    glXCopyContext(dpy, a, c, GL_COLOR_BUFFER_BIT);
+    glXMakeContextCurrent(dpy, pb, pb, c);
+    GLfloat cc[4];
+    glGetFloatv(GL_COLOR_CLEAR_VALUE, cc);
+    CHECK(cc[0] == 0.25f && cc[1] == 0.5f && cc[2] == 0.75f, "glXCopyContext copies the groups asked");
+
+    int v10[] = { GLX_CONTEXT_MAJOR_VERSION_ARB, 1, GLX_CONTEXT_MINOR_VERSION_ARB, 0,
+                  GLX_CONTEXT_PROFILE_MASK_ARB, GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB, None };
+    GLXContext d = glXCreateContextAttribsARB(dpy, cfg, NULL, True, v10);
+    CHECK(d != NULL, "a 1.0 compatibility context");
+    int v21[] = { GLX_CONTEXT_MAJOR_VERSION_ARB, 2, GLX_CONTEXT_MINOR_VERSION_ARB, 1, None };
+    CHECK(glXCreateContextAttribsARB(dpy, cfg, NULL, True, v21) == NULL, "no 2.1");
+    int bad[] = { 0x7777, 0, None };
+    CHECK(glXCreateContextAttribsARB(dpy, cfg, NULL, True, bad) == NULL, "unknown attribute");
+    glXMakeContextCurrent(dpy, None, None, NULL);
+    glXDestroyContext(dpy, a);
+    glXDestroyContext(dpy, b);
+    glXDestroyContext(dpy, c);
+    glXDestroyContext(dpy, d);
+    glXDestroyPbuffer(dpy, pb);
+}
+
+static void test_procs(void)
+{
+    CHECK(glXGetProcAddressARB((const GLubyte *)"glXSwapBuffers") == (__GLXextFuncPtr)glXSwapBuffers, "glX");
+    CHECK(glXGetProcAddress((const GLubyte *)"glBegin") == (__GLXextFuncPtr)glBegin, "core GL too");
+    CHECK(glXGetProcAddress((const GLubyte *)"glUseProgram") == NULL, "nothing that is absent");
+    CHECK(glXGetProcAddress((const GLubyte *)"glXNoSuchThing") == NULL, "unknown");
+}
+
+static void test_xfont(void)
+{
+    GLXFBConfig cfg = config_with(False, 0);
+    XVisualInfo *vi = glXGetVisualFromFBConfig(dpy, cfg);
+    Window win = make_window(vi, 64, 32);
+    GLXContext ctx = glXCreateNewContext(dpy, cfg, GLX_RGBA_TYPE, NULL, True);
+    glXMakeContextCurrent(dpy, win, win, ctx);
+    XFontStruct *fs = XLoadQueryFont(dpy, "fixed");
+    CHECK(fs != NULL, "the 'fixed' font");
+    if (fs) {
+        GLuint base = glGenLists(96);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 8);
+        glXUseXFont(fs->fid, 32, 96, (int)base);
+        GLint align = 0;
+        glGetIntegerv(GL_UNPACK_ALIGNMENT, &align);
+        CHECK_EQ_INT(align, 8); /* the program's unpack modes come back */
+        CHECK(glIsList(base + 'A' - 32), "a list per glyph");
+        glClearColor(0, 0, 0, 1);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glOrtho(0, 64, 0, 32, -1, 1);
+        glColor3f(1, 1, 1);
+        glRasterPos2i(4, 10);
+        glListBase(base - 32);
+        glCallLists(2, GL_UNSIGNED_BYTE, "AW");
+        GLfloat rp[4];
+        glGetFloatv(GL_CURRENT_RASTER_POSITION, rp);
+        int advance = XTextWidth(fs, "AW", 2);
+        CHECK_NEAR(rp[0], 4 + advance, 0);
+        GLubyte *px = malloc(64 * 32 * 4);
+        glReadPixels(0, 0, 64, 32, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        int lit = 0;
+        for (int i = 0; i < 64 * 32; i++)
+            lit += px[i * 4] == 255;
+        CHECK(lit > 20 && lit < 200, "glyph pixels: %d", lit);
+        free(px);
+        XFreeFont(dpy, fs);
+    }
+    glXMakeContextCurrent(dpy, None, None, NULL);
+    glXDestroyContext(dpy, ctx);
+    XDestroyWindow(dpy, win);
+    XFree(vi);
+}
+
+static void test_depth32(void)
+{
+    GLXFBConfig cfg = config_with(True, 8);
+    if (!cfg) {
+        printf("test_glx: the server has no 32-bit TrueColor visual; skipped that part\n");
+        return;
+    }
+    XVisualInfo *vi = glXGetVisualFromFBConfig(dpy, cfg);
+    CHECK(vi && vi->depth == 32, "an alpha channel asks for the 32-bit visual");
+    Window win = make_window(vi, 50, 40);
+    GLXContext ctx = glXCreateNewContext(dpy, cfg, GLX_RGBA_TYPE, NULL, True);
+    CHECK(glXMakeContextCurrent(dpy, win, win, ctx), "32-bit window");
+    glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    lit_triangle();
+    glXSwapBuffers(dpy, win);
+    CHECK(server_matches_gl(win, 50, 40), "32-bit window");
+    glXMakeContextCurrent(dpy, None, None, NULL);
+    glXDestroyContext(dpy, ctx);
+    XDestroyWindow(dpy, win);
+    XFree(vi);
+}
+
+int main(void)
+{
+    dpy = XOpenDisplay(NULL);
+    if (!dpy) {
+        fprintf(stderr, "test_glx: no X display (run under tests/glx/xvfb.sh)\n");
+        return 1;
+    }
+    screen = DefaultScreen(dpy);
+    test_queries();
+    test_visuals();
+    test_fbconfigs();
+    test_double_buffered();
+    test_single_buffered();
+    test_pixmap_and_pbuffer();
+    test_contexts();
+    test_procs();
+    test_xfont();
+    test_depth32();
+    XCloseDisplay(dpy);
+    return check_finish("test_glx");
+}
