@@ -23,6 +23,7 @@ add_library(ilumina_objs OBJECT
   api/get.c
   api/attrib.c
   api/clear.c
+  api/drawbuffer.c
   api/vertex.c
   api/rasterstate.c
   api/readpixels.c

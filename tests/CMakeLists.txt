@@ -1,9 +1,19 @@
+# A sanitized library inside an unsanitized program (python, glxgears)
+# needs the sanitizer runtimes loaded first.
+if(ILUMINA_SANITIZE)
+  execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE asan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libubsan.so
+                  OUTPUT_VARIABLE ubsan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(ILUMINA_SANITIZER_PRELOAD "${asan}:${ubsan}")
+endif()
+
 add_executable(test_oracle oracle/test_oracle.c oracle/oracle.c)
 target_link_libraries(test_oracle PRIVATE ilumina_static m)
 add_test(NAME oracle COMMAND test_oracle 20000)
 add_executable(test_compiler_rounding unit/test_compiler_rounding.c)
 add_test(NAME compiler_rounding COMMAND test_compiler_rounding)
-foreach(t defaults errors attrib osmesa lighting raster feedback lists paths pixels eval queries)
+foreach(t defaults errors attrib osmesa lighting raster feedback lists paths pixels eval queries drawbuffer)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE ilumina m)
   add_test(NAME ${t} COMMAND test_${t})
@@ -57,13 +67,8 @@ if(ILUMINA_SYSTEM_PYTHON)
            COMMAND ${ILUMINA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pyopengl_osmesa.py)
   set(pyenv "PYOPENGL_PLATFORM=osmesa;LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib")
   if(ILUMINA_SANITIZE)
-    # a sanitized library inside an unsanitized python needs the runtimes
-    # first; python's own allocations are not ours to leak-check
-    execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libasan.so
-                    OUTPUT_VARIABLE asan OUTPUT_STRIP_TRAILING_WHITESPACE)
-    execute_process(COMMAND ${CMAKE_C_COMPILER} -print-file-name=libubsan.so
-                    OUTPUT_VARIABLE ubsan OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND pyenv "LD_PRELOAD=${asan}:${ubsan}" "ASAN_OPTIONS=detect_leaks=0")
+    # python's own allocations are not ours to leak-check
+    list(APPEND pyenv "LD_PRELOAD=${ILUMINA_SANITIZER_PRELOAD}" "ASAN_OPTIONS=detect_leaks=0")
   endif()
   set_tests_properties(pyopengl_osmesa PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${pyenv}")
 endif()
@@ -121,5 +126,33 @@ if(TARGET ilumina_gl)
     # the same without MIT-SHM: XPutImage, as over a network
     add_test(NAME glx_xputimage COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh $<TARGET_FILE:test_glx>)
     set_tests_properties(glx_xputimage PROPERTIES ENVIRONMENT "ILUMINA_NO_SHM=1")
+
+    # Unmodified programs linked against Debian's libGL, run with ilumina-run.
+    find_program(ILUMINA_GLXGEARS glxgears PATHS /usr/bin NO_DEFAULT_PATH)
+    if(ILUMINA_GLXGEARS)
+      add_executable(grab_gears glx/grab_gears.c)
+      target_link_libraries(grab_gears PRIVATE ${X11_LIBRARIES})
+      add_test(NAME glxgears COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh
+               sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/glxgears.sh ${CMAKE_BINARY_DIR}/bin/ilumina-run
+               $<TARGET_FILE:grab_gears>)
+      set_tests_properties(glxgears PROPERTIES
+        ENVIRONMENT "ILUMINA_PRELOAD=${ILUMINA_SANITIZER_PRELOAD};ASAN_OPTIONS=detect_leaks=0")
+    elseif(ILUMINA_REQUIRE_MESA)
+      message(FATAL_ERROR "glxgears not found: apt-get install mesa-utils")
+    endif()
+    find_library(ILUMINA_SYSTEM_GLUT glut PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} NO_DEFAULT_PATH)
+    find_library(ILUMINA_SYSTEM_LIBGL GL PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} NO_DEFAULT_PATH)
+    find_path(ILUMINA_GLUT_INCLUDE GL/freeglut.h)
+    if(ILUMINA_SYSTEM_GLUT AND ILUMINA_SYSTEM_LIBGL AND ILUMINA_GLUT_INCLUDE AND TARGET scenecmp)
+      # built against Debian's libGL, not ilumina: ilumina-run swaps it in
+      add_executable(glut_scenes glx/glut_scenes.c)
+      target_link_libraries(glut_scenes PRIVATE ${ILUMINA_SYSTEM_GLUT} ${ILUMINA_SYSTEM_LIBGL} ${X11_LIBRARIES})
+      add_test(NAME glut_vs_mesa COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh
+               sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/glut.sh ${CMAKE_BINARY_DIR}/bin/ilumina-run
+               $<TARGET_FILE:glut_scenes> $<TARGET_FILE:scenecmp> ${CMAKE_CURRENT_SOURCE_DIR}/diff/known-differences.txt)
+      set_tests_properties(glut_vs_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    elseif(ILUMINA_REQUIRE_MESA)
+      message(FATAL_ERROR "freeglut not found: apt-get install freeglut3-dev")
+    endif()
   endif()
 endif()

@@ -17,6 +17,11 @@ extern const int il_enable_cap_count;
 /* light.c: glColor with COLOR_MATERIAL on updates the tracked material. */
 void material_track_color(struct il_context *ctx);
 
+/* drawbuffer.c: point fb.color/color_also/read at the buffers that
+ * DRAW_BUFFER and READ_BUFFER name; after either changes and whenever the
+ * window system binds new buffers */
+void framebuffer_select(struct il_context *ctx);
+
 /* attrib.c: copy the groups in mask from o into the context (glPopAttrib,
  * glXCopyContext) */
 void attrib_restore(struct il_context *ctx, const struct il_state *o, GLbitfield mask);

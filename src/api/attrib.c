@@ -67,5 +67,6 @@ void attrib_restore(struct il_context *ctx, const struct il_state *o, GLbitfield
      * current colour, whatever the pop brought back */
     if (s->lighting.color_material)
         material_track_color(ctx);
+    framebuffer_select(ctx); /* DRAW_BUFFER, READ_BUFFER */
     ctx->dirty = IL_DIRTY_ALL;
 }

@@ -89,7 +89,7 @@ IL_EXPORT void GLAPIENTRY glClear(GLbitfield mask)
     }
     const struct il_framebuffer *fb = &ctx->fb;
     struct il_rect r = raster_bounds(ctx);
-    if (!fb->color || r.x0 >= r.x1 || r.y0 >= r.y1)
+    if (!fb->front || r.x0 >= r.x1 || r.y0 >= r.y1)
         return;
     if (mask & GL_COLOR_BUFFER_BIT) clear_color(ctx, r);
     if (mask & GL_DEPTH_BUFFER_BIT) clear_depth(ctx, r);

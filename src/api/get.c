@@ -159,6 +159,8 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     *kind = K_ENUM;
     switch (pname) {
     case GL_SHADE_MODEL: v[0] = s->lighting.shade_model; return 1;
+    case GL_DRAW_BUFFER: v[0] = s->color.draw_buffer; return 1;
+    case GL_READ_BUFFER: v[0] = s->pixel.read_buffer; return 1;
     case GL_COLOR_MATERIAL_FACE: v[0] = s->lighting.color_material_face; return 1;
     case GL_COLOR_MATERIAL_PARAMETER: v[0] = s->lighting.color_material_mode; return 1;
     case GL_LIGHT_MODEL_COLOR_CONTROL: v[0] = s->lighting.color_control; return 1;

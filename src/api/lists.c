@@ -435,6 +435,8 @@ static void run_op(struct il_context *ctx, enum il_op_code code, const union il_
     case OP_VIEWPORT: glViewport(a[0].i, a[1].i, a[2].i, a[3].i); break;
     case OP_DEPTHRANGE: glDepthRange(a[0].d, a[1].d); break;
     case OP_SCISSOR: glScissor(a[0].i, a[1].i, a[2].i, a[3].i); break;
+    case OP_DRAWBUFFER: glDrawBuffer(a[0].e); break;
+    case OP_READBUFFER: glReadBuffer(a[0].e); break;
     case OP_CLEAR: glClear(a[0].u); break;
     case OP_CLEARCOLOR: glClearColor(a[0].f, a[1].f, a[2].f, a[3].f); break;
     case OP_CLEARDEPTH: glClearDepth(a[0].d); break;

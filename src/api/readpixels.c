@@ -142,7 +142,7 @@ IL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei 
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
-    if (!pixels || width == 0 || height == 0 || !fb->color)
+    if (!pixels || width == 0 || height == 0 || !fb->front)
         return;
     /* 4.3.2 / 3.6.1: the layout of the client's rectangle */
     const struct il_pixel_store *p = &ctx->client.pack;

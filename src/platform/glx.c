@@ -76,7 +76,8 @@ struct glx_surface {
     int bound;              /* contexts whose drawable this is */
     const struct __GLXFBConfigRec *config;
     int width, height;
-    uint8_t *color;         /* BGRA, rows top-down: the XImage's data */
+    uint8_t *front;         /* BGRA, rows top-down: the XImage's data */
+    uint8_t *back;          /* the same, double-buffered configs only */
     void *depth;
     uint8_t *stencil;
     XImage *image;
@@ -483,9 +484,11 @@ static void surface_release_buffers(struct glx_surface *s)
         XDestroyImage(s->image);
         s->image = NULL;
     } else {
-        free(s->color);
+        free(s->front);
     }
-    s->color = NULL;
+    s->front = NULL;
+    free(s->back);
+    s->back = NULL;
     free(s->depth);
     free(s->stencil);
     s->depth = NULL;
@@ -562,37 +565,39 @@ static int surface_resize(struct glx_surface *s, int w, int h)
     if (h < 1) h = 1;
     if (w > IL_MAX_VIEWPORT_DIM) w = IL_MAX_VIEWPORT_DIM;
     if (h > IL_MAX_VIEWPORT_DIM) h = IL_MAX_VIEWPORT_DIM;
-    if (s->color && s->width == w && s->height == h)
+    if (s->front && s->width == w && s->height == h)
         return 1;
     Display *dpy = s->display->dpy;
     surface_release_buffers(s);
     size_t n = (size_t)w * (size_t)h;
     Visual *vis = s->target ? visual_of(dpy, s->config) : NULL;
     if (vis && s->display->shm && (s->image = shm_image(s, vis, w, h)) != NULL) {
-        s->color = (uint8_t *)s->image->data;
+        s->front = (uint8_t *)s->image->data;
     } else {
-        s->color = calloc(n, 4);
-        if (s->color && vis) {
+        s->front = calloc(n, 4);
+        if (s->front && vis) {
             s->image = XCreateImage(dpy, vis, (unsigned)s->config->visual_depth, ZPixmap, 0,
-                                    (char *)s->color, (unsigned)w, (unsigned)h, 32, w * 4);
+                                    (char *)s->front, (unsigned)w, (unsigned)h, 32, w * 4);
             if (!s->image || s->image->bits_per_pixel != 32) {
                 if (s->image) {
                     s->image->data = NULL;
                     XDestroyImage(s->image);
                     s->image = NULL;
                 }
-                free(s->color);
-                s->color = NULL;
+                free(s->front);
+                s->front = NULL;
             }
         }
     }
     if (s->image)
         s->image->byte_order = LSBFirst; /* our bytes are B, G, R, A; Xlib swaps if needed */
+    if (s->config->doublebuffer)
+        s->back = calloc(n, 4);
     if (s->config->depth_bits)
         s->depth = calloc(n, 4);
     if (s->config->stencil_bits)
         s->stencil = calloc(n, 1);
-    if (!s->color || (s->config->depth_bits && !s->depth) ||
+    if (!s->front || (s->config->doublebuffer && !s->back) || (s->config->depth_bits && !s->depth) ||
         (s->config->stencil_bits && !s->stencil)) {
         surface_release_buffers(s);
         s->width = s->height = 0;
@@ -708,7 +713,8 @@ static void bind_framebuffer(struct __GLXcontextRec *c)
 {
     struct il_framebuffer *fb = &c->gl.fb;
     struct glx_surface *s = c->draw;
-    fb->color = s->color;
+    fb->front = s->front;
+    fb->back = s->back;
     fb->format = IL_FMT_BGRA8;
     fb->width = fb->row_length = s->width;
     fb->height = s->height;
@@ -720,7 +726,7 @@ static void bind_framebuffer(struct __GLXcontextRec *c)
     fb->stencil = s->stencil;
     fb->aux_width = s->width;
     fb->aux_height = s->height;
-    c->gl.doublebuffer = s->kind == SURF_WINDOW && s->config->doublebuffer;
+    framebuffer_select(&c->gl);
 }
 
 /* A window may have changed size: follow it. */
@@ -737,8 +743,9 @@ static void follow_window_size(struct __GLXcontextRec *c)
 static void winsys_flush(struct il_context *gl, int finish)
 {
     struct __GLXcontextRec *c = (struct __GLXcontextRec *)gl;
-    if (c->draw && !c->gl.doublebuffer)
-        present(c->draw, finish);
+    const struct il_framebuffer *fb = &gl->fb;
+    if (c->draw && (fb->color == fb->front || fb->color_also == fb->front))
+        present(c->draw, finish); /* the front buffer was drawn to */
 }
 
 static void winsys_viewport(struct il_context *gl)
@@ -970,6 +977,9 @@ static GLXContext create_context(struct glx_display *d, const struct __GLXFBConf
     }
     c->display = d;
     c->config = config;
+    c->gl.doublebuffer = (GLboolean)config->doublebuffer;
+    if (config->doublebuffer) /* 4.2.1, 4.3.2: BACK where there are back buffers */
+        c->gl.s.color.draw_buffer = c->gl.s.pixel.read_buffer = GL_BACK;
     return c;
 }
 
@@ -1010,10 +1020,14 @@ GLX_EXPORT void glXSwapBuffers(Display *dpy, GLXDrawable drawable)
 {
     struct glx_display *d = display_of(dpy);
     struct glx_surface *s = d ? surface_find(d, drawable) : NULL;
-    if (!s || s->kind != SURF_WINDOW || !s->config->doublebuffer)
+    if (!s || !s->back)
         return; /* no back buffer: nothing to do */
     /* 3.3.10: an implicit glFlush of the current context if it draws here;
-     * ilumina draws synchronously, so the pixels are all there */
+     * ilumina draws synchronously, so the pixels are all there. The back
+     * buffer becomes the front; its own contents stay (they may be
+     * "undefined", and a copy is what programs that draw incrementally
+     * hope for). */
+    memcpy(s->front, s->back, (size_t)s->width * (size_t)s->height * 4);
     present(s, 0);
     if (current && current->draw == s)
         follow_window_size(current);
@@ -1032,8 +1046,8 @@ GLX_EXPORT Display *glXGetCurrentDisplay(void) { return current ? current->displ
 
 GLX_EXPORT void glXWaitGL(void)
 {
-    if (current && current->draw && !current->gl.doublebuffer)
-        present(current->draw, 1);
+    if (current)
+        winsys_flush(&current->gl, 1);
 }
 
 GLX_EXPORT void glXWaitX(void)
@@ -1052,7 +1066,7 @@ static void read_pixmap(struct glx_surface *s)
     for (int y = 0; y < s->height; y++)
         for (int x = 0; x < s->width; x++) {
             unsigned long p = XGetPixel(img, x, y);
-            uint8_t *o = s->color + ((size_t)y * (size_t)s->width + (size_t)x) * 4;
+            uint8_t *o = s->front + ((size_t)y * (size_t)s->width + (size_t)x) * 4;
             o[0] = (uint8_t)p;
             o[1] = (uint8_t)(p >> 8);
             o[2] = (uint8_t)(p >> 16);

@@ -139,10 +139,12 @@ static int bind_buffers(OSMesaContext c, void *buffer, GLsizei w, GLsizei h)
         fb->aux_width = w;
         fb->aux_height = h;
     }
-    fb->color = buffer;
+    fb->front = buffer;
+    fb->back = NULL;
     fb->width = w;
     fb->height = h;
     fb->row_length = c->user_row_length > 0 ? c->user_row_length : w;
+    framebuffer_select(&c->gl);
     return 1;
 }
 
@@ -248,7 +250,7 @@ IL_EXPORT GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint *widt
 IL_EXPORT GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint *width, GLint *height,
                                                     GLint *format, void **buffer)
 {
-    if (!c || !c->gl.fb.color) {
+    if (!c || !c->gl.fb.front) {
         if (width) *width = 0;
         if (height) *height = 0;
         if (format) *format = 0;
@@ -258,7 +260,7 @@ IL_EXPORT GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint *widt
     if (width) *width = c->gl.fb.width;
     if (height) *height = c->gl.fb.height;
     if (format) *format = (GLint)c->format;
-    if (buffer) *buffer = c->gl.fb.color;
+    if (buffer) *buffer = c->gl.fb.front;
     return GL_TRUE;
 }
 

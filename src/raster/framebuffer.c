@@ -40,19 +40,24 @@ void fb_pack(enum il_pixel_format f, const float c[4], uint8_t out[4])
     }
 }
 
-static uint8_t *address(const struct il_framebuffer *fb, int x, int y)
+static uint8_t *address(const struct il_framebuffer *fb, void *buffer, int x, int y)
 {
     int row = fb->y_up ? y : fb->height - 1 - y;
-    return (uint8_t *)fb->color +
+    return (uint8_t *)buffer +
            ((size_t)row * (size_t)fb->row_length + (size_t)x) * (size_t)fb_bytes_per_pixel(fb->format);
 }
 
+/* Writes go to the draw buffer and, for FRONT_AND_BACK, the other one too;
+ * with DRAW_BUFFER NONE to neither. */
 void fb_write_span(const struct il_framebuffer *fb, int x0, int x1, int y, const uint8_t px[4])
 {
     int bpp = fb_bytes_per_pixel(fb->format);
-    uint8_t *p = address(fb, x0, y);
-    for (int x = x0; x < x1; x++, p += bpp)
-        memcpy(p, px, (size_t)bpp);
+    void *bufs[2] = { fb->color, fb->color_also };
+    for (int b = 0; b < 2 && bufs[b]; b++) {
+        uint8_t *p = address(fb, bufs[b], x0, y);
+        for (int x = x0; x < x1; x++, p += bpp)
+            memcpy(p, px, (size_t)bpp);
+    }
 }
 
 /* Which bytes of a pixel each of R, G, B, A lands in (-1: not stored). */
@@ -65,9 +70,8 @@ static void channel_bytes(enum il_pixel_format f, int where[4])
     memcpy(where, w, sizeof rgba);
 }
 
-void fb_write(const struct il_framebuffer *fb, int x, int y, const uint8_t px[4], const GLboolean mask[4])
+static void write_one(const struct il_framebuffer *fb, uint8_t *p, const uint8_t px[4], const GLboolean mask[4])
 {
-    uint8_t *p = address(fb, x, y);
     int bpp = fb_bytes_per_pixel(fb->format);
     if (mask[0] && mask[1] && mask[2] && mask[3]) {
         memcpy(p, px, (size_t)bpp);
@@ -90,9 +94,17 @@ void fb_write(const struct il_framebuffer *fb, int x, int y, const uint8_t px[4]
             p[where[c]] = px[where[c]];
 }
 
+void fb_write(const struct il_framebuffer *fb, int x, int y, const uint8_t px[4], const GLboolean mask[4])
+{
+    if (fb->color)
+        write_one(fb, address(fb, fb->color, x, y), px, mask);
+    if (fb->color_also)
+        write_one(fb, address(fb, fb->color_also, x, y), px, mask);
+}
+
 void fb_read(const struct il_framebuffer *fb, int x, int y, float c[4])
 {
-    const uint8_t *p = address(fb, x, y);
+    const uint8_t *p = address(fb, fb->read, x, y);
     if (fb->format == IL_FMT_RGB565) {
         uint16_t v;
         memcpy(&v, p, 2);

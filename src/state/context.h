@@ -120,6 +120,7 @@ struct il_depth_group {          /* DEPTH_BUFFER_BIT, table 6.21 */
 
 struct il_color_buffer_group {   /* COLOR_BUFFER_BIT, table 6.22 */
     GLboolean mask[4];           /* COLOR_WRITEMASK */
+    GLenum draw_buffer;          /* DRAW_BUFFER */
 };
 
 struct il_fog_group {            /* FOG_BIT, table 6.9 */
@@ -136,6 +137,7 @@ struct il_pixel_group {          /* PIXEL_MODE_BIT, table 6.18 */
     float scale[4], bias[4];                 /* RED_SCALE .. ALPHA_BIAS */
     float depth_scale, depth_bias;           /* DEPTH_SCALE, DEPTH_BIAS */
     float zoom_x, zoom_y;                    /* ZOOM_X, ZOOM_Y */
+    GLenum read_buffer;                      /* READ_BUFFER */
 };
 
 struct il_hint_group {           /* HINT_BIT, table 6.32 */
@@ -266,7 +268,13 @@ enum il_pixel_format {
 };
 
 struct il_framebuffer {
-    void *color;                 /* client memory, not owned */
+    /* The colour buffers, set by the window system (not owned): front
+     * always, back when the drawable is double-buffered. */
+    void *front, *back;
+    /* What GL draws to and reads from, chosen from those by glDrawBuffer
+     * and glReadBuffer (framebuffer_select): color is the first buffer
+     * drawn to (NULL for GL_NONE), color_also the second (FRONT_AND_BACK). */
+    void *color, *color_also, *read;
     enum il_pixel_format format;
     int width, height;
     int row_length;              /* pixels between rows */

@@ -101,6 +101,10 @@ void state_init_defaults(struct il_state *s)
 
     for (int k = 0; k < 4; k++)                   /* table 6.22 */
         s->color.mask[k] = GL_TRUE;
+    /* BACK where there are back buffers: the window system says so when it
+     * makes the context (ctx->doublebuffer, platform/glx.c) */
+    s->color.draw_buffer = GL_FRONT;
+    s->pixel.read_buffer = GL_FRONT;
 
     for (int k = 0; k < 4; k++) {                 /* table 6.18 */
         s->pixel.scale[k] = 1.0f;

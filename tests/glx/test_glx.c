@@ -219,6 +219,38 @@ static void test_double_buffered(void)
     glXSwapBuffers(dpy, win);
     CHECK(server_matches_gl(win, 200, 150), "after the resize");
 
+    /* the front and back buffers (4.2.1, 4.3.2) */
+    GLint mode = 0;
+    glGetIntegerv(GL_DRAW_BUFFER, &mode);
+    CHECK_EQ_INT(mode, GL_BACK);
+    glGetIntegerv(GL_READ_BUFFER, &mode);
+    CHECK_EQ_INT(mode, GL_BACK);
+    GLubyte px[4];
+    glReadBuffer(GL_FRONT);
+    glReadPixels(195, 145, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK(px[0] == 0 && px[2] == 255, "the front holds what the swap showed: %u %u", px[0], px[2]);
+    glDrawBuffer(GL_FRONT);
+    glClearColor(0, 1, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFlush();
+    XSync(dpy, False);
+    CHECK(server_pixel(win, 10, 10) == 0x00ffff, "drawing to the front shows on glFlush: %06lx",
+          server_pixel(win, 10, 10));
+    glReadBuffer(GL_BACK);
+    glReadPixels(10, 10, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK(!(px[0] == 0 && px[1] == 255 && px[2] == 255), "and leaves the back alone");
+    glDrawBuffer(GL_FRONT_AND_BACK);
+    glClearColor(1, 0, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glReadPixels(10, 10, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK(px[0] == 255 && px[1] == 0 && px[2] == 255, "FRONT_AND_BACK: back");
+    glReadBuffer(GL_FRONT);
+    glReadPixels(10, 10, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK(px[0] == 255 && px[1] == 0 && px[2] == 255, "FRONT_AND_BACK: front");
+    glDrawBuffer(GL_BACK);
+    glReadBuffer(GL_BACK);
+    CHECK_ERROR(GL_NO_ERROR);
+
     /* swap control */
     glXSwapIntervalEXT(dpy, win, 2);
     unsigned si = 0;

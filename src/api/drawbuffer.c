@@ -1,0 +1,90 @@
+/* drawbuffer.c: glDrawBuffer (4.2.1) and glReadBuffer (4.3.2).
+ *
+ * ilumina's drawables have a front (left) colour buffer and, when double-
+ * buffered, a back one; no right buffers (no stereo) and no aux buffers.
+ * Naming only buffers that do not exist is INVALID_OPERATION. A context
+ * made for a double-buffered config may later draw to a single-buffered
+ * drawable; then BACK means the front buffer, the only one there is. */
+#include "api/api.h"
+
+#include "api/lists.h"
+
+enum { BUF_FRONT = 1, BUF_BACK = 2 };
+
+/* The buffers a name selects, or -1 if it names no colour buffer at all
+ * (INVALID_ENUM). 0: only buffers that ilumina's drawables never have. */
+static int buffers_named(GLenum mode)
+{
+    switch (mode) {
+    case GL_NONE: return 0;
+    case GL_FRONT: case GL_FRONT_LEFT: case GL_LEFT: return BUF_FRONT;
+    case GL_BACK: case GL_BACK_LEFT: return BUF_BACK;
+    case GL_FRONT_AND_BACK: return BUF_FRONT | BUF_BACK;
+    case GL_FRONT_RIGHT: case GL_BACK_RIGHT: case GL_RIGHT: return 0;
+    default:
+        if (mode >= GL_AUX0 && mode < GL_AUX0 + 256) /* GL_AUXi, any i */
+            return 0;
+        return -1;
+    }
+}
+
+static int existing(const struct il_context *ctx, int bufs)
+{
+    return bufs & (ctx->doublebuffer ? BUF_FRONT | BUF_BACK : BUF_FRONT);
+}
+
+static void *buffer_of(const struct il_framebuffer *fb, int buf)
+{
+    return buf == BUF_BACK && fb->back ? fb->back : fb->front;
+}
+
+void framebuffer_select(struct il_context *ctx)
+{
+    struct il_framebuffer *fb = &ctx->fb;
+    int draw = buffers_named(ctx->s.color.draw_buffer);
+    int read = buffers_named(ctx->s.pixel.read_buffer);
+    fb->color = fb->color_also = NULL;
+    if (draw > 0) {
+        fb->color = buffer_of(fb, draw & BUF_FRONT ? BUF_FRONT : BUF_BACK);
+        if (draw == (BUF_FRONT | BUF_BACK) && fb->back)
+            fb->color_also = fb->back;
+    }
+    fb->read = buffer_of(fb, read > 0 ? read : BUF_FRONT);
+}
+
+IL_EXPORT void GLAPIENTRY glDrawBuffer(GLenum mode)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_DRAWBUFFER, IL_A_E(mode));
+    IL_OUTSIDE_BEGIN_END();
+    int bufs = buffers_named(mode);
+    if (bufs < 0) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (mode != GL_NONE && !existing(ctx, bufs)) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    ctx->s.color.draw_buffer = mode;
+    framebuffer_select(ctx);
+}
+
+IL_EXPORT void GLAPIENTRY glReadBuffer(GLenum mode)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_READBUFFER, IL_A_E(mode));
+    IL_OUTSIDE_BEGIN_END();
+    int bufs = buffers_named(mode);
+    /* NONE and FRONT_AND_BACK are not sources (4.3.2) */
+    if (bufs < 0 || mode == GL_NONE || mode == GL_FRONT_AND_BACK) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (!existing(ctx, bufs)) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    ctx->s.pixel.read_buffer = mode;
+    framebuffer_select(ctx);
+}
