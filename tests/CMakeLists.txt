@@ -140,6 +140,24 @@ if(TARGET ilumina_gl)
     elseif(ILUMINA_REQUIRE_MESA)
       message(FATAL_ERROR "glxgears not found: apt-get install mesa-utils")
     endif()
+    # piglit's GL 1.x tests of issue 5, ilumina and Mesa side by side
+    set(ILUMINA_PIGLIT_BIN /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/piglit/bin)
+    if(EXISTS ${ILUMINA_PIGLIT_BIN}/two-sided-lighting)
+      add_test(NAME piglit COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh
+               sh ${CMAKE_CURRENT_SOURCE_DIR}/piglit/run.sh ${CMAKE_BINARY_DIR}/bin/ilumina-run)
+      set_tests_properties(piglit PROPERTIES ENVIRONMENT
+        "PIGLIT_BIN=${ILUMINA_PIGLIT_BIN};ILUMINA_PRELOAD=${ILUMINA_SANITIZER_PRELOAD};ASAN_OPTIONS=detect_leaks=0")
+    elseif(ILUMINA_REQUIRE_MESA)
+      message(FATAL_ERROR "piglit not found: apt-get install piglit")
+    endif()
+
+    # PyOpenGL's default (GLX) platform, with a freeglut window
+    if(ILUMINA_SYSTEM_PYTHON)
+      add_test(NAME pyopengl_glx COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh
+               env LD_PRELOAD=${ILUMINA_SANITIZER_PRELOAD} ${CMAKE_BINARY_DIR}/bin/ilumina-run
+               ${ILUMINA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pyopengl_glx.py)
+      set_tests_properties(pyopengl_glx PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+    endif()
     find_library(ILUMINA_SYSTEM_GLUT glut PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} NO_DEFAULT_PATH)
     find_library(ILUMINA_SYSTEM_LIBGL GL PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} NO_DEFAULT_PATH)
     find_path(ILUMINA_GLUT_INCLUDE GL/freeglut.h)
