@@ -115,6 +115,10 @@ endif()
 
 # GLX (libGL.so.1) under a private Xvfb: tests/glx/xvfb.sh starts one.
 if(TARGET ilumina_gl)
+  add_executable(test_procs glx/test_procs.c)
+  target_link_libraries(test_procs PRIVATE ${CMAKE_DL_LIBS})
+  add_test(NAME exports_gl COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/test_exports_gl.sh
+           $<TARGET_FILE:ilumina_gl> ${CMAKE_SOURCE_DIR}/src/entry/entries.h $<TARGET_FILE:test_procs>)
   find_program(ILUMINA_XVFB Xvfb)
   if(NOT ILUMINA_XVFB AND ILUMINA_REQUIRE_MESA)
     message(FATAL_ERROR "Xvfb not found: apt-get install xvfb")
