@@ -24,6 +24,7 @@ add_library(ilumina_objs OBJECT
   api/attrib.c
   api/clear.c
   api/drawbuffer.c
+  api/fragops.c
   api/vertex.c
   api/rasterstate.c
   api/readpixels.c

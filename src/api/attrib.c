@@ -59,7 +59,10 @@ void attrib_restore(struct il_context *ctx, const struct il_state *o, GLbitfield
         s->clear.depth = o->clear.depth;
         s->depth = o->depth;
     }
-    if (m & GL_STENCIL_BUFFER_BIT) s->clear.stencil = o->clear.stencil;
+    if (m & GL_STENCIL_BUFFER_BIT) {
+        s->clear.stencil = o->clear.stencil;
+        s->stencil = o->stencil;
+    }
     if (m & GL_ENABLE_BIT)
         for (int i = 0; i < il_enable_cap_count; i++)
             *enable_flag(s, il_enable_caps[i]) = *enable_flag((struct il_state *)o, il_enable_caps[i]);

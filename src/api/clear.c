@@ -73,8 +73,15 @@ static void clear_stencil(struct il_context *ctx, struct il_rect r)
     if (!fb->stencil)
         return;
     uint8_t v = (uint8_t)(ctx->s.clear.stencil & 0xff); /* masked to the buffer's bits */
-    for (int y = r.y0; y < r.y1; y++)
-        memset(fb->stencil + (size_t)y * (size_t)fb->width + (size_t)r.x0, v, (size_t)(r.x1 - r.x0));
+    uint8_t keep = (uint8_t)~(ctx->s.stencil.writemask & 0xff); /* 4.2.3: the writemask applies */
+    for (int y = r.y0; y < r.y1; y++) {
+        uint8_t *p = fb->stencil + (size_t)y * (size_t)fb->width + (size_t)r.x0;
+        if (keep == 0)
+            memset(p, v, (size_t)(r.x1 - r.x0));
+        else
+            for (int x = r.x0; x < r.x1; x++, p++)
+                *p = (uint8_t)((*p & keep) | (v & ~keep));
+    }
 }
 
 IL_EXPORT void GLAPIENTRY glClear(GLbitfield mask)

@@ -98,6 +98,9 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     /* tables 6.21-6.23 */
     case GL_COLOR_CLEAR_VALUE: return put4f(v, s->clear.color, 4);
     case GL_DEPTH_CLEAR_VALUE: v[0] = s->clear.depth; return 1;
+    /* table 6.20 */
+    case GL_ALPHA_TEST_REF: v[0] = s->color.alpha_ref; return 1;
+    case GL_BLEND_COLOR: return put4f(v, s->color.blend_color, 4);
     }
     *kind = K_BOOL;
     switch (pname) {
@@ -160,6 +163,17 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     switch (pname) {
     case GL_SHADE_MODEL: v[0] = s->lighting.shade_model; return 1;
     case GL_DRAW_BUFFER: v[0] = s->color.draw_buffer; return 1;
+    case GL_ALPHA_TEST_FUNC: v[0] = s->color.alpha_func; return 1;
+    case GL_BLEND_SRC: case GL_BLEND_SRC_RGB: v[0] = s->color.blend_src_rgb; return 1;
+    case GL_BLEND_DST: case GL_BLEND_DST_RGB: v[0] = s->color.blend_dst_rgb; return 1;
+    case GL_BLEND_SRC_ALPHA: v[0] = s->color.blend_src_alpha; return 1;
+    case GL_BLEND_DST_ALPHA: v[0] = s->color.blend_dst_alpha; return 1;
+    case GL_BLEND_EQUATION: v[0] = s->color.blend_equation; return 1;
+    case GL_LOGIC_OP_MODE: v[0] = s->color.logic_opcode; return 1;
+    case GL_STENCIL_FUNC: v[0] = s->stencil.func; return 1;
+    case GL_STENCIL_FAIL: v[0] = s->stencil.fail; return 1;
+    case GL_STENCIL_PASS_DEPTH_FAIL: v[0] = s->stencil.zfail; return 1;
+    case GL_STENCIL_PASS_DEPTH_PASS: v[0] = s->stencil.zpass; return 1;
     case GL_READ_BUFFER: v[0] = s->pixel.read_buffer; return 1;
     case GL_COLOR_MATERIAL_FACE: v[0] = s->lighting.color_material_face; return 1;
     case GL_COLOR_MATERIAL_PARAMETER: v[0] = s->lighting.color_material_mode; return 1;
@@ -182,6 +196,9 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     }
     *kind = K_INT;
     switch (pname) {
+    case GL_STENCIL_REF: v[0] = s->stencil.ref; return 1;
+    case GL_STENCIL_VALUE_MASK: v[0] = s->stencil.value_mask; return 1; /* unsigned */
+    case GL_STENCIL_WRITEMASK: v[0] = s->stencil.writemask; return 1;
     case GL_MAX_LIGHTS: v[0] = IL_MAX_LIGHTS; return 1;
     case GL_MODELVIEW_STACK_DEPTH: v[0] = ctx->modelview_depth; return 1;
     case GL_PROJECTION_STACK_DEPTH: v[0] = ctx->projection_depth; return 1;
@@ -265,6 +282,8 @@ static GLint round_to_int(double v)
 
 static GLint to_int(double v, enum kind k)
 {
+    if (k == K_INT && v > 2147483647.0) /* an unsigned mask: its bits */
+        return (GLint)(v - 4294967296.0);
     return k == K_NORM ? norm_to_int(v) : k == K_FLOAT ? round_to_int(v) : (GLint)v;
 }
 

@@ -441,6 +441,14 @@ static void run_op(struct il_context *ctx, enum il_op_code code, const union il_
     case OP_CLEARCOLOR: glClearColor(a[0].f, a[1].f, a[2].f, a[3].f); break;
     case OP_CLEARDEPTH: glClearDepth(a[0].d); break;
     case OP_CLEARSTENCIL: glClearStencil(a[0].i); break;
+    case OP_ALPHAFUNC: glAlphaFunc(a[0].e, a[1].f); break;
+    case OP_STENCILFUNC: glStencilFunc(a[0].e, a[1].i, a[2].u); break;
+    case OP_STENCILOP: glStencilOp(a[0].e, a[1].e, a[2].e); break;
+    case OP_STENCILMASK: glStencilMask(a[0].u); break;
+    case OP_BLENDFUNCSEPARATE: glBlendFuncSeparate(a[0].e, a[1].e, a[2].e, a[3].e); break;
+    case OP_BLENDEQUATION: glBlendEquation(a[0].e); break;
+    case OP_BLENDCOLOR: glBlendColor(a[0].f, a[1].f, a[2].f, a[3].f); break;
+    case OP_LOGICOP: glLogicOp(a[0].e); break;
     case OP_CULLFACE: glCullFace(a[0].e); break;
     case OP_FRONTFACE: glFrontFace(a[0].e); break;
     case OP_POLYGONMODE: glPolygonMode(a[0].e, a[1].e); break;

@@ -1,6 +1,6 @@
-/* fragment.c: the colour sum (3.9), the depth buffer test (4.1.5) and the
- * writes (4.2.2) for one fragment. The scissor test (4.1.2) is applied by
- * every rasterizer through raster_bounds. */
+/* fragment.c: the colour sum (3.9) and the per-fragment operations (4.1)
+ * for one fragment, and the writes (4.2.2). The scissor test (4.1.2) is
+ * applied by every rasterizer through raster_bounds. */
 #include "raster/raster.h"
 
 #include "core/math.h"
@@ -20,41 +20,192 @@ struct il_rect raster_bounds(const struct il_context *ctx)
     return r;
 }
 
-static int depth_passes(GLenum func, uint32_t z, uint32_t stored)
+/* The comparison of the alpha, stencil and depth tests: does value pass
+ * against the stored (or reference) one? */
+static int compare_passes(GLenum func, uint32_t value, uint32_t against)
 {
     switch (func) {
     case GL_NEVER: return 0;
-    case GL_LESS: return z < stored;
-    case GL_EQUAL: return z == stored;
-    case GL_LEQUAL: return z <= stored;
-    case GL_GREATER: return z > stored;
-    case GL_NOTEQUAL: return z != stored;
-    case GL_GEQUAL: return z >= stored;
+    case GL_LESS: return value < against;
+    case GL_EQUAL: return value == against;
+    case GL_LEQUAL: return value <= against;
+    case GL_GREATER: return value > against;
+    case GL_NOTEQUAL: return value != against;
+    case GL_GEQUAL: return value >= against;
     default: return 1; /* GL_ALWAYS */
     }
 }
 
+static uint32_t unorm8(double v) { return (uint32_t)il_floor(il_clamp01(v) * 255.0 + 0.5); }
+
+/* 4.1.5: apply a stencil operation to the stored value, through the
+ * writemask; the buffer has 8 bits. */
+static void stencil_apply(const struct il_context *ctx, uint8_t *sp, GLenum op)
+{
+    const struct il_stencil_group *st = &ctx->s.stencil;
+    unsigned v = *sp, ref = st->ref < 0 ? 0u : st->ref > 255 ? 255u : (unsigned)st->ref;
+    switch (op) {
+    case GL_ZERO: v = 0; break;
+    case GL_REPLACE: v = ref; break;
+    case GL_INCR: v = v < 255 ? v + 1 : 255; break;
+    case GL_DECR: v = v > 0 ? v - 1 : 0; break;
+    case GL_INVERT: v = ~v & 0xff; break;
+    case GL_INCR_WRAP: v = (v + 1) & 0xff; break;
+    case GL_DECR_WRAP: v = (v - 1) & 0xff; break;
+    default: return; /* GL_KEEP */
+    }
+    unsigned m = st->writemask & 0xff;
+    *sp = (uint8_t)((*sp & ~m) | (v & m));
+}
+
+/* Table 4.1: the factor for channel k (3 = alpha) of source s, destination d. */
+static double blend_factor(GLenum f, int k, const double s[4], const double d[4], const float c[4])
+{
+    switch (f) {
+    case GL_ZERO: return 0.0;
+    case GL_ONE: return 1.0;
+    case GL_SRC_COLOR: return s[k];
+    case GL_ONE_MINUS_SRC_COLOR: return 1.0 - s[k];
+    case GL_DST_COLOR: return d[k];
+    case GL_ONE_MINUS_DST_COLOR: return 1.0 - d[k];
+    case GL_SRC_ALPHA: return s[3];
+    case GL_ONE_MINUS_SRC_ALPHA: return 1.0 - s[3];
+    case GL_DST_ALPHA: return d[3];
+    case GL_ONE_MINUS_DST_ALPHA: return 1.0 - d[3];
+    case GL_CONSTANT_COLOR: return c[k];
+    case GL_ONE_MINUS_CONSTANT_COLOR: return 1.0 - c[k];
+    case GL_CONSTANT_ALPHA: return c[3];
+    case GL_ONE_MINUS_CONSTANT_ALPHA: return 1.0 - c[3];
+    default: /* GL_SRC_ALPHA_SATURATE */
+        return k == 3 ? 1.0 : (s[3] < 1.0 - d[3] ? s[3] : 1.0 - d[3]);
+    }
+}
+
+/* 4.1.8: the blended colour, clamped to [0, 1] (kept in double until it
+ * is converted to the buffer's fixed point: one rounding, not two) */
+static void blend(const struct il_color_buffer_group *cg, const float src[4], const double d[4], double out[4])
+{
+    const double s[4] = { src[0], src[1], src[2], src[3] };
+    for (int k = 0; k < 4; k++) {
+        GLenum sf = k == 3 ? cg->blend_src_alpha : cg->blend_src_rgb;
+        GLenum df = k == 3 ? cg->blend_dst_alpha : cg->blend_dst_rgb;
+        double a = s[k], b = d[k], r;
+        switch (cg->blend_equation) {
+        case GL_MIN: r = a < b ? a : b; break;
+        case GL_MAX: r = a > b ? a : b; break;
+        case GL_FUNC_SUBTRACT:
+            r = a * blend_factor(sf, k, s, d, cg->blend_color) - b * blend_factor(df, k, s, d, cg->blend_color);
+            break;
+        case GL_FUNC_REVERSE_SUBTRACT:
+            r = b * blend_factor(df, k, s, d, cg->blend_color) - a * blend_factor(sf, k, s, d, cg->blend_color);
+            break;
+        default: /* GL_FUNC_ADD */
+            r = a * blend_factor(sf, k, s, d, cg->blend_color) + b * blend_factor(df, k, s, d, cg->blend_color);
+            break;
+        }
+        out[k] = il_clamp01(r);
+    }
+}
+
+/* 4.1.10: the logic operation on the stored bits (the same for every
+ * format, since it works bit by bit) */
+static uint8_t logic(GLenum op, uint8_t s, uint8_t d)
+{
+    unsigned r;
+    switch (op) {
+    case GL_CLEAR: r = 0; break;
+    case GL_AND: r = s & d; break;
+    case GL_AND_REVERSE: r = s & ~d; break;
+    case GL_AND_INVERTED: r = ~s & d; break;
+    case GL_NOOP: r = d; break;
+    case GL_XOR: r = s ^ d; break;
+    case GL_OR: r = s | d; break;
+    case GL_NOR: r = ~(s | d); break;
+    case GL_EQUIV: r = ~(s ^ d); break;
+    case GL_INVERT: r = ~d; break;
+    case GL_OR_REVERSE: r = s | ~d; break;
+    case GL_COPY_INVERTED: r = ~s; break;
+    case GL_OR_INVERTED: r = ~s | d; break;
+    case GL_NAND: r = ~(s & d); break;
+    case GL_SET: r = 0xff; break;
+    default: r = s; break; /* GL_COPY */
+    }
+    return (uint8_t)r;
+}
+
+/* Blending or the logic op, then the masked write, into one colour buffer. */
+static void write_buffer(const struct il_context *ctx, void *buffer, int x, int y, const float c[4])
+{
+    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_color_buffer_group *cg = &ctx->s.color;
+    uint8_t px[4];
+    if (cg->logic_op) { /* 4.1.10: it replaces blending */
+        uint8_t d[4];
+        fb_pack(fb->format, c, px);
+        fb_load_buffer(fb, buffer, x, y, d);
+        for (int k = 0; k < 4; k++)
+            px[k] = logic(cg->logic_opcode, px[k], d[k]);
+    } else if (cg->blend) {
+        double d[4], out[4];
+        fb_read_buffer_double(fb, buffer, x, y, d);
+        blend(cg, c, d, out);
+        fb_pack_double(fb->format, out, px);
+    } else {
+        fb_pack(fb->format, c, px);
+    }
+    fb_write_buffer(fb, buffer, x, y, px, cg->mask);
+}
+
+/* 4.1.4 - 4.1.10, in the spec's order: the alpha test, the stencil test,
+ * the depth test, then for each colour buffer drawn to blending or the
+ * logic op and the masked write. Dithering (4.1.9) selects the nearest
+ * representable colour: enabled or not, ilumina does not dither. */
 void fragment_write(struct il_context *ctx, int x, int y, double z, const float colors[2][4])
 {
     const struct il_framebuffer *fb = &ctx->fb;
-    const struct il_depth_group *dg = &ctx->s.depth;
-    /* 4.1.5: with no depth buffer the test always passes */
-    if (dg->test && fb->depth) {
-        uint32_t zi = fb_depth_fixed(fb, z);
-        if (!depth_passes(dg->func, zi, fb_depth_get(fb, x, y)))
-            return;
-        if (dg->mask)
-            fb_depth_put(fb, x, y, zi);
-    }
+    const struct il_color_buffer_group *cg = &ctx->s.color;
     const struct il_lighting_group *lg = &ctx->s.lighting;
     float c[4] = { colors[0][0], colors[0][1], colors[0][2], colors[0][3] };
     if (ctx->s.fog.color_sum || (lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR))
         for (int k = 0; k < 3; k++) /* 3.9: the sum is clamped to [0,1] */
             c[k] = (float)il_clamp01((double)c[k] + colors[1][k]);
-    const GLboolean *m = ctx->s.color.mask;
+
+    /* 4.1.4: alpha and reference compared as 8-bit fixed-point values */
+    if (cg->alpha_test && !compare_passes(cg->alpha_func, unorm8(c[3]), unorm8(cg->alpha_ref)))
+        return;
+
+    /* 4.1.5: with no stencil buffer the test always passes and nothing is written */
+    const struct il_stencil_group *st = &ctx->s.stencil;
+    uint8_t *sp = st->test && fb->stencil ? &fb->stencil[(size_t)y * (size_t)fb->width + (size_t)x] : NULL;
+    if (sp) {
+        uint32_t m = st->value_mask & 0xff;
+        uint32_t ref = st->ref < 0 ? 0u : st->ref > 255 ? 255u : (uint32_t)st->ref;
+        if (!compare_passes(st->func, ref & m, *sp & m)) {
+            stencil_apply(ctx, sp, st->fail);
+            return;
+        }
+    }
+
+    /* 4.1.6: with no depth buffer the test always passes */
+    const struct il_depth_group *dg = &ctx->s.depth;
+    if (dg->test && fb->depth) {
+        uint32_t zi = fb_depth_fixed(fb, z);
+        if (!compare_passes(dg->func, zi, fb_depth_get(fb, x, y))) {
+            if (sp)
+                stencil_apply(ctx, sp, st->zfail);
+            return;
+        }
+        if (dg->mask)
+            fb_depth_put(fb, x, y, zi);
+    }
+    if (sp)
+        stencil_apply(ctx, sp, st->zpass);
+
+    const GLboolean *m = cg->mask;
     if (!m[0] && !m[1] && !m[2] && !m[3])
         return;
-    uint8_t px[4];
-    fb_pack(fb->format, c, px);
-    fb_write(fb, x, y, px, m);
+    if (fb->color)
+        write_buffer(ctx, fb->color, x, y, c);
+    if (fb->color_also)
+        write_buffer(ctx, fb->color_also, x, y, c);
 }

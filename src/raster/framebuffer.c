@@ -23,6 +23,12 @@ static uint32_t to_unorm(double c, int bits)
 
 void fb_pack(enum il_pixel_format f, const float c[4], uint8_t out[4])
 {
+    const double d[4] = { c[0], c[1], c[2], c[3] };
+    fb_pack_double(f, d, out);
+}
+
+void fb_pack_double(enum il_pixel_format f, const double c[4], uint8_t out[4])
+{
     uint8_t r = (uint8_t)to_unorm(c[0], 8), g = (uint8_t)to_unorm(c[1], 8);
     uint8_t b = (uint8_t)to_unorm(c[2], 8), a = (uint8_t)to_unorm(c[3], 8);
     switch (f) {
@@ -40,7 +46,7 @@ void fb_pack(enum il_pixel_format f, const float c[4], uint8_t out[4])
     }
 }
 
-static uint8_t *address(const struct il_framebuffer *fb, void *buffer, int x, int y)
+static uint8_t *address(const struct il_framebuffer *fb, const void *buffer, int x, int y)
 {
     int row = fb->y_up ? y : fb->height - 1 - y;
     return (uint8_t *)buffer +
@@ -102,22 +108,47 @@ void fb_write(const struct il_framebuffer *fb, int x, int y, const uint8_t px[4]
         write_one(fb, address(fb, fb->color_also, x, y), px, mask);
 }
 
+void fb_write_buffer(const struct il_framebuffer *fb, void *buffer, int x, int y, const uint8_t px[4],
+                     const GLboolean mask[4])
+{
+    write_one(fb, address(fb, buffer, x, y), px, mask);
+}
+
+void fb_load_buffer(const struct il_framebuffer *fb, const void *buffer, int x, int y, uint8_t px[4])
+{
+    px[0] = px[1] = px[2] = px[3] = 0;
+    memcpy(px, address(fb, buffer, x, y), (size_t)fb_bytes_per_pixel(fb->format));
+}
+
 void fb_read(const struct il_framebuffer *fb, int x, int y, float c[4])
 {
-    const uint8_t *p = address(fb, fb->read, x, y);
+    fb_read_buffer(fb, fb->read, x, y, c);
+}
+
+void fb_read_buffer(const struct il_framebuffer *fb, const void *buffer, int x, int y, float c[4])
+{
+    double d[4];
+    fb_read_buffer_double(fb, buffer, x, y, d);
+    for (int k = 0; k < 4; k++)
+        c[k] = (float)d[k];
+}
+
+void fb_read_buffer_double(const struct il_framebuffer *fb, const void *buffer, int x, int y, double c[4])
+{
+    const uint8_t *p = address(fb, buffer, x, y);
     if (fb->format == IL_FMT_RGB565) {
         uint16_t v;
         memcpy(&v, p, 2);
-        c[0] = (float)((v >> 11) / 31.0);
-        c[1] = (float)(((v >> 5) & 63) / 63.0);
-        c[2] = (float)((v & 31) / 31.0);
-        c[3] = 1.0f;
+        c[0] = (v >> 11) / 31.0;
+        c[1] = ((v >> 5) & 63) / 63.0;
+        c[2] = (v & 31) / 31.0;
+        c[3] = 1.0;
         return;
     }
     int where[4];
     channel_bytes(fb->format, where);
     for (int k = 0; k < 4; k++)
-        c[k] = where[k] < 0 ? 1.0f : (float)(p[where[k]] / 255.0);
+        c[k] = where[k] < 0 ? 1.0 : p[where[k]] / 255.0;
 }
 
 uint32_t fb_depth_max(const struct il_framebuffer *fb)

@@ -9,10 +9,18 @@
 int fb_bytes_per_pixel(enum il_pixel_format f);
 /* c in [0,1]: 8 bits per channel with round to nearest (2.14.9), or 5/6/5 */
 void fb_pack(enum il_pixel_format f, const float c[4], uint8_t out[4]);
+void fb_pack_double(enum il_pixel_format f, const double c[4], uint8_t out[4]);
 void fb_write(const struct il_framebuffer *fb, int x, int y, const uint8_t px[4], const GLboolean mask[4]);
 void fb_write_span(const struct il_framebuffer *fb, int x0, int x1, int y, const uint8_t px[4]);
-/* The stored colour as [0,1] values (alpha 1 where the format has none). */
+/* The stored colour as [0,1] values (alpha 1 where the format has none),
+ * from the read buffer or from a given one. */
 void fb_read(const struct il_framebuffer *fb, int x, int y, float c[4]);
+void fb_read_buffer(const struct il_framebuffer *fb, const void *buffer, int x, int y, float c[4]);
+void fb_read_buffer_double(const struct il_framebuffer *fb, const void *buffer, int x, int y, double c[4]);
+/* One buffer's pixel: written (masked) or loaded, as fb_pack's bytes. */
+void fb_write_buffer(const struct il_framebuffer *fb, void *buffer, int x, int y, const uint8_t px[4],
+                     const GLboolean mask[4]);
+void fb_load_buffer(const struct il_framebuffer *fb, const void *buffer, int x, int y, uint8_t px[4]);
 
 uint32_t fb_depth_max(const struct il_framebuffer *fb);      /* 2^bits - 1 */
 uint32_t fb_depth_fixed(const struct il_framebuffer *fb, double z); /* z in [0,1] */

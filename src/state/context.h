@@ -118,9 +118,29 @@ struct il_depth_group {          /* DEPTH_BUFFER_BIT, table 6.21 */
     GLboolean mask;              /* DEPTH_WRITEMASK */
 };
 
-struct il_color_buffer_group {   /* COLOR_BUFFER_BIT, table 6.22 */
+struct il_color_buffer_group {   /* COLOR_BUFFER_BIT, tables 6.20-6.22 */
     GLboolean mask[4];           /* COLOR_WRITEMASK */
     GLenum draw_buffer;          /* DRAW_BUFFER */
+    GLboolean alpha_test;        /* ALPHA_TEST */
+    GLenum alpha_func;           /* ALPHA_TEST_FUNC */
+    float alpha_ref;             /* ALPHA_TEST_REF, in [0, 1] */
+    GLboolean blend;             /* BLEND */
+    GLenum blend_src_rgb, blend_dst_rgb, blend_src_alpha, blend_dst_alpha;
+    GLenum blend_equation;       /* BLEND_EQUATION (RGB and alpha alike) */
+    float blend_color[4];        /* BLEND_COLOR, in [0, 1] */
+    GLboolean logic_op;          /* COLOR_LOGIC_OP */
+    GLboolean index_logic_op;    /* INDEX_LOGIC_OP: no effect in RGBA mode */
+    GLenum logic_opcode;         /* LOGIC_OP_MODE */
+    GLboolean dither;            /* DITHER */
+};
+
+struct il_stencil_group {        /* STENCIL_BUFFER_BIT, table 6.21 */
+    GLboolean test;              /* STENCIL_TEST */
+    GLenum func;                 /* STENCIL_FUNC */
+    GLint ref;                   /* STENCIL_REF, clamped when used */
+    GLuint value_mask;           /* STENCIL_VALUE_MASK */
+    GLenum fail, zfail, zpass;   /* STENCIL_FAIL, _PASS_DEPTH_FAIL, _PASS_DEPTH_PASS */
+    GLuint writemask;            /* STENCIL_WRITEMASK */
 };
 
 struct il_fog_group {            /* FOG_BIT, table 6.9 */
@@ -190,6 +210,7 @@ struct il_state {
     struct il_point_group point;
     struct il_depth_group depth;
     struct il_color_buffer_group color;
+    struct il_stencil_group stencil;
     struct il_fog_group fog;
     struct il_list_group list;
     struct il_pixel_group pixel;

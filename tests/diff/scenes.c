@@ -299,6 +299,80 @@ static void offset_and_masks(void)
     glBegin(GL_TRIANGLES); glVertex2f(0, 0); glVertex2f(160, 0); glVertex2f(80, 120); glEnd();
 }
 
+/* Blending: translucent lit spheres over a smooth quad, in several
+ * factor/equation pairs side by side. */
+static void blend_scene(void)
+{
+    ortho();
+    glShadeModel(GL_SMOOTH);
+    glBegin(GL_QUADS);
+    glColor4f(1, 0, 0, 1); glVertex2f(0, 0);
+    glColor4f(0, 1, 0, 0.5f); glVertex2f(160, 0);
+    glColor4f(0, 0, 1, 0); glVertex2f(160, 120);
+    glColor4f(1, 1, 1, 0.25f); glVertex2f(0, 120);
+    glEnd();
+    glEnable(GL_BLEND);
+    glBlendColor(0.2f, 0.5f, 0.8f, 0.6f);
+    static const GLenum modes[6][3] = {
+        { GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_FUNC_ADD }, { GL_ONE, GL_ONE, GL_FUNC_ADD },
+        { GL_DST_COLOR, GL_ZERO, GL_FUNC_ADD }, { GL_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_ALPHA, GL_FUNC_SUBTRACT },
+        { GL_SRC_ALPHA_SATURATE, GL_ONE, GL_FUNC_REVERSE_SUBTRACT }, { GL_ONE, GL_ONE, GL_MAX },
+    };
+    static const GLfloat pos[4] = { 1, 1, 2, 0 };
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_NORMALIZE);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    for (int i = 0; i < 6; i++) {
+        const GLfloat diffuse[4] = { 0.3f + 0.1f * (float)i, 0.8f, 0.5f, 0.55f };
+        glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, diffuse);
+        glBlendFunc(modes[i][0], modes[i][1]);
+        glBlendEquation(modes[i][2]);
+        glPushMatrix();
+        glTranslatef(28.0f + 52.0f * (float)(i % 3), 32.0f + 56.0f * (float)(i / 3), 0);
+        glScalef(24, 24, 0.9f); /* inside the ortho depth range */
+        sphere(1, 20, 12);
+        glPopMatrix();
+    }
+}
+
+/* The stencil test marks a ring, the alpha test cuts a gradient, the logic
+ * op inverts a band. */
+static void stencil_alpha_logic_scene(void)
+{
+    ortho();
+    glClearStencil(0);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glEnable(GL_STENCIL_TEST);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glStencilFunc(GL_ALWAYS, 1, 0xff);
+    glPushMatrix(); glTranslatef(80, 60, 0); glScalef(50, 50, 0.9f); sphere(1, 24, 12); glPopMatrix();
+    glStencilFunc(GL_ALWAYS, 2, 0xff);
+    glPushMatrix(); glTranslatef(80, 60, 0); glScalef(25, 25, 0.9f); sphere(1, 24, 12); glPopMatrix();
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glStencilFunc(GL_EQUAL, 1, 0xff); /* inside the big disc, outside the small */
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glColor3f(0.9f, 0.7f, 0.1f);
+    glRectf(0, 0, 160, 120);
+    glDisable(GL_STENCIL_TEST);
+    glEnable(GL_ALPHA_TEST);
+    glAlphaFunc(GL_GREATER, 0.5f);
+    glShadeModel(GL_SMOOTH);
+    glBegin(GL_QUADS);
+    glColor4f(0.2f, 0.9f, 0.3f, 0); glVertex2f(5, 5);
+    glColor4f(0.2f, 0.9f, 0.3f, 1); glVertex2f(155, 5);
+    glColor4f(0.2f, 0.9f, 0.3f, 1); glVertex2f(155, 25);
+    glColor4f(0.2f, 0.9f, 0.3f, 0); glVertex2f(5, 25);
+    glEnd();
+    glDisable(GL_ALPHA_TEST);
+    glEnable(GL_COLOR_LOGIC_OP);
+    glLogicOp(GL_XOR);
+    glColor3f(1, 1, 1);
+    glRectf(60, 0, 100, 120);
+    glDisable(GL_COLOR_LOGIC_OP);
+}
+
 static void lit_spheres(int two_side, GLenum shade)
 {
     perspective();
@@ -636,6 +710,8 @@ int main(int argc, char **argv)
         begin_scene(); depth_test(funcs[i]); end_scene(name);
     }
     begin_scene(); offset_and_masks(); end_scene("offset_scissor_mask");
+    begin_scene(); blend_scene(); end_scene("blend");
+    begin_scene(); stencil_alpha_logic_scene(); end_scene("stencil_alpha_logic");
     begin_scene(); lit_spheres(0, GL_SMOOTH); end_scene("lit_spheres");
     begin_scene(); lit_spheres(1, GL_SMOOTH); end_scene("lit_spheres_two_side");
     begin_scene(); lit_spheres(1, GL_FLAT); end_scene("lit_spheres_flat");

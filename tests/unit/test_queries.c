@@ -48,6 +48,13 @@ static const struct q table[] = {
     { GL_POLYGON_OFFSET_POINT, 1, 0 }, { GL_POLYGON_OFFSET_LINE, 1, 0 }, { GL_POLYGON_OFFSET_FILL, 1, 0 },
     /* 6.20-6.23 pixel operations and framebuffer control */
     { GL_SCISSOR_TEST, 1, 0 }, { GL_SCISSOR_BOX, 4, 0 }, { GL_DEPTH_TEST, 1, 0 }, { GL_DEPTH_FUNC, 1, 0 },
+    { GL_ALPHA_TEST, 1, 0 }, { GL_ALPHA_TEST_FUNC, 1, 0 }, { GL_ALPHA_TEST_REF, 1, 1 },
+    { GL_STENCIL_TEST, 1, 0 }, { GL_STENCIL_FUNC, 1, 0 }, { GL_STENCIL_VALUE_MASK, 1, 2 },
+    { GL_STENCIL_REF, 1, 0 }, { GL_STENCIL_FAIL, 1, 0 }, { GL_STENCIL_PASS_DEPTH_FAIL, 1, 0 },
+    { GL_STENCIL_PASS_DEPTH_PASS, 1, 0 }, { GL_STENCIL_WRITEMASK, 1, 2 }, { GL_BLEND, 1, 0 },
+    { GL_BLEND_SRC, 1, 0 }, { GL_BLEND_DST, 1, 0 }, { GL_BLEND_SRC_RGB, 1, 0 }, { GL_BLEND_DST_RGB, 1, 0 }, { GL_BLEND_SRC_ALPHA, 1, 0 }, { GL_BLEND_DST_ALPHA, 1, 0 },
+    { GL_BLEND_EQUATION, 1, 0 }, { GL_BLEND_COLOR, 4, 1 }, { GL_COLOR_LOGIC_OP, 1, 0 },
+    { GL_INDEX_LOGIC_OP, 1, 0 }, { GL_LOGIC_OP_MODE, 1, 0 }, { GL_DITHER, 1, 0 },
     { GL_COLOR_WRITEMASK, 4, 0 }, { GL_DRAW_BUFFER, 1, 0 }, { GL_DEPTH_WRITEMASK, 1, 0 }, { GL_COLOR_CLEAR_VALUE, 4, 1 },
     { GL_DEPTH_CLEAR_VALUE, 1, 1 }, { GL_STENCIL_CLEAR_VALUE, 1, 0 },
     /* 6.17, 6.18 pixels */
@@ -87,8 +94,7 @@ static const struct q table[] = {
 /* GL 1.1 state of features not present yet: every form must say so */
 static const GLenum absent[] = {
     GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D, GL_TEXTURE_GEN_S, GL_FOG, GL_FOG_COLOR, GL_FOG_MODE,
-    GL_ALPHA_TEST, GL_ALPHA_TEST_FUNC, GL_STENCIL_TEST, GL_STENCIL_FUNC, GL_BLEND, GL_BLEND_SRC,
-    GL_LOGIC_OP_MODE, GL_DITHER, GL_ACCUM_CLEAR_VALUE, GL_POINT_SMOOTH,
+    GL_ACCUM_CLEAR_VALUE, GL_POINT_SMOOTH,
     GL_LINE_SMOOTH, GL_POLYGON_SMOOTH, GL_POLYGON_STIPPLE, GL_MAX_TEXTURE_SIZE, GL_INDEX_WRITEMASK,
     GL_PIXEL_MAP_I_TO_R_SIZE, GL_CURRENT_INDEX,
 };
@@ -119,6 +125,16 @@ static void move_state(void)
     glPixelZoom(-2.5f, 0.5f);
     glMapGrid2d(3, -0.5, 2.5, 4, 1, 2);
     glEnable(GL_CULL_FACE);
+    glAlphaFunc(GL_GEQUAL, 0.35f);
+    glStencilFunc(GL_NOTEQUAL, 3, 0x7f);
+    glStencilOp(GL_INCR, GL_DECR_WRAP, GL_INVERT);
+    glStencilMask(0x0f);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_DST_ALPHA);
+    glBlendEquation(GL_MAX);
+    glBlendColor(0.2f, 0.4f, 0.6f, 0.8f);
+    glLogicOp(GL_XOR);
+    glEnable(GL_BLEND);
+    glDisable(GL_DITHER);
     static float va[12];
     glVertexPointer(3, GL_FLOAT, 16, va);
     glEnableClientState(GL_VERTEX_ARRAY);
@@ -149,8 +165,10 @@ int main(void)
                 if (!inside) continue;
                 CHECK(f[k] == (GLfloat)d[k], "pname 0x%x[%d]: float %g, double %g", t->pname, k, f[k], d[k]);
                 CHECK(b[k] == (d[k] != 0.0 ? GL_TRUE : GL_FALSE), "pname 0x%x[%d]: boolean", t->pname, k);
-                double want = t->normalized ? d[k] * 2147483647.0 : d[k];
-                double tol = t->normalized ? 1.0 : 0.5;
+                /* normalized 1: linear onto the integers; 2: an unsigned mask, its bits */
+                double want = t->normalized == 1 ? d[k] * 2147483647.0
+                            : t->normalized == 2 && d[k] > 2147483647.0 ? d[k] - 4294967296.0 : d[k];
+                double tol = t->normalized == 1 ? 1.0 : 0.5;
                 if (want > 2147483647.0) want = 2147483647.0;
                 if (want < -2147483648.0) want = -2147483648.0;
                 CHECK(fabs((double)n[k] - want) <= tol, "pname 0x%x[%d]: integer %d for %.9g", t->pname, k, n[k], d[k]);

@@ -1,0 +1,148 @@
+/* fragops.c: the per-fragment tests and operations' state (4.1.4 alpha
+ * test, 4.1.5 stencil test, 4.1.8 blending, 4.1.10 logic op); the
+ * operations themselves are in raster/fragment.c. */
+#include "api/api.h"
+
+#include "api/lists.h"
+#include "core/math.h"
+
+static int is_compare_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
+
+/* a clamped value in [0, 1]; NaN becomes 0 */
+static float clampf01(GLfloat v) { return v == v ? (float)il_clamp01(v) : 0.0f; }
+
+IL_EXPORT void GLAPIENTRY glAlphaFunc(GLenum func, GLclampf ref)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_ALPHAFUNC, IL_A_E(func), IL_A_F(ref));
+    IL_OUTSIDE_BEGIN_END();
+    if (!is_compare_func(func)) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->s.color.alpha_func = func;
+    ctx->s.color.alpha_ref = clampf01(ref);
+}
+
+IL_EXPORT void GLAPIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_STENCILFUNC, IL_A_E(func), IL_A_I(ref), IL_A_U(mask));
+    IL_OUTSIDE_BEGIN_END();
+    if (!is_compare_func(func)) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->s.stencil.func = func;
+    ctx->s.stencil.ref = ref;
+    ctx->s.stencil.value_mask = mask;
+}
+
+static int is_stencil_op(GLenum op)
+{
+    switch (op) {
+    case GL_KEEP: case GL_ZERO: case GL_REPLACE: case GL_INCR: case GL_DECR:
+    case GL_INVERT: case GL_INCR_WRAP: case GL_DECR_WRAP:
+        return 1;
+    default:
+        return 0;
+    }
+}
+
+IL_EXPORT void GLAPIENTRY glStencilOp(GLenum fail, GLenum zfail, GLenum zpass)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_STENCILOP, IL_A_E(fail), IL_A_E(zfail), IL_A_E(zpass));
+    IL_OUTSIDE_BEGIN_END();
+    if (!is_stencil_op(fail) || !is_stencil_op(zfail) || !is_stencil_op(zpass)) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->s.stencil.fail = fail;
+    ctx->s.stencil.zfail = zfail;
+    ctx->s.stencil.zpass = zpass;
+}
+
+IL_EXPORT void GLAPIENTRY glStencilMask(GLuint mask)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_STENCILMASK, IL_A_U(mask));
+    IL_OUTSIDE_BEGIN_END();
+    ctx->s.stencil.writemask = mask;
+}
+
+/* Table 4.1 (GL 1.4): every factor serves source and destination, except
+ * SRC_ALPHA_SATURATE, a source factor only. */
+static int is_blend_factor(GLenum f, int source)
+{
+    switch (f) {
+    case GL_ZERO: case GL_ONE: case GL_SRC_COLOR: case GL_ONE_MINUS_SRC_COLOR:
+    case GL_DST_COLOR: case GL_ONE_MINUS_DST_COLOR: case GL_SRC_ALPHA:
+    case GL_ONE_MINUS_SRC_ALPHA: case GL_DST_ALPHA: case GL_ONE_MINUS_DST_ALPHA:
+    case GL_CONSTANT_COLOR: case GL_ONE_MINUS_CONSTANT_COLOR: case GL_CONSTANT_ALPHA:
+    case GL_ONE_MINUS_CONSTANT_ALPHA:
+        return 1;
+    case GL_SRC_ALPHA_SATURATE:
+        return source;
+    default:
+        return 0;
+    }
+}
+
+IL_EXPORT void GLAPIENTRY glBlendFuncSeparate(GLenum srgb, GLenum drgb, GLenum salpha, GLenum dalpha)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_BLENDFUNCSEPARATE, IL_A_E(srgb), IL_A_E(drgb), IL_A_E(salpha), IL_A_E(dalpha));
+    IL_OUTSIDE_BEGIN_END();
+    if (!is_blend_factor(srgb, 1) || !is_blend_factor(drgb, 0) ||
+        !is_blend_factor(salpha, 1) || !is_blend_factor(dalpha, 0)) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    struct il_color_buffer_group *c = &ctx->s.color;
+    c->blend_src_rgb = srgb;
+    c->blend_dst_rgb = drgb;
+    c->blend_src_alpha = salpha;
+    c->blend_dst_alpha = dalpha;
+}
+
+IL_EXPORT void GLAPIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor)
+{
+    glBlendFuncSeparate(sfactor, dfactor, sfactor, dfactor);
+}
+
+IL_EXPORT void GLAPIENTRY glBlendEquation(GLenum mode)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_BLENDEQUATION, IL_A_E(mode));
+    IL_OUTSIDE_BEGIN_END();
+    switch (mode) {
+    case GL_FUNC_ADD: case GL_FUNC_SUBTRACT: case GL_FUNC_REVERSE_SUBTRACT: case GL_MIN: case GL_MAX:
+        ctx->s.color.blend_equation = mode;
+        return;
+    default:
+        il_error(ctx, GL_INVALID_ENUM);
+    }
+}
+
+IL_EXPORT void GLAPIENTRY glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_BLENDCOLOR, IL_A_F(r), IL_A_F(g), IL_A_F(b), IL_A_F(a));
+    IL_OUTSIDE_BEGIN_END();
+    const GLclampf v[4] = { r, g, b, a };
+    for (int k = 0; k < 4; k++)
+        ctx->s.color.blend_color[k] = clampf01(v[k]);
+}
+
+IL_EXPORT void GLAPIENTRY glLogicOp(GLenum opcode)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_LOGICOP, IL_A_E(opcode));
+    IL_OUTSIDE_BEGIN_END();
+    if (opcode < GL_CLEAR || opcode > GL_SET) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->s.color.logic_opcode = opcode;
+}

@@ -1,0 +1,344 @@
+/* test_fragops.c: the per-fragment operations of 4.1 against values worked
+ * out here: the alpha test, the stencil test and every operation, every
+ * blend factor and equation, every logic op; their state, errors, display
+ * lists and attribute groups. A 4 x 4 RGBA OSMesa buffer; each case clears
+ * it to a known destination and draws one rectangle over all of it. */
+#include "../common/check.h"
+#include <GL/gl.h>
+#include <GL/osmesa.h>
+
+#include <math.h>
+
+static const float DST[4] = { 0.8f, 0.4f, 0.2f, 0.6f };
+static const float SRC[4] = { 0.25f, 0.5f, 0.75f, 0.4f };
+static const float CONST[4] = { 0.3f, 0.6f, 0.9f, 0.5f };
+
+static int unorm(double v) { return (int)floor((v < 0 ? 0 : v > 1 ? 1 : v) * 255.0 + 0.5); }
+
+static void draw(const float c[4])
+{
+    glColor4fv(c);
+    glRectf(-1, -1, 1, 1);
+}
+
+static void pixel(GLubyte px[4])
+{
+    glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+}
+
+/* the oracle: table 4.1, written apart from the library's */
+static double factor(GLenum f, int k, const double s[4], const double d[4])
+{
+    switch (f) {
+    case GL_ZERO: return 0;
+    case GL_ONE: return 1;
+    case GL_SRC_COLOR: return s[k];
+    case GL_ONE_MINUS_SRC_COLOR: return 1 - s[k];
+    case GL_DST_COLOR: return d[k];
+    case GL_ONE_MINUS_DST_COLOR: return 1 - d[k];
+    case GL_SRC_ALPHA: return s[3];
+    case GL_ONE_MINUS_SRC_ALPHA: return 1 - s[3];
+    case GL_DST_ALPHA: return d[3];
+    case GL_ONE_MINUS_DST_ALPHA: return 1 - d[3];
+    case GL_CONSTANT_COLOR: return CONST[k];
+    case GL_ONE_MINUS_CONSTANT_COLOR: return 1 - CONST[k];
+    case GL_CONSTANT_ALPHA: return CONST[3];
+    case GL_ONE_MINUS_CONSTANT_ALPHA: return 1 - CONST[3];
+    case GL_SRC_ALPHA_SATURATE: return k == 3 ? 1 : fmin(s[3], 1 - d[3]);
+    }
+    return NAN;
+}
+
+static void test_blend(void)
+{
+    static const GLenum factors[] = {
+        GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR,
+        GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA, GL_CONSTANT_COLOR,
+        GL_ONE_MINUS_CONSTANT_COLOR, GL_CONSTANT_ALPHA, GL_ONE_MINUS_CONSTANT_ALPHA, GL_SRC_ALPHA_SATURATE,
+    };
+    static const GLenum equations[] = { GL_FUNC_ADD, GL_FUNC_SUBTRACT, GL_FUNC_REVERSE_SUBTRACT, GL_MIN, GL_MAX };
+    const int nf = (int)(sizeof factors / sizeof factors[0]);
+    double s[4], d[4];
+    for (int k = 0; k < 4; k++) {
+        s[k] = SRC[k];
+        d[k] = unorm(DST[k]) / 255.0; /* what the buffer holds */
+    }
+    glBlendColor(CONST[0], CONST[1], CONST[2], CONST[3]);
+    glEnable(GL_BLEND);
+    int worst = 0;
+    for (unsigned e = 0; e < sizeof equations / sizeof equations[0]; e++)
+        for (int i = 0; i < nf; i++)
+            for (int j = 0; j < nf - 1; j++) { /* SRC_ALPHA_SATURATE is a source factor only */
+                /* the alpha factors are the RGB ones rotated, so that separate functions differ */
+                GLenum sa = factors[(i + 3) % nf], da = factors[(j + 5) % (nf - 1)];
+                glBlendEquation(equations[e]);
+                glBlendFuncSeparate(factors[i], factors[j], sa, da);
+                glClearColor(DST[0], DST[1], DST[2], DST[3]);
+                glClear(GL_COLOR_BUFFER_BIT);
+                draw(SRC);
+                GLubyte px[4];
+                pixel(px);
+                for (int k = 0; k < 4; k++) {
+                    GLenum sf = k == 3 ? sa : factors[i], df = k == 3 ? da : factors[j];
+                    double r;
+                    switch (equations[e]) {
+                    case GL_FUNC_SUBTRACT: r = s[k] * factor(sf, k, s, d) - d[k] * factor(df, k, s, d); break;
+                    case GL_FUNC_REVERSE_SUBTRACT: r = d[k] * factor(df, k, s, d) - s[k] * factor(sf, k, s, d); break;
+                    case GL_MIN: r = fmin(s[k], d[k]); break;
+                    case GL_MAX: r = fmax(s[k], d[k]); break;
+                    default: r = s[k] * factor(sf, k, s, d) + d[k] * factor(df, k, s, d); break;
+                    }
+                    int diff = abs(px[k] - unorm(r));
+                    if (diff > worst) worst = diff;
+                    CHECK(diff == 0, "equation 0x%x, factors 0x%x 0x%x / 0x%x 0x%x, channel %d: %d, want %d",
+                          equations[e], factors[i], factors[j], sa, da, k, px[k], unorm(r));
+                }
+            }
+    CHECK_ERROR(GL_NO_ERROR);
+    glDisable(GL_BLEND);
+    printf("test_fragops: %d blend cases, worst difference %d\n", 5 * nf * (nf - 1), worst);
+}
+
+static void test_logic_op(void)
+{
+    glEnable(GL_COLOR_LOGIC_OP);
+    glEnable(GL_BLEND); /* the logic op replaces blending */
+    glBlendFunc(GL_ZERO, GL_ZERO);
+    for (GLenum op = GL_CLEAR; op <= GL_SET; op++) {
+        glLogicOp(op);
+        glClearColor(DST[0], DST[1], DST[2], DST[3]);
+        glClear(GL_COLOR_BUFFER_BIT);
+        draw(SRC);
+        GLubyte px[4];
+        pixel(px);
+        for (int k = 0; k < 4; k++) {
+            unsigned s = (unsigned)unorm(SRC[k]), d = (unsigned)unorm(DST[k]), r = 0;
+            switch (op) { /* table 4.2 */
+            case GL_CLEAR: r = 0; break;
+            case GL_AND: r = s & d; break;
+            case GL_AND_REVERSE: r = s & ~d; break;
+            case GL_COPY: r = s; break;
+            case GL_AND_INVERTED: r = ~s & d; break;
+            case GL_NOOP: r = d; break;
+            case GL_XOR: r = s ^ d; break;
+            case GL_OR: r = s | d; break;
+            case GL_NOR: r = ~(s | d); break;
+            case GL_EQUIV: r = ~(s ^ d); break;
+            case GL_INVERT: r = ~d; break;
+            case GL_OR_REVERSE: r = s | ~d; break;
+            case GL_COPY_INVERTED: r = ~s; break;
+            case GL_OR_INVERTED: r = ~s | d; break;
+            case GL_NAND: r = ~(s & d); break;
+            case GL_SET: r = 255; break;
+            }
+            CHECK_EQ_INT(px[k], r & 255);
+        }
+    }
+    glDisable(GL_COLOR_LOGIC_OP);
+    glDisable(GL_BLEND);
+    glLogicOp(GL_COPY);
+}
+
+static void test_alpha(void)
+{
+    static const GLenum funcs[] = { GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS };
+    static const float alphas[] = { 0.2f, 0.4f, 0.6f };
+    glEnable(GL_ALPHA_TEST);
+    for (int f = 0; f < 8; f++)
+        for (int a = 0; a < 3; a++) {
+            glAlphaFunc(funcs[f], 0.4f);
+            glClearColor(0, 0, 0, 0);
+            glClear(GL_COLOR_BUFFER_BIT);
+            const float c[4] = { 1, 1, 1, alphas[a] };
+            draw(c);
+            GLubyte px[4];
+            pixel(px);
+            int cmp = a - 1; /* alpha against 0.4: less, equal, greater */
+            int pass = funcs[f] == GL_ALWAYS || (funcs[f] == GL_LESS && cmp < 0) || (funcs[f] == GL_EQUAL && cmp == 0) ||
+                       (funcs[f] == GL_LEQUAL && cmp <= 0) || (funcs[f] == GL_GREATER && cmp > 0) ||
+                       (funcs[f] == GL_NOTEQUAL && cmp != 0) || (funcs[f] == GL_GEQUAL && cmp >= 0);
+            CHECK(px[0] == (pass ? 255 : 0), "alpha func 0x%x, alpha %g: %u", funcs[f], alphas[a], px[0]);
+        }
+    glDisable(GL_ALPHA_TEST);
+    glAlphaFunc(GL_ALWAYS, 0);
+}
+
+static GLubyte stencil_at(void)
+{
+    GLubyte v = 0;
+    glReadPixels(1, 1, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, &v);
+    return v;
+}
+
+static void test_stencil(void)
+{
+    static const GLenum ops[] = { GL_KEEP, GL_ZERO, GL_REPLACE, GL_INCR, GL_DECR, GL_INVERT, GL_INCR_WRAP, GL_DECR_WRAP };
+    static const int starts[] = { 0, 7, 255 };
+    const float white[4] = { 1, 1, 1, 1 };
+    glEnable(GL_STENCIL_TEST);
+    for (unsigned o = 0; o < 8; o++)
+        for (int st = 0; st < 3; st++)
+            for (int where = 0; where < 3; where++) { /* the op applies on stencil fail, depth fail, pass */
+                int v0 = starts[st];
+                glStencilMask(0xff);
+                glClearStencil(v0);
+                glClearDepth(0.5);
+                glClear(GL_STENCIL_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+                glStencilFunc(where == 0 ? GL_NEVER : GL_ALWAYS, 0x5a, 0xff);
+                glStencilOp(where == 0 ? ops[o] : GL_KEEP, where == 1 ? ops[o] : GL_KEEP, where == 2 ? ops[o] : GL_KEEP);
+                glStencilMask(0xf3); /* the writemask applies to every op */
+                glEnable(GL_DEPTH_TEST);
+                glDepthFunc(where == 1 ? GL_NEVER : GL_ALWAYS);
+                draw(white);
+                glDisable(GL_DEPTH_TEST);
+                int r = v0;
+                switch (ops[o]) {
+                case GL_ZERO: r = 0; break;
+                case GL_REPLACE: r = 0x5a; break;
+                case GL_INCR: r = v0 < 255 ? v0 + 1 : 255; break;
+                case GL_DECR: r = v0 > 0 ? v0 - 1 : 0; break;
+                case GL_INVERT: r = 255 - v0; break;
+                case GL_INCR_WRAP: r = (v0 + 1) % 256; break;
+                case GL_DECR_WRAP: r = (v0 + 255) % 256; break;
+                }
+                r = (v0 & ~0xf3) | (r & 0xf3);
+                CHECK(stencil_at() == r, "op 0x%x from %d (case %d): %u, want %d", ops[o], v0, where, stencil_at(), r);
+            }
+    /* the comparison: (ref & mask) func (stored & mask), ref clamped to [0, 255] */
+    static const GLenum funcs[] = { GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS };
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glStencilMask(0xff);
+    static const struct { int ref; unsigned mask; int stored; } cases[] = {
+        { 3, 0xff, 5 }, { 5, 0xff, 5 }, { 9, 0xff, 5 }, { 0x13, 0x0f, 0x25 }, { 300, 0xff, 255 }, { -4, 0xff, 0 },
+    };
+    for (unsigned c = 0; c < sizeof cases / sizeof cases[0]; c++)
+        for (int f = 0; f < 8; f++) {
+            glClearStencil(cases[c].stored);
+            glClearColor(0, 0, 0, 0);
+            glClear(GL_STENCIL_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+            glStencilFunc(funcs[f], cases[c].ref, cases[c].mask);
+            draw(white);
+            GLubyte px[4];
+            pixel(px);
+            int ref = cases[c].ref < 0 ? 0 : cases[c].ref > 255 ? 255 : cases[c].ref;
+            int a = ref & (int)cases[c].mask, b = cases[c].stored & (int)cases[c].mask;
+            int pass = funcs[f] == GL_ALWAYS || (funcs[f] == GL_LESS && a < b) || (funcs[f] == GL_EQUAL && a == b) ||
+                       (funcs[f] == GL_LEQUAL && a <= b) || (funcs[f] == GL_GREATER && a > b) ||
+                       (funcs[f] == GL_NOTEQUAL && a != b) || (funcs[f] == GL_GEQUAL && a >= b);
+            CHECK(px[0] == (pass ? 255 : 0), "stencil func 0x%x ref %d mask 0x%x stored %d", funcs[f],
+                  cases[c].ref, cases[c].mask, cases[c].stored);
+        }
+    glDisable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 0, ~0u);
+    /* glClear honours the stencil writemask (4.2.3) */
+    glStencilMask(0xff);
+    glClearStencil(0xff);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glStencilMask(0x0f);
+    glClearStencil(0);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    CHECK_EQ_INT(stencil_at(), 0xf0);
+    glStencilMask(~0u);
+}
+
+static GLint geti(GLenum p)
+{
+    GLint v = -7;
+    glGetIntegerv(p, &v);
+    return v;
+}
+
+static void test_state(void)
+{
+    /* defaults, tables 6.20 and 6.21 */
+    CHECK_EQ_INT(geti(GL_ALPHA_TEST_FUNC), GL_ALWAYS);
+    CHECK_EQ_INT(geti(GL_STENCIL_FUNC), GL_ALWAYS);
+    CHECK_EQ_INT(geti(GL_STENCIL_VALUE_MASK), -1);
+    CHECK_EQ_INT(geti(GL_STENCIL_WRITEMASK), -1);
+    CHECK_EQ_INT(geti(GL_BLEND_SRC), GL_ONE);
+    CHECK_EQ_INT(geti(GL_BLEND_DST), GL_ZERO);
+    CHECK_EQ_INT(geti(GL_BLEND_EQUATION), GL_FUNC_ADD);
+    CHECK_EQ_INT(geti(GL_LOGIC_OP_MODE), GL_COPY);
+    CHECK(glIsEnabled(GL_DITHER) && !glIsEnabled(GL_BLEND) && !glIsEnabled(GL_STENCIL_TEST), "enables");
+
+    /* errors change nothing */
+    glAlphaFunc(GL_LINE, 0.5f);
+    CHECK_ERROR(GL_INVALID_ENUM);
+    glStencilFunc(GL_KEEP, 1, 1);
+    CHECK_ERROR(GL_INVALID_ENUM);
+    glStencilOp(GL_KEEP, GL_LESS, GL_KEEP);
+    CHECK_ERROR(GL_INVALID_ENUM);
+    glBlendFunc(GL_ONE, GL_SRC_ALPHA_SATURATE); /* a source factor only */
+    CHECK_ERROR(GL_INVALID_ENUM);
+    glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_TEXTURE_2D);
+    CHECK_ERROR(GL_INVALID_ENUM);
+    glBlendEquation(GL_LOGIC_OP);
+    CHECK_ERROR(GL_INVALID_ENUM);
+    glLogicOp(GL_SET + 1);
+    CHECK_ERROR(GL_INVALID_ENUM);
+    CHECK_EQ_INT(geti(GL_ALPHA_TEST_FUNC), GL_ALWAYS);
+    CHECK_EQ_INT(geti(GL_BLEND_DST_ALPHA), GL_ZERO);
+    CHECK_EQ_INT(geti(GL_LOGIC_OP_MODE), GL_COPY);
+    glBegin(GL_POINTS);
+    glAlphaFunc(GL_LESS, 0);
+    glStencilMask(0);
+    glBlendColor(1, 1, 1, 1);
+    glEnd();
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    CHECK_EQ_INT(geti(GL_STENCIL_WRITEMASK), -1);
+
+    /* clamping */
+    glAlphaFunc(GL_LESS, 2.5f);
+    GLfloat f[4];
+    glGetFloatv(GL_ALPHA_TEST_REF, f);
+    CHECK(f[0] == 1.0f, "ALPHA_TEST_REF clamped: %g", f[0]);
+    glBlendColor(-1, 0.5f, 7, NAN);
+    glGetFloatv(GL_BLEND_COLOR, f);
+    CHECK(f[0] == 0 && f[1] == 0.5f && f[2] == 1 && f[3] == 0, "BLEND_COLOR clamped");
+
+    /* lists and attribute groups */
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glAlphaFunc(GL_GREATER, 0.25f);
+    glStencilFunc(GL_EQUAL, 4, 0x0f);
+    glStencilOp(GL_ZERO, GL_INCR, GL_DECR);
+    glStencilMask(0x3c);
+    glBlendFunc(GL_DST_COLOR, GL_ONE_MINUS_SRC_ALPHA);
+    glBlendEquation(GL_MIN);
+    glBlendColor(0.5f, 0.5f, 0.5f, 0.5f);
+    glLogicOp(GL_NAND);
+    glEndList();
+    CHECK_EQ_INT(geti(GL_ALPHA_TEST_FUNC), GL_LESS); /* compiled, not executed */
+    glPushAttrib(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glCallList(list);
+    CHECK_EQ_INT(geti(GL_ALPHA_TEST_FUNC), GL_GREATER);
+    CHECK_EQ_INT(geti(GL_STENCIL_REF), 4);
+    CHECK_EQ_INT(geti(GL_STENCIL_PASS_DEPTH_FAIL), GL_INCR);
+    CHECK_EQ_INT(geti(GL_STENCIL_WRITEMASK), 0x3c);
+    CHECK_EQ_INT(geti(GL_BLEND_SRC_ALPHA), GL_DST_COLOR);
+    CHECK_EQ_INT(geti(GL_BLEND_EQUATION), GL_MIN);
+    CHECK_EQ_INT(geti(GL_LOGIC_OP_MODE), GL_NAND);
+    glPopAttrib();
+    CHECK_EQ_INT(geti(GL_ALPHA_TEST_FUNC), GL_LESS);
+    CHECK_EQ_INT(geti(GL_STENCIL_FUNC), GL_ALWAYS);
+    CHECK_EQ_INT(geti(GL_BLEND_EQUATION), GL_FUNC_ADD);
+    CHECK_EQ_INT(geti(GL_LOGIC_OP_MODE), GL_COPY);
+    glAlphaFunc(GL_ALWAYS, 0);
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
+int main(void)
+{
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 16, 8, 0, NULL);
+    static unsigned char buf[4 * 4 * 4];
+    if (!c || !OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, 4, 4))
+        return 2;
+    test_state();
+    test_alpha();
+    test_blend();
+    test_logic_op();
+    test_stencil();
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(c);
+    return check_finish("test_fragops");
+}
