@@ -41,6 +41,11 @@ void bitmap_draw(struct il_context *ctx, GLsizei w, GLsizei h, GLfloat xorig, GL
                  GLfloat xmove, GLfloat ymove, const GLubyte *bits);
 void pixels_draw_unpacked(struct il_context *ctx, GLsizei w, GLsizei h, GLenum format, const void *image);
 
+/* pixels.c: bitmaps through the unpack and pack modes (glBitmap,
+ * glPolygonStipple, glGetPolygonStipple); rows of (w + 7) / 8 bytes */
+GLubyte *unpack_bitmap(const struct il_pixel_store *u, GLsizei w, GLsizei h, const GLubyte *src);
+void pack_bitmap(const struct il_pixel_store *p, GLsizei w, GLsizei h, const GLubyte *bits, GLubyte *dst);
+
 /* pixels.c: the pixel transfer operations (3.6.5) */
 void pixel_transfer_rgba(const struct il_context *ctx, float c[4]);
 double pixel_transfer_depth(const struct il_context *ctx, double z);

@@ -44,6 +44,7 @@ void attrib_restore(struct il_context *ctx, const struct il_state *o, GLbitfield
     if (m & GL_VIEWPORT_BIT) s->viewport = o->viewport;
     if (m & GL_SCISSOR_BIT) s->scissor = o->scissor;
     if (m & GL_POLYGON_BIT) s->polygon = o->polygon;
+    if (m & GL_POLYGON_STIPPLE_BIT) s->stipple = o->stipple;
     if (m & GL_LINE_BIT) s->line = o->line;
     if (m & GL_POINT_BIT) s->point = o->point;
     if (m & GL_FOG_BIT) s->fog = o->fog;

@@ -98,3 +98,41 @@ void current_attr_set(struct il_context *ctx, enum il_attr a, const float *v)
     default: c->edge_flag = v[0] != 0.0f; break;
     }
 }
+
+/* ---- colour indices (2.7, 4.2.2, 4.2.3) ----
+ * ilumina is RGBA only: the current index, the index writemask and the
+ * index clear value are state that is set, saved and queried, and that
+ * changes no pixel. */
+
+IL_EXPORT void GLAPIENTRY glIndexf(GLfloat c)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_INDEX, IL_A_F(c));
+    ctx->s.current.index = c; /* allowed between glBegin and glEnd */
+}
+
+IL_EXPORT void GLAPIENTRY glIndexd(GLdouble c) { glIndexf((GLfloat)c); }
+IL_EXPORT void GLAPIENTRY glIndexi(GLint c) { glIndexf((GLfloat)c); }
+IL_EXPORT void GLAPIENTRY glIndexs(GLshort c) { glIndexf((GLfloat)c); }
+IL_EXPORT void GLAPIENTRY glIndexub(GLubyte c) { glIndexf((GLfloat)c); }
+IL_EXPORT void GLAPIENTRY glIndexfv(const GLfloat *c) { if (c) glIndexf(c[0]); }
+IL_EXPORT void GLAPIENTRY glIndexdv(const GLdouble *c) { if (c) glIndexf((GLfloat)c[0]); }
+IL_EXPORT void GLAPIENTRY glIndexiv(const GLint *c) { if (c) glIndexf((GLfloat)c[0]); }
+IL_EXPORT void GLAPIENTRY glIndexsv(const GLshort *c) { if (c) glIndexf((GLfloat)c[0]); }
+IL_EXPORT void GLAPIENTRY glIndexubv(const GLubyte *c) { if (c) glIndexf((GLfloat)c[0]); }
+
+IL_EXPORT void GLAPIENTRY glIndexMask(GLuint mask)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_INDEXMASK, IL_A_U(mask));
+    IL_OUTSIDE_BEGIN_END();
+    ctx->s.color.index_mask = mask;
+}
+
+IL_EXPORT void GLAPIENTRY glClearIndex(GLfloat c)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_CLEARINDEX, IL_A_F(c));
+    IL_OUTSIDE_BEGIN_END();
+    ctx->s.color.clear_index = c;
+}

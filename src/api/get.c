@@ -119,6 +119,8 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     switch (pname) {
     case GL_CURRENT_RASTER_POSITION: return put4f(v, s->current.raster_position, 4);
     case GL_CURRENT_RASTER_DISTANCE: v[0] = s->current.raster_distance; return 1;
+    case GL_CURRENT_INDEX: v[0] = s->current.index; return 1;
+    case GL_INDEX_CLEAR_VALUE: v[0] = s->color.clear_index; return 1;
     case GL_MODELVIEW_MATRIX: return put_matrix(v, il_top_modelview(ctx), 0);
     case GL_PROJECTION_MATRIX: return put_matrix(v, il_top_projection(ctx), 0);
     case GL_TRANSPOSE_MODELVIEW_MATRIX: return put_matrix(v, il_top_modelview(ctx), 1);
@@ -197,6 +199,7 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     *kind = K_INT;
     switch (pname) {
     case GL_STENCIL_REF: v[0] = s->stencil.ref; return 1;
+    case GL_INDEX_WRITEMASK: v[0] = s->color.index_mask; return 1;
     case GL_STENCIL_VALUE_MASK: v[0] = s->stencil.value_mask; return 1; /* unsigned */
     case GL_STENCIL_WRITEMASK: v[0] = s->stencil.writemask; return 1;
     case GL_MAX_LIGHTS: v[0] = IL_MAX_LIGHTS; return 1;

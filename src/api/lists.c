@@ -449,6 +449,10 @@ static void run_op(struct il_context *ctx, enum il_op_code code, const union il_
     case OP_BLENDEQUATION: glBlendEquation(a[0].e); break;
     case OP_BLENDCOLOR: glBlendColor(a[0].f, a[1].f, a[2].f, a[3].f); break;
     case OP_LOGICOP: glLogicOp(a[0].e); break;
+    case OP_INDEX: glIndexf(a[0].f); break;
+    case OP_INDEXMASK: glIndexMask(a[0].u); break;
+    case OP_CLEARINDEX: glClearIndex(a[0].f); break;
+    case OP_POLYGONSTIPPLE: memcpy(ctx->s.stipple.pattern, a[0].p, sizeof ctx->s.stipple.pattern); break;
     case OP_CULLFACE: glCullFace(a[0].e); break;
     case OP_FRONTFACE: glFrontFace(a[0].e); break;
     case OP_POLYGONMODE: glPolygonMode(a[0].e, a[1].e); break;

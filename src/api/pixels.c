@@ -366,7 +366,9 @@ void bitmap_draw(struct il_context *ctx, GLsizei w, GLsizei h, GLfloat xorig, GL
 
 /* Unpack a bitmap (3.6.4 with LSB_FIRST) into rows of bytes, most
  * significant bit first, each row (w + 7) / 8 bytes. */
-static GLubyte *unpack_bitmap(const struct il_pixel_store *u, GLsizei w, GLsizei h, const GLubyte *src)
+/* A w x h bitmap from client memory through the unpack modes (3.6.4), as
+ * rows of (w + 7) / 8 bytes, MSB first; NULL on no memory. */
+GLubyte *unpack_bitmap(const struct il_pixel_store *u, GLsizei w, GLsizei h, const GLubyte *src)
 {
     size_t row = ((size_t)w + 7) / 8;
     GLubyte *out = calloc(row * (size_t)h + 1, 1);
@@ -385,6 +387,27 @@ static GLubyte *unpack_bitmap(const struct il_pixel_store *u, GLsizei w, GLsizei
         }
     }
     return out;
+}
+
+/* The inverse, into client memory through the pack modes (4.3.2): only the
+ * bits of the image are written; the rest of each byte is kept. */
+void pack_bitmap(const struct il_pixel_store *p, GLsizei w, GLsizei h, const GLubyte *bits, GLubyte *dst)
+{
+    size_t row = ((size_t)w + 7) / 8;
+    size_t row_bits = p->row_length > 0 ? (size_t)p->row_length : (size_t)w;
+    size_t a = (size_t)p->alignment, stride = (row_bits + 7) / 8;
+    stride = (stride + a - 1) / a * a;
+    for (GLsizei j = 0; j < h; j++) {
+        GLubyte *d = dst + ((size_t)p->skip_rows + (size_t)j) * stride;
+        for (GLsizei i = 0; i < w; i++) {
+            size_t bit = (size_t)p->skip_pixels + (size_t)i;
+            GLubyte m = (GLubyte)(p->lsb_first ? 1u << (bit % 8) : 0x80u >> (bit % 8));
+            if ((bits[(size_t)j * row + (size_t)i / 8] >> (7 - i % 8)) & 1)
+                d[bit / 8] |= m;
+            else
+                d[bit / 8] &= (GLubyte)~m;
+        }
+    }
 }
 
 IL_EXPORT void GLAPIENTRY glBitmap(GLsizei w, GLsizei h, GLfloat xorig, GLfloat yorig, GLfloat xmove,

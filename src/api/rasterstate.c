@@ -9,6 +9,7 @@
 
 #include "vertex/transform.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 IL_EXPORT void GLAPIENTRY glCullFace(GLenum mode)
@@ -172,3 +173,40 @@ IL_EXPORT void GLAPIENTRY glProvokingVertex(GLenum mode)
 }
 
 IL_EXPORT void GLAPIENTRY glProvokingVertexEXT(GLenum mode) { glProvokingVertex(mode); }
+
+/* 3.5.2: the 32 x 32 polygon stipple, unpacked like a glBitmap image */
+IL_EXPORT void GLAPIENTRY glPolygonStipple(const GLubyte *mask)
+{
+    IL_GET_CONTEXT();
+    if (!il_recording(ctx))
+        IL_OUTSIDE_BEGIN_END();
+    if (!mask)
+        return; /* nothing to read: the spec names no error */
+    GLubyte *bits = unpack_bitmap(&ctx->client.unpack, 32, 32, mask);
+    if (!bits) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    if (il_recording(ctx)) {
+        void *copy = list_alloc(ctx, sizeof ctx->s.stipple.pattern);
+        if (copy) {
+            memcpy(copy, bits, sizeof ctx->s.stipple.pattern);
+            union il_arg arg = { .p = copy };
+            list_record(ctx, OP_POLYGONSTIPPLE, 1, &arg);
+        }
+        if (ctx->list_mode == GL_COMPILE) {
+            free(bits);
+            return;
+        }
+    }
+    memcpy(ctx->s.stipple.pattern, bits, sizeof ctx->s.stipple.pattern);
+    free(bits);
+}
+
+IL_EXPORT void GLAPIENTRY glGetPolygonStipple(GLubyte *mask)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (mask)
+        pack_bitmap(&ctx->client.pack, 32, 32, ctx->s.stipple.pattern, mask);
+}

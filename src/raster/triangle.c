@@ -52,6 +52,7 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *v0, const st
     edge_setup(&e2, x0, y0, x1, y1);
 
     struct il_rect r = raster_bounds(ctx);
+    const int stipple = ctx->s.polygon.stipple;
     int64_t minx = x0 < x1 ? (x0 < x2 ? x0 : x2) : (x1 < x2 ? x1 : x2);
     int64_t maxx = x0 > x1 ? (x0 > x2 ? x0 : x2) : (x1 > x2 ? x1 : x2);
     int64_t miny = y0 < y1 ? (y0 < y2 ? y0 : y2) : (y1 < y2 ? y1 : y2);
@@ -89,6 +90,11 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *v0, const st
                     double c0 = v[0]->color[c][k];
                     colors[c][k] = (float)(c0 + (p1 * (v[1]->color[c][k] - c0) + p2 * (v[2]->color[c][k] - c0)) / q);
                 }
+            if (stipple) { /* 3.5.2: bit (x mod 32, y mod 32) of the pattern */
+                unsigned sx = (unsigned)px & 31, sy = (unsigned)py & 31;
+                if (!((ctx->s.stipple.pattern[sy * 4 + sx / 8] >> (7 - sx % 8)) & 1))
+                    continue;
+            }
             fragment_write(ctx, (int)px, (int)py, il_clamp01(z), colors);
         }
     }

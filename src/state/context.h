@@ -81,6 +81,7 @@ struct il_current_group {        /* CURRENT_BIT, table 6.5 */
     float texcoord[4];           /* CURRENT_TEXTURE_COORDS */
     float raster_texcoord[4];    /* CURRENT_RASTER_TEXTURE_COORDS */
     GLboolean edge_flag;         /* EDGE_FLAG */
+    float index;                 /* CURRENT_INDEX: state only, in RGBA mode */
 };
 
 struct il_transform_group {      /* TRANSFORM_BIT, table 6.7 */
@@ -99,6 +100,11 @@ struct il_polygon_group {        /* POLYGON_BIT, table 6.14 */
     float offset_factor;         /* POLYGON_OFFSET_FACTOR */
     float offset_units;          /* POLYGON_OFFSET_UNITS */
     GLboolean offset_point, offset_line, offset_fill; /* POLYGON_OFFSET_{POINT,LINE,FILL} */
+    GLboolean stipple;           /* POLYGON_STIPPLE */
+};
+
+struct il_stipple_group {        /* POLYGON_STIPPLE_BIT, table 6.14 */
+    GLubyte pattern[128];        /* 32 rows of 4 bytes, bottom row first, MSB = x 0 */
 };
 
 struct il_line_group {           /* LINE_BIT, table 6.13 */
@@ -132,6 +138,8 @@ struct il_color_buffer_group {   /* COLOR_BUFFER_BIT, tables 6.20-6.22 */
     GLboolean index_logic_op;    /* INDEX_LOGIC_OP: no effect in RGBA mode */
     GLenum logic_opcode;         /* LOGIC_OP_MODE */
     GLboolean dither;            /* DITHER */
+    GLuint index_mask;           /* INDEX_WRITEMASK: state only, in RGBA mode */
+    float clear_index;           /* INDEX_CLEAR_VALUE: state only */
 };
 
 struct il_stencil_group {        /* STENCIL_BUFFER_BIT, table 6.21 */
@@ -206,6 +214,7 @@ struct il_state {
     struct il_scissor_group scissor;
     struct il_clear_values clear;
     struct il_polygon_group polygon;
+    struct il_stipple_group stipple;
     struct il_line_group line;
     struct il_point_group point;
     struct il_depth_group depth;

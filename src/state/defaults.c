@@ -104,12 +104,15 @@ void state_init_defaults(struct il_state *s)
     /* BACK where there are back buffers: the window system says so when it
      * makes the context (ctx->doublebuffer, platform/glx.c) */
     s->color.draw_buffer = GL_FRONT;
+    memset(s->stipple.pattern, 0xff, sizeof s->stipple.pattern); /* table 6.14: all 1s */
     s->color.alpha_func = GL_ALWAYS;              /* table 6.20 */
     s->color.blend_src_rgb = s->color.blend_src_alpha = GL_ONE;
     s->color.blend_dst_rgb = s->color.blend_dst_alpha = GL_ZERO;
     s->color.blend_equation = GL_FUNC_ADD;
     s->color.logic_opcode = GL_COPY;
     s->color.dither = GL_TRUE;
+    s->color.index_mask = ~0u;
+    s->current.index = 1.0f;                      /* table 6.5 */
     s->stencil.func = GL_ALWAYS;                  /* table 6.21 */
     s->stencil.value_mask = s->stencil.writemask = ~0u;
     s->stencil.fail = s->stencil.zfail = s->stencil.zpass = GL_KEEP;

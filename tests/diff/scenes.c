@@ -373,6 +373,31 @@ static void stencil_alpha_logic_scene(void)
     glDisable(GL_COLOR_LOGIC_OP);
 }
 
+/* A stippled lit sphere over a stippled quad (3.5.2). */
+static void stipple_scene(void)
+{
+    GLubyte pattern[128];
+    for (int i = 0; i < 128; i++)
+        pattern[i] = (GLubyte)((i / 4) % 4 < 2 ? 0xcc : 0x33) ^ (GLubyte)(i % 4 == 1 ? 0xf0 : 0);
+    ortho();
+    glPolygonStipple(pattern);
+    glEnable(GL_POLYGON_STIPPLE);
+    glColor3f(0.8f, 0.3f, 0.2f);
+    glRectf(10, 10, 150, 110);
+    static const GLfloat pos[4] = { 1, 1, 2, 0 }, mat[4] = { 0.3f, 0.6f, 0.9f, 1 };
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_NORMALIZE);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, mat);
+    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_TRUE);
+    glPolygonStipple(pattern + 0); /* the same bytes, read LSB first */
+    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+    glTranslatef(80, 60, 0);
+    glScalef(45, 45, 0.9f);
+    sphere(1, 24, 14);
+}
+
 static void lit_spheres(int two_side, GLenum shade)
 {
     perspective();
@@ -712,6 +737,7 @@ int main(int argc, char **argv)
     begin_scene(); offset_and_masks(); end_scene("offset_scissor_mask");
     begin_scene(); blend_scene(); end_scene("blend");
     begin_scene(); stencil_alpha_logic_scene(); end_scene("stencil_alpha_logic");
+    begin_scene(); stipple_scene(); end_scene("polygon_stipple");
     begin_scene(); lit_spheres(0, GL_SMOOTH); end_scene("lit_spheres");
     begin_scene(); lit_spheres(1, GL_SMOOTH); end_scene("lit_spheres_two_side");
     begin_scene(); lit_spheres(1, GL_FLAT); end_scene("lit_spheres_flat");

@@ -327,6 +327,59 @@ static void test_state(void)
     CHECK_ERROR(GL_NO_ERROR);
 }
 
+/* Colour indices are state only in RGBA mode (2.7, 4.2.2, 4.2.3). */
+static void test_index_state(void)
+{
+    GLfloat f = -1;
+    glGetFloatv(GL_CURRENT_INDEX, &f);
+    CHECK(f == 1.0f, "CURRENT_INDEX starts at 1: %g", f);
+    CHECK_EQ_INT(geti(GL_INDEX_WRITEMASK), -1);
+    glGetFloatv(GL_INDEX_CLEAR_VALUE, &f);
+    CHECK(f == 0.0f, "INDEX_CLEAR_VALUE");
+    static const GLdouble d = 7;
+    static const GLint i = 8;
+    static const GLshort s = 9;
+    static const GLubyte ub = 200;
+    static const GLfloat fv = 10.5f;
+    glIndexd(2); glGetFloatv(GL_CURRENT_INDEX, &f); CHECK(f == 2, "glIndexd");
+    glIndexi(3); glGetFloatv(GL_CURRENT_INDEX, &f); CHECK(f == 3, "glIndexi");
+    glIndexs(4); glGetFloatv(GL_CURRENT_INDEX, &f); CHECK(f == 4, "glIndexs");
+    glIndexub(5); glGetFloatv(GL_CURRENT_INDEX, &f); CHECK(f == 5, "glIndexub");
+    glIndexdv(&d); glGetFloatv(GL_CURRENT_INDEX, &f); CHECK(f == 7, "glIndexdv");
+    glIndexiv(&i); glGetFloatv(GL_CURRENT_INDEX, &f); CHECK(f == 8, "glIndexiv");
+    glIndexsv(&s); glGetFloatv(GL_CURRENT_INDEX, &f); CHECK(f == 9, "glIndexsv");
+    glIndexubv(&ub); glGetFloatv(GL_CURRENT_INDEX, &f); CHECK(f == 200, "glIndexubv");
+    glIndexfv(&fv); glGetFloatv(GL_CURRENT_INDEX, &f); CHECK(f == 10.5f, "glIndexfv");
+    glBegin(GL_POINTS);
+    glIndexf(11);
+    glEnd();
+    CHECK_ERROR(GL_NO_ERROR); /* glIndex is allowed between glBegin and glEnd */
+    glPushAttrib(GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT);
+    glIndexf(12);
+    glIndexMask(0x0f);
+    glClearIndex(3);
+    CHECK_EQ_INT(geti(GL_INDEX_WRITEMASK), 0x0f);
+    glPopAttrib();
+    glGetFloatv(GL_CURRENT_INDEX, &f);
+    CHECK(f == 11, "CURRENT_BIT holds the index: %g", f);
+    CHECK_EQ_INT(geti(GL_INDEX_WRITEMASK), -1);
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glIndexf(13);
+    glClearIndex(4);
+    glEndList();
+    glCallList(list);
+    glGetFloatv(GL_CURRENT_INDEX, &f);
+    CHECK(f == 13, "compiled");
+    glGetFloatv(GL_INDEX_CLEAR_VALUE, &f);
+    CHECK(f == 4, "compiled");
+    glBegin(GL_POINTS);
+    glIndexMask(0);
+    glClearIndex(1);
+    glEnd();
+    CHECK_ERROR(GL_INVALID_OPERATION);
+}
+
 int main(void)
 {
     OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 16, 8, 0, NULL);
@@ -334,6 +387,7 @@ int main(void)
     if (!c || !OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, 4, 4))
         return 2;
     test_state();
+    test_index_state();
     test_alpha();
     test_blend();
     test_logic_op();

@@ -468,8 +468,78 @@ static void test_material_between_vertices(void)
     glShadeModel(GL_SMOOTH);
 }
 
+/* 3.5.2: a fragment of a filled polygon survives where bit (x mod 32,
+ * y mod 32) of the stipple is set; lines and points are not stippled. */
+static void test_polygon_stipple(void)
+{
+    fresh();
+    GLubyte pattern[128], back[132];
+    for (int y = 0; y < 32; y++)
+        for (int b = 0; b < 4; b++) /* a checkerboard of 3 x 2 cells, row y = bytes 4y.. */
+            pattern[y * 4 + b] = 0;
+    for (int y = 0; y < 32; y++)
+        for (int x = 0; x < 32; x++)
+            if (((x / 3) + (y / 2)) % 2 == 0)
+                pattern[y * 4 + x / 8] |= (GLubyte)(0x80 >> (x % 8));
+    glPolygonStipple(pattern);
+    glEnable(GL_POLYGON_STIPPLE);
+    clear();
+    glColor3f(1, 1, 1);
+    glRectf(0, 0, W, H);
+    int bad = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++)
+            bad += (lit(x, y) != 0) != ((((x % 32) / 3) + ((y % 32) / 2)) % 2 == 0);
+    CHECK(bad == 0, "%d pixels disagree with the pattern", bad);
+    clear();
+    glBegin(GL_LINES); glVertex2f(0.5f, 10.5f); glVertex2f(64, 10.5f); glEnd();
+    glPointSize(1);
+    glBegin(GL_POINTS); glVertex2f(3.5f, 20.5f); glEnd();
+    CHECK(count_lit() == 65, "lines and points ignore the stipple: %d", count_lit());
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE); /* 3.6.4: polygons drawn as lines are not stippled */
+    clear();
+    glRectf(10.5f, 10.5f, 20.5f, 20.5f);
+    CHECK(count_lit() == 40, "polygon mode LINE: %d", count_lit());
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+
+    /* unpacking (LSB first, alignment) and glGetPolygonStipple's packing */
+    GLubyte lsb[128];
+    for (int i = 0; i < 128; i++) {
+        GLubyte v = pattern[i], r = 0;
+        for (int k = 0; k < 8; k++) r |= (GLubyte)(((v >> k) & 1) << (7 - k));
+        lsb[i] = r;
+    }
+    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_TRUE);
+    glPolygonStipple(lsb);
+    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+    memset(back, 0xee, sizeof back);
+    glPixelStorei(GL_PACK_SKIP_ROWS, 1);
+    glGetPolygonStipple(back);
+    glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+    CHECK(back[0] == 0xee && back[1] == 0xee && back[2] == 0xee && back[3] == 0xee, "skipped row untouched");
+    CHECK(memcmp(back + 4, pattern, 128) == 0, "read back as stored");
+
+    /* a list keeps the pattern of its compile time; the attribute group restores it */
+    GLuint list = glGenLists(1);
+    GLubyte ones[128];
+    memset(ones, 0xff, sizeof ones);
+    glNewList(list, GL_COMPILE);
+    glPolygonStipple(ones);
+    glEndList();
+    glPushAttrib(GL_POLYGON_STIPPLE_BIT);
+    glCallList(list);
+    glGetPolygonStipple(back);
+    CHECK(memcmp(back, ones, 128) == 0, "from the list");
+    glPopAttrib();
+    glGetPolygonStipple(back);
+    CHECK(memcmp(back, pattern, 128) == 0, "restored by glPopAttrib");
+    glDisable(GL_POLYGON_STIPPLE);
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
 int main(void)
 {
+    test_polygon_stipple();
     test_fan();
     test_pixel_centres();
     test_provoking();
