@@ -25,6 +25,7 @@ add_library(ilumina_objs OBJECT
   api/clear.c
   api/drawbuffer.c
   api/fragops.c
+  api/accum.c
   api/vertex.c
   api/rasterstate.c
   api/readpixels.c

@@ -22,6 +22,10 @@ void material_track_color(struct il_context *ctx);
  * window system binds new buffers */
 void framebuffer_select(struct il_context *ctx);
 
+/* accum.c: glClear's part (the scissored rectangle r) */
+struct il_rect;
+void accum_clear(struct il_context *ctx, const struct il_rect *r);
+
 /* attrib.c: copy the groups in mask from o into the context (glPopAttrib,
  * glXCopyContext) */
 void attrib_restore(struct il_context *ctx, const struct il_state *o, GLbitfield mask);

@@ -60,6 +60,8 @@ void attrib_restore(struct il_context *ctx, const struct il_state *o, GLbitfield
         s->clear.depth = o->clear.depth;
         s->depth = o->depth;
     }
+    if (m & GL_ACCUM_BUFFER_BIT)
+        for (int k = 0; k < 4; k++) s->clear.accum[k] = o->clear.accum[k];
     if (m & GL_STENCIL_BUFFER_BIT) {
         s->clear.stencil = o->clear.stencil;
         s->stencil = o->stencil;

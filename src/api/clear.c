@@ -101,7 +101,7 @@ IL_EXPORT void GLAPIENTRY glClear(GLbitfield mask)
     if (mask & GL_COLOR_BUFFER_BIT) clear_color(ctx, r);
     if (mask & GL_DEPTH_BUFFER_BIT) clear_depth(ctx, r);
     if (mask & GL_STENCIL_BUFFER_BIT) clear_stencil(ctx, r);
-    /* GL_ACCUM_BUFFER_BIT: the context has no accumulation buffer yet */
+    if (mask & GL_ACCUM_BUFFER_BIT) accum_clear(ctx, &r);
 }
 
 IL_EXPORT void GLAPIENTRY glFlush(void)

@@ -98,6 +98,7 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     /* tables 6.21-6.23 */
     case GL_COLOR_CLEAR_VALUE: return put4f(v, s->clear.color, 4);
     case GL_DEPTH_CLEAR_VALUE: v[0] = s->clear.depth; return 1;
+    case GL_ACCUM_CLEAR_VALUE: return put4f(v, s->clear.accum, 4);
     /* table 6.20 */
     case GL_ALPHA_TEST_REF: v[0] = s->color.alpha_ref; return 1;
     case GL_BLEND_COLOR: return put4f(v, s->color.blend_color, 4);
@@ -257,10 +258,11 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_ALPHA_BITS: channel_bits(&ctx->fb, bits); v[0] = bits[3]; return 1;
     case GL_DEPTH_BITS: v[0] = ctx->fb.depth_bits; return 1;
     case GL_STENCIL_BITS: v[0] = ctx->fb.stencil_bits; return 1;
-    case GL_INDEX_BITS: case GL_AUX_BUFFERS:
     case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS: case GL_ACCUM_BLUE_BITS:
     case GL_ACCUM_ALPHA_BITS:
-        v[0] = 0; return 1; /* no index mode, no aux buffers; accum: see README */
+        v[0] = ctx->fb.accum_bits ? 16 : 0; return 1;
+    case GL_INDEX_BITS: case GL_AUX_BUFFERS:
+        v[0] = 0; return 1; /* no index mode, no aux buffers */
     }
     return 0;
 }

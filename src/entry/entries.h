@@ -4,6 +4,7 @@
  * GetProcAddress table from it, and a test checks that it matches the
  * library's exported symbols exactly. Keep it sorted. */
 
+IL_ENTRY(glAccum)
 IL_ENTRY(glAlphaFunc)
 IL_ENTRY(glArrayElement)
 IL_ENTRY(glArrayElementEXT)
@@ -16,6 +17,7 @@ IL_ENTRY(glBlendFuncSeparate)
 IL_ENTRY(glCallList)
 IL_ENTRY(glCallLists)
 IL_ENTRY(glClear)
+IL_ENTRY(glClearAccum)
 IL_ENTRY(glClearColor)
 IL_ENTRY(glClearDepth)
 IL_ENTRY(glClearIndex)

@@ -4,6 +4,8 @@
 #include "api/api.h"
 #include "vertex/batch.h"
 
+#include <stdlib.h>
+
 int gl_context_setup(struct il_context *ctx, struct il_context *share)
 {
     ctx->batch = batch_create();
@@ -22,6 +24,8 @@ int gl_context_setup(struct il_context *ctx, struct il_context *share)
 void gl_context_teardown(struct il_context *ctx)
 {
     batch_destroy(ctx->batch);
+    free(ctx->fb.accum);
+    ctx->fb.accum = NULL;
     lists_context_end(ctx);
     eval_free_maps(ctx);
     lists_release(ctx->lists);

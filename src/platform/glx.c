@@ -6,7 +6,8 @@
  *
  *   config    one framebuffer configuration: an X visual (TrueColor, 24 or
  *             32 bits deep, 8 bits a channel, 32 bits a pixel) with single
- *             or double buffering and with or without depth and stencil.
+ *             or double buffering and with or without depth, stencil and
+ *             accumulation buffers.
  *             A GLXFBConfig points at one; a visual used through the GLX
  *             1.0 calls means the config glXChooseVisual last chose for it.
  *   surface   the ancillary buffers of one drawable: a window, a GLX
@@ -58,7 +59,7 @@ struct __GLXFBConfigRec {
     VisualID visualid;
     int visual_depth;       /* 24 or 32 */
     int doublebuffer;
-    int depth_bits, stencil_bits;
+    int depth_bits, stencil_bits, accum_bits;
 };
 
 enum surface_kind { SURF_WINDOW, SURF_PIXMAP, SURF_PBUFFER };
@@ -187,6 +188,7 @@ static void make_configs(struct glx_display *d, int screen)
                 c->doublebuffer = !(k & 1);
                 c->depth_bits = k & 2 ? 0 : 24;
                 c->stencil_bits = k & 2 ? 0 : 8;
+                c->accum_bits = k & 2 ? 0 : 16; /* per channel */
             }
         }
     XFree(v);
@@ -309,7 +311,7 @@ static int config_attrib(const struct __GLXFBConfigRec *c, int attrib, int *valu
     case GLX_DEPTH_SIZE: v = c->depth_bits; break;
     case GLX_STENCIL_SIZE: v = c->stencil_bits; break;
     case GLX_ACCUM_RED_SIZE: case GLX_ACCUM_GREEN_SIZE:
-    case GLX_ACCUM_BLUE_SIZE: case GLX_ACCUM_ALPHA_SIZE: v = 0; break;
+    case GLX_ACCUM_BLUE_SIZE: case GLX_ACCUM_ALPHA_SIZE: v = c->accum_bits; break;
     case GLX_CONFIG_CAVEAT: v = GLX_NONE; break;
     case GLX_X_VISUAL_TYPE: v = GLX_TRUE_COLOR; break;
     case GLX_TRANSPARENT_TYPE: v = GLX_NONE; break;
@@ -721,7 +723,7 @@ static void bind_framebuffer(struct __GLXcontextRec *c)
     fb->y_up = 0; /* X rows go down */
     fb->depth_bits = s->config->depth_bits;
     fb->stencil_bits = s->config->stencil_bits;
-    fb->accum_bits = 0;
+    fb->accum_bits = s->config->accum_bits; /* the buffer itself is the context's */
     fb->depth = s->depth;
     fb->stencil = s->stencil;
     fb->aux_width = s->width;
@@ -1103,7 +1105,8 @@ static const struct __GLXFBConfigRec *single_buffered(struct glx_display *d, con
     const struct __GLXFBConfigRec *all = d->configs[c->screen];
     for (int i = 0; i < d->nconfigs[c->screen]; i++)
         if (all[i].visualid == c->visualid && !all[i].doublebuffer &&
-            all[i].depth_bits == c->depth_bits && all[i].stencil_bits == c->stencil_bits)
+            all[i].depth_bits == c->depth_bits && all[i].stencil_bits == c->stencil_bits &&
+            all[i].accum_bits == c->accum_bits)
             return &all[i];
     return c;
 }

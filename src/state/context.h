@@ -204,6 +204,7 @@ struct il_clear_values {         /* tables 6.21 (COLOR_BUFFER_BIT), 6.22, 6.23 *
     float color[4];              /* COLOR_CLEAR_VALUE, COLOR_BUFFER_BIT */
     double depth;                /* DEPTH_CLEAR_VALUE, DEPTH_BUFFER_BIT */
     GLint stencil;               /* STENCIL_CLEAR_VALUE, STENCIL_BUFFER_BIT */
+    float accum[4];              /* ACCUM_CLEAR_VALUE, ACCUM_BUFFER_BIT, in [-1, 1] */
 };
 
 struct il_state {
@@ -310,6 +311,11 @@ struct il_framebuffer {
     int row_length;              /* pixels between rows */
     int y_up;                    /* row 0 of memory is window y = 0 */
     int depth_bits, stencil_bits, accum_bits;
+    /* The accumulation buffer (accum_bits 16): RGBA as 16-bit signed
+     * fixed point, v * 32767; the context's, made on first use at the
+     * drawable's size, owned. */
+    int16_t *accum;
+    int accum_width, accum_height;
     void *depth;                 /* uint16_t (16 bits) or uint32_t (24, 32), owned */
     uint8_t *stencil;            /* owned */
     int aux_width, aux_height;   /* size of depth/stencil allocations */

@@ -661,6 +661,47 @@ static void eval_scene(void)
 /* A scene drawn straight into a client buffer of another OSMesa format and
  * orientation; the test program turns the client's bytes into RGBA rows,
  * bottom first, the same way for both libraries. */
+/* The accumulation buffer: four positions of a lit sphere averaged (a
+ * motion blur), then a scaled add and return. Its own context, with an
+ * accumulation buffer. */
+static void accum_scene(void)
+{
+    static unsigned char client[W * H * 4];
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 16, NULL);
+    if (!c || !OSMesaMakeCurrent(c, client, GL_UNSIGNED_BYTE, W, H))
+        return;
+    begin_scene();
+    ortho();
+    static const GLfloat pos[4] = { 1, 1, 2, 0 }, mat[4] = { 0.9f, 0.5f, 0.2f, 1 };
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_NORMALIZE);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, mat);
+    glClearAccum(0, 0, 0.1f, 0);
+    glClear(GL_ACCUM_BUFFER_BIT);
+    glClearColor(0, 0, 0.2f, 0.5f);
+    for (int i = 0; i < 4; i++) {
+        glClear(GL_COLOR_BUFFER_BIT);
+        glPushMatrix();
+        glTranslatef(50.0f + 20.0f * (float)i, 60, 0);
+        glScalef(30, 30, 0.9f);
+        sphere(1, 20, 12);
+        glPopMatrix();
+        glAccum(GL_ACCUM, 0.25f);
+    }
+    /* kept below 1.0: llvmpipe wraps accumulated values that reach it
+     * (docs/mesa-differences.md; tests/unit/test_fragops.c checks ilumina) */
+    glAccum(GL_MULT, 0.9f);
+    glAccum(GL_ADD, 0.05f);
+    glAccum(GL_RETURN, 1.0f);
+    glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE, pixels);
+    glPopAttrib();
+    write_scene("accumulation");
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(c);
+}
+
 static void format_scene(GLenum format, int y_up, const char *name)
 {
     static unsigned char client[W * H * 4];
@@ -750,6 +791,7 @@ int main(int argc, char **argv)
     begin_scene(); eval_scene(); end_scene("evaluators");
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
+    accum_scene();
     format_scene(OSMESA_BGRA, 1, "format_bgra");
     format_scene(OSMESA_ARGB, 0, "format_argb_y_down");
     format_scene(OSMESA_RGB, 1, "format_rgb");

@@ -13,6 +13,8 @@ static const float DST[4] = { 0.8f, 0.4f, 0.2f, 0.6f };
 static const float SRC[4] = { 0.25f, 0.5f, 0.75f, 0.4f };
 static const float CONST[4] = { 0.3f, 0.6f, 0.9f, 0.5f };
 
+static unsigned char buf4[4 * 4 * 4];
+
 static int unorm(double v) { return (int)floor((v < 0 ? 0 : v > 1 ? 1 : v) * 255.0 + 0.5); }
 
 static void draw(const float c[4])
@@ -380,11 +382,124 @@ static void test_index_state(void)
     CHECK_ERROR(GL_INVALID_OPERATION);
 }
 
+/* 4.2.4, with ilumina's 16-bit signed fixed point: q(v) is what the
+ * buffer holds after an operation gives v */
+static double q(double v)
+{
+    v = v < -1 ? -1 : v > 1 ? 1 : v;
+    return floor(v * 32767.0 + 0.5) / 32767.0;
+}
+
+static void test_accum(void)
+{
+    GLint bits = 0;
+    glGetIntegerv(GL_ACCUM_RED_BITS, &bits);
+    CHECK_EQ_INT(bits, 0);
+    glAccum(GL_LOAD, 1);
+    CHECK_ERROR(GL_INVALID_OPERATION); /* no accumulation buffer */
+    glClear(GL_ACCUM_BUFFER_BIT);
+    CHECK_ERROR(GL_NO_ERROR);          /* clearing an absent buffer is no error */
+
+    static unsigned char mem[4 * 4 * 4];
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 16, NULL);
+    OSMesaContext prev = OSMesaGetCurrentContext();
+    if (!c || !OSMesaMakeCurrent(c, mem, GL_UNSIGNED_BYTE, 4, 4)) {
+        CHECK(0, "an OSMesa context with an accumulation buffer");
+        return;
+    }
+    glGetIntegerv(GL_ACCUM_ALPHA_BITS, &bits);
+    CHECK_EQ_INT(bits, 16);
+    glAccum(GL_RETURN + 7, 1);
+    CHECK_ERROR(GL_INVALID_ENUM);
+
+    const float c1[4] = { 0.8f, 0.2f, 0.6f, 1.0f }, c2[4] = { 0.4f, 1.0f, 0.0f, 0.5f };
+    glClearColor(c1[0], c1[1], c1[2], c1[3]);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glAccum(GL_LOAD, 0.5f);
+    glClearColor(c2[0], c2[1], c2[2], c2[3]);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glAccum(GL_ACCUM, -0.25f);
+    glAccum(GL_MULT, 1.5f);
+    glAccum(GL_ADD, 0.125f);
+    glAccum(GL_RETURN, 1.75f);
+    GLubyte px[4];
+    glReadPixels(2, 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    for (int k = 0; k < 4; k++) {
+        double a = q(0.5 * (unorm(c1[k]) / 255.0));
+        a = q(a + -0.25 * (unorm(c2[k]) / 255.0));
+        a = q(a * 1.5);
+        a = q(a + 0.125);
+        CHECK(px[k] == unorm(a * 1.75), "channel %d: %u, want %d", k, px[k], unorm(a * 1.75));
+    }
+
+    /* the clear value (clamped), the scissor box, the colour mask on RETURN */
+    glClearAccum(-2, 0.5f, 0.25f, 1);
+    GLfloat cv[4];
+    glGetFloatv(GL_ACCUM_CLEAR_VALUE, cv);
+    CHECK(cv[0] == -1 && cv[1] == 0.5f, "ACCUM_CLEAR_VALUE clamped to [-1, 1]");
+    glClear(GL_ACCUM_BUFFER_BIT);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 2, 4);
+    glColorMask(GL_TRUE, GL_TRUE, GL_FALSE, GL_TRUE);
+    glAccum(GL_RETURN, 1);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDisable(GL_SCISSOR_TEST);
+    glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK(px[0] == 0 && px[1] == unorm(q(0.5)) && px[2] == 0 && px[3] == 255,
+          "RETURN clamps, honours the mask: %u %u %u %u", px[0], px[1], px[2], px[3]);
+    glReadPixels(3, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK(px[1] == 0, "and the scissor box");
+
+    /* a value that reaches 1.0 is 1.0 (4.2.4: the range is [-1, 1]); Mesa
+     * 22.3's llvmpipe wraps it to -1 and returns 0 */
+    glClearAccum(0.25f, 0.25f, 0.25f, 0.25f);
+    glClear(GL_ACCUM_BUFFER_BIT);
+    glAccum(GL_ADD, 0.75f);
+    glAccum(GL_RETURN, 1);
+    glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK(px[0] == 255 && px[3] == 255, "1.0 returns 255: %u", px[0]);
+    glAccum(GL_ADD, 0.75f); /* and beyond it saturates */
+    glAccum(GL_MULT, 0.5f);
+    glAccum(GL_RETURN, 1);
+    glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK(px[0] == unorm(q(0.5)), "saturated at 1, then halved: %u", px[0]);
+    glClearAccum(-1, 0.5f, 0.25f, 1);
+    glClear(GL_ACCUM_BUFFER_BIT);
+
+    /* ACCUM_BUFFER_BIT; lists */
+    glPushAttrib(GL_ACCUM_BUFFER_BIT);
+    glClearAccum(0.1f, 0.2f, 0.3f, 0.4f);
+    glPopAttrib();
+    glGetFloatv(GL_ACCUM_CLEAR_VALUE, cv);
+    CHECK(cv[0] == -1 && cv[2] == 0.25f, "restored");
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glClearAccum(0, 0, 0, 0);
+    glAccum(GL_ADD, 0.5f);
+    glEndList();
+    glGetFloatv(GL_ACCUM_CLEAR_VALUE, cv);
+    CHECK(cv[0] == -1, "compiled, not executed");
+    glCallList(list);
+    glGetFloatv(GL_ACCUM_CLEAR_VALUE, cv);
+    CHECK(cv[0] == 0, "executed from the list");
+    glAccum(GL_RETURN, 1);
+    glReadPixels(1, 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK(px[0] == unorm(q(-1 + 0.5) * 1) && px[1] == unorm(q(q(0.5) + 0.5)), "ADD from the list: %u %u", px[0], px[1]);
+    glBegin(GL_POINTS);
+    glAccum(GL_ADD, 0);
+    glEnd();
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(c);
+    OSMesaMakeCurrent(prev, buf4, GL_UNSIGNED_BYTE, 4, 4);
+}
+
 int main(void)
 {
     OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 16, 8, 0, NULL);
-    static unsigned char buf[4 * 4 * 4];
-    if (!c || !OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, 4, 4))
+    if (!c || !OSMesaMakeCurrent(c, buf4, GL_UNSIGNED_BYTE, 4, 4))
         return 2;
     test_state();
     test_index_state();
@@ -392,6 +507,7 @@ int main(void)
     test_blend();
     test_logic_op();
     test_stencil();
+    test_accum();
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
     return check_finish("test_fragops");

@@ -1,0 +1,122 @@
+/* accum.c: the accumulation buffer (4.2.4): glAccum, glClearAccum and
+ * glClear's part.
+ *
+ * Values are 16-bit signed fixed point, v * 32767 in [-32767, 32767]
+ * (ACCUM_*_BITS 16), each operation rounding once to the nearest. The
+ * buffer is made on first use at the drawable's size; the operations
+ * apply inside the scissor box. */
+#include "api/api.h"
+
+#include "api/lists.h"
+#include "core/math.h"
+#include "raster/framebuffer.h"
+#include "raster/raster.h"
+
+#include <stdlib.h>
+
+/* The buffer at the drawable's size (zeroed when made), or NULL. */
+static int16_t *accum_buffer(struct il_context *ctx)
+{
+    struct il_framebuffer *fb = &ctx->fb;
+    if (!fb->accum_bits || !fb->front)
+        return NULL;
+    if (!fb->accum || fb->accum_width != fb->width || fb->accum_height != fb->height) {
+        int16_t *a = calloc((size_t)fb->width * (size_t)fb->height * 4, sizeof *a);
+        if (!a)
+            return NULL;
+        free(fb->accum);
+        fb->accum = a;
+        fb->accum_width = fb->width;
+        fb->accum_height = fb->height;
+    }
+    return fb->accum;
+}
+
+static int16_t to_fixed(double v)
+{
+    double x = il_floor((v < -1.0 ? -1.0 : v > 1.0 ? 1.0 : v) * 32767.0 + 0.5);
+    return (int16_t)x;
+}
+
+void accum_clear(struct il_context *ctx, const struct il_rect *r)
+{
+    struct il_framebuffer *fb = &ctx->fb;
+    if (!fb->accum_bits)
+        return; /* 4.2.3: clearing a buffer that is not there does nothing */
+    int16_t *a = accum_buffer(ctx);
+    if (!a) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    int16_t v[4];
+    for (int k = 0; k < 4; k++)
+        v[k] = to_fixed(ctx->s.clear.accum[k]);
+    for (int y = r->y0; y < r->y1; y++)
+        for (int x = r->x0; x < r->x1; x++)
+            for (int k = 0; k < 4; k++)
+                a[((size_t)y * (size_t)fb->width + (size_t)x) * 4 + (size_t)k] = v[k];
+}
+
+IL_EXPORT void GLAPIENTRY glClearAccum(GLfloat r, GLfloat g, GLfloat b, GLfloat al)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_CLEARACCUM, IL_A_F(r), IL_A_F(g), IL_A_F(b), IL_A_F(al));
+    IL_OUTSIDE_BEGIN_END();
+    const GLfloat v[4] = { r, g, b, al };
+    for (int k = 0; k < 4; k++) /* clamped to [-1, 1]; NaN to 0 */
+        ctx->s.clear.accum[k] = v[k] != v[k] ? 0.0f : v[k] < -1.0f ? -1.0f : v[k] > 1.0f ? 1.0f : v[k];
+}
+
+IL_EXPORT void GLAPIENTRY glAccum(GLenum op, GLfloat value)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_ACCUM, IL_A_E(op), IL_A_F(value));
+    IL_OUTSIDE_BEGIN_END();
+    if (op != GL_ACCUM && op != GL_LOAD && op != GL_RETURN && op != GL_MULT && op != GL_ADD) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    struct il_framebuffer *fb = &ctx->fb;
+    if (!fb->accum_bits) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    if (!fb->front)
+        return;
+    int16_t *a = accum_buffer(ctx);
+    if (!a) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    struct il_rect r = raster_bounds(ctx);
+    const double v = value;
+    for (int y = r.y0; y < r.y1; y++)
+        for (int x = r.x0; x < r.x1; x++) {
+            int16_t *p = &a[((size_t)y * (size_t)fb->width + (size_t)x) * 4];
+            double c[4] = { 0, 0, 0, 0 };
+            if (op == GL_ACCUM || op == GL_LOAD) /* from the read buffer */
+                fb_read_buffer_double(fb, fb->read, x, y, c);
+            switch (op) {
+            case GL_ACCUM:
+                for (int k = 0; k < 4; k++) p[k] = to_fixed(p[k] / 32767.0 + v * c[k]);
+                break;
+            case GL_LOAD:
+                for (int k = 0; k < 4; k++) p[k] = to_fixed(v * c[k]);
+                break;
+            case GL_MULT:
+                for (int k = 0; k < 4; k++) p[k] = to_fixed(p[k] / 32767.0 * v);
+                break;
+            case GL_ADD:
+                for (int k = 0; k < 4; k++) p[k] = to_fixed(p[k] / 32767.0 + v);
+                break;
+            default: { /* GL_RETURN: to the draw buffers, through the colour mask only */
+                double out[4];
+                uint8_t px[4];
+                for (int k = 0; k < 4; k++) out[k] = il_clamp01(p[k] / 32767.0 * v);
+                fb_pack_double(fb->format, out, px);
+                fb_write(fb, x, y, px, ctx->s.color.mask);
+                break;
+            }
+            }
+        }
+}
