@@ -26,6 +26,7 @@ add_library(ilumina_objs OBJECT
   api/drawbuffer.c
   api/fragops.c
   api/accum.c
+  api/fog.c
   api/vertex.c
   api/rasterstate.c
   api/readpixels.c

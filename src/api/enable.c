@@ -12,7 +12,7 @@ const GLenum il_enable_caps[] = {
     GL_LIGHTING, GL_COLOR_MATERIAL, GL_NORMALIZE, GL_RESCALE_NORMAL, GL_SCISSOR_TEST,
     GL_CULL_FACE, GL_DEPTH_TEST, GL_POLYGON_OFFSET_POINT, GL_POLYGON_OFFSET_LINE,
     GL_POLYGON_OFFSET_FILL, GL_LINE_STIPPLE, GL_COLOR_SUM, GL_ALPHA_TEST, GL_STENCIL_TEST,
-    GL_BLEND, GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP, GL_DITHER, GL_POLYGON_STIPPLE,
+    GL_BLEND, GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP, GL_DITHER, GL_POLYGON_STIPPLE, GL_FOG,
     GL_CLIP_PLANE0, GL_CLIP_PLANE0 + 1, GL_CLIP_PLANE0 + 2, GL_CLIP_PLANE0 + 3,
     GL_CLIP_PLANE0 + 4, GL_CLIP_PLANE0 + 5, GL_CLIP_PLANE0 + 6, GL_CLIP_PLANE0 + 7,
     GL_AUTO_NORMAL, GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4, GL_MAP1_INDEX, GL_MAP1_COLOR_4, GL_MAP1_NORMAL,
@@ -47,6 +47,7 @@ GLboolean *enable_flag(struct il_state *s, GLenum cap)
     case GL_INDEX_LOGIC_OP: return &s->color.index_logic_op; /* also GL_LOGIC_OP */
     case GL_DITHER: return &s->color.dither;
     case GL_POLYGON_STIPPLE: return &s->polygon.stipple;
+    case GL_FOG: return &s->fog.enabled;
     default:
         if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + IL_MAX_LIGHTS)
             return &s->lighting.light[cap - GL_LIGHT0].enabled;

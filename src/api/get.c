@@ -99,6 +99,7 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_COLOR_CLEAR_VALUE: return put4f(v, s->clear.color, 4);
     case GL_DEPTH_CLEAR_VALUE: v[0] = s->clear.depth; return 1;
     case GL_ACCUM_CLEAR_VALUE: return put4f(v, s->clear.accum, 4);
+    case GL_FOG_COLOR: return put4f(v, s->fog.color, 4);
     /* table 6.20 */
     case GL_ALPHA_TEST_REF: v[0] = s->color.alpha_ref; return 1;
     case GL_BLEND_COLOR: return put4f(v, s->color.blend_color, 4);
@@ -121,6 +122,10 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_CURRENT_RASTER_POSITION: return put4f(v, s->current.raster_position, 4);
     case GL_CURRENT_RASTER_DISTANCE: v[0] = s->current.raster_distance; return 1;
     case GL_CURRENT_INDEX: v[0] = s->current.index; return 1;
+    case GL_FOG_DENSITY: v[0] = s->fog.density; return 1;
+    case GL_FOG_START: v[0] = s->fog.start; return 1;
+    case GL_FOG_END: v[0] = s->fog.end; return 1;
+    case GL_FOG_INDEX: v[0] = s->fog.index; return 1;
     case GL_INDEX_CLEAR_VALUE: v[0] = s->color.clear_index; return 1;
     case GL_MODELVIEW_MATRIX: return put_matrix(v, il_top_modelview(ctx), 0);
     case GL_PROJECTION_MATRIX: return put_matrix(v, il_top_projection(ctx), 0);
@@ -167,6 +172,7 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_SHADE_MODEL: v[0] = s->lighting.shade_model; return 1;
     case GL_DRAW_BUFFER: v[0] = s->color.draw_buffer; return 1;
     case GL_ALPHA_TEST_FUNC: v[0] = s->color.alpha_func; return 1;
+    case GL_FOG_MODE: v[0] = s->fog.mode; return 1;
     case GL_BLEND_SRC: case GL_BLEND_SRC_RGB: v[0] = s->color.blend_src_rgb; return 1;
     case GL_BLEND_DST: case GL_BLEND_DST_RGB: v[0] = s->color.blend_dst_rgb; return 1;
     case GL_BLEND_SRC_ALPHA: v[0] = s->color.blend_src_alpha; return 1;

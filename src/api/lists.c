@@ -454,6 +454,14 @@ static void run_op(struct il_context *ctx, enum il_op_code code, const union il_
     case OP_CLEARINDEX: glClearIndex(a[0].f); break;
     case OP_ACCUM: glAccum(a[0].e, a[1].f); break;
     case OP_CLEARACCUM: glClearAccum(a[0].f, a[1].f, a[2].f, a[3].f); break;
+    case OP_FOGFV: { /* scalar calls replay as scalar calls, with their errors */
+        const GLfloat v[4] = { a[2].f, a[3].f, a[4].f, a[5].f };
+        if (a[1].i)
+            glFogfv(a[0].e, v);
+        else
+            glFogf(a[0].e, v[0]);
+        break;
+    }
     case OP_POLYGONSTIPPLE: memcpy(ctx->s.stipple.pattern, a[0].p, sizeof ctx->s.stipple.pattern); break;
     case OP_CULLFACE: glCullFace(a[0].e); break;
     case OP_FRONTFACE: glFrontFace(a[0].e); break;

@@ -231,7 +231,7 @@ static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum form
             }
             for (int64_t y = y0; y < y1; y++)
                 for (int64_t x = x0; x < x1; x++)
-                    fragment_write(ctx, (int)x, (int)y, z, colors);
+                    fragment_write(ctx, (int)x, (int)y, z, ctx->s.current.raster_distance, colors);
         }
     }
 }
@@ -357,7 +357,7 @@ void bitmap_draw(struct il_context *ctx, GLsizei w, GLsizei h, GLfloat xorig, GL
                     continue;
                 int64_t x = x0 + i, y = y0 + j;
                 if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1)
-                    fragment_write(ctx, (int)x, (int)y, cur->raster_position[2], colors);
+                    fragment_write(ctx, (int)x, (int)y, cur->raster_position[2], cur->raster_distance, colors);
             }
     }
     cur->raster_position[0] += xmove;

@@ -83,9 +83,8 @@ static double blend_factor(GLenum f, int k, const double s[4], const double d[4]
 
 /* 4.1.8: the blended colour, clamped to [0, 1] (kept in double until it
  * is converted to the buffer's fixed point: one rounding, not two) */
-static void blend(const struct il_color_buffer_group *cg, const float src[4], const double d[4], double out[4])
+static void blend(const struct il_color_buffer_group *cg, const double s[4], const double d[4], double out[4])
 {
-    const double s[4] = { src[0], src[1], src[2], src[3] };
     for (int k = 0; k < 4; k++) {
         GLenum sf = k == 3 ? cg->blend_src_alpha : cg->blend_src_rgb;
         GLenum df = k == 3 ? cg->blend_dst_alpha : cg->blend_dst_rgb;
@@ -134,14 +133,14 @@ static uint8_t logic(GLenum op, uint8_t s, uint8_t d)
 }
 
 /* Blending or the logic op, then the masked write, into one colour buffer. */
-static void write_buffer(const struct il_context *ctx, void *buffer, int x, int y, const float c[4])
+static void write_buffer(const struct il_context *ctx, void *buffer, int x, int y, const double c[4])
 {
     const struct il_framebuffer *fb = &ctx->fb;
     const struct il_color_buffer_group *cg = &ctx->s.color;
     uint8_t px[4];
     if (cg->logic_op) { /* 4.1.10: it replaces blending */
         uint8_t d[4];
-        fb_pack(fb->format, c, px);
+        fb_pack_double(fb->format, c, px);
         fb_load_buffer(fb, buffer, x, y, d);
         for (int k = 0; k < 4; k++)
             px[k] = logic(cg->logic_opcode, px[k], d[k]);
@@ -151,7 +150,7 @@ static void write_buffer(const struct il_context *ctx, void *buffer, int x, int 
         blend(cg, c, d, out);
         fb_pack_double(fb->format, out, px);
     } else {
-        fb_pack(fb->format, c, px);
+        fb_pack_double(fb->format, c, px);
     }
     fb_write_buffer(fb, buffer, x, y, px, cg->mask);
 }
@@ -160,15 +159,43 @@ static void write_buffer(const struct il_context *ctx, void *buffer, int x, int 
  * the depth test, then for each colour buffer drawn to blending or the
  * logic op and the masked write. Dithering (4.1.9) selects the nearest
  * representable colour: enabled or not, ilumina does not dither. */
-void fragment_write(struct il_context *ctx, int x, int y, double z, const float colors[2][4])
+/* 3.10: the fog factor for fog coordinate c, in [0, 1] */
+static double fog_factor(const struct il_fog_group *fg, double c)
+{
+    double f;
+    switch (fg->mode) {
+    case GL_LINEAR:
+        /* start = end leaves the ratio undefined: no fog before it, all after */
+        f = fg->end != fg->start ? (fg->end - c) / (fg->end - fg->start) : (c <= fg->start ? 1.0 : 0.0);
+        break;
+    case GL_EXP2: {
+        double dc = fg->density * c;
+        f = il_exp2(-(dc * dc) * 1.4426950408889634); /* e^-(dc)^2 */
+        break;
+    }
+    default: /* GL_EXP */
+        f = il_exp2(-(fg->density * c) * 1.4426950408889634);
+        break;
+    }
+    return il_clamp01(f);
+}
+
+void fragment_write(struct il_context *ctx, int x, int y, double z, double fogc, const float colors[2][4])
 {
     const struct il_framebuffer *fb = &ctx->fb;
     const struct il_color_buffer_group *cg = &ctx->s.color;
     const struct il_lighting_group *lg = &ctx->s.lighting;
-    float c[4] = { colors[0][0], colors[0][1], colors[0][2], colors[0][3] };
+    /* the colour from here on is double, rounded once when it is written */
+    double c[4] = { colors[0][0], colors[0][1], colors[0][2], colors[0][3] };
     if (ctx->s.fog.color_sum || (lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR))
-        for (int k = 0; k < 3; k++) /* 3.9: the sum is clamped to [0,1] */
-            c[k] = (float)il_clamp01((double)c[k] + colors[1][k]);
+        for (int k = 0; k < 3; k++) /* 3.9: the sum is clamped to [0,1] (and kept as a float) */
+            c[k] = (float)il_clamp01(c[k] + colors[1][k]);
+    const struct il_fog_group *fg = &ctx->s.fog;
+    if (fg->enabled) { /* 3.10: after the colour sum; alpha is not fogged */
+        double f = fog_factor(fg, fogc);
+        for (int k = 0; k < 3; k++)
+            c[k] = f * c[k] + (1.0 - f) * fg->color[k];
+    }
 
     /* 4.1.4: alpha and reference compared as 8-bit fixed-point values */
     if (cg->alpha_test && !compare_passes(cg->alpha_func, unorm8(c[3]), unorm8(cg->alpha_ref)))

@@ -20,9 +20,10 @@ static double round_size(double s, double max)
 
 /* Perspective-correct along the segment, relative to a (see triangle.c). */
 static void shade(const struct il_wvert *a, const struct il_wvert *b, double t, double zoff,
-                  double *z, float colors[2][4])
+                  double *z, double *fog, float colors[2][4])
 {
     double ia = (1.0 - t) / a->w, ib = t / b->w, q = ia + ib;
+    *fog = a->fog + ib * (b->fog - a->fog) / q;
     for (int c = 0; c < 2; c++)
         for (int k = 0; k < 4; k++) {
             double ca = a->color[c][k];
@@ -81,15 +82,15 @@ void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct 
         }
         double t = (uc - ua) / du;
         t = t < 0.0 ? 0.0 : t > 1.0 ? 1.0 : t;
-        double z;
+        double z, fog;
         float colors[2][4];
-        shade(a, b, t, zoffset, &z, colors);
+        shade(a, b, t, zoffset, &z, &fog, colors);
         int64_t col = sign > 0 ? i : -i - 1; /* back from the mirrored column */
         int64_t j0 = width == 1 ? (int64_t)j : (int64_t)-il_floor(-(vline - width * 0.5 - 0.5));
         for (int64_t k = j0; k < j0 + width; k++) {
             int64_t x = xmajor ? col : k, y = xmajor ? k : col;
             if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1)
-                fragment_write(ctx, (int)x, (int)y, z, colors);
+                fragment_write(ctx, (int)x, (int)y, z, fog, colors);
         }
     }
 }
@@ -108,7 +109,7 @@ void raster_point(struct il_context *ctx, const struct il_wvert *v, double zoffs
         for (int dx = 0; dx < size; dx++) {
             double x = x0 + dx, y = y0 + dy;
             if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1)
-                fragment_write(ctx, (int)x, (int)y, z, v->color);
+                fragment_write(ctx, (int)x, (int)y, z, v->fog, v->color);
         }
 }
 

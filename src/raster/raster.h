@@ -22,8 +22,9 @@ void raster_point(struct il_context *ctx, const struct il_wvert *v, double zoffs
 struct il_rect { int x0, y0, x1, y1; };
 struct il_rect raster_bounds(const struct il_context *ctx);
 
-/* One fragment at window (x, y), inside raster_bounds: colour sum, depth
- * test, masks, write. colors: primary and secondary, in [0,1]. */
-void fragment_write(struct il_context *ctx, int x, int y, double z, const float colors[2][4]);
+/* One fragment at window (x, y), inside raster_bounds: colour sum, fog,
+ * the per-fragment operations, the writes. colors: primary and secondary,
+ * in [0,1]; fog: the fog coordinate (3.10). */
+void fragment_write(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4]);
 
 #endif

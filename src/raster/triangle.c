@@ -95,7 +95,9 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *v0, const st
                 if (!((ctx->s.stipple.pattern[sy * 4 + sx / 8] >> (7 - sx % 8)) & 1))
                     continue;
             }
-            fragment_write(ctx, (int)px, (int)py, il_clamp01(z), colors);
+            double f0 = v[0]->fog;
+            double fog = f0 + (p1 * (v[1]->fog - f0) + p2 * (v[2]->fog - f0)) / q;
+            fragment_write(ctx, (int)px, (int)py, il_clamp01(z), fog, colors);
         }
     }
 }

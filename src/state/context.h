@@ -153,6 +153,11 @@ struct il_stencil_group {        /* STENCIL_BUFFER_BIT, table 6.21 */
 
 struct il_fog_group {            /* FOG_BIT, table 6.9 */
     GLboolean color_sum;         /* COLOR_SUM */
+    GLboolean enabled;           /* FOG */
+    GLenum mode;                 /* FOG_MODE */
+    float density, start, end;   /* FOG_DENSITY, FOG_START, FOG_END */
+    float index;                 /* FOG_INDEX: state only, in RGBA mode */
+    float color[4];              /* FOG_COLOR, in [0, 1] */
 };
 
 struct il_list_group {           /* LIST_BIT, table 6.31 */

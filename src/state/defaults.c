@@ -111,6 +111,8 @@ void state_init_defaults(struct il_state *s)
     s->color.blend_equation = GL_FUNC_ADD;
     s->color.logic_opcode = GL_COPY;
     s->color.dither = GL_TRUE;
+    s->fog.mode = GL_EXP;                         /* table 6.9 */
+    s->fog.density = s->fog.end = 1.0f;
     s->color.index_mask = ~0u;
     s->current.index = 1.0f;                      /* table 6.5 */
     s->stencil.func = GL_ALWAYS;                  /* table 6.21 */

@@ -143,6 +143,9 @@ void pipeline_project(const struct il_context *ctx, const struct il_cvert *c, in
     w->w = cw;
     memcpy(w->color, c->color[face], sizeof w->color);
     memcpy(w->tex, c->tex, sizeof w->tex);
+    /* 3.10: the eye-space distance, approximated by |z_e| as the spec allows */
+    double ez = c->eye[3] != 0.0 ? c->eye[2] / c->eye[3] : c->eye[2];
+    w->fog = ez < 0.0 ? -ez : ez;
     w->edge = c->edge;
 }
 

@@ -25,6 +25,7 @@ struct il_wvert {
     double w;                    /* clip w, for perspective correction */
     float color[2][4];           /* primary, secondary */
     float tex[4];
+    double fog;                  /* 3.10: the fog coordinate, |z_e / w_e| */
     unsigned char edge;
 };
 

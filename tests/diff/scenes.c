@@ -398,6 +398,35 @@ static void stipple_scene(void)
     sphere(1, 24, 14);
 }
 
+/* Fog (3.10) over lit spheres receding from the eye and a floor. */
+static void fog_scene(GLenum mode)
+{
+    perspective();
+    glEnable(GL_DEPTH_TEST);
+    static const GLfloat fogc[4] = { 0.6f, 0.65f, 0.7f, 1 }, pos[4] = { 1, 2, 3, 0 };
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, (GLint)mode);
+    glFogf(GL_FOG_START, 4);
+    glFogf(GL_FOG_END, 16);
+    glFogf(GL_FOG_DENSITY, mode == GL_EXP ? 0.15f : 0.09f);
+    glFogfv(GL_FOG_COLOR, fogc);
+    glColor3f(0.3f, 0.5f, 0.2f);
+    glBegin(GL_QUADS); /* the floor, unlit */
+    glVertex3f(-6, -1.2f, 3); glVertex3f(6, -1.2f, 3); glVertex3f(6, -1.2f, -14); glVertex3f(-6, -1.2f, -14);
+    glEnd();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    for (int i = 0; i < 4; i++) {
+        const GLfloat mat[4] = { 0.9f, 0.3f + 0.15f * (float)i, 0.2f, 1 };
+        glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, mat);
+        glPushMatrix();
+        glTranslatef(-1.8f + 1.4f * (float)i, 0, 1.5f - 3.5f * (float)i);
+        sphere(0.8, 24, 14);
+        glPopMatrix();
+    }
+}
+
 static void lit_spheres(int two_side, GLenum shade)
 {
     perspective();
@@ -779,6 +808,9 @@ int main(int argc, char **argv)
     begin_scene(); blend_scene(); end_scene("blend");
     begin_scene(); stencil_alpha_logic_scene(); end_scene("stencil_alpha_logic");
     begin_scene(); stipple_scene(); end_scene("polygon_stipple");
+    begin_scene(); fog_scene(GL_LINEAR); end_scene("fog_linear");
+    begin_scene(); fog_scene(GL_EXP); end_scene("fog_exp");
+    begin_scene(); fog_scene(GL_EXP2); end_scene("fog_exp2");
     begin_scene(); lit_spheres(0, GL_SMOOTH); end_scene("lit_spheres");
     begin_scene(); lit_spheres(1, GL_SMOOTH); end_scene("lit_spheres_two_side");
     begin_scene(); lit_spheres(1, GL_FLAT); end_scene("lit_spheres_flat");

@@ -496,6 +496,104 @@ static void test_accum(void)
     OSMesaMakeCurrent(prev, buf4, GL_UNSIGNED_BYTE, 4, 4);
 }
 
+/* 3.10: C' = f C + (1 - f) C_fog on RGB, with f from the eye distance */
+static void test_fog(void)
+{
+    const float col[4] = { 0.8f, 0.4f, 0.2f, 0.6f };
+    static const GLfloat fogc[4] = { 0.1f, 0.5f, 0.9f, 0.7f };
+    glFogfv(GL_FOG_COLOR, fogc);
+    glEnable(GL_FOG);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(-1, 1, -1, 1, 0, 10);
+    glMatrixMode(GL_MODELVIEW);
+    static const GLenum modes[3] = { GL_LINEAR, GL_EXP, GL_EXP2 };
+    static const double dists[3] = { 0.5, 3, 8.5 };
+    for (int m = 0; m < 3; m++)
+        for (int d = 0; d < 3; d++) {
+            glFogi(GL_FOG_MODE, (GLint)modes[m]);
+            glFogf(GL_FOG_START, 1);
+            glFogf(GL_FOG_END, 7);
+            glFogf(GL_FOG_DENSITY, 0.35f);
+            glLoadIdentity();
+            glTranslatef(0, 0, (float)-dists[d]);
+            glClearColor(0, 0, 0, 0);
+            glClear(GL_COLOR_BUFFER_BIT);
+            draw(col);
+            GLubyte px[4];
+            pixel(px);
+            double c = dists[d], f = modes[m] == GL_LINEAR ? (7 - c) / (7 - 1)
+                                   : modes[m] == GL_EXP ? exp(-0.35f * c) : exp(-pow(0.35f * c, 2));
+            f = f < 0 ? 0 : f > 1 ? 1 : f;
+            for (int k = 0; k < 3; k++)
+                CHECK(abs(px[k] - unorm(f * col[k] + (1 - f) * fogc[k])) <= 0, "mode 0x%x at %g, channel %d: %u, want %d",
+                      modes[m], c, k, px[k], unorm(f * col[k] + (1 - f) * fogc[k]));
+            CHECK(px[3] == unorm(col[3]), "alpha is not fogged");
+        }
+    /* the distance is interpolated: a quad from eye z -1 (left) to -7 (right), LINEAR 1..7 */
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glLoadIdentity();
+    glColor4fv(col);
+    glBegin(GL_QUADS);
+    glVertex3f(-1, -1, -1); glVertex3f(1, -1, -7); glVertex3f(1, 1, -7); glVertex3f(-1, 1, -1);
+    glEnd();
+    GLubyte row[4 * 4];
+    glReadPixels(0, 1, 4, 1, GL_RGBA, GL_UNSIGNED_BYTE, row);
+    for (int x = 0; x < 4; x++) {
+        double c = 1 + 6 * (x + 0.5) / 4, f = (7 - c) / 6;
+        CHECK(abs(row[x * 4] - unorm(f * col[0] + (1 - f) * fogc[0])) <= 1, "pixel %d: %u, want %d", x, row[x * 4],
+              unorm(f * col[0] + (1 - f) * fogc[0]));
+    }
+    /* pixel rectangles are fogged by the raster distance (3.6.5, 3.10) */
+    glTranslatef(0, 0, -4);
+    glRasterPos2f(0, 0); /* the raster distance is the true distance: here 4 */
+    GLfloat dist = 0;
+    glGetFloatv(GL_CURRENT_RASTER_DISTANCE, &dist);
+    CHECK_NEAR(dist, 4, 1e-6);
+    const GLubyte white[4] = { 255, 255, 255, 255 };
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, white);
+    GLubyte px[4];
+    glReadPixels(2, 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK(px[0] == unorm(0.5 * 1 + 0.5 * fogc[0]), "glDrawPixels fogged at distance 4: %u", px[0]);
+    glLoadIdentity();
+
+    /* state: errors, the scalar/vector split, lists, FOG_BIT */
+    glFogf(GL_FOG_DENSITY, -1);
+    CHECK_ERROR(GL_INVALID_VALUE);
+    glFogi(GL_FOG_MODE, GL_LINE);
+    CHECK_ERROR(GL_INVALID_ENUM);
+    glFogf(GL_FOG_COLOR, 1);
+    CHECK_ERROR(GL_INVALID_ENUM);
+    glFogf(GL_FOG_COORDINATE_SOURCE, (GLfloat)GL_FRAGMENT_DEPTH);
+    CHECK_ERROR(GL_INVALID_ENUM); /* GL 1.4's fog coordinate is not provided */
+    GLint iv[4] = { 0x7fffffff, 0, -0x7fffffff - 1, 0x7fffffff };
+    glFogiv(GL_FOG_COLOR, iv);
+    GLfloat fc[4];
+    glGetFloatv(GL_FOG_COLOR, fc);
+    CHECK(fc[0] == 1 && fabs(fc[1] - 1.0 / 4294967295.0) < 1e-9 && fc[2] == 0 && fc[3] == 1, "FOG_COLOR from integers");
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glFogf(GL_FOG_COLOR, 1);  /* an error when executed */
+    glFogi(GL_FOG_MODE, GL_EXP2);
+    glFogfv(GL_FOG_COLOR, fogc);
+    glEndList();
+    CHECK_ERROR(GL_NO_ERROR);
+    glPushAttrib(GL_FOG_BIT);
+    glCallList(list);
+    CHECK_ERROR(GL_INVALID_ENUM);
+    CHECK_EQ_INT(geti(GL_FOG_MODE), GL_EXP2);
+    glGetFloatv(GL_FOG_COLOR, fc);
+    CHECK(fc[2] == fogc[2], "from the list");
+    glPopAttrib();
+    CHECK_EQ_INT(geti(GL_FOG_MODE), GL_LINEAR);
+    CHECK(glIsEnabled(GL_FOG), "FOG_BIT keeps the enable");
+    glDisable(GL_FOG);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
 int main(void)
 {
     OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 16, 8, 0, NULL);
@@ -508,6 +606,7 @@ int main(void)
     test_logic_op();
     test_stencil();
     test_accum();
+    test_fog();
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
     return check_finish("test_fragops");

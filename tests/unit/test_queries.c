@@ -55,6 +55,8 @@ static const struct q table[] = {
     { GL_STENCIL_PASS_DEPTH_PASS, 1, 0 }, { GL_STENCIL_WRITEMASK, 1, 2 }, { GL_BLEND, 1, 0 },
     { GL_BLEND_SRC, 1, 0 }, { GL_BLEND_DST, 1, 0 }, { GL_BLEND_SRC_RGB, 1, 0 }, { GL_BLEND_DST_RGB, 1, 0 }, { GL_BLEND_SRC_ALPHA, 1, 0 }, { GL_BLEND_DST_ALPHA, 1, 0 },
     { GL_BLEND_EQUATION, 1, 0 }, { GL_BLEND_COLOR, 4, 1 }, { GL_COLOR_LOGIC_OP, 1, 0 },
+    { GL_FOG, 1, 0 }, { GL_FOG_MODE, 1, 0 }, { GL_FOG_DENSITY, 1, 0 }, { GL_FOG_START, 1, 0 },
+    { GL_FOG_END, 1, 0 }, { GL_FOG_INDEX, 1, 0 }, { GL_FOG_COLOR, 4, 1 },
     { GL_ACCUM_CLEAR_VALUE, 4, 1 }, { GL_INDEX_LOGIC_OP, 1, 0 }, { GL_CURRENT_INDEX, 1, 0 }, { GL_INDEX_WRITEMASK, 1, 2 }, { GL_INDEX_CLEAR_VALUE, 1, 0 }, { GL_LOGIC_OP_MODE, 1, 0 }, { GL_DITHER, 1, 0 },
     { GL_COLOR_WRITEMASK, 4, 0 }, { GL_DRAW_BUFFER, 1, 0 }, { GL_DEPTH_WRITEMASK, 1, 0 }, { GL_COLOR_CLEAR_VALUE, 4, 1 },
     { GL_DEPTH_CLEAR_VALUE, 1, 1 }, { GL_STENCIL_CLEAR_VALUE, 1, 0 },
@@ -94,7 +96,7 @@ static const struct q table[] = {
 
 /* GL 1.1 state of features not present yet: every form must say so */
 static const GLenum absent[] = {
-    GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D, GL_TEXTURE_GEN_S, GL_FOG, GL_FOG_COLOR, GL_FOG_MODE,
+    GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D, GL_TEXTURE_GEN_S, GL_FOG_COORDINATE_SOURCE,
     GL_POINT_SMOOTH,
     GL_LINE_SMOOTH, GL_POLYGON_SMOOTH, GL_MAX_TEXTURE_SIZE,
     GL_PIXEL_MAP_I_TO_R_SIZE,
@@ -138,6 +140,14 @@ static void move_state(void)
     glIndexMask(0xf0f0);
     glClearIndex(2.25f);
     glClearAccum(-0.5f, 0.25f, 1.5f, -3);
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, -2.5f);
+    glFogf(GL_FOG_END, 12.75f);
+    glFogf(GL_FOG_DENSITY, 0.3f);
+    glFogf(GL_FOG_INDEX, 4);
+    static const GLfloat fogc[4] = { 0.1f, 0.5f, 0.9f, 0.7f };
+    glFogfv(GL_FOG_COLOR, fogc);
     glEnable(GL_BLEND);
     glDisable(GL_DITHER);
     static float va[12];

@@ -1,0 +1,77 @@
+/* fog.c: glFog (3.10). The fog itself is applied per fragment, from the
+ * interpolated eye distance, in raster/fragment.c; GL_FOG_HINT is recorded
+ * and changes nothing. The fog coordinate of GL 1.4 (glFogCoord,
+ * FOG_COORDINATE_SOURCE) is not provided. */
+#include "api/api.h"
+
+#include "api/lists.h"
+
+/* n values (1, or 4 for FOG_COLOR) already converted to float */
+static void fog_set(struct il_context *ctx, GLenum pname, const GLfloat *v, int vector)
+{
+    struct il_fog_group *f = &ctx->s.fog;
+    switch (pname) {
+    case GL_FOG_MODE: {
+        GLenum m = (GLenum)(GLint)v[0];
+        if ((GLfloat)(GLint)v[0] != v[0] || (m != GL_LINEAR && m != GL_EXP && m != GL_EXP2)) {
+            il_error(ctx, GL_INVALID_ENUM);
+            return;
+        }
+        f->mode = m;
+        return;
+    }
+    case GL_FOG_DENSITY:
+        if (!(v[0] >= 0.0f)) { /* negative (or NaN) */
+            il_error(ctx, GL_INVALID_VALUE);
+            return;
+        }
+        f->density = v[0];
+        return;
+    case GL_FOG_START: f->start = v[0]; return;
+    case GL_FOG_END: f->end = v[0]; return;
+    case GL_FOG_INDEX: f->index = v[0]; return;
+    case GL_FOG_COLOR:
+        if (!vector)
+            break; /* a vector parameter through a scalar call */
+        for (int k = 0; k < 4; k++) /* clamped to [0, 1]; NaN to 0 */
+            f->color[k] = v[k] != v[k] ? 0.0f : v[k] < 0.0f ? 0.0f : v[k] > 1.0f ? 1.0f : v[k];
+        return;
+    default:
+        break;
+    }
+    il_error(ctx, GL_INVALID_ENUM);
+}
+
+static void fog(GLenum pname, const GLfloat *v, int vector)
+{
+    IL_GET_CONTEXT();
+    const int four = pname == GL_FOG_COLOR && vector;
+    IL_LIST_RECORD(ctx, OP_FOGFV, IL_A_E(pname), IL_A_I(vector), IL_A_F(v[0]), IL_A_F(four ? v[1] : 0),
+                   IL_A_F(four ? v[2] : 0), IL_A_F(four ? v[3] : 0));
+    IL_OUTSIDE_BEGIN_END();
+    fog_set(ctx, pname, v, vector);
+}
+
+IL_EXPORT void GLAPIENTRY glFogf(GLenum pname, GLfloat param) { fog(pname, &param, 0); }
+IL_EXPORT void GLAPIENTRY glFogi(GLenum pname, GLint param)
+{
+    const GLfloat v = (GLfloat)param;
+    fog(pname, &v, 0);
+}
+
+IL_EXPORT void GLAPIENTRY glFogfv(GLenum pname, const GLfloat *params)
+{
+    if (params)
+        fog(pname, params, 1);
+}
+
+IL_EXPORT void GLAPIENTRY glFogiv(GLenum pname, const GLint *params)
+{
+    if (!params)
+        return;
+    GLfloat v[4] = { (GLfloat)params[0], 0, 0, 0 };
+    if (pname == GL_FOG_COLOR) /* table 2.9: integers map linearly onto [-1, 1] */
+        for (int k = 0; k < 4; k++)
+            v[k] = (GLfloat)((2.0 * params[k] + 1.0) / 4294967295.0);
+    fog(pname, v, 1);
+}
