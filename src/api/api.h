@@ -50,6 +50,9 @@ void pixels_draw_unpacked(struct il_context *ctx, GLsizei w, GLsizei h, GLenum f
 GLubyte *unpack_bitmap(const struct il_pixel_store *u, GLsizei w, GLsizei h, const GLubyte *src);
 void pack_bitmap(const struct il_pixel_store *p, GLsizei w, GLsizei h, const GLubyte *bits, GLubyte *dst);
 
+/* pixels.c: MAP_STENCIL's lookup */
+long long pixel_map_stencil(const struct il_context *ctx, long long s);
+
 /* pixels.c: the pixel transfer operations (3.6.5) */
 void pixel_transfer_rgba(const struct il_context *ctx, float c[4]);
 double pixel_transfer_depth(const struct il_context *ctx, double z);

@@ -206,6 +206,11 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     *kind = K_INT;
     switch (pname) {
     case GL_STENCIL_REF: v[0] = s->stencil.ref; return 1;
+    case GL_PIXEL_MAP_I_TO_I_SIZE: case GL_PIXEL_MAP_S_TO_S_SIZE: case GL_PIXEL_MAP_I_TO_R_SIZE:
+    case GL_PIXEL_MAP_I_TO_G_SIZE: case GL_PIXEL_MAP_I_TO_B_SIZE: case GL_PIXEL_MAP_I_TO_A_SIZE:
+    case GL_PIXEL_MAP_R_TO_R_SIZE: case GL_PIXEL_MAP_G_TO_G_SIZE: case GL_PIXEL_MAP_B_TO_B_SIZE:
+    case GL_PIXEL_MAP_A_TO_A_SIZE:
+        v[0] = s->pixel.map_size[pname - GL_PIXEL_MAP_I_TO_I_SIZE]; return 1;
     case GL_INDEX_WRITEMASK: v[0] = s->color.index_mask; return 1;
     case GL_STENCIL_VALUE_MASK: v[0] = s->stencil.value_mask; return 1; /* unsigned */
     case GL_STENCIL_WRITEMASK: v[0] = s->stencil.writemask; return 1;
@@ -241,6 +246,7 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_LIST_BASE: v[0] = s->list.base; return 1;
     case GL_LIST_INDEX: v[0] = ctx->list_compiling ? ctx->list_new_name : 0; return 1;
     case GL_MAX_LIST_NESTING: v[0] = 64; return 1;
+    case GL_MAX_PIXEL_MAP_TABLE: v[0] = IL_MAX_PIXEL_MAP; return 1;
     case GL_INDEX_SHIFT: v[0] = s->pixel.index_shift; return 1;
     case GL_INDEX_OFFSET: v[0] = s->pixel.index_offset; return 1;
     case GL_MAP1_GRID_SEGMENTS: v[0] = s->eval.grid1_n; return 1;

@@ -454,6 +454,7 @@ static void run_op(struct il_context *ctx, enum il_op_code code, const union il_
     case OP_CLEARINDEX: glClearIndex(a[0].f); break;
     case OP_ACCUM: glAccum(a[0].e, a[1].f); break;
     case OP_CLEARACCUM: glClearAccum(a[0].f, a[1].f, a[2].f, a[3].f); break;
+    case OP_PIXELMAP: glPixelMapfv(a[0].e, a[1].i, a[2].p); break;
     case OP_FOGFV: { /* scalar calls replay as scalar calls, with their errors */
         const GLfloat v[4] = { a[2].f, a[3].f, a[4].f, a[5].f };
         if (a[1].i)

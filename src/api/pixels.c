@@ -58,17 +58,150 @@ IL_EXPORT void GLAPIENTRY glPixelZoom(GLfloat x, GLfloat y)
     ctx->s.pixel.zoom_y = y;
 }
 
-/* 3.6.5: colour scale and bias, then the colour maps (which, with no
- * glPixelMap, hold their one initial entry, 0), then the clamp */
+/* ---- glPixelMap (3.6.3) ---- */
+
+static int is_index_map(int m) { return m == 0 || m == 1; } /* I_TO_I, S_TO_S */
+
+/* The map's number, or -1 */
+static int map_number(GLenum map)
+{
+    return map >= GL_PIXEL_MAP_I_TO_I && map <= GL_PIXEL_MAP_A_TO_A ? (int)(map - GL_PIXEL_MAP_I_TO_I) : -1;
+}
+
+/* values already converted to float; colour maps are clamped to [0, 1] */
+static void pixel_map(GLenum map, GLsizei size, const GLfloat *values)
+{
+    IL_GET_CONTEXT();
+    int m = map_number(map);
+    int valid = m >= 0 && size >= 1 && size <= IL_MAX_PIXEL_MAP && !(is_index_map(m) && (size & (size - 1)));
+    if (il_recording(ctx)) {
+        /* a call that will fail when executed is recorded without reading its values */
+        GLfloat *copy = NULL;
+        if (values && valid && (copy = list_alloc(ctx, (size_t)size * sizeof *copy)))
+            memcpy(copy, values, (size_t)size * sizeof *copy);
+        union il_arg args[3] = { { .e = map }, { .i = size }, { .p = copy } };
+        list_record(ctx, OP_PIXELMAP, 3, args);
+        if (ctx->list_mode == GL_COMPILE)
+            return;
+    }
+    IL_OUTSIDE_BEGIN_END();
+    if (m < 0) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (!valid) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (!values)
+        return;
+    struct il_pixel_group *p = &ctx->s.pixel;
+    p->map_size[m] = size;
+    for (GLsizei i = 0; i < size; i++) {
+        float v = values[i];
+        p->map[m][i] = is_index_map(m) ? v : v != v ? 0.0f : v < 0.0f ? 0.0f : v > 1.0f ? 1.0f : v;
+    }
+}
+
+IL_EXPORT void GLAPIENTRY glPixelMapfv(GLenum map, GLsizei size, const GLfloat *values)
+{
+    pixel_map(map, size, values);
+}
+
+/* integers: index maps take them as they are, colour maps as unsigned
+ * fractions (table 2.9) */
+static void pixel_map_integers(GLenum map, GLsizei size, const GLuint *ui, const GLushort *us)
+{
+    GLfloat v[IL_MAX_PIXEL_MAP];
+    int m = map_number(map);
+    int valid = m >= 0 && size >= 1 && size <= IL_MAX_PIXEL_MAP && !(is_index_map(m) && (size & (size - 1)));
+    GLsizei n = valid ? size : 0; /* the values of a call that fails are not read */
+    const void *src = ui ? (const void *)ui : (const void *)us;
+    for (GLsizei i = 0; src && i < n; i++) {
+        double x = ui ? (double)ui[i] : (double)us[i];
+        v[i] = (GLfloat)(m >= 0 && is_index_map(m) ? x : x / (ui ? 4294967295.0 : 65535.0));
+    }
+    pixel_map(map, size, src ? v : NULL); /* an invalid size is refused before v is read */
+}
+
+IL_EXPORT void GLAPIENTRY glPixelMapuiv(GLenum map, GLsizei size, const GLuint *values)
+{
+    pixel_map_integers(map, size, values, NULL);
+}
+
+IL_EXPORT void GLAPIENTRY glPixelMapusv(GLenum map, GLsizei size, const GLushort *values)
+{
+    pixel_map_integers(map, size, NULL, values);
+}
+
+static const struct il_pixel_group *get_map(GLenum map, int *m)
+{
+    IL_GET_CONTEXT(NULL);
+    IL_OUTSIDE_BEGIN_END(NULL);
+    *m = map_number(map);
+    if (*m < 0) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return NULL;
+    }
+    return &ctx->s.pixel;
+}
+
+IL_EXPORT void GLAPIENTRY glGetPixelMapfv(GLenum map, GLfloat *values)
+{
+    int m;
+    const struct il_pixel_group *p = get_map(map, &m);
+    for (int i = 0; p && values && i < p->map_size[m]; i++)
+        values[i] = p->map[m][i];
+}
+
+/* 6.1.2-like: colour entries map linearly onto the unsigned range */
+static double map_entry_integer(const struct il_pixel_group *p, int m, int i, double max)
+{
+    double v = p->map[m][i];
+    if (!is_index_map(m))
+        return il_floor(v * max + 0.5);
+    return v < 0.0 ? 0.0 : v > max ? max : il_floor(v);
+}
+
+IL_EXPORT void GLAPIENTRY glGetPixelMapuiv(GLenum map, GLuint *values)
+{
+    int m;
+    const struct il_pixel_group *p = get_map(map, &m);
+    for (int i = 0; p && values && i < p->map_size[m]; i++)
+        values[i] = (GLuint)map_entry_integer(p, m, i, 4294967295.0);
+}
+
+IL_EXPORT void GLAPIENTRY glGetPixelMapusv(GLenum map, GLushort *values)
+{
+    int m;
+    const struct il_pixel_group *p = get_map(map, &m);
+    for (int i = 0; p && values && i < p->map_size[m]; i++)
+        values[i] = (GLushort)map_entry_integer(p, m, i, 65535.0);
+}
+
+/* 3.6.5: colour scale and bias, then (MAP_COLOR) the R_TO_R .. A_TO_A
+ * lookups at round(c * (size - 1)) of the clamped component, then the clamp */
 void pixel_transfer_rgba(const struct il_context *ctx, float c[4])
 {
     const struct il_pixel_group *p = &ctx->s.pixel;
     for (int k = 0; k < 4; k++) {
         double v = (double)c[k] * p->scale[k] + p->bias[k];
-        if (p->map_color)
-            v = 0.0;
+        if (p->map_color) {
+            int m = (int)(GL_PIXEL_MAP_R_TO_R - GL_PIXEL_MAP_I_TO_I) + k;
+            int i = (int)il_floor(il_clamp01(v) * (p->map_size[m] - 1) + 0.5);
+            v = p->map[m][i];
+        }
         c[k] = (float)il_clamp01(v);
     }
+}
+
+/* 3.6.5: MAP_STENCIL replaces an index by the S_TO_S entry it selects,
+ * masked to the table's size (a power of two) */
+long long pixel_map_stencil(const struct il_context *ctx, long long s)
+{
+    const struct il_pixel_group *p = &ctx->s.pixel;
+    int m = (int)(GL_PIXEL_MAP_S_TO_S - GL_PIXEL_MAP_I_TO_I);
+    return (long long)il_floor(p->map[m][s & (p->map_size[m] - 1)] + 0.5);
 }
 
 double pixel_transfer_depth(const struct il_context *ctx, double z)
@@ -217,10 +350,13 @@ static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum form
                 s = ctx->s.pixel.index_shift >= 0 ? s << (ctx->s.pixel.index_shift & 31) : s >> ((-ctx->s.pixel.index_shift) & 31);
                 s += ctx->s.pixel.index_offset;
                 if (ctx->s.pixel.map_stencil)
-                    s = 0; /* the initial one-entry map */
+                    s = pixel_map_stencil(ctx, s);
+                unsigned keep = ~ctx->s.stencil.writemask & 0xffu; /* 4.3.1: the writemask applies */
                 for (int64_t y = y0; y < y1; y++)
-                    for (int64_t x = x0; x < x1; x++)
-                        fb->stencil[(size_t)y * (size_t)fb->width + (size_t)x] = (uint8_t)(s & 0xff);
+                    for (int64_t x = x0; x < x1; x++) {
+                        uint8_t *sp = &fb->stencil[(size_t)y * (size_t)fb->width + (size_t)x];
+                        *sp = (uint8_t)((*sp & keep) | ((unsigned)s & 0xffu & ~keep));
+                    }
                 continue;
             }
             if (format == GL_DEPTH_COMPONENT) {

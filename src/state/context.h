@@ -21,6 +21,8 @@
 #define IL_MAX_PROJECTION_DEPTH 32
 #define IL_MAX_ATTRIB_DEPTH 16
 #define IL_MAX_VIEWPORT_DIM 16384
+#define IL_MAX_PIXEL_MAP 256        /* MAX_PIXEL_MAP_TABLE */
+#define IL_PIXEL_MAP_COUNT 10       /* PIXEL_MAP_I_TO_I .. PIXEL_MAP_A_TO_A */
 #define IL_MAX_TEXTURE_DEPTH 10
 #define IL_MAX_CLIP_PLANES 8
 #define IL_MAX_NAME_DEPTH 64
@@ -171,6 +173,10 @@ struct il_pixel_group {          /* PIXEL_MODE_BIT, table 6.18 */
     float depth_scale, depth_bias;           /* DEPTH_SCALE, DEPTH_BIAS */
     float zoom_x, zoom_y;                    /* ZOOM_X, ZOOM_Y */
     GLenum read_buffer;                      /* READ_BUFFER */
+    /* table 6.19: the pixel maps, indexed from PIXEL_MAP_I_TO_I; colour
+     * maps hold [0, 1], index maps indices */
+    int map_size[IL_PIXEL_MAP_COUNT];
+    float map[IL_PIXEL_MAP_COUNT][IL_MAX_PIXEL_MAP];
 };
 
 struct il_hint_group {           /* HINT_BIT, table 6.32 */

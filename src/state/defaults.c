@@ -126,6 +126,8 @@ void state_init_defaults(struct il_state *s)
     }
     s->pixel.depth_scale = 1.0f;
     s->pixel.zoom_x = s->pixel.zoom_y = 1.0f;
+    for (int m = 0; m < IL_PIXEL_MAP_COUNT; m++)  /* table 6.19: one entry, 0 */
+        s->pixel.map_size[m] = 1;
 
     s->hint.perspective = s->hint.point = s->hint.line = GL_DONT_CARE; /* table 6.32 */
     s->hint.polygon = s->hint.fog = s->hint.mipmap = GL_DONT_CARE;

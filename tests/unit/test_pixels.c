@@ -1,7 +1,8 @@
 /* test_pixels.c: pixel rectangles (3.6, 3.7, 4.3): glBitmap (placement,
  * origin, move, unpacking, invalid raster positions), glDrawPixels (formats,
  * types, zoom, transfer scale/bias, depth), glCopyPixels, glWindowPos,
- * glRect, feedback tokens, and errors. */
+ * glRect, feedback tokens, glPixelMap and the colour and stencil maps,
+ * and errors. */
 #include "../common/check.h"
 
 #define GL_GLEXT_PROTOTYPES 1
@@ -184,6 +185,76 @@ int main(void)
     glBegin(GL_POINTS); glRecti(0, 0, 1, 1); glEnd(); CHECK_ERROR(GL_INVALID_OPERATION);
     glBegin(GL_POINTS); glBitmap(0, 0, 0, 0, 0, 0, NULL); glEnd(); CHECK_ERROR(GL_INVALID_OPERATION);
     glBegin(GL_POINTS); glWindowPos2i(0, 0); glEnd(); CHECK_ERROR(GL_INVALID_OPERATION);
+    CHECK_ERROR(GL_NO_ERROR);
+
+    /* glPixelMap (3.6.3) and the lookups of 3.6.5 */
+    GLint size = 0;
+    glGetIntegerv(GL_PIXEL_MAP_R_TO_R_SIZE, &size);
+    CHECK_EQ_INT(size, 1);
+    glGetIntegerv(GL_MAX_PIXEL_MAP_TABLE, &size);
+    CHECK(size >= 32, "MAX_PIXEL_MAP_TABLE %d", size);
+    static const GLfloat ramp[5] = { 1, 0.75f, 0.5f, 0.25f, 0 }; /* an inverting map */
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 5, ramp);
+    static const GLushort g[2] = { 0, 65535 };
+    glPixelMapusv(GL_PIXEL_MAP_G_TO_G, 2, g);
+    static const GLuint bmap[1] = { 0x80000000u };
+    glPixelMapuiv(GL_PIXEL_MAP_B_TO_B, 1, bmap);
+    glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+    clear();
+    glWindowPos2i(2, 2);
+    const GLubyte src[4] = { 64, 200, 10, 255 }; /* R 0.25 -> entry 1 (0.75); G 0.78 -> entry 1 (1) */
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, src);
+    CHECK(px(2, 2)[0] == 191 && px(2, 2)[1] == 255 && px(2, 2)[2] == 128 && px(2, 2)[3] == 0,
+          "MAP_COLOR: %u %u %u %u", px(2, 2)[0], px(2, 2)[1], px(2, 2)[2], px(2, 2)[3]);
+    glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+    GLfloat back[8];
+    glGetPixelMapfv(GL_PIXEL_MAP_R_TO_R, back);
+    CHECK(back[1] == 0.75f && back[4] == 0, "glGetPixelMapfv");
+    GLushort us[5]; /* the whole map is written: room for all of it */
+    glGetPixelMapusv(GL_PIXEL_MAP_R_TO_R, us);
+    CHECK(us[0] == 65535 && us[1] == 49151, "glGetPixelMapusv: %u %u", us[0], us[1]);
+    GLuint ui[2];
+    glGetPixelMapuiv(GL_PIXEL_MAP_B_TO_B, ui);
+    CHECK(ui[0] == 0x80000000u, "glGetPixelMapuiv: %x", ui[0]);
+    /* the stencil map: indices, masked to the table size, through the stencil writemask */
+    static const GLuint smap[4] = { 7, 9, 200, 255 };
+    glPixelMapuiv(GL_PIXEL_MAP_S_TO_S, 4, smap);
+    glPixelTransferi(GL_MAP_STENCIL, GL_TRUE);
+    glClearStencil(0);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    const GLubyte sidx[2] = { 6, 3 }; /* 6 & 3 = 2 -> 200; 3 -> 255 */
+    glStencilMask(0x7f);
+    glWindowPos2i(4, 4);
+    glDrawPixels(2, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, sidx);
+    glStencilMask(~0u);
+    glPixelTransferi(GL_MAP_STENCIL, GL_FALSE);
+    GLubyte sv[2];
+    glReadPixels(4, 4, 2, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, sv);
+    CHECK(sv[0] == (200 & 0x7f) && sv[1] == (255 & 0x7f), "MAP_STENCIL: %u %u", sv[0], sv[1]);
+    /* errors, lists, PIXEL_MODE_BIT */
+    glPixelMapfv(GL_PIXEL_MAP_S_TO_S, 3, ramp); CHECK_ERROR(GL_INVALID_VALUE); /* not a power of two */
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 0, ramp); CHECK_ERROR(GL_INVALID_VALUE);
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, size + 1, ramp); CHECK_ERROR(GL_INVALID_VALUE);
+    glPixelMapfv(GL_TEXTURE_2D, 1, ramp); CHECK_ERROR(GL_INVALID_ENUM);
+    glGetPixelMapfv(GL_RED_SCALE, back); CHECK_ERROR(GL_INVALID_ENUM);
+    GLint rsize;
+    glGetIntegerv(GL_PIXEL_MAP_R_TO_R_SIZE, &rsize);
+    CHECK_EQ_INT(rsize, 5);
+    GLuint list = glGenLists(1);
+    static const GLfloat two[2] = { -3, 0.5f };
+    glNewList(list, GL_COMPILE);
+    glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 2, two);
+    glPixelMapfv(GL_PIXEL_MAP_S_TO_S, 3, two); /* an error when executed */
+    glEndList();
+    CHECK_ERROR(GL_NO_ERROR);
+    glPushAttrib(GL_PIXEL_MODE_BIT);
+    glCallList(list);
+    CHECK_ERROR(GL_INVALID_VALUE);
+    glGetPixelMapfv(GL_PIXEL_MAP_R_TO_R, back);
+    CHECK(back[0] == 0 && back[1] == 0.5f, "from the list, clamped: %g %g", back[0], back[1]);
+    glPopAttrib();
+    glGetIntegerv(GL_PIXEL_MAP_R_TO_R_SIZE, &rsize);
+    CHECK_EQ_INT(rsize, 5);
     CHECK_ERROR(GL_NO_ERROR);
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);

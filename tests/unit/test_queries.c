@@ -57,7 +57,8 @@ static const struct q table[] = {
     { GL_BLEND_EQUATION, 1, 0 }, { GL_BLEND_COLOR, 4, 1 }, { GL_COLOR_LOGIC_OP, 1, 0 },
     { GL_FOG, 1, 0 }, { GL_FOG_MODE, 1, 0 }, { GL_FOG_DENSITY, 1, 0 }, { GL_FOG_START, 1, 0 },
     { GL_FOG_END, 1, 0 }, { GL_FOG_INDEX, 1, 0 }, { GL_FOG_COLOR, 4, 1 },
-    { GL_ACCUM_CLEAR_VALUE, 4, 1 }, { GL_INDEX_LOGIC_OP, 1, 0 }, { GL_CURRENT_INDEX, 1, 0 }, { GL_INDEX_WRITEMASK, 1, 2 }, { GL_INDEX_CLEAR_VALUE, 1, 0 }, { GL_LOGIC_OP_MODE, 1, 0 }, { GL_DITHER, 1, 0 },
+    { GL_ACCUM_CLEAR_VALUE, 4, 1 }, { GL_PIXEL_MAP_I_TO_I_SIZE, 1, 0 }, { GL_PIXEL_MAP_S_TO_S_SIZE, 1, 0 },
+    { GL_PIXEL_MAP_I_TO_R_SIZE, 1, 0 }, { GL_PIXEL_MAP_A_TO_A_SIZE, 1, 0 }, { GL_MAX_PIXEL_MAP_TABLE, 1, 0 }, { GL_INDEX_LOGIC_OP, 1, 0 }, { GL_CURRENT_INDEX, 1, 0 }, { GL_INDEX_WRITEMASK, 1, 2 }, { GL_INDEX_CLEAR_VALUE, 1, 0 }, { GL_LOGIC_OP_MODE, 1, 0 }, { GL_DITHER, 1, 0 },
     { GL_COLOR_WRITEMASK, 4, 0 }, { GL_DRAW_BUFFER, 1, 0 }, { GL_DEPTH_WRITEMASK, 1, 0 }, { GL_COLOR_CLEAR_VALUE, 4, 1 },
     { GL_DEPTH_CLEAR_VALUE, 1, 1 }, { GL_STENCIL_CLEAR_VALUE, 1, 0 },
     /* 6.17, 6.18 pixels */
@@ -99,7 +100,6 @@ static const GLenum absent[] = {
     GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D, GL_TEXTURE_GEN_S, GL_FOG_COORDINATE_SOURCE,
     GL_POINT_SMOOTH,
     GL_LINE_SMOOTH, GL_POLYGON_SMOOTH, GL_MAX_TEXTURE_SIZE,
-    GL_PIXEL_MAP_I_TO_R_SIZE,
 };
 
 static void move_state(void)
@@ -148,6 +148,9 @@ static void move_state(void)
     glFogf(GL_FOG_INDEX, 4);
     static const GLfloat fogc[4] = { 0.1f, 0.5f, 0.9f, 0.7f };
     glFogfv(GL_FOG_COLOR, fogc);
+    static const GLfloat map8[8] = { 0, 0.25f, 0.5f, 1, 1, 0.5f, 0.25f, 0 };
+    glPixelMapfv(GL_PIXEL_MAP_S_TO_S, 8, map8);
+    glPixelMapfv(GL_PIXEL_MAP_A_TO_A, 5, map8);
     glEnable(GL_BLEND);
     glDisable(GL_DITHER);
     static float va[12];
