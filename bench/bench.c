@@ -8,7 +8,11 @@
  *   immediate   a lit sphere (8 lights: positional, spot, attenuated; local
  *               viewer) drawn with glBegin/glEnd, 512x512 with depth test
  *   list        the same sphere compiled once into a display list, called
- *               each frame */
+ *               each frame
+ *   immediate_unlit, list_unlit
+ *               the same two without lighting: what is left is vertex
+ *               submission, transformation and rasterization, where a list's
+ *               prebuilt batches save the most */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
@@ -78,7 +82,7 @@ static double now_ms(void)
 int main(int argc, char **argv)
 {
     if (argc != 3) {
-        fprintf(stderr, "usage: bench immediate|list FRAMES\n");
+        fprintf(stderr, "usage: bench immediate|list|immediate_unlit|list_unlit FRAMES\n");
         return 2;
     }
     const char *workload = argv[1];
@@ -92,10 +96,15 @@ int main(int argc, char **argv)
     glMatrixMode(GL_MODELVIEW);
     glEnable(GL_DEPTH_TEST);
     lights();
-    int list = strcmp(workload, "list") == 0;
-    if (!list && strcmp(workload, "immediate") != 0) {
+    int list = strcmp(workload, "list") == 0 || strcmp(workload, "list_unlit") == 0;
+    int unlit = strcmp(workload, "immediate_unlit") == 0 || strcmp(workload, "list_unlit") == 0;
+    if (!list && !unlit && strcmp(workload, "immediate") != 0) {
         fprintf(stderr, "bench: unknown workload %s\n", workload);
         return 2;
+    }
+    if (unlit) {
+        glDisable(GL_LIGHTING);
+        glColor3f(0.8f, 0.5f, 0.3f);
     }
     if (list) {
         glNewList(1, GL_COMPILE);
