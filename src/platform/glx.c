@@ -1500,7 +1500,7 @@ GLX_EXPORT int glXGetSwapIntervalMESA(void)
 
 typedef void (*glx_proc)(void);
 
-static const struct { const char *name; glx_proc fn; } glx_procs[] = { /* sorted */
+static const struct il_proc_entry glx_procs[] = { /* sorted */
     { "glXChooseFBConfig", (glx_proc)glXChooseFBConfig },
     { "glXChooseVisual", (glx_proc)glXChooseVisual },
     { "glXCopyContext", (glx_proc)glXCopyContext },
@@ -1554,15 +1554,7 @@ GLX_EXPORT __GLXextFuncPtr glXGetProcAddressARB(const GLubyte *name)
     const char *n = (const char *)name;
     if (strncmp(n, "glX", 3) != 0)
         return proc_lookup_gl(n);
-    size_t lo = 0, hi = sizeof glx_procs / sizeof glx_procs[0];
-    while (lo < hi) {
-        size_t mid = lo + (hi - lo) / 2;
-        int c = strcmp(n, glx_procs[mid].name);
-        if (c == 0)
-            return glx_procs[mid].fn;
-        if (c < 0) hi = mid; else lo = mid + 1;
-    }
-    return NULL;
+    return proc_lookup(glx_procs, sizeof glx_procs / sizeof glx_procs[0], n);
 }
 
 GLX_EXPORT void (*glXGetProcAddress(const GLubyte *name))(void)

@@ -69,6 +69,16 @@ static void ortho(void)
     glMatrixMode(GL_MODELVIEW);
 }
 
+/* One directional light, normals renormalized (the spheres are scaled). */
+static void one_light(void)
+{
+    static const GLfloat pos[4] = { 1, 1, 2, 0 };
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_NORMALIZE);
+    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+}
+
 static void sphere(double r, int slices, int stacks)
 {
     for (int i = 0; i < stacks; i++) {
@@ -318,11 +328,7 @@ static void blend_scene(void)
         { GL_DST_COLOR, GL_ZERO, GL_FUNC_ADD }, { GL_CONSTANT_COLOR, GL_ONE_MINUS_CONSTANT_ALPHA, GL_FUNC_SUBTRACT },
         { GL_SRC_ALPHA_SATURATE, GL_ONE, GL_FUNC_REVERSE_SUBTRACT }, { GL_ONE, GL_ONE, GL_MAX },
     };
-    static const GLfloat pos[4] = { 1, 1, 2, 0 };
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glEnable(GL_NORMALIZE);
-    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    one_light();
     for (int i = 0; i < 6; i++) {
         const GLfloat diffuse[4] = { 0.3f + 0.1f * (float)i, 0.8f, 0.5f, 0.55f };
         glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, diffuse);
@@ -384,11 +390,8 @@ static void stipple_scene(void)
     glEnable(GL_POLYGON_STIPPLE);
     glColor3f(0.8f, 0.3f, 0.2f);
     glRectf(10, 10, 150, 110);
-    static const GLfloat pos[4] = { 1, 1, 2, 0 }, mat[4] = { 0.3f, 0.6f, 0.9f, 1 };
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glEnable(GL_NORMALIZE);
-    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    static const GLfloat mat[4] = { 0.3f, 0.6f, 0.9f, 1 };
+    one_light();
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, mat);
     glPixelStorei(GL_UNPACK_LSB_FIRST, GL_TRUE);
     glPolygonStipple(pattern + 0); /* the same bytes, read LSB first */
@@ -403,7 +406,7 @@ static void fog_scene(GLenum mode)
 {
     perspective();
     glEnable(GL_DEPTH_TEST);
-    static const GLfloat fogc[4] = { 0.6f, 0.65f, 0.7f, 1 }, pos[4] = { 1, 2, 3, 0 };
+    static const GLfloat fogc[4] = { 0.6f, 0.65f, 0.7f, 1 };
     glEnable(GL_FOG);
     glFogi(GL_FOG_MODE, (GLint)mode);
     glFogf(GL_FOG_START, 4);
@@ -414,9 +417,7 @@ static void fog_scene(GLenum mode)
     glBegin(GL_QUADS); /* the floor, unlit */
     glVertex3f(-6, -1.2f, 3); glVertex3f(6, -1.2f, 3); glVertex3f(6, -1.2f, -14); glVertex3f(-6, -1.2f, -14);
     glEnd();
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    one_light();
     for (int i = 0; i < 4; i++) {
         const GLfloat mat[4] = { 0.9f, 0.3f + 0.15f * (float)i, 0.2f, 1 };
         glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, mat);
@@ -701,11 +702,8 @@ static void accum_scene(void)
         return;
     begin_scene();
     ortho();
-    static const GLfloat pos[4] = { 1, 1, 2, 0 }, mat[4] = { 0.9f, 0.5f, 0.2f, 1 };
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glEnable(GL_NORMALIZE);
-    glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    static const GLfloat mat[4] = { 0.9f, 0.5f, 0.2f, 1 };
+    one_light();
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, mat);
     glClearAccum(0, 0, 0.1f, 0);
     glClear(GL_ACCUM_BUFFER_BIT);
