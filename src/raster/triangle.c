@@ -52,7 +52,7 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *v0, const st
     edge_setup(&e2, x0, y0, x1, y1);
 
     struct il_rect r = raster_bounds(ctx);
-    const int stipple = ctx->s.polygon.stipple;
+    const int stipple = ctx->s.polygon.stipple, fogged = ctx->s.fog.enabled;
     int64_t minx = x0 < x1 ? (x0 < x2 ? x0 : x2) : (x1 < x2 ? x1 : x2);
     int64_t maxx = x0 > x1 ? (x0 > x2 ? x0 : x2) : (x1 > x2 ? x1 : x2);
     int64_t miny = y0 < y1 ? (y0 < y2 ? y0 : y2) : (y1 < y2 ? y1 : y2);
@@ -95,8 +95,8 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *v0, const st
                 if (!((ctx->s.stipple.pattern[sy * 4 + sx / 8] >> (7 - sx % 8)) & 1))
                     continue;
             }
-            double f0 = v[0]->fog;
-            double fog = f0 + (p1 * (v[1]->fog - f0) + p2 * (v[2]->fog - f0)) / q;
+            double f0 = v[0]->fog; /* interpolated only when fog will use it */
+            double fog = fogged ? f0 + (p1 * (v[1]->fog - f0) + p2 * (v[2]->fog - f0)) / q : f0;
             fragment_write(ctx, (int)px, (int)py, il_clamp01(z), fog, colors);
         }
     }
