@@ -118,6 +118,7 @@ static struct glx_display *displays;
 static _Thread_local struct __GLXcontextRec *current;
 
 static void surface_free(struct glx_surface *s);
+static void release_current(void);
 
 /* ------------------------------------------------------------------ */
 /* Displays                                                            */
@@ -125,6 +126,10 @@ static void surface_free(struct glx_surface *s);
 static int close_display(Display *dpy, XExtCodes *codes)
 {
     (void)codes;
+    /* a context still current here would draw into freed buffers: this
+     * thread's lets go (contexts themselves are the program's to destroy) */
+    if (current && current->display->dpy == dpy)
+        release_current();
     pthread_mutex_lock(&glx_lock);
     for (struct glx_display **p = &displays; *p; p = &(*p)->next) {
         struct glx_display *d = *p;

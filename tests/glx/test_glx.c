@@ -481,6 +481,16 @@ int main(void)
     test_procs();
     test_xfont();
     test_depth32();
+    /* closing the display with a context current: the context lets go */
+    GLXFBConfig cfg = config_with(True, 0);
+    int pa[] = { GLX_PBUFFER_WIDTH, 4, GLX_PBUFFER_HEIGHT, 4, None };
+    GLXPbuffer pb = glXCreatePbuffer(dpy, cfg, pa);
+    GLXContext ctx = glXCreateNewContext(dpy, cfg, GLX_RGBA_TYPE, NULL, True);
+    glXMakeContextCurrent(dpy, pb, pb, ctx);
+    glXDestroyContext(dpy, ctx); /* current: it goes when released */
     XCloseDisplay(dpy);
+    CHECK(glXGetCurrentContext() == NULL, "no context is current after XCloseDisplay");
+    glClear(GL_COLOR_BUFFER_BIT); /* no context: nothing happens */
+    glFlush();
     return check_finish("test_glx");
 }
