@@ -537,8 +537,45 @@ static void test_polygon_stipple(void)
     CHECK_ERROR(GL_NO_ERROR);
 }
 
+/* The invariance piglit's quad-invariance asks for (a warning there, and
+ * where llvmpipe warns): a smooth quad drawn alone on the left half and
+ * the same quad drawn on the right half together with a second, clipped
+ * one give the same pixels, shifted by half the window. */
+static void test_quad_invariance(void)
+{
+    fresh();
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    static const float verts[12][2] = {
+        { -1, -1 }, { 0, -1 }, { 0, 1 }, { -1, 1 },
+        { 0, -1 }, { 1, -1 }, { 1, 1 }, { 0, 1 },
+        { 2, -1 }, { 3, -1 }, { 3, 1 }, { 2, 1 },
+    };
+    static const float colors[12][4] = {
+        { 1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, 0, 1, 0 }, { 1, 1, 1, 0 },
+        { 1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, 0, 1, 0 }, { 1, 1, 1, 0 },
+        { 1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, 0, 1, 0 }, { 1, 1, 1, 0 },
+    };
+    clear();
+    glColorPointer(4, GL_FLOAT, 0, colors);
+    glVertexPointer(2, GL_FLOAT, 0, verts);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glDrawArrays(GL_QUADS, 0, 4);
+    glDrawArrays(GL_QUADS, 4, 8);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    int bad = 0;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W / 2; x++)
+            bad += memcmp(px(x, y), px(x + W / 2, y), 3) != 0;
+    CHECK(bad == 0 && lit(W / 4, H / 2), "%d pixels differ between the halves", bad);
+}
+
 int main(void)
 {
+    test_quad_invariance();
     test_polygon_stipple();
     test_fan();
     test_pixel_centres();
