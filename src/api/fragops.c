@@ -135,6 +135,15 @@ IL_EXPORT void GLAPIENTRY glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLcla
         ctx->s.color.blend_color[k] = clampf01(v[k]);
 }
 
+/* EXT_blend_color, EXT_blend_minmax/EXT_blend_subtract, EXT_blend_func_separate:
+ * the same functions under their extension names */
+IL_EXPORT void GLAPIENTRY glBlendColorEXT(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { glBlendColor(r, g, b, a); }
+IL_EXPORT void GLAPIENTRY glBlendEquationEXT(GLenum mode) { glBlendEquation(mode); }
+IL_EXPORT void GLAPIENTRY glBlendFuncSeparateEXT(GLenum srgb, GLenum drgb, GLenum salpha, GLenum dalpha)
+{
+    glBlendFuncSeparate(srgb, drgb, salpha, dalpha);
+}
+
 IL_EXPORT void GLAPIENTRY glLogicOp(GLenum opcode)
 {
     IL_GET_CONTEXT();

@@ -398,12 +398,14 @@ IL_EXPORT const GLubyte *GLAPIENTRY glGetString(GLenum name)
     switch (name) {
     case GL_VENDOR: return (const GLubyte *)"ilumina";
     case GL_RENDERER: return (const GLubyte *)"ilumina software renderer";
-    /* 1.0: texturing, fog and the blending tests are not here yet, so 1.1 is
-     * not met (the README lists what is missing) */
+    /* 1.0: texturing is not here yet, so 1.1 is not met (the README lists
+     * what is missing) */
     case GL_VERSION: return (const GLubyte *)("1.0 ilumina " ILUMINA_VERSION_STRING);
-    case GL_EXTENSIONS:
-        return (const GLubyte *)"GL_ARB_provoking_vertex GL_ARB_window_pos GL_EXT_provoking_vertex "
-                                "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_vertex_array";
+    case GL_EXTENSIONS: /* exactly what is implemented, entry points included */
+        return (const GLubyte *)"GL_ARB_provoking_vertex GL_ARB_window_pos GL_EXT_blend_color "
+                                "GL_EXT_blend_func_separate GL_EXT_blend_minmax GL_EXT_blend_subtract "
+                                "GL_EXT_provoking_vertex GL_EXT_rescale_normal "
+                                "GL_EXT_separate_specular_color GL_EXT_stencil_wrap GL_EXT_vertex_array";
     }
     il_error(ctx, GL_INVALID_ENUM);
     return NULL;

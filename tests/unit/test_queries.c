@@ -206,7 +206,26 @@ int main(void)
     /* the extension string names what exists, and nothing of what does not */
     const char *ext = (const char *)glGetString(GL_EXTENSIONS);
     CHECK(ext && strstr(ext, "GL_EXT_vertex_array") && strstr(ext, "GL_ARB_window_pos") &&
-          !strstr(ext, "texture") && !strstr(ext, "blend") && !strstr(ext, "fog"), "extensions: %s", ext ? ext : "");
+          strstr(ext, "GL_EXT_blend_minmax") && strstr(ext, "GL_EXT_stencil_wrap") &&
+          !strstr(ext, "texture") && !strstr(ext, "fog"), "extensions: %s", ext ? ext : "");
+    /* the blend extensions' entry points exist and are the core ones */
+    void (*eq)(GLenum) = (void (*)(GLenum))OSMesaGetProcAddress("glBlendEquationEXT");
+    void (*col)(GLfloat, GLfloat, GLfloat, GLfloat) =
+        (void (*)(GLfloat, GLfloat, GLfloat, GLfloat))OSMesaGetProcAddress("glBlendColorEXT");
+    void (*sep)(GLenum, GLenum, GLenum, GLenum) =
+        (void (*)(GLenum, GLenum, GLenum, GLenum))OSMesaGetProcAddress("glBlendFuncSeparateEXT");
+    CHECK(eq && col && sep, "EXT_blend_* entry points");
+    if (eq && col && sep) {
+        eq(GL_MIN_EXT);
+        col(0.5f, 0, 0, 0);
+        sep(GL_ONE, GL_ZERO, GL_ZERO, GL_ONE);
+        GLint e = 0, da = 0;
+        GLfloat bc[4];
+        glGetIntegerv(GL_BLEND_EQUATION_EXT, &e);
+        glGetIntegerv(GL_BLEND_DST_ALPHA_EXT, &da);
+        glGetFloatv(GL_BLEND_COLOR_EXT, bc);
+        CHECK(e == GL_MIN && da == GL_ONE && bc[0] == 0.5f, "through the EXT names");
+    }
     const char *ver = (const char *)glGetString(GL_VERSION);
     CHECK(ver && strncmp(ver, "1.0 ", 4) == 0, "GL_VERSION %s: 1.1 needs texturing (issue 6)", ver ? ver : "");
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
