@@ -15,7 +15,7 @@ result() { # the piglit result word of one run: pass, fail, skip, warn, or crash
     rc=$?
     r=$(printf '%s\n' "$out" | sed -n 's/^PIGLIT: {"result": "\([a-z]*\)".*/\1/p' | tail -1)
     if [ -z "$r" ]; then
-        if [ $rc -ge 124 ]; then r=crash; else r=rc$rc; fi
+        if [ $rc -eq 124 ]; then r=timeout; elif [ $rc -gt 124 ]; then r=crash; else r=rc$rc; fi
     fi
     echo "$r"
 }
@@ -27,7 +27,9 @@ grep -v '^#' "$list" | while read -r t args; do
     # ILUMINA_PRELOAD: the sanitizer runtimes, for a sanitized ilumina
     il=$(result timeout 120 env LD_PRELOAD="${ILUMINA_PRELOAD:-}" "$run" "$bin/$t" $args)
     # shellcheck disable=SC2086
-    mesa=$(LP_NUM_THREADS=1 result timeout 120 "$bin/$t" $args)
+    # Mesa is the comparison, not the subject: some tests take it minutes
+    # (gl-1.0-blend-func), so it gets 30 s
+    mesa=$(LP_NUM_THREADS=1 result timeout 30 "$bin/$t" $args)
     printf '%-58s %-8s %s\n' "$(echo $t $args)" "$il" "$mesa"
 done > "$table"
 printf '%-58s %-8s %s\n' test ilumina mesa
