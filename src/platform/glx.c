@@ -42,8 +42,6 @@
 #include <sys/ipc.h>
 #include <sys/shm.h>
 
-#define GLX_EXPORT __attribute__((visibility("default")))
-
 static const char glx_vendor[] = "ilumina";
 static const char glx_version[] = "1.4";
 static const char glx_extensions[] =
@@ -312,7 +310,7 @@ static int config_attrib(const struct __GLXFBConfigRec *c, int attrib, int *valu
     case GLX_STEREO: v = False; break;
     case GLX_AUX_BUFFERS: v = 0; break;
     case GLX_RED_SIZE: case GLX_GREEN_SIZE: case GLX_BLUE_SIZE: v = 8; break;
-    case GLX_ALPHA_SIZE: v = c->visual_depth == 32 ? 8 : 0; break;
+    case GLX_ALPHA_SIZE: v = 8; break; /* ilumina's buffers keep alpha in every config */
     case GLX_DEPTH_SIZE: v = c->depth_bits; break;
     case GLX_STENCIL_SIZE: v = c->stencil_bits; break;
     case GLX_ACCUM_RED_SIZE: case GLX_ACCUM_GREEN_SIZE:
@@ -397,31 +395,14 @@ static int matches(const struct __GLXFBConfigRec *c, const struct request *r, in
     return 1;
 }
 
-/* The sort of 3.3.3, over what differs between ilumina's configs: a
- * shallower visual first (GLX_BUFFER_SIZE, smaller), single buffering first
- * when it was not asked for, then more depth, fewer stencil bits, and the
- * config id. */
-static const struct request *sort_requests;
-static int sort_nrequests;
-
-static int requested(int attrib, int *value)
-{
-    for (int i = sort_nrequests - 1; i >= 0; i--)
-        if (sort_requests[i].attrib == attrib) {
-            *value = sort_requests[i].value;
-            return 1;
-        }
-    return 0;
-}
-
+/* The sort of 3.3.3, over what differs between ilumina's configs (their
+ * colour bits do not: 8 for each of R, G, B and A): a shallower visual first
+ * (GLX_BUFFER_SIZE, smaller), single buffering first when it was not asked
+ * for, then more depth, fewer stencil bits, and the config id. */
 static int compare_configs(const void *pa, const void *pb)
 {
     const struct __GLXFBConfigRec *a = *(const struct __GLXFBConfigRec *const *)pa;
     const struct __GLXFBConfigRec *b = *(const struct __GLXFBConfigRec *const *)pb;
-    int alpha = 0;
-    requested(GLX_ALPHA_SIZE, &alpha);
-    if (alpha > 0 && alpha != (int)GLX_DONT_CARE && a->visual_depth != b->visual_depth)
-        return b->visual_depth - a->visual_depth; /* more colour bits first */
     if (a->visual_depth != b->visual_depth)
         return a->visual_depth - b->visual_depth;
     if (a->doublebuffer != b->doublebuffer)
@@ -463,11 +444,7 @@ static GLXFBConfig *choose(struct glx_display *d, int screen, const struct reque
         free(list);
         return NULL;
     }
-    pthread_mutex_lock(&glx_lock); /* the comparator reads the requests */
-    sort_requests = r;
-    sort_nrequests = nr;
     qsort(list, (size_t)n, sizeof *list, compare_configs);
-    pthread_mutex_unlock(&glx_lock);
     *count = n;
     return list;
 }
@@ -848,7 +825,7 @@ static Bool make_current(Display *dpy, GLXDrawable draw, GLXDrawable read, GLXCo
 /* ------------------------------------------------------------------ */
 /* GLX 1.0 - 1.2                                                        */
 
-GLX_EXPORT Bool glXQueryExtension(Display *dpy, int *errorBase, int *eventBase)
+IL_EXPORT Bool glXQueryExtension(Display *dpy, int *errorBase, int *eventBase)
 {
     if (!display_of(dpy))
         return False;
@@ -857,7 +834,7 @@ GLX_EXPORT Bool glXQueryExtension(Display *dpy, int *errorBase, int *eventBase)
     return True;
 }
 
-GLX_EXPORT Bool glXQueryVersion(Display *dpy, int *major, int *minor)
+IL_EXPORT Bool glXQueryVersion(Display *dpy, int *major, int *minor)
 {
     if (!display_of(dpy))
         return False;
@@ -866,7 +843,7 @@ GLX_EXPORT Bool glXQueryVersion(Display *dpy, int *major, int *minor)
     return True;
 }
 
-GLX_EXPORT const char *glXGetClientString(Display *dpy, int name)
+IL_EXPORT const char *glXGetClientString(Display *dpy, int name)
 {
     (void)dpy;
     switch (name) {
@@ -877,20 +854,20 @@ GLX_EXPORT const char *glXGetClientString(Display *dpy, int name)
     }
 }
 
-GLX_EXPORT const char *glXQueryServerString(Display *dpy, int screen, int name)
+IL_EXPORT const char *glXQueryServerString(Display *dpy, int screen, int name)
 {
     if (!display_of(dpy) || screen < 0 || screen >= ScreenCount(dpy))
         return NULL;
     return glXGetClientString(dpy, name);
 }
 
-GLX_EXPORT const char *glXQueryExtensionsString(Display *dpy, int screen)
+IL_EXPORT const char *glXQueryExtensionsString(Display *dpy, int screen)
 {
     return glXQueryServerString(dpy, screen, GLX_EXTENSIONS);
 }
 
 /* glXChooseVisual's list: booleans stand alone, the rest take a value. */
-GLX_EXPORT XVisualInfo *glXChooseVisual(Display *dpy, int screen, int *attribList)
+IL_EXPORT XVisualInfo *glXChooseVisual(Display *dpy, int screen, int *attribList)
 {
     struct glx_display *d = display_of(dpy);
     if (!d)
@@ -936,7 +913,7 @@ GLX_EXPORT XVisualInfo *glXChooseVisual(Display *dpy, int screen, int *attribLis
     return XGetVisualInfo(dpy, VisualIDMask | VisualScreenMask, &tmpl, &nv);
 }
 
-GLX_EXPORT int glXGetConfig(Display *dpy, XVisualInfo *vis, int attrib, int *value)
+IL_EXPORT int glXGetConfig(Display *dpy, XVisualInfo *vis, int attrib, int *value)
 {
     struct glx_display *d = display_of(dpy);
     if (!d)
@@ -990,7 +967,7 @@ static GLXContext create_context(struct glx_display *d, const struct __GLXFBConf
     return c;
 }
 
-GLX_EXPORT GLXContext glXCreateContext(Display *dpy, XVisualInfo *vis, GLXContext shareList, Bool direct)
+IL_EXPORT GLXContext glXCreateContext(Display *dpy, XVisualInfo *vis, GLXContext shareList, Bool direct)
 {
     (void)direct; /* every ilumina context is direct */
     struct glx_display *d = display_of(dpy);
@@ -999,7 +976,7 @@ GLX_EXPORT GLXContext glXCreateContext(Display *dpy, XVisualInfo *vis, GLXContex
     return create_context(d, config_of_visual(d, vis->visualid), shareList);
 }
 
-GLX_EXPORT void glXDestroyContext(Display *dpy, GLXContext ctx)
+IL_EXPORT void glXDestroyContext(Display *dpy, GLXContext ctx)
 {
     (void)dpy;
     if (!ctx || ctx->destroyed)
@@ -1010,12 +987,12 @@ GLX_EXPORT void glXDestroyContext(Display *dpy, GLXContext ctx)
         context_free(ctx);
 }
 
-GLX_EXPORT Bool glXMakeCurrent(Display *dpy, GLXDrawable drawable, GLXContext ctx)
+IL_EXPORT Bool glXMakeCurrent(Display *dpy, GLXDrawable drawable, GLXContext ctx)
 {
     return make_current(dpy, drawable, drawable, ctx);
 }
 
-GLX_EXPORT void glXCopyContext(Display *dpy, GLXContext src, GLXContext dst, unsigned long mask)
+IL_EXPORT void glXCopyContext(Display *dpy, GLXContext src, GLXContext dst, unsigned long mask)
 {
     (void)dpy;
     if (!src || !dst || src == dst || dst->current || src->destroyed || dst->destroyed)
@@ -1023,7 +1000,7 @@ GLX_EXPORT void glXCopyContext(Display *dpy, GLXContext src, GLXContext dst, uns
     attrib_restore(&dst->gl, &src->gl.s, (GLbitfield)mask);
 }
 
-GLX_EXPORT void glXSwapBuffers(Display *dpy, GLXDrawable drawable)
+IL_EXPORT void glXSwapBuffers(Display *dpy, GLXDrawable drawable)
 {
     struct glx_display *d = display_of(dpy);
     struct glx_surface *s = d ? surface_find(d, drawable) : NULL;
@@ -1040,24 +1017,24 @@ GLX_EXPORT void glXSwapBuffers(Display *dpy, GLXDrawable drawable)
         follow_window_size(current);
 }
 
-GLX_EXPORT Bool glXIsDirect(Display *dpy, GLXContext ctx)
+IL_EXPORT Bool glXIsDirect(Display *dpy, GLXContext ctx)
 {
     (void)dpy;
     return ctx != NULL;
 }
 
-GLX_EXPORT GLXContext glXGetCurrentContext(void) { return current; }
-GLX_EXPORT GLXDrawable glXGetCurrentDrawable(void) { return current ? current->draw_id : None; }
-GLX_EXPORT GLXDrawable glXGetCurrentReadDrawable(void) { return current ? current->read_id : None; }
-GLX_EXPORT Display *glXGetCurrentDisplay(void) { return current ? current->display->dpy : NULL; }
+IL_EXPORT GLXContext glXGetCurrentContext(void) { return current; }
+IL_EXPORT GLXDrawable glXGetCurrentDrawable(void) { return current ? current->draw_id : None; }
+IL_EXPORT GLXDrawable glXGetCurrentReadDrawable(void) { return current ? current->read_id : None; }
+IL_EXPORT Display *glXGetCurrentDisplay(void) { return current ? current->display->dpy : NULL; }
 
-GLX_EXPORT void glXWaitGL(void)
+IL_EXPORT void glXWaitGL(void)
 {
     if (current)
         winsys_flush(&current->gl, 1);
 }
 
-GLX_EXPORT void glXWaitX(void)
+IL_EXPORT void glXWaitX(void)
 {
     if (current)
         XSync(current->display->dpy, False);
@@ -1116,7 +1093,7 @@ static const struct __GLXFBConfigRec *single_buffered(struct glx_display *d, con
     return c;
 }
 
-GLX_EXPORT GLXPixmap glXCreateGLXPixmap(Display *dpy, XVisualInfo *vis, Pixmap pixmap)
+IL_EXPORT GLXPixmap glXCreateGLXPixmap(Display *dpy, XVisualInfo *vis, Pixmap pixmap)
 {
     struct glx_display *d = display_of(dpy);
     if (!d || !vis)
@@ -1132,11 +1109,11 @@ static void destroy_drawable(Display *dpy, XID id, enum surface_kind kind)
         surface_destroy(s);
 }
 
-GLX_EXPORT void glXDestroyGLXPixmap(Display *dpy, GLXPixmap pix) { destroy_drawable(dpy, pix, SURF_PIXMAP); }
+IL_EXPORT void glXDestroyGLXPixmap(Display *dpy, GLXPixmap pix) { destroy_drawable(dpy, pix, SURF_PIXMAP); }
 
 /* glXUseXFont (3.5.7): one glBitmap per glyph, drawn by the server into a
  * one-bit pixmap and read back. */
-GLX_EXPORT void glXUseXFont(Font font, int first, int count, int listBase)
+IL_EXPORT void glXUseXFont(Font font, int first, int count, int listBase)
 {
     if (!current || count <= 0)
         return;
@@ -1226,7 +1203,7 @@ GLX_EXPORT void glXUseXFont(Font font, int first, int count, int listBase)
 /* GLX 1.3                                                              */
 
 /* The lists returned are freed with XFree, which is free(). */
-GLX_EXPORT GLXFBConfig *glXGetFBConfigs(Display *dpy, int screen, int *nelements)
+IL_EXPORT GLXFBConfig *glXGetFBConfigs(Display *dpy, int screen, int *nelements)
 {
     struct glx_display *d = display_of(dpy);
     GLXFBConfig *list = NULL;
@@ -1240,7 +1217,7 @@ GLX_EXPORT GLXFBConfig *glXGetFBConfigs(Display *dpy, int screen, int *nelements
     return list;
 }
 
-GLX_EXPORT GLXFBConfig *glXChooseFBConfig(Display *dpy, int screen, const int *attribList, int *nitems)
+IL_EXPORT GLXFBConfig *glXChooseFBConfig(Display *dpy, int screen, const int *attribList, int *nitems)
 {
     struct glx_display *d = display_of(dpy);
     if (nitems)
@@ -1269,7 +1246,7 @@ GLX_EXPORT GLXFBConfig *glXChooseFBConfig(Display *dpy, int screen, const int *a
     return list;
 }
 
-GLX_EXPORT int glXGetFBConfigAttrib(Display *dpy, GLXFBConfig config, int attribute, int *value)
+IL_EXPORT int glXGetFBConfigAttrib(Display *dpy, GLXFBConfig config, int attribute, int *value)
 {
     struct glx_display *d = display_of(dpy);
     if (!d)
@@ -1282,7 +1259,7 @@ GLX_EXPORT int glXGetFBConfigAttrib(Display *dpy, GLXFBConfig config, int attrib
     return Success;
 }
 
-GLX_EXPORT XVisualInfo *glXGetVisualFromFBConfig(Display *dpy, GLXFBConfig config)
+IL_EXPORT XVisualInfo *glXGetVisualFromFBConfig(Display *dpy, GLXFBConfig config)
 {
     struct glx_display *d = display_of(dpy);
     if (!d || !config || !is_config(d, config))
@@ -1293,7 +1270,7 @@ GLX_EXPORT XVisualInfo *glXGetVisualFromFBConfig(Display *dpy, GLXFBConfig confi
     return XGetVisualInfo(dpy, VisualIDMask | VisualScreenMask, &tmpl, &n);
 }
 
-GLX_EXPORT GLXWindow glXCreateWindow(Display *dpy, GLXFBConfig config, Window win, const int *attribList)
+IL_EXPORT GLXWindow glXCreateWindow(Display *dpy, GLXFBConfig config, Window win, const int *attribList)
 {
     (void)attribList; /* GLX 1.4 defines no attributes for windows */
     struct glx_display *d = display_of(dpy);
@@ -1313,9 +1290,9 @@ GLX_EXPORT GLXWindow glXCreateWindow(Display *dpy, GLXFBConfig config, Window wi
     return s ? s->id : None;
 }
 
-GLX_EXPORT void glXDestroyWindow(Display *dpy, GLXWindow win) { destroy_drawable(dpy, win, SURF_WINDOW); }
+IL_EXPORT void glXDestroyWindow(Display *dpy, GLXWindow win) { destroy_drawable(dpy, win, SURF_WINDOW); }
 
-GLX_EXPORT GLXPixmap glXCreatePixmap(Display *dpy, GLXFBConfig config, Pixmap pixmap, const int *attribList)
+IL_EXPORT GLXPixmap glXCreatePixmap(Display *dpy, GLXFBConfig config, Pixmap pixmap, const int *attribList)
 {
     (void)attribList;
     struct glx_display *d = display_of(dpy);
@@ -1324,9 +1301,9 @@ GLX_EXPORT GLXPixmap glXCreatePixmap(Display *dpy, GLXFBConfig config, Pixmap pi
     return create_pixmap(d, single_buffered(d, config), pixmap);
 }
 
-GLX_EXPORT void glXDestroyPixmap(Display *dpy, GLXPixmap pixmap) { destroy_drawable(dpy, pixmap, SURF_PIXMAP); }
+IL_EXPORT void glXDestroyPixmap(Display *dpy, GLXPixmap pixmap) { destroy_drawable(dpy, pixmap, SURF_PIXMAP); }
 
-GLX_EXPORT GLXPbuffer glXCreatePbuffer(Display *dpy, GLXFBConfig config, const int *attribList)
+IL_EXPORT GLXPbuffer glXCreatePbuffer(Display *dpy, GLXFBConfig config, const int *attribList)
 {
     struct glx_display *d = display_of(dpy);
     if (!d || !config || !is_config(d, config))
@@ -1363,9 +1340,9 @@ GLX_EXPORT GLXPbuffer glXCreatePbuffer(Display *dpy, GLXFBConfig config, const i
     return s->id;
 }
 
-GLX_EXPORT void glXDestroyPbuffer(Display *dpy, GLXPbuffer pbuf) { destroy_drawable(dpy, pbuf, SURF_PBUFFER); }
+IL_EXPORT void glXDestroyPbuffer(Display *dpy, GLXPbuffer pbuf) { destroy_drawable(dpy, pbuf, SURF_PBUFFER); }
 
-GLX_EXPORT void glXQueryDrawable(Display *dpy, GLXDrawable draw, int attribute, unsigned int *value)
+IL_EXPORT void glXQueryDrawable(Display *dpy, GLXDrawable draw, int attribute, unsigned int *value)
 {
     struct glx_display *d = display_of(dpy);
     if (!d || !value)
@@ -1397,7 +1374,7 @@ GLX_EXPORT void glXQueryDrawable(Display *dpy, GLXDrawable draw, int attribute, 
     }
 }
 
-GLX_EXPORT GLXContext glXCreateNewContext(Display *dpy, GLXFBConfig config, int renderType,
+IL_EXPORT GLXContext glXCreateNewContext(Display *dpy, GLXFBConfig config, int renderType,
                                           GLXContext shareList, Bool direct)
 {
     (void)direct;
@@ -1407,12 +1384,12 @@ GLX_EXPORT GLXContext glXCreateNewContext(Display *dpy, GLXFBConfig config, int 
     return create_context(d, config, shareList);
 }
 
-GLX_EXPORT Bool glXMakeContextCurrent(Display *dpy, GLXDrawable draw, GLXDrawable read, GLXContext ctx)
+IL_EXPORT Bool glXMakeContextCurrent(Display *dpy, GLXDrawable draw, GLXDrawable read, GLXContext ctx)
 {
     return make_current(dpy, draw, read, ctx);
 }
 
-GLX_EXPORT int glXQueryContext(Display *dpy, GLXContext ctx, int attribute, int *value)
+IL_EXPORT int glXQueryContext(Display *dpy, GLXContext ctx, int attribute, int *value)
 {
     (void)dpy;
     if (!ctx || !value)
@@ -1425,7 +1402,7 @@ GLX_EXPORT int glXQueryContext(Display *dpy, GLXContext ctx, int attribute, int 
     }
 }
 
-GLX_EXPORT void glXSelectEvent(Display *dpy, GLXDrawable draw, unsigned long eventMask)
+IL_EXPORT void glXSelectEvent(Display *dpy, GLXDrawable draw, unsigned long eventMask)
 {
     struct glx_display *d = display_of(dpy);
     struct glx_surface *s = d ? surface_find(d, draw) : NULL;
@@ -1433,7 +1410,7 @@ GLX_EXPORT void glXSelectEvent(Display *dpy, GLXDrawable draw, unsigned long eve
         s->event_mask = eventMask; /* ilumina's buffers are never clobbered */
 }
 
-GLX_EXPORT void glXGetSelectedEvent(Display *dpy, GLXDrawable draw, unsigned long *eventMask)
+IL_EXPORT void glXGetSelectedEvent(Display *dpy, GLXDrawable draw, unsigned long *eventMask)
 {
     struct glx_display *d = display_of(dpy);
     struct glx_surface *s = d ? surface_find(d, draw) : NULL;
@@ -1444,7 +1421,7 @@ GLX_EXPORT void glXGetSelectedEvent(Display *dpy, GLXDrawable draw, unsigned lon
 /* ------------------------------------------------------------------ */
 /* Extensions                                                           */
 
-GLX_EXPORT GLXContext glXCreateContextAttribsARB(Display *dpy, GLXFBConfig config, GLXContext share,
+IL_EXPORT GLXContext glXCreateContextAttribsARB(Display *dpy, GLXFBConfig config, GLXContext share,
                                                  Bool direct, const int *attribs)
 {
     (void)direct;
@@ -1477,7 +1454,7 @@ GLX_EXPORT GLXContext glXCreateContextAttribsARB(Display *dpy, GLXFBConfig confi
     return create_context(d, config, share);
 }
 
-GLX_EXPORT void glXSwapIntervalEXT(Display *dpy, GLXDrawable drawable, int interval)
+IL_EXPORT void glXSwapIntervalEXT(Display *dpy, GLXDrawable drawable, int interval)
 {
     struct glx_display *d = display_of(dpy);
     struct glx_surface *s = d ? surface_find(d, drawable) : NULL;
@@ -1485,7 +1462,7 @@ GLX_EXPORT void glXSwapIntervalEXT(Display *dpy, GLXDrawable drawable, int inter
         s->swap_interval = interval; /* stored; ilumina does not wait for a refresh */
 }
 
-GLX_EXPORT int glXSwapIntervalMESA(unsigned int interval)
+IL_EXPORT int glXSwapIntervalMESA(unsigned int interval)
 {
     if (!current || !current->draw)
         return GLX_BAD_CONTEXT;
@@ -1495,7 +1472,7 @@ GLX_EXPORT int glXSwapIntervalMESA(unsigned int interval)
     return 0;
 }
 
-GLX_EXPORT int glXGetSwapIntervalMESA(void)
+IL_EXPORT int glXGetSwapIntervalMESA(void)
 {
     return current && current->draw ? current->draw->swap_interval : 0;
 }
@@ -1552,7 +1529,7 @@ static const struct il_proc_entry glx_procs[] = { /* sorted */
     { "glXWaitX", (glx_proc)glXWaitX },
 };
 
-GLX_EXPORT __GLXextFuncPtr glXGetProcAddressARB(const GLubyte *name)
+IL_EXPORT __GLXextFuncPtr glXGetProcAddressARB(const GLubyte *name)
 {
     if (!name)
         return NULL;
@@ -1562,7 +1539,7 @@ GLX_EXPORT __GLXextFuncPtr glXGetProcAddressARB(const GLubyte *name)
     return proc_lookup(glx_procs, sizeof glx_procs / sizeof glx_procs[0], n);
 }
 
-GLX_EXPORT void (*glXGetProcAddress(const GLubyte *name))(void)
+IL_EXPORT void (*glXGetProcAddress(const GLubyte *name))(void)
 {
     return glXGetProcAddressARB(name);
 }

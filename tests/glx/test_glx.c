@@ -157,9 +157,9 @@ static void test_fbconfigs(void)
     CHECK(glXGetFBConfigs(dpy, 99, &n) == NULL && n == 0, "no such screen");
 }
 
-static GLXFBConfig config_with(int doublebuffer, int alpha)
+static GLXFBConfig config_with(int doublebuffer, int buffer_size)
 {
-    int want[] = { GLX_DOUBLEBUFFER, doublebuffer, GLX_DEPTH_SIZE, 24, GLX_ALPHA_SIZE, alpha, None };
+    int want[] = { GLX_DOUBLEBUFFER, doublebuffer, GLX_DEPTH_SIZE, 24, GLX_BUFFER_SIZE, buffer_size, None };
     int n = 0;
     GLXFBConfig *c = glXChooseFBConfig(dpy, screen, want, &n);
     GLXFBConfig r = n > 0 ? c[0] : NULL;
@@ -183,9 +183,13 @@ static void test_double_buffered(void)
     GLboolean db = 0;
     glGetBooleanv(GL_DOUBLEBUFFER, &db);
     CHECK(db == GL_TRUE, "GL_DOUBLEBUFFER");
-    GLint depth = 0;
+    GLint depth = 0, alpha_bits = 0;
     glGetIntegerv(GL_DEPTH_BITS, &depth);
     CHECK_EQ_INT(depth, 24);
+    int glx_alpha = -1;
+    glXGetConfig(dpy, vi, GLX_ALPHA_SIZE, &glx_alpha);
+    glGetIntegerv(GL_ALPHA_BITS, &alpha_bits);
+    CHECK(glx_alpha == alpha_bits && alpha_bits == 8, "GLX and GL agree on alpha: %d %d", glx_alpha, alpha_bits);
 
     glClearColor(1, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -442,13 +446,16 @@ static void test_xfont(void)
 
 static void test_depth32(void)
 {
-    GLXFBConfig cfg = config_with(True, 8);
+    GLXFBConfig cfg = config_with(True, 32);
     if (!cfg) {
         printf("test_glx: the server has no 32-bit TrueColor visual; skipped that part\n");
         return;
     }
     XVisualInfo *vi = glXGetVisualFromFBConfig(dpy, cfg);
-    CHECK(vi && vi->depth == 32, "an alpha channel asks for the 32-bit visual");
+    CHECK(vi && vi->depth == 32, "GLX_BUFFER_SIZE 32 asks for the 32-bit visual");
+    int alpha = 0;
+    glXGetFBConfigAttrib(dpy, cfg, GLX_ALPHA_SIZE, &alpha);
+    CHECK_EQ_INT(alpha, 8);
     Window win = make_window(vi, 50, 40);
     GLXContext ctx = glXCreateNewContext(dpy, cfg, GLX_RGBA_TYPE, NULL, True);
     CHECK(glXMakeContextCurrent(dpy, win, win, ctx), "32-bit window");
