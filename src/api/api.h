@@ -75,6 +75,9 @@ void eval_map2(struct il_context *ctx, GLenum target, double u1, double u2, int 
 int get_light_values(const struct il_context *ctx, GLenum light, GLenum pname, double v[4], int *is_color);
 int get_material_values(const struct il_context *ctx, GLenum face, GLenum pname, double v[4], int *is_color);
 
+/* NEVER .. ALWAYS: the functions of the alpha, stencil and depth tests */
+static inline int is_compare_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
+
 /* Integer-to-float conversions of table 2.9 (GL 2.1). */
 static inline float il_ubyte_to_float(GLubyte c) { return (float)((double)c / 255.0); }
 static inline float il_byte_to_float(GLbyte c) { return (float)((2.0 * c + 1.0) / 255.0); }

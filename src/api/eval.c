@@ -45,31 +45,11 @@ GLboolean *eval_enable_flag(struct il_state *s, GLenum cap)
 
 /* ---- defining maps ---- */
 
-void eval_map1(struct il_context *ctx, GLenum target, double u1, double u2, int order, const double *points)
+/* Give map a copy of uorder x vorder control points and its domain. */
+static void store_map(struct il_context *ctx, struct il_map *map, int k, int uorder, int vorder,
+                      const double *points, const double domain[4])
 {
-    int two, m = map_of(target, &two);
-    struct il_map *map = &ctx->map1[m];
-    size_t n = (size_t)order * (size_t)maps[m].k;
-    double *copy = malloc(n * sizeof *copy);
-    if (!copy) {
-        il_error(ctx, GL_OUT_OF_MEMORY);
-        return;
-    }
-    memcpy(copy, points, n * sizeof *copy);
-    free(map->points);
-    map->points = copy;
-    map->uorder = order;
-    map->vorder = 1;
-    map->u1 = u1;
-    map->u2 = u2;
-}
-
-void eval_map2(struct il_context *ctx, GLenum target, double u1, double u2, int uorder, double v1, double v2,
-               int vorder, const double *points)
-{
-    int two, m = map_of(target, &two);
-    struct il_map *map = &ctx->map2[m];
-    size_t n = (size_t)uorder * (size_t)vorder * (size_t)maps[m].k;
+    size_t n = (size_t)uorder * (size_t)vorder * (size_t)k;
     double *copy = malloc(n * sizeof *copy);
     if (!copy) {
         il_error(ctx, GL_OUT_OF_MEMORY);
@@ -80,7 +60,22 @@ void eval_map2(struct il_context *ctx, GLenum target, double u1, double u2, int 
     map->points = copy;
     map->uorder = uorder;
     map->vorder = vorder;
-    map->u1 = u1; map->u2 = u2; map->v1 = v1; map->v2 = v2;
+    map->u1 = domain[0]; map->u2 = domain[1]; map->v1 = domain[2]; map->v2 = domain[3];
+}
+
+void eval_map1(struct il_context *ctx, GLenum target, double u1, double u2, int order, const double *points)
+{
+    int two, m = map_of(target, &two);
+    const double domain[4] = { u1, u2, ctx->map1[m].v1, ctx->map1[m].v2 };
+    store_map(ctx, &ctx->map1[m], maps[m].k, order, 1, points, domain);
+}
+
+void eval_map2(struct il_context *ctx, GLenum target, double u1, double u2, int uorder, double v1, double v2,
+               int vorder, const double *points)
+{
+    int two, m = map_of(target, &two);
+    const double domain[4] = { u1, u2, v1, v2 };
+    store_map(ctx, &ctx->map2[m], maps[m].k, uorder, vorder, points, domain);
 }
 
 /* Validate and pack a glMap1/glMap2 call's points; NULL on error. */

@@ -6,8 +6,6 @@
 #include "api/lists.h"
 #include "core/math.h"
 
-static int is_compare_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
-
 /* a clamped value in [0, 1]; NaN becomes 0 */
 static float clampf01(GLfloat v) { return v == v ? (float)il_clamp01(v) : 0.0f; }
 

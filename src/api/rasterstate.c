@@ -97,7 +97,7 @@ IL_EXPORT void GLAPIENTRY glDepthFunc(GLenum func)
     IL_GET_CONTEXT();
     IL_LIST_RECORD(ctx, OP_DEPTHFUNC, IL_A_E(func));
     IL_OUTSIDE_BEGIN_END();
-    if (func < GL_NEVER || func > GL_ALWAYS) {
+    if (!is_compare_func(func)) {
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
