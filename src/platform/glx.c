@@ -1458,8 +1458,8 @@ IL_EXPORT void glXSwapIntervalEXT(Display *dpy, GLXDrawable drawable, int interv
 {
     struct glx_display *d = display_of(dpy);
     struct glx_surface *s = d ? surface_find(d, drawable) : NULL;
-    if (s && interval >= 0)
-        s->swap_interval = interval; /* stored; ilumina does not wait for a refresh */
+    if (s && interval >= 0) /* stored, up to GLX_MAX_SWAP_INTERVAL_EXT; ilumina does not wait for a refresh */
+        s->swap_interval = interval < 1000 ? interval : 1000;
 }
 
 IL_EXPORT int glXSwapIntervalMESA(unsigned int interval)

@@ -260,7 +260,13 @@ static void test_double_buffered(void)
     unsigned si = 0;
     glXQueryDrawable(dpy, win, GLX_SWAP_INTERVAL_EXT, &si);
     CHECK_EQ_INT(si, 2);
-    CHECK(glXSwapIntervalMESA(0) == 0 && glXGetSwapIntervalMESA() == 0, "MESA_swap_control");
+    CHECK(glXSwapIntervalMESA(3) == 0 && glXGetSwapIntervalMESA() == 3, "MESA_swap_control");
+    glXSwapIntervalEXT(dpy, win, 5000);
+    unsigned max = 0;
+    glXQueryDrawable(dpy, win, GLX_SWAP_INTERVAL_EXT, &si);
+    glXQueryDrawable(dpy, win, GLX_MAX_SWAP_INTERVAL_EXT, &max);
+    CHECK(si == max, "clamped to the maximum: %u %u", si, max);
+    glXSwapIntervalMESA(0);
 
     /* destroyed while current: usable until released */
     glXDestroyContext(dpy, ctx);
