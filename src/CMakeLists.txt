@@ -9,10 +9,12 @@ add_library(ilumina_objs OBJECT
   vertex/light.c
   vertex/batch.c
   vertex/pipeline.c
+  vertex/texgen.c
   raster/framebuffer.c
   raster/fragment.c
   raster/triangle.c
   raster/line.c
+  raster/texture.c
   api/enable.c
   api/current.c
   api/light.c
@@ -35,6 +37,9 @@ add_library(ilumina_objs OBJECT
   api/lists.c
   api/pixels.c
   api/eval.c
+  api/pixelformat.c
+  api/texture.c
+  api/texenv.c
   entry/procs.c
   platform/glcontext.c
   platform/osmesa.c

@@ -50,11 +50,12 @@ static void array_element(struct il_context *ctx, GLint i)
         size_t stride = a[IL_ARRAY_EDGEFLAG].stride ? (size_t)a[IL_ARRAY_EDGEFLAG].stride : 1;
         glEdgeFlag(((const GLboolean *)a[IL_ARRAY_EDGEFLAG].pointer)[(size_t)i * stride]);
     }
-    if (a[IL_ARRAY_TEXCOORD].enabled) {
-        float v[4] = { 0, 0, 0, 1 };
-        for (int k = 0; k < a[IL_ARRAY_TEXCOORD].size; k++) v[k] = fetch(&a[IL_ARRAY_TEXCOORD], i, k, 0);
-        glTexCoord4fv(v);
-    }
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) /* 2.8: glMultiTexCoord for each unit */
+        if (a[IL_ARRAY_TEXCOORD + u].enabled) {
+            float v[4] = { 0, 0, 0, 1 };
+            for (int k = 0; k < a[IL_ARRAY_TEXCOORD + u].size; k++) v[k] = fetch(&a[IL_ARRAY_TEXCOORD + u], i, k, 0);
+            glMultiTexCoord4fv(GL_TEXTURE0 + u, v);
+        }
     if (a[IL_ARRAY_COLOR].enabled) {
         float v[4] = { 0, 0, 0, 1 };
         for (int k = 0; k < a[IL_ARRAY_COLOR].size; k++) v[k] = fetch(&a[IL_ARRAY_COLOR], i, k, 1);
@@ -80,6 +81,10 @@ static void array_element(struct il_context *ctx, GLint i)
 
 /* ---- pointers ---- */
 
+/* TEXTURE_COORD_ARRAY: the client active unit's */
+#define TEXCOORD_ARRAY (IL_ARRAY_TEXCOORD + (int)ctx->client.active_texture)
+#define CLIENT_TEXCOORD (-2)
+
 static void set_pointer(int which, GLint size, GLenum type, GLsizei stride, GLsizei count, const void *ptr,
                         int size_ok, int type_ok)
 {
@@ -93,6 +98,8 @@ static void set_pointer(int which, GLint size, GLenum type, GLsizei stride, GLsi
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
+    if (which == CLIENT_TEXCOORD)
+        which = TEXCOORD_ARRAY;
     struct il_array *a = &ctx->client.array[which];
     a->size = size;
     a->type = type;
@@ -118,7 +125,7 @@ IL_EXPORT void GLAPIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsiz
 IL_EXPORT void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const void *ptr)
 { set_pointer(IL_ARRAY_INDEX, 1, type, stride, 0, ptr, 1, index_type(type)); }
 IL_EXPORT void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void *ptr)
-{ set_pointer(IL_ARRAY_TEXCOORD, size, type, stride, 0, ptr, size >= 1 && size <= 4, vertex_type(type)); }
+{ set_pointer(CLIENT_TEXCOORD, size, type, stride, 0, ptr, size >= 1 && size <= 4, vertex_type(type)); }
 IL_EXPORT void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const void *ptr)
 { set_pointer(IL_ARRAY_EDGEFLAG, 1, GL_UNSIGNED_BYTE, stride, 0, ptr, 1, 1); }
 
@@ -132,11 +139,11 @@ IL_EXPORT void GLAPIENTRY glColorPointerEXT(GLint size, GLenum type, GLsizei str
 IL_EXPORT void GLAPIENTRY glIndexPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void *ptr)
 { set_pointer(IL_ARRAY_INDEX, 1, type, stride, count, ptr, 1, index_type(type)); }
 IL_EXPORT void GLAPIENTRY glTexCoordPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *ptr)
-{ set_pointer(IL_ARRAY_TEXCOORD, size, type, stride, count, ptr, size >= 1 && size <= 4, vertex_type(type)); }
+{ set_pointer(CLIENT_TEXCOORD, size, type, stride, count, ptr, size >= 1 && size <= 4, vertex_type(type)); }
 IL_EXPORT void GLAPIENTRY glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const GLboolean *ptr)
 { set_pointer(IL_ARRAY_EDGEFLAG, 1, GL_UNSIGNED_BYTE, stride, count, ptr, 1, 1); }
 
-static int client_cap(GLenum cap)
+static int client_cap(const struct il_context *ctx, GLenum cap)
 {
     switch (cap) {
     case GL_VERTEX_ARRAY: return IL_ARRAY_VERTEX;
@@ -144,7 +151,7 @@ static int client_cap(GLenum cap)
     case GL_COLOR_ARRAY: return IL_ARRAY_COLOR;
     case GL_SECONDARY_COLOR_ARRAY: return IL_ARRAY_SECONDARY;
     case GL_INDEX_ARRAY: return IL_ARRAY_INDEX;
-    case GL_TEXTURE_COORD_ARRAY: return IL_ARRAY_TEXCOORD;
+    case GL_TEXTURE_COORD_ARRAY: return TEXCOORD_ARRAY;
     case GL_EDGE_FLAG_ARRAY: return IL_ARRAY_EDGEFLAG;
     default: return -1;
     }
@@ -152,7 +159,7 @@ static int client_cap(GLenum cap)
 
 int client_array_enabled(const struct il_context *ctx, GLenum cap)
 {
-    int w = client_cap(cap);
+    int w = client_cap(ctx, cap);
     return w < 0 ? -1 : ctx->client.array[w].enabled;
 }
 
@@ -160,7 +167,7 @@ static void client_state(GLenum cap, GLboolean on)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
-    int w = client_cap(cap);
+    int w = client_cap(ctx, cap);
     if (w < 0) {
         il_error(ctx, GL_INVALID_ENUM);
         return;
@@ -183,7 +190,7 @@ IL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, void **params)
     case GL_COLOR_ARRAY_POINTER: p = (void *)a[IL_ARRAY_COLOR].pointer; break;
     case GL_SECONDARY_COLOR_ARRAY_POINTER: p = (void *)a[IL_ARRAY_SECONDARY].pointer; break;
     case GL_INDEX_ARRAY_POINTER: p = (void *)a[IL_ARRAY_INDEX].pointer; break;
-    case GL_TEXTURE_COORD_ARRAY_POINTER: p = (void *)a[IL_ARRAY_TEXCOORD].pointer; break;
+    case GL_TEXTURE_COORD_ARRAY_POINTER: p = (void *)a[TEXCOORD_ARRAY].pointer; break;
     case GL_EDGE_FLAG_ARRAY_POINTER: p = (void *)a[IL_ARRAY_EDGEFLAG].pointer; break;
     case GL_FEEDBACK_BUFFER_POINTER: p = ctx->feedback.buffer; break;
     case GL_SELECTION_BUFFER_POINTER: p = ctx->select.buffer; break;
@@ -358,8 +365,9 @@ IL_EXPORT void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, con
     const unsigned char *p = pointer;
     struct il_array *a = ctx->client.array;
     a[IL_ARRAY_EDGEFLAG].enabled = a[IL_ARRAY_INDEX].enabled = a[IL_ARRAY_SECONDARY].enabled = GL_FALSE;
-    a[IL_ARRAY_TEXCOORD].enabled = (GLboolean)t[k].et;
-    if (t[k].et) { a[IL_ARRAY_TEXCOORD].size = t[k].st; a[IL_ARRAY_TEXCOORD].type = GL_FLOAT; a[IL_ARRAY_TEXCOORD].stride = s; a[IL_ARRAY_TEXCOORD].pointer = p; }
+    struct il_array *tc = &a[TEXCOORD_ARRAY];
+    tc->enabled = (GLboolean)t[k].et;
+    if (t[k].et) { tc->size = t[k].st; tc->type = GL_FLOAT; tc->stride = s; tc->pointer = p; }
     a[IL_ARRAY_COLOR].enabled = (GLboolean)t[k].ec;
     if (t[k].ec) { a[IL_ARRAY_COLOR].size = t[k].sc; a[IL_ARRAY_COLOR].type = t[k].tc; a[IL_ARRAY_COLOR].stride = s; a[IL_ARRAY_COLOR].pointer = p + t[k].pc; }
     a[IL_ARRAY_NORMAL].enabled = (GLboolean)t[k].en;

@@ -6,6 +6,9 @@
 #include "api/api.h"
 
 #include "api/lists.h"
+#include "api/texture.h"
+
+#include <string.h>
 
 IL_EXPORT void GLAPIENTRY glPushAttrib(GLbitfield mask)
 {
@@ -19,6 +22,7 @@ IL_EXPORT void GLAPIENTRY glPushAttrib(GLbitfield mask)
     struct il_attrib_entry *e = &ctx->attrib[ctx->attrib_depth++];
     e->mask = mask;
     e->saved = ctx->s;
+    texture_attrib_save(ctx, &e->saved);
 }
 
 IL_EXPORT void GLAPIENTRY glPopAttrib(void)
@@ -66,9 +70,19 @@ void attrib_restore(struct il_context *ctx, const struct il_state *o, GLbitfield
         s->clear.stencil = o->clear.stencil;
         s->stencil = o->stencil;
     }
-    if (m & GL_ENABLE_BIT)
+    if (m & GL_MULTISAMPLE_BIT)
+        s->multisample = o->multisample;
+    if (m & GL_TEXTURE_BIT)
+        texture_attrib_restore(ctx, o);
+    if (m & GL_ENABLE_BIT) {
         for (int i = 0; i < il_enable_cap_count; i++)
             *enable_flag(s, il_enable_caps[i]) = *enable_flag((struct il_state *)o, il_enable_caps[i]);
+        for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++) { /* every unit's */
+            memcpy(s->texture.unit[u].enabled, o->texture.unit[u].enabled, sizeof o->texture.unit[u].enabled);
+            memcpy(s->texture.unit[u].gen_enabled, o->texture.unit[u].gen_enabled,
+                   sizeof o->texture.unit[u].gen_enabled);
+        }
+    }
     /* 2.14.3: while COLOR_MATERIAL is on, the tracked parameters are the
      * current colour, whatever the pop brought back */
     if (s->lighting.color_material)

@@ -94,8 +94,8 @@ void current_attr_set(struct il_context *ctx, enum il_attr a, const float *v)
     case IL_ATTR_COLOR: for (int k = 0; k < 4; k++) c->color[k] = v[k]; break;
     case IL_ATTR_SECONDARY: for (int k = 0; k < 3; k++) c->secondary_color[k] = v[k]; break;
     case IL_ATTR_NORMAL: for (int k = 0; k < 3; k++) c->normal[k] = v[k]; break;
-    case IL_ATTR_TEXCOORD: for (int k = 0; k < 4; k++) c->texcoord[k] = v[k]; break;
-    default: c->edge_flag = v[0] != 0.0f; break;
+    case IL_ATTR_EDGE: c->edge_flag = v[0] != 0.0f; break;
+    default: for (int k = 0; k < 4; k++) c->texcoord[a - IL_ATTR_TEXCOORD][k] = v[k]; break;
     }
 }
 

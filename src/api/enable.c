@@ -5,6 +5,7 @@
 #include "api/api.h"
 
 #include "api/lists.h"
+#include "api/texture.h"
 
 #include <stddef.h>
 
@@ -21,6 +22,8 @@ const GLenum il_enable_caps[] = {
     GL_MAP2_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4,
     GL_LIGHT0, GL_LIGHT0 + 1, GL_LIGHT0 + 2, GL_LIGHT0 + 3,
     GL_LIGHT0 + 4, GL_LIGHT0 + 5, GL_LIGHT0 + 6, GL_LIGHT0 + 7,
+    GL_POINT_SMOOTH, GL_LINE_SMOOTH, GL_POLYGON_SMOOTH, GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE,
+    GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE,
 };
 const int il_enable_cap_count = (int)(sizeof il_enable_caps / sizeof il_enable_caps[0]);
 _Static_assert(IL_MAX_LIGHTS == 8 && IL_MAX_CLIP_PLANES == 8, "il_enable_caps lists 8 lights and 8 planes");
@@ -48,12 +51,20 @@ GLboolean *enable_flag(struct il_state *s, GLenum cap)
     case GL_DITHER: return &s->color.dither;
     case GL_POLYGON_STIPPLE: return &s->polygon.stipple;
     case GL_FOG: return &s->fog.enabled;
+    case GL_POINT_SMOOTH: return &s->point.smooth;
+    case GL_LINE_SMOOTH: return &s->line.smooth;
+    case GL_POLYGON_SMOOTH: return &s->polygon.smooth;
+    case GL_MULTISAMPLE: return &s->multisample.multisample;
+    case GL_SAMPLE_ALPHA_TO_COVERAGE: return &s->multisample.alpha_to_coverage;
+    case GL_SAMPLE_ALPHA_TO_ONE: return &s->multisample.alpha_to_one;
+    case GL_SAMPLE_COVERAGE: return &s->multisample.coverage;
     default:
         if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + IL_MAX_LIGHTS)
             return &s->lighting.light[cap - GL_LIGHT0].enabled;
         if (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + IL_MAX_CLIP_PLANES)
             return &s->transform.clip_enabled[cap - GL_CLIP_PLANE0];
-        return eval_enable_flag(s, cap);
+        GLboolean *t = texture_enable_flag(s, cap);
+        return t ? t : eval_enable_flag(s, cap);
     }
 }
 

@@ -37,7 +37,7 @@ static void fb_vertex(struct il_context *ctx, const struct il_wvert *v)
     if (t == GL_3D_COLOR || t == GL_3D_COLOR_TEXTURE || t == GL_4D_COLOR_TEXTURE)
         for (int k = 0; k < 4; k++) fb_put(ctx, v->color[0][k]);
     if (t == GL_3D_COLOR_TEXTURE || t == GL_4D_COLOR_TEXTURE)
-        for (int k = 0; k < 4; k++) fb_put(ctx, v->tex[k]);
+        for (int k = 0; k < 4; k++) fb_put(ctx, v->tex[0][k]); /* unit 0's (5.3) */
 }
 
 static void feedback_point(struct il_context *ctx, const struct il_wvert *v, double zoffset)

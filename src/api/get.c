@@ -49,11 +49,12 @@ static int array_values(const struct il_context *ctx, GLenum pname, double *v, e
         { GL_COLOR_ARRAY_SIZE, GL_COLOR_ARRAY_TYPE, GL_COLOR_ARRAY_STRIDE, GL_COLOR_ARRAY_COUNT_EXT, IL_ARRAY_COLOR },
         { GL_SECONDARY_COLOR_ARRAY_SIZE, GL_SECONDARY_COLOR_ARRAY_TYPE, GL_SECONDARY_COLOR_ARRAY_STRIDE, 0, IL_ARRAY_SECONDARY },
         { 0, GL_INDEX_ARRAY_TYPE, GL_INDEX_ARRAY_STRIDE, GL_INDEX_ARRAY_COUNT_EXT, IL_ARRAY_INDEX },
-        { GL_TEXTURE_COORD_ARRAY_SIZE, GL_TEXTURE_COORD_ARRAY_TYPE, GL_TEXTURE_COORD_ARRAY_STRIDE, GL_TEXTURE_COORD_ARRAY_COUNT_EXT, IL_ARRAY_TEXCOORD },
+        { GL_TEXTURE_COORD_ARRAY_SIZE, GL_TEXTURE_COORD_ARRAY_TYPE, GL_TEXTURE_COORD_ARRAY_STRIDE, GL_TEXTURE_COORD_ARRAY_COUNT_EXT, -1 },
         { 0, 0, GL_EDGE_FLAG_ARRAY_STRIDE, GL_EDGE_FLAG_ARRAY_COUNT_EXT, IL_ARRAY_EDGEFLAG },
     };
     for (unsigned i = 0; i < sizeof q / sizeof q[0]; i++) {
-        const struct il_array *a = &ctx->client.array[q[i].which];
+        int w = q[i].which < 0 ? IL_ARRAY_TEXCOORD + (int)ctx->client.active_texture : q[i].which;
+        const struct il_array *a = &ctx->client.array[w];
         if (!pname)
             break;
         if (pname == q[i].size) { *kind = K_INT; v[0] = a->size; return 1; }
@@ -110,6 +111,7 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_DEPTH_WRITEMASK: v[0] = s->depth.mask; return 1;
     case GL_EDGE_FLAG: v[0] = s->current.edge_flag; return 1;
     case GL_QUADS_FOLLOW_PROVOKING_VERTEX_CONVENTION: v[0] = 1; return 1;
+    case GL_SAMPLE_COVERAGE_INVERT: v[0] = s->multisample.coverage_invert; return 1;
     case GL_MAP_COLOR: v[0] = s->pixel.map_color; return 1;
     case GL_MAP_STENCIL: v[0] = s->pixel.map_stencil; return 1;
     case GL_PACK_SWAP_BYTES: v[0] = ctx->client.pack.swap_bytes; return 1;
@@ -133,8 +135,9 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_TRANSPOSE_PROJECTION_MATRIX: return put_matrix(v, il_top_projection(ctx), 1);
     case GL_TEXTURE_MATRIX: return put_matrix(v, il_top_texture(ctx), 0);
     case GL_TRANSPOSE_TEXTURE_MATRIX: return put_matrix(v, il_top_texture(ctx), 1);
-    case GL_CURRENT_TEXTURE_COORDS: return put4f(v, s->current.texcoord, 4);
-    case GL_CURRENT_RASTER_TEXTURE_COORDS: return put4f(v, s->current.raster_texcoord, 4);
+    case GL_CURRENT_TEXTURE_COORDS: return put4f(v, s->current.texcoord[s->texture.active], 4);
+    case GL_CURRENT_RASTER_TEXTURE_COORDS: return put4f(v, s->current.raster_texcoord[s->texture.active], 4);
+    case GL_SAMPLE_COVERAGE_VALUE: v[0] = s->multisample.coverage_value; return 1;
     case GL_POLYGON_OFFSET_FACTOR: v[0] = s->polygon.offset_factor; return 1;
     case GL_POLYGON_OFFSET_UNITS: v[0] = s->polygon.offset_units; return 1;
     case GL_LINE_WIDTH: v[0] = s->line.width; return 1;
@@ -202,6 +205,9 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_POLYGON_SMOOTH_HINT: v[0] = s->hint.polygon; return 1;
     case GL_FOG_HINT: v[0] = s->hint.fog; return 1;
     case GL_GENERATE_MIPMAP_HINT: v[0] = s->hint.mipmap; return 1;
+    case GL_TEXTURE_COMPRESSION_HINT: v[0] = s->hint.compression; return 1;
+    case GL_ACTIVE_TEXTURE: v[0] = GL_TEXTURE0 + s->texture.active; return 1;
+    case GL_CLIENT_ACTIVE_TEXTURE: v[0] = GL_TEXTURE0 + ctx->client.active_texture; return 1;
     }
     *kind = K_INT;
     switch (pname) {
@@ -234,7 +240,18 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_LINE_STIPPLE_PATTERN: v[0] = s->line.stipple_pattern; return 1;
     case GL_LINE_STIPPLE_REPEAT: v[0] = s->line.stipple_repeat; return 1;
     case GL_MAX_CLIP_PLANES: v[0] = IL_MAX_CLIP_PLANES; return 1;
-    case GL_TEXTURE_STACK_DEPTH: v[0] = ctx->texture_depth; return 1;
+    case GL_TEXTURE_STACK_DEPTH: v[0] = ctx->texture_depth[s->texture.active]; return 1;
+    case GL_TEXTURE_BINDING_1D: v[0] = s->texture.unit[s->texture.active].binding[IL_TEX_1D]; return 1;
+    case GL_TEXTURE_BINDING_2D: v[0] = s->texture.unit[s->texture.active].binding[IL_TEX_2D]; return 1;
+    case GL_TEXTURE_BINDING_3D: v[0] = s->texture.unit[s->texture.active].binding[IL_TEX_3D]; return 1;
+    case GL_TEXTURE_BINDING_CUBE_MAP: v[0] = s->texture.unit[s->texture.active].binding[IL_TEX_CUBE]; return 1;
+    case GL_MAX_TEXTURE_UNITS: v[0] = IL_MAX_TEXTURE_UNITS; return 1;
+    case GL_MAX_TEXTURE_SIZE: v[0] = IL_MAX_TEXTURE_SIZE; return 1;
+    case GL_MAX_3D_TEXTURE_SIZE: v[0] = IL_MAX_3D_TEXTURE_SIZE; return 1;
+    case GL_MAX_CUBE_MAP_TEXTURE_SIZE: v[0] = IL_MAX_CUBE_MAP_SIZE; return 1;
+    case GL_NUM_COMPRESSED_TEXTURE_FORMATS: v[0] = 0; return 1;
+    case GL_SAMPLE_BUFFERS: case GL_SAMPLES: v[0] = 0; return 1;
+    case GL_MAX_ELEMENTS_VERTICES: case GL_MAX_ELEMENTS_INDICES: v[0] = 1 << 20; return 1; /* a hint (2.8) */
     case GL_MAX_TEXTURE_STACK_DEPTH: v[0] = IL_MAX_TEXTURE_DEPTH; return 1;
     case GL_SUBPIXEL_BITS: v[0] = 8; return 1;
     case GL_FEEDBACK_BUFFER_SIZE: v[0] = ctx->feedback.size; return 1;
@@ -310,7 +327,7 @@ static int query(GLenum pname, void *params, double *v, enum kind *kind)
     IL_GET_CONTEXT(0);
     IL_OUTSIDE_BEGIN_END(0);
     int n = state_values(ctx, pname, v, kind);
-    if (n == 0)
+    if (n == 0 && pname != GL_COMPRESSED_TEXTURE_FORMATS) /* that list is empty: nothing is written */
         il_error(ctx, GL_INVALID_ENUM);
     return params ? n : 0;
 }

@@ -2,6 +2,7 @@
 #include "api/api.h"
 
 #include "api/lists.h"
+#include "api/texture.h"
 #include "vertex/batch.h"
 
 #include <stdlib.h>
@@ -23,7 +24,8 @@ struct il_geom {
     unsigned char sets[IL_ATTR_COUNT];
 };
 
-static const int attr_size[IL_ATTR_COUNT] = { 4, 3, 3, 4, 1 };
+static const int attr_size[IL_ATTR_COUNT] = { 4, 3, 3, 4, 4, 1 };
+_Static_assert(IL_MAX_TEXTURE_UNITS == 2, "attr_size lists two texture units");
 
 struct il_list {
     union il_arg *ops;          /* header .u = code | nargs << 16, then the arguments */
@@ -315,11 +317,15 @@ void list_attr(struct il_context *ctx, enum il_attr a, const float *v)
             g->known_from[a] = g->n;
         return;
     }
-    static const enum il_op_code op[IL_ATTR_COUNT] = { OP_COLOR, OP_SECONDARYCOLOR, OP_NORMAL, OP_TEXCOORD, OP_EDGEFLAG };
-    union il_arg args[4];
+    static const enum il_op_code op[IL_ATTR_COUNT] = { OP_COLOR, OP_SECONDARYCOLOR, OP_NORMAL, OP_TEXCOORD,
+                                                       OP_MULTITEXCOORD, OP_EDGEFLAG };
+    union il_arg args[5];
+    int n = 0;
+    if (a > IL_ATTR_TEXCOORD && a < IL_ATTR_EDGE) /* glMultiTexCoord: the unit first */
+        args[n++].e = GL_TEXTURE0 + (GLenum)(a - IL_ATTR_TEXCOORD);
     for (int k = 0; k < attr_size[a]; k++)
-        args[k].f = v[k];
-    push_op(l, op[a], attr_size[a], args);
+        args[n++].f = v[k];
+    push_op(l, op[a], n, args);
 }
 
 void list_vertex(struct il_context *ctx, float x, float y, float z, float w)
@@ -374,10 +380,12 @@ static void run_geometry(struct il_context *ctx, const struct il_geom *g)
                     { b->color[0], b->color[1], b->color[2], b->color[3] },
                     { b->secondary[0], b->secondary[1], b->secondary[2], NULL },
                     { b->normal[0], b->normal[1], b->normal[2], NULL },
-                    { b->tex[0], b->tex[1], b->tex[2], b->tex[3] },
+                    { b->tex[0][0], b->tex[0][1], b->tex[0][2], b->tex[0][3] },
+                    { b->tex[1][0], b->tex[1][1], b->tex[1][2], b->tex[1][3] },
                     { NULL, NULL, NULL, NULL },
                 };
-                const float *now[IL_ATTR_COUNT] = { cur->color, cur->secondary_color, cur->normal, cur->texcoord, NULL };
+                const float *now[IL_ATTR_COUNT] = { cur->color, cur->secondary_color, cur->normal,
+                                                    cur->texcoord[0], cur->texcoord[1], NULL };
                 for (int a = 0; a < IL_ATTR_EDGE; a++) {
                     size_t from = g->known_from[a] < g->n ? g->known_from[a] : g->n;
                     for (int k = 0; k < attr_size[a]; k++) {
@@ -497,6 +505,43 @@ static void run_op(struct il_context *ctx, enum il_op_code code, const union il_
     case OP_SECONDARYCOLOR: glSecondaryColor3f(a[0].f, a[1].f, a[2].f); break;
     case OP_NORMAL: glNormal3f(a[0].f, a[1].f, a[2].f); break;
     case OP_TEXCOORD: glTexCoord4f(a[0].f, a[1].f, a[2].f, a[3].f); break;
+    case OP_MULTITEXCOORD: glMultiTexCoord4f(a[0].e, a[1].f, a[2].f, a[3].f, a[4].f); break;
+    case OP_ACTIVETEXTURE: glActiveTexture(a[0].e); break;
+    case OP_BINDTEXTURE: glBindTexture(a[0].e, a[1].u); break;
+    case OP_TEXPARAMETER: { /* scalar calls replay as scalar calls, with their errors */
+        const GLfloat v[4] = { a[3].f, a[4].f, a[5].f, a[6].f };
+        if (a[2].i) glTexParameterfv(a[0].e, a[1].e, v); else glTexParameterf(a[0].e, a[1].e, v[0]);
+        break;
+    }
+    case OP_TEXENV: {
+        const GLfloat v[4] = { a[3].f, a[4].f, a[5].f, a[6].f };
+        if (a[2].i) glTexEnvfv(a[0].e, a[1].e, v); else glTexEnvf(a[0].e, a[1].e, v[0]);
+        break;
+    }
+    case OP_TEXGEN: {
+        const GLdouble v[4] = { a[3].d, a[4].d, a[5].d, a[6].d };
+        if (a[2].i) glTexGendv(a[0].e, a[1].e, v); else glTexGend(a[0].e, a[1].e, v[0]);
+        break;
+    }
+    case OP_TEXIMAGE:
+        if (ctx->in_begin) il_error(ctx, GL_INVALID_OPERATION);
+        else texture_image_unpacked(ctx, a[8].i, a[0].e, a[1].i, a[2].i, a[3].i, a[4].i, a[5].i, a[6].i, a[7].p);
+        break;
+    case OP_TEXSUBIMAGE:
+        if (ctx->in_begin) il_error(ctx, GL_INVALID_OPERATION);
+        else texture_subimage_unpacked(ctx, a[9].i, a[0].e, a[1].i, a[2].i, a[3].i, a[4].i, a[5].i, a[6].i, a[7].i, a[8].p);
+        break;
+    case OP_COPYTEXIMAGE:
+        if (a[8].i == 1) glCopyTexImage1D(a[0].e, a[1].i, a[2].e, a[3].i, a[4].i, a[5].i, a[7].i);
+        else glCopyTexImage2D(a[0].e, a[1].i, a[2].e, a[3].i, a[4].i, a[5].i, a[6].i, a[7].i);
+        break;
+    case OP_COPYTEXSUBIMAGE:
+        if (a[0].i == 1) glCopyTexSubImage1D(a[1].e, a[2].i, a[3].i, a[6].i, a[7].i, a[8].i);
+        else if (a[0].i == 2) glCopyTexSubImage2D(a[1].e, a[2].i, a[3].i, a[4].i, a[6].i, a[7].i, a[8].i, a[9].i);
+        else glCopyTexSubImage3D(a[1].e, a[2].i, a[3].i, a[4].i, a[5].i, a[6].i, a[7].i, a[8].i, a[9].i);
+        break;
+    case OP_PRIORITIZETEXTURES: glPrioritizeTextures(a[0].i, a[1].p, a[2].p); break;
+    case OP_SAMPLECOVERAGE: glSampleCoverage(a[0].f, (GLboolean)a[1].u); break;
     case OP_EDGEFLAG: glEdgeFlag(a[0].f != 0.0f); break;
     case OP_BITMAP: bitmap_draw(ctx, a[0].i, a[1].i, a[2].f, a[3].f, a[4].f, a[5].f, a[6].p); break;
     case OP_DRAWPIXELS: pixels_draw_unpacked(ctx, a[0].i, a[1].i, a[2].e, a[3].p); break;

@@ -44,7 +44,9 @@ union il_arg {
     X(EVALPOINT1) X(EVALPOINT2) X(EVALMESH1) X(EVALMESH2) X(BEGIN) X(END) X(LIGHTF) X(LIGHTMODELF)     \
     X(MATERIALF) X(ALPHAFUNC) X(STENCILFUNC) X(STENCILOP) X(STENCILMASK) X(BLENDFUNCSEPARATE)     \
     X(BLENDEQUATION) X(BLENDCOLOR) X(LOGICOP) X(POLYGONSTIPPLE) X(INDEX)   \
-    X(INDEXMASK) X(CLEARINDEX) X(ACCUM) X(CLEARACCUM) X(FOGFV) X(PIXELMAP)
+    X(INDEXMASK) X(CLEARINDEX) X(ACCUM) X(CLEARACCUM) X(FOGFV) X(PIXELMAP) X(MULTITEXCOORD) X(ACTIVETEXTURE)     \
+    X(BINDTEXTURE) X(TEXPARAMETER) X(TEXENV) X(TEXGEN) X(TEXIMAGE) X(TEXSUBIMAGE) X(COPYTEXIMAGE)    \
+    X(COPYTEXSUBIMAGE) X(PRIORITIZETEXTURES) X(SAMPLECOVERAGE)
 
 enum il_op_code {
 #define IL_OP_ENUM(name) OP_##name,
@@ -67,7 +69,9 @@ void list_record(struct il_context *ctx, enum il_op_code code, int n, const unio
 void *list_alloc(struct il_context *ctx, size_t bytes); /* memory the list being compiled owns */
 
 /* Geometry hooks, for glBegin/glEnd, glVertex and the current attributes. */
-enum il_attr { IL_ATTR_COLOR, IL_ATTR_SECONDARY, IL_ATTR_NORMAL, IL_ATTR_TEXCOORD, IL_ATTR_EDGE, IL_ATTR_COUNT };
+enum il_attr { IL_ATTR_COLOR, IL_ATTR_SECONDARY, IL_ATTR_NORMAL,
+               IL_ATTR_TEXCOORD, /* one per texture unit, from here */
+               IL_ATTR_EDGE = IL_ATTR_TEXCOORD + IL_MAX_TEXTURE_UNITS, IL_ATTR_COUNT };
 void list_attr(struct il_context *ctx, enum il_attr a, const float *v);
 void list_vertex(struct il_context *ctx, float x, float y, float z, float w);
 

@@ -21,7 +21,10 @@ static il_mat4 *current_stack(struct il_context *ctx, int **depth, int *max)
     switch (ctx->s.transform.matrix_mode) {
     case GL_MODELVIEW: *depth = &ctx->modelview_depth; *max = IL_MAX_MODELVIEW_DEPTH; return ctx->modelview;
     case GL_PROJECTION: *depth = &ctx->projection_depth; *max = IL_MAX_PROJECTION_DEPTH; return ctx->projection;
-    default: *depth = &ctx->texture_depth; *max = IL_MAX_TEXTURE_DEPTH; return ctx->texture;
+    default:
+        *depth = &ctx->texture_depth[ctx->s.texture.active];
+        *max = IL_MAX_TEXTURE_DEPTH;
+        return ctx->texture[ctx->s.texture.active];
     }
 }
 
@@ -111,6 +114,53 @@ IL_EXPORT void GLAPIENTRY glMultMatrixf(const GLfloat *m)
         d[i] = m[i];
     glMultMatrixd(d);
 }
+
+/* GL 1.3: the same, given row by row */
+static void transposed(const GLdouble *m, GLdouble t[16])
+{
+    for (int r = 0; r < 4; r++)
+        for (int c = 0; c < 4; c++)
+            t[c * 4 + r] = m[r * 4 + c];
+}
+
+IL_EXPORT void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble m[16])
+{
+    GLdouble t[16];
+    if (!m) return;
+    transposed(m, t);
+    glLoadMatrixd(t);
+}
+
+IL_EXPORT void GLAPIENTRY glMultTransposeMatrixd(const GLdouble m[16])
+{
+    GLdouble t[16];
+    if (!m) return;
+    transposed(m, t);
+    glMultMatrixd(t);
+}
+
+IL_EXPORT void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat m[16])
+{
+    GLdouble d[16], t[16];
+    if (!m) return;
+    for (int i = 0; i < 16; i++) d[i] = m[i];
+    transposed(d, t);
+    glLoadMatrixd(t);
+}
+
+IL_EXPORT void GLAPIENTRY glMultTransposeMatrixf(const GLfloat m[16])
+{
+    GLdouble d[16], t[16];
+    if (!m) return;
+    for (int i = 0; i < 16; i++) d[i] = m[i];
+    transposed(d, t);
+    glMultMatrixd(t);
+}
+
+IL_EXPORT void GLAPIENTRY glLoadTransposeMatrixdARB(const GLdouble *m) { glLoadTransposeMatrixd(m); }
+IL_EXPORT void GLAPIENTRY glLoadTransposeMatrixfARB(const GLfloat *m) { glLoadTransposeMatrixf(m); }
+IL_EXPORT void GLAPIENTRY glMultTransposeMatrixdARB(const GLdouble *m) { glMultTransposeMatrixd(m); }
+IL_EXPORT void GLAPIENTRY glMultTransposeMatrixfARB(const GLfloat *m) { glMultTransposeMatrixf(m); }
 
 IL_EXPORT void GLAPIENTRY glTranslated(GLdouble x, GLdouble y, GLdouble z)
 {

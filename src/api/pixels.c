@@ -333,6 +333,11 @@ static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum form
     double zx = ctx->s.pixel.zoom_x, zy = ctx->s.pixel.zoom_y;
     float colors[2][4] = { { 0 } };
     memcpy(colors[1], cur->raster_secondary, sizeof colors[1]);
+    /* 3.6.5: the fragments take the raster texture coordinates */
+    struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
+    texture_prepare(ctx);
+    if (ctx->texturing)
+        raster_constant_texcoords(ctx, (const float (*)[4])cur->raster_texcoord, tc);
     for (GLsizei j = 0; j < h; j++) {
         int64_t y0, y1;
         pixel_span(yr + zy * j, yr + zy * (j + 1), &y0, &y1);
@@ -365,6 +370,8 @@ static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum form
             } else {
                 memcpy(colors[0], px, sizeof colors[0]);
             }
+            if (ctx->texturing)
+                texture_fragment(ctx, tc, colors[0]);
             for (int64_t y = y0; y < y1; y++)
                 for (int64_t x = x0; x < x1; x++)
                     fragment_write(ctx, (int)x, (int)y, z, ctx->s.current.raster_distance, colors);
@@ -486,6 +493,12 @@ void bitmap_draw(struct il_context *ctx, GLsizei w, GLsizei h, GLfloat xorig, GL
         float colors[2][4];
         memcpy(colors[0], cur->raster_color, sizeof colors[0]);
         memcpy(colors[1], cur->raster_secondary, sizeof colors[1]);
+        texture_prepare(ctx); /* 3.7: bitmap fragments are textured with the raster texture coordinates */
+        if (ctx->texturing) {
+            struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
+            raster_constant_texcoords(ctx, (const float (*)[4])cur->raster_texcoord, tc);
+            texture_fragment(ctx, tc, colors[0]);
+        }
         size_t row = ((size_t)w + 7) / 8;
         for (GLsizei j = 0; j < h; j++)
             for (GLsizei i = 0; i < w; i++) {
@@ -599,8 +612,8 @@ static void window_pos(float x, float y, float z)
     for (int k = 0; k < 4; k++) {
         c->raster_color[k] = (float)il_clamp01(c->color[k]);
         c->raster_secondary[k] = (float)il_clamp01(c->secondary_color[k]);
-        c->raster_texcoord[k] = c->texcoord[k];
     }
+    memcpy(c->raster_texcoord, c->texcoord, sizeof c->texcoord); /* 2.13: unchanged */
     if (ctx->render_mode == GL_SELECT)
         select_raster_hit(ctx, c->raster_position[2]);
 }
@@ -663,6 +676,7 @@ IL_EXPORT void GLAPIENTRY glHint(GLenum target, GLenum mode)
     case GL_POLYGON_SMOOTH_HINT: h->polygon = mode; return;
     case GL_FOG_HINT: h->fog = mode; return;
     case GL_GENERATE_MIPMAP_HINT: h->mipmap = mode; return;
+    case GL_TEXTURE_COMPRESSION_HINT: h->compression = mode; return;
     }
     il_error(ctx, GL_INVALID_ENUM);
 }

@@ -9,6 +9,7 @@
 
 #include "core/math.h"
 #include "vertex/light.h"
+#include "vertex/texgen.h"
 #include "vertex/transform.h"
 
 static void raster_pos(float x, float y, float z, float w)
@@ -64,11 +65,11 @@ static void raster_pos(float x, float y, float z, float w)
     cur->raster_position[3] = (float)cw;
     cur->raster_distance = (float)il_sqrt(vx * vx + vy * vy + vz * vz);
     cur->raster_valid = GL_TRUE;
-    /* 2.13: the texture coordinates go through the texture matrix */
-    double t[4] = { cur->texcoord[0], cur->texcoord[1], cur->texcoord[2], cur->texcoord[3] }, tt[4];
-    mat4_transform(il_top_texture(ctx), t, tt);
-    for (int k = 0; k < 4; k++)
-        cur->raster_texcoord[k] = (float)tt[k];
+    /* 2.13: each unit's texture coordinates, generated and through its
+     * texture matrix as a vertex's are */
+    double obj[4] = { x, y, z, w };
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+        texcoord_compute(ctx, u, obj, eye, cur->normal, cur->texcoord[u], cur->raster_texcoord[u]);
     if (ctx->render_mode == GL_SELECT) /* 5.2: a valid raster position is a hit */
         select_raster_hit(ctx, cur->raster_position[2]);
 }

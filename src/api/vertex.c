@@ -34,16 +34,32 @@ VERTEX_FUNCS(i, GLint)
 VERTEX_FUNCS(f, GLfloat)
 VERTEX_FUNCS(d, GLdouble)
 
-static void texcoord(float s, float t, float r, float q)
+static void unit_texcoord(struct il_context *ctx, unsigned unit, float s, float t, float r, float q)
 {
-    IL_GET_CONTEXT();
     if (il_recording(ctx)) {
-        list_attr(ctx, IL_ATTR_TEXCOORD, (const float[4]){ s, t, r, q });
+        list_attr(ctx, (enum il_attr)(IL_ATTR_TEXCOORD + unit), (const float[4]){ s, t, r, q });
         if (ctx->list_mode == GL_COMPILE)
             return;
     }
-    float *c = ctx->s.current.texcoord;
+    float *c = ctx->s.current.texcoord[unit];
     c[0] = s; c[1] = t; c[2] = r; c[3] = q;
+}
+
+static void texcoord(float s, float t, float r, float q)
+{
+    IL_GET_CONTEXT();
+    unit_texcoord(ctx, 0, s, t, r, q);
+}
+
+/* 2.7: glMultiTexCoord names its unit; an unknown one is INVALID_ENUM */
+static void multi_texcoord(GLenum target, float s, float t, float r, float q)
+{
+    IL_GET_CONTEXT();
+    if (target < GL_TEXTURE0 || target >= GL_TEXTURE0 + IL_MAX_TEXTURE_UNITS) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    unit_texcoord(ctx, target - GL_TEXTURE0, s, t, r, q);
 }
 
 #define TEXCOORD_FUNCS(S, T)                                                                      \
@@ -64,6 +80,36 @@ TEXCOORD_FUNCS(s, GLshort)
 TEXCOORD_FUNCS(i, GLint)
 TEXCOORD_FUNCS(f, GLfloat)
 TEXCOORD_FUNCS(d, GLdouble)
+
+#define MULTITEXCOORD_FUNCS(S, T)                                                                 \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord1##S(GLenum u, T s) { multi_texcoord(u, (float)s, 0.0f, 0.0f, 1.0f); } \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord2##S(GLenum u, T s, T t)                            \
+    { multi_texcoord(u, (float)s, (float)t, 0.0f, 1.0f); }                                        \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord3##S(GLenum u, T s, T t, T r)                       \
+    { multi_texcoord(u, (float)s, (float)t, (float)r, 1.0f); }                                    \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord4##S(GLenum u, T s, T t, T r, T q)                  \
+    { multi_texcoord(u, (float)s, (float)t, (float)r, (float)q); }                                \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord1##S##v(GLenum u, const T *v)                       \
+    { if (v) multi_texcoord(u, (float)v[0], 0.0f, 0.0f, 1.0f); }                                  \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord2##S##v(GLenum u, const T *v)                       \
+    { if (v) multi_texcoord(u, (float)v[0], (float)v[1], 0.0f, 1.0f); }                           \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord3##S##v(GLenum u, const T *v)                       \
+    { if (v) multi_texcoord(u, (float)v[0], (float)v[1], (float)v[2], 1.0f); }                    \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord4##S##v(GLenum u, const T *v)                       \
+    { if (v) multi_texcoord(u, (float)v[0], (float)v[1], (float)v[2], (float)v[3]); }             \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord1##S##ARB(GLenum u, T s) { glMultiTexCoord1##S(u, s); } \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord2##S##ARB(GLenum u, T s, T t) { glMultiTexCoord2##S(u, s, t); } \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord3##S##ARB(GLenum u, T s, T t, T r) { glMultiTexCoord3##S(u, s, t, r); } \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord4##S##ARB(GLenum u, T s, T t, T r, T q) { glMultiTexCoord4##S(u, s, t, r, q); } \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord1##S##vARB(GLenum u, const T *v) { glMultiTexCoord1##S##v(u, v); } \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord2##S##vARB(GLenum u, const T *v) { glMultiTexCoord2##S##v(u, v); } \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord3##S##vARB(GLenum u, const T *v) { glMultiTexCoord3##S##v(u, v); } \
+    IL_EXPORT void GLAPIENTRY glMultiTexCoord4##S##vARB(GLenum u, const T *v) { glMultiTexCoord4##S##v(u, v); }
+
+MULTITEXCOORD_FUNCS(s, GLshort)
+MULTITEXCOORD_FUNCS(i, GLint)
+MULTITEXCOORD_FUNCS(f, GLfloat)
+MULTITEXCOORD_FUNCS(d, GLdouble)
 
 IL_EXPORT void GLAPIENTRY glEdgeFlag(GLboolean flag)
 {

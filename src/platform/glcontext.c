@@ -2,6 +2,7 @@
 #include "platform/glcontext.h"
 
 #include "api/api.h"
+#include "api/texture.h"
 #include "vertex/batch.h"
 
 #include <stdlib.h>
@@ -10,14 +11,24 @@ int gl_context_setup(struct il_context *ctx, struct il_context *share)
 {
     ctx->batch = batch_create();
     ctx->lists = share ? share->lists : lists_create();
-    if (!ctx->batch || !ctx->lists) {
+    ctx->textures = share ? share->textures : textures_create();
+    if (!ctx->batch || !ctx->lists || !ctx->textures) {
         batch_destroy(ctx->batch);
         ctx->batch = NULL;
+        if (!share) {
+            lists_release(ctx->lists);
+            textures_release(ctx->textures);
+        }
+        ctx->lists = NULL;
+        ctx->textures = NULL;
         return 0;
     }
-    if (share)
+    if (share) {
         lists_retain(share->lists);
+        textures_retain(share->textures);
+    }
     context_init(ctx);
+    texture_context_init(ctx);
     return 1;
 }
 
@@ -29,6 +40,9 @@ void gl_context_teardown(struct il_context *ctx)
     lists_context_end(ctx);
     eval_free_maps(ctx);
     lists_release(ctx->lists);
+    texture_context_end(ctx);
+    textures_release(ctx->textures);
     ctx->batch = NULL;
     ctx->lists = NULL;
+    ctx->textures = NULL;
 }

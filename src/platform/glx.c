@@ -24,6 +24,7 @@
 #include "state/context.h"
 
 #include "api/api.h"
+#include "api/texture.h"
 #include "entry/procs.h"
 #include "platform/glcontext.h"
 
@@ -997,7 +998,10 @@ IL_EXPORT void glXCopyContext(Display *dpy, GLXContext src, GLXContext dst, unsi
     (void)dpy;
     if (!src || !dst || src == dst || dst->current || src->destroyed || dst->destroyed)
         return; /* BadMatch / BadAccess */
-    attrib_restore(&dst->gl, &src->gl.s, (GLbitfield)mask);
+    static _Thread_local struct il_state copy; /* large for the stack */
+    copy = src->gl.s;
+    texture_attrib_save(&src->gl, &copy); /* TEXTURE_BIT carries the bound objects' parameters */
+    attrib_restore(&dst->gl, &copy, (GLbitfield)mask);
 }
 
 IL_EXPORT void glXSwapBuffers(Display *dpy, GLXDrawable drawable)

@@ -11,11 +11,52 @@
 #include "raster/raster.h"
 
 #include "core/math.h"
+#include "raster/texture.h"
+
+#include <string.h>
 
 static double round_size(double s, double max)
 {
     double r = il_floor(s + 0.5);
     return r < 1.0 ? 1.0 : r > max ? max : r;
+}
+
+/* Texture coordinates at t along the segment, and their derivative along
+ * it per pixel of its length len (3.8.8 for lines); nothing across it. */
+static void line_texcoords(const struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
+                           double t, double len, struct il_texcoord tc[IL_MAX_TEXTURE_UNITS])
+{
+    double wa = 1.0 / a->w, wb = 1.0 / b->w;
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+        if (!ctx->texactive[u].tex)
+            continue;
+        double n[4], g[4];
+        for (int k = 0; k < 4; k++) {
+            double pa = a->tex[u][k] * wa, pb = b->tex[u][k] * wb;
+            n[k] = (1.0 - t) * pa + t * pb;
+            g[k] = (pb - pa) / len;
+        }
+        double iq = 1.0 / n[3], c[3] = { n[0] * iq, n[1] * iq, n[2] * iq };
+        tc[u].s = c[0]; tc[u].t = c[1]; tc[u].r = c[2];
+        for (int k = 0; k < 3; k++) {
+            tc[u].dx[k] = (g[k] - c[k] * g[3]) * iq;
+            tc[u].dy[k] = 0.0;
+        }
+    }
+}
+
+/* The texture coordinates of a point or a pixel rectangle: constant, so
+ * lambda is -infinity and the magnification filter applies. */
+void raster_constant_texcoords(const struct il_context *ctx, const float tex[IL_MAX_TEXTURE_UNITS][4],
+                               struct il_texcoord tc[IL_MAX_TEXTURE_UNITS])
+{
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+        if (!ctx->texactive[u].tex)
+            continue;
+        double iq = 1.0 / tex[u][3];
+        tc[u].s = tex[u][0] * iq; tc[u].t = tex[u][1] * iq; tc[u].r = tex[u][2] * iq;
+        for (int k = 0; k < 3; k++) tc[u].dx[k] = tc[u].dy[k] = 0.0;
+    }
 }
 
 /* Perspective-correct along the segment, relative to a (see triangle.c). */
@@ -62,6 +103,7 @@ void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct 
     if (!(du > 0.0))
         return; /* a point: b is in the diamond a leaves, so nothing */
     double m = (vb - va) / du;
+    double len = il_sqrt(dx * dx + dy * dy);
 
     const struct il_line_group *lg = &ctx->s.line;
     int width = (int)round_size(lg->width, IL_MAX_LINE_WIDTH);
@@ -85,6 +127,11 @@ void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct 
         double z, fog;
         float colors[2][4];
         shade(a, b, t, zoffset, &z, &fog, colors);
+        if (ctx->texturing) {
+            struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
+            line_texcoords(ctx, a, b, t, len, tc);
+            texture_fragment(ctx, tc, colors[0]);
+        }
         int64_t col = sign > 0 ? i : -i - 1; /* back from the mirrored column */
         int64_t j0 = width == 1 ? (int64_t)j : (int64_t)-il_floor(-(vline - width * 0.5 - 0.5));
         for (int64_t k = j0; k < j0 + width; k++) {
@@ -105,11 +152,18 @@ void raster_point(struct il_context *ctx, const struct il_wvert *v, double zoffs
     double y0 = size & 1 ? il_floor(vy) - (size - 1) / 2 : il_floor(vy + 0.5) - size / 2;
     struct il_rect r = raster_bounds(ctx);
     double z = il_clamp01(v->z + zoffset);
+    float colors[2][4];
+    memcpy(colors, v->color, sizeof colors);
+    if (ctx->texturing) {
+        struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
+        raster_constant_texcoords(ctx, v->tex, tc);
+        texture_fragment(ctx, tc, colors[0]);
+    }
     for (int dy = 0; dy < size; dy++)
         for (int dx = 0; dx < size; dx++) {
             double x = x0 + dx, y = y0 + dy;
             if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1)
-                fragment_write(ctx, (int)x, (int)y, z, v->fog, v->color);
+                fragment_write(ctx, (int)x, (int)y, z, v->fog, (const float (*)[4])colors);
         }
 }
 

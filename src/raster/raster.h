@@ -3,6 +3,7 @@
 #ifndef IL_RASTER_RASTER_H
 #define IL_RASTER_RASTER_H
 
+#include "raster/texture.h"
 #include "vertex/pipeline.h"
 
 /* Sub-pixel precision: every primitive's window x and y snap to 1/256 pixel
@@ -25,6 +26,10 @@ struct il_rect raster_bounds(const struct il_context *ctx);
 /* One fragment at window (x, y), inside raster_bounds: colour sum, fog,
  * the per-fragment operations, the writes. colors: primary and secondary,
  * in [0,1]; fog: the fog coordinate (3.10). */
+/* line.c: constant texture coordinates (points, pixel rectangles) */
+void raster_constant_texcoords(const struct il_context *ctx, const float tex[IL_MAX_TEXTURE_UNITS][4],
+                               struct il_texcoord tc[IL_MAX_TEXTURE_UNITS]);
+
 void fragment_write(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4]);
 
 #endif

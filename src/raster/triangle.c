@@ -9,6 +9,7 @@
 #include "raster/raster.h"
 
 #include "core/math.h"
+#include "raster/texture.h"
 
 #define ONE (1 << IL_SUBPIXEL_BITS)
 
@@ -71,6 +72,29 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *v0, const st
     double iw[3] = { 1.0 / v0->w, 1.0 / v1->w, 1.0 / v2->w };
     const struct il_wvert *v[3] = { v0, v1, v2 };
     double inv_area = 1.0 / (double)area;
+
+    /* texture coordinates: (s, t, r, q)/w interpolate linearly, so each
+     * N_k = sum l_i tex_ik / w_i has constant derivatives (the barycentric
+     * weights' are e.a ONE / area per pixel in x, e.b ONE / area in y), and
+     * s = N_s / N_q has the derivatives of a quotient */
+    struct { double a[3][4], gx[4], gy[4]; } tx[IL_MAX_TEXTURE_UNITS];
+    const int texturing = ctx->texturing;
+    if (texturing) {
+        double dlx[3] = { (double)(e0.a * ONE) * inv_area, (double)(e1.a * ONE) * inv_area, (double)(e2.a * ONE) * inv_area };
+        double dly[3] = { (double)(e0.b * ONE) * inv_area, (double)(e1.b * ONE) * inv_area, (double)(e2.b * ONE) * inv_area };
+        for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+            if (!ctx->texactive[u].tex)
+                continue;
+            for (int k = 0; k < 4; k++) {
+                tx[u].gx[k] = tx[u].gy[k] = 0.0;
+                for (int i = 0; i < 3; i++) {
+                    tx[u].a[i][k] = v[i]->tex[u][k] * iw[i];
+                    tx[u].gx[k] += dlx[i] * tx[u].a[i][k];
+                    tx[u].gy[k] += dly[i] * tx[u].a[i][k];
+                }
+            }
+        }
+    }
     for (int64_t py = by0; py < by1; py++) {
         int64_t cy = py * ONE + ONE / 2, cx = bx0 * ONE + ONE / 2;
         int64_t w0 = e0.a * cx + e0.b * cy + e0.c;
@@ -94,6 +118,24 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *v0, const st
                 unsigned sx = (unsigned)px & 31, sy = (unsigned)py & 31;
                 if (!((ctx->s.stipple.pattern[sy * 4 + sx / 8] >> (7 - sx % 8)) & 1))
                     continue;
+            }
+            if (texturing) {
+                struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
+                for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+                    if (!ctx->texactive[u].tex)
+                        continue;
+                    double nk[4];
+                    for (int k = 0; k < 4; k++)
+                        nk[k] = l0 * tx[u].a[0][k] + l1 * tx[u].a[1][k] + l2 * tx[u].a[2][k];
+                    double iq = 1.0 / nk[3];
+                    double c3[3] = { nk[0] * iq, nk[1] * iq, nk[2] * iq };
+                    tc[u].s = c3[0]; tc[u].t = c3[1]; tc[u].r = c3[2];
+                    for (int k = 0; k < 3; k++) { /* (N_k' - s N_q') / N_q */
+                        tc[u].dx[k] = (tx[u].gx[k] - c3[k] * tx[u].gx[3]) * iq;
+                        tc[u].dy[k] = (tx[u].gy[k] - c3[k] * tx[u].gy[3]) * iq;
+                    }
+                }
+                texture_fragment(ctx, tc, colors[0]);
             }
             double f0 = v[0]->fog; /* interpolated only when fog will use it */
             double fog = fogged ? f0 + (p1 * (v[1]->fog - f0) + p2 * (v[2]->fog - f0)) / q : f0;

@@ -28,6 +28,13 @@
 #define IL_MAX_NAME_DEPTH 64
 #define IL_MAX_LINE_WIDTH 64
 #define IL_MAX_POINT_SIZE 64
+#define IL_MAX_TEXTURE_UNITS 2
+#define IL_MAX_TEXTURE_LEVELS 13    /* MAX_TEXTURE_SIZE 4096 */
+#define IL_MAX_3D_TEXTURE_LEVELS 9  /* MAX_3D_TEXTURE_SIZE 256 */
+#define IL_MAX_CUBE_LEVELS 12       /* MAX_CUBE_MAP_TEXTURE_SIZE 2048 */
+#define IL_MAX_TEXTURE_SIZE 4096
+#define IL_MAX_3D_TEXTURE_SIZE 256
+#define IL_MAX_CUBE_MAP_SIZE 2048
 
 /* A 4x4 matrix in GL's column-major order: m[col * 4 + row]. Kept in double
  * so that products of glRotate/glTranslate/... round once per product. */
@@ -80,8 +87,8 @@ struct il_current_group {        /* CURRENT_BIT, table 6.5 */
     float raster_color[4];       /* CURRENT_RASTER_COLOR */
     float raster_secondary[4];   /* CURRENT_RASTER_SECONDARY_COLOR */
     GLboolean raster_valid;      /* CURRENT_RASTER_POSITION_VALID */
-    float texcoord[4];           /* CURRENT_TEXTURE_COORDS */
-    float raster_texcoord[4];    /* CURRENT_RASTER_TEXTURE_COORDS */
+    float texcoord[IL_MAX_TEXTURE_UNITS][4];        /* CURRENT_TEXTURE_COORDS, per unit */
+    float raster_texcoord[IL_MAX_TEXTURE_UNITS][4]; /* CURRENT_RASTER_TEXTURE_COORDS */
     GLboolean edge_flag;         /* EDGE_FLAG */
     float index;                 /* CURRENT_INDEX: state only, in RGBA mode */
 };
@@ -103,6 +110,7 @@ struct il_polygon_group {        /* POLYGON_BIT, table 6.14 */
     float offset_units;          /* POLYGON_OFFSET_UNITS */
     GLboolean offset_point, offset_line, offset_fill; /* POLYGON_OFFSET_{POINT,LINE,FILL} */
     GLboolean stipple;           /* POLYGON_STIPPLE */
+    GLboolean smooth;            /* POLYGON_SMOOTH: no coverage is computed (README) */
 };
 
 struct il_stipple_group {        /* POLYGON_STIPPLE_BIT, table 6.14 */
@@ -114,10 +122,12 @@ struct il_line_group {           /* LINE_BIT, table 6.13 */
     GLboolean stipple;           /* LINE_STIPPLE */
     GLushort stipple_pattern;    /* LINE_STIPPLE_PATTERN */
     GLint stipple_repeat;        /* LINE_STIPPLE_REPEAT */
+    GLboolean smooth;            /* LINE_SMOOTH: no coverage is computed (README) */
 };
 
 struct il_point_group {          /* POINT_BIT, table 6.12 */
     float size;                  /* POINT_SIZE */
+    GLboolean smooth;            /* POINT_SMOOTH: no coverage is computed (README) */
 };
 
 struct il_depth_group {          /* DEPTH_BUFFER_BIT, table 6.21 */
@@ -162,6 +172,53 @@ struct il_fog_group {            /* FOG_BIT, table 6.9 */
     float color[4];              /* FOG_COLOR, in [0, 1] */
 };
 
+/* Texture targets, in the order 3.8.15 gives them precedence (the last
+ * enabled one wins). */
+enum { IL_TEX_1D, IL_TEX_2D, IL_TEX_3D, IL_TEX_CUBE, IL_TEX_TARGETS };
+
+/* A texture object's parameters (table 6.23). */
+struct il_texparams {
+    GLenum min_filter, mag_filter;   /* TEXTURE_MIN_FILTER, TEXTURE_MAG_FILTER */
+    GLenum wrap[3];                  /* TEXTURE_WRAP_S, _T, _R */
+    float border_color[4];           /* TEXTURE_BORDER_COLOR, in [0, 1] */
+    float min_lod, max_lod;          /* TEXTURE_MIN_LOD, TEXTURE_MAX_LOD */
+    GLint base_level, max_level;     /* TEXTURE_BASE_LEVEL, TEXTURE_MAX_LEVEL */
+    float priority;                  /* TEXTURE_PRIORITY, in [0, 1] */
+};
+
+struct il_texunit {              /* one texture unit: tables 6.22-6.26 */
+    GLboolean enabled[IL_TEX_TARGETS];   /* TEXTURE_1D .. TEXTURE_CUBE_MAP (ENABLE_BIT) */
+    GLuint binding[IL_TEX_TARGETS];      /* TEXTURE_BINDING_1D .. _CUBE_MAP */
+    /* the bound objects' parameters: glPushAttrib(TEXTURE_BIT) fills them
+     * in, glPopAttrib gives them back to the objects then bound */
+    struct il_texparams saved[IL_TEX_TARGETS];
+    /* table 6.26, the texture environment */
+    GLenum env_mode;                     /* TEXTURE_ENV_MODE */
+    float env_color[4];                  /* TEXTURE_ENV_COLOR, in [0, 1] */
+    GLenum combine_rgb, combine_alpha;   /* COMBINE_RGB, COMBINE_ALPHA */
+    GLenum source_rgb[3], source_alpha[3];   /* SRCn_RGB, SRCn_ALPHA */
+    GLenum operand_rgb[3], operand_alpha[3]; /* OPERANDn_RGB, OPERANDn_ALPHA */
+    float rgb_scale, alpha_scale;        /* RGB_SCALE, ALPHA_SCALE */
+    /* table 6.25, texture coordinate generation (s, t, r, q) */
+    GLboolean gen_enabled[4];            /* TEXTURE_GEN_x (ENABLE_BIT) */
+    GLenum gen_mode[4];                  /* TEXTURE_GEN_MODE */
+    double object_plane[4][4];           /* OBJECT_PLANE */
+    double eye_plane[4][4];              /* EYE_PLANE, eye coordinates */
+};
+
+struct il_texture_group {        /* TEXTURE_BIT */
+    GLuint active;               /* ACTIVE_TEXTURE - TEXTURE0 */
+    struct il_texunit unit[IL_MAX_TEXTURE_UNITS];
+};
+
+struct il_multisample_group {   /* MULTISAMPLE_BIT, table 6.15: state only, there
+                                  * are no multisample buffers */
+    GLboolean multisample;       /* MULTISAMPLE */
+    GLboolean alpha_to_coverage, alpha_to_one, coverage; /* SAMPLE_ALPHA_TO_COVERAGE, ... */
+    float coverage_value;        /* SAMPLE_COVERAGE_VALUE */
+    GLboolean coverage_invert;   /* SAMPLE_COVERAGE_INVERT */
+};
+
 struct il_list_group {           /* LIST_BIT, table 6.31 */
     GLuint base;                 /* LIST_BASE */
 };
@@ -180,7 +237,7 @@ struct il_pixel_group {          /* PIXEL_MODE_BIT, table 6.18 */
 };
 
 struct il_hint_group {           /* HINT_BIT, table 6.32 */
-    GLenum perspective, point, line, polygon, fog, mipmap;
+    GLenum perspective, point, line, polygon, fog, mipmap, compression;
 };
 
 #define IL_MAX_EVAL_ORDER 30
@@ -233,6 +290,8 @@ struct il_state {
     struct il_color_buffer_group color;
     struct il_stencil_group stencil;
     struct il_fog_group fog;
+    struct il_texture_group texture;
+    struct il_multisample_group multisample;
     struct il_list_group list;
     struct il_pixel_group pixel;
     struct il_hint_group hint;
@@ -256,12 +315,14 @@ struct il_array {
 };
 
 enum { IL_ARRAY_VERTEX, IL_ARRAY_NORMAL, IL_ARRAY_COLOR, IL_ARRAY_SECONDARY, IL_ARRAY_INDEX,
-       IL_ARRAY_TEXCOORD, IL_ARRAY_EDGEFLAG, IL_ARRAY_COUNT };
+       IL_ARRAY_TEXCOORD, /* one per texture unit, from here */
+       IL_ARRAY_EDGEFLAG = IL_ARRAY_TEXCOORD + IL_MAX_TEXTURE_UNITS, IL_ARRAY_COUNT };
 
 /* Client state: glPushClientAttrib's two groups. */
 struct il_client_state {
     struct il_pixel_store pack, unpack;         /* CLIENT_PIXEL_STORE_BIT */
     struct il_array array[IL_ARRAY_COUNT];      /* CLIENT_VERTEX_ARRAY_BIT */
+    GLuint active_texture;                      /* CLIENT_ACTIVE_TEXTURE - TEXTURE0 */
 };
 
 #define IL_MAX_CLIENT_ATTRIB_DEPTH 16
@@ -332,6 +393,35 @@ struct il_framebuffer {
     int aux_width, aux_height;   /* size of depth/stencil allocations */
 };
 
+/* One image of a texture (3.8.1): texels as RGBA8 after table 3.15's
+ * expansion (luminance in R, G and B, a missing alpha 1), border
+ * included, rows bottom first, images (3D) one after another. */
+struct il_teximage {
+    int width, height, depth;    /* with the border */
+    int border;                  /* 0 or 1 */
+    GLenum internal_format;      /* TEXTURE_INTERNAL_FORMAT, as the program gave it */
+    GLenum base;                 /* its base internal format (table 3.16) */
+    uint8_t *texels;             /* owned; NULL for proxies and empty images */
+};
+
+/* A texture object (3.8.12). */
+struct il_texobj {
+    GLuint name;
+    int target;                  /* IL_TEX_*, or -1 until first bound */
+    int refs;                    /* the name table and every binding */
+    struct il_texparams p;
+    struct il_teximage image[6][IL_MAX_TEXTURE_LEVELS]; /* [cube face or 0][level] */
+};
+
+struct il_textures;              /* the name table, shared like the display lists */
+
+/* What a unit samples at the next draw (derived in texture_prepare). */
+struct il_texactive {
+    const struct il_texobj *tex; /* NULL: the unit is off */
+    int target;
+    int levels;                  /* usable levels from base_level */
+};
+
 struct il_attrib_entry {
     GLbitfield mask;
     struct il_state saved;
@@ -361,8 +451,15 @@ struct il_context {
     struct il_attrib_entry attrib[IL_MAX_ATTRIB_DEPTH];
     int attrib_depth;
 
-    il_mat4 texture[IL_MAX_TEXTURE_DEPTH];
-    int texture_depth;
+    il_mat4 texture[IL_MAX_TEXTURE_UNITS][IL_MAX_TEXTURE_DEPTH];
+    int texture_depth[IL_MAX_TEXTURE_UNITS];
+
+    struct il_textures *textures;            /* the texture objects (shared) */
+    struct il_texobj *bound[IL_MAX_TEXTURE_UNITS][IL_TEX_TARGETS]; /* never NULL */
+    struct il_texobj default_texture[IL_TEX_TARGETS];              /* the objects named 0 */
+    struct il_texobj proxy[IL_TEX_TARGETS];                        /* PROXY_TEXTURE_* (no texels) */
+    struct il_texactive texactive[IL_MAX_TEXTURE_UNITS];
+    int texturing;                           /* some unit is on (texture_prepare) */
 
     struct il_client_state client;
     struct { GLbitfield mask; struct il_client_state saved; } client_attrib[IL_MAX_CLIENT_ATTRIB_DEPTH];
@@ -429,8 +526,10 @@ static inline il_mat4 *il_top_modelview(struct il_context *ctx)
 { return &ctx->modelview[ctx->modelview_depth - 1]; }
 static inline il_mat4 *il_top_projection(struct il_context *ctx)
 { return &ctx->projection[ctx->projection_depth - 1]; }
+static inline il_mat4 *il_unit_texture(struct il_context *ctx, unsigned u)
+{ return &ctx->texture[u][ctx->texture_depth[u] - 1]; }
 static inline il_mat4 *il_top_texture(struct il_context *ctx)
-{ return &ctx->texture[ctx->texture_depth - 1]; }
+{ return il_unit_texture(ctx, ctx->s.texture.active); }
 
 /* Entry-point prologues. GET_CONTEXT returns when no context is current;
  * OUTSIDE_BEGIN_END records INVALID_OPERATION between glBegin and glEnd. */

@@ -2,6 +2,8 @@
  * Tests check these against the tables, not against this file. */
 #include "state/context.h"
 
+#include "api/texture.h"
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -51,8 +53,13 @@ void state_init_defaults(struct il_state *s)
     set4(c->raster_color, 1.0f, 1.0f, 1.0f, 1.0f);
     set4(c->raster_secondary, 0.0f, 0.0f, 0.0f, 1.0f);
     c->raster_valid = GL_TRUE;
-    set4(c->texcoord, 0.0f, 0.0f, 0.0f, 1.0f);
-    set4(c->raster_texcoord, 0.0f, 0.0f, 0.0f, 1.0f);
+    for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+        set4(c->texcoord[u], 0.0f, 0.0f, 0.0f, 1.0f);
+        set4(c->raster_texcoord[u], 0.0f, 0.0f, 0.0f, 1.0f);
+        texture_env_defaults(&s->texture.unit[u]); /* tables 6.25, 6.26 */
+    }
+    s->multisample.multisample = GL_TRUE;         /* table 6.15 */
+    s->multisample.coverage_value = 1.0f;
     c->edge_flag = GL_TRUE;
 
     struct il_lighting_group *l = &s->lighting;   /* tables 6.10-6.13 */
@@ -130,7 +137,7 @@ void state_init_defaults(struct il_state *s)
         s->pixel.map_size[m] = 1;
 
     s->hint.perspective = s->hint.point = s->hint.line = GL_DONT_CARE; /* table 6.32 */
-    s->hint.polygon = s->hint.fog = s->hint.mipmap = GL_DONT_CARE;
+    s->hint.polygon = s->hint.fog = s->hint.mipmap = s->hint.compression = GL_DONT_CARE;
 
     s->eval.grid1_n = 1; s->eval.grid1_u2 = 1.0;  /* table 6.25 */
     s->eval.grid2_un = s->eval.grid2_vn = 1;
@@ -152,10 +159,12 @@ void context_init(struct il_context *ctx)
     state_init_defaults(&ctx->s);
     ctx->modelview_depth = 1;
     ctx->projection_depth = 1;
-    ctx->texture_depth = 1;
     mat_identity(&ctx->modelview[0]);
     mat_identity(&ctx->projection[0]);
-    mat_identity(&ctx->texture[0]);
+    for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+        ctx->texture_depth[u] = 1;
+        mat_identity(&ctx->texture[u][0]);
+    }
     struct il_pixel_store ps = { GL_FALSE, GL_FALSE, 0, 0, 0, 0, 0, 4 }; /* table 6.17 */
     ctx->client.pack = ps;
     ctx->client.unpack = ps;

@@ -16,7 +16,8 @@ struct il_batch *batch_create(void)
 static void free_arrays(struct il_batch *b)
 {
     for (int k = 0; k < 4; k++) {
-        free(b->obj[k]); free(b->color[k]); free(b->tex[k]); free(b->eye[k]);
+        free(b->obj[k]); free(b->color[k]); free(b->eye[k]);
+        for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++) free(b->tex[u][k]);
         for (int f = 0; f < 2; f++)
             for (int c = 0; c < 2; c++) free(b->out[f][c][k]);
     }
@@ -56,7 +57,7 @@ static int grow(struct il_batch *b)
     for (int k = 0; k < 4; k++) {
         ok &= grow1((void **)&b->obj[k], sizeof(float), cap);
         ok &= grow1((void **)&b->color[k], sizeof(float), cap);
-        ok &= grow1((void **)&b->tex[k], sizeof(float), cap);
+        for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++) ok &= grow1((void **)&b->tex[u][k], sizeof(float), cap);
         ok &= grow1((void **)&b->eye[k], sizeof(double), cap);
         for (int f = 0; f < 2; f++)
             for (int c = 0; c < 2; c++) ok &= grow1((void **)&b->out[f][c][k], sizeof(float), cap);
@@ -86,7 +87,8 @@ void batch_add(struct il_context *ctx, float x, float y, float z, float w)
     for (int k = 0; k < 3; k++) b->normal[k][i] = cur->normal[k];
     for (int k = 0; k < 4; k++) b->color[k][i] = cur->color[k];
     for (int k = 0; k < 3; k++) b->secondary[k][i] = cur->secondary_color[k];
-    for (int k = 0; k < 4; k++) b->tex[k][i] = cur->texcoord[k];
+    for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+        for (int k = 0; k < 4; k++) b->tex[u][k][i] = cur->texcoord[u][k];
     b->edge[i] = cur->edge_flag;
 }
 

@@ -10,7 +10,6 @@
 
 #include "state/context.h"
 
-enum { IL_BATCH_FLOATS = 4 + 3 + 4 + 3 + 4 + 16 }; /* obj, normal, colour, secondary, tex, lit */
 
 struct il_batch {
     size_t n, cap, lit;          /* vertices; capacity; [0, lit) have colours */
@@ -18,7 +17,7 @@ struct il_batch {
     float *normal[3];
     float *color[4];             /* current colour at glVertex */
     float *secondary[3];
-    float *tex[4];               /* current texture coordinates */
+    float *tex[IL_MAX_TEXTURE_UNITS][4]; /* current texture coordinates, per unit */
     float *out[2][2][4];         /* lit colours [face][primary/secondary][rgba] */
     double *eye[4];              /* eye coordinates */
     unsigned char *edge;

@@ -2,7 +2,9 @@
 #include "vertex/pipeline.h"
 
 #include "core/math.h"
+#include "raster/texture.h"
 #include "vertex/batch.h"
+#include "vertex/texgen.h"
 #include "vertex/transform.h"
 
 #include <stdlib.h>
@@ -55,7 +57,8 @@ static void clip_point(const struct il_cvert *in, const struct il_cvert *out, do
     for (int k = 0; k < 4; k++) {
         r->clip[k] = in->clip[k] + t * (out->clip[k] - in->clip[k]);
         r->eye[k] = in->eye[k] + t * (out->eye[k] - in->eye[k]);
-        r->tex[k] = (float)(in->tex[k] + t * ((double)out->tex[k] - in->tex[k]));
+        for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+            r->tex[u][k] = (float)(in->tex[u][k] + t * ((double)out->tex[u][k] - in->tex[u][k]));
     }
     for (int f = 0; f < 2; f++)
         for (int c = 0; c < 2; c++)
@@ -154,15 +157,20 @@ void pipeline_project(const struct il_context *ctx, const struct il_cvert *c, in
 static void load(const struct stage *st, size_t i, struct il_cvert *c)
 {
     const struct il_batch *b = st->b;
-    double t[4], tt[4];
-    for (int k = 0; k < 4; k++) {
-        c->eye[k] = b->eye[k][i];
-        t[k] = b->tex[k][i];
-    }
-    mat4_transform(il_top_projection(st->ctx), c->eye, c->clip);
-    mat4_transform(il_top_texture(st->ctx), t, tt); /* 2.11.4 */
     for (int k = 0; k < 4; k++)
-        c->tex[k] = (float)tt[k];
+        c->eye[k] = b->eye[k][i];
+    mat4_transform(il_top_projection(st->ctx), c->eye, c->clip);
+    /* 2.11.4: unit 0 always (feedback reports it), the others when they
+     * texture */
+    double obj[4] = { b->obj[0][i], b->obj[1][i], b->obj[2][i], b->obj[3][i] };
+    float n[3] = { b->normal[0][i], b->normal[1][i], b->normal[2][i] };
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+        float t[4] = { b->tex[u][0][i], b->tex[u][1][i], b->tex[u][2][i], b->tex[u][3][i] };
+        if (u == 0 || st->ctx->texactive[u].tex)
+            texcoord_compute(st->ctx, u, obj, c->eye, n, t, c->tex[u]);
+        else
+            memcpy(c->tex[u], t, sizeof t);
+    }
     for (int f = 0; f < 2; f++)
         for (int k2 = 0; k2 < 2; k2++)
             for (int k = 0; k < 4; k++) c->color[f][k2][k] = b->out[f][k2][k][i];
@@ -333,6 +341,7 @@ void pipeline_draw(struct il_context *ctx, GLenum mode)
 {
     struct il_batch *b = ctx->batch;
     struct stage st = { .ctx = ctx, .b = b };
+    texture_prepare(ctx);
     st.sink = ctx->render_mode == GL_FEEDBACK ? &feedback_sink
             : ctx->render_mode == GL_SELECT ? &select_sink : &raster_sink;
     st.flat = ctx->s.lighting.shade_model == GL_FLAT;

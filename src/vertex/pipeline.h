@@ -15,7 +15,7 @@ struct il_cvert {
     double clip[4];
     double eye[4];
     float color[2][2][4];        /* [face][primary/secondary][rgba] */
-    float tex[4];
+    float tex[IL_MAX_TEXTURE_UNITS][4]; /* after texgen and the texture matrix */
     unsigned char edge;
 };
 
@@ -24,7 +24,7 @@ struct il_wvert {
     double x, y, z;              /* window x, y; z after the depth range */
     double w;                    /* clip w, for perspective correction */
     float color[2][4];           /* primary, secondary */
-    float tex[4];
+    float tex[IL_MAX_TEXTURE_UNITS][4];
     double fog;                  /* 3.10: the fog coordinate, |z_e / w_e| */
     unsigned char edge;
 };

@@ -5,7 +5,9 @@
  * For every NAME.rgba in ILUMINA_DIR: coverage (a pixel differs from the
  * background) must be identical on >= 99.75% of pixels, and every channel
  * within +-1 on >= 99% of pixels: how closely llvmpipe and softpipe agree
- * with each other. A scene listed in the known-differences file (lines
+ * with each other. Texturing scenes (tex_*) are held to issue 6's bound
+ * instead, every channel within +-8 on >= 99.5% of pixels: llvmpipe and
+ * softpipe differ by up to 6 steps where mipmap levels blend. A scene listed in the known-differences file (lines
  * "scene:NAME  reason") is reported but not held to the bounds. */
 #define _POSIX_C_SOURCE 200809L
 #include <dirent.h>
@@ -66,6 +68,7 @@ int main(int argc, char **argv)
     static const unsigned char bg[4] = { 0, 0, 51, 255 };
     int passed = 0, failed = 0;
     printf("%-34s %9s %9s %7s %8s\n", "scene", "coverage", "colour", "maxdiff", "covered");
+    printf("(colour: pixels within +-1, or +-8 for tex_* scenes)\n");
     for (int i = 0; i < count; i++) {
         char scene[256];
         snprintf(scene, sizeof scene, "%.*s", (int)(strlen(names[i]) - 5), names[i]);
@@ -76,6 +79,9 @@ int main(int argc, char **argv)
             if (doc) passed++; else failed++;
             continue;
         }
+        int textured = strncmp(scene, "tex_", 4) == 0;
+        int tol = textured ? 8 : 1;
+        double need = textured ? 99.5 : 99.0;
         int cov_same = 0, col_ok = 0, maxd = 0, covered = 0;
         for (int p = 0; p < W * H; p++) {
             int ca = memcmp(a + 4 * p, bg, 4) != 0, cb = memcmp(b + 4 * p, bg, 4) != 0;
@@ -86,11 +92,11 @@ int main(int argc, char **argv)
                 int dd = abs(a[4 * p + k] - b[4 * p + k]);
                 if (dd > m) m = dd;
             }
-            col_ok += m <= 1;
+            col_ok += m <= tol;
             if (m > maxd) maxd = m;
         }
         double cov = 100.0 * cov_same / (W * H), col = 100.0 * col_ok / (W * H);
-        int ok = cov >= 99.75 && col >= 99.0;
+        int ok = cov >= 99.75 && col >= need;
         printf("%-34s %8.3f%% %8.3f%% %7d %8d %s%s\n", scene, cov, col, maxd, covered,
                ok ? (doc ? "FAIL: documented difference no longer occurs" : "") : doc ? "documented:" : "FAIL",
                ok ? "" : doc ? reason : "");

@@ -729,6 +729,570 @@ static void accum_scene(void)
     OSMesaDestroyContext(c);
 }
 
+/* ---- texturing (issue 6) ---- */
+
+/* ortho() moved by a fraction of a pixel: texel boundaries and polygon
+ * edges then fall between pixel centres, where the rounding of two
+ * implementations cannot pick different sides of an exact tie. */
+static void tex_ortho(void)
+{
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(-0.371, W - 0.371, -0.293, H - 0.293, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+}
+
+/* A sphere with texture coordinates: s around, t from pole to pole. */
+static void tex_sphere(double r, int slices, int stacks)
+{
+    for (int i = 0; i < stacks; i++) {
+        double t0 = M_PI * i / stacks - M_PI / 2, t1 = M_PI * (i + 1) / stacks - M_PI / 2;
+        glBegin(GL_QUAD_STRIP);
+        for (int j = 0; j <= slices; j++) {
+            double p = 2 * M_PI * j / slices;
+            double x0 = cos(t0) * cos(p), y0 = sin(t0), z0 = cos(t0) * sin(p);
+            double x1 = cos(t1) * cos(p), y1 = sin(t1), z1 = cos(t1) * sin(p);
+            glNormal3d(x1, y1, z1);
+            glTexCoord2d((double)j / slices, (double)(i + 1) / stacks);
+            glVertex3d(r * x1, r * y1, r * z1);
+            glNormal3d(x0, y0, z0);
+            glTexCoord2d((double)j / slices, (double)i / stacks);
+            glVertex3d(r * x0, r * y0, r * z0);
+        }
+        glEnd();
+    }
+}
+
+/* An n x n RGBA image: a checkerboard of `cells` squares, tinted per level. */
+static void checker(unsigned char *img, int n, int cells, int level)
+{
+    static const unsigned char tint[8][3] = { { 255, 255, 255 }, { 255, 80, 80 }, { 80, 255, 80 }, { 80, 80, 255 },
+                                              { 255, 255, 80 }, { 80, 255, 255 }, { 255, 80, 255 }, { 160, 160, 160 } };
+    int cell = n / cells > 0 ? n / cells : 1;
+    for (int y = 0; y < n; y++)
+        for (int x = 0; x < n; x++) {
+            unsigned char *p = img + 4 * (y * n + x);
+            int on = ((x / cell) + (y / cell)) & 1;
+            for (int k = 0; k < 3; k++) p[k] = on ? tint[level & 7][k] : (unsigned char)(tint[level & 7][k] / 5);
+            p[3] = (unsigned char)(on ? 255 : 96 + 4 * (x % 32));
+        }
+}
+
+/* A 2D texture: the checkerboard; or (mipmapped) a smooth ramp with a faint
+ * checker, every level down to 1x1 the 2x2 box filter of the one above, as
+ * gluBuild2DMipmaps makes them. Adjacent levels then look alike, as in
+ * real programs: where two implementations' lambdas differ a little (as
+ * llvmpipe's and softpipe's do), their colours differ a little. The exact
+ * choice of levels by lambda is tested apart (tests/unit/test_texture.c). */
+static GLuint make_texture(int n, int cells, int mipmaps, GLenum min, GLenum mag)
+{
+    static unsigned char img[256 * 256 * 4];
+    static double lev[256 * 256 * 4], half[128 * 128 * 4];
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (!mipmaps) {
+        checker(img, n, cells, 0);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, n, n, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    } else {
+        (void)cells;
+        for (int y = 0; y < n; y++)
+            for (int x = 0; x < n; x++) {
+                double *p = lev + 4 * (y * n + x), a = 2 * M_PI * (x + 0.5) / n, b = 2 * M_PI * (y + 0.5) / n;
+                p[0] = 128 + 36 * sin(a); p[1] = 128 + 36 * cos(b); p[2] = 128 + 24 * sin(a + b); p[3] = 255;
+            }
+        for (int level = 0, m = n; m >= 1; level++, m /= 2) {
+            for (int i = 0; i < m * m * 4; i++) img[i] = (unsigned char)(lev[i] + 0.5);
+            glTexImage2D(GL_TEXTURE_2D, level, GL_RGBA, m, m, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+            int h = m / 2;
+            for (int y = 0; y < h; y++)
+                for (int x = 0; x < h; x++)
+                    for (int k = 0; k < 4; k++)
+                        half[4 * (y * h + x) + k] = 0.25 * (lev[4 * (2 * y * m + 2 * x) + k] + lev[4 * (2 * y * m + 2 * x + 1) + k] +
+                                                            lev[4 * ((2 * y + 1) * m + 2 * x) + k] + lev[4 * ((2 * y + 1) * m + 2 * x + 1) + k]);
+            for (int i = 0; i < h * h * 4; i++) lev[i] = half[i];
+        }
+    }
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, (GLint)min);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, (GLint)mag);
+    return t;
+}
+
+static void tex_quad(float x0, float y0, float x1, float y1, float s0, float t0, float s1, float t1)
+{
+    glBegin(GL_QUADS);
+    glTexCoord2f(s0, t0); glVertex2f(x0, y0);
+    glTexCoord2f(s1, t0); glVertex2f(x1, y0);
+    glTexCoord2f(s1, t1); glVertex2f(x1, y1);
+    glTexCoord2f(s0, t1); glVertex2f(x0, y1);
+    glEnd();
+}
+
+/* Magnification and minification without mipmaps, NEAREST and LINEAR. */
+static void tex_filters_scene(void)
+{
+    tex_ortho();
+    glEnable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    GLuint t = make_texture(8, 4, 0, GL_NEAREST, GL_NEAREST);
+    tex_quad(4, 4, 76, 58, 0, 0, 1, 1);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    tex_quad(84, 4, 156, 58, 0, 0, 1, 1);
+    GLuint u = make_texture(64, 16, 0, GL_NEAREST, GL_NEAREST);
+    tex_quad(4, 62, 50, 116, 0, 0, 1, 1);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    tex_quad(56, 62, 102, 116, 0.1f, 0.1f, 0.9f, 0.9f);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    tex_quad(108, 62, 156, 116, 0, 0, 2, 2); /* minified: NEAREST */
+    glDeleteTextures(1, &t);
+    glDeleteTextures(1, &u);
+}
+
+/* A floor in perspective: lambda grows with distance; each mipmap filter. */
+static void tex_mipmap_scene(GLenum min)
+{
+    perspective();
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_TEXTURE_2D);
+    GLuint t = make_texture(64, 8, 1, min, GL_LINEAR);
+    glColor3f(1, 1, 1);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0); glVertex3f(-4, -1.23f, 3);
+    glTexCoord2f(3, 0); glVertex3f(4, -1.23f, 3);
+    glTexCoord2f(3, 6); glVertex3f(4, -1.23f, -16);
+    glTexCoord2f(0, 6); glVertex3f(-4, -1.23f, -16);
+    glEnd();
+    glDeleteTextures(1, &t);
+}
+
+/* Coordinates in [-1, 2] under each wrap mode, LINEAR, with a border colour. */
+static void tex_wrap_scene(void)
+{
+    tex_ortho();
+    glEnable(GL_TEXTURE_2D);
+    GLuint t = make_texture(4, 2, 0, GL_LINEAR, GL_LINEAR);
+    static const GLfloat border[4] = { 1.0f, 0.5f, 0.0f, 1.0f };
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    static const GLenum modes[4] = { GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER };
+    for (int i = 0; i < 4; i++) {
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, (GLint)modes[i]);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, (GLint)modes[(i + 1) & 3]);
+        float x = 4.0f + 39.0f * (float)i;
+        tex_quad(x, 6, x + 36, 56, -1, -1, 2, 2);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        tex_quad(x, 62, x + 36, 114, -0.6f, -0.6f, 1.7f, 1.7f);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    }
+    glDeleteTextures(1, &t);
+}
+
+/* Every environment mode on every base format, over smooth colours. */
+static void tex_env_scene(void)
+{
+    tex_ortho();
+    glEnable(GL_TEXTURE_2D);
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    static unsigned char img[4 * 4 * 4];
+    for (int i = 0; i < 16; i++) {
+        img[4 * i + 0] = (unsigned char)(i * 16);
+        img[4 * i + 1] = (unsigned char)(255 - i * 12);
+        img[4 * i + 2] = (unsigned char)((i * 80) & 255);
+        img[4 * i + 3] = (unsigned char)(40 + i * 13);
+    }
+    static const GLenum formats[6] = { GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY, GL_RGB, GL_RGBA };
+    static const GLenum modes[5] = { GL_MODULATE, GL_DECAL, GL_BLEND, GL_REPLACE, GL_ADD };
+    static const GLfloat envc[4] = { 0.2f, 0.9f, 0.4f, 0.6f };
+    glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, envc);
+    for (int f = 0; f < 6; f++) {
+        glTexImage2D(GL_TEXTURE_2D, 0, (GLint)formats[f], 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        for (int m = 0; m < 5; m++) {
+            if (modes[m] == GL_DECAL && formats[f] != GL_RGB && formats[f] != GL_RGBA)
+                continue; /* undefined for the others */
+            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, (GLint)modes[m]);
+            float x = 2.0f + 26.0f * (float)f, y = 2.0f + 23.0f * (float)m;
+            glBegin(GL_QUADS);
+            glColor4f(1, 0.2f, 0.1f, 0.3f); glTexCoord2f(0, 0); glVertex2f(x, y);
+            glColor4f(0.1f, 1, 0.2f, 0.9f); glTexCoord2f(1, 0); glVertex2f(x + 24, y);
+            glColor4f(0.2f, 0.1f, 1, 0.5f); glTexCoord2f(1, 1); glVertex2f(x + 24, y + 21);
+            glColor4f(0.9f, 0.9f, 0.9f, 1); glTexCoord2f(0, 1); glVertex2f(x, y + 21);
+            glEnd();
+        }
+    }
+    glDeleteTextures(1, &t);
+}
+
+/* Two units: COMBINE with each function, the crossbar, and the scales. */
+static void tex_combine_scene(void)
+{
+    tex_ortho();
+    GLuint t[2];
+    glGenTextures(2, t);
+    static unsigned char a[8 * 8 * 4], b[8 * 8 * 4];
+    for (int i = 0; i < 64; i++) {
+        a[4 * i + 0] = (unsigned char)(i * 4); a[4 * i + 1] = (unsigned char)(200 - i * 3);
+        a[4 * i + 2] = (unsigned char)(i & 1 ? 220 : 40); a[4 * i + 3] = (unsigned char)(255 - i * 2);
+        b[4 * i + 0] = (unsigned char)(128 + (i % 8) * 12); b[4 * i + 1] = (unsigned char)(128 - (i / 8) * 12);
+        b[4 * i + 2] = (unsigned char)(200); b[4 * i + 3] = (unsigned char)(i * 4);
+    }
+    for (int u = 0; u < 2; u++) {
+        glActiveTexture(GL_TEXTURE0 + u);
+        glBindTexture(GL_TEXTURE_2D, t[u]);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, u ? b : a);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glEnable(GL_TEXTURE_2D);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+    }
+    static const GLfloat envc[4] = { 0.3f, 0.6f, 0.9f, 0.5f };
+    static const GLenum rgb[8] = { GL_REPLACE, GL_MODULATE, GL_ADD, GL_ADD_SIGNED, GL_INTERPOLATE, GL_SUBTRACT,
+                                   GL_DOT3_RGB, GL_DOT3_RGBA };
+    static const GLenum alpha[6] = { GL_REPLACE, GL_MODULATE, GL_ADD, GL_ADD_SIGNED, GL_INTERPOLATE, GL_SUBTRACT };
+    for (int i = 0; i < 8; i++)
+        for (int j = 0; j < 4; j++) {
+            glActiveTexture(GL_TEXTURE1);
+            glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, envc);
+            glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, (GLint)rgb[i]);
+            glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, (GLint)alpha[(i + j) % 6]);
+            glTexEnvi(GL_TEXTURE_ENV, GL_SRC0_RGB, j == 1 ? GL_TEXTURE0 : GL_PREVIOUS);
+            glTexEnvi(GL_TEXTURE_ENV, GL_SRC1_RGB, j == 2 ? GL_PRIMARY_COLOR : GL_TEXTURE);
+            glTexEnvi(GL_TEXTURE_ENV, GL_SRC2_RGB, j == 3 ? GL_TEXTURE : GL_CONSTANT);
+            glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, j == 3 ? GL_ONE_MINUS_SRC_COLOR : GL_SRC_COLOR);
+            glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, j == 2 ? GL_SRC_ALPHA : GL_SRC_COLOR);
+            glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND2_RGB, j == 1 ? GL_ONE_MINUS_SRC_ALPHA : GL_SRC_ALPHA);
+            glTexEnvi(GL_TEXTURE_ENV, GL_SRC0_ALPHA, GL_PREVIOUS);
+            glTexEnvi(GL_TEXTURE_ENV, GL_SRC1_ALPHA, j == 1 ? GL_TEXTURE0 : GL_TEXTURE);
+            glTexEnvi(GL_TEXTURE_ENV, GL_SRC2_ALPHA, GL_CONSTANT);
+            glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, j == 2 ? GL_ONE_MINUS_SRC_ALPHA : GL_SRC_ALPHA);
+            glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, j == 3 ? 2.0f : 1.0f);
+            glTexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, j == 2 ? 4.0f : 1.0f);
+            glActiveTexture(GL_TEXTURE0);
+            glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, j & 1 ? GL_MODULATE : GL_REPLACE);
+            glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_MODULATE);
+            glTexEnvi(GL_TEXTURE_ENV, GL_SRC1_RGB, GL_PRIMARY_COLOR);
+            glTexEnvi(GL_TEXTURE_ENV, GL_SRC1_ALPHA, GL_PRIMARY_COLOR);
+            float x = 2.0f + 19.5f * (float)i, y = 2.0f + 29.0f * (float)j;
+            glBegin(GL_QUADS);
+            glColor4f(1, 0.5f, 0.2f, 0.8f);
+            glMultiTexCoord2f(GL_TEXTURE0, 0, 0); glMultiTexCoord2f(GL_TEXTURE1, 0, 1); glVertex2f(x, y);
+            glColor4f(0.2f, 0.9f, 0.4f, 0.4f);
+            glMultiTexCoord2f(GL_TEXTURE0, 1, 0); glMultiTexCoord2f(GL_TEXTURE1, 1, 1); glVertex2f(x + 18, y);
+            glColor4f(0.3f, 0.2f, 1, 1);
+            glMultiTexCoord2f(GL_TEXTURE0, 1, 1); glMultiTexCoord2f(GL_TEXTURE1, 1, 0); glVertex2f(x + 18, y + 27);
+            glColor4f(0.7f, 0.7f, 0.7f, 0.6f);
+            glMultiTexCoord2f(GL_TEXTURE0, 0, 1); glMultiTexCoord2f(GL_TEXTURE1, 0, 0); glVertex2f(x, y + 27);
+            glEnd();
+        }
+    for (int u = 1; u >= 0; u--) {
+        glActiveTexture(GL_TEXTURE0 + u);
+        glDisable(GL_TEXTURE_2D);
+    }
+    glDeleteTextures(2, t);
+}
+
+/* Lit, textured spheres: MODULATE, then the separate specular colour added
+ * after texturing; and a sphere map on a third. */
+static void tex_lit_scene(int separate)
+{
+    perspective();
+    glEnable(GL_DEPTH_TEST);
+    one_light();
+    static const GLfloat spec[4] = { 1, 1, 1, 1 };
+    glMaterialfv(GL_FRONT, GL_SPECULAR, spec);
+    glMaterialf(GL_FRONT, GL_SHININESS, 30);
+    if (separate)
+        glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+    glEnable(GL_TEXTURE_2D);
+    GLuint t = make_texture(32, 8, 1, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glPushMatrix();
+    glTranslatef(-1.5f, 0, 0);
+    glRotatef(30, 1, 0, 0);
+    tex_sphere(1.1, 32, 16);
+    glPopMatrix();
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL);
+    glPushMatrix();
+    glTranslatef(1.5f, 0.5f, 0);
+    glMatrixMode(GL_TEXTURE); /* the texture matrix */
+    glLoadIdentity();
+    glScalef(3, 2, 1);
+    glRotatef(20, 0, 0, 1);
+    glMatrixMode(GL_MODELVIEW);
+    tex_sphere(0.9, 32, 16);
+    glMatrixMode(GL_TEXTURE);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glPopMatrix();
+    glDeleteTextures(1, &t);
+}
+
+/* glTexGen: OBJECT_LINEAR and EYE_LINEAR planes, SPHERE_MAP. */
+static void tex_texgen_scene(void)
+{
+    perspective();
+    glEnable(GL_DEPTH_TEST);
+    one_light();
+    glEnable(GL_TEXTURE_2D);
+    GLuint t = make_texture(16, 4, 1, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR);
+    glEnable(GL_TEXTURE_GEN_S);
+    glEnable(GL_TEXTURE_GEN_T);
+    static const GLfloat ps[4] = { 1.5f, 0.3f, 0, 0.5f }, pt[4] = { 0, 1.2f, 0.4f, 0.5f };
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_OBJECT_LINEAR);
+    glTexGenfv(GL_S, GL_OBJECT_PLANE, ps);
+    glTexGenfv(GL_T, GL_OBJECT_PLANE, pt);
+    glPushMatrix();
+    glTranslatef(-2.2f, 0.6f, 0);
+    glRotatef(40, 0, 1, 0);
+    sphere(0.8, 24, 12);
+    glPopMatrix();
+    glPushMatrix();
+    glRotatef(15, 1, 0, 0); /* the eye planes are taken to eye space under this */
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_EYE_LINEAR);
+    glTexGenfv(GL_S, GL_EYE_PLANE, ps);
+    glTexGenfv(GL_T, GL_EYE_PLANE, pt);
+    glPopMatrix();
+    glPushMatrix();
+    glTranslatef(0, -0.6f, 0);
+    sphere(0.8, 24, 12);
+    glPopMatrix();
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+    glPushMatrix();
+    glTranslatef(2.2f, 0.4f, 0);
+    sphere(0.9, 24, 12);
+    glPopMatrix();
+    glDeleteTextures(1, &t);
+}
+
+/* 1D, 3D and cube-map textures; NORMAL_MAP and REFLECTION_MAP. */
+static void tex_targets_scene(void)
+{
+    perspective();
+    glEnable(GL_DEPTH_TEST);
+    GLuint t[3];
+    glGenTextures(3, t);
+    static unsigned char line[16 * 4], vol[8 * 8 * 8 * 4], face[16 * 16 * 4];
+    for (int i = 0; i < 16; i++) {
+        line[4 * i] = (unsigned char)(i * 16); line[4 * i + 1] = (unsigned char)(255 - i * 16);
+        line[4 * i + 2] = (unsigned char)(i & 1 ? 255 : 0); line[4 * i + 3] = 255;
+    }
+    glBindTexture(GL_TEXTURE_1D, t[0]);
+    glTexImage1D(GL_TEXTURE_1D, 0, GL_RGB, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, line);
+    glTexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glEnable(GL_TEXTURE_1D);
+    glBegin(GL_QUADS);
+    glTexCoord1f(0); glVertex3f(-3.5f, 1, 0); glTexCoord1f(1); glVertex3f(-1.5f, 1, 0);
+    glTexCoord1f(1); glVertex3f(-1.5f, 2.2f, 0); glTexCoord1f(0); glVertex3f(-3.5f, 2.2f, 0);
+    glEnd();
+    glDisable(GL_TEXTURE_1D);
+    for (int z = 0; z < 8; z++)
+        for (int y = 0; y < 8; y++)
+            for (int x = 0; x < 8; x++) {
+                unsigned char *p = vol + 4 * ((z * 8 + y) * 8 + x);
+                p[0] = (unsigned char)(x * 32); p[1] = (unsigned char)(y * 32); p[2] = (unsigned char)(z * 32);
+                p[3] = 255;
+            }
+    glBindTexture(GL_TEXTURE_3D, t[1]);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA, 8, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, vol);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glEnable(GL_TEXTURE_3D);
+    glBegin(GL_QUADS);
+    glTexCoord3f(0, 0, 0.2f); glVertex3f(-1, 1, 0); glTexCoord3f(1, 0, 0.4f); glVertex3f(1, 1, 0);
+    glTexCoord3f(1, 1, 0.9f); glVertex3f(1, 2.2f, 0); glTexCoord3f(0, 1, 0.6f); glVertex3f(-1, 2.2f, 0);
+    glEnd();
+    glDisable(GL_TEXTURE_3D);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, t[2]);
+    for (int f = 0; f < 6; f++) {
+        for (int i = 0; i < 16 * 16; i++) {
+            int on = ((i % 16) / 4 + (i / 64)) & 1;
+            face[4 * i] = (unsigned char)(f & 1 ? 255 : 60); face[4 * i + 1] = (unsigned char)(f & 2 ? 255 : 60);
+            face[4 * i + 2] = (unsigned char)(f & 4 ? 255 : 60); face[4 * i + 3] = 255;
+            if (on) for (int k = 0; k < 3; k++) face[4 * i + k] /= 2;
+        }
+        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)f, 0, GL_RGBA, 16, 16, 0, GL_RGBA, GL_UNSIGNED_BYTE, face);
+    }
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glEnable(GL_TEXTURE_CUBE_MAP);
+    glEnable(GL_TEXTURE_GEN_S);
+    glEnable(GL_TEXTURE_GEN_T);
+    glEnable(GL_TEXTURE_GEN_R);
+    for (int i = 0; i < 2; i++) {
+        GLint mode = i ? GL_REFLECTION_MAP : GL_NORMAL_MAP;
+        glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, mode);
+        glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, mode);
+        glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, mode);
+        glPushMatrix();
+        glTranslatef(i ? 1.6f : -1.6f, -0.9f, 0);
+        glRotatef(25, 1, 1, 0);
+        sphere(1.0, 32, 16);
+        glPopMatrix();
+    }
+    glDisable(GL_TEXTURE_GEN_S);
+    glDisable(GL_TEXTURE_GEN_T);
+    glDisable(GL_TEXTURE_GEN_R);
+    glDisable(GL_TEXTURE_CUBE_MAP);
+    glDeleteTextures(3, t);
+}
+
+/* Client formats: BGRA, packed types, luminance; glTexSubImage; glCopyTexImage. */
+static void tex_formats_scene(void)
+{
+    tex_ortho();
+    glEnable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    static unsigned short s565[16], s4444[16], s5551[16];
+    static unsigned char bgra[16 * 4];
+    static unsigned int i8888[16];
+    for (int i = 0; i < 16; i++) {
+        s565[i] = (unsigned short)((i * 2) << 11 | (63 - i * 4) << 5 | (i & 1 ? 31 : 3));
+        s4444[i] = (unsigned short)(i << 12 | (15 - i) << 8 | (i * 5 & 15) << 4 | 15);
+        s5551[i] = (unsigned short)((i * 2) << 11 | (31 - 2 * i) << 6 | 10 << 1 | 1);
+        bgra[4 * i] = (unsigned char)(i * 16); bgra[4 * i + 1] = 100; bgra[4 * i + 2] = (unsigned char)(255 - i * 16);
+        bgra[4 * i + 3] = 255;
+        i8888[i] = (unsigned)(i * 16) << 24 | (unsigned)(i * 8) << 16 | 200u << 8 | 255u;
+    }
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 4, 4, 0, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, s565);
+    tex_quad(4, 4, 40, 40, 0, 0, 1, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_SHORT_4_4_4_4, s4444);
+    tex_quad(44, 4, 80, 40, 0, 0, 1, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_SHORT_5_5_5_1, s5551);
+    tex_quad(84, 4, 120, 40, 0, 0, 1, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_BGRA, GL_UNSIGNED_BYTE, bgra);
+    tex_quad(124, 4, 156, 40, 0, 0, 1, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 4, 4, 0, GL_RGBA, GL_UNSIGNED_INT_8_8_8_8, i8888);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 1, 1, 2, 2, GL_BGRA, GL_UNSIGNED_BYTE, bgra + 16);
+    tex_quad(4, 44, 40, 80, 0, 0, 1, 1);
+    /* copy what is on screen into a texture and draw it elsewhere */
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGB, 0, 0, 64, 64, 0);
+    tex_quad(96, 48, 156, 116, 0, 0, 1, 1);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 8, 8, 120, 10, 16, 16);
+    tex_quad(44, 84, 80, 116, 0, 0, 1, 1);
+    glDeleteTextures(1, &t);
+}
+
+/* A texture with a one-texel border, CLAMP and LINEAR: the border texels
+ * show where the coordinates leave [0, 1]. */
+static void tex_border_scene(void)
+{
+    perspective();
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_TEXTURE_2D);
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    static unsigned char img[10 * 10 * 4];
+    for (int y = 0; y < 10; y++)
+        for (int x = 0; x < 10; x++) {
+            unsigned char *p = img + 4 * (y * 10 + x);
+            int edge = x == 0 || y == 0 || x == 9 || y == 9;
+            p[0] = (unsigned char)(edge ? 255 : x * 25); p[1] = (unsigned char)(edge ? 0 : y * 25);
+            p[2] = (unsigned char)(edge ? 255 : 128); p[3] = 255;
+        }
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 10, 10, 1, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP);
+    glColor3f(1, 1, 1);
+    glBegin(GL_QUADS);
+    glTexCoord2f(-0.2f, -0.2f); glVertex3f(-3.5f, -1.5f, 0); glTexCoord2f(1.2f, -0.2f); glVertex3f(-0.5f, -1.5f, 0);
+    glTexCoord2f(1.2f, 1.2f); glVertex3f(-0.5f, 1.5f, 0); glTexCoord2f(-0.2f, 1.2f); glVertex3f(-3.5f, 1.5f, 0);
+    glEnd();
+    glDeleteTextures(1, &t);
+}
+
+/* Fog and blending over a textured, lit scene. */
+static void tex_fog_blend_scene(void)
+{
+    perspective();
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_TEXTURE_2D);
+    static const GLfloat fogc[4] = { 0.6f, 0.65f, 0.7f, 1 };
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, 4);
+    glFogf(GL_FOG_END, 12);
+    glFogfv(GL_FOG_COLOR, fogc);
+    GLuint c = make_texture(32, 4, 1, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0); glVertex3f(0, -1.2f, 1); glTexCoord2f(4, 0); glVertex3f(4, -1.2f, 1);
+    glTexCoord2f(4, 8); glVertex3f(4, -1.2f, -12); glTexCoord2f(0, 8); glVertex3f(0, -1.2f, -12);
+    glEnd();
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    one_light();
+    glPushMatrix();
+    glTranslatef(1.8f, 0.6f, -1);
+    tex_sphere(0.9, 24, 12);
+    glPopMatrix();
+    glDeleteTextures(1, &c);
+}
+
+/* Textured lines, points, bitmaps and pixel rectangles. */
+static void tex_lines_points_pixels_scene(void)
+{
+    tex_ortho();
+    glEnable(GL_TEXTURE_2D);
+    GLuint t = make_texture(16, 4, 0, GL_NEAREST, GL_NEAREST);
+    glLineWidth(3);
+    glBegin(GL_LINES);
+    for (int i = 0; i < 8; i++) {
+        glTexCoord2f(0, (float)i / 8); glVertex2f(5, 5 + 7.0f * (float)i);
+        glTexCoord2f(1, (float)i / 8 + 0.5f); glVertex2f(75, 12 + 7.0f * (float)i);
+    }
+    glEnd();
+    glPointSize(5);
+    glBegin(GL_POINTS);
+    for (int i = 0; i < 16; i++) {
+        glTexCoord2f((float)i / 16 + 0.03f, (float)(i % 4) / 4 + 0.1f);
+        glVertex2f(90 + 4.0f * (float)i, 10 + 3.0f * (float)(i % 5));
+    }
+    glEnd();
+    static unsigned char px[20 * 20 * 4];
+    for (int i = 0; i < 400; i++) {
+        px[4 * i] = 255; px[4 * i + 1] = (unsigned char)(i % 20 * 12); px[4 * i + 2] = 255; px[4 * i + 3] = 255;
+    }
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glTexCoord2f(0.3f, 0.3f);
+    glRasterPos2i(20, 70);
+    glDrawPixels(20, 20, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    glDeleteTextures(1, &t);
+}
+
+/* A textured bitmap: its fragments take the raster texture coordinates
+ * (3.7), one texel for the whole bitmap. */
+static void tex_bitmap_scene(void)
+{
+    tex_ortho();
+    glEnable(GL_TEXTURE_2D);
+    GLuint t = make_texture(16, 4, 0, GL_NEAREST, GL_NEAREST);
+    static const GLubyte bits[16] = { 0xff, 0x81, 0x81, 0x81, 0x81, 0x81, 0x81, 0xff,
+                                      0x3c, 0x42, 0x81, 0x81, 0x81, 0x81, 0x42, 0x3c };
+    glColor3f(1, 1, 0);
+    for (int i = 0; i < 4; i++) {
+        glTexCoord2f(0.8f - 0.25f * (float)i, 0.3f + 0.125f * (float)i);
+        glRasterPos2i(20 + 30 * i, 50);
+        glBitmap(8, 16, 0, 0, 0, 0, bits);
+    }
+    glDeleteTextures(1, &t);
+}
+
 static void format_scene(GLenum format, int y_up, const char *name)
 {
     static unsigned char client[W * H * 4];
@@ -819,6 +1383,23 @@ int main(int argc, char **argv)
     begin_scene(); lists_scene(); end_scene("display_lists");
     begin_scene(); pixels_scene(); end_scene("pixel_rectangles");
     begin_scene(); eval_scene(); end_scene("evaluators");
+    begin_scene(); tex_filters_scene(); end_scene("tex_filters");
+    begin_scene(); tex_mipmap_scene(GL_NEAREST_MIPMAP_NEAREST); end_scene("tex_mipmap_nearest_nearest");
+    begin_scene(); tex_mipmap_scene(GL_LINEAR_MIPMAP_NEAREST); end_scene("tex_mipmap_linear_nearest");
+    begin_scene(); tex_mipmap_scene(GL_NEAREST_MIPMAP_LINEAR); end_scene("tex_mipmap_nearest_linear");
+    begin_scene(); tex_mipmap_scene(GL_LINEAR_MIPMAP_LINEAR); end_scene("tex_mipmap_linear_linear");
+    begin_scene(); tex_wrap_scene(); end_scene("tex_wrap");
+    begin_scene(); tex_env_scene(); end_scene("tex_env");
+    begin_scene(); tex_combine_scene(); end_scene("tex_combine");
+    begin_scene(); tex_lit_scene(0); end_scene("tex_lit");
+    begin_scene(); tex_lit_scene(1); end_scene("tex_lit_separate_specular");
+    begin_scene(); tex_texgen_scene(); end_scene("tex_texgen");
+    begin_scene(); tex_targets_scene(); end_scene("tex_1d_3d_cube");
+    begin_scene(); tex_formats_scene(); end_scene("tex_formats_copy");
+    begin_scene(); tex_border_scene(); end_scene("tex_border");
+    begin_scene(); tex_fog_blend_scene(); end_scene("tex_fog_blend");
+    begin_scene(); tex_bitmap_scene(); end_scene("tex_bitmap");
+    begin_scene(); tex_lines_points_pixels_scene(); end_scene("tex_lines_points_pixels");
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
     accum_scene();

@@ -1,0 +1,228 @@
+/* pixelformat.c: see pixelformat.h. */
+#include "api/pixelformat.h"
+
+#include "api/api.h"
+#include "core/math.h"
+
+#include <string.h>
+
+/* The components of a format in memory order: 0 R, 1 G, 2 B, 3 A, 4 L. */
+static int format_order(GLenum format, int c[4])
+{
+    switch (format) {
+    case GL_RED: c[0] = 0; return 1;
+    case GL_GREEN: c[0] = 1; return 1;
+    case GL_BLUE: c[0] = 2; return 1;
+    case GL_ALPHA: c[0] = 3; return 1;
+    case GL_LUMINANCE: c[0] = 4; return 1;
+    case GL_LUMINANCE_ALPHA: c[0] = 4; c[1] = 3; return 2;
+    case GL_RGB: c[0] = 0; c[1] = 1; c[2] = 2; return 3;
+    case GL_BGR: c[0] = 2; c[1] = 1; c[2] = 0; return 3;
+    case GL_RGBA: c[0] = 0; c[1] = 1; c[2] = 2; c[3] = 3; return 4;
+    case GL_BGRA: c[0] = 2; c[1] = 1; c[2] = 0; c[3] = 3; return 4;
+    default: return 0;
+    }
+}
+
+/* A packed type (table 3.8): its size and, per component in order, the
+ * lowest bit and the width. */
+struct packing { int bytes, n; unsigned char shift[4], bits[4]; };
+
+static int packed(GLenum type, struct packing *p)
+{
+    static const struct { GLenum t; struct packing p; } tab[] = {
+        { GL_UNSIGNED_BYTE_3_3_2, { 1, 3, { 5, 2, 0 }, { 3, 3, 2 } } },
+        { GL_UNSIGNED_BYTE_2_3_3_REV, { 1, 3, { 0, 3, 6 }, { 3, 3, 2 } } },
+        { GL_UNSIGNED_SHORT_5_6_5, { 2, 3, { 11, 5, 0 }, { 5, 6, 5 } } },
+        { GL_UNSIGNED_SHORT_5_6_5_REV, { 2, 3, { 0, 5, 11 }, { 5, 6, 5 } } },
+        { GL_UNSIGNED_SHORT_4_4_4_4, { 2, 4, { 12, 8, 4, 0 }, { 4, 4, 4, 4 } } },
+        { GL_UNSIGNED_SHORT_4_4_4_4_REV, { 2, 4, { 0, 4, 8, 12 }, { 4, 4, 4, 4 } } },
+        { GL_UNSIGNED_SHORT_5_5_5_1, { 2, 4, { 11, 6, 1, 0 }, { 5, 5, 5, 1 } } },
+        { GL_UNSIGNED_SHORT_1_5_5_5_REV, { 2, 4, { 0, 5, 10, 15 }, { 5, 5, 5, 1 } } },
+        { GL_UNSIGNED_INT_8_8_8_8, { 4, 4, { 24, 16, 8, 0 }, { 8, 8, 8, 8 } } },
+        { GL_UNSIGNED_INT_8_8_8_8_REV, { 4, 4, { 0, 8, 16, 24 }, { 8, 8, 8, 8 } } },
+        { GL_UNSIGNED_INT_10_10_10_2, { 4, 4, { 22, 12, 2, 0 }, { 10, 10, 10, 2 } } },
+        { GL_UNSIGNED_INT_2_10_10_10_REV, { 4, 4, { 0, 10, 20, 30 }, { 10, 10, 10, 2 } } },
+    };
+    for (unsigned i = 0; i < sizeof tab / sizeof tab[0]; i++)
+        if (tab[i].t == type) {
+            *p = tab[i].p;
+            return 1;
+        }
+    return 0;
+}
+
+static int component_bytes(GLenum type)
+{
+    switch (type) {
+    case GL_UNSIGNED_BYTE: case GL_BYTE: return 1;
+    case GL_UNSIGNED_SHORT: case GL_SHORT: return 2;
+    case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT: return 4;
+    default: return 0;
+    }
+}
+
+GLenum pixel_check_color(GLenum format, GLenum type)
+{
+    int c[4];
+    struct packing p;
+    int n = format_order(format, c);
+    int known_type = component_bytes(type) || packed(type, &p);
+    if (!known_type || !n)
+        return GL_INVALID_ENUM;
+    if (packed(type, &p) && p.n != n)
+        return GL_INVALID_OPERATION;
+    return 0;
+}
+
+void pixel_layout(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLenum format, GLenum type,
+                  struct il_image_layout *l)
+{
+    int c[4];
+    struct packing p;
+    int n = format_order(format, c);
+    size_t elem = packed(type, &p) ? (size_t)p.bytes : (size_t)component_bytes(type);
+    l->group = packed(type, &p) ? elem : elem * (size_t)n;
+    size_t row_pixels = st->row_length > 0 ? (size_t)st->row_length : (size_t)w;
+    size_t a = (size_t)st->alignment;
+    l->row = row_pixels * l->group;
+    if (elem < a)
+        l->row = (l->row + a - 1) / a * a;
+    size_t rows = st->image_height > 0 ? (size_t)st->image_height : (size_t)h;
+    l->image = rows * l->row;
+    l->skip = (size_t)st->skip_images * l->image + (size_t)st->skip_rows * l->row +
+              (size_t)st->skip_pixels * l->group;
+}
+
+static void swap(unsigned char *b, int n)
+{
+    for (int i = 0; i < n / 2; i++) { unsigned char t = b[i]; b[i] = b[n - 1 - i]; b[n - 1 - i] = t; }
+}
+
+/* One component of a non-packed type as [0, 1] (or [-1, 1]), table 2.9. */
+static double load_component(const unsigned char *q, GLenum type, int sw)
+{
+    unsigned char b[4];
+    int n = component_bytes(type);
+    memcpy(b, q, (size_t)n);
+    if (sw)
+        swap(b, n);
+    switch (type) {
+    case GL_UNSIGNED_BYTE: return b[0] / 255.0;
+    case GL_BYTE: return (2.0 * (int8_t)b[0] + 1.0) / 255.0;
+    case GL_UNSIGNED_SHORT: { uint16_t v; memcpy(&v, b, 2); return v / 65535.0; }
+    case GL_SHORT: { int16_t v; memcpy(&v, b, 2); return (2.0 * v + 1.0) / 65535.0; }
+    case GL_UNSIGNED_INT: { uint32_t v; memcpy(&v, b, 4); return v / 4294967295.0; }
+    case GL_INT: { int32_t v; memcpy(&v, b, 4); return (2.0 * v + 1.0) / 4294967295.0; }
+    default: { float v; memcpy(&v, b, 4); return v; }
+    }
+}
+
+void pixel_unpack_rgba(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLsizei d, GLenum format,
+                       GLenum type, const void *src, float *out)
+{
+    int c[4];
+    struct packing p;
+    int n = format_order(format, c), is_packed = packed(type, &p);
+    int size = is_packed ? p.bytes : component_bytes(type);
+    int sw = st->swap_bytes && size > 1;
+    struct il_image_layout l;
+    pixel_layout(st, w, h, format, type, &l);
+    const unsigned char *base = (const unsigned char *)src + l.skip;
+    for (GLsizei k = 0; k < d; k++)
+        for (GLsizei j = 0; j < h; j++)
+            for (GLsizei i = 0; i < w; i++) {
+                const unsigned char *q = base + (size_t)k * l.image + (size_t)j * l.row + (size_t)i * l.group;
+                double v[4];
+                if (is_packed) {
+                    unsigned char b[4];
+                    memcpy(b, q, (size_t)size);
+                    if (sw)
+                        swap(b, size);
+                    uint32_t e = b[0];
+                    if (size == 2) { uint16_t s; memcpy(&s, b, 2); e = s; }
+                    if (size == 4) memcpy(&e, b, 4);
+                    for (int m = 0; m < n; m++) {
+                        uint32_t max = (1u << p.bits[m]) - 1u;
+                        v[m] = (double)((e >> p.shift[m]) & max) / (double)max;
+                    }
+                } else {
+                    for (int m = 0; m < n; m++)
+                        v[m] = load_component(q + (size_t)m * (size_t)size, type, sw);
+                }
+                float *o = out + 4 * (((size_t)k * (size_t)h + (size_t)j) * (size_t)w + (size_t)i);
+                o[0] = o[1] = o[2] = 0.0f;
+                o[3] = 1.0f;
+                for (int m = 0; m < n; m++) {
+                    if (c[m] == 4)
+                        o[0] = o[1] = o[2] = (float)v[m];
+                    else
+                        o[c[m]] = (float)v[m];
+                }
+            }
+}
+
+/* table 4.7: [0, 1] to an unsigned field of `bits` bits */
+static uint32_t to_unsigned(double x, int bits)
+{
+    double max = bits >= 32 ? 4294967295.0 : (double)((1ull << bits) - 1);
+    double v = il_floor(il_clamp01(x) * max + 0.5);
+    return v >= max ? (uint32_t)max : (uint32_t)v;
+}
+
+static void store_component(unsigned char *q, GLenum type, double x, int sw)
+{
+    unsigned char b[4];
+    int n = component_bytes(type);
+    x = il_clamp01(x);
+    switch (type) {
+    case GL_UNSIGNED_BYTE: b[0] = (uint8_t)to_unsigned(x, 8); break;
+    case GL_BYTE: b[0] = (uint8_t)(int8_t)il_floor(x * 127.0 + 0.5); break;
+    case GL_UNSIGNED_SHORT: { uint16_t s = (uint16_t)to_unsigned(x, 16); memcpy(b, &s, 2); break; }
+    case GL_SHORT: { int16_t s = (int16_t)il_floor(x * 32767.0 + 0.5); memcpy(b, &s, 2); break; }
+    case GL_UNSIGNED_INT: { uint32_t u = to_unsigned(x, 32); memcpy(b, &u, 4); break; }
+    case GL_INT: { int32_t s = (int32_t)il_floor(x * 2147483647.0 + 0.5); memcpy(b, &s, 4); break; }
+    default: { float f = (float)x; memcpy(b, &f, 4); break; }
+    }
+    if (sw)
+        swap(b, n);
+    memcpy(q, b, (size_t)n);
+}
+
+void pixel_pack_rgba(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLsizei d, GLenum format,
+                     GLenum type, const float *in, void *dst, int luminance_sum)
+{
+    int c[4];
+    struct packing p;
+    int n = format_order(format, c), is_packed = packed(type, &p);
+    int size = is_packed ? p.bytes : component_bytes(type);
+    int sw = st->swap_bytes && size > 1;
+    struct il_image_layout l;
+    pixel_layout(st, w, h, format, type, &l);
+    unsigned char *base = (unsigned char *)dst + l.skip;
+    for (GLsizei k = 0; k < d; k++)
+        for (GLsizei j = 0; j < h; j++)
+            for (GLsizei i = 0; i < w; i++) {
+                unsigned char *q = base + (size_t)k * l.image + (size_t)j * l.row + (size_t)i * l.group;
+                const float *s = in + 4 * (((size_t)k * (size_t)h + (size_t)j) * (size_t)w + (size_t)i);
+                double v[4];
+                for (int m = 0; m < n; m++)
+                    v[m] = c[m] < 4 ? s[c[m]]
+                         : luminance_sum ? il_clamp01((double)s[0] + s[1] + s[2]) : s[0];
+                if (is_packed) {
+                    uint32_t e = 0;
+                    for (int m = 0; m < n; m++)
+                        e |= to_unsigned(v[m], p.bits[m]) << p.shift[m];
+                    unsigned char b[4];
+                    if (size == 1) b[0] = (uint8_t)e;
+                    else if (size == 2) { uint16_t s16 = (uint16_t)e; memcpy(b, &s16, 2); }
+                    else memcpy(b, &e, 4);
+                    if (sw)
+                        swap(b, size);
+                    memcpy(q, b, (size_t)size);
+                } else {
+                    for (int m = 0; m < n; m++)
+                        store_component(q + (size_t)m * (size_t)size, type, v[m], sw);
+                }
+            }
+}

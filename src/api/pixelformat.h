@@ -1,0 +1,38 @@
+/* pixelformat.h: client images of colour pixels, in every format and type
+ * of GL 1.2 (3.6.4, 4.3.2): RED .. LUMINANCE_ALPHA, BGR and BGRA; the
+ * component types and the packed types of table 3.8. Used by glTexImage,
+ * glTexSubImage and glGetTexImage; glDrawPixels and glReadPixels keep
+ * their own paths for depth and stencil and use this one for colour. */
+#ifndef IL_API_PIXELFORMAT_H
+#define IL_API_PIXELFORMAT_H
+
+#include "state/context.h"
+
+/* 0 if format and type describe colour pixels; else the error: INVALID_ENUM
+ * for an unknown one, INVALID_OPERATION for a packed type whose component
+ * count is not the format's. */
+GLenum pixel_check_color(GLenum format, GLenum type);
+
+/* Where the rows and images of a w x h x d image begin, per the store's
+ * modes (3.6.4, and 3.8.1 for IMAGE_HEIGHT / SKIP_IMAGES). */
+struct il_image_layout {
+    size_t group;                /* bytes per pixel */
+    size_t row;                  /* bytes from one row to the next */
+    size_t image;                /* bytes from one image to the next */
+    size_t skip;                 /* bytes before the first pixel */
+};
+void pixel_layout(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLenum format, GLenum type,
+                  struct il_image_layout *l);
+
+/* Unpack into RGBA floats (4 per pixel, rows then images), components the
+ * format lacks as table 3.14 fills them (0, 0, 0, 1); luminance goes to R. */
+void pixel_unpack_rgba(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLsizei d, GLenum format,
+                       GLenum type, const void *src, float *out);
+
+/* Pack RGBA floats (clamped to [0, 1] first) into the client's memory.
+ * Luminance is R, or (luminance_sum) R + G + B clamped as glReadPixels
+ * defines it. */
+void pixel_pack_rgba(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLsizei d, GLenum format,
+                     GLenum type, const float *in, void *dst, int luminance_sum);
+
+#endif

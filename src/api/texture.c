@@ -1,0 +1,1280 @@
+/* texture.c: texture objects and images (3.8.1-3.8.12, 6.1.4).
+ *
+ * Objects live in a name table that contexts created with a share list
+ * share, as they share display lists. A binding holds a reference, so an
+ * object deleted while another context still uses it lives until that
+ * context lets go. The objects named 0 (the default textures) are each
+ * context's own.
+ *
+ * Images are kept as RGBA8 after table 3.15's expansion, whatever the
+ * internal format asked for: the GL chooses the resolution (3.8.1), and
+ * glGetTexLevelParameter reports 8 bits for each component the base format
+ * has. Every GL 1.1 internal format is accepted, with the 1.3 generic
+ * compressed formats as uncompressed storage (no compressed formats are
+ * listed, so glCompressedTexImage refuses every one). Images are specified
+ * from every 1.2 client format and type (pixelformat.c), after the pixel
+ * transfer operations of 3.6.5; COLOR_INDEX images are not accepted,
+ * ilumina being RGBA only. */
+#include "api/api.h"
+
+#include "api/lists.h"
+#include "api/pixelformat.h"
+#include "api/texture.h"
+#include "core/math.h"
+#include "raster/framebuffer.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- objects and the name table ---- */
+
+struct il_textures {
+    int refs;
+    GLuint *names;              /* open addressing; 0 = empty */
+    struct il_texobj **objs;
+    size_t cap, count;
+    GLuint next;                /* where glGenTextures starts looking */
+};
+
+static void params_default(struct il_texparams *p, int target)
+{
+    p->min_filter = GL_NEAREST_MIPMAP_LINEAR; /* table 6.23 */
+    p->mag_filter = GL_LINEAR;
+    p->wrap[0] = p->wrap[1] = p->wrap[2] = GL_REPEAT;
+    p->border_color[0] = p->border_color[1] = p->border_color[2] = p->border_color[3] = 0.0f;
+    p->min_lod = -1000.0f;
+    p->max_lod = 1000.0f;
+    p->base_level = 0;
+    p->max_level = 1000;
+    p->priority = 1.0f;
+    (void)target;
+}
+
+static void texobj_init(struct il_texobj *t, GLuint name, int target)
+{
+    memset(t, 0, sizeof *t);
+    t->name = name;
+    t->target = target;
+    t->refs = 1;
+    params_default(&t->p, target);
+    for (int f = 0; f < 6; f++)
+        for (int l = 0; l < IL_MAX_TEXTURE_LEVELS; l++)
+            t->image[f][l].internal_format = 1; /* table 6.20 */
+}
+
+static void image_clear(struct il_teximage *im)
+{
+    free(im->texels);
+    memset(im, 0, sizeof *im);
+    im->internal_format = 1;
+}
+
+static void texobj_free_images(struct il_texobj *t)
+{
+    for (int f = 0; f < 6; f++)
+        for (int l = 0; l < IL_MAX_TEXTURE_LEVELS; l++)
+            image_clear(&t->image[f][l]);
+}
+
+static void texobj_release(struct il_texobj *t)
+{
+    if (t && t->name != 0 && --t->refs == 0) {
+        texobj_free_images(t);
+        free(t);
+    }
+}
+
+struct il_textures *textures_create(void)
+{
+    struct il_textures *t = calloc(1, sizeof *t);
+    if (t) {
+        t->refs = 1;
+        t->next = 1;
+    }
+    return t;
+}
+
+void textures_retain(struct il_textures *t) { t->refs++; }
+
+void textures_release(struct il_textures *t)
+{
+    if (!t || --t->refs > 0)
+        return;
+    for (size_t i = 0; i < t->cap; i++)
+        if (t->names[i])
+            texobj_release(t->objs[i]);
+    free(t->names);
+    free(t->objs);
+    free(t);
+}
+
+static size_t slot(const struct il_textures *t, GLuint name)
+{
+    size_t mask = t->cap - 1, i = (name * 2654435761u) & mask;
+    while (t->names[i] && t->names[i] != name)
+        i = (i + 1) & mask;
+    return i;
+}
+
+static struct il_texobj *lookup(const struct il_textures *t, GLuint name)
+{
+    if (!t->cap || !name)
+        return NULL;
+    size_t i = slot(t, name);
+    return t->names[i] ? t->objs[i] : NULL;
+}
+
+static int grow_table(struct il_textures *t)
+{
+    size_t cap = t->cap ? t->cap * 2 : 64;
+    GLuint *names = calloc(cap, sizeof *names);
+    struct il_texobj **objs = calloc(cap, sizeof *objs);
+    if (!names || !objs) {
+        free(names);
+        free(objs);
+        return 0;
+    }
+    struct il_textures old = *t;
+    t->names = names;
+    t->objs = objs;
+    t->cap = cap;
+    for (size_t i = 0; i < old.cap; i++)
+        if (old.names[i]) {
+            size_t j = slot(t, old.names[i]);
+            t->names[j] = old.names[i];
+            t->objs[j] = old.objs[i];
+        }
+    free(old.names);
+    free(old.objs);
+    return 1;
+}
+
+/* A new object under name (not in the table), or NULL. */
+static struct il_texobj *insert(struct il_textures *t, GLuint name, int target)
+{
+    if ((t->count + 1) * 2 > t->cap && !grow_table(t))
+        return NULL;
+    struct il_texobj *o = malloc(sizeof *o);
+    if (!o)
+        return NULL;
+    texobj_init(o, name, target);
+    size_t i = slot(t, name);
+    t->names[i] = name;
+    t->objs[i] = o;
+    t->count++;
+    return o;
+}
+
+static void remove_name(struct il_textures *t, GLuint name)
+{
+    if (!t->cap)
+        return;
+    size_t i = slot(t, name), mask = t->cap - 1;
+    if (!t->names[i])
+        return;
+    texobj_release(t->objs[i]);
+    t->names[i] = 0;
+    t->objs[i] = NULL;
+    t->count--;
+    for (size_t j = (i + 1) & mask; t->names[j]; j = (j + 1) & mask) {
+        GLuint n = t->names[j];
+        struct il_texobj *o = t->objs[j];
+        t->names[j] = 0;
+        t->objs[j] = NULL;
+        size_t k = slot(t, n);
+        t->names[k] = n;
+        t->objs[k] = o;
+    }
+}
+
+void texture_context_init(struct il_context *ctx)
+{
+    for (int t = 0; t < IL_TEX_TARGETS; t++) {
+        texobj_init(&ctx->default_texture[t], 0, t);
+        texobj_init(&ctx->proxy[t], 0, t);
+        for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+            ctx->bound[u][t] = &ctx->default_texture[t];
+    }
+}
+
+void texture_context_end(struct il_context *ctx)
+{
+    for (int t = 0; t < IL_TEX_TARGETS; t++) {
+        for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+            texobj_release(ctx->bound[u][t]);
+            ctx->bound[u][t] = &ctx->default_texture[t];
+        }
+        texobj_free_images(&ctx->default_texture[t]);
+    }
+}
+
+/* Bind o (a reference is taken) to unit u's target. */
+static void bind(struct il_context *ctx, unsigned u, int target, struct il_texobj *o)
+{
+    struct il_texobj *old = ctx->bound[u][target];
+    if (o->name)
+        o->refs++;
+    ctx->bound[u][target] = o;
+    ctx->s.texture.unit[u].binding[target] = o->name;
+    texobj_release(old);
+}
+
+/* ---- targets ---- */
+
+/* The IL_TEX_* a glBindTexture/glTexParameter target names, or -1. */
+int texture_target_index(GLenum target)
+{
+    switch (target) {
+    case GL_TEXTURE_1D: return IL_TEX_1D;
+    case GL_TEXTURE_2D: return IL_TEX_2D;
+    case GL_TEXTURE_3D: return IL_TEX_3D;
+    case GL_TEXTURE_CUBE_MAP: return IL_TEX_CUBE;
+    default: return -1;
+    }
+}
+
+/* An image target of glTexImage*D (dims 1, 2, 3) and glGetTexLevelParameter
+ * (dims 0: any): the target's IL_TEX_*, the cube face and whether it is a
+ * proxy; -1 if not accepted. */
+static int image_target(GLenum target, int dims, int *face, int *proxy)
+{
+    *face = 0;
+    *proxy = 0;
+    int t = -1, d = 0;
+    switch (target) {
+    case GL_TEXTURE_1D: t = IL_TEX_1D; d = 1; break;
+    case GL_PROXY_TEXTURE_1D: t = IL_TEX_1D; d = 1; *proxy = 1; break;
+    case GL_TEXTURE_2D: t = IL_TEX_2D; d = 2; break;
+    case GL_PROXY_TEXTURE_2D: t = IL_TEX_2D; d = 2; *proxy = 1; break;
+    case GL_TEXTURE_3D: t = IL_TEX_3D; d = 3; break;
+    case GL_PROXY_TEXTURE_3D: t = IL_TEX_3D; d = 3; *proxy = 1; break;
+    case GL_PROXY_TEXTURE_CUBE_MAP: t = IL_TEX_CUBE; d = 2; *proxy = 1; break;
+    default:
+        if (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) {
+            t = IL_TEX_CUBE;
+            d = 2;
+            *face = (int)(target - GL_TEXTURE_CUBE_MAP_POSITIVE_X);
+        }
+    }
+    if (t < 0 || (dims && d != dims))
+        return -1;
+    return t;
+}
+
+static int max_levels(int t)
+{
+    return t == IL_TEX_3D ? IL_MAX_3D_TEXTURE_LEVELS : t == IL_TEX_CUBE ? IL_MAX_CUBE_LEVELS : IL_MAX_TEXTURE_LEVELS;
+}
+
+static struct il_teximage *image_of(struct il_context *ctx, int t, int face, int proxy, int level)
+{
+    struct il_texobj *o = proxy ? &ctx->proxy[t] : ctx->bound[ctx->s.texture.active][t];
+    return &o->image[face][level];
+}
+
+/* ---- internal formats (tables 3.16, 3.17) ---- */
+
+GLenum texture_base_format(GLenum internal)
+{
+    switch (internal) {
+    case GL_ALPHA: case GL_ALPHA4: case GL_ALPHA8: case GL_ALPHA12: case GL_ALPHA16: case GL_COMPRESSED_ALPHA:
+        return GL_ALPHA;
+    case 1: case GL_LUMINANCE: case GL_LUMINANCE4: case GL_LUMINANCE8: case GL_LUMINANCE12:
+    case GL_LUMINANCE16: case GL_COMPRESSED_LUMINANCE:
+        return GL_LUMINANCE;
+    case 2: case GL_LUMINANCE_ALPHA: case GL_LUMINANCE4_ALPHA4: case GL_LUMINANCE6_ALPHA2:
+    case GL_LUMINANCE8_ALPHA8: case GL_LUMINANCE12_ALPHA4: case GL_LUMINANCE12_ALPHA12:
+    case GL_LUMINANCE16_ALPHA16: case GL_COMPRESSED_LUMINANCE_ALPHA:
+        return GL_LUMINANCE_ALPHA;
+    case GL_INTENSITY: case GL_INTENSITY4: case GL_INTENSITY8: case GL_INTENSITY12: case GL_INTENSITY16:
+    case GL_COMPRESSED_INTENSITY:
+        return GL_INTENSITY;
+    case 3: case GL_RGB: case GL_R3_G3_B2: case GL_RGB4: case GL_RGB5: case GL_RGB8: case GL_RGB10:
+    case GL_RGB12: case GL_RGB16: case GL_COMPRESSED_RGB:
+        return GL_RGB;
+    case 4: case GL_RGBA: case GL_RGBA2: case GL_RGBA4: case GL_RGB5_A1: case GL_RGBA8: case GL_RGB10_A2:
+    case GL_RGBA12: case GL_RGBA16: case GL_COMPRESSED_RGBA:
+        return GL_RGBA;
+    default:
+        return 0;
+    }
+}
+
+static uint8_t unorm8(double v) { return (uint8_t)il_floor(il_clamp01(v) * 255.0 + 0.5); }
+
+/* 3.8.1, table 3.15: an RGBA colour as the base format keeps it, expanded
+ * back to RGBA the way the texture environments read it. */
+static void texel_store(GLenum base, const float c[4], uint8_t *t)
+{
+    switch (base) {
+    case GL_ALPHA: t[0] = t[1] = t[2] = 0; t[3] = unorm8(c[3]); break;
+    case GL_LUMINANCE: t[0] = t[1] = t[2] = unorm8(c[0]); t[3] = 255; break;
+    case GL_LUMINANCE_ALPHA: t[0] = t[1] = t[2] = unorm8(c[0]); t[3] = unorm8(c[3]); break;
+    case GL_INTENSITY: t[0] = t[1] = t[2] = t[3] = unorm8(c[0]); break;
+    case GL_RGB: t[0] = unorm8(c[0]); t[1] = unorm8(c[1]); t[2] = unorm8(c[2]); t[3] = 255; break;
+    default: t[0] = unorm8(c[0]); t[1] = unorm8(c[1]); t[2] = unorm8(c[2]); t[3] = unorm8(c[3]); break;
+    }
+}
+
+/* 6.1.4: a texel as glGetTexImage returns it (table 6.x: L and I in R) */
+static void texel_load(GLenum base, const uint8_t *t, float c[4])
+{
+    for (int k = 0; k < 4; k++)
+        c[k] = (float)(t[k] / 255.0);
+    switch (base) {
+    case GL_ALPHA: c[0] = c[1] = c[2] = 0.0f; break;
+    case GL_LUMINANCE: case GL_INTENSITY: c[1] = c[2] = 0.0f; c[3] = 1.0f; break;
+    case GL_LUMINANCE_ALPHA: c[1] = c[2] = 0.0f; break;
+    case GL_RGB: c[3] = 1.0f; break;
+    default: break;
+    }
+}
+
+/* ---- image specification ---- */
+
+static int is_pow2(long long v) { return v > 0 && (v & (v - 1)) == 0; }
+
+/* 3.8.1: the size of each dimension, border included: 2^k + 2 border with
+ * 2^k no larger than max. */
+static int size_ok(GLsizei s, GLint border, int max)
+{
+    long long inner = (long long)s - 2LL * border;
+    return s >= 0 && (s == 0 || (is_pow2(inner) && inner <= max));
+}
+
+static int max_size(int t)
+{
+    return t == IL_TEX_3D ? IL_MAX_3D_TEXTURE_SIZE : t == IL_TEX_CUBE ? IL_MAX_CUBE_MAP_SIZE : IL_MAX_TEXTURE_SIZE;
+}
+
+/* Checks shared by glTexImage and glCopyTexImage; 0 or the error. */
+static GLenum check_image(int t, int face, GLint level, GLint internal, GLsizei w, GLsizei h, GLsizei d,
+                          GLint border, int dims, int copy)
+{
+    (void)face;
+    if (level < 0 || level >= max_levels(t))
+        return GL_INVALID_VALUE;
+    if (!texture_base_format((GLenum)internal) || (copy && internal >= 1 && internal <= 4))
+        return GL_INVALID_VALUE;
+    if (border != 0 && border != 1)
+        return GL_INVALID_VALUE;
+    int m = max_size(t);
+    if (!size_ok(w, border, m) || (dims >= 2 && !size_ok(h, border, m)) || (dims >= 3 && !size_ok(d, border, m)))
+        return GL_INVALID_VALUE;
+    if (t == IL_TEX_CUBE && w != h) /* 3.8.1: cube faces are square */
+        return GL_INVALID_VALUE;
+    return 0;
+}
+
+/* Would a level-`level` image of this size fit the implementation? (the
+ * proxy answer, 3.8.1): each dimension within the maximum for the level. */
+static int image_fits(int t, GLint level, GLsizei w, GLsizei h, GLsizei d, GLint border)
+{
+    long long m = (long long)max_size(t) >> level;
+    if (m < 1)
+        m = 1;
+    return (long long)w - 2 * border <= m && (long long)h - 2 * border <= m && (long long)d - 2 * border <= m;
+}
+
+/* Define image (level, face) of the bound (or proxy) object from RGBA
+ * floats (NULL: contents undefined, ilumina zeroes them). */
+static void define_image(struct il_context *ctx, int t, int face, int proxy, GLint level, GLint internal,
+                         GLsizei w, GLsizei h, GLsizei d, GLint border, const float *rgba)
+{
+    struct il_teximage *im = image_of(ctx, t, face, proxy, level);
+    if (proxy) {
+        image_clear(im);
+        if (image_fits(t, level, w, h, d, border)) {
+            im->width = w; im->height = h; im->depth = d;
+            im->border = border;
+            im->internal_format = (GLenum)internal;
+            im->base = texture_base_format((GLenum)internal);
+        }
+        return;
+    }
+    size_t n = (size_t)w * (size_t)h * (size_t)d;
+    uint8_t *texels = NULL;
+    if (n) {
+        texels = calloc(n, 4);
+        if (!texels) {
+            il_error(ctx, GL_OUT_OF_MEMORY);
+            return;
+        }
+    }
+    image_clear(im);
+    im->width = n ? w : 0; im->height = n ? h : 0; im->depth = n ? d : 0;
+    im->border = border;
+    im->internal_format = (GLenum)internal;
+    im->base = texture_base_format((GLenum)internal);
+    im->texels = texels;
+    if (rgba)
+        for (size_t i = 0; i < n; i++)
+            texel_store(im->base, rgba + 4 * i, texels + 4 * i);
+}
+
+/* Unpack the client's image and apply the pixel transfer operations;
+ * NULL with *oom set if memory ran out, NULL if pixels is NULL. */
+static float *unpack(struct il_context *ctx, GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type,
+                     const void *pixels, int *oom)
+{
+    *oom = 0;
+    size_t n = (size_t)w * (size_t)h * (size_t)d;
+    if (!pixels || !n)
+        return NULL;
+    float *img = malloc(n * 4 * sizeof *img);
+    if (!img) {
+        *oom = 1;
+        return NULL;
+    }
+    pixel_unpack_rgba(&ctx->client.unpack, w, h, d, format, type, pixels, img);
+    for (size_t i = 0; i < n; i++)
+        pixel_transfer_rgba(ctx, img + 4 * i);
+    return img;
+}
+
+/* glTexImage from an unpacked image (also from display lists): the
+ * target's, level's, format's and size's errors, then the image. */
+void texture_image_unpacked(struct il_context *ctx, int dims, GLenum target, GLint level, GLint internal,
+                            GLsizei w, GLsizei h, GLsizei d, GLint border, const float *rgba)
+{
+    int face, proxy, t = image_target(target, dims, &face, &proxy);
+    if (t < 0) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    GLenum e = check_image(t, face, level, internal, w, h, d, border, dims, 0);
+    if (e) {
+        il_error(ctx, e);
+        return;
+    }
+    define_image(ctx, t, face, proxy, level, internal, w, h, d, border, rgba);
+}
+
+/* The client's image is unpacked when the command is given, also into a
+ * display list (5.4); every other error arises when it executes. Proxy
+ * commands are not compiled. */
+static void tex_image(int dims, GLenum target, GLint level, GLint internal, GLsizei w, GLsizei h, GLsizei d,
+                      GLint border, GLenum format, GLenum type, const void *pixels)
+{
+    IL_GET_CONTEXT();
+    int face, proxy;
+    int compile = il_recording(ctx) && image_target(target, dims, &face, &proxy) >= 0 && !proxy;
+    if (!compile)
+        IL_OUTSIDE_BEGIN_END();
+    GLenum e = pixel_check_color(format, type);
+    if (e) {
+        il_error(ctx, e);
+        return;
+    }
+    if (w < 0 || h < 0 || d < 0 || w > IL_MAX_TEXTURE_SIZE + 2 || h > IL_MAX_TEXTURE_SIZE + 2 ||
+        d > IL_MAX_TEXTURE_SIZE + 2) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    int oom;
+    float *img = unpack(ctx, w, h, d, format, type, pixels, &oom);
+    if (oom) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    if (compile) {
+        size_t bytes = img ? (size_t)w * (size_t)h * (size_t)d * 4 * sizeof(float) : 0;
+        void *copy = bytes ? list_alloc(ctx, bytes) : NULL;
+        if (copy)
+            memcpy(copy, img, bytes);
+        union il_arg args[9] = { { .e = target }, { .i = level }, { .i = internal }, { .i = w }, { .i = h },
+                                 { .i = d }, { .i = border }, { .p = copy }, { .i = dims } };
+        list_record(ctx, OP_TEXIMAGE, 9, args);
+        if (ctx->list_mode == GL_COMPILE) {
+            free(img);
+            return;
+        }
+        if (ctx->in_begin) {
+            il_error(ctx, GL_INVALID_OPERATION);
+            free(img);
+            return;
+        }
+    }
+    texture_image_unpacked(ctx, dims, target, level, internal, w, h, d, border, img);
+    free(img);
+}
+
+IL_EXPORT void GLAPIENTRY glTexImage1D(GLenum target, GLint level, GLint internal, GLsizei w, GLint border,
+                                       GLenum format, GLenum type, const void *pixels)
+{ tex_image(1, target, level, internal, w, 1, 1, border, format, type, pixels); }
+
+IL_EXPORT void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internal, GLsizei w, GLsizei h,
+                                       GLint border, GLenum format, GLenum type, const void *pixels)
+{ tex_image(2, target, level, internal, w, h, 1, border, format, type, pixels); }
+
+IL_EXPORT void GLAPIENTRY glTexImage3D(GLenum target, GLint level, GLint internal, GLsizei w, GLsizei h,
+                                       GLsizei d, GLint border, GLenum format, GLenum type, const void *pixels)
+{ tex_image(3, target, level, internal, w, h, d, border, format, type, pixels); }
+
+IL_EXPORT void GLAPIENTRY glTexImage3DEXT(GLenum target, GLint level, GLenum internal, GLsizei w, GLsizei h,
+                                          GLsizei d, GLint border, GLenum format, GLenum type, const void *pixels)
+{ tex_image(3, target, level, (GLint)internal, w, h, d, border, format, type, pixels); }
+
+/* ---- sub-images (3.8.2) ---- */
+
+/* Store RGBA floats into the region of an image. */
+/* (A 1D image has height 1 and a 2D one depth 1, border or not; in the
+ * dimensions a target has, a border makes the size at least 3.) */
+static void store_region(struct il_teximage *im, GLint x, GLint y, GLint z, GLsizei w, GLsizei h, GLsizei d,
+                         const float *rgba)
+{
+    int b = im->border;
+    for (GLsizei k = 0; k < d; k++)
+        for (GLsizei j = 0; j < h; j++)
+            for (GLsizei i = 0; i < w; i++) {
+                size_t at = (((size_t)(z + k + (im->depth > 1 ? b : 0)) * (size_t)im->height +
+                              (size_t)(y + j + (im->height > 1 ? b : 0))) * (size_t)im->width +
+                             (size_t)(x + i + b));
+                texel_store(im->base, rgba + 4 * (((size_t)k * (size_t)h + (size_t)j) * (size_t)w + (size_t)i),
+                            im->texels + 4 * at);
+            }
+}
+
+/* 3.8.2: the region must lie inside the image, border included */
+static GLenum check_region(const struct il_teximage *im, int dims, GLint x, GLint y, GLint z, GLsizei w,
+                           GLsizei h, GLsizei d)
+{
+    long long b = im->border;
+    if (w < 0 || h < 0 || d < 0)
+        return GL_INVALID_VALUE;
+    if (x < -b || (long long)x + w > im->width - b)
+        return GL_INVALID_VALUE;
+    if (dims >= 2 && (y < -b || (long long)y + h > im->height - b))
+        return GL_INVALID_VALUE;
+    if (dims >= 3 && (z < -b || (long long)z + d > im->depth - b))
+        return GL_INVALID_VALUE;
+    return 0;
+}
+
+/* The image a sub-image command names, with its errors (0 or error). */
+static GLenum sub_target(struct il_context *ctx, int dims, GLenum target, GLint level, int *t, int *face,
+                         struct il_teximage **im)
+{
+    int proxy;
+    *t = image_target(target, dims, face, &proxy);
+    if (*t < 0 || proxy)
+        return GL_INVALID_ENUM;
+    if (level < 0 || level >= max_levels(*t))
+        return GL_INVALID_VALUE;
+    *im = image_of(ctx, *t, *face, 0, level);
+    if (!(*im)->width && !(*im)->base) /* never specified */
+        return GL_INVALID_OPERATION;
+    return 0;
+}
+
+/* glTexSubImage from an unpacked image (also from display lists) */
+void texture_subimage_unpacked(struct il_context *ctx, int dims, GLenum target, GLint level, GLint x, GLint y,
+                               GLint z, GLsizei w, GLsizei h, GLsizei d, const float *rgba)
+{
+    int t, face;
+    struct il_teximage *im;
+    GLenum e = sub_target(ctx, dims, target, level, &t, &face, &im);
+    if (!e)
+        e = check_region(im, dims, x, y, z, w, h, d);
+    if (e) {
+        il_error(ctx, e);
+        return;
+    }
+    if (im->texels && rgba)
+        store_region(im, x, y, z, w, h, d, rgba);
+}
+
+static void tex_subimage(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei w, GLsizei h,
+                         GLsizei d, GLenum format, GLenum type, const void *pixels)
+{
+    IL_GET_CONTEXT();
+    int compile = il_recording(ctx);
+    if (!compile)
+        IL_OUTSIDE_BEGIN_END();
+    GLenum e = pixel_check_color(format, type);
+    if (e) {
+        il_error(ctx, e);
+        return;
+    }
+    if (w < 0 || h < 0 || d < 0 || w > IL_MAX_TEXTURE_SIZE + 2 || h > IL_MAX_TEXTURE_SIZE + 2 ||
+        d > IL_MAX_TEXTURE_SIZE + 2) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    int oom;
+    float *img = unpack(ctx, w, h, d, format, type, pixels, &oom);
+    if (oom) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    if (compile) {
+        size_t bytes = img ? (size_t)w * (size_t)h * (size_t)d * 4 * sizeof(float) : 0;
+        void *copy = bytes ? list_alloc(ctx, bytes) : NULL;
+        if (copy)
+            memcpy(copy, img, bytes);
+        union il_arg args[10] = { { .e = target }, { .i = level }, { .i = x }, { .i = y }, { .i = z },
+                                  { .i = w }, { .i = h }, { .i = d }, { .p = copy }, { .i = dims } };
+        list_record(ctx, OP_TEXSUBIMAGE, 10, args);
+        if (ctx->list_mode == GL_COMPILE) {
+            free(img);
+            return;
+        }
+        if (ctx->in_begin) {
+            il_error(ctx, GL_INVALID_OPERATION);
+            free(img);
+            return;
+        }
+    }
+    texture_subimage_unpacked(ctx, dims, target, level, x, y, z, w, h, d, img);
+    free(img);
+}
+
+IL_EXPORT void GLAPIENTRY glTexSubImage1D(GLenum target, GLint level, GLint x, GLsizei w, GLenum format,
+                                          GLenum type, const void *pixels)
+{ tex_subimage(1, target, level, x, 0, 0, w, 1, 1, format, type, pixels); }
+
+IL_EXPORT void GLAPIENTRY glTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei w, GLsizei h,
+                                          GLenum format, GLenum type, const void *pixels)
+{ tex_subimage(2, target, level, x, y, 0, w, h, 1, format, type, pixels); }
+
+IL_EXPORT void GLAPIENTRY glTexSubImage3D(GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei w,
+                                          GLsizei h, GLsizei d, GLenum format, GLenum type, const void *pixels)
+{ tex_subimage(3, target, level, x, y, z, w, h, d, format, type, pixels); }
+
+/* ---- copies from the framebuffer (3.8.2) ---- */
+
+/* The read buffer's w x h rectangle at (x, y) as RGBA floats, after the
+ * pixel transfer operations; pixels outside the window read as 0. */
+static float *read_rect(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLsizei h)
+{
+    float *img = calloc((size_t)w * (size_t)h * 4 + 4, sizeof *img);
+    if (!img)
+        return NULL;
+    const struct il_framebuffer *fb = &ctx->fb;
+    for (GLsizei j = 0; j < h; j++)
+        for (GLsizei i = 0; i < w; i++) {
+            long long wx = (long long)x + i, wy = (long long)y + j;
+            float *o = img + 4 * ((size_t)j * (size_t)w + (size_t)i);
+            if (fb->read && wx >= 0 && wy >= 0 && wx < fb->width && wy < fb->height)
+                fb_read(fb, (int)wx, (int)wy, o);
+            pixel_transfer_rgba(ctx, o);
+        }
+    return img;
+}
+
+void texture_copy_image(struct il_context *ctx, GLenum target, GLint level, GLenum internal, GLint x, GLint y,
+                        GLsizei w, GLsizei h, GLint border)
+{
+    int face, proxy, t = image_target(target, 0, &face, &proxy);
+    int dims = t == IL_TEX_1D ? 1 : 2;
+    GLenum e = check_image(t, face, level, (GLint)internal, w, dims == 2 ? h : 1, 1, border, dims, 1);
+    if (e) {
+        il_error(ctx, e);
+        return;
+    }
+    GLsizei hh = dims == 2 ? h : 1;
+    float *img = read_rect(ctx, x, y, w, hh);
+    if (!img) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    define_image(ctx, t, face, 0, level, (GLint)internal, w, hh, 1, border, img);
+    free(img);
+}
+
+void texture_copy_subimage(struct il_context *ctx, int dims, GLenum target, GLint level, GLint xo, GLint yo,
+                           GLint zo, GLint x, GLint y, GLsizei w, GLsizei h)
+{
+    int t, face;
+    struct il_teximage *im;
+    GLenum e = sub_target(ctx, dims, target, level, &t, &face, &im);
+    GLsizei hh = dims >= 2 ? h : 1;
+    if (!e)
+        e = check_region(im, dims, xo, yo, zo, w, hh, 1);
+    if (e) {
+        il_error(ctx, e);
+        return;
+    }
+    float *img = read_rect(ctx, x, y, w, hh);
+    if (!img) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    store_region(im, xo, yo, zo, w, hh, 1, img);
+    free(img);
+}
+
+static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal, GLint x, GLint y, GLsizei w,
+                           GLsizei h, GLint border)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_COPYTEXIMAGE, IL_A_E(target), IL_A_I(level), IL_A_E(internal), IL_A_I(x), IL_A_I(y),
+                   IL_A_I(w), IL_A_I(h), IL_A_I(border), IL_A_I(dims));
+    IL_OUTSIDE_BEGIN_END();
+    int face, proxy, t = image_target(target, dims, &face, &proxy);
+    if (t < 0 || proxy) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    texture_copy_image(ctx, target, level, internal, x, y, w, h, border);
+}
+
+IL_EXPORT void GLAPIENTRY glCopyTexImage1D(GLenum target, GLint level, GLenum internal, GLint x, GLint y,
+                                           GLsizei w, GLint border)
+{ copy_tex_image(1, target, level, internal, x, y, w, 1, border); }
+
+IL_EXPORT void GLAPIENTRY glCopyTexImage2D(GLenum target, GLint level, GLenum internal, GLint x, GLint y,
+                                           GLsizei w, GLsizei h, GLint border)
+{ copy_tex_image(2, target, level, internal, x, y, w, h, border); }
+
+static void copy_tex_subimage(int dims, GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLint x,
+                              GLint y, GLsizei w, GLsizei h)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_COPYTEXSUBIMAGE, IL_A_I(dims), IL_A_E(target), IL_A_I(level), IL_A_I(xo), IL_A_I(yo),
+                   IL_A_I(zo), IL_A_I(x), IL_A_I(y), IL_A_I(w), IL_A_I(h));
+    IL_OUTSIDE_BEGIN_END();
+    texture_copy_subimage(ctx, dims, target, level, xo, yo, zo, x, y, w, h);
+}
+
+IL_EXPORT void GLAPIENTRY glCopyTexSubImage1D(GLenum target, GLint level, GLint xo, GLint x, GLint y, GLsizei w)
+{ copy_tex_subimage(1, target, level, xo, 0, 0, x, y, w, 1); }
+
+IL_EXPORT void GLAPIENTRY glCopyTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLint x, GLint y,
+                                              GLsizei w, GLsizei h)
+{ copy_tex_subimage(2, target, level, xo, yo, 0, x, y, w, h); }
+
+IL_EXPORT void GLAPIENTRY glCopyTexSubImage3D(GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLint x,
+                                              GLint y, GLsizei w, GLsizei h)
+{ copy_tex_subimage(3, target, level, xo, yo, zo, x, y, w, h); }
+
+/* ---- compressed images (3.8.3): no compressed formats are offered
+ * (NUM_COMPRESSED_TEXTURE_FORMATS is 0), so each internal format a program
+ * names is refused; the generic ones are not allowed here by 3.8.3 ---- */
+
+static void compressed(void)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    il_error(ctx, GL_INVALID_ENUM);
+}
+
+IL_EXPORT void GLAPIENTRY glCompressedTexImage1D(GLenum target, GLint level, GLenum internal, GLsizei w,
+                                                 GLint border, GLsizei size, const void *data)
+{ (void)target; (void)level; (void)internal; (void)w; (void)border; (void)size; (void)data; compressed(); }
+
+IL_EXPORT void GLAPIENTRY glCompressedTexImage2D(GLenum target, GLint level, GLenum internal, GLsizei w,
+                                                 GLsizei h, GLint border, GLsizei size, const void *data)
+{ (void)target; (void)level; (void)internal; (void)w; (void)h; (void)border; (void)size; (void)data; compressed(); }
+
+IL_EXPORT void GLAPIENTRY glCompressedTexImage3D(GLenum target, GLint level, GLenum internal, GLsizei w,
+                                                 GLsizei h, GLsizei d, GLint border, GLsizei size, const void *data)
+{
+    (void)target; (void)level; (void)internal; (void)w; (void)h; (void)d; (void)border; (void)size; (void)data;
+    compressed();
+}
+
+/* a sub-image of an uncompressed image: INVALID_OPERATION (3.8.3) once the
+ * target is known; every format a program could name is refused first */
+IL_EXPORT void GLAPIENTRY glCompressedTexSubImage1D(GLenum target, GLint level, GLint x, GLsizei w,
+                                                    GLenum format, GLsizei size, const void *data)
+{ (void)target; (void)level; (void)x; (void)w; (void)format; (void)size; (void)data; compressed(); }
+
+IL_EXPORT void GLAPIENTRY glCompressedTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei w,
+                                                    GLsizei h, GLenum format, GLsizei size, const void *data)
+{ (void)target; (void)level; (void)x; (void)y; (void)w; (void)h; (void)format; (void)size; (void)data; compressed(); }
+
+IL_EXPORT void GLAPIENTRY glCompressedTexSubImage3D(GLenum target, GLint level, GLint x, GLint y, GLint z,
+                                                    GLsizei w, GLsizei h, GLsizei d, GLenum format, GLsizei size,
+                                                    const void *data)
+{
+    (void)target; (void)level; (void)x; (void)y; (void)z; (void)w; (void)h; (void)d; (void)format; (void)size;
+    (void)data;
+    compressed();
+}
+
+IL_EXPORT void GLAPIENTRY glGetCompressedTexImage(GLenum target, GLint level, void *img)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    (void)img;
+    int face, proxy, t = image_target(target, 0, &face, &proxy);
+    if (t < 0 || proxy) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (level < 0 || level >= max_levels(t)) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    il_error(ctx, GL_INVALID_OPERATION); /* 6.1.4: the image is not compressed */
+}
+
+/* ---- objects (3.8.12) ---- */
+
+IL_EXPORT void GLAPIENTRY glGenTextures(GLsizei n, GLuint *names)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (n < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    struct il_textures *tab = ctx->textures;
+    for (GLsizei i = 0; names && i < n; i++) {
+        GLuint name = tab->next;
+        while (name == 0 || lookup(tab, name))
+            name++;
+        /* a generated name is in use from now on (3.8.12), as an object
+         * with no target yet */
+        if (!insert(tab, name, -1)) {
+            il_error(ctx, GL_OUT_OF_MEMORY);
+            return;
+        }
+        tab->next = name + 1;
+        names[i] = name;
+    }
+}
+
+IL_EXPORT void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint *names)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (n < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    for (GLsizei i = 0; names && i < n; i++) {
+        struct il_texobj *o = lookup(ctx->textures, names[i]);
+        if (!o)
+            continue;
+        /* 3.8.12: bindings to it in this context revert to the default */
+        for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+            for (int t = 0; t < IL_TEX_TARGETS; t++)
+                if (ctx->bound[u][t] == o)
+                    bind(ctx, u, t, &ctx->default_texture[t]);
+        remove_name(ctx->textures, names[i]);
+    }
+}
+
+IL_EXPORT GLboolean GLAPIENTRY glIsTexture(GLuint name)
+{
+    IL_GET_CONTEXT(GL_FALSE);
+    IL_OUTSIDE_BEGIN_END(GL_FALSE);
+    const struct il_texobj *o = lookup(ctx->textures, name);
+    return o && o->target >= 0; /* a name only generated is not yet a texture */
+}
+
+void texture_bind(struct il_context *ctx, GLenum target, GLuint name)
+{
+    int t = texture_target_index(target);
+    if (t < 0) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    struct il_texobj *o = name ? lookup(ctx->textures, name) : &ctx->default_texture[t];
+    if (o && o->target >= 0 && o->target != t) { /* 3.8.12 */
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    if (!o && !(o = insert(ctx->textures, name, t))) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    if (o->target < 0) {
+        o->target = t;
+        params_default(&o->p, t);
+    }
+    bind(ctx, ctx->s.texture.active, t, o);
+}
+
+IL_EXPORT void GLAPIENTRY glBindTexture(GLenum target, GLuint name)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_BINDTEXTURE, IL_A_E(target), IL_A_U(name));
+    IL_OUTSIDE_BEGIN_END();
+    texture_bind(ctx, target, name);
+}
+
+IL_EXPORT void GLAPIENTRY glBindTextureEXT(GLenum target, GLuint name) { glBindTexture(target, name); }
+
+void texture_prioritize(struct il_context *ctx, GLsizei n, const GLuint *names, const GLclampf *priorities)
+{
+    for (GLsizei i = 0; i < n; i++) {
+        struct il_texobj *o = lookup(ctx->textures, names[i]);
+        if (o) /* names that are not textures are ignored (3.8.12) */
+            o->p.priority = (float)il_clamp01(priorities[i]);
+    }
+}
+
+IL_EXPORT void GLAPIENTRY glPrioritizeTextures(GLsizei n, const GLuint *names, const GLclampf *priorities)
+{
+    IL_GET_CONTEXT();
+    if (n < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    if (il_recording(ctx)) {
+        GLuint *nc = list_alloc(ctx, (size_t)n * sizeof *nc + 1);
+        GLclampf *pc = list_alloc(ctx, (size_t)n * sizeof *pc + 1);
+        if (nc && pc && names && priorities) {
+            memcpy(nc, names, (size_t)n * sizeof *nc);
+            memcpy(pc, priorities, (size_t)n * sizeof *pc);
+            union il_arg args[3] = { { .i = names && priorities ? n : 0 }, { .p = nc }, { .p = pc } };
+            list_record(ctx, OP_PRIORITIZETEXTURES, 3, args);
+        }
+        if (ctx->list_mode == GL_COMPILE)
+            return;
+    }
+    IL_OUTSIDE_BEGIN_END();
+    if (names && priorities)
+        texture_prioritize(ctx, n, names, priorities);
+}
+
+IL_EXPORT GLboolean GLAPIENTRY glAreTexturesResident(GLsizei n, const GLuint *names, GLboolean *residences)
+{
+    IL_GET_CONTEXT(GL_FALSE);
+    IL_OUTSIDE_BEGIN_END(GL_FALSE);
+    if (n < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return GL_FALSE;
+    }
+    for (GLsizei i = 0; names && i < n; i++) {
+        const struct il_texobj *o = lookup(ctx->textures, names[i]);
+        if (!o || o->target < 0) { /* 3.8.12: zero or not a texture */
+            il_error(ctx, GL_INVALID_VALUE);
+            return GL_FALSE;
+        }
+    }
+    (void)residences; /* all resident: the array is left alone (3.8.12) */
+    return GL_TRUE;
+}
+
+/* ---- parameters (3.8.4) ---- */
+
+static int is_min_filter(GLenum f)
+{
+    return f == GL_NEAREST || f == GL_LINEAR || f == GL_NEAREST_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_NEAREST ||
+           f == GL_NEAREST_MIPMAP_LINEAR || f == GL_LINEAR_MIPMAP_LINEAR;
+}
+
+static int is_wrap(GLenum w)
+{
+    return w == GL_REPEAT || w == GL_CLAMP || w == GL_CLAMP_TO_EDGE || w == GL_CLAMP_TO_BORDER ||
+           w == GL_MIRRORED_REPEAT;
+}
+
+/* v: the values as given (1, or 4 for the border colour) */
+void texture_parameter(struct il_context *ctx, GLenum target, GLenum pname, const double *v, int vector)
+{
+    int t = texture_target_index(target);
+    if (t < 0) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    struct il_texparams *p = &ctx->bound[ctx->s.texture.active][t]->p;
+    GLenum e = (GLenum)(v[0] >= 0 && v[0] < 4294967296.0 ? (GLuint)v[0] : 0);
+    switch (pname) {
+    case GL_TEXTURE_MIN_FILTER:
+        if (!is_min_filter(e)) break;
+        p->min_filter = e;
+        return;
+    case GL_TEXTURE_MAG_FILTER:
+        if (e != GL_NEAREST && e != GL_LINEAR) break;
+        p->mag_filter = e;
+        return;
+    case GL_TEXTURE_WRAP_S: case GL_TEXTURE_WRAP_T: case GL_TEXTURE_WRAP_R:
+        if (!is_wrap(e)) break;
+        p->wrap[pname == GL_TEXTURE_WRAP_S ? 0 : pname == GL_TEXTURE_WRAP_T ? 1 : 2] = e;
+        return;
+    case GL_TEXTURE_BORDER_COLOR:
+        if (!vector) break;
+        for (int k = 0; k < 4; k++)
+            p->border_color[k] = (float)il_clamp01(v[k]);
+        return;
+    case GL_TEXTURE_PRIORITY:
+        p->priority = (float)il_clamp01(v[0]);
+        return;
+    case GL_TEXTURE_MIN_LOD: p->min_lod = (float)v[0]; return;
+    case GL_TEXTURE_MAX_LOD: p->max_lod = (float)v[0]; return;
+    case GL_TEXTURE_BASE_LEVEL: case GL_TEXTURE_MAX_LEVEL: {
+        if (!(v[0] >= 0.0)) { /* 3.8.4: negative levels are INVALID_VALUE */
+            il_error(ctx, GL_INVALID_VALUE);
+            return;
+        }
+        GLint l = v[0] > 2147483647.0 ? 2147483647 : (GLint)v[0];
+        if (pname == GL_TEXTURE_BASE_LEVEL) p->base_level = l; else p->max_level = l;
+        return;
+    }
+    default:
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    il_error(ctx, GL_INVALID_ENUM); /* a value the parameter does not take */
+}
+
+static void tex_parameter(GLenum target, GLenum pname, const double v[4], int vector)
+{
+    IL_GET_CONTEXT();
+    if (il_recording(ctx)) {
+        int n = pname == GL_TEXTURE_BORDER_COLOR && vector ? 4 : 1;
+        union il_arg args[7] = { { .e = target }, { .e = pname }, { .i = vector } };
+        for (int k = 0; k < 4; k++)
+            args[3 + k].f = (GLfloat)(k < n ? v[k] : 0.0);
+        list_record(ctx, OP_TEXPARAMETER, 7, args);
+        if (ctx->list_mode == GL_COMPILE)
+            return;
+    }
+    IL_OUTSIDE_BEGIN_END();
+    texture_parameter(ctx, target, pname, v, vector);
+}
+
+IL_EXPORT void GLAPIENTRY glTexParameterf(GLenum target, GLenum pname, GLfloat param)
+{ tex_parameter(target, pname, (const double[4]){ param, 0, 0, 0 }, 0); }
+IL_EXPORT void GLAPIENTRY glTexParameteri(GLenum target, GLenum pname, GLint param)
+{ tex_parameter(target, pname, (const double[4]){ param, 0, 0, 0 }, 0); }
+
+IL_EXPORT void GLAPIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat *params)
+{
+    if (!params) return;
+    int n = pname == GL_TEXTURE_BORDER_COLOR ? 4 : 1;
+    double v[4] = { 0, 0, 0, 0 };
+    for (int k = 0; k < n; k++) v[k] = params[k];
+    tex_parameter(target, pname, v, 1);
+}
+
+IL_EXPORT void GLAPIENTRY glTexParameteriv(GLenum target, GLenum pname, const GLint *params)
+{
+    if (!params) return;
+    double v[4] = { params[0], 0, 0, 0 };
+    if (pname == GL_TEXTURE_BORDER_COLOR) /* 2.14.9-style: integers map to [-1, 1] */
+        for (int k = 0; k < 4; k++) v[k] = il_int_to_float(params[k]);
+    tex_parameter(target, pname, v, 1);
+}
+
+/* The values of a texture parameter; 0 if pname is unknown. */
+static int get_parameter(const struct il_texparams *p, GLenum pname, double v[4], int *is_color)
+{
+    *is_color = 0;
+    switch (pname) {
+    case GL_TEXTURE_MIN_FILTER: v[0] = p->min_filter; return 1;
+    case GL_TEXTURE_MAG_FILTER: v[0] = p->mag_filter; return 1;
+    case GL_TEXTURE_WRAP_S: v[0] = p->wrap[0]; return 1;
+    case GL_TEXTURE_WRAP_T: v[0] = p->wrap[1]; return 1;
+    case GL_TEXTURE_WRAP_R: v[0] = p->wrap[2]; return 1;
+    case GL_TEXTURE_BORDER_COLOR:
+        *is_color = 1;
+        for (int k = 0; k < 4; k++) v[k] = p->border_color[k];
+        return 4;
+    case GL_TEXTURE_PRIORITY: v[0] = p->priority; return 1;
+    case GL_TEXTURE_RESIDENT: v[0] = GL_TRUE; return 1;
+    case GL_TEXTURE_MIN_LOD: v[0] = p->min_lod; return 1;
+    case GL_TEXTURE_MAX_LOD: v[0] = p->max_lod; return 1;
+    case GL_TEXTURE_BASE_LEVEL: v[0] = p->base_level; return 1;
+    case GL_TEXTURE_MAX_LEVEL: v[0] = p->max_level; return 1;
+    default: return 0;
+    }
+}
+
+static int get_tex_parameter(GLenum target, GLenum pname, double v[4], int *is_color)
+{
+    IL_GET_CONTEXT(0);
+    IL_OUTSIDE_BEGIN_END(0);
+    int t = texture_target_index(target);
+    int n = t < 0 ? 0 : get_parameter(&ctx->bound[ctx->s.texture.active][t]->p, pname, v, is_color);
+    if (!n)
+        il_error(ctx, GL_INVALID_ENUM);
+    return n;
+}
+
+IL_EXPORT void GLAPIENTRY glGetTexParameterfv(GLenum target, GLenum pname, GLfloat *params)
+{
+    double v[4];
+    int c, n = get_tex_parameter(target, pname, v, &c);
+    for (int k = 0; params && k < n; k++) params[k] = (GLfloat)v[k];
+}
+
+IL_EXPORT void GLAPIENTRY glGetTexParameteriv(GLenum target, GLenum pname, GLint *params)
+{
+    double v[4];
+    int c, n = get_tex_parameter(target, pname, v, &c);
+    for (int k = 0; params && k < n; k++) {
+        if (c) { /* 6.1.2: colours map linearly onto the integers */
+            double x = il_floor(v[k] * 2147483647.0 + 0.5);
+            params[k] = (GLint)(x > 2147483647.0 ? 2147483647.0 : x);
+        } else {
+            double x = il_floor(v[k] + 0.5);
+            params[k] = (GLint)(x > 2147483647.0 ? 2147483647.0 : x < -2147483648.0 ? -2147483648.0 : x);
+        }
+    }
+}
+
+/* ---- level parameters and images (6.1.4) ---- */
+
+static int get_level_parameter(GLenum target, GLint level, GLenum pname, double *v)
+{
+    IL_GET_CONTEXT(0);
+    IL_OUTSIDE_BEGIN_END(0);
+    int face, proxy, t = image_target(target, 0, &face, &proxy);
+    if (t < 0 || target == GL_TEXTURE_CUBE_MAP) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return 0;
+    }
+    if (level < 0 || level >= max_levels(t)) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return 0;
+    }
+    const struct il_teximage *im = image_of(ctx, t, face, proxy, level);
+    GLenum b = im->base;
+    int has_rgb = b == GL_RGB || b == GL_RGBA, has_a = b == GL_ALPHA || b == GL_LUMINANCE_ALPHA || b == GL_RGBA;
+    int has_l = b == GL_LUMINANCE || b == GL_LUMINANCE_ALPHA, has_i = b == GL_INTENSITY;
+    switch (pname) {
+    case GL_TEXTURE_WIDTH: v[0] = im->width; return 1;
+    case GL_TEXTURE_HEIGHT: v[0] = im->height; return 1;
+    case GL_TEXTURE_DEPTH: v[0] = im->depth; return 1;
+    case GL_TEXTURE_BORDER: v[0] = im->border; return 1;
+    case GL_TEXTURE_INTERNAL_FORMAT: v[0] = im->internal_format; return 1;
+    case GL_TEXTURE_RED_SIZE: case GL_TEXTURE_GREEN_SIZE: case GL_TEXTURE_BLUE_SIZE: v[0] = has_rgb ? 8 : 0; return 1;
+    case GL_TEXTURE_ALPHA_SIZE: v[0] = has_a ? 8 : 0; return 1;
+    case GL_TEXTURE_LUMINANCE_SIZE: v[0] = has_l ? 8 : 0; return 1;
+    case GL_TEXTURE_INTENSITY_SIZE: v[0] = has_i ? 8 : 0; return 1;
+    case GL_TEXTURE_COMPRESSED: v[0] = GL_FALSE; return 1;
+    case GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
+        il_error(ctx, GL_INVALID_OPERATION); /* 6.1.4: not a compressed image */
+        return 0;
+    default:
+        il_error(ctx, GL_INVALID_ENUM);
+        return 0;
+    }
+}
+
+IL_EXPORT void GLAPIENTRY glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat *params)
+{
+    double v[1];
+    if (get_level_parameter(target, level, pname, v) && params)
+        params[0] = (GLfloat)v[0];
+}
+
+IL_EXPORT void GLAPIENTRY glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *params)
+{
+    double v[1];
+    if (get_level_parameter(target, level, pname, v) && params)
+        params[0] = (GLint)v[0];
+}
+
+IL_EXPORT void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void *pixels)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    int face, proxy, t = image_target(target, 0, &face, &proxy);
+    if (t < 0 || proxy) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    if (level < 0 || level >= max_levels(t)) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    GLenum e = pixel_check_color(format, type);
+    if (e) {
+        il_error(ctx, e);
+        return;
+    }
+    const struct il_teximage *im = image_of(ctx, t, face, 0, level);
+    if (!im->texels || !pixels)
+        return;
+    size_t n = (size_t)im->width * (size_t)im->height * (size_t)im->depth;
+    float *img = malloc(n * 4 * sizeof *img);
+    if (!img) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    for (size_t i = 0; i < n; i++)
+        texel_load(im->base, im->texels + 4 * i, img + 4 * i);
+    /* the whole image, border included, with the PACK modes; no pixel
+     * transfer operations */
+    pixel_pack_rgba(&ctx->client.pack, im->width, im->height, im->depth, format, type, img, pixels, 0);
+    free(img);
+}
+
+/* ---- glPushAttrib(TEXTURE_BIT) and glPopAttrib ---- */
+
+void texture_attrib_save(struct il_context *ctx, struct il_state *saved)
+{
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+        for (int t = 0; t < IL_TEX_TARGETS; t++)
+            saved->texture.unit[u].saved[t] = ctx->bound[u][t]->p;
+}
+
+void texture_attrib_restore(struct il_context *ctx, const struct il_state *o)
+{
+    GLuint active = o->texture.active;
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+        ctx->s.texture.unit[u] = o->texture.unit[u];
+        for (int t = 0; t < IL_TEX_TARGETS; t++) {
+            /* the binding by name: an object deleted since is the default */
+            GLuint name = o->texture.unit[u].binding[t];
+            struct il_texobj *obj = name ? lookup(ctx->textures, name) : &ctx->default_texture[t];
+            if (!obj || (obj->target >= 0 && obj->target != t))
+                obj = &ctx->default_texture[t];
+            if (obj->target < 0)
+                obj->target = t;
+            bind(ctx, u, t, obj);
+            obj->p = o->texture.unit[u].saved[t];
+        }
+    }
+    ctx->s.texture.active = active;
+}
+
+/* ---- completeness (3.8.10), for the rasterizer ---- */
+
+/* The size of an image without its border, in the target's dimensions. */
+static void inner_size(const struct il_teximage *im, int t, int *w, int *h, int *d)
+{
+    *w = im->width - 2 * im->border;
+    *h = t >= IL_TEX_2D ? im->height - 2 * im->border : 1;
+    *d = t == IL_TEX_3D ? im->depth - 2 * im->border : 1;
+}
+
+static int image_matches(const struct il_teximage *a, const struct il_teximage *base, int t, int w, int h, int d)
+{
+    int aw, ah, ad;
+    inner_size(a, t, &aw, &ah, &ad);
+    return a->texels && a->border == base->border && a->internal_format == base->internal_format &&
+           aw == w && ah == h && ad == d;
+}
+
+/* The number of levels from base_level a unit samples (>= 1), or 0 if the
+ * texture is not complete, which turns the unit off (3.8.15). */
+int texture_complete(const struct il_texobj *o, int t)
+{
+    const struct il_texparams *p = &o->p;
+    int nlev = max_levels(t);
+    if (p->base_level >= nlev || p->base_level > p->max_level)
+        return 0;
+    int faces = t == IL_TEX_CUBE ? 6 : 1;
+    const struct il_teximage *base = &o->image[0][p->base_level];
+    if (!base->texels)
+        return 0;
+    int w, h, d;
+    inner_size(base, t, &w, &h, &d);
+    for (int f = 1; f < faces; f++) /* cube completeness */
+        if (!image_matches(&o->image[f][p->base_level], base, t, w, h, d) || w != h)
+            return 0;
+    int mip = p->min_filter != GL_NEAREST && p->min_filter != GL_LINEAR;
+    if (!mip)
+        return 1;
+    /* 3.8.10: levels base .. q, each half the one before */
+    int levels = 1, lw = w, lh = h, ld = d;
+    while ((lw > 1 || lh > 1 || ld > 1) && p->base_level + levels <= p->max_level &&
+           p->base_level + levels < nlev) {
+        lw = lw > 1 ? lw / 2 : 1;
+        lh = lh > 1 ? lh / 2 : 1;
+        ld = ld > 1 ? ld / 2 : 1;
+        for (int f = 0; f < faces; f++)
+            if (!image_matches(&o->image[f][p->base_level + levels], base, t, lw, lh, ld))
+                return 0;
+        levels++;
+    }
+    return levels;
+}

@@ -1,0 +1,39 @@
+/* texture.h: what texture.c and texenv.c offer the rest of the library:
+ * the shared name table, the context's texture setup, the parts display
+ * lists replay, and completeness for the rasterizer. */
+#ifndef IL_API_TEXTURE_H
+#define IL_API_TEXTURE_H
+
+#include "state/context.h"
+
+struct il_textures *textures_create(void);
+void textures_retain(struct il_textures *t);
+void textures_release(struct il_textures *t);
+
+void texture_context_init(struct il_context *ctx); /* default textures bound */
+void texture_context_end(struct il_context *ctx);  /* bindings released */
+
+int texture_target_index(GLenum target);           /* IL_TEX_*, or -1 */
+GLenum texture_base_format(GLenum internal);       /* table 3.16; 0 if not a format */
+
+/* levels a unit samples from base_level, 0 if incomplete (3.8.10) */
+int texture_complete(const struct il_texobj *o, int target);
+
+/* display-list replay */
+void texture_image_unpacked(struct il_context *ctx, int dims, GLenum target, GLint level, GLint internal,
+                            GLsizei w, GLsizei h, GLsizei d, GLint border, const float *rgba);
+void texture_subimage_unpacked(struct il_context *ctx, int dims, GLenum target, GLint level, GLint x, GLint y,
+                               GLint z, GLsizei w, GLsizei h, GLsizei d, const float *rgba);
+void texture_prioritize(struct il_context *ctx, GLsizei n, const GLuint *names, const GLclampf *priorities);
+
+/* glPushAttrib / glPopAttrib of TEXTURE_BIT */
+void texture_attrib_save(struct il_context *ctx, struct il_state *saved);
+void texture_attrib_restore(struct il_context *ctx, const struct il_state *o);
+
+/* texenv.c: the enable flags of TEXTURE_xD and TEXTURE_GEN_x for the
+ * active unit, or NULL */
+GLboolean *texture_enable_flag(struct il_state *s, GLenum cap);
+/* texenv.c: glGetTexEnv / glGetTexGen values for get.c-like callers */
+void texture_env_defaults(struct il_texunit *u);
+
+#endif

@@ -1,0 +1,385 @@
+/* texture.c: see texture.h.
+ *
+ * Texels are RGBA8 (api/texture.c); they are filtered in double, in a
+ * fixed order, and the result is one double colour per unit. Nothing here
+ * depends on the CPU or the libc. */
+#include "raster/texture.h"
+
+#include "api/texture.h"
+#include "core/math.h"
+
+void texture_prepare(struct il_context *ctx)
+{
+    ctx->texturing = 0;
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+        struct il_texactive *a = &ctx->texactive[u];
+        const struct il_texunit *tu = &ctx->s.texture.unit[u];
+        a->tex = NULL;
+        /* 3.8.15: the enabled target of highest precedence decides, and an
+         * incomplete texture turns the unit off */
+        for (int t = IL_TEX_TARGETS - 1; t >= 0; t--)
+            if (tu->enabled[t]) {
+                const struct il_texobj *o = ctx->bound[u][t];
+                int levels = texture_complete(o, t);
+                if (levels) {
+                    a->tex = o;
+                    a->target = t;
+                    a->levels = levels;
+                    ctx->texturing = 1;
+                }
+                break;
+            }
+    }
+}
+
+/* ---- lookups ---- */
+
+static const double inv255 = 1.0 / 255.0;
+
+/* Texel (i, j, k) of an image, indices without the border; outside the
+ * image (and its border) the border colour (3.8.8). */
+static void texel(const struct il_teximage *im, int target, const struct il_texparams *p, long i, long j, long k,
+                  double out[4])
+{
+    long b = im->border, w = im->width - 2 * b;
+    long h = target >= IL_TEX_2D ? im->height - 2 * b : 1, d = target == IL_TEX_3D ? im->depth - 2 * b : 1;
+    long bj = target >= IL_TEX_2D ? b : 0, bk = target == IL_TEX_3D ? b : 0;
+    if (i < -b || i >= w + b || j < -bj || j >= h + bj || k < -bk || k >= d + bk) {
+        for (int c = 0; c < 4; c++) out[c] = p->border_color[c];
+        return;
+    }
+    const uint8_t *t = im->texels + 4 * (((size_t)(k + bk) * (size_t)im->height + (size_t)(j + bj)) *
+                                         (size_t)im->width + (size_t)(i + b));
+    for (int c = 0; c < 4; c++) out[c] = t[c] * inv255;
+}
+
+/* 3.8.8: a coordinate wrapped or clamped, before it is scaled by n */
+static double wrap_coord(GLenum mode, double s, long n)
+{
+    if (s != s)
+        s = 0.0;
+    double half = 0.5 / (double)n;
+    switch (mode) {
+    case GL_REPEAT: {
+        double f = s - il_floor(s);
+        return f >= 0.0 && f < 1.0 ? f : 0.0;
+    }
+    case GL_MIRRORED_REPEAT: {
+        double fl = il_floor(s), f = s - fl;
+        if (!(f >= 0.0 && f < 1.0))
+            return half;
+        double odd = fl - 2.0 * il_floor(fl * 0.5); /* 0 or 1 */
+        if (odd != 0.0)
+            f = 1.0 - f;
+        return f < half ? half : f > 1.0 - half ? 1.0 - half : f;
+    }
+    case GL_CLAMP_TO_EDGE:
+        return s < half ? half : s > 1.0 - half ? 1.0 - half : s;
+    case GL_CLAMP_TO_BORDER:
+        return s < -half ? -half : s > 1.0 + half ? 1.0 + half : s;
+    default: /* GL_CLAMP */
+        return s < 0.0 ? 0.0 : s > 1.0 ? 1.0 : s;
+    }
+}
+
+/* NEAREST: the texel index along one axis */
+static long nearest_index(GLenum mode, double s, long n)
+{
+    double sw = wrap_coord(mode, s, n);
+    long i = (long)il_floor(sw * (double)n);
+    if (mode == GL_REPEAT || mode == GL_MIRRORED_REPEAT || mode == GL_CLAMP_TO_EDGE || mode == GL_CLAMP)
+        i = i < 0 ? 0 : i >= n ? n - 1 : i; /* s = 1 is the last texel */
+    return i;
+}
+
+/* LINEAR: the two indices along one axis and the weight of the second */
+static void linear_index(GLenum mode, double s, long n, long *i0, long *i1, double *a)
+{
+    double u = wrap_coord(mode, s, n) * (double)n - 0.5;
+    double fl = il_floor(u);
+    *a = u - fl;
+    *i0 = (long)fl;
+    *i1 = *i0 + 1;
+    if (mode == GL_REPEAT) { /* indices mod n */
+        *i0 = ((*i0 % n) + n) % n;
+        *i1 = ((*i1 % n) + n) % n;
+    } else if (mode == GL_CLAMP_TO_EDGE || mode == GL_MIRRORED_REPEAT) {
+        *i0 = *i0 < 0 ? 0 : *i0 >= n ? n - 1 : *i0;
+        *i1 = *i1 < 0 ? 0 : *i1 >= n ? n - 1 : *i1;
+    }
+}
+
+/* One level, one filter (NEAREST or LINEAR), at (s, t, r). */
+static void sample_level(const struct il_teximage *im, int target, const struct il_texparams *p, GLenum filter,
+                         double s, double t, double r, double out[4])
+{
+    long b = im->border, w = im->width - 2 * b;
+    long h = target >= IL_TEX_2D ? im->height - 2 * b : 1, d = target == IL_TEX_3D ? im->depth - 2 * b : 1;
+    if (filter == GL_NEAREST) {
+        long i = nearest_index(p->wrap[0], s, w);
+        long j = target >= IL_TEX_2D ? nearest_index(p->wrap[1], t, h) : 0;
+        long k = target == IL_TEX_3D ? nearest_index(p->wrap[2], r, d) : 0;
+        texel(im, target, p, i, j, k, out);
+        return;
+    }
+    long i0, i1, j0 = 0, j1 = 0, k0 = 0, k1 = 0;
+    double a, bw = 0.0, g = 0.0;
+    linear_index(p->wrap[0], s, w, &i0, &i1, &a);
+    if (target >= IL_TEX_2D)
+        linear_index(p->wrap[1], t, h, &j0, &j1, &bw);
+    if (target == IL_TEX_3D)
+        linear_index(p->wrap[2], r, d, &k0, &k1, &g);
+    /* 3.8.8: the weighted sum of the 2, 4 or 8 texels */
+    double acc[4] = { 0, 0, 0, 0 }, tx[4];
+    int nk = target == IL_TEX_3D ? 2 : 1, nj = target >= IL_TEX_2D ? 2 : 1;
+    for (int kk = 0; kk < nk; kk++)
+        for (int jj = 0; jj < nj; jj++)
+            for (int ii = 0; ii < 2; ii++) {
+                double wgt = (ii ? a : 1.0 - a) * (nj == 2 ? (jj ? bw : 1.0 - bw) : 1.0) *
+                             (nk == 2 ? (kk ? g : 1.0 - g) : 1.0);
+                texel(im, target, p, ii ? i1 : i0, jj ? j1 : j0, kk ? k1 : k0, tx);
+                for (int c = 0; c < 4; c++) acc[c] += wgt * tx[c];
+            }
+    for (int c = 0; c < 4; c++) out[c] = acc[c];
+}
+
+/* 3.8.6, table 3.19: the face a direction selects, and its (s, t) */
+static int cube_face(double rx, double ry, double rz, double *s, double *t, double *ma)
+{
+    double ax = rx < 0 ? -rx : rx, ay = ry < 0 ? -ry : ry, az = rz < 0 ? -rz : rz;
+    double sc, tc;
+    int face;
+    if (ax >= ay && ax >= az) {
+        face = rx >= 0 ? 0 : 1;
+        sc = rx >= 0 ? -rz : rz; tc = -ry; *ma = ax;
+    } else if (ay >= az) {
+        face = ry >= 0 ? 2 : 3;
+        sc = rx; tc = ry >= 0 ? rz : -rz; *ma = ay;
+    } else {
+        face = rz >= 0 ? 4 : 5;
+        sc = rz >= 0 ? rx : -rx; tc = -ry; *ma = az;
+    }
+    if (!(*ma > 0.0)) { /* no direction (or NaN): the +X face's centre */
+        *s = *t = 0.5;
+        *ma = 1.0;
+        return 0;
+    }
+    *s = 0.5 * (sc / *ma + 1.0);
+    *t = 0.5 * (tc / *ma + 1.0);
+    return face;
+}
+
+/* The texture of unit a at tc, as RGBA (table 3.15's expansion). */
+static void sample(const struct il_texactive *a, const struct il_texcoord *tc, double out[4])
+{
+    const struct il_texobj *o = a->tex;
+    const struct il_texparams *p = &o->p;
+    int face = 0, target = a->target;
+    double s = tc->s, t = tc->t, r = tc->r, ma = 1.0;
+    if (target == IL_TEX_CUBE) {
+        face = cube_face(s, t, r, &s, &t, &ma);
+        target = IL_TEX_2D; /* a face samples as a 2D image */
+    }
+    const struct il_teximage *base = &o->image[face][p->base_level];
+    double w = base->width - 2 * base->border;
+    double h = target >= IL_TEX_2D ? base->height - 2 * base->border : 0.0;
+    double d = target == IL_TEX_3D ? base->depth - 2 * base->border : 0.0;
+    /* 3.8.8, equation 3.18: rho from the derivatives of u, v, w; for a
+     * cube face the derivatives of the face coordinates, which the
+     * direction's derivatives over 2|ma| bound */
+    double sx = 1.0;
+    if (a->target == IL_TEX_CUBE) {
+        sx = 0.5 / ma;
+        h = w;
+    }
+    double ux = tc->dx[0] * w * sx, vx = tc->dx[1] * h * sx, wx = tc->dx[2] * (a->target == IL_TEX_CUBE ? w * sx : d);
+    double uy = tc->dy[0] * w * sx, vy = tc->dy[1] * h * sx, wy = tc->dy[2] * (a->target == IL_TEX_CUBE ? w * sx : d);
+    double rx = ux * ux + vx * vx + wx * wx, ry = uy * uy + vy * vy + wy * wy;
+    double rho2 = rx > ry ? rx : ry;
+    /* 3.8.9: c = 1/2 when magnifying with LINEAR might meet a NEAREST
+     * minification between two levels; else 0 */
+    int mip = p->min_filter != GL_NEAREST && p->min_filter != GL_LINEAR;
+    double c = p->mag_filter == GL_LINEAR &&
+               (p->min_filter == GL_NEAREST_MIPMAP_NEAREST || p->min_filter == GL_NEAREST_MIPMAP_LINEAR) ? 0.5 : 0.0;
+    double lambda;
+    if (!mip && p->min_lod <= 0.0f && p->max_lod >= 0.0f) {
+        /* only the sign of lambda - c (c = 0) matters: no logarithm */
+        lambda = rho2 > 1.0 ? 1.0 : 0.0;
+    } else {
+        lambda = rho2 > 0.0 ? 0.5 * il_log2(rho2) : -1e30;
+        if (lambda != lambda)
+            lambda = 0.0;
+        if (lambda > p->max_lod) lambda = p->max_lod; /* 3.8.8: the LOD clamps */
+        if (lambda < p->min_lod) lambda = p->min_lod;
+    }
+    int bl = p->base_level;
+    if (lambda <= c || !mip) { /* magnification, or a filter without mipmaps */
+        GLenum f = lambda <= c ? p->mag_filter : p->min_filter;
+        sample_level(base, target, p, f, s, t, r, out);
+        return;
+    }
+    int q = a->levels - 1; /* the last level, relative to the base */
+    GLenum f = p->min_filter == GL_NEAREST_MIPMAP_NEAREST || p->min_filter == GL_NEAREST_MIPMAP_LINEAR
+             ? GL_NEAREST : GL_LINEAR;
+    if (p->min_filter == GL_NEAREST_MIPMAP_NEAREST || p->min_filter == GL_LINEAR_MIPMAP_NEAREST) {
+        /* 3.8.9: d = ceil(lambda + 1/2) - 1 past lambda = 1/2 */
+        double dl = lambda <= 0.5 ? 0.0 : -il_floor(-(lambda + 0.5)) - 1.0;
+        int lev = dl > q ? q : (int)dl;
+        sample_level(&o->image[face][bl + lev], target, p, f, s, t, r, out);
+        return;
+    }
+    if (lambda >= q) {
+        sample_level(&o->image[face][bl + q], target, p, f, s, t, r, out);
+        return;
+    }
+    int d1 = (int)il_floor(lambda);
+    double fr = lambda - d1, t1[4], t2[4];
+    sample_level(&o->image[face][bl + d1], target, p, f, s, t, r, t1);
+    sample_level(&o->image[face][bl + d1 + 1], target, p, f, s, t, r, t2);
+    for (int k = 0; k < 4; k++)
+        out[k] = (1.0 - fr) * t1[k] + fr * t2[k];
+}
+
+/* ---- environments (3.8.13) ---- */
+
+static double clamp01(double x) { return x < 0.0 ? 0.0 : x > 1.0 ? 1.0 : x; }
+
+/* Tables 3.22 and 3.23: REPLACE, MODULATE, DECAL, BLEND, ADD by base format.
+ * ct is the texel with table 3.15's expansion. */
+static void env_classic(const struct il_texunit *u, GLenum base, const double cf[4], const double ct[4],
+                        double out[4])
+{
+    int color = base != GL_ALPHA;
+    int alpha = base == GL_ALPHA || base == GL_LUMINANCE_ALPHA || base == GL_RGBA || base == GL_INTENSITY;
+    int intensity = base == GL_INTENSITY;
+    const float *cc = u->env_color;
+    for (int k = 0; k < 4; k++)
+        out[k] = cf[k];
+    switch (u->env_mode) {
+    case GL_REPLACE:
+        if (color) for (int k = 0; k < 3; k++) out[k] = ct[k];
+        if (alpha) out[3] = ct[3];
+        break;
+    case GL_MODULATE:
+        if (color) for (int k = 0; k < 3; k++) out[k] = cf[k] * ct[k];
+        if (alpha) out[3] = cf[3] * ct[3];
+        break;
+    case GL_DECAL: /* defined for RGB and RGBA; other formats leave the colour */
+        if (base == GL_RGB)
+            for (int k = 0; k < 3; k++) out[k] = ct[k];
+        else if (base == GL_RGBA)
+            for (int k = 0; k < 3; k++) out[k] = cf[k] * (1.0 - ct[3]) + ct[k] * ct[3];
+        break;
+    case GL_BLEND:
+        if (color) for (int k = 0; k < 3; k++) out[k] = cf[k] * (1.0 - ct[k]) + cc[k] * ct[k];
+        if (intensity) out[3] = cf[3] * (1.0 - ct[3]) + cc[3] * ct[3];
+        else if (alpha) out[3] = cf[3] * ct[3];
+        break;
+    default: /* GL_ADD */
+        if (color) for (int k = 0; k < 3; k++) out[k] = clamp01(cf[k] + ct[k]);
+        if (intensity) out[3] = clamp01(cf[3] + ct[3]);
+        else if (alpha) out[3] = cf[3] * ct[3];
+        break;
+    }
+}
+
+/* One argument of COMBINE (tables 3.24, 3.25): NULL if it names a unit that
+ * does not texture. */
+static const double *combine_source(GLenum src, const double *tex, const double (*units)[4], const int *on,
+                                    const double *primary, const double *previous, const double *constant)
+{
+    switch (src) {
+    case GL_TEXTURE: return tex;
+    case GL_CONSTANT: return constant;
+    case GL_PRIMARY_COLOR: return primary;
+    case GL_PREVIOUS: return previous;
+    default: { /* GL_TEXTUREn, the crossbar */
+        unsigned n = src - GL_TEXTURE0;
+        return on[n] ? units[n] : NULL;
+    }
+    }
+}
+
+static double operand(GLenum op, const double *c, int k)
+{
+    switch (op) {
+    case GL_SRC_COLOR: return c[k];
+    case GL_ONE_MINUS_SRC_COLOR: return 1.0 - c[k];
+    case GL_SRC_ALPHA: return c[3];
+    default: return 1.0 - c[3]; /* GL_ONE_MINUS_SRC_ALPHA */
+    }
+}
+
+static double combine_fn(GLenum f, double a0, double a1, double a2)
+{
+    switch (f) {
+    case GL_REPLACE: return a0;
+    case GL_MODULATE: return a0 * a1;
+    case GL_ADD: return a0 + a1;
+    case GL_ADD_SIGNED: return a0 + a1 - 0.5;
+    case GL_INTERPOLATE: return a0 * a2 + a1 * (1.0 - a2);
+    default: return a0 - a1; /* GL_SUBTRACT */
+    }
+}
+
+/* 0 if an argument names a unit that does not texture: then the unit is
+ * as if disabled (3.8.13, ARB_texture_env_crossbar). */
+static int env_combine(const struct il_texunit *u, const double *tex, const double (*units)[4], const int *on,
+                       const double *primary, const double *prev, double out[4])
+{
+    double constant[4] = { u->env_color[0], u->env_color[1], u->env_color[2], u->env_color[3] };
+    double arg[3][4];
+    for (int i = 0; i < 3; i++) {
+        const double *cr = combine_source(u->source_rgb[i], tex, units, on, primary, prev, constant);
+        const double *ca = combine_source(u->source_alpha[i], tex, units, on, primary, prev, constant);
+        if (!cr || !ca)
+            return 0;
+        for (int k = 0; k < 3; k++) arg[i][k] = operand(u->operand_rgb[i], cr, k);
+        arg[i][3] = operand(u->operand_alpha[i], ca, 3);
+    }
+    if (u->combine_rgb == GL_DOT3_RGB || u->combine_rgb == GL_DOT3_RGBA) {
+        double dot = 4.0 * ((arg[0][0] - 0.5) * (arg[1][0] - 0.5) + (arg[0][1] - 0.5) * (arg[1][1] - 0.5) +
+                            (arg[0][2] - 0.5) * (arg[1][2] - 0.5));
+        for (int k = 0; k < 3; k++) out[k] = clamp01(dot * u->rgb_scale);
+        /* DOT3_RGBA: the dot product is the alpha result too */
+        out[3] = u->combine_rgb == GL_DOT3_RGBA ? clamp01(dot * u->alpha_scale)
+               : clamp01(combine_fn(u->combine_alpha, arg[0][3], arg[1][3], arg[2][3]) * u->alpha_scale);
+        return 1;
+    }
+    for (int k = 0; k < 3; k++)
+        out[k] = clamp01(combine_fn(u->combine_rgb, arg[0][k], arg[1][k], arg[2][k]) * u->rgb_scale);
+    out[3] = clamp01(combine_fn(u->combine_alpha, arg[0][3], arg[1][3], arg[2][3]) * u->alpha_scale);
+    return 1;
+}
+
+void texture_fragment(const struct il_context *ctx, const struct il_texcoord tc[IL_MAX_TEXTURE_UNITS],
+                      float color[4])
+{
+    double texels[IL_MAX_TEXTURE_UNITS][4];
+    int on[IL_MAX_TEXTURE_UNITS];
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+        on[u] = ctx->texactive[u].tex != NULL;
+        if (on[u])
+            sample(&ctx->texactive[u], &tc[u], texels[u]);
+    }
+    double primary[4] = { color[0], color[1], color[2], color[3] }, prev[4], out[4];
+    for (int k = 0; k < 4; k++)
+        prev[k] = primary[k];
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+        if (!on[u])
+            continue;
+        const struct il_texunit *tu = &ctx->s.texture.unit[u];
+        const struct il_texactive *a = &ctx->texactive[u];
+        if (tu->env_mode == GL_COMBINE) {
+            if (!env_combine(tu, texels[u], (const double (*)[4])texels, on, primary, prev, out))
+                continue;
+        } else {
+            GLenum base = a->tex->image[0][a->tex->p.base_level].base;
+            env_classic(tu, base, prev, texels[u], out);
+        }
+        for (int k = 0; k < 4; k++)
+            prev[k] = out[k];
+    }
+    for (int k = 0; k < 4; k++)
+        color[k] = (float)prev[k];
+}

@@ -1,0 +1,27 @@
+/* texture.h: texturing one fragment (3.8): the lookup of each unit's
+ * texture (3.8.8 filters and wraps, 3.8.9 mipmaps chosen by lambda) and the
+ * texture environments (3.8.13) from the first unit to the last.
+ *
+ * The rasterizers give each fragment, for each unit, its texture
+ * coordinates (s, t, r already divided by q) and their derivatives with
+ * respect to window x and y; lambda comes from those (3.8.8, equation
+ * 3.18's rho, without approximation). */
+#ifndef IL_RASTER_TEXTURE_H
+#define IL_RASTER_TEXTURE_H
+
+#include "state/context.h"
+
+/* Decide which units texture at the next draw: ctx->texactive and
+ * ctx->texturing. Cheap; call before each primitive batch or rectangle. */
+void texture_prepare(struct il_context *ctx);
+
+struct il_texcoord {
+    double s, t, r;              /* divided by q */
+    double dx[3], dy[3];         /* d(s, t, r)/dx and /dy in window pixels */
+};
+
+/* Replace the fragment's primary colour by the last unit's result. */
+void texture_fragment(const struct il_context *ctx, const struct il_texcoord tc[IL_MAX_TEXTURE_UNITS],
+                      float color[4]);
+
+#endif
