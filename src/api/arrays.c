@@ -231,17 +231,45 @@ static int draw_check(struct il_context *ctx, GLenum mode, GLsizei count)
     return 1;
 }
 
+/* Inside glBegin/glEnd while a list compiles and executes (5.4): the draw
+ * is compiled all the same, then its execution fails. 1 if it was. */
+static int compile_in_begin(struct il_context *ctx, void (*draw)(struct il_context *, const void *), const void *arg)
+{
+    if (!ctx->in_begin || !il_recording(ctx))
+        return 0;
+    ctx->list_mode = GL_COMPILE;
+    draw(ctx, arg);
+    ctx->list_mode = GL_COMPILE_AND_EXECUTE;
+    il_error(ctx, GL_INVALID_OPERATION);
+    return 1;
+}
+
+/* A display list compiles an array draw as one command (5.4): whole_primitive
+ * marks its vertices so that replaying it inside glBegin/glEnd is an error
+ * that draws nothing, as calling it there would be. */
 static void draw_arrays(struct il_context *ctx, GLenum mode, GLint first, GLsizei count)
 {
+    ctx->whole_primitive = GL_TRUE;
     glBegin(mode);
     for (GLsizei i = 0; i < count; i++)
         array_element(ctx, first + i);
     glEnd();
+    ctx->whole_primitive = GL_FALSE;
+}
+
+struct arrays_args { GLenum mode; GLint first; GLsizei count; };
+static void draw_arrays_args(struct il_context *ctx, const void *p)
+{
+    const struct arrays_args *a = p;
+    draw_arrays(ctx, a->mode, a->first, a->count);
 }
 
 IL_EXPORT void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count)
 {
     IL_GET_CONTEXT();
+    struct arrays_args args = { mode, first, count };
+    if (mode <= GL_POLYGON && count >= 0 && first >= 0 && compile_in_begin(ctx, draw_arrays_args, &args))
+        return;
     if (!draw_check(ctx, mode, count) || first < 0)
         return;
     draw_arrays(ctx, mode, first, count);
@@ -256,6 +284,7 @@ static int index_size(GLenum type)
 
 static void draw_elements(struct il_context *ctx, GLenum mode, GLsizei count, GLenum type, const void *indices)
 {
+    ctx->whole_primitive = GL_TRUE;
     glBegin(mode);
     for (GLsizei i = 0; i < count; i++) {
         GLuint e;
@@ -265,11 +294,23 @@ static void draw_elements(struct il_context *ctx, GLenum mode, GLsizei count, GL
         array_element(ctx, e > 0x7fffffffu ? -1 : (GLint)e);
     }
     glEnd();
+    ctx->whole_primitive = GL_FALSE;
+}
+
+struct elements_args { GLenum mode; GLsizei count; GLenum type; const void *indices; };
+static void draw_elements_args(struct il_context *ctx, const void *p)
+{
+    const struct elements_args *a = p;
+    if (a->indices)
+        draw_elements(ctx, a->mode, a->count, a->type, a->indices);
 }
 
 IL_EXPORT void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, const void *indices)
 {
     IL_GET_CONTEXT();
+    struct elements_args args = { mode, count, type, indices };
+    if (mode <= GL_POLYGON && count >= 0 && index_size(type) && compile_in_begin(ctx, draw_elements_args, &args))
+        return;
     if (!draw_check(ctx, mode, count))
         return;
     if (!index_size(type)) {

@@ -73,6 +73,13 @@ static void set_cap(GLenum cap, GLboolean value)
     IL_GET_CONTEXT();
     IL_LIST_RECORD(ctx, value ? OP_ENABLE : OP_DISABLE, IL_A_E(cap));
     IL_OUTSIDE_BEGIN_END();
+    if (client_array_enabled(ctx, cap) >= 0) {
+        /* not in the spec's list of Enable caps, but every compatibility
+         * implementation takes a client array here as glEnableClientState
+         * does, and programs (piglit's among them) rely on it: README */
+        if (value) glEnableClientState(cap); else glDisableClientState(cap);
+        return;
+    }
     GLboolean *flag = enable_flag(&ctx->s, cap);
     if (!flag) {
         il_error(ctx, GL_INVALID_ENUM);

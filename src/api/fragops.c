@@ -109,19 +109,26 @@ IL_EXPORT void GLAPIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor)
     glBlendFuncSeparate(sfactor, dfactor, sfactor, dfactor);
 }
 
-IL_EXPORT void GLAPIENTRY glBlendEquation(GLenum mode)
+static int is_blend_equation(GLenum m)
+{
+    return m == GL_FUNC_ADD || m == GL_FUNC_SUBTRACT || m == GL_FUNC_REVERSE_SUBTRACT || m == GL_MIN || m == GL_MAX;
+}
+
+/* EXT_blend_equation_separate (GL 2.0's glBlendEquationSeparate) */
+IL_EXPORT void GLAPIENTRY glBlendEquationSeparateEXT(GLenum rgb, GLenum alpha)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_BLENDEQUATION, IL_A_E(mode));
+    IL_LIST_RECORD(ctx, OP_BLENDEQUATION, IL_A_E(rgb), IL_A_E(alpha));
     IL_OUTSIDE_BEGIN_END();
-    switch (mode) {
-    case GL_FUNC_ADD: case GL_FUNC_SUBTRACT: case GL_FUNC_REVERSE_SUBTRACT: case GL_MIN: case GL_MAX:
-        ctx->s.color.blend_equation = mode;
-        return;
-    default:
+    if (!is_blend_equation(rgb) || !is_blend_equation(alpha)) {
         il_error(ctx, GL_INVALID_ENUM);
+        return;
     }
+    ctx->s.color.blend_equation = rgb;
+    ctx->s.color.blend_equation_alpha = alpha;
 }
+
+IL_EXPORT void GLAPIENTRY glBlendEquation(GLenum mode) { glBlendEquationSeparateEXT(mode, mode); }
 
 IL_EXPORT void GLAPIENTRY glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
 {

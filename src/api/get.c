@@ -180,7 +180,8 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_BLEND_DST: case GL_BLEND_DST_RGB: v[0] = s->color.blend_dst_rgb; return 1;
     case GL_BLEND_SRC_ALPHA: v[0] = s->color.blend_src_alpha; return 1;
     case GL_BLEND_DST_ALPHA: v[0] = s->color.blend_dst_alpha; return 1;
-    case GL_BLEND_EQUATION: v[0] = s->color.blend_equation; return 1;
+    case GL_BLEND_EQUATION: v[0] = s->color.blend_equation; return 1; /* = BLEND_EQUATION_RGB */
+    case GL_BLEND_EQUATION_ALPHA: v[0] = s->color.blend_equation_alpha; return 1;
     case GL_LOGIC_OP_MODE: v[0] = s->color.logic_opcode; return 1;
     case GL_STENCIL_FUNC: v[0] = s->stencil.func; return 1;
     case GL_STENCIL_FAIL: v[0] = s->stencil.fail; return 1;
@@ -415,14 +416,20 @@ IL_EXPORT const GLubyte *GLAPIENTRY glGetString(GLenum name)
     switch (name) {
     case GL_VENDOR: return (const GLubyte *)"ilumina";
     case GL_RENDERER: return (const GLubyte *)"ilumina software renderer";
-    /* 1.0: texturing is not here yet, so 1.1 is not met (the README lists
-     * what is missing) */
-    case GL_VERSION: return (const GLubyte *)("1.0 ilumina " ILUMINA_VERSION_STRING);
+    /* 1.3: every 1.1, 1.2 and 1.3 feature is here; 1.4 lacks depth
+     * textures, GENERATE_MIPMAP, fog coordinates, point parameters and the
+     * LOD bias (the README lists what is missing) */
+    case GL_VERSION: return (const GLubyte *)("1.3 ilumina " ILUMINA_VERSION_STRING);
     case GL_EXTENSIONS: /* exactly what is implemented, entry points included */
-        return (const GLubyte *)"GL_ARB_provoking_vertex GL_ARB_window_pos GL_EXT_blend_color "
-                                "GL_EXT_blend_func_separate GL_EXT_blend_minmax GL_EXT_blend_subtract "
-                                "GL_EXT_provoking_vertex GL_EXT_rescale_normal "
-                                "GL_EXT_separate_specular_color GL_EXT_stencil_wrap GL_EXT_vertex_array";
+        return (const GLubyte *)"GL_ARB_multitexture GL_ARB_provoking_vertex GL_ARB_texture_border_clamp "
+                                "GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine "
+                                "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
+                                "GL_ARB_texture_mirrored_repeat GL_ARB_transpose_matrix GL_ARB_window_pos "
+                                "GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax "
+                                "GL_EXT_blend_subtract GL_EXT_packed_pixels GL_EXT_provoking_vertex "
+                                "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_stencil_wrap "
+                                "GL_EXT_texture3D GL_EXT_texture_edge_clamp GL_EXT_texture_env_add "
+                                "GL_EXT_vertex_array GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod";
     }
     il_error(ctx, GL_INVALID_ENUM);
     return NULL;

@@ -17,6 +17,7 @@
 struct il_geom {
     GLenum mode;
     unsigned char has_begin, has_end, sets_color;
+    unsigned char whole_primitive;            /* from glRect, glDrawArrays, ...: all or nothing */
     size_t n, cap;
     float *obj[4], *attr[IL_ATTR_COUNT][4];   /* attribute k's components */
     size_t known_from[IL_ATTR_COUNT];         /* earlier vertices take the value current at replay */
@@ -272,6 +273,7 @@ static struct il_geom *open_geometry(struct il_context *ctx, GLenum mode, int ha
     /* the arrays are freed by geom_free, through a destructor op below */
     g->mode = mode;
     g->has_begin = (unsigned char)has_begin;
+    g->whole_primitive = ctx->whole_primitive;
     for (int a = 0; a < IL_ATTR_COUNT; a++)
         g->known_from[a] = l->known[a] ? 0 : (size_t)-1;
     union il_arg arg = { .p = g };
@@ -283,7 +285,8 @@ static struct il_geom *open_geometry(struct il_context *ctx, GLenum mode, int ha
 void list_record(struct il_context *ctx, enum il_op_code code, int n, const union il_arg *args)
 {
     struct il_list *l = ctx->list_new;
-    if (code == OP_BEGIN && !l->open) {
+    if (code == OP_BEGIN) { /* vertices given before it are a run of their own */
+        close_geometry(l);
         open_geometry(ctx, args[0].e, 1);
         return;
     }
@@ -349,6 +352,10 @@ void list_vertex(struct il_context *ctx, float x, float y, float z, float w)
 
 static void run_geometry(struct il_context *ctx, const struct il_geom *g)
 {
+    if (g->whole_primitive && ctx->in_begin) { /* 2.8, 2.10: such a command inside glBegin/glEnd */
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
     if (g->has_begin) {
         if (ctx->in_begin)
             il_error(ctx, GL_INVALID_OPERATION);
@@ -454,7 +461,7 @@ static void run_op(struct il_context *ctx, enum il_op_code code, const union il_
     case OP_STENCILOP: glStencilOp(a[0].e, a[1].e, a[2].e); break;
     case OP_STENCILMASK: glStencilMask(a[0].u); break;
     case OP_BLENDFUNCSEPARATE: glBlendFuncSeparate(a[0].e, a[1].e, a[2].e, a[3].e); break;
-    case OP_BLENDEQUATION: glBlendEquation(a[0].e); break;
+    case OP_BLENDEQUATION: glBlendEquationSeparateEXT(a[0].e, a[1].e); break;
     case OP_BLENDCOLOR: glBlendColor(a[0].f, a[1].f, a[2].f, a[3].f); break;
     case OP_LOGICOP: glLogicOp(a[0].e); break;
     case OP_INDEX: glIndexf(a[0].f); break;
@@ -471,7 +478,10 @@ static void run_op(struct il_context *ctx, enum il_op_code code, const union il_
             glFogf(a[0].e, v[0]);
         break;
     }
-    case OP_POLYGONSTIPPLE: memcpy(ctx->s.stipple.pattern, a[0].p, sizeof ctx->s.stipple.pattern); break;
+    case OP_POLYGONSTIPPLE:
+        if (ctx->in_begin) il_error(ctx, GL_INVALID_OPERATION);
+        else memcpy(ctx->s.stipple.pattern, a[0].p, sizeof ctx->s.stipple.pattern);
+        break;
     case OP_CULLFACE: glCullFace(a[0].e); break;
     case OP_FRONTFACE: glFrontFace(a[0].e); break;
     case OP_POLYGONMODE: glPolygonMode(a[0].e, a[1].e); break;
@@ -543,14 +553,27 @@ static void run_op(struct il_context *ctx, enum il_op_code code, const union il_
     case OP_PRIORITIZETEXTURES: glPrioritizeTextures(a[0].i, a[1].p, a[2].p); break;
     case OP_SAMPLECOVERAGE: glSampleCoverage(a[0].f, (GLboolean)a[1].u); break;
     case OP_EDGEFLAG: glEdgeFlag(a[0].f != 0.0f); break;
-    case OP_BITMAP: bitmap_draw(ctx, a[0].i, a[1].i, a[2].f, a[3].f, a[4].f, a[5].f, a[6].p); break;
-    case OP_DRAWPIXELS: pixels_draw_unpacked(ctx, a[0].i, a[1].i, a[2].e, a[3].p); break;
+    /* the commands replayed below their entry points check Begin/End here */
+    case OP_BITMAP:
+        if (ctx->in_begin) il_error(ctx, GL_INVALID_OPERATION);
+        else bitmap_draw(ctx, a[0].i, a[1].i, a[2].f, a[3].f, a[4].f, a[5].f, a[6].p);
+        break;
+    case OP_DRAWPIXELS:
+        if (ctx->in_begin) il_error(ctx, GL_INVALID_OPERATION);
+        else pixels_draw_unpacked(ctx, a[0].i, a[1].i, a[2].e, a[3].p);
+        break;
     case OP_COPYPIXELS: glCopyPixels(a[0].i, a[1].i, a[2].i, a[3].i, a[4].e); break;
     case OP_PIXELZOOM: glPixelZoom(a[0].f, a[1].f); break;
     case OP_PIXELTRANSFER: glPixelTransferf(a[0].e, a[1].f); break;
     case OP_HINT: glHint(a[0].e, a[1].e); break;
-    case OP_MAP1: eval_map1(ctx, a[0].e, a[1].d, a[2].d, a[3].i, a[4].p); break;
-    case OP_MAP2: eval_map2(ctx, a[0].e, a[1].d, a[2].d, a[3].i, a[4].d, a[5].d, a[6].i, a[7].p); break;
+    case OP_MAP1:
+        if (ctx->in_begin) il_error(ctx, GL_INVALID_OPERATION);
+        else eval_map1(ctx, a[0].e, a[1].d, a[2].d, a[3].i, a[4].p);
+        break;
+    case OP_MAP2:
+        if (ctx->in_begin) il_error(ctx, GL_INVALID_OPERATION);
+        else eval_map2(ctx, a[0].e, a[1].d, a[2].d, a[3].i, a[4].d, a[5].d, a[6].i, a[7].p);
+        break;
     case OP_MAPGRID1: glMapGrid1d(a[0].i, a[1].d, a[2].d); break;
     case OP_MAPGRID2: glMapGrid2d(a[0].i, a[1].d, a[2].d, a[3].i, a[4].d, a[5].d); break;
     case OP_EVALCOORD1: glEvalCoord1d(a[0].d); break;

@@ -66,6 +66,13 @@ GLenum pixel_check_color(GLenum format, GLenum type)
 {
     int c[4];
     struct packing p;
+    if (format == GL_COLOR_INDEX) {
+        if (type == GL_BITMAP || component_bytes(type))
+            return 0;
+        return packed(type, &p) ? GL_INVALID_OPERATION : GL_INVALID_ENUM;
+    }
+    if (type == GL_BITMAP) /* bitmaps are indices (or stencil) */
+        return GL_INVALID_ENUM;
     int n = format_order(format, c);
     int known_type = component_bytes(type) || packed(type, &p);
     if (!known_type || !n)
@@ -80,8 +87,17 @@ void pixel_layout(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLenum 
 {
     int c[4];
     struct packing p;
-    int n = format_order(format, c);
+    int n = format == GL_COLOR_INDEX ? 1 : format_order(format, c);
     size_t elem = packed(type, &p) ? (size_t)p.bytes : (size_t)component_bytes(type);
+    if (type == GL_BITMAP) { /* 3.6.4: rows of bits, padded to the alignment in bytes */
+        size_t row_bits = st->row_length > 0 ? (size_t)st->row_length : (size_t)w;
+        size_t a = (size_t)st->alignment;
+        l->group = 0;
+        l->row = ((row_bits + 7) / 8 + a - 1) / a * a;
+        l->image = (st->image_height > 0 ? (size_t)st->image_height : (size_t)h) * l->row;
+        l->skip = (size_t)st->skip_images * l->image + (size_t)st->skip_rows * l->row;
+        return;
+    }
     l->group = packed(type, &p) ? elem : elem * (size_t)n;
     size_t row_pixels = st->row_length > 0 ? (size_t)st->row_length : (size_t)w;
     size_t a = (size_t)st->alignment;
@@ -102,7 +118,7 @@ static void swap(unsigned char *b, int n)
 /* One component of a non-packed type as [0, 1] (or [-1, 1]), table 2.9. */
 static double load_component(const unsigned char *q, GLenum type, int sw)
 {
-    unsigned char b[4];
+    unsigned char b[4] = { 0, 0, 0, 0 };
     int n = component_bytes(type);
     memcpy(b, q, (size_t)n);
     if (sw)
@@ -118,9 +134,74 @@ static double load_component(const unsigned char *q, GLenum type, int sw)
     }
 }
 
-void pixel_unpack_rgba(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLsizei d, GLenum format,
-                       GLenum type, const void *src, float *out)
+/* 3.6.5 for an index: shift and offset, then the I_TO_* lookups (the maps'
+ * sizes are powers of two; the index is masked to them) */
+static void index_to_rgba(const struct il_pixel_group *pm, double index, float *o)
 {
+    double v = il_floor(index);
+    if (pm->index_shift >= 0)
+        for (int k = 0; k < pm->index_shift && k < 64; k++) v *= 2.0;
+    else
+        for (int k = 0; k < -pm->index_shift && k < 64; k++) v *= 0.5;
+    v = il_floor(v) + pm->index_offset;
+    if (!(v > -9.0e15 && v < 9.0e15))
+        v = 0.0;
+    long long i = (long long)v;
+    for (int k = 0; k < 4; k++) {
+        int m = (int)(GL_PIXEL_MAP_I_TO_R - GL_PIXEL_MAP_I_TO_I) + k;
+        long long size = pm->map_size[m];
+        o[k] = (float)il_clamp01(pm->map[m][i & (size - 1)]);
+    }
+}
+
+/* One index of a non-packed type, not normalized (3.6.4). */
+static double load_index(const unsigned char *q, GLenum type, int sw)
+{
+    unsigned char b[4] = { 0, 0, 0, 0 };
+    int n = component_bytes(type);
+    memcpy(b, q, (size_t)n);
+    if (sw)
+        swap(b, n);
+    switch (type) {
+    case GL_UNSIGNED_BYTE: return b[0];
+    case GL_BYTE: return (int8_t)b[0];
+    case GL_UNSIGNED_SHORT: { uint16_t v; memcpy(&v, b, 2); return v; }
+    case GL_SHORT: { int16_t v; memcpy(&v, b, 2); return v; }
+    case GL_UNSIGNED_INT: { uint32_t v; memcpy(&v, b, 4); return v; }
+    case GL_INT: { int32_t v; memcpy(&v, b, 4); return v; }
+    default: { float v; memcpy(&v, b, 4); return v; }
+    }
+}
+
+static void unpack_index(const struct il_pixel_store *st, const struct il_pixel_group *pm, GLsizei w, GLsizei h,
+                         GLsizei d, GLenum type, const void *src, float *out)
+{
+    struct il_image_layout l;
+    pixel_layout(st, w, h, GL_COLOR_INDEX, type, &l);
+    int sw = st->swap_bytes && component_bytes(type) > 1;
+    const unsigned char *base = (const unsigned char *)src + l.skip;
+    for (GLsizei k = 0; k < d; k++)
+        for (GLsizei j = 0; j < h; j++)
+            for (GLsizei i = 0; i < w; i++) {
+                const unsigned char *row = base + (size_t)k * l.image + (size_t)j * l.row;
+                double index;
+                if (type == GL_BITMAP) {
+                    size_t bit = (size_t)st->skip_pixels + (size_t)i;
+                    index = st->lsb_first ? (row[bit / 8] >> (bit % 8)) & 1 : (row[bit / 8] >> (7 - bit % 8)) & 1;
+                } else {
+                    index = load_index(row + (size_t)i * l.group, type, sw);
+                }
+                index_to_rgba(pm, index, out + 4 * (((size_t)k * (size_t)h + (size_t)j) * (size_t)w + (size_t)i));
+            }
+}
+
+void pixel_unpack_rgba(const struct il_pixel_store *st, const struct il_pixel_group *pm, GLsizei w, GLsizei h,
+                       GLsizei d, GLenum format, GLenum type, const void *src, float *out)
+{
+    if (format == GL_COLOR_INDEX) {
+        unpack_index(st, pm, w, h, d, type, src, out);
+        return;
+    }
     int c[4];
     struct packing p;
     int n = format_order(format, c), is_packed = packed(type, &p);
@@ -172,7 +253,7 @@ static uint32_t to_unsigned(double x, int bits)
 
 static void store_component(unsigned char *q, GLenum type, double x, int sw)
 {
-    unsigned char b[4];
+    unsigned char b[4] = { 0, 0, 0, 0 };
     int n = component_bytes(type);
     x = il_clamp01(x);
     switch (type) {

@@ -8,9 +8,11 @@
 
 #include "state/context.h"
 
-/* 0 if format and type describe colour pixels; else the error: INVALID_ENUM
- * for an unknown one, INVALID_OPERATION for a packed type whose component
- * count is not the format's. */
+/* 0 if format and type describe colour pixels (COLOR_INDEX included,
+ * with the BITMAP type too); else the error: INVALID_ENUM for an unknown
+ * one, INVALID_OPERATION for a packed type whose component count is not the
+ * format's. Packing callers refuse COLOR_INDEX themselves: in RGBA mode
+ * there are no indices to return. */
 GLenum pixel_check_color(GLenum format, GLenum type);
 
 /* Where the rows and images of a w x h x d image begin, per the store's
@@ -25,9 +27,13 @@ void pixel_layout(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLenum 
                   struct il_image_layout *l);
 
 /* Unpack into RGBA floats (4 per pixel, rows then images), components the
- * format lacks as table 3.14 fills them (0, 0, 0, 1); luminance goes to R. */
-void pixel_unpack_rgba(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLsizei d, GLenum format,
-                       GLenum type, const void *src, float *out);
+ * format lacks as table 3.14 fills them (0, 0, 0, 1); luminance goes to R.
+ * COLOR_INDEX pixels go all the way through 3.6.5 here, since an index
+ * takes its own path: INDEX_SHIFT and INDEX_OFFSET, then the I_TO_R ..
+ * I_TO_A maps of pm; the caller applies the RGBA transfer operations to
+ * the other formats only. */
+void pixel_unpack_rgba(const struct il_pixel_store *st, const struct il_pixel_group *pm, GLsizei w, GLsizei h,
+                       GLsizei d, GLenum format, GLenum type, const void *src, float *out);
 
 /* Pack RGBA floats (clamped to [0, 1] first) into the client's memory.
  * Luminance is R, or (luminance_sum) R + G + B clamped as glReadPixels

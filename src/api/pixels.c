@@ -6,9 +6,11 @@
  * (or depth, or stencil) values, applies the pixel transfer scale and bias,
  * then draws one zoomed rectangle of fragments per pixel at the raster
  * position. A display list keeps the unpacked image, so the unpack modes at
- * compile time apply, as 5.4 says. Colour indices (COLOR_INDEX, BITMAP
- * images) are not supported: ilumina is RGBA only. */
+ * compile time apply, as 5.4 says. COLOR_INDEX images (BITMAP type
+ * included) become RGBA through INDEX_SHIFT, INDEX_OFFSET and the I_TO_*
+ * maps, as an RGBA context converts them (3.6.5). */
 #include "api/api.h"
+#include "api/pixelformat.h"
 
 #include "core/math.h"
 #include "raster/framebuffer.h"
@@ -262,6 +264,10 @@ static float *unpack_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum 
     float *img = malloc((size_t)w * (size_t)h * (size_t)out_c * sizeof *img + 1);
     if (!img)
         return NULL;
+    if (out_c == 4) { /* colour: every format and type of 1.2, packed ones included */
+        pixel_unpack_rgba(&ctx->client.unpack, &ctx->s.pixel, w, h, 1, format, type, pixels, img);
+        return img;
+    }
     const struct il_pixel_store *u = &ctx->client.unpack;
     size_t group = (size_t)nc * (size_t)size;
     size_t row_pixels = u->row_length > 0 ? (size_t)u->row_length : (size_t)w;
@@ -392,8 +398,10 @@ IL_EXPORT void GLAPIENTRY glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLen
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    if (!format_components(format) || !type_bytes(type)) {
-        il_error(ctx, GL_INVALID_ENUM);
+    int depth_stencil = format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX;
+    GLenum e = depth_stencil ? (type_bytes(type) ? 0 : GL_INVALID_ENUM) : pixel_check_color(format, type);
+    if (e) {
+        il_error(ctx, e);
         return;
     }
     if (!il_recording(ctx))
@@ -405,7 +413,7 @@ IL_EXPORT void GLAPIENTRY glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLen
         il_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
-    if (format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX)
+    if (format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX && format != GL_COLOR_INDEX)
         for (size_t k = 0; k < (size_t)w * (size_t)h; k++)
             pixel_transfer_rgba(ctx, img + 4 * k);
     GLenum kind = format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX ? format : GL_RGBA;
@@ -422,7 +430,10 @@ IL_EXPORT void GLAPIENTRY glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLen
             return;
         }
     }
-    draw_image(ctx, w, h, kind, img);
+    if (ctx->in_begin) /* compiled, and now executed inside glBegin/glEnd */
+        il_error(ctx, GL_INVALID_OPERATION);
+    else
+        draw_image(ctx, w, h, kind, img);
     free(img);
 }
 
@@ -590,7 +601,10 @@ IL_EXPORT void GLAPIENTRY glBitmap(GLsizei w, GLsizei h, GLfloat xorig, GLfloat 
             return;
         }
     }
-    bitmap_draw(ctx, w, h, xorig, yorig, xmove, ymove, bits);
+    if (ctx->in_begin) /* compiled, and now executed inside glBegin/glEnd */
+        il_error(ctx, GL_INVALID_OPERATION);
+    else
+        bitmap_draw(ctx, w, h, xorig, yorig, xmove, ymove, bits);
     free(bits);
 }
 
@@ -623,7 +637,11 @@ static void window_pos(float x, float y, float z)
     IL_EXPORT void GLAPIENTRY glWindowPos3##S(T x, T y, T z) { window_pos((float)x, (float)y, (float)z); } \
     IL_EXPORT void GLAPIENTRY glWindowPos2##S##v(const T *v) { if (v) window_pos((float)v[0], (float)v[1], 0.0f); } \
     IL_EXPORT void GLAPIENTRY glWindowPos3##S##v(const T *v)                                     \
-    { if (v) window_pos((float)v[0], (float)v[1], (float)v[2]); }
+    { if (v) window_pos((float)v[0], (float)v[1], (float)v[2]); }                                \
+    IL_EXPORT void GLAPIENTRY glWindowPos2##S##ARB(T x, T y) { glWindowPos2##S(x, y); }          \
+    IL_EXPORT void GLAPIENTRY glWindowPos3##S##ARB(T x, T y, T z) { glWindowPos3##S(x, y, z); }  \
+    IL_EXPORT void GLAPIENTRY glWindowPos2##S##vARB(const T *v) { glWindowPos2##S##v(v); }      \
+    IL_EXPORT void GLAPIENTRY glWindowPos3##S##vARB(const T *v) { glWindowPos3##S##v(v); }
 
 WINDOWPOS_FUNCS(s, GLshort)
 WINDOWPOS_FUNCS(i, GLint)
@@ -639,12 +657,14 @@ static void rect(float x1, float y1, float x2, float y2)
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
+    ctx->whole_primitive = GL_TRUE; /* one command in a display list (see arrays.c) */
     glBegin(GL_POLYGON);
     glVertex2f(x1, y1);
     glVertex2f(x2, y1);
     glVertex2f(x2, y2);
     glVertex2f(x1, y2);
     glEnd();
+    ctx->whole_primitive = GL_FALSE;
 }
 
 #define RECT_FUNCS(S, T)                                                                         \

@@ -199,7 +199,10 @@ IL_EXPORT void GLAPIENTRY glPolygonStipple(const GLubyte *mask)
             return;
         }
     }
-    memcpy(ctx->s.stipple.pattern, bits, sizeof ctx->s.stipple.pattern);
+    if (ctx->in_begin) /* compiled, and now executed inside glBegin/glEnd */
+        il_error(ctx, GL_INVALID_OPERATION);
+    else
+        memcpy(ctx->s.stipple.pattern, bits, sizeof ctx->s.stipple.pattern);
     free(bits);
 }
 

@@ -5,6 +5,7 @@
  * packed with the PACK_* modes. Pixels outside the framebuffer are left
  * untouched in the client's memory (4.3.2: their values are undefined). */
 #include "api/api.h"
+#include "api/pixelformat.h"
 
 #include "core/math.h"
 #include "raster/framebuffer.h"
@@ -122,6 +123,33 @@ static void put_component(uint8_t *dst, GLenum type, double c, int is_index, int
     memcpy(dst, b, (size_t)n);
 }
 
+/* Colour: pixels outside the framebuffer are left as they are in the
+ * client's memory, so the rectangle is packed one pixel at a time. */
+static void read_color(struct il_context *ctx, GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
+                       GLenum type, void *pixels)
+{
+    const struct il_framebuffer *fb = &ctx->fb;
+    struct il_image_layout l;
+    pixel_layout(&ctx->client.pack, width, height, format, type, &l);
+    struct il_pixel_store one = ctx->client.pack;
+    one.row_length = one.image_height = one.skip_rows = one.skip_pixels = one.skip_images = 0;
+    for (GLsizei j = 0; j < height; j++) {
+        long long wy = (long long)y + j;
+        if (wy < 0 || wy >= fb->height)
+            continue;
+        for (GLsizei i = 0; i < width; i++) {
+            long long wx = (long long)x + i;
+            if (wx < 0 || wx >= fb->width)
+                continue;
+            float c[4];
+            fb_read(fb, (int)wx, (int)wy, c);
+            pixel_transfer_rgba(ctx, c); /* 4.3.2: the transfer operations apply */
+            pixel_pack_rgba(&one, 1, 1, 1, format, type, c,
+                            (uint8_t *)pixels + l.skip + (size_t)j * l.row + (size_t)i * l.group, 1);
+        }
+    }
+}
+
 IL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
                                        GLenum type, void *pixels)
 {
@@ -129,8 +157,12 @@ IL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei 
     IL_OUTSIDE_BEGIN_END();
     int comp[4];
     int ncomp = format_layout(format, comp), size = type_size(type);
-    if (!ncomp || !size) {
-        il_error(ctx, GL_INVALID_ENUM);
+    int color = format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX;
+    GLenum e = color ? pixel_check_color(format, type) : (!ncomp || !size) ? GL_INVALID_ENUM : 0;
+    if (!e && format == GL_COLOR_INDEX) /* 4.3.2: no indices to read in RGBA mode */
+        e = GL_INVALID_OPERATION;
+    if (e) {
+        il_error(ctx, e);
         return;
     }
     if (width < 0 || height < 0) {
@@ -144,6 +176,10 @@ IL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei 
     }
     if (!pixels || width == 0 || height == 0 || !fb->front)
         return;
+    if (color) { /* read, transfer, then pack with every 1.2 format and type */
+        read_color(ctx, x, y, width, height, format, type, pixels);
+        return;
+    }
     /* 4.3.2 / 3.6.1: the layout of the client's rectangle */
     const struct il_pixel_store *p = &ctx->client.pack;
     size_t group = (size_t)ncomp * (size_t)size;

@@ -13,8 +13,8 @@
  * compressed formats as uncompressed storage (no compressed formats are
  * listed, so glCompressedTexImage refuses every one). Images are specified
  * from every 1.2 client format and type (pixelformat.c), after the pixel
- * transfer operations of 3.6.5; COLOR_INDEX images are not accepted,
- * ilumina being RGBA only. */
+ * transfer operations of 3.6.5 (COLOR_INDEX images through the I_TO_*
+ * maps). */
 #include "api/api.h"
 
 #include "api/lists.h"
@@ -426,8 +426,8 @@ static float *unpack(struct il_context *ctx, GLsizei w, GLsizei h, GLsizei d, GL
         *oom = 1;
         return NULL;
     }
-    pixel_unpack_rgba(&ctx->client.unpack, w, h, d, format, type, pixels, img);
-    for (size_t i = 0; i < n; i++)
+    pixel_unpack_rgba(&ctx->client.unpack, &ctx->s.pixel, w, h, d, format, type, pixels, img);
+    for (size_t i = 0; format != GL_COLOR_INDEX && i < n; i++) /* an index has had its own */
         pixel_transfer_rgba(ctx, img + 4 * i);
     return img;
 }
@@ -1175,7 +1175,7 @@ IL_EXPORT void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum forma
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    GLenum e = pixel_check_color(format, type);
+    GLenum e = format == GL_COLOR_INDEX ? GL_INVALID_ENUM : pixel_check_color(format, type);
     if (e) {
         il_error(ctx, e);
         return;

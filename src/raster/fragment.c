@@ -89,7 +89,7 @@ static void blend(const struct il_color_buffer_group *cg, const double s[4], con
         GLenum sf = k == 3 ? cg->blend_src_alpha : cg->blend_src_rgb;
         GLenum df = k == 3 ? cg->blend_dst_alpha : cg->blend_dst_rgb;
         double a = s[k], b = d[k], r;
-        switch (cg->blend_equation) {
+        switch (k == 3 ? cg->blend_equation_alpha : cg->blend_equation) {
         case GL_MIN: r = a < b ? a : b; break;
         case GL_MAX: r = a > b ? a : b; break;
         case GL_FUNC_SUBTRACT:

@@ -144,7 +144,8 @@ struct il_color_buffer_group {   /* COLOR_BUFFER_BIT, tables 6.20-6.22 */
     float alpha_ref;             /* ALPHA_TEST_REF, in [0, 1] */
     GLboolean blend;             /* BLEND */
     GLenum blend_src_rgb, blend_dst_rgb, blend_src_alpha, blend_dst_alpha;
-    GLenum blend_equation;       /* BLEND_EQUATION (RGB and alpha alike) */
+    GLenum blend_equation;       /* BLEND_EQUATION_RGB (BLEND_EQUATION) */
+    GLenum blend_equation_alpha; /* BLEND_EQUATION_ALPHA (EXT_blend_equation_separate) */
     float blend_color[4];        /* BLEND_COLOR, in [0, 1] */
     GLboolean logic_op;          /* COLOR_LOGIC_OP */
     GLboolean index_logic_op;    /* INDEX_LOGIC_OP: no effect in RGBA mode */
@@ -469,6 +470,7 @@ struct il_context {
     GLboolean in_begin;                      /* between glBegin and glEnd */
     GLenum begin_mode;
     struct il_batch *batch;                  /* the vertices of this glBegin/glEnd */
+    GLboolean whole_primitive;               /* inside glRect, glDrawArrays, glDrawElements */
 
     unsigned line_stipple_counter;           /* 3.4.2, reset at each new line */
 

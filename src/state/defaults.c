@@ -115,7 +115,7 @@ void state_init_defaults(struct il_state *s)
     s->color.alpha_func = GL_ALWAYS;              /* table 6.20 */
     s->color.blend_src_rgb = s->color.blend_src_alpha = GL_ONE;
     s->color.blend_dst_rgb = s->color.blend_dst_alpha = GL_ZERO;
-    s->color.blend_equation = GL_FUNC_ADD;
+    s->color.blend_equation = s->color.blend_equation_alpha = GL_FUNC_ADD;
     s->color.logic_opcode = GL_COPY;
     s->color.dither = GL_TRUE;
     s->fog.mode = GL_EXP;                         /* table 6.9 */

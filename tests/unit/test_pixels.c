@@ -170,8 +170,45 @@ int main(void)
     CHECK(zx == 2, "GL_ZOOM_X");
     glPixelZoom(1, 1);
     glDrawPixels(-1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba); CHECK_ERROR(GL_INVALID_VALUE);
-    glDrawPixels(1, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, rgba); CHECK_ERROR(GL_INVALID_ENUM);
+    glDrawPixels(1, 1, GL_COLOR_INDEX, GL_UNSIGNED_SHORT_5_6_5, rgba); CHECK_ERROR(GL_INVALID_OPERATION);
     glDrawPixels(1, 1, GL_RGBA, GL_BITMAP, rgba); CHECK_ERROR(GL_INVALID_ENUM);
+    glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, rgba); CHECK_ERROR(GL_INVALID_OPERATION);
+    {
+        /* 3.6.5: an index image becomes RGBA through INDEX_SHIFT, INDEX_OFFSET
+         * and the I_TO_* maps (masked to their power-of-two sizes), and not
+         * through the RGBA scale and bias */
+        static const GLfloat r_map[4] = { 0, 0.2f, 0.4f, 0.6f }, g_map[2] = { 1, 0 }, b_map[4] = { 0, 0, 0, 1 },
+                             a_map[1] = { 1 };
+        glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 4, r_map);
+        glPixelMapfv(GL_PIXEL_MAP_I_TO_G, 2, g_map);
+        glPixelMapfv(GL_PIXEL_MAP_I_TO_B, 4, b_map);
+        glPixelMapfv(GL_PIXEL_MAP_I_TO_A, 1, a_map);
+        glPixelTransferi(GL_INDEX_SHIFT, 1);
+        glPixelTransferi(GL_INDEX_OFFSET, 1);
+        glPixelTransferf(GL_RED_SCALE, 0.0f);
+        clear();
+        const GLubyte idx[2] = { 1, 4 }; /* (1 << 1) + 1 = 3; (4 << 1) + 1 = 9, masked to 1 (R, B) */
+        glRasterPos2i(2, 2);
+        glDrawPixels(2, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, idx);
+        CHECK_ERROR(GL_NO_ERROR);
+        glPixelTransferf(GL_RED_SCALE, 1.0f); /* glReadPixels applies it too */
+        GLubyte px[8];
+        glReadPixels(2, 2, 2, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        CHECK(px[0] == 153 && px[1] == 0 && px[2] == 255 && px[3] == 255, "index 3: %d %d %d %d", px[0], px[1], px[2], px[3]);
+        CHECK(px[4] == 51 && px[5] == 0 && px[6] == 0 && px[7] == 255, "index 9: %d %d %d %d", px[4], px[5], px[6], px[7]);
+        /* BITMAP images are indices 0 and 1 */
+        static const GLubyte bits[1] = { 0x40 };
+        glPixelTransferi(GL_INDEX_SHIFT, 0);
+        glPixelTransferi(GL_INDEX_OFFSET, 0);
+        glDrawPixels(2, 1, GL_COLOR_INDEX, GL_BITMAP, bits);
+        glReadPixels(2, 2, 2, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        CHECK(px[0] == 0 && px[1] == 255 && px[4] == 51 && px[5] == 0, "bitmap indices: %d %d / %d %d", px[0], px[1], px[4], px[5]);
+        glReadPixels(0, 0, 1, 1, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, px); CHECK_ERROR(GL_INVALID_OPERATION);
+        static const GLfloat one[1] = { 0 };
+        glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 1, one);
+        glPixelMapfv(GL_PIXEL_MAP_I_TO_G, 1, one);
+        glPixelMapfv(GL_PIXEL_MAP_I_TO_B, 1, one);
+    }
     glBitmap(-1, 1, 0, 0, 0, 0, L); CHECK_ERROR(GL_INVALID_VALUE);
     glCopyPixels(0, 0, 1, 1, GL_RGBA); CHECK_ERROR(GL_INVALID_ENUM);
     glCopyPixels(0, 0, -1, 1, GL_COLOR); CHECK_ERROR(GL_INVALID_VALUE);

@@ -216,7 +216,19 @@ int main(void)
     const char *ext = (const char *)glGetString(GL_EXTENSIONS);
     CHECK(ext && strstr(ext, "GL_EXT_vertex_array") && strstr(ext, "GL_ARB_window_pos") &&
           strstr(ext, "GL_EXT_blend_minmax") && strstr(ext, "GL_EXT_stencil_wrap") &&
-          !strstr(ext, "texture") && !strstr(ext, "fog"), "extensions: %s", ext ? ext : "");
+          strstr(ext, "GL_ARB_multitexture") && strstr(ext, "GL_ARB_texture_env_combine") &&
+          !strstr(ext, "fog") && !strstr(ext, "compression") && !strstr(ext, "multisample") &&
+          !strstr(ext, "depth_texture") && !strstr(ext, "lod_bias"), "extensions: %s", ext ? ext : "");
+    /* each claimed extension's entry points resolve */
+    static const struct { const char *ext, *fn; } needs[] = {
+        { "GL_ARB_multitexture", "glActiveTextureARB" }, { "GL_ARB_multitexture", "glClientActiveTextureARB" },
+        { "GL_ARB_multitexture", "glMultiTexCoord4fvARB" }, { "GL_ARB_multitexture", "glMultiTexCoord1sARB" },
+        { "GL_ARB_transpose_matrix", "glLoadTransposeMatrixfARB" }, { "GL_ARB_transpose_matrix", "glMultTransposeMatrixdARB" },
+        { "GL_EXT_texture3D", "glTexImage3DEXT" }, { "GL_ARB_window_pos", "glWindowPos3fARB" },
+        { "GL_EXT_vertex_array", "glColorPointerEXT" },
+    };
+    for (unsigned i = 0; i < sizeof needs / sizeof needs[0]; i++)
+        CHECK(!ext || !strstr(ext, needs[i].ext) || OSMesaGetProcAddress(needs[i].fn), "%s without %s", needs[i].ext, needs[i].fn);
     /* the blend extensions' entry points exist and are the core ones */
     void (*eq)(GLenum) = (void (*)(GLenum))OSMesaGetProcAddress("glBlendEquationEXT");
     void (*col)(GLfloat, GLfloat, GLfloat, GLfloat) =
@@ -236,7 +248,7 @@ int main(void)
         CHECK(e == GL_MIN && da == GL_ONE && bc[0] == 0.5f, "through the EXT names");
     }
     const char *ver = (const char *)glGetString(GL_VERSION);
-    CHECK(ver && strncmp(ver, "1.0 ", 4) == 0, "GL_VERSION %s: 1.1 needs texturing (issue 6)", ver ? ver : "");
+    CHECK(ver && strncmp(ver, "1.3 ", 4) == 0, "GL_VERSION %s: 1.4 lacks depth textures, fog coordinates, ...", ver ? ver : "");
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
     return check_finish("test_queries");
