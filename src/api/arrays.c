@@ -71,6 +71,8 @@ static void array_element(struct il_context *ctx, GLint i)
         for (int k = 0; k < 3; k++) v[k] = fetch(&a[IL_ARRAY_NORMAL], i, k, 1);
         glNormal3fv(v);
     }
+    if (a[IL_ARRAY_FOGCOORD].enabled)
+        glFogCoordf(fetch(&a[IL_ARRAY_FOGCOORD], i, 0, 0));
     /* INDEX_ARRAY: colour indices mean nothing in RGBA mode */
     if (a[IL_ARRAY_VERTEX].enabled) {
         float v[4] = { 0, 0, 0, 1 };
@@ -126,6 +128,10 @@ IL_EXPORT void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const void
 { set_pointer(IL_ARRAY_INDEX, 1, type, stride, 0, ptr, 1, index_type(type)); }
 IL_EXPORT void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void *ptr)
 { set_pointer(CLIENT_TEXCOORD, size, type, stride, 0, ptr, size >= 1 && size <= 4, vertex_type(type)); }
+IL_EXPORT void GLAPIENTRY glFogCoordPointer(GLenum type, GLsizei stride, const void *ptr)
+{ set_pointer(IL_ARRAY_FOGCOORD, 1, type, stride, 0, ptr, 1, type == GL_FLOAT || type == GL_DOUBLE); }
+IL_EXPORT void GLAPIENTRY glFogCoordPointerEXT(GLenum type, GLsizei stride, const void *ptr)
+{ glFogCoordPointer(type, stride, ptr); }
 IL_EXPORT void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const void *ptr)
 { set_pointer(IL_ARRAY_EDGEFLAG, 1, GL_UNSIGNED_BYTE, stride, 0, ptr, 1, 1); }
 
@@ -153,6 +159,7 @@ static int client_cap(const struct il_context *ctx, GLenum cap)
     case GL_INDEX_ARRAY: return IL_ARRAY_INDEX;
     case GL_TEXTURE_COORD_ARRAY: return TEXCOORD_ARRAY;
     case GL_EDGE_FLAG_ARRAY: return IL_ARRAY_EDGEFLAG;
+    case GL_FOG_COORD_ARRAY: return IL_ARRAY_FOGCOORD;
     default: return -1;
     }
 }
@@ -192,6 +199,7 @@ IL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, void **params)
     case GL_INDEX_ARRAY_POINTER: p = (void *)a[IL_ARRAY_INDEX].pointer; break;
     case GL_TEXTURE_COORD_ARRAY_POINTER: p = (void *)a[TEXCOORD_ARRAY].pointer; break;
     case GL_EDGE_FLAG_ARRAY_POINTER: p = (void *)a[IL_ARRAY_EDGEFLAG].pointer; break;
+    case GL_FOG_COORD_ARRAY_POINTER: p = (void *)a[IL_ARRAY_FOGCOORD].pointer; break;
     case GL_FEEDBACK_BUFFER_POINTER: p = ctx->feedback.buffer; break;
     case GL_SELECTION_BUFFER_POINTER: p = ctx->select.buffer; break;
     default:
@@ -406,6 +414,7 @@ IL_EXPORT void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, con
     const unsigned char *p = pointer;
     struct il_array *a = ctx->client.array;
     a[IL_ARRAY_EDGEFLAG].enabled = a[IL_ARRAY_INDEX].enabled = a[IL_ARRAY_SECONDARY].enabled = GL_FALSE;
+    a[IL_ARRAY_FOGCOORD].enabled = GL_FALSE;
     struct il_array *tc = &a[TEXCOORD_ARRAY];
     tc->enabled = (GLboolean)t[k].et;
     if (t[k].et) { tc->size = t[k].st; tc->type = GL_FLOAT; tc->stride = s; tc->pointer = p; }

@@ -95,9 +95,32 @@ void current_attr_set(struct il_context *ctx, enum il_attr a, const float *v)
     case IL_ATTR_SECONDARY: for (int k = 0; k < 3; k++) c->secondary_color[k] = v[k]; break;
     case IL_ATTR_NORMAL: for (int k = 0; k < 3; k++) c->normal[k] = v[k]; break;
     case IL_ATTR_EDGE: c->edge_flag = v[0] != 0.0f; break;
+    case IL_ATTR_FOG: c->fog_coord = v[0]; break;
     default: for (int k = 0; k < 4; k++) c->texcoord[a - IL_ATTR_TEXCOORD][k] = v[k]; break;
     }
 }
+
+/* ---- the fog coordinate (2.7, GL 1.4) ---- */
+
+static void set_fog_coord(float f)
+{
+    IL_GET_CONTEXT();
+    if (il_recording(ctx)) {
+        list_attr(ctx, IL_ATTR_FOG, &f);
+        if (ctx->list_mode == GL_COMPILE)
+            return;
+    }
+    ctx->s.current.fog_coord = f;
+}
+
+IL_EXPORT void GLAPIENTRY glFogCoordf(GLfloat c) { set_fog_coord(c); }
+IL_EXPORT void GLAPIENTRY glFogCoordd(GLdouble c) { set_fog_coord((float)c); }
+IL_EXPORT void GLAPIENTRY glFogCoordfv(const GLfloat *c) { if (c) set_fog_coord(c[0]); }
+IL_EXPORT void GLAPIENTRY glFogCoorddv(const GLdouble *c) { if (c) set_fog_coord((float)c[0]); }
+IL_EXPORT void GLAPIENTRY glFogCoordfEXT(GLfloat c) { set_fog_coord(c); }
+IL_EXPORT void GLAPIENTRY glFogCoorddEXT(GLdouble c) { set_fog_coord((float)c); }
+IL_EXPORT void GLAPIENTRY glFogCoordfvEXT(const GLfloat *c) { if (c) set_fog_coord(c[0]); }
+IL_EXPORT void GLAPIENTRY glFogCoorddvEXT(const GLdouble *c) { if (c) set_fog_coord((float)c[0]); }
 
 /* ---- colour indices (2.7, 4.2.2, 4.2.3) ----
  * ilumina is RGBA only: the current index, the index writemask and the

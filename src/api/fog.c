@@ -1,7 +1,7 @@
 /* fog.c: glFog (3.10). The fog itself is applied per fragment, from the
- * interpolated eye distance, in raster/fragment.c; GL_FOG_HINT is recorded
- * and changes nothing. The fog coordinate of GL 1.4 (glFogCoord,
- * FOG_COORDINATE_SOURCE) is not provided. */
+ * interpolated eye distance or (FOG_COORD_SRC = FOG_COORD, GL 1.4) the
+ * fog coordinate of glFogCoord, in raster/fragment.c; GL_FOG_HINT is
+ * recorded and changes nothing: fog is always computed per fragment. */
 #include "api/api.h"
 
 #include "api/lists.h"
@@ -30,6 +30,13 @@ static void fog_set(struct il_context *ctx, GLenum pname, const GLfloat *v, int 
     case GL_FOG_START: f->start = v[0]; return;
     case GL_FOG_END: f->end = v[0]; return;
     case GL_FOG_INDEX: f->index = v[0]; return;
+    case GL_FOG_COORD_SRC: { /* GL 1.4 */
+        GLenum c = (GLenum)(GLint)v[0];
+        if ((GLfloat)(GLint)v[0] != v[0] || (c != GL_FOG_COORD && c != GL_FRAGMENT_DEPTH))
+            break;
+        f->coord_src = c;
+        return;
+    }
     case GL_FOG_COLOR:
         if (!vector)
             break; /* a vector parameter through a scalar call */

@@ -51,6 +51,7 @@ static int array_values(const struct il_context *ctx, GLenum pname, double *v, e
         { 0, GL_INDEX_ARRAY_TYPE, GL_INDEX_ARRAY_STRIDE, GL_INDEX_ARRAY_COUNT_EXT, IL_ARRAY_INDEX },
         { GL_TEXTURE_COORD_ARRAY_SIZE, GL_TEXTURE_COORD_ARRAY_TYPE, GL_TEXTURE_COORD_ARRAY_STRIDE, GL_TEXTURE_COORD_ARRAY_COUNT_EXT, -1 },
         { 0, 0, GL_EDGE_FLAG_ARRAY_STRIDE, GL_EDGE_FLAG_ARRAY_COUNT_EXT, IL_ARRAY_EDGEFLAG },
+        { 0, GL_FOG_COORD_ARRAY_TYPE, GL_FOG_COORD_ARRAY_STRIDE, 0, IL_ARRAY_FOGCOORD },
     };
     for (unsigned i = 0; i < sizeof q / sizeof q[0]; i++) {
         int w = q[i].which < 0 ? IL_ARRAY_TEXCOORD + (int)ctx->client.active_texture : q[i].which;
@@ -142,6 +143,11 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_POLYGON_OFFSET_UNITS: v[0] = s->polygon.offset_units; return 1;
     case GL_LINE_WIDTH: v[0] = s->line.width; return 1;
     case GL_POINT_SIZE: v[0] = s->point.size; return 1;
+    case GL_POINT_SIZE_MIN: v[0] = s->point.size_min; return 1;
+    case GL_POINT_SIZE_MAX: v[0] = s->point.size_max; return 1;
+    case GL_POINT_FADE_THRESHOLD_SIZE: v[0] = s->point.fade_threshold; return 1;
+    case GL_POINT_DISTANCE_ATTENUATION: for (int k = 0; k < 3; k++) v[k] = s->point.attenuation[k]; return 3;
+    case GL_CURRENT_FOG_COORD: v[0] = s->current.fog_coord; return 1;
     /* non-antialiased widths and sizes: whole numbers from 1 to the maximum */
     case GL_LINE_WIDTH_RANGE: case GL_ALIASED_LINE_WIDTH_RANGE: v[0] = 1; v[1] = IL_MAX_LINE_WIDTH; return 2;
     case GL_POINT_SIZE_RANGE: case GL_ALIASED_POINT_SIZE_RANGE: v[0] = 1; v[1] = IL_MAX_POINT_SIZE; return 2;
@@ -176,6 +182,7 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_DRAW_BUFFER: v[0] = s->color.draw_buffer; return 1;
     case GL_ALPHA_TEST_FUNC: v[0] = s->color.alpha_func; return 1;
     case GL_FOG_MODE: v[0] = s->fog.mode; return 1;
+    case GL_FOG_COORD_SRC: v[0] = s->fog.coord_src; return 1;
     case GL_BLEND_SRC: case GL_BLEND_SRC_RGB: v[0] = s->color.blend_src_rgb; return 1;
     case GL_BLEND_DST: case GL_BLEND_DST_RGB: v[0] = s->color.blend_dst_rgb; return 1;
     case GL_BLEND_SRC_ALPHA: v[0] = s->color.blend_src_alpha; return 1;
@@ -247,6 +254,7 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_TEXTURE_BINDING_3D: v[0] = s->texture.unit[s->texture.active].binding[IL_TEX_3D]; return 1;
     case GL_TEXTURE_BINDING_CUBE_MAP: v[0] = s->texture.unit[s->texture.active].binding[IL_TEX_CUBE]; return 1;
     case GL_MAX_TEXTURE_UNITS: v[0] = IL_MAX_TEXTURE_UNITS; return 1;
+    case GL_MAX_TEXTURE_LOD_BIAS: v[0] = IL_MAX_TEXTURE_LOD_BIAS; return 1;
     case GL_MAX_TEXTURE_SIZE: v[0] = IL_MAX_TEXTURE_SIZE; return 1;
     case GL_MAX_3D_TEXTURE_SIZE: v[0] = IL_MAX_3D_TEXTURE_SIZE; return 1;
     case GL_MAX_CUBE_MAP_TEXTURE_SIZE: v[0] = IL_MAX_CUBE_MAP_SIZE; return 1;
@@ -416,20 +424,23 @@ IL_EXPORT const GLubyte *GLAPIENTRY glGetString(GLenum name)
     switch (name) {
     case GL_VENDOR: return (const GLubyte *)"ilumina";
     case GL_RENDERER: return (const GLubyte *)"ilumina software renderer";
-    /* 1.3: every 1.1, 1.2 and 1.3 feature is here; 1.4 lacks depth
-     * textures, GENERATE_MIPMAP, fog coordinates, point parameters and the
-     * LOD bias (the README lists what is missing) */
-    case GL_VERSION: return (const GLubyte *)("1.3 ilumina " ILUMINA_VERSION_STRING);
+    /* 1.4: every 1.1 - 1.4 feature is here; 1.5 would need buffer objects
+     * and occlusion queries (the README lists what is missing) */
+    case GL_VERSION: return (const GLubyte *)("1.4 ilumina " ILUMINA_VERSION_STRING);
     case GL_EXTENSIONS: /* exactly what is implemented, entry points included */
-        return (const GLubyte *)"GL_ARB_multitexture GL_ARB_provoking_vertex GL_ARB_texture_border_clamp "
+        return (const GLubyte *)"GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_point_parameters "
+                                "GL_ARB_provoking_vertex GL_ARB_shadow GL_ARB_texture_border_clamp "
                                 "GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine "
                                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
                                 "GL_ARB_texture_mirrored_repeat GL_ARB_transpose_matrix GL_ARB_window_pos "
                                 "GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax "
-                                "GL_EXT_blend_subtract GL_EXT_packed_pixels GL_EXT_provoking_vertex "
-                                "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_stencil_wrap "
-                                "GL_EXT_texture3D GL_EXT_texture_edge_clamp GL_EXT_texture_env_add "
-                                "GL_EXT_vertex_array GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod";
+                                "GL_EXT_blend_subtract GL_EXT_fog_coord GL_EXT_packed_pixels "
+                                "GL_EXT_point_parameters GL_EXT_provoking_vertex "
+                                "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_shadow_funcs "
+                                "GL_EXT_stencil_wrap GL_EXT_texture3D GL_EXT_texture_edge_clamp "
+                                "GL_EXT_texture_env_add GL_EXT_texture_lod_bias GL_EXT_vertex_array "
+                                "GL_NV_blend_square GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
+                                "GL_SGIS_texture_lod";
     }
     il_error(ctx, GL_INVALID_ENUM);
     return NULL;

@@ -25,7 +25,7 @@ struct il_geom {
     unsigned char sets[IL_ATTR_COUNT];
 };
 
-static const int attr_size[IL_ATTR_COUNT] = { 4, 3, 3, 4, 4, 1 };
+static const int attr_size[IL_ATTR_COUNT] = { 4, 3, 3, 4, 4, 1, 1 };
 _Static_assert(IL_MAX_TEXTURE_UNITS == 2, "attr_size lists two texture units");
 
 struct il_list {
@@ -321,10 +321,10 @@ void list_attr(struct il_context *ctx, enum il_attr a, const float *v)
         return;
     }
     static const enum il_op_code op[IL_ATTR_COUNT] = { OP_COLOR, OP_SECONDARYCOLOR, OP_NORMAL, OP_TEXCOORD,
-                                                       OP_MULTITEXCOORD, OP_EDGEFLAG };
+                                                       OP_MULTITEXCOORD, OP_FOGCOORD, OP_EDGEFLAG };
     union il_arg args[5];
     int n = 0;
-    if (a > IL_ATTR_TEXCOORD && a < IL_ATTR_EDGE) /* glMultiTexCoord: the unit first */
+    if (a > IL_ATTR_TEXCOORD && a < IL_ATTR_FOG) /* glMultiTexCoord: the unit first */
         args[n++].e = GL_TEXTURE0 + (GLenum)(a - IL_ATTR_TEXCOORD);
     for (int k = 0; k < attr_size[a]; k++)
         args[n++].f = v[k];
@@ -389,10 +389,11 @@ static void run_geometry(struct il_context *ctx, const struct il_geom *g)
                     { b->normal[0], b->normal[1], b->normal[2], NULL },
                     { b->tex[0][0], b->tex[0][1], b->tex[0][2], b->tex[0][3] },
                     { b->tex[1][0], b->tex[1][1], b->tex[1][2], b->tex[1][3] },
+                    { b->fogc, NULL, NULL, NULL },
                     { NULL, NULL, NULL, NULL },
                 };
                 const float *now[IL_ATTR_COUNT] = { cur->color, cur->secondary_color, cur->normal,
-                                                    cur->texcoord[0], cur->texcoord[1], NULL };
+                                                    cur->texcoord[0], cur->texcoord[1], &cur->fog_coord, NULL };
                 for (int a = 0; a < IL_ATTR_EDGE; a++) {
                     size_t from = g->known_from[a] < g->n ? g->known_from[a] : g->n;
                     for (int k = 0; k < attr_size[a]; k++) {
@@ -552,6 +553,12 @@ static void run_op(struct il_context *ctx, enum il_op_code code, const union il_
         break;
     case OP_PRIORITIZETEXTURES: glPrioritizeTextures(a[0].i, a[1].p, a[2].p); break;
     case OP_SAMPLECOVERAGE: glSampleCoverage(a[0].f, (GLboolean)a[1].u); break;
+    case OP_FOGCOORD: glFogCoordf(a[0].f); break;
+    case OP_POINTPARAMETER: {
+        const GLfloat v[3] = { a[2].f, a[3].f, a[4].f };
+        if (a[1].i) glPointParameterfv(a[0].e, v); else glPointParameterf(a[0].e, v[0]);
+        break;
+    }
     case OP_EDGEFLAG: glEdgeFlag(a[0].f != 0.0f); break;
     /* the commands replayed below their entry points check Begin/End here */
     case OP_BITMAP:

@@ -46,7 +46,7 @@ union il_arg {
     X(BLENDEQUATION) X(BLENDCOLOR) X(LOGICOP) X(POLYGONSTIPPLE) X(INDEX)   \
     X(INDEXMASK) X(CLEARINDEX) X(ACCUM) X(CLEARACCUM) X(FOGFV) X(PIXELMAP) X(MULTITEXCOORD) X(ACTIVETEXTURE)     \
     X(BINDTEXTURE) X(TEXPARAMETER) X(TEXENV) X(TEXGEN) X(TEXIMAGE) X(TEXSUBIMAGE) X(COPYTEXIMAGE)    \
-    X(COPYTEXSUBIMAGE) X(PRIORITIZETEXTURES) X(SAMPLECOVERAGE)
+    X(COPYTEXSUBIMAGE) X(PRIORITIZETEXTURES) X(SAMPLECOVERAGE) X(FOGCOORD) X(POINTPARAMETER)
 
 enum il_op_code {
 #define IL_OP_ENUM(name) OP_##name,
@@ -71,7 +71,7 @@ void *list_alloc(struct il_context *ctx, size_t bytes); /* memory the list being
 /* Geometry hooks, for glBegin/glEnd, glVertex and the current attributes. */
 enum il_attr { IL_ATTR_COLOR, IL_ATTR_SECONDARY, IL_ATTR_NORMAL,
                IL_ATTR_TEXCOORD, /* one per texture unit, from here */
-               IL_ATTR_EDGE = IL_ATTR_TEXCOORD + IL_MAX_TEXTURE_UNITS, IL_ATTR_COUNT };
+               IL_ATTR_FOG = IL_ATTR_TEXCOORD + IL_MAX_TEXTURE_UNITS, IL_ATTR_EDGE, IL_ATTR_COUNT };
 void list_attr(struct il_context *ctx, enum il_attr a, const float *v);
 void list_vertex(struct il_context *ctx, float x, float y, float z, float w);
 

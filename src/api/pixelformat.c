@@ -82,12 +82,18 @@ GLenum pixel_check_color(GLenum format, GLenum type)
     return 0;
 }
 
+GLenum pixel_check_depth(GLenum type)
+{
+    struct packing p;
+    return component_bytes(type) ? 0 : packed(type, &p) ? GL_INVALID_OPERATION : GL_INVALID_ENUM;
+}
+
 void pixel_layout(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLenum format, GLenum type,
                   struct il_image_layout *l)
 {
     int c[4];
     struct packing p;
-    int n = format == GL_COLOR_INDEX ? 1 : format_order(format, c);
+    int n = format == GL_COLOR_INDEX || format == GL_DEPTH_COMPONENT ? 1 : format_order(format, c);
     size_t elem = packed(type, &p) ? (size_t)p.bytes : (size_t)component_bytes(type);
     if (type == GL_BITMAP) { /* 3.6.4: rows of bits, padded to the alignment in bytes */
         size_t row_bits = st->row_length > 0 ? (size_t)st->row_length : (size_t)w;
@@ -240,6 +246,23 @@ void pixel_unpack_rgba(const struct il_pixel_store *st, const struct il_pixel_gr
                     else
                         o[c[m]] = (float)v[m];
                 }
+            }
+}
+
+void pixel_unpack_depth(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLsizei d, GLenum type,
+                        const void *src, float *out)
+{
+    struct il_image_layout l;
+    pixel_layout(st, w, h, GL_DEPTH_COMPONENT, type, &l);
+    int sw = st->swap_bytes && component_bytes(type) > 1;
+    const unsigned char *base = (const unsigned char *)src + l.skip;
+    for (GLsizei k = 0; k < d; k++)
+        for (GLsizei j = 0; j < h; j++)
+            for (GLsizei i = 0; i < w; i++) {
+                float *o = out + 4 * (((size_t)k * (size_t)h + (size_t)j) * (size_t)w + (size_t)i);
+                o[0] = (float)load_component(base + (size_t)k * l.image + (size_t)j * l.row + (size_t)i * l.group,
+                                             type, sw);
+                o[1] = o[2] = o[3] = 0.0f;
             }
 }
 

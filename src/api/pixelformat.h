@@ -15,6 +15,15 @@
  * there are no indices to return. */
 GLenum pixel_check_color(GLenum format, GLenum type);
 
+/* 0 if type suits DEPTH_COMPONENT pixels; else INVALID_ENUM (or
+ * INVALID_OPERATION for a packed type). */
+GLenum pixel_check_depth(GLenum type);
+
+/* Unpack DEPTH_COMPONENT pixels: each value (table 2.9; FLOAT as it is)
+ * into out[4 i], 4 floats a pixel like the colour images. */
+void pixel_unpack_depth(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLsizei d, GLenum type,
+                        const void *src, float *out);
+
 /* Where the rows and images of a w x h x d image begin, per the store's
  * modes (3.6.4, and 3.8.1 for IMAGE_HEIGHT / SKIP_IMAGES). */
 struct il_image_layout {

@@ -63,7 +63,8 @@ static void raster_pos(float x, float y, float z, float w)
     cur->raster_position[2] = (float)(nd[2] * (0.5 * (vp->far_val - vp->near_val)) +
                                       0.5 * (vp->far_val + vp->near_val));
     cur->raster_position[3] = (float)cw;
-    cur->raster_distance = (float)il_sqrt(vx * vx + vy * vy + vz * vz);
+    cur->raster_distance = ctx->s.fog.coord_src == GL_FOG_COORD ? cur->fog_coord /* 2.13 */
+                         : (float)il_sqrt(vx * vx + vy * vy + vz * vz);
     cur->raster_valid = GL_TRUE;
     /* 2.13: each unit's texture coordinates, generated and through its
      * texture matrix as a vertex's are */

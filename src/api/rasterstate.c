@@ -80,6 +80,61 @@ IL_EXPORT void GLAPIENTRY glLineStipple(GLint factor, GLushort pattern)
     ctx->s.line.stipple_pattern = pattern;
 }
 
+/* 3.3, GL 1.4: the point parameters. v: 1 value, or 3 for the attenuation */
+static void point_parameter(GLenum pname, const GLfloat *v, int vector)
+{
+    IL_GET_CONTEXT();
+    IL_LIST_RECORD(ctx, OP_POINTPARAMETER, IL_A_E(pname), IL_A_I(vector), IL_A_F(v[0]),
+                   IL_A_F(vector && pname == GL_POINT_DISTANCE_ATTENUATION ? v[1] : 0),
+                   IL_A_F(vector && pname == GL_POINT_DISTANCE_ATTENUATION ? v[2] : 0));
+    IL_OUTSIDE_BEGIN_END();
+    struct il_point_group *p = &ctx->s.point;
+    switch (pname) {
+    case GL_POINT_SIZE_MIN: case GL_POINT_SIZE_MAX: case GL_POINT_FADE_THRESHOLD_SIZE:
+        if (!(v[0] >= 0.0f)) {
+            il_error(ctx, GL_INVALID_VALUE);
+            return;
+        }
+        *(pname == GL_POINT_SIZE_MIN ? &p->size_min : pname == GL_POINT_SIZE_MAX ? &p->size_max : &p->fade_threshold) = v[0];
+        return;
+    case GL_POINT_DISTANCE_ATTENUATION:
+        if (!vector)
+            break;
+        for (int k = 0; k < 3; k++) p->attenuation[k] = v[k];
+        return;
+    default:
+        break;
+    }
+    il_error(ctx, GL_INVALID_ENUM);
+}
+
+IL_EXPORT void GLAPIENTRY glPointParameterf(GLenum pname, GLfloat param) { point_parameter(pname, &param, 0); }
+IL_EXPORT void GLAPIENTRY glPointParameteri(GLenum pname, GLint param)
+{
+    const GLfloat f = (GLfloat)param;
+    point_parameter(pname, &f, 0);
+}
+IL_EXPORT void GLAPIENTRY glPointParameterfv(GLenum pname, const GLfloat *params)
+{
+    if (params) {
+        GLfloat v[3] = { params[0], 0, 0 };
+        if (pname == GL_POINT_DISTANCE_ATTENUATION) { v[1] = params[1]; v[2] = params[2]; }
+        point_parameter(pname, v, 1);
+    }
+}
+IL_EXPORT void GLAPIENTRY glPointParameteriv(GLenum pname, const GLint *params)
+{
+    if (params) {
+        GLfloat v[3] = { (GLfloat)params[0], 0, 0 };
+        if (pname == GL_POINT_DISTANCE_ATTENUATION) { v[1] = (GLfloat)params[1]; v[2] = (GLfloat)params[2]; }
+        point_parameter(pname, v, 1);
+    }
+}
+IL_EXPORT void GLAPIENTRY glPointParameterfARB(GLenum pname, GLfloat param) { glPointParameterf(pname, param); }
+IL_EXPORT void GLAPIENTRY glPointParameterfvARB(GLenum pname, const GLfloat *params) { glPointParameterfv(pname, params); }
+IL_EXPORT void GLAPIENTRY glPointParameterfEXT(GLenum pname, GLfloat param) { glPointParameterf(pname, param); }
+IL_EXPORT void GLAPIENTRY glPointParameterfvEXT(GLenum pname, const GLfloat *params) { glPointParameterfv(pname, params); }
+
 IL_EXPORT void GLAPIENTRY glPointSize(GLfloat size)
 {
     IL_GET_CONTEXT();

@@ -105,11 +105,15 @@ static void tex_env(GLenum target, GLenum pname, const double *v, int vector)
             return;
     }
     IL_OUTSIDE_BEGIN_END();
+    struct il_texunit *u = &ctx->s.texture.unit[ctx->s.texture.active];
+    if (target == GL_TEXTURE_FILTER_CONTROL && pname == GL_TEXTURE_LOD_BIAS) { /* GL 1.4 */
+        u->lod_bias = (float)v[0];
+        return;
+    }
     if (target != GL_TEXTURE_ENV) {
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    struct il_texunit *u = &ctx->s.texture.unit[ctx->s.texture.active];
     GLenum e = (GLenum)(v[0] >= 0 && v[0] < 4294967296.0 ? (GLuint)v[0] : 0);
     switch (pname) {
     case GL_TEXTURE_ENV_MODE:
@@ -191,6 +195,10 @@ static int get_env(GLenum target, GLenum pname, double v[4], int *is_color)
     IL_OUTSIDE_BEGIN_END(0);
     *is_color = 0;
     const struct il_texunit *u = &ctx->s.texture.unit[ctx->s.texture.active];
+    if (target == GL_TEXTURE_FILTER_CONTROL && pname == GL_TEXTURE_LOD_BIAS) {
+        v[0] = u->lod_bias;
+        return 1;
+    }
     if (target == GL_TEXTURE_ENV) {
         switch (pname) {
         case GL_TEXTURE_ENV_MODE: v[0] = u->env_mode; return 1;

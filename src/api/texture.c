@@ -47,6 +47,11 @@ static void params_default(struct il_texparams *p, int target)
     p->base_level = 0;
     p->max_level = 1000;
     p->priority = 1.0f;
+    p->lod_bias = 0.0f;
+    p->generate_mipmap = GL_FALSE;
+    p->depth_mode = GL_LUMINANCE;
+    p->compare_mode = GL_NONE;
+    p->compare_func = GL_LEQUAL;
     (void)target;
 }
 
@@ -295,6 +300,8 @@ GLenum texture_base_format(GLenum internal)
     case 4: case GL_RGBA: case GL_RGBA2: case GL_RGBA4: case GL_RGB5_A1: case GL_RGBA8: case GL_RGB10_A2:
     case GL_RGBA12: case GL_RGBA16: case GL_COMPRESSED_RGBA:
         return GL_RGBA;
+    case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT16: case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32:
+        return GL_DEPTH_COMPONENT; /* GL 1.4 */
     default:
         return 0;
     }
@@ -312,6 +319,12 @@ static void texel_store(GLenum base, const float c[4], uint8_t *t)
     case GL_LUMINANCE_ALPHA: t[0] = t[1] = t[2] = unorm8(c[0]); t[3] = unorm8(c[3]); break;
     case GL_INTENSITY: t[0] = t[1] = t[2] = t[3] = unorm8(c[0]); break;
     case GL_RGB: t[0] = unorm8(c[0]); t[1] = unorm8(c[1]); t[2] = unorm8(c[2]); t[3] = 255; break;
+    case GL_DEPTH_COMPONENT: { /* the depth in R, as 32-bit fixed point in all four bytes */
+        double v = il_floor(il_clamp01(c[0]) * 4294967295.0 + 0.5);
+        uint32_t z = v >= 4294967295.0 ? 0xffffffffu : (uint32_t)v;
+        memcpy(t, &z, 4);
+        break;
+    }
     default: t[0] = unorm8(c[0]); t[1] = unorm8(c[1]); t[2] = unorm8(c[2]); t[3] = unorm8(c[3]); break;
     }
 }
@@ -319,6 +332,14 @@ static void texel_store(GLenum base, const float c[4], uint8_t *t)
 /* 6.1.4: a texel as glGetTexImage returns it (table 6.x: L and I in R) */
 static void texel_load(GLenum base, const uint8_t *t, float c[4])
 {
+    if (base == GL_DEPTH_COMPONENT) {
+        uint32_t z;
+        memcpy(&z, t, 4);
+        c[0] = (float)(z / 4294967295.0);
+        c[1] = c[2] = 0.0f;
+        c[3] = 1.0f;
+        return;
+    }
     for (int k = 0; k < 4; k++)
         c[k] = (float)(t[k] / 255.0);
     switch (base) {
@@ -363,6 +384,8 @@ static GLenum check_image(int t, int face, GLint level, GLint internal, GLsizei 
         return GL_INVALID_VALUE;
     if (t == IL_TEX_CUBE && w != h) /* 3.8.1: cube faces are square */
         return GL_INVALID_VALUE;
+    if (texture_base_format((GLenum)internal) == GL_DEPTH_COMPONENT && t != IL_TEX_1D && t != IL_TEX_2D)
+        return GL_INVALID_OPERATION; /* 3.8.1: depth textures are 1D or 2D */
     return 0;
 }
 
@@ -412,6 +435,86 @@ static void define_image(struct il_context *ctx, int t, int face, int proxy, GLi
             texel_store(im->base, rgba + 4 * i, texels + 4 * i);
 }
 
+/* ---- GENERATE_MIPMAP (GL 1.4, 3.8.8) ---- */
+
+/* Along one axis: the 1 or 2 texels (bordered indices) of a level of inner
+ * size n that a texel (bordered index i) of the next level covers. The
+ * border keeps to the border, halved along the edge with the rest. */
+static int parents(int i, int b, int n, int half, int out[2])
+{
+    if (b && (i == 0 || i == half + 1)) {
+        out[0] = i == 0 ? 0 : n + 1;
+        return 1;
+    }
+    int k = i - b; /* inner index */
+    if (n == 1) {
+        out[0] = b;
+        return 1;
+    }
+    out[0] = b + 2 * k;
+    out[1] = b + 2 * k + 1;
+    return 2;
+}
+
+/* Levels base + 1 ... down to 1x1 from the base level of one face, each the
+ * 2x2 (2x2x2) box filter of the one above, with its format and border. */
+static void generate_mipmaps(struct il_context *ctx, struct il_texobj *o, int t, int face)
+{
+    int base = o->p.base_level, nlev = max_levels(t);
+    for (int level = base; level + 1 < nlev; level++) {
+        const struct il_teximage *src = &o->image[face][level];
+        int b = src->border;
+        int w = src->width - 2 * b, h = t >= IL_TEX_2D ? src->height - 2 * b : 1;
+        int d = t == IL_TEX_3D ? src->depth - 2 * b : 1;
+        if (!src->texels || (w <= 1 && h <= 1 && d <= 1))
+            return;
+        int w2 = w > 1 ? w / 2 : 1, h2 = h > 1 ? h / 2 : 1, d2 = d > 1 ? d / 2 : 1;
+        int bh = t >= IL_TEX_2D ? b : 0, bd = t == IL_TEX_3D ? b : 0;
+        int W = w2 + 2 * b, H = h2 + 2 * bh, D = d2 + 2 * bd;
+        uint8_t *texels = malloc((size_t)W * (size_t)H * (size_t)D * 4);
+        if (!texels) {
+            il_error(ctx, GL_OUT_OF_MEMORY);
+            return;
+        }
+        for (int k = 0; k < D; k++)
+            for (int j = 0; j < H; j++)
+                for (int i = 0; i < W; i++) {
+                    int pi[2], pj[2] = { 0, 0 }, pk[2] = { 0, 0 };
+                    int ni = parents(i, b, w, w2, pi);
+                    int nj = t >= IL_TEX_2D ? parents(j, bh, h, h2, pj) : 1;
+                    int nk = t == IL_TEX_3D ? parents(k, bd, d, d2, pk) : 1;
+                    double sum[4] = { 0, 0, 0, 0 };
+                    for (int c = 0; c < nk; c++)
+                        for (int bb = 0; bb < nj; bb++)
+                            for (int a = 0; a < ni; a++) {
+                                const uint8_t *s = src->texels + 4 * (((size_t)pk[c] * (size_t)src->height + (size_t)pj[bb]) *
+                                                                      (size_t)src->width + (size_t)pi[a]);
+                                for (int q = 0; q < 4; q++) sum[q] += s[q];
+                            }
+                    uint8_t *o8 = texels + 4 * (((size_t)k * (size_t)H + (size_t)j) * (size_t)W + (size_t)i);
+                    int n = ni * nj * nk;
+                    for (int q = 0; q < 4; q++) o8[q] = (uint8_t)il_floor(sum[q] / n + 0.5);
+                }
+        struct il_teximage *dst = &o->image[face][level + 1];
+        GLenum internal = src->internal_format, basefmt = src->base;
+        image_clear(dst);
+        dst->width = W; dst->height = H; dst->depth = D;
+        dst->border = b;
+        dst->internal_format = internal;
+        dst->base = basefmt;
+        dst->texels = texels;
+    }
+}
+
+/* After an image of the bound object changed: regenerate its mipmaps if it
+ * is the base level and GENERATE_MIPMAP is on. */
+static void image_changed(struct il_context *ctx, int t, int face, GLint level)
+{
+    struct il_texobj *o = ctx->bound[ctx->s.texture.active][t];
+    if (o->p.generate_mipmap && level == o->p.base_level)
+        generate_mipmaps(ctx, o, t, face);
+}
+
 /* Unpack the client's image and apply the pixel transfer operations;
  * NULL with *oom set if memory ran out, NULL if pixels is NULL. */
 static float *unpack(struct il_context *ctx, GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type,
@@ -425,6 +528,12 @@ static float *unpack(struct il_context *ctx, GLsizei w, GLsizei h, GLsizei d, GL
     if (!img) {
         *oom = 1;
         return NULL;
+    }
+    if (format == GL_DEPTH_COMPONENT) { /* 3.6.5: depth scale and bias, clamped */
+        pixel_unpack_depth(&ctx->client.unpack, w, h, d, type, pixels, img);
+        for (size_t i = 0; i < n; i++)
+            img[4 * i] = (float)pixel_transfer_depth(ctx, img[4 * i]);
+        return img;
     }
     pixel_unpack_rgba(&ctx->client.unpack, &ctx->s.pixel, w, h, d, format, type, pixels, img);
     for (size_t i = 0; format != GL_COLOR_INDEX && i < n; i++) /* an index has had its own */
@@ -448,6 +557,8 @@ void texture_image_unpacked(struct il_context *ctx, int dims, GLenum target, GLi
         return;
     }
     define_image(ctx, t, face, proxy, level, internal, w, h, d, border, rgba);
+    if (!proxy)
+        image_changed(ctx, t, face, level);
 }
 
 /* The client's image is unpacked when the command is given, also into a
@@ -461,9 +572,15 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internal, GLsi
     int compile = il_recording(ctx) && image_target(target, dims, &face, &proxy) >= 0 && !proxy;
     if (!compile)
         IL_OUTSIDE_BEGIN_END();
-    GLenum e = pixel_check_color(format, type);
+    GLenum e = format == GL_DEPTH_COMPONENT ? pixel_check_depth(type) : pixel_check_color(format, type);
     if (e) {
         il_error(ctx, e);
+        return;
+    }
+    /* GL 1.4: depth images for depth formats only, and the other way round */
+    GLenum base = texture_base_format((GLenum)internal);
+    if (base && (base == GL_DEPTH_COMPONENT) != (format == GL_DEPTH_COMPONENT)) {
+        il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
     if (w < 0 || h < 0 || d < 0 || w > IL_MAX_TEXTURE_SIZE + 2 || h > IL_MAX_TEXTURE_SIZE + 2 ||
@@ -580,8 +697,10 @@ void texture_subimage_unpacked(struct il_context *ctx, int dims, GLenum target, 
         il_error(ctx, e);
         return;
     }
-    if (im->texels && rgba)
+    if (im->texels && rgba) {
         store_region(im, x, y, z, w, h, d, rgba);
+        image_changed(ctx, t, face, level);
+    }
 }
 
 static void tex_subimage(int dims, GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei w, GLsizei h,
@@ -591,10 +710,19 @@ static void tex_subimage(int dims, GLenum target, GLint level, GLint x, GLint y,
     int compile = il_recording(ctx);
     if (!compile)
         IL_OUTSIDE_BEGIN_END();
-    GLenum e = pixel_check_color(format, type);
+    GLenum e = format == GL_DEPTH_COMPONENT ? pixel_check_depth(type) : pixel_check_color(format, type);
     if (e) {
         il_error(ctx, e);
         return;
+    }
+    if (!compile) { /* the image's kind must be the format's (GL 1.4) */
+        int t, face;
+        struct il_teximage *im;
+        if (!sub_target(ctx, dims, target, level, &t, &face, &im) &&
+            (im->base == GL_DEPTH_COMPONENT) != (format == GL_DEPTH_COMPONENT)) {
+            il_error(ctx, GL_INVALID_OPERATION);
+            return;
+        }
     }
     if (w < 0 || h < 0 || d < 0 || w > IL_MAX_TEXTURE_SIZE + 2 || h > IL_MAX_TEXTURE_SIZE + 2 ||
         d > IL_MAX_TEXTURE_SIZE + 2) {
@@ -645,17 +773,23 @@ IL_EXPORT void GLAPIENTRY glTexSubImage3D(GLenum target, GLint level, GLint x, G
 
 /* The read buffer's w x h rectangle at (x, y) as RGBA floats, after the
  * pixel transfer operations; pixels outside the window read as 0. */
-static float *read_rect(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLsizei h)
+static float *read_rect(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLsizei h, int depth)
 {
     float *img = calloc((size_t)w * (size_t)h * 4 + 4, sizeof *img);
     if (!img)
         return NULL;
     const struct il_framebuffer *fb = &ctx->fb;
+    double zmax = fb->depth ? (double)fb_depth_max(fb) : 1.0;
     for (GLsizei j = 0; j < h; j++)
         for (GLsizei i = 0; i < w; i++) {
             long long wx = (long long)x + i, wy = (long long)y + j;
             float *o = img + 4 * ((size_t)j * (size_t)w + (size_t)i);
-            if (fb->read && wx >= 0 && wy >= 0 && wx < fb->width && wy < fb->height)
+            int inside = wx >= 0 && wy >= 0 && wx < fb->width && wy < fb->height;
+            if (depth) { /* a depth texture copies the depth buffer (GL 1.4) */
+                o[0] = inside ? (float)pixel_transfer_depth(ctx, fb_depth_get(fb, (int)wx, (int)wy) / zmax) : 0.0f;
+                continue;
+            }
+            if (fb->read && inside)
                 fb_read(fb, (int)wx, (int)wy, o);
             pixel_transfer_rgba(ctx, o);
         }
@@ -673,12 +807,18 @@ void texture_copy_image(struct il_context *ctx, GLenum target, GLint level, GLen
         return;
     }
     GLsizei hh = dims == 2 ? h : 1;
-    float *img = read_rect(ctx, x, y, w, hh);
+    int depth = texture_base_format(internal) == GL_DEPTH_COMPONENT;
+    if (depth && !ctx->fb.depth) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    float *img = read_rect(ctx, x, y, w, hh, depth);
     if (!img) {
         il_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
     define_image(ctx, t, face, 0, level, (GLint)internal, w, hh, 1, border, img);
+    image_changed(ctx, t, face, level);
     free(img);
 }
 
@@ -695,12 +835,18 @@ void texture_copy_subimage(struct il_context *ctx, int dims, GLenum target, GLin
         il_error(ctx, e);
         return;
     }
-    float *img = read_rect(ctx, x, y, w, hh);
+    int depth = im->base == GL_DEPTH_COMPONENT;
+    if (depth && !ctx->fb.depth) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    float *img = read_rect(ctx, x, y, w, hh, depth);
     if (!img) {
         il_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
     store_region(im, xo, yo, zo, w, hh, 1, img);
+    image_changed(ctx, t, face, level);
     free(img);
 }
 
@@ -995,6 +1141,20 @@ void texture_parameter(struct il_context *ctx, GLenum target, GLenum pname, cons
     case GL_TEXTURE_PRIORITY:
         p->priority = (float)il_clamp01(v[0]);
         return;
+    case GL_TEXTURE_LOD_BIAS: p->lod_bias = (float)v[0]; return;
+    case GL_GENERATE_MIPMAP: p->generate_mipmap = v[0] != 0.0; return;
+    case GL_DEPTH_TEXTURE_MODE:
+        if (e != GL_LUMINANCE && e != GL_INTENSITY && e != GL_ALPHA) break;
+        p->depth_mode = e;
+        return;
+    case GL_TEXTURE_COMPARE_MODE:
+        if (e != GL_NONE && e != GL_COMPARE_R_TO_TEXTURE) break;
+        p->compare_mode = e;
+        return;
+    case GL_TEXTURE_COMPARE_FUNC: /* EXT_shadow_funcs: all eight */
+        if (!is_compare_func(e)) break;
+        p->compare_func = e;
+        return;
     case GL_TEXTURE_MIN_LOD: p->min_lod = (float)v[0]; return;
     case GL_TEXTURE_MAX_LOD: p->max_lod = (float)v[0]; return;
     case GL_TEXTURE_BASE_LEVEL: case GL_TEXTURE_MAX_LEVEL: {
@@ -1068,6 +1228,11 @@ static int get_parameter(const struct il_texparams *p, GLenum pname, double v[4]
         return 4;
     case GL_TEXTURE_PRIORITY: v[0] = p->priority; return 1;
     case GL_TEXTURE_RESIDENT: v[0] = GL_TRUE; return 1;
+    case GL_TEXTURE_LOD_BIAS: v[0] = p->lod_bias; return 1;
+    case GL_GENERATE_MIPMAP: v[0] = p->generate_mipmap; return 1;
+    case GL_DEPTH_TEXTURE_MODE: v[0] = p->depth_mode; return 1;
+    case GL_TEXTURE_COMPARE_MODE: v[0] = p->compare_mode; return 1;
+    case GL_TEXTURE_COMPARE_FUNC: v[0] = p->compare_func; return 1;
     case GL_TEXTURE_MIN_LOD: v[0] = p->min_lod; return 1;
     case GL_TEXTURE_MAX_LOD: v[0] = p->max_lod; return 1;
     case GL_TEXTURE_BASE_LEVEL: v[0] = p->base_level; return 1;
@@ -1138,6 +1303,7 @@ static int get_level_parameter(GLenum target, GLint level, GLenum pname, double 
     case GL_TEXTURE_ALPHA_SIZE: v[0] = has_a ? 8 : 0; return 1;
     case GL_TEXTURE_LUMINANCE_SIZE: v[0] = has_l ? 8 : 0; return 1;
     case GL_TEXTURE_INTENSITY_SIZE: v[0] = has_i ? 8 : 0; return 1;
+    case GL_TEXTURE_DEPTH_SIZE: v[0] = b == GL_DEPTH_COMPONENT ? 32 : 0; return 1;
     case GL_TEXTURE_COMPRESSED: v[0] = GL_FALSE; return 1;
     case GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
         il_error(ctx, GL_INVALID_OPERATION); /* 6.1.4: not a compressed image */
@@ -1175,12 +1341,17 @@ IL_EXPORT void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum forma
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    GLenum e = format == GL_COLOR_INDEX ? GL_INVALID_ENUM : pixel_check_color(format, type);
+    GLenum e = format == GL_COLOR_INDEX ? GL_INVALID_ENUM
+             : format == GL_DEPTH_COMPONENT ? pixel_check_depth(type) : pixel_check_color(format, type);
     if (e) {
         il_error(ctx, e);
         return;
     }
     const struct il_teximage *im = image_of(ctx, t, face, 0, level);
+    if (im->base && (im->base == GL_DEPTH_COMPONENT) != (format == GL_DEPTH_COMPONENT)) {
+        il_error(ctx, GL_INVALID_OPERATION); /* 6.1.4, GL 1.4 */
+        return;
+    }
     if (!im->texels || !pixels)
         return;
     size_t n = (size_t)im->width * (size_t)im->height * (size_t)im->depth;
@@ -1193,7 +1364,9 @@ IL_EXPORT void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum forma
         texel_load(im->base, im->texels + 4 * i, img + 4 * i);
     /* the whole image, border included, with the PACK modes; no pixel
      * transfer operations */
-    pixel_pack_rgba(&ctx->client.pack, im->width, im->height, im->depth, format, type, img, pixels, 0);
+    /* a depth image packs as the single component it is: the layout of RED */
+    pixel_pack_rgba(&ctx->client.pack, im->width, im->height, im->depth, format == GL_DEPTH_COMPONENT ? GL_RED : format,
+                    type, img, pixels, 0);
     free(img);
 }
 

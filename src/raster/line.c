@@ -144,7 +144,7 @@ void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct 
 
 void raster_point(struct il_context *ctx, const struct il_wvert *v, double zoffset)
 {
-    int size = (int)round_size(ctx->s.point.size, IL_MAX_POINT_SIZE);
+    int size = (int)round_size(v->size, IL_MAX_POINT_SIZE);
     /* 3.3.1: odd sizes centre on the pixel the point is in, even sizes on
      * the nearest pixel corner */
     double vx = raster_snap(v->x), vy = raster_snap(v->y);

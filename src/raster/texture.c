@@ -8,6 +8,8 @@
 #include "api/texture.h"
 #include "core/math.h"
 
+#include <string.h>
+
 void texture_prepare(struct il_context *ctx)
 {
     ctx->texturing = 0;
@@ -25,6 +27,7 @@ void texture_prepare(struct il_context *ctx)
                     a->tex = o;
                     a->target = t;
                     a->levels = levels;
+                    a->unit_bias = tu->lod_bias;
                     ctx->texturing = 1;
                 }
                 break;
@@ -36,20 +39,51 @@ void texture_prepare(struct il_context *ctx)
 
 static const double inv255 = 1.0 / 255.0;
 
+/* 3.8.14 (ARB_shadow): a depth texel compared with the coordinate r */
+static int compare(GLenum func, double r, double d)
+{
+    switch (func) {
+    case GL_LEQUAL: return r <= d;
+    case GL_GEQUAL: return r >= d;
+    case GL_LESS: return r < d;
+    case GL_GREATER: return r > d;
+    case GL_EQUAL: return r == d;
+    case GL_NOTEQUAL: return r != d;
+    case GL_ALWAYS: return 1;
+    default: return 0; /* GL_NEVER */
+    }
+}
+
 /* Texel (i, j, k) of an image, indices without the border; outside the
- * image (and its border) the border colour (3.8.8). */
+ * image (and its border) the border colour (3.8.8). A depth texel is
+ * (D, D, D, D), or with TEXTURE_COMPARE_MODE the comparison's 0 or 1
+ * against ref; the depth mode makes RGBA of it after filtering. */
 static void texel(const struct il_teximage *im, int target, const struct il_texparams *p, long i, long j, long k,
-                  double out[4])
+                  double ref, double out[4])
 {
     long b = im->border, w = im->width - 2 * b;
     long h = target >= IL_TEX_2D ? im->height - 2 * b : 1, d = target == IL_TEX_3D ? im->depth - 2 * b : 1;
     long bj = target >= IL_TEX_2D ? b : 0, bk = target == IL_TEX_3D ? b : 0;
-    if (i < -b || i >= w + b || j < -bj || j >= h + bj || k < -bk || k >= d + bk) {
+    int inside = !(i < -b || i >= w + b || j < -bj || j >= h + bj || k < -bk || k >= d + bk);
+    const uint8_t *t = inside ? im->texels + 4 * (((size_t)(k + bk) * (size_t)im->height + (size_t)(j + bj)) *
+                                                  (size_t)im->width + (size_t)(i + b))
+                              : NULL;
+    if (im->base == GL_DEPTH_COMPONENT) {
+        double z = p->border_color[0];
+        if (t) {
+            uint32_t u;
+            memcpy(&u, t, 4);
+            z = u / 4294967295.0;
+        }
+        if (p->compare_mode == GL_COMPARE_R_TO_TEXTURE)
+            z = compare(p->compare_func, ref, z) ? 1.0 : 0.0;
+        out[0] = out[1] = out[2] = out[3] = z;
+        return;
+    }
+    if (!t) {
         for (int c = 0; c < 4; c++) out[c] = p->border_color[c];
         return;
     }
-    const uint8_t *t = im->texels + 4 * (((size_t)(k + bk) * (size_t)im->height + (size_t)(j + bj)) *
-                                         (size_t)im->width + (size_t)(i + b));
     for (int c = 0; c < 4; c++) out[c] = t[c] * inv255;
 }
 
@@ -113,13 +147,15 @@ static void linear_index(GLenum mode, double s, long n, long *i0, long *i1, doub
 static void sample_level(const struct il_teximage *im, int target, const struct il_texparams *p, GLenum filter,
                          double s, double t, double r, double out[4])
 {
+    /* the reference a depth comparison takes: r clamped to [0, 1] */
+    double ref = r != r ? 0.0 : r < 0.0 ? 0.0 : r > 1.0 ? 1.0 : r;
     long b = im->border, w = im->width - 2 * b;
     long h = target >= IL_TEX_2D ? im->height - 2 * b : 1, d = target == IL_TEX_3D ? im->depth - 2 * b : 1;
     if (filter == GL_NEAREST) {
         long i = nearest_index(p->wrap[0], s, w);
         long j = target >= IL_TEX_2D ? nearest_index(p->wrap[1], t, h) : 0;
         long k = target == IL_TEX_3D ? nearest_index(p->wrap[2], r, d) : 0;
-        texel(im, target, p, i, j, k, out);
+        texel(im, target, p, i, j, k, ref, out);
         return;
     }
     long i0, i1, j0 = 0, j1 = 0, k0 = 0, k1 = 0;
@@ -137,7 +173,7 @@ static void sample_level(const struct il_teximage *im, int target, const struct 
             for (int ii = 0; ii < 2; ii++) {
                 double wgt = (ii ? a : 1.0 - a) * (nj == 2 ? (jj ? bw : 1.0 - bw) : 1.0) *
                              (nk == 2 ? (kk ? g : 1.0 - g) : 1.0);
-                texel(im, target, p, ii ? i1 : i0, jj ? j1 : j0, kk ? k1 : k0, tx);
+                texel(im, target, p, ii ? i1 : i0, jj ? j1 : j0, kk ? k1 : k0, ref, tx);
                 for (int c = 0; c < 4; c++) acc[c] += wgt * tx[c];
             }
     for (int c = 0; c < 4; c++) out[c] = acc[c];
@@ -169,8 +205,25 @@ static int cube_face(double rx, double ry, double rz, double *s, double *t, doub
     return face;
 }
 
-/* The texture of unit a at tc, as RGBA (table 3.15's expansion). */
+static void sample_raw(const struct il_texactive *a, const struct il_texcoord *tc, double out[4]);
+
+/* The texture of unit a at tc, as RGBA (table 3.15's expansion; a depth
+ * texture by its DEPTH_TEXTURE_MODE, 3.8.14). */
 static void sample(const struct il_texactive *a, const struct il_texcoord *tc, double out[4])
+{
+    sample_raw(a, tc, out);
+    const struct il_texobj *o = a->tex;
+    if (o->image[0][o->p.base_level].base != GL_DEPTH_COMPONENT)
+        return;
+    double v = out[0];
+    switch (o->p.depth_mode) {
+    case GL_LUMINANCE: out[0] = out[1] = out[2] = v; out[3] = 1.0; break;
+    case GL_INTENSITY: out[0] = out[1] = out[2] = out[3] = v; break;
+    default: out[0] = out[1] = out[2] = 0.0; out[3] = v; break; /* GL_ALPHA */
+    }
+}
+
+static void sample_raw(const struct il_texactive *a, const struct il_texcoord *tc, double out[4])
 {
     const struct il_texobj *o = a->tex;
     const struct il_texparams *p = &o->p;
@@ -201,12 +254,15 @@ static void sample(const struct il_texactive *a, const struct il_texcoord *tc, d
     int mip = p->min_filter != GL_NEAREST && p->min_filter != GL_LINEAR;
     double c = p->mag_filter == GL_LINEAR &&
                (p->min_filter == GL_NEAREST_MIPMAP_NEAREST || p->min_filter == GL_NEAREST_MIPMAP_LINEAR) ? 0.5 : 0.0;
+    /* 3.8.8: the object's and the unit's LOD biases, their sum clamped */
+    double bias = (double)p->lod_bias + a->unit_bias;
+    bias = bias > IL_MAX_TEXTURE_LOD_BIAS ? IL_MAX_TEXTURE_LOD_BIAS : bias < -IL_MAX_TEXTURE_LOD_BIAS ? -IL_MAX_TEXTURE_LOD_BIAS : bias;
     double lambda;
-    if (!mip && p->min_lod <= 0.0f && p->max_lod >= 0.0f) {
+    if (!mip && p->min_lod <= 0.0f && p->max_lod >= 0.0f && bias == 0.0) {
         /* only the sign of lambda - c (c = 0) matters: no logarithm */
         lambda = rho2 > 1.0 ? 1.0 : 0.0;
     } else {
-        lambda = rho2 > 0.0 ? 0.5 * il_log2(rho2) : -1e30;
+        lambda = rho2 > 0.0 ? 0.5 * il_log2(rho2) + bias : -1e30;
         if (lambda != lambda)
             lambda = 0.0;
         if (lambda > p->max_lod) lambda = p->max_lod; /* 3.8.8: the LOD clamps */
@@ -375,6 +431,8 @@ void texture_fragment(const struct il_context *ctx, const struct il_texcoord tc[
                 continue;
         } else {
             GLenum base = a->tex->image[0][a->tex->p.base_level].base;
+            if (base == GL_DEPTH_COMPONENT) /* the environment sees the depth mode's format */
+                base = a->tex->p.depth_mode;
             env_classic(tu, base, prev, texels[u], out);
         }
         for (int k = 0; k < 4; k++)

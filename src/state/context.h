@@ -35,6 +35,7 @@
 #define IL_MAX_TEXTURE_SIZE 4096
 #define IL_MAX_3D_TEXTURE_SIZE 256
 #define IL_MAX_CUBE_MAP_SIZE 2048
+#define IL_MAX_TEXTURE_LOD_BIAS 16.0f
 
 /* A 4x4 matrix in GL's column-major order: m[col * 4 + row]. Kept in double
  * so that products of glRotate/glTranslate/... round once per product. */
@@ -91,6 +92,7 @@ struct il_current_group {        /* CURRENT_BIT, table 6.5 */
     float raster_texcoord[IL_MAX_TEXTURE_UNITS][4]; /* CURRENT_RASTER_TEXTURE_COORDS */
     GLboolean edge_flag;         /* EDGE_FLAG */
     float index;                 /* CURRENT_INDEX: state only, in RGBA mode */
+    float fog_coord;             /* CURRENT_FOG_COORD (GL 1.4) */
 };
 
 struct il_transform_group {      /* TRANSFORM_BIT, table 6.7 */
@@ -128,6 +130,9 @@ struct il_line_group {           /* LINE_BIT, table 6.13 */
 struct il_point_group {          /* POINT_BIT, table 6.12 */
     float size;                  /* POINT_SIZE */
     GLboolean smooth;            /* POINT_SMOOTH: no coverage is computed (README) */
+    float size_min, size_max;    /* POINT_SIZE_MIN, POINT_SIZE_MAX (GL 1.4) */
+    float fade_threshold;        /* POINT_FADE_THRESHOLD_SIZE */
+    float attenuation[3];        /* POINT_DISTANCE_ATTENUATION */
 };
 
 struct il_depth_group {          /* DEPTH_BUFFER_BIT, table 6.21 */
@@ -171,6 +176,7 @@ struct il_fog_group {            /* FOG_BIT, table 6.9 */
     float density, start, end;   /* FOG_DENSITY, FOG_START, FOG_END */
     float index;                 /* FOG_INDEX: state only, in RGBA mode */
     float color[4];              /* FOG_COLOR, in [0, 1] */
+    GLenum coord_src;            /* FOG_COORD_SRC (GL 1.4) */
 };
 
 /* Texture targets, in the order 3.8.15 gives them precedence (the last
@@ -185,6 +191,10 @@ struct il_texparams {
     float min_lod, max_lod;          /* TEXTURE_MIN_LOD, TEXTURE_MAX_LOD */
     GLint base_level, max_level;     /* TEXTURE_BASE_LEVEL, TEXTURE_MAX_LEVEL */
     float priority;                  /* TEXTURE_PRIORITY, in [0, 1] */
+    float lod_bias;                  /* TEXTURE_LOD_BIAS (GL 1.4) */
+    GLboolean generate_mipmap;       /* GENERATE_MIPMAP (GL 1.4) */
+    GLenum depth_mode;               /* DEPTH_TEXTURE_MODE (GL 1.4) */
+    GLenum compare_mode, compare_func; /* TEXTURE_COMPARE_MODE, _FUNC (GL 1.4) */
 };
 
 struct il_texunit {              /* one texture unit: tables 6.22-6.26 */
@@ -200,6 +210,7 @@ struct il_texunit {              /* one texture unit: tables 6.22-6.26 */
     GLenum source_rgb[3], source_alpha[3];   /* SRCn_RGB, SRCn_ALPHA */
     GLenum operand_rgb[3], operand_alpha[3]; /* OPERANDn_RGB, OPERANDn_ALPHA */
     float rgb_scale, alpha_scale;        /* RGB_SCALE, ALPHA_SCALE */
+    float lod_bias;                      /* TEXTURE_LOD_BIAS of TEXTURE_FILTER_CONTROL (GL 1.4) */
     /* table 6.25, texture coordinate generation (s, t, r, q) */
     GLboolean gen_enabled[4];            /* TEXTURE_GEN_x (ENABLE_BIT) */
     GLenum gen_mode[4];                  /* TEXTURE_GEN_MODE */
@@ -317,7 +328,7 @@ struct il_array {
 
 enum { IL_ARRAY_VERTEX, IL_ARRAY_NORMAL, IL_ARRAY_COLOR, IL_ARRAY_SECONDARY, IL_ARRAY_INDEX,
        IL_ARRAY_TEXCOORD, /* one per texture unit, from here */
-       IL_ARRAY_EDGEFLAG = IL_ARRAY_TEXCOORD + IL_MAX_TEXTURE_UNITS, IL_ARRAY_COUNT };
+       IL_ARRAY_FOGCOORD = IL_ARRAY_TEXCOORD + IL_MAX_TEXTURE_UNITS, IL_ARRAY_EDGEFLAG, IL_ARRAY_COUNT };
 
 /* Client state: glPushClientAttrib's two groups. */
 struct il_client_state {
@@ -421,6 +432,7 @@ struct il_texactive {
     const struct il_texobj *tex; /* NULL: the unit is off */
     int target;
     int levels;                  /* usable levels from base_level */
+    float unit_bias;             /* the unit's TEXTURE_LOD_BIAS */
 };
 
 struct il_attrib_entry {

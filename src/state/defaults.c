@@ -59,6 +59,7 @@ void state_init_defaults(struct il_state *s)
         texture_env_defaults(&s->texture.unit[u]); /* tables 6.25, 6.26 */
     }
     s->multisample.multisample = GL_TRUE;         /* table 6.15 */
+    s->fog.coord_src = GL_FRAGMENT_DEPTH;         /* table 6.9 */
     s->multisample.coverage_value = 1.0f;
     c->edge_flag = GL_TRUE;
 
@@ -101,6 +102,10 @@ void state_init_defaults(struct il_state *s)
     s->line.stipple_repeat = 1;
 
     s->point.size = 1.0f;                         /* table 6.12 */
+    s->point.size_min = 0.0f;
+    s->point.size_max = IL_MAX_POINT_SIZE;
+    s->point.fade_threshold = 1.0f;
+    s->point.attenuation[0] = 1.0f;
 
     s->depth.test = GL_FALSE;                     /* table 6.21 */
     s->depth.func = GL_LESS;
@@ -168,6 +173,13 @@ void context_init(struct il_context *ctx)
     struct il_pixel_store ps = { GL_FALSE, GL_FALSE, 0, 0, 0, 0, 0, 4 }; /* table 6.17 */
     ctx->client.pack = ps;
     ctx->client.unpack = ps;
+    for (int a = 0; a < IL_ARRAY_COUNT; a++) {    /* table 6.6: FLOAT; 4 components, or 3 */
+        memset(&ctx->client.array[a], 0, sizeof ctx->client.array[a]);
+        ctx->client.array[a].type = a == IL_ARRAY_EDGEFLAG ? GL_UNSIGNED_BYTE : GL_FLOAT;
+        ctx->client.array[a].size = a == IL_ARRAY_SECONDARY || a == IL_ARRAY_NORMAL ? 3
+                                  : a == IL_ARRAY_INDEX || a == IL_ARRAY_FOGCOORD || a == IL_ARRAY_EDGEFLAG ? 1 : 4;
+    }
+    ctx->client.active_texture = 0;
     ctx->render_mode = GL_RENDER;                 /* table 6.31 */
     ctx->attrib_depth = 0;
     ctx->error = GL_NO_ERROR;

@@ -23,6 +23,7 @@ static void free_arrays(struct il_batch *b)
     }
     for (int k = 0; k < 3; k++) { free(b->normal[k]); free(b->secondary[k]); }
     free(b->edge);
+    free(b->fogc);
 }
 
 void batch_destroy(struct il_batch *b)
@@ -67,6 +68,7 @@ static int grow(struct il_batch *b)
         ok &= grow1((void **)&b->secondary[k], sizeof(float), cap);
     }
     ok &= grow1((void **)&b->edge, 1, cap);
+    ok &= grow1((void **)&b->fogc, sizeof(float), cap);
     if (ok)
         b->cap = cap; /* arrays that did grow keep their larger size */
     return ok;
@@ -90,6 +92,7 @@ void batch_add(struct il_context *ctx, float x, float y, float z, float w)
     for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
         for (int k = 0; k < 4; k++) b->tex[u][k][i] = cur->texcoord[u][k];
     b->edge[i] = cur->edge_flag;
+    b->fogc[i] = cur->fog_coord;
 }
 
 void batch_light_pending(struct il_context *ctx)

@@ -17,6 +17,7 @@ struct il_batch {
     float *normal[3];
     float *color[4];             /* current colour at glVertex */
     float *secondary[3];
+    float *fogc;                 /* current fog coordinate */
     float *tex[IL_MAX_TEXTURE_UNITS][4]; /* current texture coordinates, per unit */
     float *out[2][2][4];         /* lit colours [face][primary/secondary][rgba] */
     double *eye[4];              /* eye coordinates */

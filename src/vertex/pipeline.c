@@ -60,6 +60,7 @@ static void clip_point(const struct il_cvert *in, const struct il_cvert *out, do
         for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
             r->tex[u][k] = (float)(in->tex[u][k] + t * ((double)out->tex[u][k] - in->tex[u][k]));
     }
+    r->fogc = (float)(in->fogc + t * ((double)out->fogc - in->fogc));
     for (int f = 0; f < 2; f++)
         for (int c = 0; c < 2; c++)
             for (int k = 0; k < 4; k++)
@@ -135,6 +136,26 @@ static int point_inside(const struct stage *st, const struct il_cvert *v)
 
 /* ---- projection ---- */
 
+/* 3.3: the derived point size, size sqrt(1 / (a + b d + c d^2)) clamped to
+ * [POINT_SIZE_MIN, POINT_SIZE_MAX], d the eye's distance to the point.
+ * (The fade of POINT_FADE_THRESHOLD_SIZE needs multisampling, which there
+ * is none of.) */
+static float point_size(const struct il_context *ctx, const double eye[4])
+{
+    const struct il_point_group *pg = &ctx->s.point;
+    double s = pg->size;
+    const float *a = pg->attenuation;
+    if (a[0] != 1.0f || a[1] != 0.0f || a[2] != 0.0f) {
+        double w = eye[3] != 0.0 ? eye[3] : 1.0;
+        double x = eye[0] / w, y = eye[1] / w, z = eye[2] / w, d = il_sqrt(x * x + y * y + z * z);
+        double q = a[0] + a[1] * d + a[2] * d * d;
+        s = q > 0.0 ? s * il_sqrt(1.0 / q) : (double)pg->size_max;
+    }
+    if (s > pg->size_max) s = pg->size_max;
+    if (s < pg->size_min) s = pg->size_min;
+    return s == s ? (float)s : pg->size;
+}
+
 void pipeline_project(const struct il_context *ctx, const struct il_cvert *c, int face, struct il_wvert *w)
 {
     const struct il_viewport_group *vp = &ctx->s.viewport;
@@ -146,9 +167,11 @@ void pipeline_project(const struct il_context *ctx, const struct il_cvert *c, in
     w->w = cw;
     memcpy(w->color, c->color[face], sizeof w->color);
     memcpy(w->tex, c->tex, sizeof w->tex);
-    /* 3.10: the eye-space distance, approximated by |z_e| as the spec allows */
+    /* 3.10: the eye-space distance, approximated by |z_e| as the spec
+     * allows; or the fog coordinate given */
     double ez = c->eye[3] != 0.0 ? c->eye[2] / c->eye[3] : c->eye[2];
-    w->fog = ez < 0.0 ? -ez : ez;
+    w->fog = ctx->s.fog.coord_src == GL_FOG_COORD ? c->fogc : ez < 0.0 ? -ez : ez;
+    w->size = point_size(ctx, c->eye);
     w->edge = c->edge;
 }
 
@@ -175,6 +198,7 @@ static void load(const struct stage *st, size_t i, struct il_cvert *c)
         for (int k2 = 0; k2 < 2; k2++)
             for (int k = 0; k < 4; k++) c->color[f][k2][k] = b->out[f][k2][k][i];
     c->edge = b->edge[i];
+    c->fogc = b->fogc[i];
 }
 
 /* 2.14.7: flat shading gives every vertex the provoking vertex's colours. */

@@ -16,6 +16,7 @@ struct il_cvert {
     double eye[4];
     float color[2][2][4];        /* [face][primary/secondary][rgba] */
     float tex[IL_MAX_TEXTURE_UNITS][4]; /* after texgen and the texture matrix */
+    float fogc;                  /* the fog coordinate (GL 1.4) */
     unsigned char edge;
 };
 
@@ -25,7 +26,8 @@ struct il_wvert {
     double w;                    /* clip w, for perspective correction */
     float color[2][4];           /* primary, secondary */
     float tex[IL_MAX_TEXTURE_UNITS][4];
-    double fog;                  /* 3.10: the fog coordinate, |z_e / w_e| */
+    double fog;                  /* 3.10: the fog coordinate: |z_e / w_e|, or glFogCoord's */
+    float size;                  /* a point's derived size (3.3, point parameters) */
     unsigned char edge;
 };
 

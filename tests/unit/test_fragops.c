@@ -565,7 +565,9 @@ static void test_fog(void)
     glFogf(GL_FOG_COLOR, 1);
     CHECK_ERROR(GL_INVALID_ENUM);
     glFogf(GL_FOG_COORDINATE_SOURCE, (GLfloat)GL_FRAGMENT_DEPTH);
-    CHECK_ERROR(GL_INVALID_ENUM); /* GL 1.4's fog coordinate is not provided */
+    CHECK_ERROR(GL_NO_ERROR); /* GL 1.4 */
+    glFogi(GL_FOG_COORD_SRC, GL_LINE);
+    CHECK_ERROR(GL_INVALID_ENUM);
     GLint iv[4] = { 0x7fffffff, 0, -0x7fffffff - 1, 0x7fffffff };
     glFogiv(GL_FOG_COLOR, iv);
     GLfloat fc[4];
@@ -594,6 +596,77 @@ static void test_fog(void)
     CHECK_ERROR(GL_NO_ERROR);
 }
 
+/* GL 1.4: FOG_COORD_SRC = FOG_COORD takes the fog coordinate as c,
+ * interpolated, from glFogCoord, arrays and display lists alike. */
+static void test_fog_coord(void)
+{
+    const float col[4] = { 0.8f, 0.4f, 0.2f, 0.6f };
+    static const GLfloat fogc[4] = { 0.1f, 0.5f, 0.9f, 0.7f };
+    glFogfv(GL_FOG_COLOR, fogc);
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, 0);
+    glFogf(GL_FOG_END, 2);
+    glFogi(GL_FOG_COORD_SRC, GL_FOG_COORD);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    GLubyte px[4];
+    /* a constant coordinate: f = (2 - 0.5) / 2, whatever the depth */
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFogCoordf(0.5f);
+    glColor4fv(col);
+    glBegin(GL_QUADS);
+    glVertex3f(-1, -1, 0.9f); glVertex3f(1, -1, -0.9f); glVertex3f(1, 1, 0); glVertex3f(-1, 1, 0.3f);
+    glEnd();
+    pixel(px);
+    double f = 0.75;
+    for (int k = 0; k < 3; k++)
+        CHECK(px[k] == unorm(f * col[k] + (1 - f) * fogc[k]), "fog coordinate 0.5, channel %d: %d", k, px[k]);
+    GLfloat cur = 0;
+    glGetFloatv(GL_CURRENT_FOG_COORD, &cur);
+    CHECK(cur == 0.5f, "CURRENT_FOG_COORD %g", cur);
+    /* interpolated from an array, left 0 to right 2: pixel column 1 of 4
+     * has its centre at x = -0.25, so c = 0.75 */
+    static const GLfloat v[8] = { -1, -1, 1, -1, 1, 1, -1, 1 }, fc[4] = { 0, 2, 2, 0 };
+    glVertexPointer(2, GL_FLOAT, 0, v);
+    glFogCoordPointer(GL_FLOAT, 0, fc);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_FOG_COORD_ARRAY);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDrawArrays(GL_QUADS, 0, 4);
+    pixel(px);
+    f = (2 - 0.75) / 2;
+    CHECK(abs(px[0] - unorm(f * col[0] + (1 - f) * fogc[0])) <= 1, "interpolated fog coordinate: %d vs %d", px[0],
+          unorm(f * col[0] + (1 - f) * fogc[0]));
+    glFogCoordPointer(GL_INT, 0, fc); CHECK_ERROR(GL_INVALID_ENUM);
+    glDisableClientState(GL_FOG_COORD_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    /* a display list keeps the coordinate with its vertices */
+    GLuint l = glGenLists(1);
+    glNewList(l, GL_COMPILE);
+    glBegin(GL_QUADS);
+    glFogCoordf(2); glVertex2f(-1, -1); glVertex2f(1, -1); glVertex2f(1, 1); glVertex2f(-1, 1);
+    glEnd();
+    glEndList();
+    glFogCoordf(0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glCallList(l);
+    pixel(px);
+    CHECK(px[0] == unorm(fogc[0]) && px[2] == unorm(fogc[2]), "the list's fog coordinate 2: all fog: %d", px[0]);
+    glDeleteLists(l, 1);
+    /* the raster position's distance is the fog coordinate (2.13) */
+    glFogCoordf(1.5f);
+    glRasterPos2f(0, 0);
+    GLfloat dist = 0;
+    glGetFloatv(GL_CURRENT_RASTER_DISTANCE, &dist);
+    CHECK(dist == 1.5f, "raster distance %g", dist);
+    glFogi(GL_FOG_COORD_SRC, GL_FRAGMENT_DEPTH);
+    glDisable(GL_FOG);
+    glFogCoordf(0);
+}
+
 int main(void)
 {
     OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 16, 8, 0, NULL);
@@ -607,6 +680,7 @@ int main(void)
     test_stencil();
     test_accum();
     test_fog();
+    test_fog_coord();
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
     return check_finish("test_fragops");

@@ -104,11 +104,17 @@ static const struct q table[] = {
     { GL_SAMPLE_COVERAGE_INVERT, 1, 0 }, { GL_SAMPLE_BUFFERS, 1, 0 }, { GL_SAMPLES, 1, 0 },
     { GL_POINT_SMOOTH, 1, 0 }, { GL_LINE_SMOOTH, 1, 0 }, { GL_POLYGON_SMOOTH, 1, 0 },
     { GL_MAX_ELEMENTS_VERTICES, 1, 0 }, { GL_MAX_ELEMENTS_INDICES, 1, 0 },
+    /* GL 1.4 */
+    { GL_FOG_COORD_SRC, 1, 0 }, { GL_CURRENT_FOG_COORD, 1, 0 }, { GL_FOG_COORD_ARRAY, 1, 0 },
+    { GL_FOG_COORD_ARRAY_TYPE, 1, 0 }, { GL_FOG_COORD_ARRAY_STRIDE, 1, 0 }, { GL_POINT_SIZE_MIN, 1, 0 },
+    { GL_POINT_SIZE_MAX, 1, 0 }, { GL_POINT_FADE_THRESHOLD_SIZE, 1, 0 }, { GL_POINT_DISTANCE_ATTENUATION, 3, 0 },
+    { GL_MAX_TEXTURE_LOD_BIAS, 1, 0 }, { GL_GENERATE_MIPMAP_HINT, 1, 0 }, { GL_BLEND_EQUATION_ALPHA, 1, 0 },
 };
 
-/* GL 1.4 state of features not present: every form must say so */
+/* GL 1.5 and 2.0 state of features not present: every form must say so */
 static const GLenum absent[] = {
-    GL_FOG_COORDINATE_SOURCE, GL_MAX_TEXTURE_LOD_BIAS, GL_POINT_SIZE_MIN, GL_GENERATE_MIPMAP,
+    GL_ARRAY_BUFFER_BINDING, GL_ELEMENT_ARRAY_BUFFER_BINDING, GL_VERTEX_ARRAY_BUFFER_BINDING, GL_POINT_SPRITE,
+    GL_MAX_DRAW_BUFFERS, GL_CURRENT_PROGRAM,
 };
 
 static void move_state(void)
@@ -217,15 +223,18 @@ int main(void)
     CHECK(ext && strstr(ext, "GL_EXT_vertex_array") && strstr(ext, "GL_ARB_window_pos") &&
           strstr(ext, "GL_EXT_blend_minmax") && strstr(ext, "GL_EXT_stencil_wrap") &&
           strstr(ext, "GL_ARB_multitexture") && strstr(ext, "GL_ARB_texture_env_combine") &&
-          !strstr(ext, "fog") && !strstr(ext, "compression") && !strstr(ext, "multisample") &&
-          !strstr(ext, "depth_texture") && !strstr(ext, "lod_bias"), "extensions: %s", ext ? ext : "");
+          strstr(ext, "GL_ARB_depth_texture") && strstr(ext, "GL_EXT_fog_coord") &&
+          !strstr(ext, "compression") && !strstr(ext, "multisample") && !strstr(ext, "buffer_object") &&
+          !strstr(ext, "occlusion"), "extensions: %s", ext ? ext : "");
     /* each claimed extension's entry points resolve */
     static const struct { const char *ext, *fn; } needs[] = {
         { "GL_ARB_multitexture", "glActiveTextureARB" }, { "GL_ARB_multitexture", "glClientActiveTextureARB" },
         { "GL_ARB_multitexture", "glMultiTexCoord4fvARB" }, { "GL_ARB_multitexture", "glMultiTexCoord1sARB" },
         { "GL_ARB_transpose_matrix", "glLoadTransposeMatrixfARB" }, { "GL_ARB_transpose_matrix", "glMultTransposeMatrixdARB" },
         { "GL_EXT_texture3D", "glTexImage3DEXT" }, { "GL_ARB_window_pos", "glWindowPos3fARB" },
-        { "GL_EXT_vertex_array", "glColorPointerEXT" },
+        { "GL_EXT_vertex_array", "glColorPointerEXT" }, { "GL_EXT_fog_coord", "glFogCoordfEXT" },
+        { "GL_EXT_fog_coord", "glFogCoordPointerEXT" }, { "GL_ARB_point_parameters", "glPointParameterfvARB" },
+        { "GL_EXT_point_parameters", "glPointParameterfEXT" }, { "GL_EXT_blend_equation_separate", "glBlendEquationSeparateEXT" },
     };
     for (unsigned i = 0; i < sizeof needs / sizeof needs[0]; i++)
         CHECK(!ext || !strstr(ext, needs[i].ext) || OSMesaGetProcAddress(needs[i].fn), "%s without %s", needs[i].ext, needs[i].fn);
@@ -248,7 +257,7 @@ int main(void)
         CHECK(e == GL_MIN && da == GL_ONE && bc[0] == 0.5f, "through the EXT names");
     }
     const char *ver = (const char *)glGetString(GL_VERSION);
-    CHECK(ver && strncmp(ver, "1.3 ", 4) == 0, "GL_VERSION %s: 1.4 lacks depth textures, fog coordinates, ...", ver ? ver : "");
+    CHECK(ver && strncmp(ver, "1.4 ", 4) == 0, "GL_VERSION %s: 1.5 needs buffer objects", ver ? ver : "");
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
     return check_finish("test_queries");

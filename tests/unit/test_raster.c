@@ -573,6 +573,51 @@ static void test_quad_invariance(void)
     CHECK(bad == 0 && lit(W / 4, H / 2), "%d pixels differ between the halves", bad);
 }
 
+/* 3.3, GL 1.4: the derived point size, size / sqrt(a + b d + c d^2),
+ * clamped to [POINT_SIZE_MIN, POINT_SIZE_MAX] */
+static void test_point_parameters(void)
+{
+    fresh();
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, W, 0, H, 0, 20); /* the eye looks down -z: d is the depth */
+    glMatrixMode(GL_MODELVIEW);
+    glColor3f(1, 1, 1);
+    glPointSize(8);
+    static const GLfloat att[3] = { 0, 0, 1 };
+    glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, att);
+    clear();
+    glBegin(GL_POINTS);
+    glVertex3f(16.5f, 16.5f, -2); /* d = sqrt(16.5^2 + 16.5^2 + 2^2): size 8 / d < 1 -> 1 */
+    glEnd();
+    CHECK_EQ_INT(count_lit(), 1);
+    glMatrixMode(GL_PROJECTION); /* the eye at the window's centre */
+    glLoadIdentity();
+    glOrtho(-32, 32, -32, 32, 0, 20);
+    glMatrixMode(GL_MODELVIEW);
+    clear();
+    glBegin(GL_POINTS);
+    glVertex3f(0.5f, 0.5f, -2); /* d = sqrt(0.5 + 4) = 2.1213: size 8 / d = 3.77 -> 4 */
+    glEnd();
+    CHECK_EQ_INT(count_lit(), 16);
+    glPointParameterf(GL_POINT_SIZE_MAX, 2.5f);
+    clear();
+    glBegin(GL_POINTS); glVertex3f(0.5f, 0.5f, -2); glEnd();
+    CHECK_EQ_INT(count_lit(), 9); /* clamped to 2.5, which rounds to 3 */
+    glPointParameterf(GL_POINT_SIZE_MAX, 64);
+    glPointParameterf(GL_POINT_SIZE_MIN, 6);
+    clear();
+    glBegin(GL_POINTS); glVertex3f(0.5f, 0.5f, -2); glEnd();
+    CHECK_EQ_INT(count_lit(), 36);
+    glPointParameterf(GL_POINT_SIZE_MIN, -1); CHECK_ERROR(GL_INVALID_VALUE);
+    glPointParameterf(GL_POINT_DISTANCE_ATTENUATION, 1); CHECK_ERROR(GL_INVALID_ENUM);
+    GLfloat v[3];
+    glGetFloatv(GL_POINT_DISTANCE_ATTENUATION, v);
+    CHECK(v[0] == 0 && v[2] == 1, "attenuation %g %g %g", v[0], v[1], v[2]);
+    glGetFloatv(GL_POINT_SIZE_MIN, v);
+    CHECK(v[0] == 6, "POINT_SIZE_MIN %g", v[0]);
+}
+
 int main(void)
 {
     test_quad_invariance();
@@ -588,6 +633,7 @@ int main(void)
     test_lines_points();
     test_clip_planes();
     test_material_between_vertices();
+    test_point_parameters();
     CHECK_ERROR(GL_NO_ERROR);
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(ctx);

@@ -154,7 +154,9 @@ static void test_images(void)
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 2, GL_RGBA, GL_UNSIGNED_BYTE, img); CHECK_ERROR(GL_INVALID_VALUE);
     glTexImage2D(GL_TEXTURE_2D, 0, 5, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, img); CHECK_ERROR(GL_INVALID_VALUE);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_SHORT_5_6_5, img); CHECK_ERROR(GL_INVALID_OPERATION);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_DEPTH_COMPONENT, GL_FLOAT, img); CHECK_ERROR(GL_INVALID_ENUM);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 8, 8, 0, GL_DEPTH_COMPONENT, GL_FLOAT, img); CHECK_ERROR(GL_INVALID_OPERATION);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, 8, 8, 0, GL_RGBA, GL_FLOAT, img); CHECK_ERROR(GL_INVALID_OPERATION);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_DEPTH_COMPONENT, 2, 2, 2, 0, GL_DEPTH_COMPONENT, GL_FLOAT, img); CHECK_ERROR(GL_INVALID_OPERATION);
     glTexImage2D(GL_TEXTURE_1D, 0, GL_RGBA, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, img); CHECK_ERROR(GL_INVALID_ENUM);
     glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X, 0, GL_RGBA, 8, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, img); CHECK_ERROR(GL_INVALID_VALUE);
     GLint w, h, fmt, rb, lb;
@@ -924,6 +926,94 @@ static void test_lists_attribs_copies(void)
     CHECK_ERROR(GL_NO_ERROR);
 }
 
+/* ---- GL 1.4: depth textures and comparisons, GENERATE_MIPMAP, LOD bias ---- */
+
+static void test_gl14(void)
+{
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    /* a 2x1 depth texture: 0.25 and 0.75 */
+    const GLfloat z[2] = { 0.25f, 0.75f };
+    glPixelTransferf(GL_DEPTH_SCALE, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, 2, 1, 0, GL_DEPTH_COMPONENT, GL_FLOAT, z);
+    CHECK_ERROR(GL_NO_ERROR);
+    GLint bits = 0;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_DEPTH_SIZE, &bits);
+    CHECK(bits >= 24, "TEXTURE_DEPTH_SIZE %d", bits);
+    GLfloat back[2] = { 0, 0 };
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_FLOAT, back);
+    CHECK(fabs(back[0] - 0.25) < 1e-7 && fabs(back[1] - 0.75) < 1e-7, "depth texels back: %g %g", back[0], back[1]);
+    GLubyte rgba[8];
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba); CHECK_ERROR(GL_INVALID_OPERATION);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glEnable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    GLubyte p[4];
+    /* no comparison: DEPTH_TEXTURE_MODE LUMINANCE, (D, D, D, 1) */
+    sample_point(0.25f, 0.5f, 0, p);
+    CHECK(p[0] == 64 && p[1] == 64 && p[3] == 255, "depth as luminance: %d %d", p[0], p[3]);
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_ALPHA);
+    sample_point(0.75f, 0.5f, 0, p);
+    CHECK(p[0] == 255 && p[3] == 191, "depth as alpha: %d %d", p[0], p[3]); /* REPLACE on ALPHA keeps Cf (white) */
+    /* COMPARE_R_TO_TEXTURE, LEQUAL: 1 where r <= D */
+    glColor4f(1, 1, 1, 1);
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_INTENSITY);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+    sample_point(0.25f, 0.5f, 0.2f, p);
+    CHECK(p[0] == 255 && p[3] == 255, "0.2 <= 0.25: %d", p[0]);
+    sample_point(0.25f, 0.5f, 0.3f, p);
+    CHECK(p[0] == 0 && p[3] == 0, "0.3 > 0.25: %d", p[0]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_GEQUAL);
+    sample_point(0.75f, 0.5f, 0.8f, p);
+    CHECK(p[0] == 255, "0.8 >= 0.75: %d", p[0]);
+    /* LINEAR filters the comparisons: half the texels pass */
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    sample_point(0.5f, 0.5f, 0.5f, p); /* texels 0 (0.25) and 1 (0.75), half each; GEQUAL passes for 0.25 */
+    CHECK(p[0] == 128, "filtered comparison: %d", p[0]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LINE); CHECK_ERROR(GL_INVALID_ENUM);
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_RGB); CHECK_ERROR(GL_INVALID_ENUM);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_NONE);
+
+    /* GENERATE_MIPMAP: a new base level regenerates the others, box filtered */
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    GLint g = 0;
+    glGetTexParameteriv(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, &g);
+    CHECK_EQ_INT(g, GL_TRUE);
+    const GLubyte four[4 * 4] = { 0, 0, 0, 255, 100, 0, 0, 255, 200, 0, 0, 255, 40, 0, 0, 255 };
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, four);
+    GLint w1 = 0;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 1, GL_TEXTURE_WIDTH, &w1);
+    glGetTexImage(GL_TEXTURE_2D, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    CHECK(w1 == 1 && rgba[0] == 85 && rgba[3] == 255, "generated level 1: %d wide, %d", w1, rgba[0]);
+    const GLubyte one[4] = { 255, 0, 0, 255 };
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, one);
+    glGetTexImage(GL_TEXTURE_2D, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    CHECK(rgba[0] == 149, "regenerated after glTexSubImage: %d", rgba[0]); /* (255 + 100 + 200 + 40) / 4 */
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_FALSE);
+    glDeleteTextures(1, &t);
+
+    /* LOD bias: the object's and the unit's add to lambda (3.8.8) */
+    t = tinted_mipmaps();
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, 1.0f);
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 0.5f);
+    GLfloat ub_ = 0;
+    glGetTexEnvfv(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, &ub_);
+    CHECK(ub_ == 0.5f, "unit LOD bias %g", ub_);
+    quad_center(24, p); /* lambda 1.415 + 1.5 = 2.915: d = ceil(3.415) - 1 = 3 */
+    CHECK(p[0] == level_color[3][0] && p[1] == level_color[3][1] && p[2] == level_color[3][2],
+          "biased lambda picks level 3: %d %d %d", p[0], p[1], p[2]);
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 0.0f);
+    glDeleteTextures(1, &t);
+    glDisable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
 int main(void)
 {
     OSMesaContext c = fixture_begin(0, 0);
@@ -939,6 +1029,7 @@ int main(void)
     test_units();
     test_targets();
     test_lists_attribs_copies();
+    test_gl14();
     CHECK_ERROR(GL_NO_ERROR);
     fixture_end(c);
     return check_finish("test_texture");
