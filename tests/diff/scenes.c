@@ -1293,6 +1293,131 @@ static void tex_bitmap_scene(void)
     glDeleteTextures(1, &t);
 }
 
+/* LOD controls on the mipmapped floor: BASE_LEVEL, MAX_LEVEL, MIN_LOD,
+ * MAX_LOD and the LOD biases (GL 1.2, 1.4), one strip each. */
+static void tex_lod_scene(void)
+{
+    perspective();
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_TEXTURE_2D);
+    GLuint t = make_texture(64, 8, 1, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+    for (int i = 0; i < 5; i++) {
+        switch (i) {
+        case 0: glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 2); break;
+        case 1: glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
+                glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 1); break;
+        case 2: glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 1000);
+                glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, 1.5f); break;
+        case 3: glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MIN_LOD, -1000);
+                glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, 0.5f); break;
+        default: glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_LOD, 1000);
+                 glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 1.25f); break;
+        }
+        float x0 = -4 + 1.6f * (float)i;
+        glBegin(GL_QUADS);
+        glTexCoord2f(0, 0); glVertex3f(x0, -1.23f, 3);
+        glTexCoord2f(0.6f, 0); glVertex3f(x0 + 1.5f, -1.23f, 3);
+        glTexCoord2f(0.6f, 6); glVertex3f(x0 + 1.5f, -1.23f, -16);
+        glTexCoord2f(0, 6); glVertex3f(x0, -1.23f, -16);
+        glEnd();
+    }
+    glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, 0);
+    glDeleteTextures(1, &t);
+}
+
+/* GL 1.4: a depth texture of a lit scene's depth, compared against r from
+ * texgen (a shadow test), LINEAR-filtered comparisons; GENERATE_MIPMAP. */
+static void tex_depth_scene(void)
+{
+    perspective();
+    glEnable(GL_DEPTH_TEST);
+    one_light();
+    glPushMatrix();
+    glTranslatef(0, 0.2f, 0);
+    sphere(1.0, 24, 12);
+    glPopMatrix();
+    GLuint t[2];
+    glGenTextures(2, t);
+    glBindTexture(GL_TEXTURE_2D, t[0]);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, 16, 12, 128, 64, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_INTENSITY);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_LIGHTING);
+    glEnable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    tex_ortho();
+    glLoadIdentity();
+    glColor3f(1, 0.8f, 0.5f);
+    glBegin(GL_QUADS); /* r sweeps through the depths, left to right */
+    glTexCoord3f(0, 0, 0.80f); glVertex2f(6, 8);
+    glTexCoord3f(1, 0, 0.99f); glVertex2f(154, 8);
+    glTexCoord3f(1, 1, 0.99f); glVertex2f(154, 70);
+    glTexCoord3f(0, 1, 0.80f); glVertex2f(6, 70);
+    glEnd();
+    glTexParameteri(GL_TEXTURE_2D, GL_DEPTH_TEXTURE_MODE, GL_LUMINANCE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_NONE);
+    glBegin(GL_QUADS); /* the depths themselves */
+    glTexCoord2f(0, 0); glVertex2f(6, 76); glTexCoord2f(1, 0); glVertex2f(70, 76);
+    glTexCoord2f(1, 1); glVertex2f(70, 114); glTexCoord2f(0, 1); glVertex2f(6, 114);
+    glEnd();
+    /* a colour texture whose mipmaps GENERATE_MIPMAP builds */
+    glBindTexture(GL_TEXTURE_2D, t[1]);
+    glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    static unsigned char img[32 * 32 * 4];
+    for (int i = 0; i < 32 * 32; i++) {
+        int x = i % 32, y = i / 32;
+        img[4 * i] = (unsigned char)(128 + 60 * sin(2 * M_PI * (x + 0.5) / 32));
+        img[4 * i + 1] = (unsigned char)(128 + 60 * cos(2 * M_PI * (y + 0.5) / 32));
+        img[4 * i + 2] = 150; img[4 * i + 3] = 255;
+    }
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 32, 32, 0, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0); glVertex2f(80, 76); glTexCoord2f(4, 0); glVertex2f(118, 76);
+    glTexCoord2f(4, 4); glVertex2f(118, 114); glTexCoord2f(0, 4); glVertex2f(80, 114);
+    glEnd();
+    glDeleteTextures(2, t);
+}
+
+/* GL 1.4: fog from glFogCoord, per vertex, and point parameters. */
+static void fog_coord_points_scene(void)
+{
+    perspective();
+    glEnable(GL_DEPTH_TEST);
+    static const GLfloat fogc[4] = { 0.6f, 0.65f, 0.7f, 1 };
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, 0);
+    glFogf(GL_FOG_END, 1);
+    glFogfv(GL_FOG_COLOR, fogc);
+    glFogi(GL_FOG_COORD_SRC, GL_FOG_COORD);
+    glBegin(GL_QUADS);
+    glColor3f(0.9f, 0.2f, 0.1f); glFogCoordf(0); glVertex3f(-3, -1.5f, 0);
+    glColor3f(0.1f, 0.9f, 0.2f); glFogCoordf(0.9f); glVertex3f(0, -1.5f, 0);
+    glColor3f(0.2f, 0.1f, 0.9f); glFogCoordf(0.4f); glVertex3f(0, 1.5f, 0);
+    glColor3f(0.9f, 0.9f, 0.1f); glFogCoordf(0.1f); glVertex3f(-3, 1.5f, 0);
+    glEnd();
+    glFogi(GL_FOG_COORD_SRC, GL_FRAGMENT_DEPTH);
+    glDisable(GL_FOG);
+    glPointSize(9);
+    static const GLfloat att[3] = { 0.1f, 0.05f, 0.02f };
+    glPointParameterfv(GL_POINT_DISTANCE_ATTENUATION, att);
+    glPointParameterf(GL_POINT_SIZE_MIN, 2);
+    glPointParameterf(GL_POINT_SIZE_MAX, 12);
+    glBegin(GL_POINTS);
+    for (int i = 0; i < 10; i++) {
+        glColor3f(1, 0.1f * (float)i, 0.5f);
+        glVertex3f(0.6f + 0.35f * (float)i, -1 + 0.25f * (float)i, 1.5f - 1.6f * (float)i);
+    }
+    glEnd();
+}
+
 static void format_scene(GLenum format, int y_up, const char *name)
 {
     static unsigned char client[W * H * 4];
@@ -1399,6 +1524,9 @@ int main(int argc, char **argv)
     begin_scene(); tex_border_scene(); end_scene("tex_border");
     begin_scene(); tex_fog_blend_scene(); end_scene("tex_fog_blend");
     begin_scene(); tex_bitmap_scene(); end_scene("tex_bitmap");
+    begin_scene(); tex_lod_scene(); end_scene("tex_lod");
+    begin_scene(); tex_depth_scene(); end_scene("tex_depth_shadow_generate_mipmap");
+    begin_scene(); fog_coord_points_scene(); end_scene("tex_fog_coord_point_parameters");
     begin_scene(); tex_lines_points_pixels_scene(); end_scene("tex_lines_points_pixels");
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
