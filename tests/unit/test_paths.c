@@ -263,6 +263,38 @@ int main(void)
     }
     CHECK_ERROR(GL_NO_ERROR);
 
+    /* glEnable of a client array is glEnableClientState (a compatibility
+     * choice, docs/mesa-differences.md "Not differences") */
+    glDisableClientState(GL_COLOR_ARRAY);
+    glEnable(GL_COLOR_ARRAY);
+    CHECK_ERROR(GL_NO_ERROR);
+    CHECK(glIsEnabled(GL_COLOR_ARRAY), "glEnable(GL_COLOR_ARRAY)");
+    glDisable(GL_COLOR_ARRAY);
+    CHECK(!glIsEnabled(GL_COLOR_ARRAY), "glDisable(GL_COLOR_ARRAY)");
+    /* an array draw compiled into a list is one command: replayed inside
+     * glBegin/glEnd it is INVALID_OPERATION and adds no vertex (2.8, 5.4) */
+    {
+        static const GLfloat quad[8] = { -1, -1, 1, -1, 1, 1, -1, 1 };
+        glVertexPointer(2, GL_FLOAT, 0, quad);
+        glEnableClientState(GL_VERTEX_ARRAY);
+        GLuint l = glGenLists(1);
+        glNewList(l, GL_COMPILE);
+        glDrawArrays(GL_QUADS, 0, 4);
+        glRectf(-1, -1, 1, 1);
+        glEndList();
+        glDisableClientState(GL_VERTEX_ARRAY);
+        clear();
+        glColor3f(1, 0, 0);
+        glBegin(GL_TRIANGLES);
+        glCallList(l);
+        glEnd();
+        CHECK_ERROR(GL_INVALID_OPERATION);
+        int any = 0;
+        for (size_t i = 0; i < sizeof fb; i++) any |= fb[i] != 0 && (i % 4) != 3;
+        CHECK(!any, "nothing drawn by the array draw or glRect inside glBegin/glEnd");
+        glDeleteLists(l, 1);
+    }
+
     /* array errors; a rejected pointer call changes nothing (Mesa keeps a
      * negative stride: see docs/mesa-differences.md) */
     float dummy[8];
