@@ -10,6 +10,10 @@
  * the pointers, strides and counts describe. */
 #include "api/api.h"
 
+#include "vertex/batch.h"
+#include "vertex/pipeline.h"
+
+#include <stdlib.h>
 #include <string.h>
 
 static int type_bytes(GLenum type)
@@ -79,6 +83,49 @@ static void array_element(struct il_context *ctx, GLint i)
         for (int k = 0; k < a[IL_ARRAY_VERTEX].size; k++) v[k] = fetch(&a[IL_ARRAY_VERTEX], i, k, 0);
         glVertex4fv(v);
     }
+}
+
+/* The same for a draw that goes straight to the batch: element i's
+ * attributes become current as glArrayElement would make them, and the
+ * vertex joins the batch, without the entry points in between. Only when
+ * no display list compiles and colour material does not follow a colour
+ * array (which re-lights at each colour): see direct_ok. */
+static void fill_vertex(struct il_context *ctx, GLint i)
+{
+    const struct il_array *a = ctx->client.array;
+    struct il_current_group *cur = &ctx->s.current;
+    if (a[IL_ARRAY_EDGEFLAG].enabled) {
+        size_t stride = a[IL_ARRAY_EDGEFLAG].stride ? (size_t)a[IL_ARRAY_EDGEFLAG].stride : 1;
+        cur->edge_flag = ((const GLboolean *)a[IL_ARRAY_EDGEFLAG].pointer)[(size_t)i * stride] != 0;
+    }
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+        if (a[IL_ARRAY_TEXCOORD + u].enabled) {
+            float *t = cur->texcoord[u];
+            t[0] = t[1] = t[2] = 0.0f;
+            t[3] = 1.0f;
+            for (int k = 0; k < a[IL_ARRAY_TEXCOORD + u].size; k++) t[k] = fetch(&a[IL_ARRAY_TEXCOORD + u], i, k, 0);
+        }
+    if (a[IL_ARRAY_COLOR].enabled) {
+        cur->color[3] = 1.0f;
+        for (int k = 0; k < a[IL_ARRAY_COLOR].size; k++) cur->color[k] = fetch(&a[IL_ARRAY_COLOR], i, k, 1);
+    }
+    if (a[IL_ARRAY_SECONDARY].enabled) {
+        for (int k = 0; k < 3; k++) cur->secondary_color[k] = fetch(&a[IL_ARRAY_SECONDARY], i, k, 1);
+        cur->secondary_color[3] = 1.0f;
+    }
+    if (a[IL_ARRAY_NORMAL].enabled)
+        for (int k = 0; k < 3; k++) cur->normal[k] = fetch(&a[IL_ARRAY_NORMAL], i, k, 1);
+    if (a[IL_ARRAY_FOGCOORD].enabled)
+        cur->fog_coord = fetch(&a[IL_ARRAY_FOGCOORD], i, 0, 0);
+    float v[4] = { 0, 0, 0, 1 };
+    for (int k = 0; k < a[IL_ARRAY_VERTEX].size; k++) v[k] = fetch(&a[IL_ARRAY_VERTEX], i, k, 0);
+    batch_add(ctx, v[0], v[1], v[2], v[3]);
+}
+
+static int direct_ok(const struct il_context *ctx)
+{
+    return !il_recording(ctx) && ctx->client.array[IL_ARRAY_VERTEX].enabled &&
+           !(ctx->s.lighting.color_material && ctx->client.array[IL_ARRAY_COLOR].enabled);
 }
 
 /* ---- pointers ---- */
@@ -257,6 +304,14 @@ static int compile_in_begin(struct il_context *ctx, void (*draw)(struct il_conte
  * that draws nothing, as calling it there would be. */
 static void draw_arrays(struct il_context *ctx, GLenum mode, GLint first, GLsizei count)
 {
+    if (direct_ok(ctx)) {
+        if (!begin_primitive(ctx, mode))
+            return;
+        for (GLsizei i = 0; i < count; i++)
+            fill_vertex(ctx, first + i);
+        end_primitive(ctx);
+        return;
+    }
     ctx->whole_primitive = GL_TRUE;
     glBegin(mode);
     for (GLsizei i = 0; i < count; i++)
@@ -290,8 +345,55 @@ static int index_size(GLenum type)
     return type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : type == GL_UNSIGNED_INT ? 4 : 0;
 }
 
+static GLuint element(GLenum type, const void *indices, GLsizei i)
+{
+    if (type == GL_UNSIGNED_BYTE) return ((const GLubyte *)indices)[i];
+    if (type == GL_UNSIGNED_SHORT) return ((const GLushort *)indices)[i];
+    return ((const GLuint *)indices)[i];
+}
+
+/* Each vertex the elements name once into the batch (those from the
+ * lowest to the highest index), lit once, then the primitives by index.
+ * 0 if the range is too sparse for that to pay (or memory is short): the
+ * caller draws element by element. */
+static int draw_elements_direct(struct il_context *ctx, GLenum mode, GLsizei count, GLenum type, const void *indices)
+{
+    GLuint lo = 0xffffffffu, hi = 0;
+    for (GLsizei i = 0; i < count; i++) {
+        GLuint e = element(type, indices, i);
+        lo = e < lo ? e : lo;
+        hi = e > hi ? e : hi;
+    }
+    if (count == 0 || hi > 0x7fffffffu || (size_t)(hi - lo) > 4 * (size_t)count + 1024)
+        return 0;
+    uint32_t *el = malloc((size_t)count * sizeof *el);
+    if (!el)
+        return 0;
+    for (GLsizei i = 0; i < count; i++)
+        el[i] = element(type, indices, i) - lo;
+    if (begin_primitive(ctx, mode)) {
+        for (GLuint v = lo; v <= hi; v++)
+            fill_vertex(ctx, (GLint)v);
+        /* the current values are those of the last element drawn */
+        fill_vertex(ctx, (GLint)element(type, indices, count - 1));
+        struct il_batch *b = ctx->batch;
+        ctx->in_begin = GL_FALSE;
+        if (b->failed) {
+            il_error(ctx, GL_OUT_OF_MEMORY);
+        } else if (ctx->fb.front) {
+            batch_light_pending(ctx);
+            pipeline_draw_indexed(ctx, mode, el, (size_t)count);
+        }
+        batch_reset(b);
+    }
+    free(el);
+    return 1;
+}
+
 static void draw_elements(struct il_context *ctx, GLenum mode, GLsizei count, GLenum type, const void *indices)
 {
+    if (direct_ok(ctx) && draw_elements_direct(ctx, mode, count, type, indices))
+        return;
     ctx->whole_primitive = GL_TRUE;
     glBegin(mode);
     for (GLsizei i = 0; i < count; i++) {

@@ -99,6 +99,21 @@ double il_pow(double x, double y)
         return 1.0;
     if (!(x > 0.0))
         return x == 0.0 ? (y > 0.0 ? 0.0 : 1.0 / 0.0) : 0.0 / 0.0;
+    if (y >= 1.0 && y <= 128.0 && y == il_floor(y)) {
+        /* whole exponents (the usual shininess and spot exponents, which GL
+         * limits to 128) by repeated squaring, in a fixed order: within
+         * about y ulps, and several times faster than exp2(y log2 x) */
+        unsigned k = (unsigned)y;
+        double r = 1.0, b = x;
+        for (;;) {
+            if (k & 1u)
+                r *= b;
+            k >>= 1;
+            if (!k)
+                return r;
+            b *= b;
+        }
+    }
     return il_exp2(y * il_log2(x));
 }
 

@@ -3,10 +3,11 @@
  * Everything that can change a colour is computed here with IEEE-754
  * double arithmetic only (+ - * / and sqrt, all correctly rounded), so the
  * result is the same bits on every CPU and libc. No libm call reaches a
- * colour. Accuracy is a few ulps of double, far below what a float colour
- * can show.
+ * colour. Accuracy is a few ulps of double (il_pow with a whole exponent
+ * e: about e ulps), far below what a float colour can show.
  *
- *   il_pow(x, y)     x >= 0, the lighting exponents (0^0 = 1)
+ *   il_pow(x, y)     x >= 0, the lighting exponents (0^0 = 1); whole y in
+ *                    [1, 128] by repeated squaring
  *   il_log2, il_exp2
  *   il_cos_deg, il_sin_deg   angles in degrees; multiples of 90 are exact
  *   il_sqrt          the correctly rounded square root

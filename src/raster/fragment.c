@@ -6,6 +6,8 @@
 #include "core/math.h"
 #include "raster/framebuffer.h"
 
+#include <string.h>
+
 struct il_rect raster_bounds(const struct il_context *ctx)
 {
     struct il_rect r = { 0, 0, ctx->fb.width, ctx->fb.height };
@@ -235,4 +237,48 @@ void fragment_write(struct il_context *ctx, int x, int y, double z, double fogc,
         write_buffer(ctx, fb->color, x, y, c);
     if (fb->color_also)
         write_buffer(ctx, fb->color_also, x, y, c);
+}
+
+int fragment_plain(const struct il_context *ctx)
+{
+    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_color_buffer_group *cg = &ctx->s.color;
+    const struct il_lighting_group *lg = &ctx->s.lighting;
+    return !ctx->texturing && !ctx->s.fog.enabled && !ctx->s.fog.color_sum &&
+           !(lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR) && !cg->alpha_test &&
+           !(ctx->s.stencil.test && fb->stencil) && !cg->blend && !cg->logic_op &&
+           cg->mask[0] && cg->mask[1] && cg->mask[2] && cg->mask[3] && fb->color && !fb->color_also &&
+           (fb->format == IL_FMT_RGBA8 || fb->format == IL_FMT_BGRA8);
+}
+
+/* floor(v) of a v in [0, 2^32) is its truncation: the same value
+ * fb_pack_double and fb_depth_fixed compute, without the general floor */
+static uint8_t to8(double c) { return (uint8_t)(uint32_t)(il_clamp01(c) * 255.0 + 0.5); }
+
+void fragment_pack_plain(const struct il_context *ctx, const float color[4], uint8_t px[4])
+{
+    uint8_t r = to8(color[0]), g = to8(color[1]), b = to8(color[2]), a = to8(color[3]);
+    if (ctx->fb.format == IL_FMT_RGBA8) { px[0] = r; px[1] = g; px[2] = b; px[3] = a; }
+    else { px[0] = b; px[1] = g; px[2] = r; px[3] = a; }
+}
+
+void fragment_write_plain(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4])
+{
+    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_depth_group *dg = &ctx->s.depth;
+    if (dg->test && fb->depth) { /* 4.1.6, as in fragment_write */
+        double max = fb->depth_bits >= 32 ? 4294967295.0 : (double)((1ull << fb->depth_bits) - 1);
+        double v = il_clamp01(z) * max + 0.5;
+        uint32_t zi = v >= max ? (uint32_t)max : (uint32_t)v;
+        size_t i = (size_t)y * (size_t)fb->width + (size_t)x;
+        uint32_t stored = fb->depth_bits == 16 ? ((const uint16_t *)fb->depth)[i] : ((const uint32_t *)fb->depth)[i];
+        if (!compare_passes(dg->func, zi, stored))
+            return;
+        if (dg->mask) {
+            if (fb->depth_bits == 16) ((uint16_t *)fb->depth)[i] = (uint16_t)zi;
+            else ((uint32_t *)fb->depth)[i] = zi;
+        }
+    }
+    int row = fb->y_up ? y : fb->height - 1 - y;
+    memcpy((uint8_t *)fb->color + ((size_t)row * (size_t)fb->row_length + (size_t)x) * 4, px, 4);
 }

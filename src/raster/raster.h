@@ -32,4 +32,14 @@ void raster_constant_texcoords(const struct il_context *ctx, const float tex[IL_
 
 void fragment_write(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4]);
 
+/* The common case in one step: 1 if the state leaves a fragment only the
+ * depth test and a write of its primary colour to one RGBA8 or BGRA8
+ * buffer (no texture, colour sum, fog, alpha or stencil test, blending,
+ * logic op, colour mask or second buffer). fragment_write_plain then does
+ * exactly what fragment_write would, with the colour packed beforehand by
+ * fragment_pack_plain (once, for a constant colour). */
+int fragment_plain(const struct il_context *ctx);
+void fragment_pack_plain(const struct il_context *ctx, const float color[4], uint8_t px[4]);
+void fragment_write_plain(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4]);
+
 #endif

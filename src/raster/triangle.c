@@ -11,11 +11,16 @@
 #include "core/math.h"
 #include "raster/texture.h"
 
+#include <string.h>
+
 #define ONE (1 << IL_SUBPIXEL_BITS)
 
 static int64_t snap(double v) { return (int64_t)il_floor(v * ONE + 0.5); }
 
 double raster_snap(double v) { return (double)snap(v) / ONE; }
+
+/* floor(n / d) for d > 0 */
+static int64_t floor_div(int64_t n, int64_t d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
 
 struct edge {
     int64_t a, b, c;     /* E(x, y) = a x + b y + c, in fixed point */
@@ -53,7 +58,7 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *v0, const st
     edge_setup(&e2, x0, y0, x1, y1);
 
     struct il_rect r = raster_bounds(ctx);
-    const int stipple = ctx->s.polygon.stipple, fogged = ctx->s.fog.enabled;
+    const int stipple = ctx->s.polygon.stipple, fogged = ctx->s.fog.enabled, plain = fragment_plain(ctx);
     int64_t minx = x0 < x1 ? (x0 < x2 ? x0 : x2) : (x1 < x2 ? x1 : x2);
     int64_t maxx = x0 > x1 ? (x0 > x2 ? x0 : x2) : (x1 > x2 ? x1 : x2);
     int64_t miny = y0 < y1 ? (y0 < y2 ? y0 : y2) : (y1 < y2 ? y1 : y2);
@@ -95,25 +100,63 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *v0, const st
             }
         }
     }
+    /* colours the same at the three vertices (flat shading, or a constant
+     * colour) are that colour everywhere: no interpolation. The secondary
+     * colour is interpolated only when the colour sum will add it. */
+    const struct il_lighting_group *lg = &ctx->s.lighting;
+    const int want_secondary = ctx->s.fog.color_sum || (lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR);
+    const int ncolors = want_secondary ? 2 : 1;
+    int constant = 1;
+    for (int c = 0; c < ncolors; c++)
+        for (int k = 0; k < 4; k++)
+            constant &= v0->color[c][k] == v1->color[c][k] && v0->color[c][k] == v2->color[c][k];
+    float colors[2][4] = { { 0 } };
+    memcpy(colors, v0->color, sizeof colors);
+    uint8_t packed[4];
+    if (plain)
+        fragment_pack_plain(ctx, colors[0], packed);
+    const struct edge *es[3] = { &e0, &e1, &e2 };
     for (int64_t py = by0; py < by1; py++) {
         int64_t cy = py * ONE + ONE / 2, cx = bx0 * ONE + ONE / 2;
         int64_t w0 = e0.a * cx + e0.b * cy + e0.c;
         int64_t w1 = e1.a * cx + e1.b * cy + e1.c;
         int64_t w2 = e2.a * cx + e2.b * cy + e2.c;
-        for (int64_t px = bx0; px < bx1; px++, w0 += e0.a * ONE, w1 += e1.a * ONE, w2 += e2.a * ONE) {
-            if (w0 - e0.bias < 0 || w1 - e1.bias < 0 || w2 - e2.bias < 0)
-                continue;
+        /* the row's span: the columns where every edge function, linear in
+         * x, passes its test, in exact integers (the same pixels as testing
+         * each one) */
+        int64_t s0 = bx0, s1 = bx1;
+        const int64_t wv[3] = { w0, w1, w2 };
+        for (int k = 0; k < 3 && s0 < s1; k++) {
+            int64_t step = es[k]->a * ONE, room = wv[k] - es[k]->bias; /* room + step j >= 0 */
+            if (step > 0) { /* the first j: ceil(-room / step) */
+                int64_t j = room >= 0 ? 0 : floor_div(-room + step - 1, step);
+                if (bx0 + j > s0) s0 = bx0 + j;
+            } else if (step < 0) {
+                if (room < 0) { s1 = s0; break; }
+                int64_t j = floor_div(room, -step); /* the last j with room + step j >= 0 */
+                if (bx0 + j + 1 < s1) s1 = bx0 + j + 1;
+            } else if (room < 0) {
+                s1 = s0;
+            }
+        }
+        if (s0 >= s1)
+            continue;
+        w0 += (s0 - bx0) * e0.a * ONE;
+        w1 += (s0 - bx0) * e1.a * ONE;
+        w2 += (s0 - bx0) * e2.a * ONE;
+        for (int64_t px = s0; px < s1; px++, w0 += e0.a * ONE, w1 += e1.a * ONE, w2 += e2.a * ONE) {
             /* written relative to v0, so that an attribute equal at the three
              * vertices (a flat colour, a constant depth) is that value exactly */
             double l1 = (double)w1 * inv_area, l2 = (double)w2 * inv_area, l0 = (double)w0 * inv_area;
             double z = v0->z + l1 * (v1->z - v0->z) + l2 * (v2->z - v0->z) + zoffset;
             double p1 = l1 * iw[1], p2 = l2 * iw[2], q = l0 * iw[0] + p1 + p2;
-            float colors[2][4];
-            for (int c = 0; c < 2; c++)
-                for (int k = 0; k < 4; k++) {
-                    double c0 = v[0]->color[c][k];
-                    colors[c][k] = (float)(c0 + (p1 * (v[1]->color[c][k] - c0) + p2 * (v[2]->color[c][k] - c0)) / q);
-                }
+            if (!constant || texturing) /* texturing replaced the last fragment's primary colour */
+                for (int c = 0; c < ncolors; c++)
+                    for (int k = 0; k < 4; k++) {
+                        double c0 = v[0]->color[c][k];
+                        colors[c][k] = constant ? (float)c0
+                                     : (float)(c0 + (p1 * (v[1]->color[c][k] - c0) + p2 * (v[2]->color[c][k] - c0)) / q);
+                    }
             if (stipple) { /* 3.5.2: bit (x mod 32, y mod 32) of the pattern */
                 unsigned sx = (unsigned)px & 31, sy = (unsigned)py & 31;
                 if (!((ctx->s.stipple.pattern[sy * 4 + sx / 8] >> (7 - sx % 8)) & 1))
@@ -136,6 +179,12 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *v0, const st
                     }
                 }
                 texture_fragment(ctx, tc, colors[0]);
+            }
+            if (plain) {
+                if (!constant)
+                    fragment_pack_plain(ctx, colors[0], packed);
+                fragment_write_plain(ctx, (int)px, (int)py, il_clamp01(z), packed);
+                continue;
             }
             double f0 = v[0]->fog; /* interpolated only when fog will use it */
             double fog = fogged ? f0 + (p1 * (v[1]->fog - f0) + p2 * (v[2]->fog - f0)) / q : f0;

@@ -23,6 +23,12 @@ struct il_batch {
     double *eye[4];              /* eye coordinates */
     unsigned char *edge;
     int failed;                  /* an allocation failed: the primitive is dropped */
+    /* per vertex, once a draw begins (pipeline.c): clip coordinates and the
+     * final texture coordinates, computed once however often primitives
+     * share the vertex */
+    size_t post_cap;
+    double *clip[4];
+    float *ttex[IL_MAX_TEXTURE_UNITS][4];
 };
 
 struct il_batch *batch_create(void);

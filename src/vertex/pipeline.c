@@ -177,22 +177,59 @@ void pipeline_project(const struct il_context *ctx, const struct il_cvert *c, in
 
 /* ---- primitives ---- */
 
+/* Clip coordinates and final texture coordinates of every batch vertex,
+ * once per draw: 2.11 and 2.11.4. A unit's coordinates are computed when
+ * it textures, and unit 0's for feedback too; the others stay as given.
+ * 0 if memory ran out. */
+static int prepare_vertices(struct stage *st)
+{
+    struct il_context *ctx = st->ctx;
+    struct il_batch *b = st->b;
+    if (b->post_cap < b->n) {
+        size_t cap = b->n;
+        for (int k = 0; k < 4; k++) {
+            double *c = realloc(b->clip[k], cap * sizeof *c);
+            if (!c) return 0;
+            b->clip[k] = c;
+            for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+                float *t = realloc(b->ttex[u][k], cap * sizeof *t);
+                if (!t) return 0;
+                b->ttex[u][k] = t;
+            }
+        }
+        b->post_cap = cap;
+    }
+    const il_mat4 *p = il_top_projection(ctx);
+    int need[IL_MAX_TEXTURE_UNITS];
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+        need[u] = ctx->texactive[u].tex || (u == 0 && ctx->render_mode == GL_FEEDBACK);
+    for (size_t i = 0; i < b->n; i++) {
+        double eye[4] = { b->eye[0][i], b->eye[1][i], b->eye[2][i], b->eye[3][i] }, clip[4];
+        mat4_transform(p, eye, clip);
+        for (int k = 0; k < 4; k++) b->clip[k][i] = clip[k];
+        for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+            float t[4] = { b->tex[u][0][i], b->tex[u][1][i], b->tex[u][2][i], b->tex[u][3][i] }, o[4];
+            if (need[u]) {
+                double obj[4] = { b->obj[0][i], b->obj[1][i], b->obj[2][i], b->obj[3][i] };
+                float n[3] = { b->normal[0][i], b->normal[1][i], b->normal[2][i] };
+                texcoord_compute(ctx, u, obj, eye, n, t, o);
+            } else {
+                memcpy(o, t, sizeof o);
+            }
+            for (int k = 0; k < 4; k++) b->ttex[u][k][i] = o[k];
+        }
+    }
+    return 1;
+}
+
 static void load(const struct stage *st, size_t i, struct il_cvert *c)
 {
     const struct il_batch *b = st->b;
-    for (int k = 0; k < 4; k++)
+    for (int k = 0; k < 4; k++) {
         c->eye[k] = b->eye[k][i];
-    mat4_transform(il_top_projection(st->ctx), c->eye, c->clip);
-    /* 2.11.4: unit 0 always (feedback reports it), the others when they
-     * texture */
-    double obj[4] = { b->obj[0][i], b->obj[1][i], b->obj[2][i], b->obj[3][i] };
-    float n[3] = { b->normal[0][i], b->normal[1][i], b->normal[2][i] };
-    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
-        float t[4] = { b->tex[u][0][i], b->tex[u][1][i], b->tex[u][2][i], b->tex[u][3][i] };
-        if (u == 0 || st->ctx->texactive[u].tex)
-            texcoord_compute(st->ctx, u, obj, c->eye, n, t, c->tex[u]);
-        else
-            memcpy(c->tex[u], t, sizeof t);
+        c->clip[k] = b->clip[k][i];
+        for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+            c->tex[u][k] = b->ttex[u][k][i];
     }
     for (int f = 0; f < 2; f++)
         for (int k2 = 0; k2 < 2; k2++)
@@ -363,6 +400,11 @@ static void setup_planes(struct stage *st)
 
 void pipeline_draw(struct il_context *ctx, GLenum mode)
 {
+    pipeline_draw_indexed(ctx, mode, NULL, ctx->batch->n);
+}
+
+void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *el, size_t n)
+{
     struct il_batch *b = ctx->batch;
     struct stage st = { .ctx = ctx, .b = b };
     texture_prepare(ctx);
@@ -371,39 +413,44 @@ void pipeline_draw(struct il_context *ctx, GLenum mode)
     st.flat = ctx->s.lighting.shade_model == GL_FLAT;
     st.first_convention = ctx->s.lighting.provoking_vertex == GL_FIRST_VERTEX_CONVENTION;
     setup_planes(&st);
-    size_t n = b->n, i;
+    if (!prepare_vertices(&st)) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    size_t i;
     int first = st.first_convention;
+#define V(k) (el ? (size_t)el[k] : (size_t)(k))
     switch (mode) { /* 2.6.1, table 2.12 and ARB_provoking_vertex */
     case GL_POINTS:
-        for (i = 0; i < n; i++) stage_point(&st, i);
+        for (i = 0; i < n; i++) stage_point(&st, V(i));
         break;
     case GL_LINES:
-        for (i = 0; i + 1 < n; i += 2) stage_line(&st, i, i + 1, first ? i : i + 1, 1);
+        for (i = 0; i + 1 < n; i += 2) stage_line(&st, V(i), V(i + 1), first ? V(i) : V(i + 1), 1);
         break;
     case GL_LINE_STRIP:
     case GL_LINE_LOOP:
-        for (i = 0; i + 1 < n; i++) stage_line(&st, i, i + 1, first ? i : i + 1, i == 0);
+        for (i = 0; i + 1 < n; i++) stage_line(&st, V(i), V(i + 1), first ? V(i) : V(i + 1), i == 0);
         if (mode == GL_LINE_LOOP && n >= 2)
-            stage_line(&st, n - 1, 0, first ? n - 1 : 0, 0); /* the pattern continues */
+            stage_line(&st, V(n - 1), V(0), first ? V(n - 1) : V(0), 0); /* the pattern continues */
         break;
     case GL_TRIANGLES:
-        for (i = 0; i + 2 < n; i += 3) stage_triangle(&st, i, i + 1, i + 2, first ? i : i + 2, 0);
+        for (i = 0; i + 2 < n; i += 3) stage_triangle(&st, V(i), V(i + 1), V(i + 2), first ? V(i) : V(i + 2), 0);
         break;
     case GL_TRIANGLE_STRIP:
         for (i = 0; i + 2 < n; i++) {
-            size_t p = first ? i : i + 2;
-            if (i & 1) stage_triangle(&st, i + 1, i, i + 2, p, 1);
-            else stage_triangle(&st, i, i + 1, i + 2, p, 1);
+            size_t p = first ? V(i) : V(i + 2);
+            if (i & 1) stage_triangle(&st, V(i + 1), V(i), V(i + 2), p, 1);
+            else stage_triangle(&st, V(i), V(i + 1), V(i + 2), p, 1);
         }
         break;
     case GL_TRIANGLE_FAN:
-        for (i = 1; i + 1 < n; i++) stage_triangle(&st, 0, i, i + 1, first ? i : i + 1, 1);
+        for (i = 1; i + 1 < n; i++) stage_triangle(&st, V(0), V(i), V(i + 1), first ? V(i) : V(i + 1), 1);
         break;
     case GL_QUADS:
-        for (i = 0; i + 3 < n; i += 4) stage_quad(&st, i, i + 1, i + 2, i + 3, first ? i : i + 3, 0);
+        for (i = 0; i + 3 < n; i += 4) stage_quad(&st, V(i), V(i + 1), V(i + 2), V(i + 3), first ? V(i) : V(i + 3), 0);
         break;
     case GL_QUAD_STRIP:
-        for (i = 0; i + 3 < n; i += 2) stage_quad(&st, i, i + 1, i + 3, i + 2, first ? i : i + 3, 1);
+        for (i = 0; i + 3 < n; i += 2) stage_quad(&st, V(i), V(i + 1), V(i + 3), V(i + 2), first ? V(i) : V(i + 3), 1);
         break;
     case GL_POLYGON:
         if (n >= 3 && n < ((size_t)1 << 28)) {
@@ -412,10 +459,11 @@ void pipeline_draw(struct il_context *ctx, GLenum mode)
                 il_error(ctx, GL_OUT_OF_MEMORY);
                 break;
             }
-            for (i = 0; i < n; i++) idx[i] = i;
-            stage_polygon(&st, idx, (int)n, 0, 0);
+            for (i = 0; i < n; i++) idx[i] = V(i);
+            stage_polygon(&st, idx, (int)n, V(0), 0);
             if (idx != small) free(idx);
         }
         break;
     }
+#undef V
 }

@@ -45,6 +45,11 @@ extern const struct il_sink raster_sink, feedback_sink, select_sink;
 /* Draw the context's batch as primitives of mode (GL_POINTS..GL_POLYGON). */
 void pipeline_draw(struct il_context *ctx, GLenum mode);
 
+/* The same, the primitives' vertices being elements[0 .. count) of the
+ * batch (glDrawElements: each vertex is lit once, however often it is
+ * used). */
+void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *elements, size_t count);
+
 /* Map one clip-space vertex to window coordinates. */
 void pipeline_project(const struct il_context *ctx, const struct il_cvert *c, int face,
                       struct il_wvert *w);

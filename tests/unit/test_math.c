@@ -56,8 +56,17 @@ int main(void)
     CHECK(isnan(il_log2(-1.0)) && il_log2(0.0) == -INFINITY, "log2 domain");
     CHECK(il_pow(5e-324, 2.0) == 0.0, "subnormal base");
 
-    /* golden bits: the same on every machine */
-    CHECK(bits(il_pow(0.9238795325112867, 10.0)) == 0x3fdcfee579a9824cull, "golden pow %016llx",
+    /* whole exponents go by repeated squaring: each squaring doubles the
+     * relative error, so x^e is within about e ulps (1.5e-14 at 128) */
+    for (int e = 1; e <= 128; e++)
+        for (double x = 0.013; x < 1.0; x += 0.0731) {
+            double want = pow(x, e), got = il_pow(x, e);
+            CHECK(fabs(got - want) <= 1.2e-16 * (e + 2) * want, "pow(%g, %d): %.17g vs %.17g", x, e, got, want);
+        }
+
+    /* golden bits: the same on every machine (the exact 0x3fdcfee579a9824d
+     * lies between this whole-exponent result and exp2(y log2 x)'s 24c) */
+    CHECK(bits(il_pow(0.9238795325112867, 10.0)) == 0x3fdcfee579a9824eull, "golden pow %016llx",
           (unsigned long long)bits(il_pow(0.9238795325112867, 10.0)));
     CHECK(bits(il_pow(0.3, 127.5)) == 0x321736a23ac366d4ull, "golden pow 2 %016llx",
           (unsigned long long)bits(il_pow(0.3, 127.5)));
