@@ -3,6 +3,7 @@
 add_library(ilumina_objs OBJECT
   core/math.c
   core/error.c
+  core/threads.c
   state/defaults.c
   state/derive.c
   vertex/transform.c

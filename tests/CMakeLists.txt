@@ -103,6 +103,8 @@ if(TARGET probe_mesa)
                    $<TARGET_FILE:scenes_mesa> $<TARGET_FILE:scenecmp>
                    ${CMAKE_CURRENT_SOURCE_DIR}/diff/known-differences.txt)
   set_tests_properties(mesa_images PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
+  # the same scenes, byte for byte, at every rasterizer thread count
+  add_test(NAME threads_determinism COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/diff/threads.sh $<TARGET_FILE:scenes_ilumina>)
 endif()
 
 # The gallery renders, and its contact sheet is the one in docs/, pixel for

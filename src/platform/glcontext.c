@@ -3,6 +3,7 @@
 
 #include "api/api.h"
 #include "api/texture.h"
+#include "raster/raster.h"
 #include "vertex/batch.h"
 
 #include <stdlib.h>
@@ -35,6 +36,7 @@ int gl_context_setup(struct il_context *ctx, struct il_context *share)
 void gl_context_teardown(struct il_context *ctx)
 {
     batch_destroy(ctx->batch);
+    raster_context_end(ctx);
     free(ctx->fb.accum);
     ctx->fb.accum = NULL;
     lists_context_end(ctx);

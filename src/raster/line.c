@@ -88,6 +88,7 @@ static double diamond_exit(double d, double m)
 void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b, int first,
                  double zoffset)
 {
+    raster_flush(ctx); /* queued triangles come first */
     if (first)
         ctx->line_stipple_counter = 0;
     double ax = raster_snap(a->x), ay = raster_snap(a->y), bx = raster_snap(b->x), by = raster_snap(b->y);
@@ -144,6 +145,7 @@ void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct 
 
 void raster_point(struct il_context *ctx, const struct il_wvert *v, double zoffset)
 {
+    raster_flush(ctx);
     int size = (int)round_size(v->size, IL_MAX_POINT_SIZE);
     /* 3.3.1: odd sizes centre on the pixel the point is in, even sizes on
      * the nearest pixel corner */

@@ -13,8 +13,16 @@
 /* v snapped to the sub-pixel grid */
 double raster_snap(double v);
 
+/* A triangle joins the context's queue; raster_flush draws the queue, on
+ * the worker pool when it is large enough. Each thread owns the rows of
+ * every (ROW_BLOCK)-row block whose number modulo the thread count is its
+ * index, and draws the queued triangles in order there, so every pixel
+ * sees the same fragments in the same order whatever the thread count.
+ * pipeline_draw flushes at its end, and before any line or point. */
 void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
                      const struct il_wvert *c, double zoffset);
+void raster_flush(struct il_context *ctx);
+void raster_context_end(struct il_context *ctx); /* frees the queue */
 void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
                  int first, double zoffset);
 void raster_point(struct il_context *ctx, const struct il_wvert *v, double zoffset);

@@ -9,7 +9,10 @@
 #include "raster/raster.h"
 
 #include "core/math.h"
+#include "core/threads.h"
 #include "raster/texture.h"
+
+#include <stdlib.h>
 
 #include <string.h>
 
@@ -39,8 +42,12 @@ static void edge_setup(struct edge *e, int64_t px, int64_t py, int64_t qx, int64
     e->bias = (dy < 0 || (dy == 0 && dx < 0)) ? 0 : 1;
 }
 
-void raster_triangle(struct il_context *ctx, const struct il_wvert *v0, const struct il_wvert *v1,
-                     const struct il_wvert *v2, double zoffset)
+/* The rows a thread draws: those of the blocks b with b % count == index. */
+#define ROW_BLOCK_SHIFT 4
+struct rows { int index, count; };
+
+static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, const struct il_wvert *v1,
+                          const struct il_wvert *v2, double zoffset, struct rows rows)
 {
     int64_t x0 = snap(v0->x), y0 = snap(v0->y), x1 = snap(v1->x), y1 = snap(v1->y);
     int64_t x2 = snap(v2->x), y2 = snap(v2->y);
@@ -117,6 +124,8 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *v0, const st
         fragment_pack_plain(ctx, colors[0], packed);
     const struct edge *es[3] = { &e0, &e1, &e2 };
     for (int64_t py = by0; py < by1; py++) {
+        if (rows.count > 1 && ((py >> ROW_BLOCK_SHIFT) % rows.count) != rows.index)
+            continue;
         int64_t cy = py * ONE + ONE / 2, cx = bx0 * ONE + ONE / 2;
         int64_t w0 = e0.a * cx + e0.b * cy + e0.c;
         int64_t w1 = e1.a * cx + e1.b * cy + e1.c;
@@ -191,4 +200,63 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *v0, const st
             fragment_write(ctx, (int)px, (int)py, il_clamp01(z), fog, colors);
         }
     }
+}
+
+/* ---- the queue ---- */
+
+#define QUEUE_MAX 2048
+
+struct il_tri_queue {
+    struct queued { struct il_wvert v[3]; double zoffset; } t[QUEUE_MAX];
+    int n;
+    double pixels;               /* the bounding boxes' areas, roughly */
+};
+
+void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
+                     const struct il_wvert *c, double zoffset)
+{
+    struct il_tri_queue *q = ctx->tris;
+    if (!q && !(q = ctx->tris = calloc(1, sizeof *q))) {
+        draw_triangle(ctx, a, b, c, zoffset, (struct rows){ 0, 1 }); /* no memory for a queue: draw now */
+        return;
+    }
+    if (q->n == QUEUE_MAX)
+        raster_flush(ctx);
+    struct queued *t = &q->t[q->n++];
+    t->v[0] = *a;
+    t->v[1] = *b;
+    t->v[2] = *c;
+    t->zoffset = zoffset;
+    double minx = a->x < b->x ? a->x : b->x, maxx = a->x > b->x ? a->x : b->x;
+    double miny = a->y < b->y ? a->y : b->y, maxy = a->y > b->y ? a->y : b->y;
+    minx = c->x < minx ? c->x : minx; maxx = c->x > maxx ? c->x : maxx;
+    miny = c->y < miny ? c->y : miny; maxy = c->y > maxy ? c->y : maxy;
+    q->pixels += (maxx - minx + 1) * (maxy - miny + 1);
+}
+
+static void flush_job(void *arg, int index, int count)
+{
+    struct il_context *ctx = arg;
+    struct il_tri_queue *q = ctx->tris;
+    for (int i = 0; i < q->n; i++)
+        draw_triangle(ctx, &q->t[i].v[0], &q->t[i].v[1], &q->t[i].v[2], q->t[i].zoffset, (struct rows){ index, count });
+}
+
+void raster_flush(struct il_context *ctx)
+{
+    struct il_tri_queue *q = ctx->tris;
+    if (!q || q->n == 0)
+        return;
+    /* a small flush draws on the calling thread: waking the pool would
+     * cost more than it saves */
+    if (!(q->pixels >= threads_parallel_pixels() && threads_run(flush_job, ctx)))
+        flush_job(ctx, 0, 1);
+    q->n = 0;
+    q->pixels = 0.0;
+}
+
+void raster_context_end(struct il_context *ctx)
+{
+    free(ctx->tris);
+    ctx->tris = NULL;
 }

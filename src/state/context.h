@@ -441,6 +441,7 @@ struct il_attrib_entry {
 };
 
 struct il_batch;
+struct il_tri_queue;
 struct il_lists;
 struct il_list;
 struct il_context;
@@ -482,6 +483,7 @@ struct il_context {
     GLboolean in_begin;                      /* between glBegin and glEnd */
     GLenum begin_mode;
     struct il_batch *batch;                  /* the vertices of this glBegin/glEnd */
+    struct il_tri_queue *tris;               /* triangles waiting for raster_flush (raster/) */
     GLboolean whole_primitive;               /* inside glRect, glDrawArrays, glDrawElements */
 
     unsigned line_stipple_counter;           /* 3.4.2, reset at each new line */

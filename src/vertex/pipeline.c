@@ -2,6 +2,7 @@
 #include "vertex/pipeline.h"
 
 #include "core/math.h"
+#include "raster/raster.h"
 #include "raster/texture.h"
 #include "vertex/batch.h"
 #include "vertex/texgen.h"
@@ -466,4 +467,5 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
         break;
     }
 #undef V
+    raster_flush(ctx);
 }

@@ -1,0 +1,113 @@
+/* threads.c: see threads.h. */
+#define _POSIX_C_SOURCE 200809L
+#include "core/threads.h"
+
+#include <pthread.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#define MAX_THREADS 16
+
+static struct {
+    pthread_once_t once;
+    int count;                   /* threads a job runs on, the caller included */
+    double parallel_pixels;
+    pthread_mutex_t busy;        /* held by the thread that runs a job */
+    pthread_mutex_t lock;        /* guards what follows */
+    pthread_cond_t start, done;
+    unsigned long generation;    /* one more per job */
+    int running;                 /* workers still on the current job */
+    void (*fn)(void *, int, int);
+    void *arg;
+} pool = { .once = PTHREAD_ONCE_INIT, .busy = PTHREAD_MUTEX_INITIALIZER, .lock = PTHREAD_MUTEX_INITIALIZER,
+           .start = PTHREAD_COND_INITIALIZER, .done = PTHREAD_COND_INITIALIZER };
+
+static void *worker(void *p)
+{
+    int index = (int)(long)p;
+    unsigned long seen = 0;
+    pthread_mutex_lock(&pool.lock);
+    for (;;) {
+        while (pool.generation == seen)
+            pthread_cond_wait(&pool.start, &pool.lock);
+        seen = pool.generation;
+        void (*fn)(void *, int, int) = pool.fn;
+        void *arg = pool.arg;
+        pthread_mutex_unlock(&pool.lock);
+        fn(arg, index, pool.count);
+        pthread_mutex_lock(&pool.lock);
+        if (--pool.running == 0)
+            pthread_cond_signal(&pool.done);
+    }
+    return NULL;
+}
+
+static void pool_init(void)
+{
+    long n = sysconf(_SC_NPROCESSORS_ONLN);
+    const char *env = getenv("ILUMINA_THREADS");
+    if (env && *env) {
+        char *end;
+        long v = strtol(env, &end, 10);
+        if (*end == '\0' && v >= 1)
+            n = v;
+    }
+    if (n < 1) n = 1;
+    if (n > MAX_THREADS) n = MAX_THREADS;
+    pool.parallel_pixels = 32768.0;
+    const char *pp = getenv("ILUMINA_PARALLEL_PIXELS");
+    if (pp && *pp) {
+        char *end;
+        double v = strtod(pp, &end);
+        if (*end == '\0' && v >= 0.0)
+            pool.parallel_pixels = v;
+    }
+    pool.count = 1;
+    for (long i = 1; i < n; i++) {
+        pthread_t t;
+        pthread_attr_t attr;
+        pthread_attr_init(&attr);
+        pthread_attr_setdetachstate(&attr, PTHREAD_CREATE_DETACHED);
+        int ok = pthread_create(&t, &attr, worker, (void *)i) == 0;
+        pthread_attr_destroy(&attr);
+        if (!ok)
+            break; /* fewer threads: the split still covers all work */
+        pool.count++;
+    }
+}
+
+int threads_count(void)
+{
+    pthread_once(&pool.once, pool_init);
+    return pool.count;
+}
+
+double threads_parallel_pixels(void)
+{
+    pthread_once(&pool.once, pool_init);
+    return pool.parallel_pixels;
+}
+
+int threads_run(void (*fn)(void *arg, int index, int count), void *arg)
+{
+    if (threads_count() == 1) {
+        fn(arg, 0, 1);
+        return 1;
+    }
+    if (pthread_mutex_trylock(&pool.busy) != 0)
+        return 0;
+    pthread_mutex_lock(&pool.lock);
+    pool.fn = fn;
+    pool.arg = arg;
+    pool.running = pool.count - 1;
+    pool.generation++;
+    pthread_cond_broadcast(&pool.start);
+    pthread_mutex_unlock(&pool.lock);
+    fn(arg, 0, pool.count);
+    pthread_mutex_lock(&pool.lock);
+    while (pool.running > 0)
+        pthread_cond_wait(&pool.done, &pool.lock);
+    pthread_mutex_unlock(&pool.lock);
+    pthread_mutex_unlock(&pool.busy);
+    return 1;
+}
