@@ -18,7 +18,16 @@
 
 #define ONE (1 << IL_SUBPIXEL_BITS)
 
-static int64_t snap(double v) { return (int64_t)il_floor(v * ONE + 0.5); }
+/* Clipping keeps window coordinates within the guard band (pipeline.c),
+ * but a vertex of enormous coordinates clips to a point whose rounding
+ * can land far outside it: such coordinates (and NaN) are held to
+ * +-2^22 pixels, so that the 64-bit edge arithmetic cannot overflow. */
+static int64_t snap(double v)
+{
+    const double limit = 4194304.0;
+    v = v != v ? 0.0 : v < -limit ? -limit : v > limit ? limit : v;
+    return (int64_t)il_floor(v * ONE + 0.5);
+}
 
 double raster_snap(double v) { return (double)snap(v) / ONE; }
 

@@ -70,8 +70,11 @@ static void clip_point(const struct il_cvert *in, const struct il_cvert *out, do
 }
 
 /* Sutherland-Hodgman over every plane. The edge from v[i] to v[i+1] carries
- * v[i].edge; an edge created along a clip plane is not a boundary edge. */
-static int clip_polygon(const struct stage *st, struct il_cvert *v, int n, struct il_cvert *tmp)
+ * v[i].edge; an edge created along a clip plane is not a boundary edge.
+ * A convex polygon gains at most one vertex a plane, so cap (n + planes +
+ * 1) always holds it; a non-convex one (whose drawing 2.6.1 leaves
+ * undefined) can gain more, and is cut short at cap vertices. */
+static int clip_polygon(const struct stage *st, struct il_cvert *v, int n, struct il_cvert *tmp, int cap)
 {
     for (int p = 0; p < plane_count(st) && n > 0; p++) {
         int any_out = 0;
@@ -85,9 +88,9 @@ static int clip_polygon(const struct stage *st, struct il_cvert *v, int n, struc
             int j = i + 1 == n ? 0 : i + 1;
             double dj = j == 0 ? d0 : plane_distance(st, p, &v[j]);
             int in_i = di >= 0.0, in_j = dj >= 0.0;
-            if (in_i)
+            if (in_i && m < cap)
                 tmp[m++] = v[i];
-            if (in_i != in_j) {
+            if (in_i != in_j && m < cap) {
                 struct il_cvert *r = &tmp[m++];
                 if (in_i) {
                     clip_point(&v[i], &v[j], di, dj, r);
@@ -327,7 +330,7 @@ static void stage_polygon(struct stage *st, const size_t *idx, int n, size_t pro
         for (int i = 0; i < n; i++)
             take_colors(&v[i], &pc);
     }
-    n = clip_polygon(st, v, n, tmp);
+    n = clip_polygon(st, v, n, tmp, cap);
     for (int i = 0; i < n; i++)
         if (!(v[i].clip[3] > 0.0))
             n = 0;

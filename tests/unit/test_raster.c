@@ -634,6 +634,16 @@ int main(void)
     test_clip_planes();
     test_material_between_vertices();
     test_point_parameters();
+    /* a non-convex polygon (undefined drawing, 2.6.1) of many vertices
+     * across the clip planes gains more than a vertex per plane when
+     * clipped: it must be cut short safely (it once overran its buffers) */
+    fresh();
+    glBegin(GL_POLYGON);
+    for (int i = 0; i < 60; i++) {
+        double a = 2 * M_PI * i / 60, r = i & 1 ? 20 : 90;
+        glVertex2d(32 + r * cos(a * 7), 32 + r * sin(a * 7));
+    }
+    glEnd();
     CHECK_ERROR(GL_NO_ERROR);
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(ctx);

@@ -1,0 +1,87 @@
+/* test_stress.c: random call sequences over the texturing, pixel, array
+ * and primitive entry points, with arguments drawn from interesting values
+ * (bad enums, zero, negative and huge sizes, NaN and infinities, NULL,
+ * mismatched formats, odd pixel-store modes, display lists compiling and
+ * replaying them, non-convex polygons across the clip planes). Nothing may
+ * crash or trip the sanitizers (the ASan+UBSan tree runs it too). The
+ * client buffers are large enough for every size drawn here, so every read
+ * the library makes is of the caller's memory. Seeded: the same calls every
+ * run. A first step toward issue 8's fuzzer. */
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <GL/osmesa.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <stdint.h>
+static uint64_t s = 88172645463325252ull;
+static uint32_t rnd(void) { s ^= s << 13; s ^= s >> 7; s ^= s << 17; return (uint32_t)s; }
+static const GLenum enums[] = { GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_PROXY_TEXTURE_2D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_3D,
+ GL_PROXY_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X, GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, GL_RGBA, GL_RGB, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_INTENSITY,
+ GL_DEPTH_COMPONENT, GL_DEPTH_COMPONENT24, GL_COLOR_INDEX, GL_BGRA, GL_BGR, GL_RED, GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT,
+ GL_BITMAP, GL_UNSIGNED_SHORT_5_6_5, GL_UNSIGNED_INT_8_8_8_8_REV, GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_BYTE_3_3_2, GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER,
+ GL_NEAREST, GL_LINEAR, GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R, GL_CLAMP, GL_REPEAT, GL_CLAMP_TO_BORDER,
+ GL_MIRRORED_REPEAT, GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL, GL_TEXTURE_MIN_LOD, GL_TEXTURE_MAX_LOD, GL_GENERATE_MIPMAP, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_R_TO_TEXTURE,
+ GL_TEXTURE_LOD_BIAS, GL_DEPTH_TEXTURE_MODE, GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE, GL_MODULATE, GL_DECAL, GL_BLEND, GL_REPLACE, GL_ADD,
+ GL_COMBINE_RGB, GL_DOT3_RGBA, GL_SRC0_RGB, GL_TEXTURE1, GL_TEXTURE0, GL_TEXTURE5, GL_S, GL_T, GL_R, GL_Q, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP, GL_REFLECTION_MAP, GL_OBJECT_PLANE,
+ GL_EYE_PLANE, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_R, GL_TEXTURE_FILTER_CONTROL, 0, 12345, GL_TEXTURE_WIDTH, GL_TEXTURE_INTERNAL_FORMAT, GL_TEXTURE_DEPTH_SIZE,
+ GL_POINTS, GL_TRIANGLES, GL_QUADS, GL_POLYGON, GL_LINES, GL_FOG_COORD_SRC, GL_FOG_COORD, GL_POINT_DISTANCE_ATTENUATION, GL_POINT_SIZE_MIN };
+static GLenum E(void) { return enums[rnd() % (sizeof enums / sizeof enums[0])]; }
+static int I(void) { static const int v[] = { 0, 1, 2, 3, 4, 5, 8, 16, 33, 64, -1, -5, 100000, 0x7fffffff, 6, 7 }; return v[rnd() % 16]; }
+static int S(void) { static const int v[] = { 0, 1, 2, 4, 8, 16, 32, 3, 5, -1, 6, 10, 18, 34, 64, 66 }; return v[rnd() % 16]; }
+static float F(void) { static const float v[] = { 0, 1, -1, 0.5f, 2, 1000, -1000, 1e30f, -1e30f, 0.25f, 128, 3 }; float x = v[rnd() % 12]; if (rnd() % 17 == 0) x = 0.0f / 0.0f; return x; }
+static unsigned char *big;
+static void *P(void) { return rnd() % 8 == 0 ? NULL : big; }
+int main(int argc, char **argv) {
+  long iters = argc > 1 ? atol(argv[1]) : 40000; s += argc > 2 ? (uint64_t)atol(argv[2]) : 0;
+  big = malloc(1 << 24); for (int i = 0; i < (1 << 24); i++) big[i] = (unsigned char)rnd();
+  static unsigned char fb[64*64*4];
+  OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, NULL);
+  OSMesaMakeCurrent(c, fb, GL_UNSIGNED_BYTE, 64, 64);
+  GLuint names[4]; glGenTextures(4, names);
+  for (long it = 0; it < iters; it++) {
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, rnd() % 4 ? 0 : (int)(rnd() % 70));
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, (int)(rnd() % 3)); glPixelStorei(GL_UNPACK_SKIP_PIXELS, (int)(rnd() % 3));
+    glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, rnd() % 4 ? 0 : (int)(rnd() % 70)); glPixelStorei(GL_UNPACK_SKIP_IMAGES, (int)(rnd() % 2));
+    glPixelStorei(GL_PACK_ROW_LENGTH, rnd() % 4 ? 0 : (int)(rnd() % 70));
+    float fv[4] = { F(), F(), F(), F() }; int iv[4] = { I(), I(), I(), I() };
+    switch (rnd() % 30) {
+    case 0: glTexImage2D(E(), S() % 8, (GLint)E(), S(), S(), rnd() % 3, E(), E(), P()); break;
+    case 1: glTexImage1D(E(), S() % 8, (GLint)E(), S(), rnd() % 3, E(), E(), P()); break;
+    case 2: glTexImage3D(E(), S() % 8, (GLint)E(), S() % 18, S() % 18, S() % 18, rnd() % 3, E(), E(), P()); break;
+    case 3: glTexSubImage2D(E(), S() % 8, I() % 70 - 2, I() % 70 - 2, S(), S(), E(), E(), P()); break;
+    case 4: glTexSubImage3D(E(), S() % 8, I() % 20, I() % 20, I() % 20, S() % 18, S() % 18, S() % 18, E(), E(), P()); break;
+    case 5: glCopyTexImage2D(E(), S() % 8, E(), I() % 80 - 8, I() % 80 - 8, S(), S(), rnd() % 2); break;
+    case 6: glCopyTexSubImage2D(E(), S() % 8, I() % 40, I() % 40, I() % 80 - 8, I() % 80 - 8, S(), S()); break;
+    case 7: glTexParameteri(E(), E(), rnd() % 2 ? (GLint)E() : I()); break;
+    case 8: glTexParameterfv(E(), E(), fv); break;
+    case 9: glBindTexture(E(), rnd() % 2 ? names[rnd() % 4] : rnd() % 10); break;
+    case 10: glEnable(E()); break;
+    case 11: glDisable(E()); break;
+    case 12: glTexEnvi(E(), E(), rnd() % 2 ? (GLint)E() : I()); break;
+    case 13: glTexGenfv(E(), E(), fv); break;
+    case 14: glActiveTexture(E()); break;
+    case 15: { glBegin(E()); for (int k = 0; k < (int)(rnd() % 12); k++) { glMultiTexCoord4fv(E(), fv); glTexCoord4f(F(), F(), F(), F()); glFogCoordf(F()); glVertex3f(F() * 0.01f, F() * 0.01f, F() * 0.01f); } glEnd(); break; }
+    case 16: glGetTexImage(E(), S() % 8, E(), E(), P()); break;
+    case 17: { GLint v[4]; glGetTexLevelParameteriv(E(), S() % 14, E(), v); glGetTexParameteriv(E(), E(), v); break; }
+    case 18: glDeleteTextures(1, &names[rnd() % 4]); glGenTextures(1, &names[rnd() % 4]); break;
+    case 19: glDrawPixels(S(), S(), E(), E(), P()); break;
+    case 20: glReadPixels(I() % 70 - 4, I() % 70 - 4, S(), S(), E(), E(), P()); break;
+    case 21: glPointParameterfv(E(), fv); glPointSize(F()); break;
+    case 22: { GLuint l = glGenLists(1); glNewList(l, rnd() % 2 ? GL_COMPILE : GL_COMPILE_AND_EXECUTE); glTexImage2D(E(), S() % 8, (GLint)E(), S(), S(), 0, E(), E(), P()); glBindTexture(E(), names[rnd() % 4]); glTexSubImage2D(E(), 0, 0, 0, S(), S(), E(), E(), P()); glEndList(); glCallList(l); glDeleteLists(l, 1); break; }
+    case 23: glPushAttrib(GL_ALL_ATTRIB_BITS); glPopAttrib(); break;
+    case 24: { static float v[300]; for (int k = 0; k < 300; k++) v[k] = F() * 0.01f; static GLuint ix[64]; for (int k = 0; k < 64; k++) ix[k] = rnd() % 100;
+               glVertexPointer(3, GL_FLOAT, 0, v); glTexCoordPointer(2, GL_FLOAT, 0, v); glEnableClientState(GL_VERTEX_ARRAY); glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+               glDrawElements(E(), (int)(rnd() % 64), GL_UNSIGNED_INT, ix); glDrawArrays(E(), 0, (int)(rnd() % 100)); break; }
+    case 25: glRasterPos3f(F() * 0.01f, F() * 0.01f, 0); glBitmap(S(), S(), 0, 0, 1, 1, P()); break;
+    case 26: glTexEnvfv(E(), E(), fv); glTexGeniv(E(), E(), iv); break;
+    case 27: glClientActiveTexture(E()); glMatrixMode(GL_TEXTURE); glRotatef(F(), 1, 0, 0); glMatrixMode(GL_MODELVIEW); break;
+    case 28: glFogi(GL_FOG_COORD_SRC, (GLint)E()); glFogCoordPointer(E(), 0, P()); break;
+    case 29: glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); break;
+    }
+    glGetError();
+  }
+  OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+  OSMesaDestroyContext(c); free(big);
+  printf("test_stress: %ld random calls, no crash\n", iters); return 0;
+}
