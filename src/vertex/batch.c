@@ -28,6 +28,9 @@ static void free_arrays(struct il_batch *b)
         free(b->clip[k]);
         for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++) free(b->ttex[u][k]);
     }
+    for (int k = 0; k < 5; k++) free(b->win[k]);
+    free(b->inside);
+    free(b->psize);
 }
 
 void batch_destroy(struct il_batch *b)

@@ -29,6 +29,12 @@ struct il_batch {
     size_t post_cap;
     double *clip[4];
     float *ttex[IL_MAX_TEXTURE_UNITS][4];
+    /* and, for a vertex inside every clip plane, its window coordinates
+     * (x, y, z, clip w), fog coordinate and point size: primitives of such
+     * vertices skip clipping and projection */
+    unsigned char *inside;
+    double *win[5];
+    float *psize;
 };
 
 struct il_batch *batch_create(void);

@@ -160,7 +160,8 @@ static float point_size(const struct il_context *ctx, const double eye[4])
     return s == s ? (float)s : pg->size;
 }
 
-void pipeline_project(const struct il_context *ctx, const struct il_cvert *c, int face, struct il_wvert *w)
+/* The position part of pipeline_project: window x, y, z, w, fog, size. */
+static void project_position(const struct il_context *ctx, const struct il_cvert *c, struct il_wvert *w)
 {
     const struct il_viewport_group *vp = &ctx->s.viewport;
     double cw = c->clip[3];
@@ -169,13 +170,18 @@ void pipeline_project(const struct il_context *ctx, const struct il_cvert *c, in
     w->y = (ny + 1.0) * (0.5 * vp->height) + vp->y;
     w->z = nz * (0.5 * (vp->far_val - vp->near_val)) + 0.5 * (vp->far_val + vp->near_val);
     w->w = cw;
-    memcpy(w->color, c->color[face], sizeof w->color);
-    memcpy(w->tex, c->tex, sizeof w->tex);
     /* 3.10: the eye-space distance, approximated by |z_e| as the spec
      * allows; or the fog coordinate given */
     double ez = c->eye[3] != 0.0 ? c->eye[2] / c->eye[3] : c->eye[2];
     w->fog = ctx->s.fog.coord_src == GL_FOG_COORD ? c->fogc : ez < 0.0 ? -ez : ez;
     w->size = point_size(ctx, c->eye);
+}
+
+void pipeline_project(const struct il_context *ctx, const struct il_cvert *c, int face, struct il_wvert *w)
+{
+    project_position(ctx, c, w);
+    memcpy(w->color, c->color[face], sizeof w->color);
+    memcpy(w->tex, c->tex, sizeof w->tex);
     w->edge = c->edge;
 }
 
@@ -201,6 +207,17 @@ static int prepare_vertices(struct stage *st)
                 b->ttex[u][k] = t;
             }
         }
+        for (int k = 0; k < 5; k++) {
+            double *w = realloc(b->win[k], cap * sizeof *w);
+            if (!w) return 0;
+            b->win[k] = w;
+        }
+        unsigned char *in = realloc(b->inside, cap);
+        if (!in) return 0;
+        b->inside = in;
+        float *ps = realloc(b->psize, cap * sizeof *ps);
+        if (!ps) return 0;
+        b->psize = ps;
         b->post_cap = cap;
     }
     const il_mat4 *p = il_top_projection(ctx);
@@ -221,6 +238,19 @@ static int prepare_vertices(struct stage *st)
                 memcpy(o, t, sizeof o);
             }
             for (int k = 0; k < 4; k++) b->ttex[u][k][i] = o[k];
+        }
+        /* inside every plane, and in front of the eye: project it once */
+        struct il_cvert c;
+        memcpy(c.clip, clip, sizeof clip);
+        memcpy(c.eye, eye, sizeof eye);
+        c.fogc = b->fogc[i];
+        int in = point_inside(st, &c) && clip[3] > 0.0;
+        b->inside[i] = (unsigned char)in;
+        if (in) {
+            struct il_wvert w;
+            project_position(ctx, &c, &w);
+            b->win[0][i] = w.x; b->win[1][i] = w.y; b->win[2][i] = w.z; b->win[3][i] = w.w; b->win[4][i] = w.fog;
+            b->psize[i] = w.size;
         }
     }
     return 1;
@@ -301,9 +331,40 @@ static double polygon_offset(const struct il_context *ctx, const struct il_wvert
     return m * ctx->s.polygon.offset_factor + r * ctx->s.polygon.offset_units;
 }
 
+static void finish_polygon(struct stage *st, struct il_wvert *w, int n, const struct il_cvert *v,
+                           const size_t *idx, size_t provoking);
+
+/* A triangle or quad whose vertices are all inside (the usual case): their
+ * window coordinates were computed once per vertex (prepare_vertices), so
+ * neither clipping nor projection runs; the same values result. */
+static int stage_polygon_inside(struct stage *st, const size_t *idx, int n, size_t provoking, int all_edges)
+{
+    const struct il_batch *b = st->b;
+    for (int i = 0; i < n; i++)
+        if (!b->inside[idx[i]])
+            return 0;
+    struct il_wvert w[4];
+    for (int i = 0; i < n; i++) {
+        size_t j = idx[i], c = st->flat ? provoking : j;
+        w[i].x = b->win[0][j]; w[i].y = b->win[1][j]; w[i].z = b->win[2][j]; w[i].w = b->win[3][j];
+        w[i].fog = b->win[4][j];
+        w[i].size = b->psize[j];
+        for (int k = 0; k < 4; k++) {
+            w[i].color[0][k] = b->out[IL_FRONT][0][k][c];
+            w[i].color[1][k] = b->out[IL_FRONT][1][k][c];
+            for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) w[i].tex[u][k] = b->ttex[u][k][j];
+        }
+        w[i].edge = all_edges ? 1 : b->edge[j];
+    }
+    finish_polygon(st, w, n, NULL, idx, provoking);
+    return 1;
+}
+
 /* all_edges: strips and fans, whose edges are all boundary edges (2.6.2) */
 static void stage_polygon(struct stage *st, const size_t *idx, int n, size_t provoking, int all_edges)
 {
+    if (n <= 4 && stage_polygon_inside(st, idx, n, provoking, all_edges))
+        return;
     enum { SMALL = 32 };
     struct il_cvert small[2][SMALL], *v = small[0], *tmp = small[1];
     struct il_wvert wsmall[SMALL], *w = wsmall;
@@ -335,12 +396,23 @@ static void stage_polygon(struct stage *st, const size_t *idx, int n, size_t pro
         if (!(v[i].clip[3] > 0.0))
             n = 0;
     if (n >= 3) {
+        for (int i = 0; i < n; i++)
+            pipeline_project(st->ctx, &v[i], IL_FRONT, &w[i]);
+        finish_polygon(st, w, n, v, NULL, provoking);
+    }
+    free(heap);
+}
+
+/* Facing, culling and the polygon mode (3.5), from window coordinates;
+ * back colours from the clipped vertices v, or from the batch (idx). */
+static void finish_polygon(struct stage *st, struct il_wvert *w, int n, const struct il_cvert *v,
+                           const size_t *idx, size_t provoking)
+{
+    {
         struct il_context *ctx = st->ctx;
         const struct il_polygon_group *pg = &ctx->s.polygon;
         /* 3.5.1: facing from the signed area in window coordinates */
         double area = 0.0;
-        for (int i = 0; i < n; i++)
-            pipeline_project(ctx, &v[i], IL_FRONT, &w[i]);
         for (int i = 1; i + 1 < n; i++) /* relative to w[0], so small polygons far out keep their sign */
             area += (w[i].x - w[0].x) * (w[i + 1].y - w[0].y) - (w[i + 1].x - w[0].x) * (w[i].y - w[0].y);
         int front = (area >= 0.0) == (pg->front_face == GL_CCW);
@@ -350,8 +422,17 @@ static void stage_polygon(struct stage *st, const size_t *idx, int n, size_t pro
             /* 2.14.1: a back-facing polygon takes the back colours when
              * two-sided lighting is on */
             if (!front && ctx->s.lighting.lighting && ctx->s.lighting.two_side)
-                for (int i = 0; i < n; i++)
-                    memcpy(w[i].color, v[i].color[IL_BACK], sizeof w[i].color);
+                for (int i = 0; i < n; i++) {
+                    if (v) {
+                        memcpy(w[i].color, v[i].color[IL_BACK], sizeof w[i].color);
+                    } else {
+                        size_t c = st->flat ? provoking : idx[i];
+                        for (int k = 0; k < 4; k++) {
+                            w[i].color[0][k] = st->b->out[IL_BACK][0][k][c];
+                            w[i].color[1][k] = st->b->out[IL_BACK][1][k][c];
+                        }
+                    }
+                }
             GLenum mode = pg->mode[front ? 0 : 1];
             if (mode == GL_FILL) {
                 st->sink->polygon(ctx, w, n, polygon_offset(ctx, w, n, pg->offset_fill));
@@ -368,7 +449,6 @@ static void stage_polygon(struct stage *st, const size_t *idx, int n, size_t pro
             }
         }
     }
-    free(heap);
 }
 
 static void stage_triangle(struct stage *st, size_t a, size_t b, size_t c, size_t provoking, int all_edges)
