@@ -369,10 +369,9 @@ static int max_size(int t)
 }
 
 /* Checks shared by glTexImage and glCopyTexImage; 0 or the error. */
-static GLenum check_image(int t, int face, GLint level, GLint internal, GLsizei w, GLsizei h, GLsizei d,
-                          GLint border, int dims, int copy)
+static GLenum check_image(int t, GLint level, GLint internal, GLsizei w, GLsizei h, GLsizei d, GLint border,
+                          int dims, int copy)
 {
-    (void)face;
     if (level < 0 || level >= max_levels(t))
         return GL_INVALID_VALUE;
     if (!texture_base_format((GLenum)internal) || (copy && internal >= 1 && internal <= 4))
@@ -551,7 +550,7 @@ void texture_image_unpacked(struct il_context *ctx, int dims, GLenum target, GLi
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    GLenum e = check_image(t, face, level, internal, w, h, d, border, dims, 0);
+    GLenum e = check_image(t, level, internal, w, h, d, border, dims, 0);
     if (e) {
         il_error(ctx, e);
         return;
@@ -801,7 +800,7 @@ void texture_copy_image(struct il_context *ctx, GLenum target, GLint level, GLen
 {
     int face, proxy, t = image_target(target, 0, &face, &proxy);
     int dims = t == IL_TEX_1D ? 1 : 2;
-    GLenum e = check_image(t, face, level, (GLint)internal, w, dims == 2 ? h : 1, 1, border, dims, 1);
+    GLenum e = check_image(t, level, (GLint)internal, w, dims == 2 ? h : 1, 1, border, dims, 1);
     if (e) {
         il_error(ctx, e);
         return;
