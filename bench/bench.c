@@ -38,7 +38,8 @@
 
 static int W = 512, H = 512;
 
-static void sphere(int slices, int stacks)
+/* The unit sphere; with tex, texture coordinates repeating 4 x 2 times. */
+static void sphere_tex(int slices, int stacks, int tex)
 {
     for (int i = 0; i < stacks; i++) {
         double t0 = M_PI * i / stacks - M_PI / 2, t1 = M_PI * (i + 1) / stacks - M_PI / 2;
@@ -47,29 +48,19 @@ static void sphere(int slices, int stacks)
             double p = 2 * M_PI * j / slices;
             double x0 = cos(t0) * cos(p), y0 = sin(t0), z0 = -cos(t0) * sin(p);
             double x1 = cos(t1) * cos(p), y1 = sin(t1), z1 = -cos(t1) * sin(p);
-            glNormal3d(x1, y1, z1); glVertex3d(x1, y1, z1);
-            glNormal3d(x0, y0, z0); glVertex3d(x0, y0, z0);
+            glNormal3d(x1, y1, z1);
+            if (tex) glTexCoord2d((double)j / slices * 4, (double)(i + 1) / stacks * 2);
+            glVertex3d(x1, y1, z1);
+            glNormal3d(x0, y0, z0);
+            if (tex) glTexCoord2d((double)j / slices * 4, (double)i / stacks * 2);
+            glVertex3d(x0, y0, z0);
         }
         glEnd();
     }
 }
 
-/* A sphere with texture coordinates. */
-static void tex_sphere(int slices, int stacks)
-{
-    for (int i = 0; i < stacks; i++) {
-        double t0 = M_PI * i / stacks - M_PI / 2, t1 = M_PI * (i + 1) / stacks - M_PI / 2;
-        glBegin(GL_QUAD_STRIP);
-        for (int j = 0; j <= slices; j++) {
-            double p = 2 * M_PI * j / slices;
-            double x0 = cos(t0) * cos(p), y0 = sin(t0), z0 = -cos(t0) * sin(p);
-            double x1 = cos(t1) * cos(p), y1 = sin(t1), z1 = -cos(t1) * sin(p);
-            glNormal3d(x1, y1, z1); glTexCoord2d((double)j / slices * 4, (double)(i + 1) / stacks * 2); glVertex3d(x1, y1, z1);
-            glNormal3d(x0, y0, z0); glTexCoord2d((double)j / slices * 4, (double)i / stacks * 2); glVertex3d(x0, y0, z0);
-        }
-        glEnd();
-    }
-}
+static void sphere(int slices, int stacks) { sphere_tex(slices, stacks, 0); }
+static void tex_sphere(int slices, int stacks) { sphere_tex(slices, stacks, 1); }
 
 /* The mesh: an N x N grid of a gently waving surface, as arrays. */
 enum { MESH_N = 708 };

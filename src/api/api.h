@@ -75,6 +75,24 @@ void eval_map2(struct il_context *ctx, GLenum target, double u1, double u2, int 
 int get_light_values(const struct il_context *ctx, GLenum light, GLenum pname, double v[4], int *is_color);
 int get_material_values(const struct il_context *ctx, GLenum face, GLenum pname, double v[4], int *is_color);
 
+/* 6.1.2: a float in [-1,1] maps linearly onto the whole integer range. */
+static inline GLint il_norm_to_int(double v)
+{
+    double x = v * 2147483647.0;
+    if (!(x > -2147483648.0)) return x != x ? 0 : -2147483647 - 1;
+    if (x >= 2147483647.0) return 2147483647;
+    return (GLint)x;
+}
+
+/* 6.1.2: other floats are rounded to the nearest integer. */
+static inline GLint il_round_to_int(double v)
+{
+    if (v != v) return 0;
+    if (v >= 2147483647.0) return 2147483647;
+    if (v <= -2147483648.0) return -2147483647 - 1;
+    return (GLint)(v >= 0.0 ? v + 0.5 : v - 0.5);
+}
+
 /* NEVER .. ALWAYS: the functions of the alpha, stencil and depth tests */
 static inline int is_compare_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }
 

@@ -305,23 +305,8 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     return 0;
 }
 
-/* 6.1.2: a float in [-1,1] maps linearly onto the whole integer range. */
-static GLint norm_to_int(double v)
-{
-    double x = v * 2147483647.0;
-    if (!(x > -2147483648.0)) return x != x ? 0 : -2147483647 - 1;
-    if (x >= 2147483647.0) return 2147483647;
-    return (GLint)x;
-}
-
-/* 6.1.2: other floats are rounded to the nearest integer. */
-static GLint round_to_int(double v)
-{
-    if (v != v) return 0;
-    if (v >= 2147483647.0) return 2147483647;
-    if (v <= -2147483648.0) return -2147483647 - 1;
-    return (GLint)(v >= 0.0 ? v + 0.5 : v - 0.5);
-}
+#define norm_to_int il_norm_to_int
+#define round_to_int il_round_to_int
 
 static GLint to_int(double v, enum kind k)
 {

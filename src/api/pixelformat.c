@@ -121,8 +121,9 @@ static void swap(unsigned char *b, int n)
     for (int i = 0; i < n / 2; i++) { unsigned char t = b[i]; b[i] = b[n - 1 - i]; b[n - 1 - i] = t; }
 }
 
-/* One component of a non-packed type as [0, 1] (or [-1, 1]), table 2.9. */
-static double load_component(const unsigned char *q, GLenum type, int sw)
+/* One component of a non-packed type: as [0, 1] (or [-1, 1]) by table
+ * 2.9, or (an index) as the integer it is; FLOAT as it is. */
+static double load_value(const unsigned char *q, GLenum type, int sw, int normalized)
 {
     unsigned char b[4] = { 0, 0, 0, 0 };
     int n = component_bytes(type);
@@ -130,15 +131,17 @@ static double load_component(const unsigned char *q, GLenum type, int sw)
     if (sw)
         swap(b, n);
     switch (type) {
-    case GL_UNSIGNED_BYTE: return b[0] / 255.0;
-    case GL_BYTE: return (2.0 * (int8_t)b[0] + 1.0) / 255.0;
-    case GL_UNSIGNED_SHORT: { uint16_t v; memcpy(&v, b, 2); return v / 65535.0; }
-    case GL_SHORT: { int16_t v; memcpy(&v, b, 2); return (2.0 * v + 1.0) / 65535.0; }
-    case GL_UNSIGNED_INT: { uint32_t v; memcpy(&v, b, 4); return v / 4294967295.0; }
-    case GL_INT: { int32_t v; memcpy(&v, b, 4); return (2.0 * v + 1.0) / 4294967295.0; }
+    case GL_UNSIGNED_BYTE: return normalized ? b[0] / 255.0 : b[0];
+    case GL_BYTE: { int8_t v = (int8_t)b[0]; return normalized ? (2.0 * v + 1.0) / 255.0 : v; }
+    case GL_UNSIGNED_SHORT: { uint16_t v; memcpy(&v, b, 2); return normalized ? v / 65535.0 : v; }
+    case GL_SHORT: { int16_t v; memcpy(&v, b, 2); return normalized ? (2.0 * v + 1.0) / 65535.0 : v; }
+    case GL_UNSIGNED_INT: { uint32_t v; memcpy(&v, b, 4); return normalized ? v / 4294967295.0 : v; }
+    case GL_INT: { int32_t v; memcpy(&v, b, 4); return normalized ? (2.0 * v + 1.0) / 4294967295.0 : v; }
     default: { float v; memcpy(&v, b, 4); return v; }
     }
 }
+
+static double load_component(const unsigned char *q, GLenum type, int sw) { return load_value(q, type, sw, 1); }
 
 /* 3.6.5 for an index: shift and offset, then the I_TO_* lookups (the maps'
  * sizes are powers of two; the index is masked to them) */
@@ -160,24 +163,7 @@ static void index_to_rgba(const struct il_pixel_group *pm, double index, float *
     }
 }
 
-/* One index of a non-packed type, not normalized (3.6.4). */
-static double load_index(const unsigned char *q, GLenum type, int sw)
-{
-    unsigned char b[4] = { 0, 0, 0, 0 };
-    int n = component_bytes(type);
-    memcpy(b, q, (size_t)n);
-    if (sw)
-        swap(b, n);
-    switch (type) {
-    case GL_UNSIGNED_BYTE: return b[0];
-    case GL_BYTE: return (int8_t)b[0];
-    case GL_UNSIGNED_SHORT: { uint16_t v; memcpy(&v, b, 2); return v; }
-    case GL_SHORT: { int16_t v; memcpy(&v, b, 2); return v; }
-    case GL_UNSIGNED_INT: { uint32_t v; memcpy(&v, b, 4); return v; }
-    case GL_INT: { int32_t v; memcpy(&v, b, 4); return v; }
-    default: { float v; memcpy(&v, b, 4); return v; }
-    }
-}
+static double load_index(const unsigned char *q, GLenum type, int sw) { return load_value(q, type, sw, 0); }
 
 static void unpack_index(const struct il_pixel_store *st, const struct il_pixel_group *pm, GLsizei w, GLsizei h,
                          GLsizei d, GLenum type, const void *src, float *out)

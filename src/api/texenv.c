@@ -237,10 +237,8 @@ IL_EXPORT void GLAPIENTRY glGetTexEnviv(GLenum target, GLenum pname, GLint *para
 {
     double v[4];
     int c, n = get_env(target, pname, v, &c);
-    for (int k = 0; params && k < n; k++) {
-        double x = c ? il_floor(v[k] * 2147483647.0 + 0.5) : il_floor(v[k] + 0.5); /* 6.1.2 */
-        params[k] = (GLint)(x > 2147483647.0 ? 2147483647.0 : x);
-    }
+    for (int k = 0; params && k < n; k++)
+        params[k] = c ? il_norm_to_int(v[k]) : il_round_to_int(v[k]); /* 6.1.2 */
 }
 
 /* ---- coordinate generation (2.11.4) ---- */
@@ -352,10 +350,8 @@ IL_EXPORT void GLAPIENTRY glGetTexGeniv(GLenum coord, GLenum pname, GLint *param
 {
     double v[4];
     int n = get_gen(coord, pname, v);
-    for (int k = 0; params && k < n; k++) {
-        double x = il_floor(v[k] + 0.5);
-        params[k] = (GLint)(x > 2147483647.0 ? 2147483647.0 : x < -2147483648.0 ? -2147483648.0 : x);
-    }
+    for (int k = 0; params && k < n; k++)
+        params[k] = il_round_to_int(v[k]);
 }
 
 /* ---- multisample (3.2.1): there are no multisample buffers

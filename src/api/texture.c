@@ -540,6 +540,53 @@ static float *unpack(struct il_context *ctx, GLsizei w, GLsizei h, GLsizei d, GL
     return img;
 }
 
+/* The client-side half of glTexImage and glTexSubImage: the format's and
+ * size's errors, then the image unpacked (NULL for a NULL pointer). 0
+ * with the error recorded if there is none to draw. */
+static int unpack_checked(struct il_context *ctx, GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type,
+                          const void *pixels, float **img)
+{
+    *img = NULL;
+    GLenum e = format == GL_DEPTH_COMPONENT ? pixel_check_depth(type) : pixel_check_color(format, type);
+    if (e) {
+        il_error(ctx, e);
+        return 0;
+    }
+    if (w < 0 || h < 0 || d < 0 || w > IL_MAX_TEXTURE_SIZE + 2 || h > IL_MAX_TEXTURE_SIZE + 2 ||
+        d > IL_MAX_TEXTURE_SIZE + 2) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return 0;
+    }
+    int oom;
+    *img = unpack(ctx, w, h, d, format, type, pixels, &oom);
+    if (oom) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return 0;
+    }
+    return 1;
+}
+
+/* Compile an image command with a copy of its unpacked image (args[nargs
+ * - 2] receives it). 1 if the command is then done: compiled only, or
+ * executed inside glBegin/glEnd, which is an error. */
+static int record_image(struct il_context *ctx, enum il_op_code code, union il_arg *args, int nargs, const float *img,
+                        size_t texels)
+{
+    size_t bytes = img ? texels * 4 * sizeof(float) : 0;
+    void *copy = bytes ? list_alloc(ctx, bytes) : NULL;
+    if (copy)
+        memcpy(copy, img, bytes);
+    args[nargs - 2].p = copy;
+    list_record(ctx, code, nargs, args);
+    if (ctx->list_mode == GL_COMPILE)
+        return 1;
+    if (ctx->in_begin) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return 1;
+    }
+    return 0;
+}
+
 /* glTexImage from an unpacked image (also from display lists): the
  * target's, level's, format's and size's errors, then the image. */
 void texture_image_unpacked(struct il_context *ctx, int dims, GLenum target, GLint level, GLint internal,
@@ -571,47 +618,20 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internal, GLsi
     int compile = il_recording(ctx) && image_target(target, dims, &face, &proxy) >= 0 && !proxy;
     if (!compile)
         IL_OUTSIDE_BEGIN_END();
-    GLenum e = format == GL_DEPTH_COMPONENT ? pixel_check_depth(type) : pixel_check_color(format, type);
-    if (e) {
-        il_error(ctx, e);
-        return;
-    }
     /* GL 1.4: depth images for depth formats only, and the other way round */
     GLenum base = texture_base_format((GLenum)internal);
-    if (base && (base == GL_DEPTH_COMPONENT) != (format == GL_DEPTH_COMPONENT)) {
+    if (base && (base == GL_DEPTH_COMPONENT) != (format == GL_DEPTH_COMPONENT) &&
+        !(format == GL_DEPTH_COMPONENT ? pixel_check_depth(type) : pixel_check_color(format, type))) {
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
-    if (w < 0 || h < 0 || d < 0 || w > IL_MAX_TEXTURE_SIZE + 2 || h > IL_MAX_TEXTURE_SIZE + 2 ||
-        d > IL_MAX_TEXTURE_SIZE + 2) {
-        il_error(ctx, GL_INVALID_VALUE);
+    float *img;
+    if (!unpack_checked(ctx, w, h, d, format, type, pixels, &img))
         return;
-    }
-    int oom;
-    float *img = unpack(ctx, w, h, d, format, type, pixels, &oom);
-    if (oom) {
-        il_error(ctx, GL_OUT_OF_MEMORY);
-        return;
-    }
-    if (compile) {
-        size_t bytes = img ? (size_t)w * (size_t)h * (size_t)d * 4 * sizeof(float) : 0;
-        void *copy = bytes ? list_alloc(ctx, bytes) : NULL;
-        if (copy)
-            memcpy(copy, img, bytes);
-        union il_arg args[9] = { { .e = target }, { .i = level }, { .i = internal }, { .i = w }, { .i = h },
-                                 { .i = d }, { .i = border }, { .p = copy }, { .i = dims } };
-        list_record(ctx, OP_TEXIMAGE, 9, args);
-        if (ctx->list_mode == GL_COMPILE) {
-            free(img);
-            return;
-        }
-        if (ctx->in_begin) {
-            il_error(ctx, GL_INVALID_OPERATION);
-            free(img);
-            return;
-        }
-    }
-    texture_image_unpacked(ctx, dims, target, level, internal, w, h, d, border, img);
+    union il_arg args[9] = { { .e = target }, { .i = level }, { .i = internal }, { .i = w }, { .i = h },
+                             { .i = d }, { .i = border }, { .p = NULL }, { .i = dims } };
+    if (!compile || !record_image(ctx, OP_TEXIMAGE, args, 9, img, (size_t)w * (size_t)h * (size_t)d))
+        texture_image_unpacked(ctx, dims, target, level, internal, w, h, d, border, img);
     free(img);
 }
 
@@ -709,50 +729,23 @@ static void tex_subimage(int dims, GLenum target, GLint level, GLint x, GLint y,
     int compile = il_recording(ctx);
     if (!compile)
         IL_OUTSIDE_BEGIN_END();
-    GLenum e = format == GL_DEPTH_COMPONENT ? pixel_check_depth(type) : pixel_check_color(format, type);
-    if (e) {
-        il_error(ctx, e);
-        return;
-    }
     if (!compile) { /* the image's kind must be the format's (GL 1.4) */
         int t, face;
         struct il_teximage *im;
-        if (!sub_target(ctx, dims, target, level, &t, &face, &im) &&
+        GLenum fe = format == GL_DEPTH_COMPONENT ? pixel_check_depth(type) : pixel_check_color(format, type);
+        if (!fe && !sub_target(ctx, dims, target, level, &t, &face, &im) &&
             (im->base == GL_DEPTH_COMPONENT) != (format == GL_DEPTH_COMPONENT)) {
             il_error(ctx, GL_INVALID_OPERATION);
             return;
         }
     }
-    if (w < 0 || h < 0 || d < 0 || w > IL_MAX_TEXTURE_SIZE + 2 || h > IL_MAX_TEXTURE_SIZE + 2 ||
-        d > IL_MAX_TEXTURE_SIZE + 2) {
-        il_error(ctx, GL_INVALID_VALUE);
+    float *img;
+    if (!unpack_checked(ctx, w, h, d, format, type, pixels, &img))
         return;
-    }
-    int oom;
-    float *img = unpack(ctx, w, h, d, format, type, pixels, &oom);
-    if (oom) {
-        il_error(ctx, GL_OUT_OF_MEMORY);
-        return;
-    }
-    if (compile) {
-        size_t bytes = img ? (size_t)w * (size_t)h * (size_t)d * 4 * sizeof(float) : 0;
-        void *copy = bytes ? list_alloc(ctx, bytes) : NULL;
-        if (copy)
-            memcpy(copy, img, bytes);
-        union il_arg args[10] = { { .e = target }, { .i = level }, { .i = x }, { .i = y }, { .i = z },
-                                  { .i = w }, { .i = h }, { .i = d }, { .p = copy }, { .i = dims } };
-        list_record(ctx, OP_TEXSUBIMAGE, 10, args);
-        if (ctx->list_mode == GL_COMPILE) {
-            free(img);
-            return;
-        }
-        if (ctx->in_begin) {
-            il_error(ctx, GL_INVALID_OPERATION);
-            free(img);
-            return;
-        }
-    }
-    texture_subimage_unpacked(ctx, dims, target, level, x, y, z, w, h, d, img);
+    union il_arg args[10] = { { .e = target }, { .i = level }, { .i = x }, { .i = y }, { .i = z },
+                              { .i = w }, { .i = h }, { .i = d }, { .p = NULL }, { .i = dims } };
+    if (!compile || !record_image(ctx, OP_TEXSUBIMAGE, args, 10, img, (size_t)w * (size_t)h * (size_t)d))
+        texture_subimage_unpacked(ctx, dims, target, level, x, y, z, w, h, d, img);
     free(img);
 }
 
@@ -1262,15 +1255,8 @@ IL_EXPORT void GLAPIENTRY glGetTexParameteriv(GLenum target, GLenum pname, GLint
 {
     double v[4];
     int c, n = get_tex_parameter(target, pname, v, &c);
-    for (int k = 0; params && k < n; k++) {
-        if (c) { /* 6.1.2: colours map linearly onto the integers */
-            double x = il_floor(v[k] * 2147483647.0 + 0.5);
-            params[k] = (GLint)(x > 2147483647.0 ? 2147483647.0 : x);
-        } else {
-            double x = il_floor(v[k] + 0.5);
-            params[k] = (GLint)(x > 2147483647.0 ? 2147483647.0 : x < -2147483648.0 ? -2147483648.0 : x);
-        }
-    }
+    for (int k = 0; params && k < n; k++) /* 6.1.2: colours map linearly onto the integers */
+        params[k] = c ? il_norm_to_int(v[k]) : il_round_to_int(v[k]);
 }
 
 /* ---- level parameters and images (6.1.4) ---- */

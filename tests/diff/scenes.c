@@ -79,7 +79,8 @@ static void one_light(void)
     glLightfv(GL_LIGHT0, GL_POSITION, pos);
 }
 
-static void sphere(double r, int slices, int stacks)
+/* A sphere of radius r; with tex, s runs around it and t from pole to pole. */
+static void sphere_tex(double r, int slices, int stacks, int tex)
 {
     for (int i = 0; i < stacks; i++) {
         double t0 = M_PI * i / stacks - M_PI / 2, t1 = M_PI * (i + 1) / stacks - M_PI / 2;
@@ -89,13 +90,17 @@ static void sphere(double r, int slices, int stacks)
             double x0 = cos(t0) * cos(p), y0 = sin(t0), z0 = cos(t0) * sin(p);
             double x1 = cos(t1) * cos(p), y1 = sin(t1), z1 = cos(t1) * sin(p);
             glNormal3d(x1, y1, z1);
+            if (tex) glTexCoord2d((double)j / slices, (double)(i + 1) / stacks);
             glVertex3d(r * x1, r * y1, r * z1);
             glNormal3d(x0, y0, z0);
+            if (tex) glTexCoord2d((double)j / slices, (double)i / stacks);
             glVertex3d(r * x0, r * y0, r * z0);
         }
         glEnd();
     }
 }
+
+static void sphere(double r, int slices, int stacks) { sphere_tex(r, slices, stacks, 0); }
 
 static void perspective(void)
 {
@@ -743,25 +748,7 @@ static void tex_ortho(void)
 }
 
 /* A sphere with texture coordinates: s around, t from pole to pole. */
-static void tex_sphere(double r, int slices, int stacks)
-{
-    for (int i = 0; i < stacks; i++) {
-        double t0 = M_PI * i / stacks - M_PI / 2, t1 = M_PI * (i + 1) / stacks - M_PI / 2;
-        glBegin(GL_QUAD_STRIP);
-        for (int j = 0; j <= slices; j++) {
-            double p = 2 * M_PI * j / slices;
-            double x0 = cos(t0) * cos(p), y0 = sin(t0), z0 = cos(t0) * sin(p);
-            double x1 = cos(t1) * cos(p), y1 = sin(t1), z1 = cos(t1) * sin(p);
-            glNormal3d(x1, y1, z1);
-            glTexCoord2d((double)j / slices, (double)(i + 1) / stacks);
-            glVertex3d(r * x1, r * y1, r * z1);
-            glNormal3d(x0, y0, z0);
-            glTexCoord2d((double)j / slices, (double)i / stacks);
-            glVertex3d(r * x0, r * y0, r * z0);
-        }
-        glEnd();
-    }
-}
+static void tex_sphere(double r, int slices, int stacks) { sphere_tex(r, slices, stacks, 1); }
 
 /* An n x n RGBA image: a checkerboard of `cells` squares, tinted per level. */
 static void checker(unsigned char *img, int n, int cells, int level)
