@@ -788,6 +788,20 @@ static float *read_rect(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLs
     return img;
 }
 
+/* read_rect for a copy into an image: a depth image needs a depth
+ * buffer (INVALID_OPERATION); NULL with the error recorded. */
+static float *read_for_copy(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLsizei h, int depth)
+{
+    if (depth && !ctx->fb.depth) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return NULL;
+    }
+    float *img = read_rect(ctx, x, y, w, h, depth);
+    if (!img)
+        il_error(ctx, GL_OUT_OF_MEMORY);
+    return img;
+}
+
 void texture_copy_image(struct il_context *ctx, GLenum target, GLint level, GLenum internal, GLint x, GLint y,
                         GLsizei w, GLsizei h, GLint border)
 {
@@ -799,16 +813,9 @@ void texture_copy_image(struct il_context *ctx, GLenum target, GLint level, GLen
         return;
     }
     GLsizei hh = dims == 2 ? h : 1;
-    int depth = texture_base_format(internal) == GL_DEPTH_COMPONENT;
-    if (depth && !ctx->fb.depth) {
-        il_error(ctx, GL_INVALID_OPERATION);
+    float *img = read_for_copy(ctx, x, y, w, hh, texture_base_format(internal) == GL_DEPTH_COMPONENT);
+    if (!img)
         return;
-    }
-    float *img = read_rect(ctx, x, y, w, hh, depth);
-    if (!img) {
-        il_error(ctx, GL_OUT_OF_MEMORY);
-        return;
-    }
     define_image(ctx, t, face, 0, level, (GLint)internal, w, hh, 1, border, img);
     image_changed(ctx, t, face, level);
     free(img);
@@ -827,16 +834,9 @@ void texture_copy_subimage(struct il_context *ctx, int dims, GLenum target, GLin
         il_error(ctx, e);
         return;
     }
-    int depth = im->base == GL_DEPTH_COMPONENT;
-    if (depth && !ctx->fb.depth) {
-        il_error(ctx, GL_INVALID_OPERATION);
+    float *img = read_for_copy(ctx, x, y, w, hh, im->base == GL_DEPTH_COMPONENT);
+    if (!img)
         return;
-    }
-    float *img = read_rect(ctx, x, y, w, hh, depth);
-    if (!img) {
-        il_error(ctx, GL_OUT_OF_MEMORY);
-        return;
-    }
     store_region(im, xo, yo, zo, w, hh, 1, img);
     image_changed(ctx, t, face, level);
     free(img);
