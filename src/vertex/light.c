@@ -11,6 +11,8 @@
 
 #include "core/math.h"
 
+#include <string.h>
+
 static double dot3(double ax, double ay, double az, double bx, double by, double bz)
 {
     return ax * bx + ay * by + az * bz;
@@ -87,13 +89,30 @@ static void light_vertex_face(const struct il_derived *d, const struct il_face_t
     }
 }
 
+/* a[i] and a[i-1] the same bits (so -0 and 0 differ, as they may in a result) */
+static int same(const double *a, size_t i) { return memcmp(&a[i], &a[i - 1], sizeof *a) == 0; }
+
 void light_eval_batch(const struct il_derived *d, size_t n,
                       const double *ex, const double *ey, const double *ez,
                       const double *nx, const double *ny, const double *nz,
                       const struct il_lit_out *out)
 {
     int faces = out->want_back ? 2 : 1;
+    /* a vertex whose inputs equal the previous one's gets its colours: a
+     * constant normal is lit once (with only directional lights and an
+     * infinite viewer the position does not matter) */
+    int by_normal = !d->local_viewer;
+    for (unsigned j = 0; j < d->nlights; j++)
+        by_normal &= !d->light[j].positional;
     for (size_t i = 0; i < n; i++) {
+        if (i > 0 && same(nx, i) && same(ny, i) && same(nz, i) &&
+            (by_normal || (same(ex, i) && same(ey, i) && same(ez, i)))) {
+            for (int face = 0; face < faces; face++)
+                for (int c = 0; c < 2; c++)
+                    for (int k = 0; k < 4; k++)
+                        out->color[face][c][k][i] = out->color[face][c][k][i - 1];
+            continue;
+        }
         for (int face = 0; face < faces; face++) {
             double sign = face == IL_FRONT ? 1.0 : -1.0;
             double pri[4], sec[4];
