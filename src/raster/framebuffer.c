@@ -61,8 +61,16 @@ void fb_write_span(const struct il_framebuffer *fb, int x0, int x1, int y, const
     void *bufs[2] = { fb->color, fb->color_also };
     for (int b = 0; b < 2 && bufs[b]; b++) {
         uint8_t *p = address(fb, bufs[b], x0, y);
-        for (int x = x0; x < x1; x++, p += bpp)
-            memcpy(p, px, (size_t)bpp);
+        if (x1 <= x0)
+            continue;
+        /* the first pixel, then doubling copies of what is written */
+        size_t total = (size_t)(x1 - x0) * (size_t)bpp, done = (size_t)bpp;
+        memcpy(p, px, (size_t)bpp);
+        while (done < total) {
+            size_t n = done < total - done ? done : total - done;
+            memcpy(p + done, p, n);
+            done += n;
+        }
     }
 }
 
