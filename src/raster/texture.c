@@ -58,13 +58,32 @@ static int compare(GLenum func, double r, double d)
  * image (and its border) the border colour (3.8.8). A depth texel is
  * (D, D, D, D), or with TEXTURE_COMPARE_MODE the comparison's 0 or 1
  * against ref; the depth mode makes RGBA of it after filtering. */
-static void texel(const struct il_teximage *im, int target, const struct il_texparams *p, long i, long j, long k,
-                  double ref, double out[4])
+/* One level's geometry, as texel() needs it: the size without the border
+ * (w, h, d) and the border in each of the target's dimensions. */
+struct level {
+    const struct il_teximage *im;
+    long b, w, h, d, bj, bk;
+};
+
+static struct level level_of(const struct il_teximage *im, int target)
 {
-    long b = im->border, w = im->width - 2 * b;
-    long h = target >= IL_TEX_2D ? im->height - 2 * b : 1, d = target == IL_TEX_3D ? im->depth - 2 * b : 1;
-    long bj = target >= IL_TEX_2D ? b : 0, bk = target == IL_TEX_3D ? b : 0;
-    int inside = !(i < -b || i >= w + b || j < -bj || j >= h + bj || k < -bk || k >= d + bk);
+    struct level l;
+    l.im = im;
+    l.b = im->border;
+    l.w = im->width - 2 * l.b;
+    l.h = target >= IL_TEX_2D ? im->height - 2 * l.b : 1;
+    l.d = target == IL_TEX_3D ? im->depth - 2 * l.b : 1;
+    l.bj = target >= IL_TEX_2D ? l.b : 0;
+    l.bk = target == IL_TEX_3D ? l.b : 0;
+    return l;
+}
+
+static void texel(const struct level *l, const struct il_texparams *p, long i, long j, long k, double ref,
+                  double out[4])
+{
+    const struct il_teximage *im = l->im;
+    long b = l->b, bj = l->bj, bk = l->bk;
+    int inside = !(i < -b || i >= l->w + b || j < -bj || j >= l->h + bj || k < -bk || k >= l->d + bk);
     const uint8_t *t = inside ? im->texels + 4 * (((size_t)(k + bk) * (size_t)im->height + (size_t)(j + bj)) *
                                                   (size_t)im->width + (size_t)(i + b))
                               : NULL;
@@ -134,9 +153,9 @@ static void linear_index(GLenum mode, double s, long n, long *i0, long *i1, doub
     *a = u - fl;
     *i0 = (long)fl;
     *i1 = *i0 + 1;
-    if (mode == GL_REPEAT) { /* indices mod n */
-        *i0 = ((*i0 % n) + n) % n;
-        *i1 = ((*i1 % n) + n) % n;
+    if (mode == GL_REPEAT) { /* indices mod n: n is a power of two (3.8.1) */
+        *i0 &= n - 1;
+        *i1 &= n - 1;
     } else if (mode == GL_CLAMP_TO_EDGE || mode == GL_MIRRORED_REPEAT) {
         *i0 = *i0 < 0 ? 0 : *i0 >= n ? n - 1 : *i0;
         *i1 = *i1 < 0 ? 0 : *i1 >= n ? n - 1 : *i1;
@@ -149,13 +168,13 @@ static void sample_level(const struct il_teximage *im, int target, const struct 
 {
     /* the reference a depth comparison takes: r clamped to [0, 1] */
     double ref = r != r ? 0.0 : r < 0.0 ? 0.0 : r > 1.0 ? 1.0 : r;
-    long b = im->border, w = im->width - 2 * b;
-    long h = target >= IL_TEX_2D ? im->height - 2 * b : 1, d = target == IL_TEX_3D ? im->depth - 2 * b : 1;
+    const struct level lv = level_of(im, target);
+    long w = lv.w, h = lv.h, d = lv.d;
     if (filter == GL_NEAREST) {
         long i = nearest_index(p->wrap[0], s, w);
         long j = target >= IL_TEX_2D ? nearest_index(p->wrap[1], t, h) : 0;
         long k = target == IL_TEX_3D ? nearest_index(p->wrap[2], r, d) : 0;
-        texel(im, target, p, i, j, k, ref, out);
+        texel(&lv, p, i, j, k, ref, out);
         return;
     }
     long i0, i1, j0 = 0, j1 = 0, k0 = 0, k1 = 0;
@@ -173,7 +192,7 @@ static void sample_level(const struct il_teximage *im, int target, const struct 
             for (int ii = 0; ii < 2; ii++) {
                 double wgt = (ii ? a : 1.0 - a) * (nj == 2 ? (jj ? bw : 1.0 - bw) : 1.0) *
                              (nk == 2 ? (kk ? g : 1.0 - g) : 1.0);
-                texel(im, target, p, ii ? i1 : i0, jj ? j1 : j0, kk ? k1 : k0, ref, tx);
+                texel(&lv, p, ii ? i1 : i0, jj ? j1 : j0, kk ? k1 : k0, ref, tx);
                 for (int c = 0; c < 4; c++) acc[c] += wgt * tx[c];
             }
     for (int c = 0; c < 4; c++) out[c] = acc[c];
