@@ -224,25 +224,8 @@ static int cube_face(double rx, double ry, double rz, double *s, double *t, doub
     return face;
 }
 
-static void sample_raw(const struct il_texactive *a, const struct il_texcoord *tc, double out[4]);
-
-/* The texture of unit a at tc, as RGBA (table 3.15's expansion; a depth
- * texture by its DEPTH_TEXTURE_MODE, 3.8.14). */
-static void sample(const struct il_texactive *a, const struct il_texcoord *tc, double out[4])
-{
-    sample_raw(a, tc, out);
-    const struct il_texobj *o = a->tex;
-    if (o->image[0][o->p.base_level].base != GL_DEPTH_COMPONENT)
-        return;
-    double v = out[0];
-    switch (o->p.depth_mode) {
-    case GL_LUMINANCE: out[0] = out[1] = out[2] = v; out[3] = 1.0; break;
-    case GL_INTENSITY: out[0] = out[1] = out[2] = out[3] = v; break;
-    default: out[0] = out[1] = out[2] = 0.0; out[3] = v; break; /* GL_ALPHA */
-    }
-}
-
-static void sample_raw(const struct il_texactive *a, const struct il_texcoord *tc, double out[4])
+/* The texels of unit a at tc: the level(s) lambda selects, filtered. */
+static void lookup(const struct il_texactive *a, const struct il_texcoord *tc, double out[4])
 {
     const struct il_texobj *o = a->tex;
     const struct il_texparams *p = &o->p;
@@ -313,6 +296,22 @@ static void sample_raw(const struct il_texactive *a, const struct il_texcoord *t
     sample_level(&o->image[face][bl + d1 + 1], target, p, f, s, t, r, t2);
     for (int k = 0; k < 4; k++)
         out[k] = (1.0 - fr) * t1[k] + fr * t2[k];
+}
+
+/* The texture of unit a at tc, as RGBA (table 3.15's expansion; a depth
+ * texture by its DEPTH_TEXTURE_MODE, 3.8.14). */
+static void sample(const struct il_texactive *a, const struct il_texcoord *tc, double out[4])
+{
+    lookup(a, tc, out);
+    const struct il_texobj *o = a->tex;
+    if (o->image[0][o->p.base_level].base != GL_DEPTH_COMPONENT)
+        return;
+    double v = out[0];
+    switch (o->p.depth_mode) {
+    case GL_LUMINANCE: out[0] = out[1] = out[2] = v; out[3] = 1.0; break;
+    case GL_INTENSITY: out[0] = out[1] = out[2] = out[3] = v; break;
+    default: out[0] = out[1] = out[2] = 0.0; out[3] = v; break; /* GL_ALPHA */
+    }
 }
 
 /* ---- environments (3.8.13) ---- */
