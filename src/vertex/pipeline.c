@@ -22,6 +22,7 @@ struct stage {
     double planes[4 + IL_MAX_CLIP_PLANES][4];  /* user (eye space) and guard band (clip space) */
     int user_planes, guard_planes;
     int flat, first_convention;
+    int need_tex;                /* a sink reads texture coordinates */
 };
 
 /* ---- clipping ---- */
@@ -352,8 +353,10 @@ static int stage_polygon_inside(struct stage *st, const size_t *idx, int n, size
         for (int k = 0; k < 4; k++) {
             w[i].color[0][k] = b->out[IL_FRONT][0][k][c];
             w[i].color[1][k] = b->out[IL_FRONT][1][k][c];
-            for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) w[i].tex[u][k] = b->ttex[u][k][j];
         }
+        if (st->need_tex)
+            for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+                for (int k = 0; k < 4; k++) w[i].tex[u][k] = b->ttex[u][k][j];
         w[i].edge = all_edges ? 1 : b->edge[j];
     }
     finish_polygon(st, w, n, NULL, idx, provoking);
@@ -497,6 +500,7 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
     st.flat = ctx->s.lighting.shade_model == GL_FLAT;
     st.first_convention = ctx->s.lighting.provoking_vertex == GL_FIRST_VERTEX_CONVENTION;
     setup_planes(&st);
+    st.need_tex = ctx->texturing || ctx->render_mode == GL_FEEDBACK;
     if (!prepare_vertices(&st)) {
         il_error(ctx, GL_OUT_OF_MEMORY);
         return;
