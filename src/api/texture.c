@@ -931,21 +931,31 @@ IL_EXPORT void GLAPIENTRY glCompressedTexSubImage3D(GLenum target, GLint level, 
     compressed();
 }
 
+/* The image a glGetTexImage-like query names (no proxies): its target
+ * and face, or 0 with the error recorded. */
+static int query_target(struct il_context *ctx, GLenum target, GLint level, int *t, int *face)
+{
+    int proxy;
+    *t = image_target(target, 0, face, &proxy);
+    if (*t < 0 || proxy) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return 0;
+    }
+    if (level < 0 || level >= max_levels(*t)) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return 0;
+    }
+    return 1;
+}
+
 IL_EXPORT void GLAPIENTRY glGetCompressedTexImage(GLenum target, GLint level, void *img)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
     (void)img;
-    int face, proxy, t = image_target(target, 0, &face, &proxy);
-    if (t < 0 || proxy) {
-        il_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    if (level < 0 || level >= max_levels(t)) {
-        il_error(ctx, GL_INVALID_VALUE);
-        return;
-    }
-    il_error(ctx, GL_INVALID_OPERATION); /* 6.1.4: the image is not compressed */
+    int t, face;
+    if (query_target(ctx, target, level, &t, &face))
+        il_error(ctx, GL_INVALID_OPERATION); /* 6.1.4: the image is not compressed */
 }
 
 /* ---- objects (3.8.12) ---- */
@@ -1317,15 +1327,9 @@ IL_EXPORT void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum forma
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
-    int face, proxy, t = image_target(target, 0, &face, &proxy);
-    if (t < 0 || proxy) {
-        il_error(ctx, GL_INVALID_ENUM);
+    int t, face;
+    if (!query_target(ctx, target, level, &t, &face))
         return;
-    }
-    if (level < 0 || level >= max_levels(t)) {
-        il_error(ctx, GL_INVALID_VALUE);
-        return;
-    }
     GLenum e = format == GL_COLOR_INDEX ? GL_INVALID_ENUM
              : format == GL_DEPTH_COMPONENT ? pixel_check_depth(type) : pixel_check_color(format, type);
     if (e) {
