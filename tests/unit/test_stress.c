@@ -1,5 +1,8 @@
 /* test_stress.c: random call sequences over the texturing, pixel, array
- * and primitive entry points, with arguments drawn from interesting values
+ * and primitive entry points (and lighting, feedback, selection,
+ * evaluators, display lists, the matrix and attribute stacks, clipping,
+ * the per-fragment state and the queries), with arguments drawn from
+ * interesting values
  * (bad enums, zero, negative and huge sizes, NaN and infinities, NULL,
  * mismatched formats, odd pixel-store modes, display lists compiling and
  * replaying them, non-convex polygons across the clip planes). Nothing may
@@ -45,7 +48,7 @@ int main(int argc, char **argv) {
     glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, rnd() % 4 ? 0 : (int)(rnd() % 70)); glPixelStorei(GL_UNPACK_SKIP_IMAGES, (int)(rnd() % 2));
     glPixelStorei(GL_PACK_ROW_LENGTH, rnd() % 4 ? 0 : (int)(rnd() % 70));
     float fv[4] = { F(), F(), F(), F() }; int iv[4] = { I(), I(), I(), I() };
-    switch (rnd() % 30) {
+    switch (rnd() % 42) {
     case 0: glTexImage2D(E(), S() % 8, (GLint)E(), S(), S(), rnd() % 3, E(), E(), P()); break;
     case 1: glTexImage1D(E(), S() % 8, (GLint)E(), S(), rnd() % 3, E(), E(), P()); break;
     case 2: glTexImage3D(E(), S() % 8, (GLint)E(), S() % 18, S() % 18, S() % 18, rnd() % 3, E(), E(), P()); break;
@@ -78,6 +81,28 @@ int main(int argc, char **argv) {
     case 27: glClientActiveTexture(E()); glMatrixMode(GL_TEXTURE); glRotatef(F(), 1, 0, 0); glMatrixMode(GL_MODELVIEW); break;
     case 28: glFogi(GL_FOG_COORD_SRC, (GLint)E()); glFogCoordPointer(E(), 0, P()); break;
     case 29: glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); break;
+    case 30: glLightfv(GL_LIGHT0 + rnd() % 9, E(), fv); glEnable(GL_LIGHTING); glEnable(GL_LIGHT0 + rnd() % 8); break;
+    case 31: glMaterialfv(E(), E(), fv); glColorMaterial(E(), E()); glLightModelfv(E(), fv); break;
+    case 32: { static GLfloat fbuf[64]; glFeedbackBuffer((GLsizei)(rnd() % 64), E(), fbuf); glRenderMode(rnd() % 2 ? GL_FEEDBACK : GL_RENDER); break; }
+    case 33: { static GLuint sbuf[32]; glSelectBuffer((GLsizei)(rnd() % 32), sbuf); glRenderMode(rnd() % 2 ? GL_SELECT : GL_RENDER); glPushName(rnd() % 5); glLoadName(rnd() % 5); break; }
+    case 34: { static GLfloat pts[64 * 4]; for (int k = 0; k < 256; k++) pts[k] = F() * 0.01f;
+               glMap1f(E(), F(), F(), (GLint)(rnd() % 6), (GLint)(rnd() % 40), pts); glMapGrid1f((GLint)(rnd() % 20), F(), F());
+               glEnable(GL_MAP1_VERTEX_3); glEvalMesh1(E(), I() % 10, I() % 10); break; }
+    case 35: { static GLfloat pts[16 * 16 * 4]; for (int k = 0; k < 1024; k++) pts[k] = F() * 0.01f;
+               glMap2f(E(), F(), F(), 4, (GLint)(rnd() % 5), F(), F(), 16, (GLint)(rnd() % 5), pts); glMapGrid2f((GLint)(rnd() % 9), 0, 1, (GLint)(rnd() % 9), 0, 1);
+               glEnable(GL_MAP2_VERTEX_3); glEnable(GL_AUTO_NORMAL); glEvalMesh2(E(), 0, I() % 9, 0, I() % 9); break; }
+    case 36: { static const GLuint ln[16] = { 1, 2, 3, 200, 4, 5, 6, 7, 0, 9, 1, 2, 3, 4, 5, 6 }; /* 64 bytes: 16 names of any type */
+               GLuint l = glGenLists(3); glNewList(l + rnd() % 3, GL_COMPILE); glCallList(l); glColor3f(F(), F(), F()); glEndList();
+               glListBase((GLuint)(rnd() % 4)); glCallLists((GLsizei)(rnd() % 16), E(), ln); glDeleteLists(l, 3); break; }
+    case 37: for (int k = 0; k < (int)(rnd() % 40); k++) glPushMatrix(); for (int k = 0; k < (int)(rnd() % 40); k++) glPopMatrix();
+             glPushAttrib(GL_ALL_ATTRIB_BITS); glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS); glPopClientAttrib(); glPopAttrib(); break;
+    case 38: { GLdouble pl[4] = { F(), F(), F(), F() }; glClipPlane(E(), pl); glEnable(GL_CLIP_PLANE0 + rnd() % 8);
+               glPolygonMode(E(), E()); glPolygonStipple(P()); glLineStipple(I(), (GLushort)rnd()); glLineWidth(F()); break; }
+    case 39: glAccum(E(), F()); glStencilFunc(E(), I(), (GLuint)rnd()); glStencilOp(E(), E(), E()); glBlendFunc(E(), E()); glAlphaFunc(E(), F()); break;
+    case 40: glLoadIdentity(); glFrustum(F(), F(), F(), F(), F(), F()); glOrtho(F(), F(), F(), F(), F(), F()); glScalef(F(), F(), F());
+             glViewport(I() % 100, I() % 100, I(), I()); glDepthRange(F(), F()); glScissor(I(), I(), I(), I()); break;
+    case 41: { GLfloat out[16]; glGetFloatv(E(), out); glGetLightfv(E(), E(), out); glGetMaterialfv(E(), E(), out);
+               glGetTexEnvfv(E(), E(), out); glGetTexGenfv(E(), E(), out); glIsEnabled(E()); glGetString(E()); break; }
     }
     glGetError();
   }
