@@ -761,6 +761,10 @@ IL_EXPORT void GLAPIENTRY glTexSubImage3D(GLenum target, GLint level, GLint x, G
                                           GLsizei h, GLsizei d, GLenum format, GLenum type, const void *pixels)
 { tex_subimage(3, target, level, x, y, z, w, h, d, format, type, pixels); }
 
+IL_EXPORT void GLAPIENTRY glTexSubImage3DEXT(GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei w,
+                                             GLsizei h, GLsizei d, GLenum format, GLenum type, const void *pixels)
+{ tex_subimage(3, target, level, x, y, z, w, h, d, format, type, pixels); }
+
 /* ---- copies from the framebuffer (3.8.2) ---- */
 
 /* The read buffer's w x h rectangle at (x, y) as RGBA floats, after the

@@ -231,7 +231,7 @@ int main(void)
         { "GL_ARB_multitexture", "glActiveTextureARB" }, { "GL_ARB_multitexture", "glClientActiveTextureARB" },
         { "GL_ARB_multitexture", "glMultiTexCoord4fvARB" }, { "GL_ARB_multitexture", "glMultiTexCoord1sARB" },
         { "GL_ARB_transpose_matrix", "glLoadTransposeMatrixfARB" }, { "GL_ARB_transpose_matrix", "glMultTransposeMatrixdARB" },
-        { "GL_EXT_texture3D", "glTexImage3DEXT" }, { "GL_ARB_window_pos", "glWindowPos3fARB" },
+        { "GL_EXT_texture3D", "glTexImage3DEXT" }, { "GL_EXT_texture3D", "glTexSubImage3DEXT" }, { "GL_ARB_window_pos", "glWindowPos3fARB" },
         { "GL_EXT_vertex_array", "glColorPointerEXT" }, { "GL_EXT_fog_coord", "glFogCoordfEXT" },
         { "GL_EXT_fog_coord", "glFogCoordPointerEXT" }, { "GL_ARB_point_parameters", "glPointParameterfvARB" },
         { "GL_EXT_point_parameters", "glPointParameterfEXT" }, { "GL_EXT_blend_equation_separate", "glBlendEquationSeparateEXT" },
