@@ -42,8 +42,23 @@ static void *worker(void *p)
     return NULL;
 }
 
+/* A child of fork() has only the thread that forked: it works alone (a
+ * job waiting for the parent's workers would wait forever). */
+static void child_after_fork(void)
+{
+    pthread_mutex_t fresh = PTHREAD_MUTEX_INITIALIZER;
+    pthread_cond_t fresh_cond = PTHREAD_COND_INITIALIZER;
+    pool.busy = fresh;
+    pool.lock = fresh;
+    pool.start = fresh_cond;
+    pool.done = fresh_cond;
+    pool.running = 0;
+    pool.count = 1;
+}
+
 static void pool_init(void)
 {
+    pthread_atfork(NULL, NULL, child_after_fork);
     long n = sysconf(_SC_NPROCESSORS_ONLN);
     const char *env = getenv("ILUMINA_THREADS");
     if (env && *env) {

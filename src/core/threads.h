@@ -6,7 +6,8 @@
  * every one has finished it. Jobs split their work by a fixed rule (the
  * rasterizer: rows), never by who is faster, so the result does not
  * depend on the number of threads. A pool busy with another context's job
- * makes threads_run return 0: the caller then does the work alone. */
+ * makes threads_run return 0: the caller then does the work alone. After
+ * fork() the child does every job alone. */
 #ifndef IL_CORE_THREADS_H
 #define IL_CORE_THREADS_H
 
