@@ -282,6 +282,24 @@ static struct il_geom *open_geometry(struct il_context *ctx, GLenum mode, int ha
     return g;
 }
 
+int list_record_blob(struct il_context *ctx, enum il_op_code code, int n, union il_arg *args, int slot,
+                     const void *data, size_t bytes)
+{
+    void *copy = data && bytes ? list_alloc(ctx, bytes) : NULL;
+    if (copy)
+        memcpy(copy, data, bytes);
+    args[slot].p = copy;
+    if (!data || !bytes || copy) /* else the list is failed: OUT_OF_MEMORY at glEndList */
+        list_record(ctx, code, n, args);
+    if (ctx->list_mode == GL_COMPILE)
+        return 1;
+    if (ctx->in_begin) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return 1;
+    }
+    return 0;
+}
+
 void list_record(struct il_context *ctx, enum il_op_code code, int n, const union il_arg *args)
 {
     struct il_list *l = ctx->list_new;

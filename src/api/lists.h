@@ -68,6 +68,13 @@ void lists_context_end(struct il_context *ctx); /* a context goes away mid-compi
 void list_record(struct il_context *ctx, enum il_op_code code, int n, const union il_arg *args);
 void *list_alloc(struct il_context *ctx, size_t bytes); /* memory the list being compiled owns */
 
+/* Record an op one of whose arguments (args[slot]) is a copy of bytes of
+ * data (NULL data: NULL), which the list owns. 1 if the command is then
+ * done: compiled only, or compiled and executed inside glBegin/glEnd, which
+ * is INVALID_OPERATION (5.4); 0 if the caller should execute it now. */
+int list_record_blob(struct il_context *ctx, enum il_op_code code, int n, union il_arg *args, int slot,
+                     const void *data, size_t bytes);
+
 /* Geometry hooks, for glBegin/glEnd, glVertex and the current attributes. */
 enum il_attr { IL_ATTR_COLOR, IL_ATTR_SECONDARY, IL_ATTR_NORMAL,
                IL_ATTR_TEXCOORD, /* one per texture unit, from here */

@@ -417,22 +417,10 @@ IL_EXPORT void GLAPIENTRY glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLen
         for (size_t k = 0; k < (size_t)w * (size_t)h; k++)
             pixel_transfer_rgba(ctx, img + 4 * k);
     GLenum kind = format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX ? format : GL_RGBA;
-    if (il_recording(ctx)) {
-        size_t bytes = (size_t)w * (size_t)h * (kind == GL_RGBA ? 4 : 1) * sizeof(float);
-        void *copy = list_alloc(ctx, bytes);
-        if (copy) {
-            memcpy(copy, img, bytes);
-            union il_arg args[4] = { { .i = w }, { .i = h }, { .e = kind }, { .p = copy } };
-            list_record(ctx, OP_DRAWPIXELS, 4, args);
-        }
-        if (ctx->list_mode == GL_COMPILE) {
-            free(img);
-            return;
-        }
-    }
-    if (ctx->in_begin) /* compiled, and now executed inside glBegin/glEnd */
-        il_error(ctx, GL_INVALID_OPERATION);
-    else
+    union il_arg args[4] = { { .i = w }, { .i = h }, { .e = kind }, { .p = NULL } };
+    if (!il_recording(ctx) ||
+        !list_record_blob(ctx, OP_DRAWPIXELS, 4, args, 3, img,
+                          (size_t)w * (size_t)h * (kind == GL_RGBA ? 4 : 1) * sizeof(float)))
         draw_image(ctx, w, h, kind, img);
     free(img);
 }
@@ -588,22 +576,9 @@ IL_EXPORT void GLAPIENTRY glBitmap(GLsizei w, GLsizei h, GLfloat xorig, GLfloat 
             return;
         }
     }
-    if (il_recording(ctx)) {
-        size_t bytes = ((size_t)w + 7) / 8 * (size_t)h;
-        void *copy = bits ? list_alloc(ctx, bytes) : NULL;
-        if (copy)
-            memcpy(copy, bits, bytes);
-        union il_arg args[7] = { { .i = w }, { .i = h }, { .f = xorig }, { .f = yorig }, { .f = xmove },
-                                 { .f = ymove }, { .p = copy } };
-        list_record(ctx, OP_BITMAP, 7, args);
-        if (ctx->list_mode == GL_COMPILE) {
-            free(bits);
-            return;
-        }
-    }
-    if (ctx->in_begin) /* compiled, and now executed inside glBegin/glEnd */
-        il_error(ctx, GL_INVALID_OPERATION);
-    else
+    union il_arg args[7] = { { .i = w }, { .i = h }, { .f = xorig }, { .f = yorig }, { .f = xmove },
+                             { .f = ymove }, { .p = NULL } };
+    if (!il_recording(ctx) || !list_record_blob(ctx, OP_BITMAP, 7, args, 6, bits, ((size_t)w + 7) / 8 * (size_t)h))
         bitmap_draw(ctx, w, h, xorig, yorig, xmove, ymove, bits);
     free(bits);
 }

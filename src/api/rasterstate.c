@@ -242,21 +242,8 @@ IL_EXPORT void GLAPIENTRY glPolygonStipple(const GLubyte *mask)
         il_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
-    if (il_recording(ctx)) {
-        void *copy = list_alloc(ctx, sizeof ctx->s.stipple.pattern);
-        if (copy) {
-            memcpy(copy, bits, sizeof ctx->s.stipple.pattern);
-            union il_arg arg = { .p = copy };
-            list_record(ctx, OP_POLYGONSTIPPLE, 1, &arg);
-        }
-        if (ctx->list_mode == GL_COMPILE) {
-            free(bits);
-            return;
-        }
-    }
-    if (ctx->in_begin) /* compiled, and now executed inside glBegin/glEnd */
-        il_error(ctx, GL_INVALID_OPERATION);
-    else
+    union il_arg arg = { .p = NULL };
+    if (!il_recording(ctx) || !list_record_blob(ctx, OP_POLYGONSTIPPLE, 1, &arg, 0, bits, sizeof ctx->s.stipple.pattern))
         memcpy(ctx->s.stipple.pattern, bits, sizeof ctx->s.stipple.pattern);
     free(bits);
 }

@@ -566,27 +566,6 @@ static int unpack_checked(struct il_context *ctx, GLsizei w, GLsizei h, GLsizei 
     return 1;
 }
 
-/* Compile an image command with a copy of its unpacked image (args[nargs
- * - 2] receives it). 1 if the command is then done: compiled only, or
- * executed inside glBegin/glEnd, which is an error. */
-static int record_image(struct il_context *ctx, enum il_op_code code, union il_arg *args, int nargs, const float *img,
-                        size_t texels)
-{
-    size_t bytes = img ? texels * 4 * sizeof(float) : 0;
-    void *copy = bytes ? list_alloc(ctx, bytes) : NULL;
-    if (copy)
-        memcpy(copy, img, bytes);
-    args[nargs - 2].p = copy;
-    list_record(ctx, code, nargs, args);
-    if (ctx->list_mode == GL_COMPILE)
-        return 1;
-    if (ctx->in_begin) {
-        il_error(ctx, GL_INVALID_OPERATION);
-        return 1;
-    }
-    return 0;
-}
-
 /* glTexImage from an unpacked image (also from display lists): the
  * target's, level's, format's and size's errors, then the image. */
 void texture_image_unpacked(struct il_context *ctx, int dims, GLenum target, GLint level, GLint internal,
@@ -630,7 +609,7 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internal, GLsi
         return;
     union il_arg args[9] = { { .e = target }, { .i = level }, { .i = internal }, { .i = w }, { .i = h },
                              { .i = d }, { .i = border }, { .p = NULL }, { .i = dims } };
-    if (!compile || !record_image(ctx, OP_TEXIMAGE, args, 9, img, (size_t)w * (size_t)h * (size_t)d))
+    if (!compile || !list_record_blob(ctx, OP_TEXIMAGE, 9, args, 7, img, (size_t)w * (size_t)h * (size_t)d * 4 * sizeof(float)))
         texture_image_unpacked(ctx, dims, target, level, internal, w, h, d, border, img);
     free(img);
 }
@@ -744,7 +723,7 @@ static void tex_subimage(int dims, GLenum target, GLint level, GLint x, GLint y,
         return;
     union il_arg args[10] = { { .e = target }, { .i = level }, { .i = x }, { .i = y }, { .i = z },
                               { .i = w }, { .i = h }, { .i = d }, { .p = NULL }, { .i = dims } };
-    if (!compile || !record_image(ctx, OP_TEXSUBIMAGE, args, 10, img, (size_t)w * (size_t)h * (size_t)d))
+    if (!compile || !list_record_blob(ctx, OP_TEXSUBIMAGE, 10, args, 8, img, (size_t)w * (size_t)h * (size_t)d * 4 * sizeof(float)))
         texture_subimage_unpacked(ctx, dims, target, level, x, y, z, w, h, d, img);
     free(img);
 }
