@@ -45,81 +45,88 @@ static float fetch(const struct il_array *a, GLint i, int k, int normalized)
     }
 }
 
+/* Element i of the enabled arrays, converted (2.8): what glArrayElement
+ * hands the entry points. */
+struct element {
+    GLboolean edge;
+    float tex[IL_MAX_TEXTURE_UNITS][4], color[4], secondary[3], normal[3], fog, vertex[4];
+};
+
+static void fetch_into(const struct il_array *a, GLint i, int n, int normalized, float *v)
+{
+    for (int k = 0; k < n; k++) v[k] = fetch(a, i, k, normalized);
+}
+
+static void fetch_element(const struct il_array *a, GLint i, struct element *e)
+{
+    static const float unset[4] = { 0, 0, 0, 1 };
+    if (a[IL_ARRAY_EDGEFLAG].enabled) {
+        size_t stride = a[IL_ARRAY_EDGEFLAG].stride ? (size_t)a[IL_ARRAY_EDGEFLAG].stride : 1;
+        e->edge = ((const GLboolean *)a[IL_ARRAY_EDGEFLAG].pointer)[(size_t)i * stride];
+    }
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+        if (a[IL_ARRAY_TEXCOORD + u].enabled) {
+            memcpy(e->tex[u], unset, sizeof unset);
+            fetch_into(&a[IL_ARRAY_TEXCOORD + u], i, a[IL_ARRAY_TEXCOORD + u].size, 0, e->tex[u]);
+        }
+    if (a[IL_ARRAY_COLOR].enabled) {
+        memcpy(e->color, unset, sizeof unset);
+        fetch_into(&a[IL_ARRAY_COLOR], i, a[IL_ARRAY_COLOR].size, 1, e->color);
+    }
+    if (a[IL_ARRAY_SECONDARY].enabled)
+        fetch_into(&a[IL_ARRAY_SECONDARY], i, 3, 1, e->secondary);
+    if (a[IL_ARRAY_NORMAL].enabled)
+        fetch_into(&a[IL_ARRAY_NORMAL], i, 3, 1, e->normal);
+    if (a[IL_ARRAY_FOGCOORD].enabled)
+        e->fog = fetch(&a[IL_ARRAY_FOGCOORD], i, 0, 0);
+    /* INDEX_ARRAY: colour indices mean nothing in RGBA mode */
+    if (a[IL_ARRAY_VERTEX].enabled) {
+        memcpy(e->vertex, unset, sizeof unset);
+        fetch_into(&a[IL_ARRAY_VERTEX], i, a[IL_ARRAY_VERTEX].size, 0, e->vertex);
+    }
+}
+
+/* 2.8: the entry points, in the order glArrayElement calls them */
 static void array_element(struct il_context *ctx, GLint i)
 {
     const struct il_array *a = ctx->client.array;
     if (i < 0)
         return;
-    if (a[IL_ARRAY_EDGEFLAG].enabled) {
-        size_t stride = a[IL_ARRAY_EDGEFLAG].stride ? (size_t)a[IL_ARRAY_EDGEFLAG].stride : 1;
-        glEdgeFlag(((const GLboolean *)a[IL_ARRAY_EDGEFLAG].pointer)[(size_t)i * stride]);
-    }
-    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) /* 2.8: glMultiTexCoord for each unit */
-        if (a[IL_ARRAY_TEXCOORD + u].enabled) {
-            float v[4] = { 0, 0, 0, 1 };
-            for (int k = 0; k < a[IL_ARRAY_TEXCOORD + u].size; k++) v[k] = fetch(&a[IL_ARRAY_TEXCOORD + u], i, k, 0);
-            glMultiTexCoord4fv(GL_TEXTURE0 + u, v);
-        }
-    if (a[IL_ARRAY_COLOR].enabled) {
-        float v[4] = { 0, 0, 0, 1 };
-        for (int k = 0; k < a[IL_ARRAY_COLOR].size; k++) v[k] = fetch(&a[IL_ARRAY_COLOR], i, k, 1);
-        glColor4fv(v);
-    }
-    if (a[IL_ARRAY_SECONDARY].enabled) {
-        float v[3];
-        for (int k = 0; k < 3; k++) v[k] = fetch(&a[IL_ARRAY_SECONDARY], i, k, 1);
-        glSecondaryColor3fv(v);
-    }
-    if (a[IL_ARRAY_NORMAL].enabled) {
-        float v[3];
-        for (int k = 0; k < 3; k++) v[k] = fetch(&a[IL_ARRAY_NORMAL], i, k, 1);
-        glNormal3fv(v);
-    }
-    if (a[IL_ARRAY_FOGCOORD].enabled)
-        glFogCoordf(fetch(&a[IL_ARRAY_FOGCOORD], i, 0, 0));
-    /* INDEX_ARRAY: colour indices mean nothing in RGBA mode */
-    if (a[IL_ARRAY_VERTEX].enabled) {
-        float v[4] = { 0, 0, 0, 1 };
-        for (int k = 0; k < a[IL_ARRAY_VERTEX].size; k++) v[k] = fetch(&a[IL_ARRAY_VERTEX], i, k, 0);
-        glVertex4fv(v);
-    }
+    struct element e;
+    fetch_element(a, i, &e);
+    if (a[IL_ARRAY_EDGEFLAG].enabled) glEdgeFlag(e.edge);
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+        if (a[IL_ARRAY_TEXCOORD + u].enabled) glMultiTexCoord4fv(GL_TEXTURE0 + u, e.tex[u]);
+    if (a[IL_ARRAY_COLOR].enabled) glColor4fv(e.color);
+    if (a[IL_ARRAY_SECONDARY].enabled) glSecondaryColor3fv(e.secondary);
+    if (a[IL_ARRAY_NORMAL].enabled) glNormal3fv(e.normal);
+    if (a[IL_ARRAY_FOGCOORD].enabled) glFogCoordf(e.fog);
+    if (a[IL_ARRAY_VERTEX].enabled) glVertex4fv(e.vertex);
 }
 
 /* The same for a draw that goes straight to the batch: element i's
- * attributes become current as glArrayElement would make them, and the
- * vertex joins the batch, without the entry points in between. Only when
- * no display list compiles and colour material does not follow a colour
- * array (which re-lights at each colour): see direct_ok. */
-static void fill_vertex(struct il_context *ctx, GLint i)
+ * attributes become current as the entry points would make them, and
+ * (vertex) the vertex joins the batch. Only when no display list compiles
+ * and colour material does not follow a colour array (which re-lights at
+ * each colour): see direct_ok. */
+static void fill_vertex(struct il_context *ctx, GLint i, int vertex)
 {
     const struct il_array *a = ctx->client.array;
     struct il_current_group *cur = &ctx->s.current;
-    if (a[IL_ARRAY_EDGEFLAG].enabled) {
-        size_t stride = a[IL_ARRAY_EDGEFLAG].stride ? (size_t)a[IL_ARRAY_EDGEFLAG].stride : 1;
-        cur->edge_flag = ((const GLboolean *)a[IL_ARRAY_EDGEFLAG].pointer)[(size_t)i * stride] != 0;
-    }
+    struct element e;
+    fetch_element(a, i, &e);
+    if (a[IL_ARRAY_EDGEFLAG].enabled) cur->edge_flag = e.edge != 0;
     for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
-        if (a[IL_ARRAY_TEXCOORD + u].enabled) {
-            float *t = cur->texcoord[u];
-            t[0] = t[1] = t[2] = 0.0f;
-            t[3] = 1.0f;
-            for (int k = 0; k < a[IL_ARRAY_TEXCOORD + u].size; k++) t[k] = fetch(&a[IL_ARRAY_TEXCOORD + u], i, k, 0);
-        }
-    if (a[IL_ARRAY_COLOR].enabled) {
-        cur->color[3] = 1.0f;
-        for (int k = 0; k < a[IL_ARRAY_COLOR].size; k++) cur->color[k] = fetch(&a[IL_ARRAY_COLOR], i, k, 1);
-    }
+        if (a[IL_ARRAY_TEXCOORD + u].enabled) memcpy(cur->texcoord[u], e.tex[u], sizeof e.tex[u]);
+    if (a[IL_ARRAY_COLOR].enabled) memcpy(cur->color, e.color, sizeof e.color);
     if (a[IL_ARRAY_SECONDARY].enabled) {
-        for (int k = 0; k < 3; k++) cur->secondary_color[k] = fetch(&a[IL_ARRAY_SECONDARY], i, k, 1);
+        memcpy(cur->secondary_color, e.secondary, sizeof e.secondary);
         cur->secondary_color[3] = 1.0f;
     }
-    if (a[IL_ARRAY_NORMAL].enabled)
-        for (int k = 0; k < 3; k++) cur->normal[k] = fetch(&a[IL_ARRAY_NORMAL], i, k, 1);
-    if (a[IL_ARRAY_FOGCOORD].enabled)
-        cur->fog_coord = fetch(&a[IL_ARRAY_FOGCOORD], i, 0, 0);
-    float v[4] = { 0, 0, 0, 1 };
-    for (int k = 0; k < a[IL_ARRAY_VERTEX].size; k++) v[k] = fetch(&a[IL_ARRAY_VERTEX], i, k, 0);
-    batch_add(ctx, v[0], v[1], v[2], v[3]);
+    if (a[IL_ARRAY_NORMAL].enabled) memcpy(cur->normal, e.normal, sizeof e.normal);
+    if (a[IL_ARRAY_FOGCOORD].enabled) cur->fog_coord = e.fog;
+    if (vertex)
+        batch_add(ctx, e.vertex[0], e.vertex[1], e.vertex[2], e.vertex[3]);
 }
 
 static int direct_ok(const struct il_context *ctx)
@@ -308,7 +315,7 @@ static void draw_arrays(struct il_context *ctx, GLenum mode, GLint first, GLsize
         if (!begin_primitive(ctx, mode))
             return;
         for (GLsizei i = 0; i < count; i++)
-            fill_vertex(ctx, first + i);
+            fill_vertex(ctx, first + i, 1);
         end_primitive(ctx);
         return;
     }
@@ -373,9 +380,9 @@ static int draw_elements_direct(struct il_context *ctx, GLenum mode, GLsizei cou
         el[i] = element(type, indices, i) - lo;
     if (begin_primitive(ctx, mode)) {
         for (GLuint v = lo; v <= hi; v++)
-            fill_vertex(ctx, (GLint)v);
+            fill_vertex(ctx, (GLint)v, 1);
         /* the current values are those of the last element drawn */
-        fill_vertex(ctx, (GLint)element(type, indices, count - 1));
+        fill_vertex(ctx, (GLint)element(type, indices, count - 1), 0);
         struct il_batch *b = ctx->batch;
         ctx->in_begin = GL_FALSE;
         if (b->failed) {
