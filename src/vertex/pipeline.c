@@ -22,7 +22,9 @@ struct stage {
     double planes[4 + IL_MAX_CLIP_PLANES][4];  /* user (eye space) and guard band (clip space) */
     int user_planes, guard_planes;
     int flat, first_convention;
-    int need_tex;                /* a sink reads texture coordinates */
+    /* the units whose texture coordinates a sink reads: those that
+     * texture, and unit 0 for feedback; the others are not computed */
+    int need[IL_MAX_TEXTURE_UNITS];
 };
 
 /* ---- clipping ---- */
@@ -222,22 +224,17 @@ static int prepare_vertices(struct stage *st)
         b->post_cap = cap;
     }
     const il_mat4 *p = il_top_projection(ctx);
-    int need[IL_MAX_TEXTURE_UNITS];
-    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
-        need[u] = ctx->texactive[u].tex || (u == 0 && ctx->render_mode == GL_FEEDBACK);
     for (size_t i = 0; i < b->n; i++) {
         double eye[4] = { b->eye[0][i], b->eye[1][i], b->eye[2][i], b->eye[3][i] }, clip[4];
         mat4_transform(p, eye, clip);
         for (int k = 0; k < 4; k++) b->clip[k][i] = clip[k];
         for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+            if (!st->need[u])
+                continue;
             float t[4] = { b->tex[u][0][i], b->tex[u][1][i], b->tex[u][2][i], b->tex[u][3][i] }, o[4];
-            if (need[u]) {
-                double obj[4] = { b->obj[0][i], b->obj[1][i], b->obj[2][i], b->obj[3][i] };
-                float n[3] = { b->normal[0][i], b->normal[1][i], b->normal[2][i] };
-                texcoord_compute(ctx, u, obj, eye, n, t, o);
-            } else {
-                memcpy(o, t, sizeof o);
-            }
+            double obj[4] = { b->obj[0][i], b->obj[1][i], b->obj[2][i], b->obj[3][i] };
+            float n[3] = { b->normal[0][i], b->normal[1][i], b->normal[2][i] };
+            texcoord_compute(ctx, u, obj, eye, n, t, o);
             for (int k = 0; k < 4; k++) b->ttex[u][k][i] = o[k];
         }
         /* inside every plane, and in front of the eye: project it once */
@@ -263,8 +260,8 @@ static void load(const struct stage *st, size_t i, struct il_cvert *c)
     for (int k = 0; k < 4; k++) {
         c->eye[k] = b->eye[k][i];
         c->clip[k] = b->clip[k][i];
-        for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
-            c->tex[u][k] = b->ttex[u][k][i];
+        for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) /* unread ones zero, for clipping */
+            c->tex[u][k] = st->need[u] ? b->ttex[u][k][i] : 0.0f;
     }
     for (int f = 0; f < 2; f++)
         for (int k2 = 0; k2 < 2; k2++)
@@ -354,8 +351,8 @@ static int stage_polygon_inside(struct stage *st, const size_t *idx, int n, size
             w[i].color[0][k] = b->out[IL_FRONT][0][k][c];
             w[i].color[1][k] = b->out[IL_FRONT][1][k][c];
         }
-        if (st->need_tex)
-            for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+        for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+            if (st->need[u])
                 for (int k = 0; k < 4; k++) w[i].tex[u][k] = b->ttex[u][k][j];
         w[i].edge = all_edges ? 1 : b->edge[j];
     }
@@ -500,7 +497,8 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
     st.flat = ctx->s.lighting.shade_model == GL_FLAT;
     st.first_convention = ctx->s.lighting.provoking_vertex == GL_FIRST_VERTEX_CONVENTION;
     setup_planes(&st);
-    st.need_tex = ctx->texturing || ctx->render_mode == GL_FEEDBACK;
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+        st.need[u] = ctx->texactive[u].tex || (u == 0 && ctx->render_mode == GL_FEEDBACK);
     if (!prepare_vertices(&st)) {
         il_error(ctx, GL_OUT_OF_MEMORY);
         return;
