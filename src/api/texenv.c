@@ -9,24 +9,6 @@
 #include "core/math.h"
 #include "vertex/transform.h"
 
-void texture_env_defaults(struct il_texunit *u)
-{
-    u->env_mode = GL_MODULATE; /* table 6.26 */
-    u->combine_rgb = u->combine_alpha = GL_MODULATE;
-    static const GLenum src[3] = { GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT };
-    for (int i = 0; i < 3; i++) {
-        u->source_rgb[i] = u->source_alpha[i] = src[i];
-        u->operand_rgb[i] = i < 2 ? GL_SRC_COLOR : GL_SRC_ALPHA;
-        u->operand_alpha[i] = GL_SRC_ALPHA;
-    }
-    u->rgb_scale = u->alpha_scale = 1.0f;
-    for (int c = 0; c < 4; c++) { /* table 6.25 */
-        u->gen_mode[c] = GL_EYE_LINEAR;
-        for (int k = 0; k < 4; k++)
-            u->object_plane[c][k] = u->eye_plane[c][k] = (c < 2 && k == c) ? 1.0 : 0.0;
-    }
-}
-
 GLboolean *texture_enable_flag(struct il_state *s, GLenum cap)
 {
     struct il_texunit *u = &s->texture.unit[s->texture.active];

@@ -36,32 +36,13 @@ struct il_textures {
     GLuint next;                /* where glGenTextures starts looking */
 };
 
-static void params_default(struct il_texparams *p, int target)
-{
-    p->min_filter = GL_NEAREST_MIPMAP_LINEAR; /* table 6.23 */
-    p->mag_filter = GL_LINEAR;
-    p->wrap[0] = p->wrap[1] = p->wrap[2] = GL_REPEAT;
-    p->border_color[0] = p->border_color[1] = p->border_color[2] = p->border_color[3] = 0.0f;
-    p->min_lod = -1000.0f;
-    p->max_lod = 1000.0f;
-    p->base_level = 0;
-    p->max_level = 1000;
-    p->priority = 1.0f;
-    p->lod_bias = 0.0f;
-    p->generate_mipmap = GL_FALSE;
-    p->depth_mode = GL_LUMINANCE;
-    p->compare_mode = GL_NONE;
-    p->compare_func = GL_LEQUAL;
-    (void)target;
-}
-
 static void texobj_init(struct il_texobj *t, GLuint name, int target)
 {
     memset(t, 0, sizeof *t);
     t->name = name;
     t->target = target;
     t->refs = 1;
-    params_default(&t->p, target);
+    texparams_defaults(&t->p);
     for (int f = 0; f < 6; f++)
         for (int l = 0; l < IL_MAX_TEXTURE_LEVELS; l++)
             t->image[f][l].internal_format = 1; /* table 6.20 */
@@ -1014,7 +995,7 @@ void texture_bind(struct il_context *ctx, GLenum target, GLuint name)
     }
     if (o->target < 0) {
         o->target = t;
-        params_default(&o->p, t);
+        texparams_defaults(&o->p);
     }
     bind(ctx, ctx->s.texture.active, t, o);
 }

@@ -33,7 +33,5 @@ void texture_attrib_restore(struct il_context *ctx, const struct il_state *o);
 /* texenv.c: the enable flags of TEXTURE_xD and TEXTURE_GEN_x for the
  * active unit, or NULL */
 GLboolean *texture_enable_flag(struct il_state *s, GLenum cap);
-/* texenv.c: glGetTexEnv / glGetTexGen values for get.c-like callers */
-void texture_env_defaults(struct il_texunit *u);
 
 #endif

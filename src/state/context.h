@@ -533,6 +533,7 @@ void il_error(struct il_context *ctx, GLenum error); /* keeps the first */
 
 /* defaults.c */
 void state_init_defaults(struct il_state *s);
+void texparams_defaults(struct il_texparams *p); /* a new texture object's (table 6.23) */
 void context_init(struct il_context *ctx);
 
 /* derive.c */

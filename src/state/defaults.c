@@ -2,8 +2,6 @@
  * Tests check these against the tables, not against this file. */
 #include "state/context.h"
 
-#include "api/texture.h"
-
 #include <stdlib.h>
 #include <string.h>
 
@@ -40,6 +38,42 @@ static void light_defaults(struct il_light *l, int index)
     l->enabled = GL_FALSE;
 }
 
+void texparams_defaults(struct il_texparams *p)
+{
+    p->min_filter = GL_NEAREST_MIPMAP_LINEAR;     /* table 6.23 */
+    p->mag_filter = GL_LINEAR;
+    p->wrap[0] = p->wrap[1] = p->wrap[2] = GL_REPEAT;
+    p->border_color[0] = p->border_color[1] = p->border_color[2] = p->border_color[3] = 0.0f;
+    p->min_lod = -1000.0f;
+    p->max_lod = 1000.0f;
+    p->base_level = 0;
+    p->max_level = 1000;
+    p->priority = 1.0f;
+    p->lod_bias = 0.0f;
+    p->generate_mipmap = GL_FALSE;
+    p->depth_mode = GL_LUMINANCE;
+    p->compare_mode = GL_NONE;
+    p->compare_func = GL_LEQUAL;
+}
+
+static void texunit_defaults(struct il_texunit *u)
+{
+    u->env_mode = GL_MODULATE; /* table 6.26 */
+    u->combine_rgb = u->combine_alpha = GL_MODULATE;
+    static const GLenum src[3] = { GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT };
+    for (int i = 0; i < 3; i++) {
+        u->source_rgb[i] = u->source_alpha[i] = src[i];
+        u->operand_rgb[i] = i < 2 ? GL_SRC_COLOR : GL_SRC_ALPHA;
+        u->operand_alpha[i] = GL_SRC_ALPHA;
+    }
+    u->rgb_scale = u->alpha_scale = 1.0f;
+    for (int c = 0; c < 4; c++) { /* table 6.25 */
+        u->gen_mode[c] = GL_EYE_LINEAR;
+        for (int k = 0; k < 4; k++)
+            u->object_plane[c][k] = u->eye_plane[c][k] = (c < 2 && k == c) ? 1.0 : 0.0;
+    }
+}
+
 void state_init_defaults(struct il_state *s)
 {
     memset(s, 0, sizeof *s);
@@ -56,7 +90,7 @@ void state_init_defaults(struct il_state *s)
     for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
         set4(c->texcoord[u], 0.0f, 0.0f, 0.0f, 1.0f);
         set4(c->raster_texcoord[u], 0.0f, 0.0f, 0.0f, 1.0f);
-        texture_env_defaults(&s->texture.unit[u]); /* tables 6.25, 6.26 */
+        texunit_defaults(&s->texture.unit[u]);
     }
     s->multisample.multisample = GL_TRUE;         /* table 6.15 */
     s->fog.coord_src = GL_FRAGMENT_DEPTH;         /* table 6.9 */
