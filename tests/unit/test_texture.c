@@ -89,6 +89,47 @@ static GLuint image4(GLenum min, GLenum mag)
 
 /* ---- objects, images and their queries ---- */
 
+/* tables 6.25 and 6.26: a unit's environment and texgen defaults */
+static void test_unit_defaults(void)
+{
+    static const struct { GLenum pname; GLint want; } env[] = {
+        { GL_TEXTURE_ENV_MODE, GL_MODULATE }, { GL_COMBINE_RGB, GL_MODULATE }, { GL_COMBINE_ALPHA, GL_MODULATE },
+        { GL_SRC0_RGB, GL_TEXTURE }, { GL_SRC1_RGB, GL_PREVIOUS }, { GL_SRC2_RGB, GL_CONSTANT },
+        { GL_SRC0_ALPHA, GL_TEXTURE }, { GL_SRC1_ALPHA, GL_PREVIOUS }, { GL_SRC2_ALPHA, GL_CONSTANT },
+        { GL_OPERAND0_RGB, GL_SRC_COLOR }, { GL_OPERAND1_RGB, GL_SRC_COLOR }, { GL_OPERAND2_RGB, GL_SRC_ALPHA },
+        { GL_OPERAND0_ALPHA, GL_SRC_ALPHA }, { GL_OPERAND2_ALPHA, GL_SRC_ALPHA }, { GL_RGB_SCALE, 1 },
+        { GL_ALPHA_SCALE, 1 },
+    };
+    for (int u = 0; u < 2; u++) {
+        glActiveTexture(GL_TEXTURE0 + (GLenum)u);
+        for (unsigned i = 0; i < sizeof env / sizeof env[0]; i++) {
+            GLint v = -1;
+            glGetTexEnviv(GL_TEXTURE_ENV, env[i].pname, &v);
+            CHECK(v == env[i].want, "unit %d env 0x%x: 0x%x", u, env[i].pname, v);
+        }
+        GLfloat c[4] = { 9, 9, 9, 9 }, bias = 9;
+        glGetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, c);
+        glGetTexEnvfv(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, &bias);
+        CHECK(c[0] == 0 && c[3] == 0 && bias == 0, "env colour and LOD bias zero");
+        for (GLenum coord = GL_S; coord <= GL_Q; coord++) {
+            GLint mode = 0;
+            GLfloat op[4], ep[4];
+            glGetTexGeniv(coord, GL_TEXTURE_GEN_MODE, &mode);
+            glGetTexGenfv(coord, GL_OBJECT_PLANE, op);
+            glGetTexGenfv(coord, GL_EYE_PLANE, ep);
+            int c0 = (int)(coord - GL_S);
+            for (int k = 0; k < 4; k++) {
+                float want = c0 < 2 && k == c0 ? 1.0f : 0.0f;
+                CHECK(op[k] == want && ep[k] == want, "unit %d plane %d[%d]", u, c0, k);
+            }
+            CHECK(mode == GL_EYE_LINEAR && !glIsEnabled(GL_TEXTURE_GEN_S + (GLenum)c0), "unit %d texgen %d", u, c0);
+        }
+        CHECK(!glIsEnabled(GL_TEXTURE_1D) && !glIsEnabled(GL_TEXTURE_2D) && !glIsEnabled(GL_TEXTURE_3D) &&
+              !glIsEnabled(GL_TEXTURE_CUBE_MAP), "unit %d: no target enabled", u);
+    }
+    glActiveTexture(GL_TEXTURE0);
+}
+
 static void test_objects(void)
 {
     GLuint t[3];
@@ -1021,6 +1062,7 @@ int main(void)
 {
     OSMesaContext c = fixture_begin(0, 0);
     ortho();
+    test_unit_defaults();
     test_objects();
     test_images();
     test_filters_and_wraps();
