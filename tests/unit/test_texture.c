@@ -641,8 +641,7 @@ static void test_color_sum(void)
     CHECK(near4(p, s1, 1), "separate specular after texturing: %d vs %d", p[0], ub(s1[0]));
     glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
     sample_point(0.5f, 0.5f, 0, p);
-    double s2[4] = { (double)(0.6f + 0.5f) > 1 ? m : ((double)0.6f + 0.5) * m, 0, 0, 1 };
-    s2[1] = s2[2] = s2[0];
+    double s2[4] = { m, m, m, 1 }; /* diffuse 0.6 + specular 0.5 clamps to 1 before MODULATE */
     CHECK(near4(p, s2, 1), "single colour: the texture scales the specular too: %d vs %d", p[0], ub(s2[0]));
     glDisable(GL_LIGHTING);
     glDisable(GL_LIGHT0);
