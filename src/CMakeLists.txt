@@ -4,10 +4,14 @@ add_library(ilumina_objs OBJECT
   core/math.c
   core/error.c
   core/threads.c
+  core/simd.c
   state/defaults.c
   state/derive.c
   vertex/transform.c
   vertex/light.c
+  vertex/light_sse2.c
+  vertex/light_avx2.c
+  vertex/light_neon.c
   vertex/batch.c
   vertex/pipeline.c
   vertex/texgen.c
@@ -45,6 +49,11 @@ add_library(ilumina_objs OBJECT
   platform/glcontext.c
   platform/osmesa.c
 )
+# The AVX2 kernel's file alone is compiled for AVX2 (and not for FMA, whose
+# contraction would change results); it runs only where the processor has it.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(vertex/light_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+endif()
 target_include_directories(ilumina_objs PUBLIC
   ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src ${ILUMINA_OSMESA_INCLUDE})
 target_compile_definitions(ilumina_objs PUBLIC GL_GLEXT_PROTOTYPES)

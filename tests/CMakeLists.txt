@@ -21,6 +21,18 @@ endforeach()
 add_executable(test_math unit/test_math.c)
 target_link_libraries(test_math PRIVATE ilumina_static m)
 add_test(NAME math COMMAND test_math)
+add_executable(test_simd unit/test_simd.c)
+target_link_libraries(test_simd PRIVATE ilumina_static m)
+add_test(NAME simd COMMAND test_simd)
+# The NEON kernel, cross-compiled and run under qemu where both are present
+# (tools/test.sh installs them); once, in the unsanitized tree.
+find_program(ILUMINA_AARCH64_CC aarch64-linux-gnu-gcc)
+find_program(ILUMINA_QEMU_AARCH64 qemu-aarch64)
+if(ILUMINA_AARCH64_CC AND ILUMINA_QEMU_AARCH64 AND NOT ILUMINA_SANITIZE
+   AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_test(NAME simd_neon COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_neon.sh ${CMAKE_SOURCE_DIR}
+           ${ILUMINA_AARCH64_CC} ${ILUMINA_QEMU_AARCH64})
+endif()
 add_test(NAME exports COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_exports.sh
          $<TARGET_FILE:ilumina> ${CMAKE_SOURCE_DIR}/src/entry/entries.h)
 
@@ -103,8 +115,11 @@ if(TARGET probe_mesa)
                    $<TARGET_FILE:scenes_mesa> $<TARGET_FILE:scenecmp>
                    ${CMAKE_CURRENT_SOURCE_DIR}/diff/known-differences.txt)
   set_tests_properties(mesa_images PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
-  # the same scenes, byte for byte, at every rasterizer thread count
-  add_test(NAME threads_determinism COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/diff/threads.sh $<TARGET_FILE:scenes_ilumina>)
+  # the same scenes, byte for byte, at every thread count and SIMD level
+  add_executable(simd_level unit/simd_level.c)
+  target_link_libraries(simd_level PRIVATE ilumina)
+  add_test(NAME determinism COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/diff/determinism.sh
+           $<TARGET_FILE:scenes_ilumina> $<TARGET_FILE:simd_level>)
 endif()
 
 # The gallery renders, and its contact sheet is the one in docs/, pixel for

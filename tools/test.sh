@@ -7,7 +7,7 @@ set -eu
 cd "$(dirname "$0")/.."
 . tools/packages.sh
 need_packages cmake gcc libc6-dev make binutils pkg-config libgl-dev libpng-dev libosmesa6-dev python3 python3-opengl \
-    libx11-dev libxext-dev xvfb mesa-utils freeglut3-dev piglit
+    libx11-dev libxext-dev xvfb mesa-utils freeglut3-dev piglit gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user
 jobs=$(nproc)
 status=0
 for config in release asan; do

@@ -2,9 +2,9 @@
  *
  * ilumina implements the OpenGL 1.x fixed-function pipeline in software,
  * behind the standard <GL/gl.h> and <GL/osmesa.h> APIs. This header adds
- * only what those APIs have no words for: the library's own version.
- * Settings (threads, SIMD level) and the lighting inspector will be
- * declared here when they exist. */
+ * only what those APIs have no words for: the library's own version and
+ * the SIMD level it runs. The lighting inspector will be declared here
+ * when it exists. */
 #ifndef ILUMINA_ILUMINA_H
 #define ILUMINA_ILUMINA_H
 
@@ -19,6 +19,11 @@ extern "C" {
 
 /* The version of the library actually loaded, e.g. "0.1.0". */
 const char *ilumina_version(void);
+
+/* The SIMD level of the kernels in use: "scalar", "sse2", "avx2" or
+ * "neon". The best the processor has, unless the environment variable
+ * ILUMINA_SIMD names another it has. Every level draws the same bits. */
+const char *ilumina_simd(void);
 
 #ifdef __cplusplus
 }

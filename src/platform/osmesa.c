@@ -10,6 +10,7 @@
 #include "api/api.h"
 #include "platform/glcontext.h"
 #include "ilumina/ilumina.h"
+#include "core/simd.h"
 
 #include <GL/osmesa.h>
 #include <stdlib.h>
@@ -24,6 +25,7 @@ struct osmesa_context {
 };
 
 IL_EXPORT const char *ilumina_version(void) { return ILUMINA_VERSION_STRING; }
+IL_EXPORT const char *ilumina_simd(void) { return simd_name(simd_level()); }
 
 static int format_of(GLenum format, enum il_pixel_format *out)
 {

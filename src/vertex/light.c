@@ -10,6 +10,7 @@
 #include "vertex/light.h"
 
 #include "core/math.h"
+#include "core/simd.h"
 
 #include <string.h>
 
@@ -92,10 +93,10 @@ static void light_vertex_face(const struct il_derived *d, const struct il_face_t
 /* a[i] and a[i-1] the same bits (so -0 and 0 differ, as they may in a result) */
 static int same(const double *a, size_t i) { return memcmp(&a[i], &a[i - 1], sizeof *a) == 0; }
 
-void light_eval_batch(const struct il_derived *d, size_t n,
-                      const double *ex, const double *ey, const double *ez,
-                      const double *nx, const double *ny, const double *nz,
-                      const struct il_lit_out *out)
+void light_eval_batch_scalar(const struct il_derived *d, size_t n,
+                             const double *ex, const double *ey, const double *ez,
+                             const double *nx, const double *ny, const double *nz,
+                             const struct il_lit_out *out)
 {
     int faces = out->want_back ? 2 : 1;
     /* a vertex whose inputs equal the previous one's gets its colours: a
@@ -108,9 +109,13 @@ void light_eval_batch(const struct il_derived *d, size_t n,
         if (i > 0 && same(nx, i) && same(ny, i) && same(nz, i) &&
             (by_normal || (same(ex, i) && same(ey, i) && same(ez, i)))) {
             for (int face = 0; face < faces; face++)
-                for (int c = 0; c < 2; c++)
+                for (int c = 0; c < 2; c++) {
                     for (int k = 0; k < 4; k++)
                         out->color[face][c][k][i] = out->color[face][c][k][i - 1];
+                    if (out->sum[face][c][0])
+                        for (int k = 0; k < 3; k++)
+                            out->sum[face][c][k][i] = out->sum[face][c][k][i - 1];
+                }
             continue;
         }
         for (int face = 0; face < faces; face++) {
@@ -122,6 +127,29 @@ void light_eval_batch(const struct il_derived *d, size_t n,
                 out->color[face][0][k][i] = clampf(pri[k]);
                 out->color[face][1][k][i] = clampf(sec[k]);
             }
+            if (out->sum[face][0][0])
+                for (int k = 0; k < 3; k++) {
+                    out->sum[face][0][k][i] = pri[k];
+                    out->sum[face][1][k][i] = sec[k];
+                }
         }
     }
+}
+
+void light_eval_batch(const struct il_derived *d, size_t n,
+                      const double *ex, const double *ey, const double *ez,
+                      const double *nx, const double *ny, const double *nz,
+                      const struct il_lit_out *out)
+{
+    il_light_kernel *k = light_eval_batch_scalar;
+    switch (simd_level()) {
+#if defined(__x86_64__)
+    case IL_SIMD_SSE2: k = light_eval_batch_sse2; break;
+    case IL_SIMD_AVX2: k = light_eval_batch_avx2; break;
+#elif defined(__aarch64__)
+    case IL_SIMD_NEON: k = light_eval_batch_neon; break;
+#endif
+    default: break;
+    }
+    k(d, n, ex, ey, ez, nx, ny, nz, out);
 }

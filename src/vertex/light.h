@@ -13,11 +13,29 @@
 struct il_lit_out {
     float *color[2][2][4];   /* [face][0 primary, 1 secondary][r g b a] */
     int want_back;
+    /* optional (NULL: not wanted): the sums before clamping, r g b, in
+     * double, for the tests that hold the kernels to the same bits and for
+     * explaining a colour */
+    double *sum[2][2][3];
 };
 
+/* The kernel of the SIMD level in use (core/simd.h). */
 void light_eval_batch(const struct il_derived *d, size_t n,
                       const double *ex, const double *ey, const double *ez,
                       const double *nx, const double *ny, const double *nz,
                       const struct il_lit_out *out);
+
+/* The kernels, each giving the same bits: the scalar reference (light.c)
+ * and its SIMD copies (light_kernel.h), present where the target has them. */
+typedef void il_light_kernel(const struct il_derived *d, size_t n,
+                             const double *ex, const double *ey, const double *ez,
+                             const double *nx, const double *ny, const double *nz,
+                             const struct il_lit_out *out);
+il_light_kernel light_eval_batch_scalar;
+#if defined(__x86_64__)
+il_light_kernel light_eval_batch_sse2, light_eval_batch_avx2;
+#elif defined(__aarch64__)
+il_light_kernel light_eval_batch_neon;
+#endif
 
 #endif

@@ -1,0 +1,180 @@
+/* test_simd.c: every SIMD lighting kernel the processor can run gives the
+ * scalar reference's bits (issue 7, determinism at every SIMD width).
+ *
+ * Random lighting states (every kind of light, local and infinite viewers,
+ * one and two faces, separate specular, whole and fractional exponents,
+ * cutoffs that split a batch) and random vertices, with special values
+ * mixed in: zeros of both signs, NaN, infinities, huge and tiny numbers,
+ * a vertex at a light's position, runs of repeated vertices, and batch
+ * lengths that are not a multiple of any vector width. Each kernel's
+ * output, and its sums before clamping (in double, where a difference
+ * in the last bit shows), are compared with light_eval_batch_scalar's,
+ * bit for bit. */
+#include "../common/check.h"
+
+#include "core/simd.h"
+#include "vertex/light.h"
+
+#include <stdint.h>
+#include <string.h>
+
+static uint64_t rng = 0x243f6a8885a308d3ull;
+static uint64_t next(void)
+{
+    rng ^= rng << 13; rng ^= rng >> 7; rng ^= rng << 17;
+    return rng;
+}
+static double unit(void) { return (double)(next() >> 11) * 0x1.0p-53; }
+static double range(double lo, double hi) { return lo + (hi - lo) * unit(); }
+
+static double special(void)
+{
+    static const double s[] = { 0.0, -0.0, 1.0, -1.0, 1e300, -1e300, 1e-300, 0x1.0p-1074 };
+    switch (next() % 11) {
+    case 0: return 0.0 / 0.0;
+    case 1: return 1.0 / 0.0;
+    case 2: return -1.0 / 0.0;
+    default: return s[next() % 8];
+    }
+}
+
+/* mostly ordinary values, now and then a special one */
+static double value(double lo, double hi, int specials)
+{
+    return specials && next() % 16 == 0 ? special() : range(lo, hi);
+}
+
+static void random_state(struct il_derived *d, int specials)
+{
+    memset(d, 0, sizeof *d);
+    d->nlights = (unsigned)(next() % (IL_MAX_LIGHTS + 1));
+    if (next() % 4 == 0) d->nlights = 1;
+    d->local_viewer = next() % 2;
+    d->separate_specular = next() % 2;
+    d->two_side = next() % 2;
+    int all_directional = next() % 3 == 0;
+    for (unsigned j = 0; j < d->nlights; j++) {
+        struct il_light_terms *L = &d->light[j];
+        L->positional = !all_directional && next() % 3 != 0;
+        for (int k = 0; k < 3; k++) {
+            L->position[k] = value(-4, 4, specials);
+            L->direction[k] = value(-1, 1, specials);
+            L->half_infinite[k] = value(-1, 1, specials);
+            L->spot_direction[k] = value(-1, 1, specials);
+            L->attenuation[k] = value(0, 1, specials);
+        }
+        L->position[3] = 1.0;
+        L->attenuated = next() % 2;
+        L->spot = next() % 2;
+        L->spot_cos_cutoff = next() % 4 == 0 ? -1.0 : range(-0.5, 0.99);
+        static const double exps[] = { 0, 1, 2, 7, 8, 40, 128, 0.5, 3.25, 127.9 };
+        L->spot_exponent = exps[next() % 10];
+    }
+    for (int f = 0; f < 2; f++) {
+        struct il_face_terms *t = &d->face[f];
+        for (int k = 0; k < 4; k++) t->scene[k] = value(-0.2, 1.2, specials);
+        for (int j = 0; j < IL_MAX_LIGHTS; j++)
+            for (int k = 0; k < 3; k++) {
+                t->ambient[j][k] = value(0, 0.3, specials);
+                t->diffuse[j][k] = value(0, 1, specials);
+                t->specular[j][k] = value(0, 1, specials);
+            }
+        static const double shin[] = { 0, 1, 5, 40, 128, 10.5, 0.25 };
+        t->shininess = shin[next() % 7];
+    }
+}
+
+enum { MAXN = 67 };
+struct outputs { float c[2][2][4][MAXN]; double sum[2][2][3][MAXN]; };
+
+static void run(il_light_kernel *k, const struct il_derived *d, size_t n, double *const in[6], struct outputs *o,
+                int want_back)
+{
+    memset(o, 0x5a, sizeof *o); /* what a kernel does not write stays this */
+    struct il_lit_out out = { .want_back = want_back };
+    for (int f = 0; f < 2; f++)
+        for (int c = 0; c < 2; c++)
+            for (int ch = 0; ch < 4; ch++) {
+                out.color[f][c][ch] = o->c[f][c][ch];
+                if (ch < 3)
+                    out.sum[f][c][ch] = o->sum[f][c][ch];
+            }
+    k(d, n, in[0], in[1], in[2], in[3], in[4], in[5], &out);
+}
+
+int main(void)
+{
+    struct { const char *name; il_light_kernel *k; int level; } kernels[] = {
+#if defined(__x86_64__)
+        { "sse2", light_eval_batch_sse2, IL_SIMD_SSE2 },
+        { "avx2", light_eval_batch_avx2, IL_SIMD_AVX2 },
+#elif defined(__aarch64__)
+        { "neon", light_eval_batch_neon, IL_SIMD_NEON },
+#endif
+        { NULL, NULL, 0 },
+    };
+    int tested = 0;
+    for (int ki = 0; kernels[ki].name; ki++) {
+#if defined(__x86_64__)
+        __builtin_cpu_init();
+        if (kernels[ki].level == IL_SIMD_AVX2 && !__builtin_cpu_supports("avx2")) {
+            printf("%s: the processor lacks it, not tested\n", kernels[ki].name);
+            continue;
+        }
+#endif
+        tested++;
+        rng = 0x243f6a8885a308d3ull;
+        long mismatches = 0, cases = 0;
+        for (int trial = 0; trial < 4000; trial++) {
+            int specials = trial % 3 == 0;
+            struct il_derived d;
+            random_state(&d, specials);
+            size_t n = 1 + next() % MAXN;
+            static double buf[6][MAXN];
+            double *in[6];
+            for (int a = 0; a < 6; a++) in[a] = buf[a];
+            for (size_t i = 0; i < n; i++) {
+                if (i > 0 && next() % 5 == 0) { /* a repeated vertex, or a repeated normal */
+                    int what = (int)(next() % 2);
+                    for (int a = what ? 3 : 0; a < 6; a++) buf[a][i] = buf[a][i - 1];
+                    if (what)
+                        for (int a = 0; a < 3; a++) buf[a][i] = value(-3, 3, specials);
+                    continue;
+                }
+                for (int a = 0; a < 3; a++) buf[a][i] = value(-3, 3, specials);
+                for (int a = 3; a < 6; a++) buf[a][i] = value(-1, 1, specials);
+                if (d.nlights && next() % 20 == 0) /* at a light */
+                    for (int a = 0; a < 3; a++) buf[a][i] = d.light[0].position[a];
+            }
+            int want_back = d.two_side;
+            static struct outputs ref, got;
+            run(light_eval_batch_scalar, &d, n, in, &ref, want_back);
+            run(kernels[ki].k, &d, n, in, &got, want_back);
+            cases++;
+            if (memcmp(&ref, &got, sizeof ref) != 0) {
+                if (mismatches++ < 5)
+                    for (int f = 0; f < 2; f++)
+                        for (int c = 0; c < 2; c++)
+                            for (int ch = 0; ch < 4; ch++)
+                                for (size_t i = 0; i < n; i++)
+                                    if (memcmp(&ref.c[f][c][ch][i], &got.c[f][c][ch][i], sizeof(float)))
+                                        fprintf(stderr, "%s trial %d: face %d %s ch %d vertex %zu: %a vs %a\n",
+                                                kernels[ki].name, trial, f, c ? "sec" : "pri", ch, i,
+                                                ref.c[f][c][ch][i], got.c[f][c][ch][i]);
+                for (int f = 0; f < 2 && mismatches <= 5; f++)
+                    for (int c = 0; c < 2; c++)
+                        for (int ch = 0; ch < 3; ch++)
+                            for (size_t i = 0; i < n; i++)
+                                if (memcmp(&ref.sum[f][c][ch][i], &got.sum[f][c][ch][i], sizeof(double)))
+                                    fprintf(stderr, "%s trial %d: face %d %s sum %d vertex %zu: %a vs %a\n",
+                                            kernels[ki].name, trial, f, c ? "sec" : "pri", ch, i,
+                                            ref.sum[f][c][ch][i], got.sum[f][c][ch][i]);
+            }
+        }
+        CHECK(mismatches == 0, "%s: %ld of %ld batches differ from the scalar kernel", kernels[ki].name, mismatches,
+              cases);
+        printf("%s: %ld batches, %ld differ from scalar\n", kernels[ki].name, cases, mismatches);
+    }
+    printf("level in use: %s; %d SIMD kernels tested\n", simd_name(simd_level()), tested);
+    return check_finish("simd");
+}
