@@ -10,6 +10,7 @@
  * the pointers, strides and counts describe. */
 #include "api/api.h"
 
+#include "core/threads.h"
 #include "vertex/batch.h"
 #include "vertex/pipeline.h"
 
@@ -28,11 +29,11 @@ static int type_bytes(GLenum type)
 }
 
 /* Component k of element i; normalized integer types map by table 2.9. */
-static float fetch(const struct il_array *a, GLint i, int k, int normalized)
+static float fetch(const struct il_array *a, size_t i, int k, int normalized)
 {
     int tb = type_bytes(a->type);
     size_t stride = a->stride ? (size_t)a->stride : (size_t)(a->size * tb);
-    const unsigned char *p = (const unsigned char *)a->pointer + (size_t)i * stride + (size_t)k * (size_t)tb;
+    const unsigned char *p = (const unsigned char *)a->pointer + i * stride + (size_t)k * (size_t)tb;
     switch (a->type) {
     case GL_BYTE: { GLbyte v; memcpy(&v, p, 1); return normalized ? il_byte_to_float(v) : v; }
     case GL_UNSIGNED_BYTE: return normalized ? il_ubyte_to_float(*p) : *p;
@@ -52,17 +53,17 @@ struct element {
     float tex[IL_MAX_TEXTURE_UNITS][4], color[4], secondary[3], normal[3], fog, vertex[4];
 };
 
-static void fetch_into(const struct il_array *a, GLint i, int n, int normalized, float *v)
+static void fetch_into(const struct il_array *a, size_t i, int n, int normalized, float *v)
 {
     for (int k = 0; k < n; k++) v[k] = fetch(a, i, k, normalized);
 }
 
-static void fetch_element(const struct il_array *a, GLint i, struct element *e)
+static void fetch_element(const struct il_array *a, size_t i, struct element *e)
 {
     static const float unset[4] = { 0, 0, 0, 1 };
     if (a[IL_ARRAY_EDGEFLAG].enabled) {
         size_t stride = a[IL_ARRAY_EDGEFLAG].stride ? (size_t)a[IL_ARRAY_EDGEFLAG].stride : 1;
-        e->edge = ((const GLboolean *)a[IL_ARRAY_EDGEFLAG].pointer)[(size_t)i * stride];
+        e->edge = ((const GLboolean *)a[IL_ARRAY_EDGEFLAG].pointer)[i * stride];
     }
     for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
         if (a[IL_ARRAY_TEXCOORD + u].enabled) {
@@ -93,7 +94,7 @@ static void array_element(struct il_context *ctx, GLint i)
     if (i < 0)
         return;
     struct element e;
-    fetch_element(a, i, &e);
+    fetch_element(a, (size_t)i, &e);
     if (a[IL_ARRAY_EDGEFLAG].enabled) glEdgeFlag(e.edge);
     for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
         if (a[IL_ARRAY_TEXCOORD + u].enabled) glMultiTexCoord4fv(GL_TEXTURE0 + u, e.tex[u]);
@@ -109,7 +110,7 @@ static void array_element(struct il_context *ctx, GLint i)
  * (vertex) the vertex joins the batch. Only when no display list compiles
  * and colour material does not follow a colour array (which re-lights at
  * each colour): see direct_ok. */
-static void fill_vertex(struct il_context *ctx, GLint i, int vertex)
+static void fill_vertex(struct il_context *ctx, size_t i, int vertex)
 {
     const struct il_array *a = ctx->client.array;
     struct il_current_group *cur = &ctx->s.current;
@@ -127,6 +128,93 @@ static void fill_vertex(struct il_context *ctx, GLint i, int vertex)
     if (a[IL_ARRAY_FOGCOORD].enabled) cur->fog_coord = e.fog;
     if (vertex)
         batch_add(ctx, e.vertex[0], e.vertex[1], e.vertex[2], e.vertex[3]);
+}
+
+/* Component k of elements first .. first + count - 1 of an array, converted
+ * as fetch converts it (components past its size: dflt). */
+static void fill_column(const struct il_array *a, size_t first, size_t count, int k, int normalized, float dflt,
+                        float *dst)
+{
+    if (k >= a->size) {
+        for (size_t i = 0; i < count; i++) dst[i] = dflt;
+    } else if (a->type == GL_FLOAT) {
+        size_t stride = a->stride ? (size_t)a->stride : (size_t)a->size * sizeof(GLfloat);
+        const unsigned char *p = (const unsigned char *)a->pointer + first * stride + (size_t)k * sizeof(GLfloat);
+        for (size_t i = 0; i < count; i++, p += stride) memcpy(&dst[i], p, sizeof(GLfloat));
+    } else {
+        for (size_t i = 0; i < count; i++) dst[i] = fetch(a, first + i, k, normalized);
+    }
+}
+
+static void fill_constant(float v, size_t count, float *dst)
+{
+    for (size_t i = 0; i < count; i++) dst[i] = v;
+}
+
+/* What fill_vertex(ctx, first + i, 1) does for i = 0 .. count - 1, one
+ * attribute at a time into the batch: an attribute with an array takes its
+ * elements, one without the current value (which no element changes). The
+ * current values become the last element's. 0 if memory ran out (the batch
+ * is then failed). */
+/* Elements first .. first + count - 1 into batch slots s ..: every
+ * attribute, column by column. */
+static void fill_columns(const struct il_context *ctx, size_t first, size_t s, size_t count)
+{
+    const struct il_array *a = ctx->client.array;
+    const struct il_current_group *cur = &ctx->s.current;
+    struct il_batch *b = ctx->batch;
+    static const float unset[4] = { 0, 0, 0, 1 };
+    for (int k = 0; k < 4; k++)
+        fill_column(&a[IL_ARRAY_VERTEX], first, count, k, 0, unset[k], b->obj[k] + s);
+    for (int k = 0; k < 3; k++) {
+        if (a[IL_ARRAY_NORMAL].enabled) fill_column(&a[IL_ARRAY_NORMAL], first, count, k, 1, 0.0f, b->normal[k] + s);
+        else fill_constant(cur->normal[k], count, b->normal[k] + s);
+        if (a[IL_ARRAY_SECONDARY].enabled)
+            fill_column(&a[IL_ARRAY_SECONDARY], first, count, k, 1, 0.0f, b->secondary[k] + s);
+        else fill_constant(cur->secondary_color[k], count, b->secondary[k] + s);
+    }
+    for (int k = 0; k < 4; k++) {
+        if (a[IL_ARRAY_COLOR].enabled) fill_column(&a[IL_ARRAY_COLOR], first, count, k, 1, unset[k], b->color[k] + s);
+        else fill_constant(cur->color[k], count, b->color[k] + s);
+        for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+            const struct il_array *t = &a[IL_ARRAY_TEXCOORD + u];
+            if (t->enabled) fill_column(t, first, count, k, 0, unset[k], b->tex[u][k] + s);
+            else fill_constant(cur->texcoord[u][k], count, b->tex[u][k] + s);
+        }
+    }
+    if (a[IL_ARRAY_FOGCOORD].enabled) fill_column(&a[IL_ARRAY_FOGCOORD], first, count, 0, 0, 0.0f, b->fogc + s);
+    else fill_constant(cur->fog_coord, count, b->fogc + s);
+    if (a[IL_ARRAY_EDGEFLAG].enabled) {
+        size_t stride = a[IL_ARRAY_EDGEFLAG].stride ? (size_t)a[IL_ARRAY_EDGEFLAG].stride : 1;
+        const GLboolean *p = a[IL_ARRAY_EDGEFLAG].pointer;
+        for (size_t i = 0; i < count; i++) b->edge[s + i] = p[(first + i) * stride] != 0;
+    } else {
+        memset(b->edge + s, cur->edge_flag, count);
+    }
+}
+
+/* Large ranges are filled by every thread of the pool, in chunks. */
+enum { FILL_CHUNK = 4096, PARALLEL_FILL = 16384 };
+struct fill_job { const struct il_context *ctx; size_t first, s, count; };
+
+static void fill_job_run(void *arg, int index, int count)
+{
+    const struct fill_job *j = arg;
+    for (size_t c = (size_t)index * FILL_CHUNK; c < j->count; c += (size_t)count * FILL_CHUNK)
+        fill_columns(j->ctx, j->first + c, j->s + c, j->count - c < FILL_CHUNK ? j->count - c : FILL_CHUNK);
+}
+
+static int fill_range(struct il_context *ctx, size_t first, size_t count)
+{
+    size_t s = batch_reserve(ctx, count);
+    if (s == (size_t)-1)
+        return 0;
+    struct fill_job job = { ctx, first, s, count };
+    if (!(count >= PARALLEL_FILL && threads_run(fill_job_run, &job)))
+        fill_columns(ctx, first, s, count);
+    if (count > 0)
+        fill_vertex(ctx, first + count - 1, 0);
+    return 1;
 }
 
 static int direct_ok(const struct il_context *ctx)
@@ -314,8 +402,7 @@ static void draw_arrays(struct il_context *ctx, GLenum mode, GLint first, GLsize
     if (direct_ok(ctx)) {
         if (!begin_primitive(ctx, mode))
             return;
-        for (GLsizei i = 0; i < count; i++)
-            fill_vertex(ctx, first + i, 1);
+        fill_range(ctx, (size_t)first, (size_t)count);
         end_primitive(ctx);
         return;
     }
@@ -379,10 +466,9 @@ static int draw_elements_direct(struct il_context *ctx, GLenum mode, GLsizei cou
     for (GLsizei i = 0; i < count; i++)
         el[i] = element(type, indices, i) - lo;
     if (begin_primitive(ctx, mode)) {
-        for (GLuint v = lo; v <= hi; v++)
-            fill_vertex(ctx, (GLint)v, 1);
+        fill_range(ctx, lo, (size_t)(hi - lo) + 1);
         /* the current values are those of the last element drawn */
-        fill_vertex(ctx, (GLint)element(type, indices, count - 1), 0);
+        fill_vertex(ctx, element(type, indices, count - 1), 0);
         struct il_batch *b = ctx->batch;
         ctx->in_begin = GL_FALSE;
         if (b->failed) {
