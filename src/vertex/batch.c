@@ -2,6 +2,7 @@
 #include "vertex/batch.h"
 
 #include "core/math.h"
+#include "core/threads.h"
 #include "vertex/light.h"
 #include "vertex/transform.h"
 
@@ -102,14 +103,11 @@ void batch_add(struct il_context *ctx, float x, float y, float z, float w)
     b->fogc[i] = cur->fog_coord;
 }
 
-void batch_light_pending(struct il_context *ctx)
+/* Vertices [s, e) of batch_light_pending, in chunks on the stack. */
+static void light_range(struct il_context *ctx, size_t s, size_t e)
 {
     struct il_batch *b = ctx->batch;
-    if (b->failed || b->lit >= b->n)
-        return;
-    size_t s = b->lit, n = b->n - s;
-    if (ctx->dirty)
-        derive_update(ctx);
+    size_t n = e - s;
     transform_points(il_top_modelview(ctx), n, b->obj[0] + s, b->obj[1] + s, b->obj[2] + s, b->obj[3] + s,
                      b->eye[0] + s, b->eye[1] + s, b->eye[2] + s, b->eye[3] + s);
     if (ctx->s.lighting.lighting) {
@@ -139,7 +137,7 @@ void batch_light_pending(struct il_context *ctx)
                         memcpy(b->out[1][k2][k] + o, b->out[0][k2][k] + o, m * sizeof(float));
         }
     } else {
-        for (size_t i = s; i < b->n; i++) {
+        for (size_t i = s; i < e; i++) {
             for (int k = 0; k < 4; k++)
                 b->out[0][0][k][i] = b->out[1][0][k][i] = (float)il_clamp01(b->color[k][i]);
             for (int k = 0; k < 3; k++)
@@ -147,6 +145,34 @@ void batch_light_pending(struct il_context *ctx)
             b->out[0][1][3][i] = b->out[1][1][3][i] = 0.0f;
         }
     }
+}
+
+/* Many vertices are lit on every thread of the pool, in chunks dealt out
+ * by a fixed rule: a vertex's colours are its own, whoever computes them
+ * (the kernels' reuse of the previous vertex's colours gives the bits
+ * lighting it again would). */
+enum { LIGHT_CHUNK = 1024, PARALLEL_VERTICES = 8192 };
+struct light_job { struct il_context *ctx; size_t s, e; };
+
+static void light_job_run(void *arg, int index, int count)
+{
+    const struct light_job *j = arg;
+    for (size_t c = j->s + (size_t)index * LIGHT_CHUNK; c < j->e; c += (size_t)count * LIGHT_CHUNK)
+        light_range(j->ctx, c, c + LIGHT_CHUNK < j->e ? c + LIGHT_CHUNK : j->e);
+}
+
+void batch_light_pending(struct il_context *ctx)
+{
+    struct il_batch *b = ctx->batch;
+    if (b->failed || b->lit >= b->n)
+        return;
+    if (ctx->dirty)
+        derive_update(ctx);
+    size_t s = b->lit, n = b->n - s;
+    struct light_job job = { ctx, s, b->n };
+    if (!((n >= PARALLEL_VERTICES || (n > LIGHT_CHUNK && threads_parallel_pixels() == 0.0)) &&
+          threads_run(light_job_run, &job)))
+        light_range(ctx, s, b->n);
     b->lit = b->n;
 }
 
