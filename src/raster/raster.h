@@ -22,6 +22,14 @@ double raster_snap(double v);
 void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
                      const struct il_wvert *c, double zoffset);
 void raster_flush(struct il_context *ctx);
+/* A convex polygon drawn now (not queued), only the rows of the blocks b
+ * with b % count == index: one thread's part of a draw that several walk
+ * at once (pipeline.c). */
+void raster_polygon_rows(struct il_context *ctx, const struct il_wvert *v, int n, double zoffset, int index,
+                         int count);
+/* 0 if a polygon whose vertices have window y wy[idx[0 .. n)] cannot
+ * reach those rows (a cheap test before setting it up). */
+int raster_rows_touch(const double *wy, const size_t *idx, int n, int index, int count);
 void raster_context_end(struct il_context *ctx); /* frees the queue */
 void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
                  int first, double zoffset);

@@ -60,21 +60,12 @@ static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, con
 {
     int64_t x0 = snap(v0->x), y0 = snap(v0->y), x1 = snap(v1->x), y1 = snap(v1->y);
     int64_t x2 = snap(v2->x), y2 = snap(v2->y);
+    /* rejected before setup: no area, or no pixel centre of this thread's
+     * rows in the bounding box */
     int64_t area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
     if (area == 0)
         return;
-    if (area < 0) { /* make it counter-clockwise */
-        const struct il_wvert *t = v1; v1 = v2; v2 = t;
-        int64_t tx = x1, ty = y1; x1 = x2; y1 = y2; x2 = tx; y2 = ty;
-        area = -area;
-    }
-    struct edge e0, e1, e2; /* e0 is opposite v0, and so on */
-    edge_setup(&e0, x1, y1, x2, y2);
-    edge_setup(&e1, x2, y2, x0, y0);
-    edge_setup(&e2, x0, y0, x1, y1);
-
     struct il_rect r = raster_bounds(ctx);
-    const int stipple = ctx->s.polygon.stipple, fogged = ctx->s.fog.enabled, plain = fragment_plain(ctx);
     int64_t minx = x0 < x1 ? (x0 < x2 ? x0 : x2) : (x1 < x2 ? x1 : x2);
     int64_t maxx = x0 > x1 ? (x0 > x2 ? x0 : x2) : (x1 > x2 ? x1 : x2);
     int64_t miny = y0 < y1 ? (y0 < y2 ? y0 : y2) : (y1 < y2 ? y1 : y2);
@@ -88,6 +79,27 @@ static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, con
     if (by1 > r.y1) by1 = r.y1;
     if (bx0 >= bx1 || by0 >= by1)
         return;
+    if (rows.count > 1) { /* the first and last row of this thread's blocks there */
+        int64_t b0 = by0 >> ROW_BLOCK_SHIFT, b1 = (by1 - 1) >> ROW_BLOCK_SHIFT;
+        int64_t b = b0 + ((rows.index - b0 % rows.count) + rows.count) % rows.count;
+        if (b > b1)
+            return;
+        if (b > b0)
+            by0 = b << ROW_BLOCK_SHIFT;
+        int64_t last = b1 - ((b1 % rows.count - rows.index) + rows.count) % rows.count;
+        if (last < b1)
+            by1 = (last + 1) << ROW_BLOCK_SHIFT;
+    }
+    if (area < 0) { /* make it counter-clockwise */
+        const struct il_wvert *t = v1; v1 = v2; v2 = t;
+        int64_t tx = x1, ty = y1; x1 = x2; y1 = y2; x2 = tx; y2 = ty;
+        area = -area;
+    }
+    struct edge e0, e1, e2; /* e0 is opposite v0, and so on */
+    edge_setup(&e0, x1, y1, x2, y2);
+    edge_setup(&e1, x2, y2, x0, y0);
+    edge_setup(&e2, x0, y0, x1, y1);
+    const int stipple = ctx->s.polygon.stipple, fogged = ctx->s.fog.enabled, plain = fragment_plain(ctx);
 
     /* perspective: interpolate c/w and 1/w */
     double iw[3] = { 1.0 / v0->w, 1.0 / v1->w, 1.0 / v2->w };
@@ -133,8 +145,13 @@ static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, con
         fragment_pack_plain(ctx, colors[0], packed);
     const struct edge *es[3] = { &e0, &e1, &e2 };
     for (int64_t py = by0; py < by1; py++) {
-        if (rows.count > 1 && ((py >> ROW_BLOCK_SHIFT) % rows.count) != rows.index)
+        if (rows.count > 1 && ((py >> ROW_BLOCK_SHIFT) % rows.count) != rows.index) {
+            /* on to the first row of this thread's next block */
+            int64_t b = py >> ROW_BLOCK_SHIFT;
+            b += ((rows.index - b % rows.count) + rows.count) % rows.count;
+            py = (b << ROW_BLOCK_SHIFT) - 1;
             continue;
+        }
         int64_t cy = py * ONE + ONE / 2, cx = bx0 * ONE + ONE / 2;
         int64_t w0 = e0.a * cx + e0.b * cy + e0.c;
         int64_t w1 = e1.a * cx + e1.b * cy + e1.c;
@@ -209,6 +226,38 @@ static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, con
             fragment_write(ctx, (int)px, (int)py, il_clamp01(z), fog, colors);
         }
     }
+}
+
+void raster_polygon_rows(struct il_context *ctx, const struct il_wvert *v, int n, double zoffset, int index,
+                         int count)
+{
+    for (int i = 1; i + 1 < n; i++) /* a fan, as raster_polygon */
+        draw_triangle(ctx, &v[0], &v[i], &v[i + 1], zoffset, (struct rows){ index, count });
+}
+
+int raster_rows_touch(const double *wy, const size_t *idx, int n, int index, int count)
+{
+    double lo = wy[idx[0]], hi = lo;
+    for (int i = 1; i < n; i++) {
+        double y = wy[idx[i]];
+        lo = y < lo ? y : lo;
+        hi = y > hi ? y : hi;
+    }
+    /* rows lo - 1 .. hi + 1, more than the snapped vertices can reach;
+     * truncation is floor here, and the limits keep the conversions
+     * defined (NaN fails both tests) */
+    if (!(hi >= -1.0))
+        return 0;
+    if (!(hi < 4194304.0)) hi = 4194304.0;
+    int64_t r0 = lo >= 1.0 && lo < 4194304.0 ? (int64_t)lo - 1 : lo >= 1.0 ? 4194303 : 0;
+    int64_t r1 = (int64_t)hi + 1;
+    int64_t b0 = r0 >> ROW_BLOCK_SHIFT, b1 = r1 >> ROW_BLOCK_SHIFT;
+    if (b1 - b0 + 1 >= count)
+        return 1;
+    for (int64_t b = b0; b <= b1; b++)
+        if (b % count == index)
+            return 1;
+    return 0;
 }
 
 /* ---- the queue ---- */

@@ -2,6 +2,7 @@
 #include "vertex/pipeline.h"
 
 #include "core/math.h"
+#include "core/threads.h"
 #include "raster/raster.h"
 #include "raster/texture.h"
 #include "vertex/batch.h"
@@ -25,6 +26,10 @@ struct stage {
     /* the units whose texture coordinates a sink reads: those that
      * texture, and unit 0 for feedback; the others are not computed */
     int need[IL_MAX_TEXTURE_UNITS];
+    /* a part of a draw walked by several threads at once (draw_parts):
+     * this thread rasterizes the row blocks b with b % part_count ==
+     * part_index; part_count 0 when one thread draws through the sink */
+    int part_index, part_count;
 };
 
 /* ---- clipping ---- */
@@ -190,13 +195,21 @@ void pipeline_project(const struct il_context *ctx, const struct il_cvert *c, in
 
 /* ---- primitives ---- */
 
+/* Vertices are prepared (and lit, batch.c) on every thread of the pool
+ * when a draw has this many, in chunks dealt out by a fixed rule: each
+ * vertex's results are its own, whoever computes them. */
+enum { CHUNK = 1024, PARALLEL_VERTICES = 8192 };
+
+struct prepare_job { const struct stage *st; size_t s, n; };
+static void prepare_range(const struct stage *st, size_t s, size_t e);
+static void prepare_job_run(void *arg, int index, int count);
+
 /* Clip coordinates and final texture coordinates of every batch vertex,
  * once per draw: 2.11 and 2.11.4. A unit's coordinates are computed when
  * it textures, and unit 0's for feedback too; the others stay as given.
  * 0 if memory ran out. */
 static int prepare_vertices(struct stage *st)
 {
-    struct il_context *ctx = st->ctx;
     struct il_batch *b = st->b;
     if (b->post_cap < b->n) {
         size_t cap = b->n;
@@ -223,8 +236,23 @@ static int prepare_vertices(struct stage *st)
         b->psize = ps;
         b->post_cap = cap;
     }
+    struct prepare_job job = { st, 0, b->n };
+    if (b->n >= PARALLEL_VERTICES || (b->n > CHUNK && threads_parallel_pixels() == 0.0)) {
+        if (!threads_run(prepare_job_run, &job))
+            prepare_range(st, 0, b->n);
+    } else {
+        prepare_range(st, 0, b->n);
+    }
+    return 1;
+}
+
+/* Vertices [s, e) of prepare_vertices. */
+static void prepare_range(const struct stage *st, size_t s, size_t e)
+{
+    struct il_context *ctx = st->ctx;
+    struct il_batch *b = st->b;
     const il_mat4 *p = il_top_projection(ctx);
-    for (size_t i = 0; i < b->n; i++) {
+    for (size_t i = s; i < e; i++) {
         double eye[4] = { b->eye[0][i], b->eye[1][i], b->eye[2][i], b->eye[3][i] }, clip[4];
         mat4_transform(p, eye, clip);
         for (int k = 0; k < 4; k++) b->clip[k][i] = clip[k];
@@ -251,7 +279,13 @@ static int prepare_vertices(struct stage *st)
             b->psize[i] = w.size;
         }
     }
-    return 1;
+}
+
+static void prepare_job_run(void *arg, int index, int count)
+{
+    const struct prepare_job *j = arg;
+    for (size_t c = (size_t)index * CHUNK; c < j->n; c += (size_t)count * CHUNK)
+        prepare_range(j->st, c, c + CHUNK < j->n ? c + CHUNK : j->n);
 }
 
 static void load(const struct stage *st, size_t i, struct il_cvert *c)
@@ -341,6 +375,8 @@ static int stage_polygon_inside(struct stage *st, const size_t *idx, int n, size
     for (int i = 0; i < n; i++)
         if (!b->inside[idx[i]])
             return 0;
+    if (st->part_count && !raster_rows_touch(b->win[1], idx, n, st->part_index, st->part_count))
+        return 1; /* none of this thread's rows */
     struct il_wvert w[4];
     for (int i = 0; i < n; i++) {
         size_t j = idx[i], c = st->flat ? provoking : j;
@@ -434,7 +470,10 @@ static void finish_polygon(struct stage *st, struct il_wvert *w, int n, const st
                     }
                 }
             GLenum mode = pg->mode[front ? 0 : 1];
-            if (mode == GL_FILL) {
+            if (mode == GL_FILL && st->part_count) {
+                raster_polygon_rows(ctx, w, n, polygon_offset(ctx, w, n, pg->offset_fill), st->part_index,
+                                    st->part_count);
+            } else if (mode == GL_FILL) {
                 st->sink->polygon(ctx, w, n, polygon_offset(ctx, w, n, pg->offset_fill));
             } else if (mode == GL_LINE) { /* 3.5.4: boundary edges as independent lines */
                 double zoff = polygon_offset(ctx, w, n, pg->offset_line);
@@ -482,6 +521,9 @@ static void setup_planes(struct stage *st)
     if (hi_y > GUARD_BAND) { q = st->planes[st->user_planes + st->guard_planes++]; q[0] = 0; q[1] = -hh; q[2] = 0; q[3] = GUARD_BAND - vp->y - hh; }
 }
 
+static void walk(struct stage *st, GLenum mode, const uint32_t *el, size_t n);
+static int parallel_walk(struct stage *st, GLenum mode, const uint32_t *el, size_t n);
+
 void pipeline_draw(struct il_context *ctx, GLenum mode)
 {
     pipeline_draw_indexed(ctx, mode, NULL, ctx->batch->n);
@@ -503,6 +545,16 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
         il_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
+    if (!parallel_walk(&st, mode, el, n))
+        walk(&st, mode, el, n);
+    raster_flush(ctx);
+}
+
+/* The primitives of a draw, in order, to the stage's sink. */
+static void walk(struct stage *st_, GLenum mode, const uint32_t *el, size_t n)
+{
+    struct stage st = *st_;
+    struct il_context *ctx = st.ctx;
     size_t i;
     int first = st.first_convention;
 #define V(k) (el ? (size_t)el[k] : (size_t)(k))
@@ -552,5 +604,34 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
         break;
     }
 #undef V
-    raster_flush(ctx);
+}
+
+/* A large draw of filled polygons to the framebuffer is walked by every
+ * thread of the pool at once, each drawing only its own row blocks, the
+ * rasterizer's rule: a pixel is written by one thread, in primitive order,
+ * as a single thread would write it. Each thread sets up only the
+ * primitives that reach its rows (raster_rows_touch). 0 if the draw is
+ * not one of those (or the pool is busy): the caller walks it alone. */
+struct walk_job { const struct stage *st; GLenum mode; const uint32_t *el; size_t n; };
+
+static void walk_job_run(void *arg, int index, int count)
+{
+    const struct walk_job *j = arg;
+    struct stage st = *j->st;
+    st.part_index = index;
+    st.part_count = count;
+    walk(&st, j->mode, j->el, j->n);
+}
+
+static int parallel_walk(struct stage *st, GLenum mode, const uint32_t *el, size_t n)
+{
+    struct il_context *ctx = st->ctx;
+    const struct il_polygon_group *pg = &ctx->s.polygon;
+    if (st->sink != &raster_sink || mode < GL_TRIANGLES || mode == GL_POLYGON ||
+        pg->mode[0] != GL_FILL || pg->mode[1] != GL_FILL || threads_count() < 2)
+        return 0;
+    if (!(n >= PARALLEL_VERTICES || (n > 3 && threads_parallel_pixels() == 0.0)))
+        return 0;
+    struct walk_job job = { st, mode, el, n };
+    return threads_run(walk_job_run, &job);
 }
