@@ -55,6 +55,119 @@ static void edge_setup(struct edge *e, int64_t px, int64_t py, int64_t qx, int64
 #define ROW_BLOCK_SHIFT 4
 struct rows { int index, count; };
 
+/* The plain fragment path (fragment_plain) for a whole span, with what
+ * fragment_write_plain reads from the state taken once per triangle: the
+ * same depth values, tests and writes, pixel by pixel. The depth test
+ * comes first, so that the colour of a fragment it rejects is not
+ * interpolated (early depth rejection, which changes nothing: the colour
+ * has no other use). */
+struct plain_span {
+    double inv_area, z0, dz1, dz2, zoffset, iw[3];
+    int64_t step0, step1, step2;
+    const struct il_wvert *v[3];
+    int constant;
+    uint8_t packed[4];
+    int depth_bits;              /* 0: no depth test */
+    GLenum func;
+    int mask;
+    double max;
+    void *depth;
+    size_t width;
+    uint8_t *color;
+    size_t row_length;
+    int height, y_up;
+};
+
+static void plain_span_setup(struct il_context *ctx, struct plain_span *p)
+{
+    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_depth_group *dg = &ctx->s.depth;
+    p->depth_bits = dg->test && fb->depth ? fb->depth_bits : 0;
+    p->func = dg->func;
+    p->mask = dg->mask;
+    p->max = fb->depth_bits >= 32 ? 4294967295.0 : (double)((1ull << fb->depth_bits) - 1);
+    p->depth = fb->depth;
+    p->width = (size_t)fb->width;
+    p->color = fb->color;
+    p->row_length = (size_t)fb->row_length;
+    p->height = fb->height;
+    p->y_up = fb->y_up;
+}
+
+static inline int depth_passes(GLenum func, uint32_t v, uint32_t stored)
+{
+    switch (func) { /* as fragment.c's compare_passes */
+    case GL_NEVER: return 0;
+    case GL_LESS: return v < stored;
+    case GL_EQUAL: return v == stored;
+    case GL_LEQUAL: return v <= stored;
+    case GL_GREATER: return v > stored;
+    case GL_NOTEQUAL: return v != stored;
+    case GL_GEQUAL: return v >= stored;
+    default: return 1;
+    }
+}
+
+static void plain_span(struct il_context *ctx, const struct plain_span *p, int64_t py, int64_t s0, int64_t s1,
+                       int64_t w0, int64_t w1, int64_t w2)
+{
+    int row = p->y_up ? (int)py : p->height - 1 - (int)py;
+    uint8_t *out = p->color + ((size_t)row * p->row_length + (size_t)s0) * 4;
+    size_t zi0 = (size_t)py * p->width + (size_t)s0;
+    if (p->constant && p->depth_bits > 16 && p->mask && (p->func == GL_LESS || p->func == GL_LEQUAL)) {
+        /* the usual case, the same steps with the tests decided once */
+        uint32_t *d = (uint32_t *)p->depth + zi0;
+        const int le = p->func == GL_LEQUAL;
+        for (int64_t j = 0, n = s1 - s0; j < n; j++, w1 += p->step1, w2 += p->step2) {
+            double l1 = (double)w1 * p->inv_area, l2 = (double)w2 * p->inv_area;
+            double z = p->z0 + l1 * p->dz1 + l2 * p->dz2 + p->zoffset;
+            double v = il_clamp01(z) * p->max + 0.5;
+            uint32_t zi = v >= p->max ? (uint32_t)p->max : (uint32_t)v;
+            if (zi < d[j] || (le && zi == d[j])) {
+                d[j] = zi;
+                memcpy(out + 4 * j, p->packed, 4); /* the client's buffer: any alignment */
+            }
+        }
+        return;
+    }
+    for (int64_t px = s0; px < s1; px++, w0 += p->step0, w1 += p->step1, w2 += p->step2, out += 4) {
+        double l1 = (double)w1 * p->inv_area, l2 = (double)w2 * p->inv_area;
+        if (p->depth_bits) {
+            double z = p->z0 + l1 * p->dz1 + l2 * p->dz2 + p->zoffset;
+            double v = il_clamp01(il_clamp01(z)) * p->max + 0.5;
+            uint32_t zi = v >= p->max ? (uint32_t)p->max : (uint32_t)v;
+            size_t i = zi0 + (size_t)(px - s0);
+            if (p->depth_bits == 16) {
+                uint16_t *d = (uint16_t *)p->depth + i;
+                if (!depth_passes(p->func, zi, *d))
+                    continue;
+                if (p->mask)
+                    *d = (uint16_t)zi;
+            } else {
+                uint32_t *d = (uint32_t *)p->depth + i;
+                if (!depth_passes(p->func, zi, *d))
+                    continue;
+                if (p->mask)
+                    *d = zi;
+            }
+        }
+        if (p->constant) {
+            memcpy(out, p->packed, 4);
+            continue;
+        }
+        double l0 = (double)w0 * p->inv_area;
+        double p1 = l1 * p->iw[1], p2 = l2 * p->iw[2], q = l0 * p->iw[0] + p1 + p2;
+        float color[4];
+        for (int k = 0; k < 4; k++) {
+            double c0 = p->v[0]->color[0][k];
+            color[k] = (float)(c0 + (p1 * (p->v[1]->color[0][k] - c0) + p2 * (p->v[2]->color[0][k] - c0)) / q);
+        }
+        uint8_t packed[4];
+        fragment_pack_plain(ctx, color, packed);
+        memcpy(out, packed, 4);
+    }
+}
+
 static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, const struct il_wvert *v1,
                           const struct il_wvert *v2, double zoffset, struct rows rows)
 {
@@ -143,6 +256,21 @@ static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, con
     uint8_t packed[4];
     if (plain)
         fragment_pack_plain(ctx, colors[0], packed);
+    struct plain_span ps = { 0 };
+    const int fast = plain && !stipple;
+    if (fast) {
+        plain_span_setup(ctx, &ps);
+        ps.inv_area = inv_area;
+        ps.z0 = v0->z;
+        ps.dz1 = v1->z - v0->z;
+        ps.dz2 = v2->z - v0->z;
+        ps.zoffset = zoffset;
+        memcpy(ps.iw, iw, sizeof iw);
+        ps.step0 = e0.a * ONE; ps.step1 = e1.a * ONE; ps.step2 = e2.a * ONE;
+        ps.v[0] = v0; ps.v[1] = v1; ps.v[2] = v2;
+        ps.constant = constant;
+        memcpy(ps.packed, packed, 4);
+    }
     const struct edge *es[3] = { &e0, &e1, &e2 };
     for (int64_t py = by0; py < by1; py++) {
         if (rows.count > 1 && ((py >> ROW_BLOCK_SHIFT) % rows.count) != rows.index) {
@@ -179,6 +307,10 @@ static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, con
         w0 += (s0 - bx0) * e0.a * ONE;
         w1 += (s0 - bx0) * e1.a * ONE;
         w2 += (s0 - bx0) * e2.a * ONE;
+        if (fast) {
+            plain_span(ctx, &ps, py, s0, s1, w0, w1, w2);
+            continue;
+        }
         for (int64_t px = s0; px < s1; px++, w0 += e0.a * ONE, w1 += e1.a * ONE, w2 += e2.a * ONE) {
             /* written relative to v0, so that an attribute equal at the three
              * vertices (a flat colour, a constant depth) is that value exactly */
