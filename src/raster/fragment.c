@@ -251,17 +251,6 @@ int fragment_plain(const struct il_context *ctx)
            (fb->format == IL_FMT_RGBA8 || fb->format == IL_FMT_BGRA8);
 }
 
-/* floor(v) of a v in [0, 2^32) is its truncation: the same value
- * fb_pack_double and fb_depth_fixed compute, without the general floor */
-static uint8_t to8(double c) { return (uint8_t)(uint32_t)(il_clamp01(c) * 255.0 + 0.5); }
-
-void fragment_pack_plain(const struct il_context *ctx, const float color[4], uint8_t px[4])
-{
-    uint8_t r = to8(color[0]), g = to8(color[1]), b = to8(color[2]), a = to8(color[3]);
-    if (ctx->fb.format == IL_FMT_RGBA8) { px[0] = r; px[1] = g; px[2] = b; px[3] = a; }
-    else { px[0] = b; px[1] = g; px[2] = r; px[3] = a; }
-}
-
 void fragment_write_plain(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4])
 {
     const struct il_framebuffer *fb = &ctx->fb;

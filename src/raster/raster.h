@@ -3,6 +3,7 @@
 #ifndef IL_RASTER_RASTER_H
 #define IL_RASTER_RASTER_H
 
+#include "core/math.h"
 #include "raster/texture.h"
 #include "vertex/pipeline.h"
 
@@ -55,7 +56,19 @@ void fragment_write(struct il_context *ctx, int x, int y, double z, double fog, 
  * exactly what fragment_write would, with the colour packed beforehand by
  * fragment_pack_plain (once, for a constant colour). */
 int fragment_plain(const struct il_context *ctx);
-void fragment_pack_plain(const struct il_context *ctx, const float color[4], uint8_t px[4]);
+static inline uint8_t fragment_to8(double c)
+{
+    /* floor(v) of a v in [0, 2^32) is its truncation: the same value
+     * fb_pack_double and fb_depth_fixed compute, without the general floor */
+    return (uint8_t)(uint32_t)(il_clamp01(c) * 255.0 + 0.5);
+}
+static inline void fragment_pack_plain(const struct il_context *ctx, const float color[4], uint8_t px[4])
+{
+    uint8_t r = fragment_to8(color[0]), g = fragment_to8(color[1]), b = fragment_to8(color[2]),
+            a = fragment_to8(color[3]);
+    if (ctx->fb.format == IL_FMT_RGBA8) { px[0] = r; px[1] = g; px[2] = b; px[3] = a; }
+    else { px[0] = b; px[1] = g; px[2] = r; px[3] = a; }
+}
 void fragment_write_plain(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4]);
 
 #endif

@@ -9,10 +9,14 @@
 #include "raster/raster.h"
 
 #include "core/math.h"
+#include "core/simd.h"
 #include "core/threads.h"
 #include "raster/texture.h"
 
 #include <stdlib.h>
+#if defined(__x86_64__)
+#include <emmintrin.h>
+#endif
 
 #include <string.h>
 
@@ -31,8 +35,17 @@ static int64_t snap(double v)
 
 double raster_snap(double v) { return (double)snap(v) / ONE; }
 
-/* floor(n / d) for d > 0 */
-static int64_t floor_div(int64_t n, int64_t d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
+/* floor(n / d) for n >= 0 and d >= ONE (a step of an edge function), in
+ * exact integers without an integer division (which costs tens of cycles,
+ * several times a row): the double quotient is within one of it, and
+ * the products decide. */
+static int64_t floor_div(int64_t n, int64_t d)
+{
+    int64_t q = (int64_t)((double)n / (double)d); /* < 2^55: d >= 2^8 */
+    while (q > 0 && q * d > n) q--;
+    while ((q + 1) * d <= n) q++;
+    return q;
+}
 
 struct edge {
     int64_t a, b, c;     /* E(x, y) = a x + b y + c, in fixed point */
@@ -65,6 +78,8 @@ struct plain_span {
     double inv_area, z0, dz1, dz2, zoffset, iw[3];
     int64_t step0, step1, step2;
     const struct il_wvert *v[3];
+    double c0[4], d1[4], d2[4]; /* the primary colour at v0, and v1's and v2's less it */
+    int pairs;                   /* the channels two at a time (SSE2): the same operations */
     int constant;
     uint8_t packed[4];
     int depth_bits;              /* 0: no depth test */
@@ -158,10 +173,22 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
         double l0 = (double)w0 * p->inv_area;
         double p1 = l1 * p->iw[1], p2 = l2 * p->iw[2], q = l0 * p->iw[0] + p1 + p2;
         float color[4];
-        for (int k = 0; k < 4; k++) {
-            double c0 = p->v[0]->color[0][k];
-            color[k] = (float)(c0 + (p1 * (p->v[1]->color[0][k] - c0) + p2 * (p->v[2]->color[0][k] - c0)) / q);
-        }
+#if defined(__x86_64__)
+        if (p->pairs) {
+            __m128d P1 = _mm_set1_pd(p1), P2 = _mm_set1_pd(p2), Q = _mm_set1_pd(q);
+            for (int k = 0; k < 4; k += 2) {
+                __m128d c = _mm_add_pd(_mm_loadu_pd(p->c0 + k),
+                                       _mm_div_pd(_mm_add_pd(_mm_mul_pd(P1, _mm_loadu_pd(p->d1 + k)),
+                                                             _mm_mul_pd(P2, _mm_loadu_pd(p->d2 + k))), Q));
+                float t[4];
+                _mm_storeu_ps(t, _mm_cvtpd_ps(c));
+                color[k] = t[0];
+                color[k + 1] = t[1];
+            }
+        } else
+#endif
+        for (int k = 0; k < 4; k++)
+            color[k] = (float)(p->c0[k] + (p1 * p->d1[k] + p2 * p->d2[k]) / q);
         uint8_t packed[4];
         fragment_pack_plain(ctx, color, packed);
         memcpy(out, packed, 4);
@@ -268,6 +295,12 @@ static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, con
         memcpy(ps.iw, iw, sizeof iw);
         ps.step0 = e0.a * ONE; ps.step1 = e1.a * ONE; ps.step2 = e2.a * ONE;
         ps.v[0] = v0; ps.v[1] = v1; ps.v[2] = v2;
+        for (int k = 0; k < 4; k++) { /* (double)c1 - c0, as the general loop computes it */
+            ps.c0[k] = v0->color[0][k];
+            ps.d1[k] = v1->color[0][k] - ps.c0[k];
+            ps.d2[k] = v2->color[0][k] - ps.c0[k];
+        }
+        ps.pairs = simd_level() != IL_SIMD_SCALAR;
         ps.constant = constant;
         memcpy(ps.packed, packed, 4);
     }
