@@ -206,14 +206,15 @@ static void fill_job_run(void *arg, int index, int count)
 
 static int fill_range(struct il_context *ctx, size_t first, size_t count)
 {
+    if (count == 0) /* the batch's arrays may not exist yet */
+        return 1;
     size_t s = batch_reserve(ctx, count);
     if (s == (size_t)-1)
         return 0;
     struct fill_job job = { ctx, first, s, count };
     if (!(count >= PARALLEL_FILL && threads_run(fill_job_run, &job)))
         fill_columns(ctx, first, s, count);
-    if (count > 0)
-        fill_vertex(ctx, first + count - 1, 0);
+    fill_vertex(ctx, first + count - 1, 0);
     return 1;
 }
 

@@ -3,7 +3,13 @@
  * byte-identical images. Each array type is compared with immediate mode
  * given the same data through the same-typed command (glNormal3sv for a
  * GL_SHORT normal array, ...), so the conversions are the same by
- * definition (2.8) and any difference is the path's. */
+ * definition (2.8) and any difference is the path's.
+ *
+ * Large draws take other paths (filled from the arrays, lit, prepared and
+ * walked on every thread of the pool; see docs/design.md): a mesh of 22500
+ * vertices drawn at once, by each draw call and from a display list, must
+ * give the bytes the same mesh gives drawn a row at a time, whose draws
+ * are small enough to stay on the serial paths. */
 #include "../common/check.h"
 
 #define GL_GLEXT_PROTOTYPES 1
@@ -149,10 +155,128 @@ static void immediate(GLenum vt, GLenum nt, GLenum ct, int ccomps)
     glEnd();
 }
 
+/* ---- large draws ---- */
+
+#define BW 256
+#define G 150 /* a G x G grid of vertices */
+static unsigned char big[BW * BW * 4], bigref[BW * BW * 4];
+static float gv[G * G][3], gn[G * G][3], gc[G * G][4];
+static GLuint gi[(G - 1) * (G - 1) * 6];
+static float ev[(G - 1) * (G - 1) * 6][3], en[(G - 1) * (G - 1) * 6][3], ec[(G - 1) * (G - 1) * 6][4];
+
+static void big_data(void)
+{
+    for (int j = 0; j < G; j++)
+        for (int i = 0; i < G; i++) {
+            int v = j * G + i;
+            double x = i * (BW + 40.0) / (G - 1) - 20, y = j * (BW + 40.0) / (G - 1) - 20; /* some beyond the edges */
+            double a = 0.11 * i, b = 0.07 * j;
+            gv[v][0] = (float)x; gv[v][1] = (float)y;
+            gv[v][2] = (float)(30 * sin(a) * cos(b)); /* waves: back faces, and a clip plane's cut */
+            gn[v][0] = (float)(-cos(a) * cos(b)); gn[v][1] = (float)(sin(a) * sin(b)); gn[v][2] = 0.8f;
+            gc[v][0] = (float)i / G; gc[v][1] = (float)j / G; gc[v][2] = 0.5f; gc[v][3] = 1;
+        }
+    int k = 0;
+    for (int j = 0; j + 1 < G; j++)
+        for (int i = 0; i + 1 < G; i++) {
+            GLuint a = (GLuint)(j * G + i), b = a + 1, c = a + G, d = c + 1;
+            GLuint t[6] = { a, b, d, a, d, c };
+            for (int q = 0; q < 6; q++, k++) {
+                gi[k] = t[q];
+                memcpy(ev[k], gv[t[q]], sizeof ev[k]);
+                memcpy(en[k], gn[t[q]], sizeof en[k]);
+                memcpy(ec[k], gc[t[q]], sizeof ec[k]);
+            }
+        }
+}
+
+static void big_arrays(const void *v, const void *n, const void *c)
+{
+    glVertexPointer(3, GL_FLOAT, 0, v);
+    glNormalPointer(GL_FLOAT, 0, n);
+    glColorPointer(4, GL_FLOAT, 0, c);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+}
+
+static void big_clear(void) { glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); }
+
+static void large_draws(OSMesaContext c, int lit)
+{
+    if (!OSMesaMakeCurrent(c, big, GL_UNSIGNED_BYTE, BW, BW)) {
+        CHECK(0, "OSMesaMakeCurrent %d x %d", BW, BW);
+        return;
+    }
+    glViewport(0, 0, BW, BW);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, BW, 0, BW, -50, 50);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glDisable(GL_COLOR_MATERIAL); /* colour arrays then fill the batch directly */
+    static const GLenum others[] = { GL_TEXTURE_COORD_ARRAY, GL_EDGE_FLAG_ARRAY, GL_INDEX_ARRAY,
+                                     GL_SECONDARY_COLOR_ARRAY, GL_FOG_COORD_ARRAY };
+    for (int i = 0; i < 5; i++) glDisableClientState(others[i]); /* left by glInterleavedArrays above */
+    if (lit) {
+        glEnable(GL_LIGHTING);
+        glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+        float pos[4] = { 100, 120, 80, 1 };
+        glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    } else {
+        glDisable(GL_LIGHTING);
+    }
+    const double plane[4] = { 0.2, 1, 0.5, -60 }; /* cuts the mesh: clipped triangles */
+    glClipPlane(GL_CLIP_PLANE0, plane);
+    glEnable(GL_CLIP_PLANE0);
+    big_arrays(gv, gn, gc);
+    /* the reference: a row at a time, each draw small */
+    big_clear();
+    for (int j = 0; j + 1 < G; j++)
+        glDrawElements(GL_TRIANGLES, (G - 1) * 6, GL_UNSIGNED_INT, gi + (size_t)j * (G - 1) * 6);
+    memcpy(bigref, big, sizeof big);
+    int covered = 0;
+    for (int i = 0; i < BW * BW; i++) covered += big[4 * i + 3] != 0;
+    CHECK(covered > BW * BW / 2, "the mesh covers %d pixels", covered);
+
+    const GLsizei count = (G - 1) * (G - 1) * 6;
+    big_clear();
+    glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, gi);
+    CHECK(memcmp(bigref, big, sizeof big) == 0, "lit %d: one glDrawElements", lit);
+    big_clear();
+    glBegin(GL_TRIANGLES);
+    for (GLsizei k = 0; k < count; k++) glArrayElement((GLint)gi[k]);
+    glEnd();
+    CHECK(memcmp(bigref, big, sizeof big) == 0, "lit %d: glArrayElement in one glBegin/glEnd", lit);
+    glNewList(3, GL_COMPILE);
+    glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, gi);
+    glEndList();
+    big_clear();
+    glCallList(3);
+    CHECK(memcmp(bigref, big, sizeof big) == 0, "lit %d: a display list", lit);
+    big_arrays(ev, en, ec);
+    big_clear();
+    glDrawArrays(GL_TRIANGLES, 0, count);
+    CHECK(memcmp(bigref, big, sizeof big) == 0, "lit %d: one glDrawArrays", lit);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisable(GL_CLIP_PLANE0);
+    glDeleteLists(3, 1);
+}
+
 int main(void)
 {
     OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     if (!c || !OSMesaMakeCurrent(c, fb, GL_UNSIGNED_BYTE, W, W)) return 2;
+    /* empty draws before any vertex (the batch has no storage yet) */
+    static const float one[3] = { 0, 0, 0 };
+    glVertexPointer(3, GL_FLOAT, 0, one);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glDrawArrays(GL_TRIANGLES, 0, 0);
+    glDrawElements(GL_TRIANGLES, 0, GL_UNSIGNED_INT, NULL);
+    CHECK_ERROR(GL_NO_ERROR);
+    glDisableClientState(GL_VERTEX_ARRAY);
     make_data();
     setup();
     static const GLenum vts[4] = { GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE };
@@ -339,6 +463,9 @@ int main(void)
     for (int i = 0; i < 16; i++) glPopClientAttrib();
     CHECK_ERROR(GL_NO_ERROR);
 
+    big_data();
+    large_draws(c, 0);
+    large_draws(c, 1);
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
     return check_finish("test_paths");
