@@ -6,8 +6,6 @@
 #include <stdlib.h>
 #include <unistd.h>
 
-#define MAX_THREADS 16
-
 static struct {
     pthread_once_t once;
     int count;                   /* threads a job runs on, the caller included */
@@ -68,7 +66,7 @@ static void pool_init(void)
             n = v;
     }
     if (n < 1) n = 1;
-    if (n > MAX_THREADS) n = MAX_THREADS;
+    if (n > IL_MAX_THREADS) n = IL_MAX_THREADS;
     pool.parallel_pixels = 32768.0;
     const char *pp = getenv("ILUMINA_PARALLEL_PIXELS");
     if (pp && *pp) {

@@ -11,6 +11,9 @@
 #ifndef IL_CORE_THREADS_H
 #define IL_CORE_THREADS_H
 
+/* The most threads the pool has (ILUMINA_THREADS above it is this). */
+#define IL_MAX_THREADS 16
+
 /* The number of threads a job runs on (>= 1). */
 int threads_count(void);
 

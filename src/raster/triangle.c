@@ -35,13 +35,14 @@ static int64_t snap(double v)
 
 double raster_snap(double v) { return (double)snap(v) / ONE; }
 
-/* floor(n / d) for n >= 0 and d >= ONE (a step of an edge function), in
- * exact integers without an integer division (which costs tens of cycles,
- * several times a row): the double quotient is within one of it, and
+/* floor(n / d) for n >= 0 and d >= ONE (a step of an edge function), inv
+ * being 1.0 / d: in exact integers without a division per row (an integer
+ * division costs tens of cycles, several times a row). The estimate from
+ * the reciprocal is within one of the quotient (it is below 2^55), and
  * the products decide. */
-static int64_t floor_div(int64_t n, int64_t d)
+static int64_t floor_div(int64_t n, int64_t d, double inv)
 {
-    int64_t q = (int64_t)((double)n / (double)d); /* < 2^55: d >= 2^8 */
+    int64_t q = (int64_t)((double)n * inv);
     while (q > 0 && q * d > n) q--;
     while ((q + 1) * d <= n) q++;
     return q;
@@ -50,6 +51,7 @@ static int64_t floor_div(int64_t n, int64_t d)
 struct edge {
     int64_t a, b, c;     /* E(x, y) = a x + b y + c, in fixed point */
     int64_t bias;        /* 0 for top-left edges, 1 otherwise: E - bias >= 0 is inside */
+    double inv;          /* 1 / |a ONE|, for floor_div (a != 0) */
 };
 
 /* Edge from p to q of a counter-clockwise triangle (window y up): the inside
@@ -62,6 +64,7 @@ static void edge_setup(struct edge *e, int64_t px, int64_t py, int64_t qx, int64
     e->b = dx;
     e->c = dy * px - dx * py;
     e->bias = (dy < 0 || (dy == 0 && dx < 0)) ? 0 : 1;
+    e->inv = dy != 0 ? 1.0 / (double)((dy < 0 ? -dy : dy) * ONE) : 0.0;
 }
 
 /* The rows a thread draws: those of the blocks b with b % count == index. */
@@ -74,14 +77,12 @@ struct rows { int index, count; };
  * comes first, so that the colour of a fragment it rejects is not
  * interpolated (early depth rejection, which changes nothing: the colour
  * has no other use). */
-struct plain_span {
-    double inv_area, z0, dz1, dz2, zoffset, iw[3];
-    int64_t step0, step1, step2;
-    const struct il_wvert *v[3];
-    double c0[4], d1[4], d2[4]; /* the primary colour at v0, and v1's and v2's less it */
-    int pairs;                   /* the channels two at a time (SSE2): the same operations */
-    int constant;
-    uint8_t packed[4];
+/* What draw_triangle reads from the state: the same for every triangle of
+ * a flush (or of a polygon drawn at once), so read once. */
+struct raster_state {
+    struct il_rect bounds;
+    int stipple, fogged, plain, texturing, ncolors, pairs;
+    /* the plain path's buffers and depth test */
     int depth_bits;              /* 0: no depth test */
     GLenum func;
     int mask;
@@ -93,21 +94,40 @@ struct plain_span {
     int height, y_up;
 };
 
-static void plain_span_setup(struct il_context *ctx, struct plain_span *p)
+static void raster_state_init(struct il_context *ctx, struct raster_state *rs)
 {
     const struct il_framebuffer *fb = &ctx->fb;
     const struct il_depth_group *dg = &ctx->s.depth;
-    p->depth_bits = dg->test && fb->depth ? fb->depth_bits : 0;
-    p->func = dg->func;
-    p->mask = dg->mask;
-    p->max = fb->depth_bits >= 32 ? 4294967295.0 : (double)((1ull << fb->depth_bits) - 1);
-    p->depth = fb->depth;
-    p->width = (size_t)fb->width;
-    p->color = fb->color;
-    p->row_length = (size_t)fb->row_length;
-    p->height = fb->height;
-    p->y_up = fb->y_up;
+    const struct il_lighting_group *lg = &ctx->s.lighting;
+    rs->bounds = raster_bounds(ctx);
+    rs->stipple = ctx->s.polygon.stipple;
+    rs->fogged = ctx->s.fog.enabled;
+    rs->plain = fragment_plain(ctx);
+    rs->texturing = ctx->texturing;
+    /* the secondary colour is interpolated only when the colour sum will add it */
+    rs->ncolors = ctx->s.fog.color_sum || (lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR) ? 2 : 1;
+    rs->pairs = simd_level() != IL_SIMD_SCALAR;
+    rs->depth_bits = dg->test && fb->depth ? fb->depth_bits : 0;
+    rs->func = dg->func;
+    rs->mask = dg->mask;
+    rs->max = fb->depth_bits >= 32 ? 4294967295.0 : (double)((1ull << fb->depth_bits) - 1);
+    rs->depth = fb->depth;
+    rs->width = (size_t)fb->width;
+    rs->color = fb->color;
+    rs->row_length = (size_t)fb->row_length;
+    rs->height = fb->height;
+    rs->y_up = fb->y_up;
 }
+
+/* One triangle's part of the plain path. */
+struct plain_span {
+    const struct raster_state *rs;
+    double inv_area, z0, dz1, dz2, zoffset, iw[3];
+    int64_t step0, step1, step2;
+    double c0[4], d1[4], d2[4]; /* the primary colour at v0, and v1's and v2's less it */
+    int constant;
+    uint8_t packed[4];
+};
 
 static inline int depth_passes(GLenum func, uint32_t v, uint32_t stored)
 {
@@ -126,18 +146,18 @@ static inline int depth_passes(GLenum func, uint32_t v, uint32_t stored)
 static void plain_span(struct il_context *ctx, const struct plain_span *p, int64_t py, int64_t s0, int64_t s1,
                        int64_t w0, int64_t w1, int64_t w2)
 {
-    int row = p->y_up ? (int)py : p->height - 1 - (int)py;
-    uint8_t *out = p->color + ((size_t)row * p->row_length + (size_t)s0) * 4;
-    size_t zi0 = (size_t)py * p->width + (size_t)s0;
-    if (p->constant && p->depth_bits > 16 && p->mask && (p->func == GL_LESS || p->func == GL_LEQUAL)) {
+    int row = p->rs->y_up ? (int)py : p->rs->height - 1 - (int)py;
+    uint8_t *out = p->rs->color + ((size_t)row * p->rs->row_length + (size_t)s0) * 4;
+    size_t zi0 = (size_t)py * p->rs->width + (size_t)s0;
+    if (p->constant && p->rs->depth_bits > 16 && p->rs->mask && (p->rs->func == GL_LESS || p->rs->func == GL_LEQUAL)) {
         /* the usual case, the same steps with the tests decided once */
-        uint32_t *d = (uint32_t *)p->depth + zi0;
-        const int le = p->func == GL_LEQUAL;
+        uint32_t *d = (uint32_t *)p->rs->depth + zi0;
+        const int le = p->rs->func == GL_LEQUAL;
         for (int64_t j = 0, n = s1 - s0; j < n; j++, w1 += p->step1, w2 += p->step2) {
             double l1 = (double)w1 * p->inv_area, l2 = (double)w2 * p->inv_area;
             double z = p->z0 + l1 * p->dz1 + l2 * p->dz2 + p->zoffset;
-            double v = il_clamp01(z) * p->max + 0.5;
-            uint32_t zi = v >= p->max ? (uint32_t)p->max : (uint32_t)v;
+            double v = il_clamp01(z) * p->rs->max + 0.5;
+            uint32_t zi = v >= p->rs->max ? (uint32_t)p->rs->max : (uint32_t)v;
             if (zi < d[j] || (le && zi == d[j])) {
                 d[j] = zi;
                 memcpy(out + 4 * j, p->packed, 4); /* the client's buffer: any alignment */
@@ -147,22 +167,22 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
     }
     for (int64_t px = s0; px < s1; px++, w0 += p->step0, w1 += p->step1, w2 += p->step2, out += 4) {
         double l1 = (double)w1 * p->inv_area, l2 = (double)w2 * p->inv_area;
-        if (p->depth_bits) {
+        if (p->rs->depth_bits) {
             double z = p->z0 + l1 * p->dz1 + l2 * p->dz2 + p->zoffset;
-            double v = il_clamp01(il_clamp01(z)) * p->max + 0.5;
-            uint32_t zi = v >= p->max ? (uint32_t)p->max : (uint32_t)v;
+            double v = il_clamp01(il_clamp01(z)) * p->rs->max + 0.5;
+            uint32_t zi = v >= p->rs->max ? (uint32_t)p->rs->max : (uint32_t)v;
             size_t i = zi0 + (size_t)(px - s0);
-            if (p->depth_bits == 16) {
-                uint16_t *d = (uint16_t *)p->depth + i;
-                if (!depth_passes(p->func, zi, *d))
+            if (p->rs->depth_bits == 16) {
+                uint16_t *d = (uint16_t *)p->rs->depth + i;
+                if (!depth_passes(p->rs->func, zi, *d))
                     continue;
-                if (p->mask)
+                if (p->rs->mask)
                     *d = (uint16_t)zi;
             } else {
-                uint32_t *d = (uint32_t *)p->depth + i;
-                if (!depth_passes(p->func, zi, *d))
+                uint32_t *d = (uint32_t *)p->rs->depth + i;
+                if (!depth_passes(p->rs->func, zi, *d))
                     continue;
-                if (p->mask)
+                if (p->rs->mask)
                     *d = zi;
             }
         }
@@ -174,7 +194,7 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
         double p1 = l1 * p->iw[1], p2 = l2 * p->iw[2], q = l0 * p->iw[0] + p1 + p2;
         float color[4];
 #if defined(__x86_64__)
-        if (p->pairs) {
+        if (p->rs->pairs) {
             __m128d P1 = _mm_set1_pd(p1), P2 = _mm_set1_pd(p2), Q = _mm_set1_pd(q);
             for (int k = 0; k < 4; k += 2) {
                 __m128d c = _mm_add_pd(_mm_loadu_pd(p->c0 + k),
@@ -195,8 +215,8 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
     }
 }
 
-static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, const struct il_wvert *v1,
-                          const struct il_wvert *v2, double zoffset, struct rows rows)
+static void draw_triangle(struct il_context *ctx, const struct raster_state *rs, const struct il_wvert *v0,
+                          const struct il_wvert *v1, const struct il_wvert *v2, double zoffset, struct rows rows)
 {
     int64_t x0 = snap(v0->x), y0 = snap(v0->y), x1 = snap(v1->x), y1 = snap(v1->y);
     int64_t x2 = snap(v2->x), y2 = snap(v2->y);
@@ -205,7 +225,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, con
     int64_t area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
     if (area == 0)
         return;
-    struct il_rect r = raster_bounds(ctx);
+    const struct il_rect r = rs->bounds;
     int64_t minx = x0 < x1 ? (x0 < x2 ? x0 : x2) : (x1 < x2 ? x1 : x2);
     int64_t maxx = x0 > x1 ? (x0 > x2 ? x0 : x2) : (x1 > x2 ? x1 : x2);
     int64_t miny = y0 < y1 ? (y0 < y2 ? y0 : y2) : (y1 < y2 ? y1 : y2);
@@ -239,7 +259,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, con
     edge_setup(&e0, x1, y1, x2, y2);
     edge_setup(&e1, x2, y2, x0, y0);
     edge_setup(&e2, x0, y0, x1, y1);
-    const int stipple = ctx->s.polygon.stipple, fogged = ctx->s.fog.enabled, plain = fragment_plain(ctx);
+    const int stipple = rs->stipple, fogged = rs->fogged, plain = rs->plain;
 
     /* perspective: interpolate c/w and 1/w */
     double iw[3] = { 1.0 / v0->w, 1.0 / v1->w, 1.0 / v2->w };
@@ -251,7 +271,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, con
      * weights' are e.a ONE / area per pixel in x, e.b ONE / area in y), and
      * s = N_s / N_q has the derivatives of a quotient */
     struct { double a[3][4], gx[4], gy[4]; } tx[IL_MAX_TEXTURE_UNITS];
-    const int texturing = ctx->texturing;
+    const int texturing = rs->texturing;
     if (texturing) {
         double dlx[3] = { (double)(e0.a * ONE) * inv_area, (double)(e1.a * ONE) * inv_area, (double)(e2.a * ONE) * inv_area };
         double dly[3] = { (double)(e0.b * ONE) * inv_area, (double)(e1.b * ONE) * inv_area, (double)(e2.b * ONE) * inv_area };
@@ -271,22 +291,20 @@ static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, con
     /* colours the same at the three vertices (flat shading, or a constant
      * colour) are that colour everywhere: no interpolation. The secondary
      * colour is interpolated only when the colour sum will add it. */
-    const struct il_lighting_group *lg = &ctx->s.lighting;
-    const int want_secondary = ctx->s.fog.color_sum || (lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR);
-    const int ncolors = want_secondary ? 2 : 1;
+    const int ncolors = rs->ncolors;
     int constant = 1;
     for (int c = 0; c < ncolors; c++)
         for (int k = 0; k < 4; k++)
             constant &= v0->color[c][k] == v1->color[c][k] && v0->color[c][k] == v2->color[c][k];
-    float colors[2][4] = { { 0 } };
+    float colors[2][4];
     memcpy(colors, v0->color, sizeof colors);
-    uint8_t packed[4];
+    uint8_t packed[4] = { 0, 0, 0, 0 };
     if (plain)
         fragment_pack_plain(ctx, colors[0], packed);
-    struct plain_span ps = { 0 };
+    struct plain_span ps;
     const int fast = plain && !stipple;
-    if (fast) {
-        plain_span_setup(ctx, &ps);
+    ps.rs = rs;
+    {
         ps.inv_area = inv_area;
         ps.z0 = v0->z;
         ps.dz1 = v1->z - v0->z;
@@ -294,13 +312,11 @@ static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, con
         ps.zoffset = zoffset;
         memcpy(ps.iw, iw, sizeof iw);
         ps.step0 = e0.a * ONE; ps.step1 = e1.a * ONE; ps.step2 = e2.a * ONE;
-        ps.v[0] = v0; ps.v[1] = v1; ps.v[2] = v2;
         for (int k = 0; k < 4; k++) { /* (double)c1 - c0, as the general loop computes it */
             ps.c0[k] = v0->color[0][k];
             ps.d1[k] = v1->color[0][k] - ps.c0[k];
             ps.d2[k] = v2->color[0][k] - ps.c0[k];
         }
-        ps.pairs = simd_level() != IL_SIMD_SCALAR;
         ps.constant = constant;
         memcpy(ps.packed, packed, 4);
     }
@@ -325,11 +341,11 @@ static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, con
         for (int k = 0; k < 3 && s0 < s1; k++) {
             int64_t step = es[k]->a * ONE, room = wv[k] - es[k]->bias; /* room + step j >= 0 */
             if (step > 0) { /* the first j: ceil(-room / step) */
-                int64_t j = room >= 0 ? 0 : floor_div(-room + step - 1, step);
+                int64_t j = room >= 0 ? 0 : floor_div(-room + step - 1, step, es[k]->inv);
                 if (bx0 + j > s0) s0 = bx0 + j;
             } else if (step < 0) {
                 if (room < 0) { s1 = s0; break; }
-                int64_t j = floor_div(room, -step); /* the last j with room + step j >= 0 */
+                int64_t j = floor_div(room, -step, es[k]->inv); /* the last j with room + step j >= 0 */
                 if (bx0 + j + 1 < s1) s1 = bx0 + j + 1;
             } else if (room < 0) {
                 s1 = s0;
@@ -396,8 +412,26 @@ static void draw_triangle(struct il_context *ctx, const struct il_wvert *v0, con
 void raster_polygon_rows(struct il_context *ctx, const struct il_wvert *v, int n, double zoffset, int index,
                          int count)
 {
+    struct raster_state rs;
+    raster_state_init(ctx, &rs);
     for (int i = 1; i + 1 < n; i++) /* a fan, as raster_polygon */
-        draw_triangle(ctx, &v[0], &v[i], &v[i + 1], zoffset, (struct rows){ index, count });
+        draw_triangle(ctx, &rs, &v[0], &v[i], &v[i + 1], zoffset, (struct rows){ index, count });
+}
+
+/* The row blocks a polygon whose window y lies in [lo, hi] can reach: a
+ * row more on each side than the snapped vertices can; 0 if none (all
+ * below row 0). Truncation is floor here, and the limits keep the
+ * conversions defined (NaN fails both tests). */
+static int row_blocks(double lo, double hi, int64_t *b0, int64_t *b1)
+{
+    if (!(hi >= -1.0))
+        return 0;
+    if (!(hi < 4194304.0)) hi = 4194304.0;
+    int64_t r0 = lo >= 1.0 && lo < 4194304.0 ? (int64_t)lo - 1 : lo >= 1.0 ? 4194303 : 0;
+    int64_t r1 = (int64_t)hi + 1;
+    *b0 = r0 >> ROW_BLOCK_SHIFT;
+    *b1 = r1 >> ROW_BLOCK_SHIFT;
+    return 1;
 }
 
 int raster_rows_touch(const double *wy, const size_t *idx, int n, int index, int count)
@@ -408,15 +442,9 @@ int raster_rows_touch(const double *wy, const size_t *idx, int n, int index, int
         lo = y < lo ? y : lo;
         hi = y > hi ? y : hi;
     }
-    /* rows lo - 1 .. hi + 1, more than the snapped vertices can reach;
-     * truncation is floor here, and the limits keep the conversions
-     * defined (NaN fails both tests) */
-    if (!(hi >= -1.0))
+    int64_t b0, b1;
+    if (!row_blocks(lo, hi, &b0, &b1))
         return 0;
-    if (!(hi < 4194304.0)) hi = 4194304.0;
-    int64_t r0 = lo >= 1.0 && lo < 4194304.0 ? (int64_t)lo - 1 : lo >= 1.0 ? 4194303 : 0;
-    int64_t r1 = (int64_t)hi + 1;
-    int64_t b0 = r0 >> ROW_BLOCK_SHIFT, b1 = r1 >> ROW_BLOCK_SHIFT;
     if (b1 - b0 + 1 >= count)
         return 1;
     for (int64_t b = b0; b <= b1; b++)
@@ -429,18 +457,28 @@ int raster_rows_touch(const double *wy, const size_t *idx, int n, int index, int
 
 #define QUEUE_MAX 2048
 
+/* The queue keeps, besides the triangles, each thread's list of those that
+ * can reach its row blocks (binned as they are queued), so that a thread
+ * sets up only its own. */
 struct il_tri_queue {
     struct queued { struct il_wvert v[3]; double zoffset; } t[QUEUE_MAX];
     int n;
     double pixels;               /* the bounding boxes' areas, roughly */
+    int threads;                 /* the pool's, when the queue was made */
+    int nbin[IL_MAX_THREADS];
+    uint16_t bin[IL_MAX_THREADS][QUEUE_MAX];
 };
 
 void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
                      const struct il_wvert *c, double zoffset)
 {
     struct il_tri_queue *q = ctx->tris;
-    if (!q && !(q = ctx->tris = calloc(1, sizeof *q))) {
-        draw_triangle(ctx, a, b, c, zoffset, (struct rows){ 0, 1 }); /* no memory for a queue: draw now */
+    if (!q && (q = ctx->tris = calloc(1, sizeof *q)))
+        q->threads = threads_count();
+    if (!q) { /* no memory for a queue: draw now */
+        struct raster_state rs;
+        raster_state_init(ctx, &rs);
+        draw_triangle(ctx, &rs, a, b, c, zoffset, (struct rows){ 0, 1 });
         return;
     }
     if (q->n == QUEUE_MAX)
@@ -455,14 +493,35 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const str
     minx = c->x < minx ? c->x : minx; maxx = c->x > maxx ? c->x : maxx;
     miny = c->y < miny ? c->y : miny; maxy = c->y > maxy ? c->y : maxy;
     q->pixels += (maxx - minx + 1) * (maxy - miny + 1);
+    int64_t b0, b1;
+    if (q->threads > 1 && row_blocks(miny, maxy, &b0, &b1)) {
+        uint16_t i = (uint16_t)(q->n - 1);
+        if (b1 - b0 + 1 >= q->threads)
+            for (int k = 0; k < q->threads; k++) q->bin[k][q->nbin[k]++] = i;
+        else
+            for (int64_t bl = b0; bl <= b1; bl++) { /* distinct threads */
+                int k = (int)(bl % q->threads);
+                q->bin[k][q->nbin[k]++] = i;
+            }
+    }
 }
 
 static void flush_job(void *arg, int index, int count)
 {
     struct il_context *ctx = arg;
     struct il_tri_queue *q = ctx->tris;
+    struct raster_state rs;
+    raster_state_init(ctx, &rs);
+    if (count == q->threads && count > 1) { /* this thread's bin */
+        for (int j = 0; j < q->nbin[index]; j++) {
+            const struct queued *t = &q->t[q->bin[index][j]];
+            draw_triangle(ctx, &rs, &t->v[0], &t->v[1], &t->v[2], t->zoffset, (struct rows){ index, count });
+        }
+        return;
+    }
     for (int i = 0; i < q->n; i++)
-        draw_triangle(ctx, &q->t[i].v[0], &q->t[i].v[1], &q->t[i].v[2], q->t[i].zoffset, (struct rows){ index, count });
+        draw_triangle(ctx, &rs, &q->t[i].v[0], &q->t[i].v[1], &q->t[i].v[2], q->t[i].zoffset,
+                      (struct rows){ index, count });
 }
 
 void raster_flush(struct il_context *ctx)
@@ -476,6 +535,7 @@ void raster_flush(struct il_context *ctx)
         flush_job(ctx, 0, 1);
     q->n = 0;
     q->pixels = 0.0;
+    memset(q->nbin, 0, sizeof q->nbin);
 }
 
 void raster_context_end(struct il_context *ctx)
