@@ -17,36 +17,59 @@ double raster_snap(double v);
 /* A triangle joins the context's queue; raster_flush draws the queue, on
  * the worker pool when it is large enough. Each thread owns the rows of
  * every (ROW_BLOCK)-row block whose number modulo the thread count is its
- * index, and draws the queued triangles in order there, so every pixel
- * sees the same fragments in the same order whatever the thread count.
+ * index, and draws the queued triangles in order there (those that can
+ * reach its blocks: triangles are binned by thread as they are queued),
+ * so every pixel sees the same fragments in the same order whatever the
+ * thread count.
  * pipeline_draw flushes at its end, and before any line or point. */
 void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
                      const struct il_wvert *c, double zoffset);
 void raster_flush(struct il_context *ctx);
+/* The region fragments may land in: the framebuffer, cut by the scissor. */
+struct il_rect { int x0, y0, x1, y1; };
+struct il_rect raster_bounds(const struct il_context *ctx);
+
+/* What the rasterizer reads from the state: the same for every triangle
+ * drawn until the state changes, so read once (raster_state_init). */
+struct il_raster_state {
+    struct il_rect bounds;
+    int stipple, fogged, plain, texturing, ncolors, pairs;
+    /* the plain path's buffers and depth test */
+    int depth_bits;              /* 0: no depth test */
+    GLenum func;
+    int mask;
+    double max;
+    void *depth;
+    size_t width;
+    uint8_t *color;
+    size_t row_length;
+    int height, y_up;
+};
+void raster_state_init(struct il_context *ctx, struct il_raster_state *rs);
+
 /* A convex polygon drawn now (not queued), only the rows of the blocks b
  * with b % count == index: one thread's part of a draw that several walk
  * at once (pipeline.c). */
-void raster_polygon_rows(struct il_context *ctx, const struct il_wvert *v, int n, double zoffset, int index,
-                         int count);
-/* 0 if a polygon whose vertices have window y wy[idx[0 .. n)] cannot
- * reach those rows (a cheap test before setting it up). */
-int raster_rows_touch(const double *wy, const size_t *idx, int n, int index, int count);
+void raster_polygon_rows(struct il_context *ctx, const struct il_raster_state *rs, const struct il_wvert *v, int n,
+                         double zoffset, int index, int count);
+/* The row blocks a vertex at window y can reach, [lo, hi] (hi < lo: none);
+ * a polygon reaches at most the blocks from its vertices' lowest lo to
+ * their highest hi. raster_blocks_touch: does [lo, hi] hold a block b with
+ * b % count == index? (a cheap test before setting a polygon up) */
+void raster_row_blocks(double y, int32_t *lo, int32_t *hi);
+int raster_blocks_touch(int32_t lo, int32_t hi, int index, int count);
 void raster_context_end(struct il_context *ctx); /* frees the queue */
 void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
                  int first, double zoffset);
 void raster_point(struct il_context *ctx, const struct il_wvert *v, double zoffset);
 
-/* The region fragments may land in: the framebuffer, cut by the scissor. */
-struct il_rect { int x0, y0, x1, y1; };
-struct il_rect raster_bounds(const struct il_context *ctx);
-
-/* One fragment at window (x, y), inside raster_bounds: colour sum, fog,
- * the per-fragment operations, the writes. colors: primary and secondary,
- * in [0,1]; fog: the fog coordinate (3.10). */
 /* line.c: constant texture coordinates (points, pixel rectangles) */
 void raster_constant_texcoords(const struct il_context *ctx, const float tex[IL_MAX_TEXTURE_UNITS][4],
                                struct il_texcoord tc[IL_MAX_TEXTURE_UNITS]);
 
+/* One fragment at window (x, y), inside raster_bounds: colour sum, fog,
+ * the per-fragment operations, the writes. colors: primary and secondary,
+ * in [0,1]; fog: the fog coordinate (3.10). */
 void fragment_write(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4]);
 
 /* The common case in one step: 1 if the state leaves a fragment only the

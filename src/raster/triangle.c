@@ -77,24 +77,7 @@ struct rows { int index, count; };
  * comes first, so that the colour of a fragment it rejects is not
  * interpolated (early depth rejection, which changes nothing: the colour
  * has no other use). */
-/* What draw_triangle reads from the state: the same for every triangle of
- * a flush (or of a polygon drawn at once), so read once. */
-struct raster_state {
-    struct il_rect bounds;
-    int stipple, fogged, plain, texturing, ncolors, pairs;
-    /* the plain path's buffers and depth test */
-    int depth_bits;              /* 0: no depth test */
-    GLenum func;
-    int mask;
-    double max;
-    void *depth;
-    size_t width;
-    uint8_t *color;
-    size_t row_length;
-    int height, y_up;
-};
-
-static void raster_state_init(struct il_context *ctx, struct raster_state *rs)
+void raster_state_init(struct il_context *ctx, struct il_raster_state *rs)
 {
     const struct il_framebuffer *fb = &ctx->fb;
     const struct il_depth_group *dg = &ctx->s.depth;
@@ -121,7 +104,7 @@ static void raster_state_init(struct il_context *ctx, struct raster_state *rs)
 
 /* One triangle's part of the plain path. */
 struct plain_span {
-    const struct raster_state *rs;
+    const struct il_raster_state *rs;
     double inv_area, z0, dz1, dz2, zoffset, iw[3];
     int64_t step0, step1, step2;
     double c0[4], d1[4], d2[4]; /* the primary colour at v0, and v1's and v2's less it */
@@ -215,7 +198,7 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
     }
 }
 
-static void draw_triangle(struct il_context *ctx, const struct raster_state *rs, const struct il_wvert *v0,
+static void draw_triangle(struct il_context *ctx, const struct il_raster_state *rs, const struct il_wvert *v0,
                           const struct il_wvert *v1, const struct il_wvert *v2, double zoffset, struct rows rows)
 {
     int64_t x0 = snap(v0->x), y0 = snap(v0->y), x1 = snap(v1->x), y1 = snap(v1->y);
@@ -409,45 +392,31 @@ static void draw_triangle(struct il_context *ctx, const struct raster_state *rs,
     }
 }
 
-void raster_polygon_rows(struct il_context *ctx, const struct il_wvert *v, int n, double zoffset, int index,
-                         int count)
+void raster_polygon_rows(struct il_context *ctx, const struct il_raster_state *rs, const struct il_wvert *v, int n,
+                         double zoffset, int index, int count)
 {
-    struct raster_state rs;
-    raster_state_init(ctx, &rs);
     for (int i = 1; i + 1 < n; i++) /* a fan, as raster_polygon */
-        draw_triangle(ctx, &rs, &v[0], &v[i], &v[i + 1], zoffset, (struct rows){ index, count });
+        draw_triangle(ctx, rs, &v[0], &v[i], &v[i + 1], zoffset, (struct rows){ index, count });
 }
 
-/* The row blocks a polygon whose window y lies in [lo, hi] can reach: a
- * row more on each side than the snapped vertices can; 0 if none (all
- * below row 0). Truncation is floor here, and the limits keep the
- * conversions defined (NaN fails both tests). */
-static int row_blocks(double lo, double hi, int64_t *b0, int64_t *b1)
+void raster_row_blocks(double y, int32_t *lo, int32_t *hi)
 {
-    if (!(hi >= -1.0))
-        return 0;
-    if (!(hi < 4194304.0)) hi = 4194304.0;
-    int64_t r0 = lo >= 1.0 && lo < 4194304.0 ? (int64_t)lo - 1 : lo >= 1.0 ? 4194303 : 0;
-    int64_t r1 = (int64_t)hi + 1;
-    *b0 = r0 >> ROW_BLOCK_SHIFT;
-    *b1 = r1 >> ROW_BLOCK_SHIFT;
-    return 1;
+    /* y as snap() holds it, then a row more on each side than the snapped
+     * vertex can reach (rows below 0 do not exist: hi may be below lo) */
+    const double limit = 4194304.0;
+    y = y != y ? 0.0 : y < -limit ? -limit : y > limit ? limit : y;
+    int64_t f = (int64_t)il_floor(y), r0 = f - 1 < 0 ? 0 : f - 1, r1 = f + 1;
+    *lo = (int32_t)(r0 >> ROW_BLOCK_SHIFT);
+    *hi = (int32_t)(r1 >> ROW_BLOCK_SHIFT);
 }
 
-int raster_rows_touch(const double *wy, const size_t *idx, int n, int index, int count)
+int raster_blocks_touch(int32_t lo, int32_t hi, int index, int count)
 {
-    double lo = wy[idx[0]], hi = lo;
-    for (int i = 1; i < n; i++) {
-        double y = wy[idx[i]];
-        lo = y < lo ? y : lo;
-        hi = y > hi ? y : hi;
-    }
-    int64_t b0, b1;
-    if (!row_blocks(lo, hi, &b0, &b1))
+    if (hi < lo)
         return 0;
-    if (b1 - b0 + 1 >= count)
+    if (hi - lo + 1 >= count)
         return 1;
-    for (int64_t b = b0; b <= b1; b++)
+    for (int32_t b = lo; b <= hi; b++)
         if (b % count == index)
             return 1;
     return 0;
@@ -476,7 +445,7 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const str
     if (!q && (q = ctx->tris = calloc(1, sizeof *q)))
         q->threads = threads_count();
     if (!q) { /* no memory for a queue: draw now */
-        struct raster_state rs;
+        struct il_raster_state rs;
         raster_state_init(ctx, &rs);
         draw_triangle(ctx, &rs, a, b, c, zoffset, (struct rows){ 0, 1 });
         return;
@@ -493,13 +462,19 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const str
     minx = c->x < minx ? c->x : minx; maxx = c->x > maxx ? c->x : maxx;
     miny = c->y < miny ? c->y : miny; maxy = c->y > maxy ? c->y : maxy;
     q->pixels += (maxx - minx + 1) * (maxy - miny + 1);
-    int64_t b0, b1;
-    if (q->threads > 1 && row_blocks(miny, maxy, &b0, &b1)) {
+    int32_t b0 = INT32_MAX, b1 = INT32_MIN;
+    for (int k = 0; k < 3 && q->threads > 1; k++) {
+        int32_t lo, hi;
+        raster_row_blocks(t->v[k].y, &lo, &hi);
+        b0 = lo < b0 ? lo : b0;
+        b1 = hi > b1 ? hi : b1;
+    }
+    if (q->threads > 1 && b0 <= b1) {
         uint16_t i = (uint16_t)(q->n - 1);
         if (b1 - b0 + 1 >= q->threads)
             for (int k = 0; k < q->threads; k++) q->bin[k][q->nbin[k]++] = i;
         else
-            for (int64_t bl = b0; bl <= b1; bl++) { /* distinct threads */
+            for (int32_t bl = b0; bl <= b1; bl++) { /* distinct threads */
                 int k = (int)(bl % q->threads);
                 q->bin[k][q->nbin[k]++] = i;
             }
@@ -510,7 +485,7 @@ static void flush_job(void *arg, int index, int count)
 {
     struct il_context *ctx = arg;
     struct il_tri_queue *q = ctx->tris;
-    struct raster_state rs;
+    struct il_raster_state rs;
     raster_state_init(ctx, &rs);
     if (count == q->threads && count > 1) { /* this thread's bin */
         for (int j = 0; j < q->nbin[index]; j++) {

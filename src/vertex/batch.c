@@ -32,6 +32,8 @@ static void free_arrays(struct il_batch *b)
     for (int k = 0; k < 5; k++) free(b->win[k]);
     free(b->inside);
     free(b->psize);
+    free(b->blk[0]);
+    free(b->blk[1]);
 }
 
 void batch_destroy(struct il_batch *b)

@@ -35,6 +35,7 @@ struct il_batch {
     unsigned char *inside;
     double *win[5];
     float *psize;
+    int32_t *blk[2];             /* the row blocks it can reach (raster_row_blocks) */
 };
 
 struct il_batch *batch_create(void);

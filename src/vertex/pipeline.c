@@ -30,6 +30,7 @@ struct stage {
      * this thread rasterizes the row blocks b with b % part_count ==
      * part_index; part_count 0 when one thread draws through the sink */
     int part_index, part_count;
+    struct il_raster_state rs;   /* for a part: the state the rasterizer reads */
 };
 
 /* ---- clipping ---- */
@@ -234,6 +235,11 @@ static int prepare_vertices(struct stage *st)
         float *ps = realloc(b->psize, cap * sizeof *ps);
         if (!ps) return 0;
         b->psize = ps;
+        for (int k = 0; k < 2; k++) {
+            int32_t *bl = realloc(b->blk[k], cap * sizeof *bl);
+            if (!bl) return 0;
+            b->blk[k] = bl;
+        }
         b->post_cap = cap;
     }
     struct prepare_job job = { st, 0, b->n };
@@ -277,6 +283,7 @@ static void prepare_range(const struct stage *st, size_t s, size_t e)
             project_position(ctx, &c, &w);
             b->win[0][i] = w.x; b->win[1][i] = w.y; b->win[2][i] = w.z; b->win[3][i] = w.w; b->win[4][i] = w.fog;
             b->psize[i] = w.size;
+            raster_row_blocks(w.y, &b->blk[0][i], &b->blk[1][i]);
         }
     }
 }
@@ -375,8 +382,16 @@ static int stage_polygon_inside(struct stage *st, const size_t *idx, int n, size
     for (int i = 0; i < n; i++)
         if (!b->inside[idx[i]])
             return 0;
-    if (st->part_count && !raster_rows_touch(b->win[1], idx, n, st->part_index, st->part_count))
-        return 1; /* none of this thread's rows */
+    if (st->part_count) {
+        int32_t lo = b->blk[0][idx[0]], hi = b->blk[1][idx[0]];
+        for (int i = 1; i < n; i++) {
+            int32_t l = b->blk[0][idx[i]], h = b->blk[1][idx[i]];
+            lo = l < lo ? l : lo;
+            hi = h > hi ? h : hi;
+        }
+        if (!raster_blocks_touch(lo, hi, st->part_index, st->part_count))
+            return 1; /* none of this thread's rows */
+    }
     struct il_wvert w[4];
     for (int i = 0; i < n; i++) {
         size_t j = idx[i], c = st->flat ? provoking : j;
@@ -471,8 +486,8 @@ static void finish_polygon(struct stage *st, struct il_wvert *w, int n, const st
                 }
             GLenum mode = pg->mode[front ? 0 : 1];
             if (mode == GL_FILL && st->part_count) {
-                raster_polygon_rows(ctx, w, n, polygon_offset(ctx, w, n, pg->offset_fill), st->part_index,
-                                    st->part_count);
+                raster_polygon_rows(ctx, &st->rs, w, n, polygon_offset(ctx, w, n, pg->offset_fill),
+                                    st->part_index, st->part_count);
             } else if (mode == GL_FILL) {
                 st->sink->polygon(ctx, w, n, polygon_offset(ctx, w, n, pg->offset_fill));
             } else if (mode == GL_LINE) { /* 3.5.4: boundary edges as independent lines */
@@ -610,7 +625,7 @@ static void walk(struct stage *st_, GLenum mode, const uint32_t *el, size_t n)
  * thread of the pool at once, each drawing only its own row blocks, the
  * rasterizer's rule: a pixel is written by one thread, in primitive order,
  * as a single thread would write it. Each thread sets up only the
- * primitives that reach its rows (raster_rows_touch). 0 if the draw is
+ * primitives that reach its rows (raster_blocks_touch). 0 if the draw is
  * not one of those (or the pool is busy): the caller walks it alone. */
 struct walk_job { const struct stage *st; GLenum mode; const uint32_t *el; size_t n; };
 
@@ -620,6 +635,7 @@ static void walk_job_run(void *arg, int index, int count)
     struct stage st = *j->st;
     st.part_index = index;
     st.part_count = count;
+    raster_state_init(st.ctx, &st.rs);
     walk(&st, j->mode, j->el, j->n);
 }
 
