@@ -18,6 +18,7 @@ add_library(ilumina_objs OBJECT
   raster/framebuffer.c
   raster/fragment.c
   raster/triangle.c
+  raster/span_avx2.c
   raster/line.c
   raster/texture.c
   api/enable.c
@@ -49,10 +50,10 @@ add_library(ilumina_objs OBJECT
   platform/glcontext.c
   platform/osmesa.c
 )
-# The AVX2 kernel's file alone is compiled for AVX2 (and not for FMA, whose
+# The AVX2 kernels' files alone are compiled for AVX2 (and not for FMA, whose
 # contraction would change results); it runs only where the processor has it.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set_source_files_properties(vertex/light_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
+  set_source_files_properties(vertex/light_avx2.c raster/span_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
 endif()
 target_include_directories(ilumina_objs PUBLIC
   ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src ${ILUMINA_OSMESA_INCLUDE})

@@ -33,7 +33,8 @@ struct il_rect raster_bounds(const struct il_context *ctx);
  * drawn until the state changes, so read once (raster_state_init). */
 struct il_raster_state {
     struct il_rect bounds;
-    int stipple, fogged, plain, texturing, ncolors, pairs;
+    int stipple, fogged, plain, texturing, ncolors;
+    int pairs, avx2;             /* the SIMD level allows: SSE2, AVX2 */
     /* the plain path's buffers and depth test */
     int depth_bits;              /* 0: no depth test */
     GLenum func;

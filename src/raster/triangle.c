@@ -11,6 +11,7 @@
 #include "core/math.h"
 #include "core/simd.h"
 #include "core/threads.h"
+#include "raster/span.h"
 #include "raster/texture.h"
 
 #include <stdlib.h>
@@ -90,6 +91,7 @@ void raster_state_init(struct il_context *ctx, struct il_raster_state *rs)
     /* the secondary colour is interpolated only when the colour sum will add it */
     rs->ncolors = ctx->s.fog.color_sum || (lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR) ? 2 : 1;
     rs->pairs = simd_level() != IL_SIMD_SCALAR;
+    rs->avx2 = simd_level() == IL_SIMD_AVX2;
     rs->depth_bits = dg->test && fb->depth ? fb->depth_bits : 0;
     rs->func = dg->func;
     rs->mask = dg->mask;
@@ -101,16 +103,6 @@ void raster_state_init(struct il_context *ctx, struct il_raster_state *rs)
     rs->height = fb->height;
     rs->y_up = fb->y_up;
 }
-
-/* One triangle's part of the plain path. */
-struct plain_span {
-    const struct il_raster_state *rs;
-    double inv_area, z0, dz1, dz2, zoffset, iw[3];
-    int64_t step0, step1, step2;
-    double c0[4], d1[4], d2[4]; /* the primary colour at v0, and v1's and v2's less it */
-    int constant;
-    uint8_t packed[4];
-};
 
 static inline int depth_passes(GLenum func, uint32_t v, uint32_t stored)
 {
@@ -136,7 +128,15 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
         /* the usual case, the same steps with the tests decided once */
         uint32_t *d = (uint32_t *)p->rs->depth + zi0;
         const int le = p->rs->func == GL_LEQUAL;
-        for (int64_t j = 0, n = s1 - s0; j < n; j++, w1 += p->step1, w2 += p->step2) {
+        int64_t j = 0, n = s1 - s0;
+#if defined(__x86_64__)
+        if (p->rs->avx2 && p->rs->depth_bits == 24) { /* four at a time, the same operations */
+            j = plain_span_constant_avx2(p, d, out, n, w1, w2, le);
+            w1 += j * p->step1;
+            w2 += j * p->step2;
+        }
+#endif
+        for (; j < n; j++, w1 += p->step1, w2 += p->step2) {
             double l1 = (double)w1 * p->inv_area, l2 = (double)w2 * p->inv_area;
             double z = p->z0 + l1 * p->dz1 + l2 * p->dz2 + p->zoffset;
             double v = il_clamp01(z) * p->rs->max + 0.5;

@@ -9,10 +9,16 @@
  * lengths that are not a multiple of any vector width. Each kernel's
  * output, and its sums before clamping (in double, where a difference
  * in the last bit shows), are compared with light_eval_batch_scalar's,
- * bit for bit. */
+ * bit for bit.
+ *
+ * The AVX2 depth span (raster/span_avx2.c) is held the same way to the
+ * scalar steps of the plain fragment path, written out here: random spans
+ * whose depths straddle 0 and 1 and fall near the rounding points of the
+ * 24-bit conversion, over random stored depths, with LESS and LEQUAL. */
 #include "../common/check.h"
 
 #include "core/simd.h"
+#include "raster/span.h"
 #include "vertex/light.h"
 
 #include <stdint.h>
@@ -175,6 +181,75 @@ int main(void)
               cases);
         printf("%s: %ld batches, %ld differ from scalar\n", kernels[ki].name, cases, mismatches);
     }
+#if defined(__x86_64__)
+    if (__builtin_cpu_supports("avx2")) {
+        enum { SPAN = 203 };
+        long bad = 0, spans = 0, written = 0;
+        for (int trial = 0; trial < 3000; trial++) {
+            struct il_raster_state rs = { .max = 16777215.0, .depth_bits = 24 };
+            struct plain_span p = { .rs = &rs };
+            int64_t n = 1 + (int64_t)(next() % SPAN);
+            int64_t area = 1 + (int64_t)(next() % (1ull << 40));
+            p.inv_area = 1.0 / (double)area;
+            p.step1 = (int64_t)(next() % (1ull << 30)) - (1 << 29);
+            p.step2 = (int64_t)(next() % (1ull << 30)) - (1 << 29);
+            int64_t w1 = (int64_t)(next() % (uint64_t)area), w2 = (int64_t)(next() % (uint64_t)area);
+            p.z0 = range(-0.2, 1.2);
+            p.dz1 = range(-1, 1);
+            p.dz2 = range(-1, 1);
+            p.zoffset = next() % 4 == 0 ? range(-1e-6, 1e-6) : 0.0;
+            if (trial % 3 == 0) { /* near the rounding points: z max + 1/2 within an ulp or two of a whole k */
+                double k = (double)(1 + next() % 16777214);
+                p.z0 = (k - 0.5 + 1e-8 * range(-1, 1)) / 16777215.0;
+                p.dz1 = p.dz2 = 1e-17 * range(-1, 1);
+            }
+            uint32_t col = (uint32_t)next();
+            memcpy(p.packed, &col, 4);
+            p.constant = 1;
+            int le = (int)(next() % 2);
+            static uint32_t dref[SPAN], dgot[SPAN];
+            static uint8_t cref[SPAN * 4], cgot[SPAN * 4];
+            for (int64_t j = 0; j < n; j++) {
+                dref[j] = dgot[j] = (uint32_t)(next() % 16777216);
+                uint32_t c0 = (uint32_t)next();
+                memcpy(cref + 4 * j, &c0, 4);
+                memcpy(cgot + 4 * j, &c0, 4);
+            }
+            /* the scalar steps */
+            for (int64_t j = 0; j < n; j++) {
+                double l1 = (double)(w1 + j * p.step1) * p.inv_area, l2 = (double)(w2 + j * p.step2) * p.inv_area;
+                double z = p.z0 + l1 * p.dz1 + l2 * p.dz2 + p.zoffset;
+                double c = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
+                double v = c * rs.max + 0.5;
+                uint32_t zi = v >= rs.max ? (uint32_t)rs.max : (uint32_t)v;
+                if (zi < dref[j] || (le && zi == dref[j])) {
+                    dref[j] = zi;
+                    memcpy(cref + 4 * j, p.packed, 4);
+                    written++;
+                }
+            }
+            int64_t done = plain_span_constant_avx2(&p, dgot, cgot, n, w1, w2, le);
+            CHECK(done == (n / 4) * 4 || n < 4, "span of %lld: %lld done", (long long)n, (long long)done);
+            /* the rest as the caller does it */
+            for (int64_t j = done; j < n; j++) {
+                double l1 = (double)(w1 + j * p.step1) * p.inv_area, l2 = (double)(w2 + j * p.step2) * p.inv_area;
+                double z = p.z0 + l1 * p.dz1 + l2 * p.dz2 + p.zoffset;
+                double c = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
+                double v = c * rs.max + 0.5;
+                uint32_t zi = v >= rs.max ? (uint32_t)rs.max : (uint32_t)v;
+                if (zi < dgot[j] || (le && zi == dgot[j])) {
+                    dgot[j] = zi;
+                    memcpy(cgot + 4 * j, p.packed, 4);
+                }
+            }
+            spans++;
+            if (memcmp(dref, dgot, (size_t)n * 4) || memcmp(cref, cgot, (size_t)n * 4))
+                bad++;
+        }
+        CHECK(bad == 0, "avx2 depth span: %ld of %ld spans differ", bad, spans);
+        printf("avx2 depth span: %ld spans (%ld fragments written), %ld differ from scalar\n", spans, written, bad);
+    }
+#endif
     printf("level in use: %s; %d SIMD kernels tested\n", simd_name(simd_level()), tested);
     return check_finish("simd");
 }

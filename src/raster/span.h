@@ -1,0 +1,29 @@
+/* span.h: one triangle's part of the plain fragment path (triangle.c),
+ * and its SIMD spans. */
+#ifndef IL_RASTER_SPAN_H
+#define IL_RASTER_SPAN_H
+
+#include "raster/raster.h"
+
+struct plain_span {
+    const struct il_raster_state *rs;
+    double inv_area, z0, dz1, dz2, zoffset, iw[3];
+    int64_t step0, step1, step2;
+    double c0[4], d1[4], d2[4]; /* the primary colour at v0, and v1's and v2's less it */
+    int constant;
+    uint8_t packed[4];
+};
+
+#if defined(__x86_64__)
+/* The constant-colour span with a 24-bit depth test LESS (le 0) or LEQUAL
+ * (le 1) and depth writes, four pixels at a time (span_avx2.c): the
+ * scalar loop's operations lane by lane, so the same bits. d and out are
+ * the span's first depth value and pixel, n its length, w1 and w2 the
+ * edge functions at its first pixel. Returns how many pixels it did, from
+ * the first (the caller does the rest); 0 when the span's edge values or
+ * depth could leave the range where the conversions are exact. */
+int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w1,
+                                 int64_t w2, int le);
+#endif
+
+#endif

@@ -1,0 +1,66 @@
+/* span_avx2.c: see span.h. Compiled with -mavx2 and nothing more (no FMA,
+ * whose contraction would change results); called only where the
+ * processor has AVX2. */
+#include "raster/span.h"
+
+#if defined(__x86_64__)
+#include <immintrin.h>
+#include <string.h>
+
+/* int64 lanes to doubles, exactly, for |x| <= 2^51: the integer added to
+ * the bits of 1.5 * 2^52 is that double's mantissa */
+static inline __m256d exact_pd(__m256i x)
+{
+    const __m256i magic = _mm256_set1_epi64x(0x4338000000000000);
+    return _mm256_sub_pd(_mm256_castsi256_pd(_mm256_add_epi64(x, magic)), _mm256_set1_pd(6755399441055744.0));
+}
+
+static int fits(int64_t w, int64_t step, int64_t n)
+{
+    const int64_t lim = (int64_t)1 << 51;
+    if (w < -lim || w > lim || step < -lim || step > lim || n > ((int64_t)1 << 20))
+        return 0;
+    int64_t last = w + (n - 1) * step; /* edge values are linear: the ends bound them */
+    return last >= -lim && last <= lim;
+}
+
+static int finite(double x) { return x - x == 0.0; }
+
+int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w1,
+                                 int64_t w2, int le)
+{
+    if (n < 4 || !fits(w1, p->step1, n) || !fits(w2, p->step2, n) || !finite(p->z0) || !finite(p->dz1) ||
+        !finite(p->dz2) || !finite(p->zoffset) || !finite(p->inv_area))
+        return 0;
+    const __m256d inv = _mm256_set1_pd(p->inv_area), z0 = _mm256_set1_pd(p->z0), dz1 = _mm256_set1_pd(p->dz1);
+    const __m256d dz2 = _mm256_set1_pd(p->dz2), zoff = _mm256_set1_pd(p->zoffset);
+    const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), max = _mm256_set1_pd(p->rs->max);
+    const __m256d half = _mm256_set1_pd(0.5);
+    const __m128i maxi = _mm_set1_epi32((int)p->rs->max);
+    int32_t c;
+    memcpy(&c, p->packed, 4);
+    const __m128i color = _mm_set1_epi32(c), all = _mm_set1_epi32(-1);
+    __m256i a = _mm256_setr_epi64x(w1, w1 + p->step1, w1 + 2 * p->step1, w1 + 3 * p->step1);
+    __m256i b = _mm256_setr_epi64x(w2, w2 + p->step2, w2 + 2 * p->step2, w2 + 3 * p->step2);
+    const __m256i sa = _mm256_set1_epi64x(4 * p->step1), sb = _mm256_set1_epi64x(4 * p->step2);
+    int64_t j = 0;
+    for (; j + 4 <= n; j += 4, a = _mm256_add_epi64(a, sa), b = _mm256_add_epi64(b, sb)) {
+        __m256d l1 = _mm256_mul_pd(exact_pd(a), inv), l2 = _mm256_mul_pd(exact_pd(b), inv);
+        /* ((z0 + l1 dz1) + l2 dz2) + zoffset, then il_clamp01 */
+        __m256d z = _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(z0, _mm256_mul_pd(l1, dz1)), _mm256_mul_pd(l2, dz2)), zoff);
+        z = _mm256_blendv_pd(z, zero, _mm256_cmp_pd(z, zero, _CMP_LT_OQ));
+        z = _mm256_blendv_pd(z, one, _mm256_cmp_pd(z, one, _CMP_GT_OQ));
+        __m256d v = _mm256_add_pd(_mm256_mul_pd(z, max), half);
+        __m128i high = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
+            _mm256_castpd_si256(_mm256_cmp_pd(v, max, _CMP_GE_OQ)), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
+        __m128i zi = _mm_blendv_epi8(_mm256_cvttpd_epi32(v), maxi, high);
+        __m128i stored = _mm_loadu_si128((const __m128i *)(const void *)(d + j));
+        __m128i pass = le ? _mm_andnot_si128(_mm_cmpgt_epi32(zi, stored), all) : _mm_cmplt_epi32(zi, stored);
+        if (_mm_testz_si128(pass, pass))
+            continue;
+        _mm_maskstore_epi32((int *)(void *)(d + j), pass, zi);
+        _mm_maskstore_epi32((int *)(void *)(out + 4 * j), pass, color);
+    }
+    return j;
+}
+#endif
