@@ -62,9 +62,18 @@ static void clear_depth(struct il_context *ctx, struct il_rect r)
     if (!fb->depth || !ctx->s.depth.mask)
         return;
     uint32_t z = fb_depth_fixed(fb, ctx->s.clear.depth);
-    for (int y = r.y0; y < r.y1; y++)
-        for (int x = r.x0; x < r.x1; x++)
-            fb_depth_put(fb, x, y, z);
+    size_t n = (size_t)(r.x1 - r.x0), w = (size_t)fb->width;
+    if (fb->depth_bits == 16) {
+        uint16_t *first = (uint16_t *)fb->depth + (size_t)r.y0 * w + (size_t)r.x0;
+        for (size_t i = 0; i < n; i++) first[i] = (uint16_t)z;
+        for (int y = r.y0 + 1; y < r.y1; y++) /* the other rows copy the first */
+            memcpy((uint16_t *)fb->depth + (size_t)y * w + (size_t)r.x0, first, n * sizeof *first);
+    } else {
+        uint32_t *first = (uint32_t *)fb->depth + (size_t)r.y0 * w + (size_t)r.x0;
+        for (size_t i = 0; i < n; i++) first[i] = z;
+        for (int y = r.y0 + 1; y < r.y1; y++)
+            memcpy((uint32_t *)fb->depth + (size_t)y * w + (size_t)r.x0, first, n * sizeof *first);
+    }
 }
 
 static void clear_stencil(struct il_context *ctx, struct il_rect r)

@@ -6,7 +6,9 @@
  *
  * With SINGLE_COLOR the specular sum goes into c_pri and c_sec is zero.
  * Arithmetic is double and written out in a fixed order; SIMD variants must
- * reproduce it bit for bit. */
+ * reproduce it bit for bit. A vector is made a unit vector by one division
+ * and three products (the divider is the kernel's bottleneck; the result
+ * is within an ulp or two of three quotients). */
 #include "vertex/light.h"
 
 #include "core/math.h"
@@ -33,7 +35,10 @@ static void light_vertex_face(const struct il_derived *d, const struct il_face_t
     double ux = 0.0, uy = 0.0, uz = 0.0;
     if (d->local_viewer) {
         double len = il_sqrt(vx * vx + vy * vy + vz * vz);
-        if (len > 0.0) { ux = -vx / len; uy = -vy / len; uz = -vz / len; }
+        if (len > 0.0) {
+            double inv = 1.0 / len;
+            ux = -vx * inv; uy = -vy * inv; uz = -vz * inv;
+        }
     }
 
     for (unsigned j = 0; j < d->nlights; j++) {
@@ -43,7 +48,10 @@ static void light_vertex_face(const struct il_derived *d, const struct il_face_t
             px = L->position[0] - vx; py = L->position[1] - vy; pz = L->position[2] - vz;
             double dist2 = dot3(px, py, pz, px, py, pz);
             double dist = il_sqrt(dist2);
-            if (dist > 0.0) { px /= dist; py /= dist; pz /= dist; }
+            if (dist > 0.0) {
+                double inv = 1.0 / dist;
+                px *= inv; py *= inv; pz *= inv;
+            }
             if (L->attenuated) /* 2.14.1, attenuation */
                 att = 1.0 / (L->attenuation[0] + L->attenuation[1] * dist + L->attenuation[2] * dist2);
         } else {
@@ -71,7 +79,10 @@ static void light_vertex_face(const struct il_derived *d, const struct il_face_t
                 if (d->local_viewer) { hx += ux; hy += uy; hz += uz; }
                 else hz += 1.0;
                 double hl = il_sqrt(dot3(hx, hy, hz, hx, hy, hz));
-                if (hl > 0.0) { hx /= hl; hy /= hl; hz /= hl; }
+                if (hl > 0.0) {
+                    double inv = 1.0 / hl;
+                    hx *= inv; hy *= inv; hz *= inv;
+                }
             }
             double ndh = dot3(nx, ny, nz, hx, hy, hz);
             spec = il_pow(ndh > 0.0 ? ndh : 0.0, f->shininess);

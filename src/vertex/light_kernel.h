@@ -87,9 +87,10 @@ kernel_face(const struct il_derived *d, const struct il_face_terms *f, const uns
         VD len = v_sqrt(v_dot3(vx, vy, vz, vx, vy, vz));
         VM m = v_gt(len, zero);
         VD safe = v_sel(m, len, one);
-        ux = v_sel(m, v_div(v_neg(vx), safe), zero);
-        uy = v_sel(m, v_div(v_neg(vy), safe), zero);
-        uz = v_sel(m, v_div(v_neg(vz), safe), zero);
+        VD inv = v_div(one, safe);
+        ux = v_sel(m, v_mul(v_neg(vx), inv), zero);
+        uy = v_sel(m, v_mul(v_neg(vy), inv), zero);
+        uz = v_sel(m, v_mul(v_neg(vz), inv), zero);
     }
     const unsigned nlights = (known & K_ONE) ? 1 : d->nlights;
     for (unsigned j = 0; j < nlights; j++) {
@@ -104,9 +105,10 @@ kernel_face(const struct il_derived *d, const struct il_face_terms *f, const uns
             VD dist = v_sqrt(dist2);
             VM m = v_gt(dist, zero);
             VD safe = v_sel(m, dist, one);
-            px = v_sel(m, v_div(px, safe), px);
-            py = v_sel(m, v_div(py, safe), py);
-            pz = v_sel(m, v_div(pz, safe), pz);
+            VD inv = v_div(one, safe);
+            px = v_sel(m, v_mul(px, inv), px);
+            py = v_sel(m, v_mul(py, inv), py);
+            pz = v_sel(m, v_mul(pz, inv), pz);
             if (!(known & K_NO_ATT) && L->attenuated)
                 att = v_div(one, v_add(v_add(v_set1(L->attenuation[0]), v_mul(v_set1(L->attenuation[1]), dist)),
                                        v_mul(v_set1(L->attenuation[2]), dist2)));
@@ -142,9 +144,10 @@ kernel_face(const struct il_derived *d, const struct il_face_terms *f, const uns
                 VD hl = v_sqrt(v_dot3(hx, hy, hz, hx, hy, hz));
                 VM m = v_gt(hl, zero);
                 VD safe = v_sel(m, hl, one);
-                hx = v_sel(m, v_div(hx, safe), hx);
-                hy = v_sel(m, v_div(hy, safe), hy);
-                hz = v_sel(m, v_div(hz, safe), hz);
+                VD inv = v_div(one, safe);
+                hx = v_sel(m, v_mul(hx, inv), hx);
+                hy = v_sel(m, v_mul(hy, inv), hy);
+                hz = v_sel(m, v_mul(hz, inv), hz);
             }
             VD ndh = v_dot3(nx, ny, nz, hx, hy, hz);
             spec = v_sel(lit, v_pow(v_sel(v_gt(ndh, zero), ndh, zero), f->shininess), zero);

@@ -92,8 +92,9 @@ void transform_normals(const struct il_derived *d, int rescale, int normalize, s
         }
         if (normalize) {
             double len = il_sqrt(x * x + y * y + z * z);
-            if (len > 0.0) {
-                x /= len; y /= len; z /= len;
+            if (len > 0.0) { /* one division, as the lighting kernels do it */
+                double inv = 1.0 / len;
+                x *= inv; y *= inv; z *= inv;
             }
         }
         ox[i] = x; oy[i] = y; oz[i] = z;
