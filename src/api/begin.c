@@ -38,7 +38,10 @@ IL_EXPORT void GLAPIENTRY glBegin(GLenum mode)
 {
     IL_GET_CONTEXT();
     IL_LIST_RECORD(ctx, OP_BEGIN, IL_A_E(mode));
-    IL_OUTSIDE_BEGIN_END();
+    if (ctx->in_begin) { /* queued triangles may wait: a primitive only adds to them */
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
     begin_primitive(ctx, mode);
 }
 

@@ -1,9 +1,11 @@
 /* clear.c: glClear and the clear values (4.2.3), glFlush and glFinish (5.5).
  *
- * Clearing honours the scissor test. ilumina draws synchronously, so when
- * a command returns its pixels are in the client's buffer: glFlush and
- * glFinish have no queue to drain, only the window system's presentation
- * of a single-buffered window (platform/glx.c). */
+ * Clearing honours the scissor test. Triangles may still be queued, or
+ * being drawn by the worker pool, when a draw returns (raster/raster.h);
+ * every command that is not a vertex's draws them first, glFlush and
+ * glFinish among them (IL_OUTSIDE_BEGIN_END), so after glFinish the
+ * client's buffer holds everything. Then come the window system's
+ * presentation of a single-buffered window (platform/glx.c). */
 #include "api/api.h"
 
 #include "api/lists.h"

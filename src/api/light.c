@@ -79,7 +79,7 @@ static void light_store(struct il_context *ctx, struct il_light *l, GLenum pname
 static void light_set(GLenum light, GLenum pname, const double *v, int scalar)
 {
     IL_GET_CONTEXT();
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     int count = light_pname_count(pname);
     if (light < GL_LIGHT0 || light >= GL_LIGHT0 + IL_MAX_LIGHTS || count == 0 ||
         (scalar && count != 1)) {
@@ -150,7 +150,10 @@ IL_EXPORT void GLAPIENTRY glLightiv(GLenum light, GLenum pname, const GLint *par
 static void light_model_set(GLenum pname, const double *v, int scalar)
 {
     IL_GET_CONTEXT();
-    IL_OUTSIDE_BEGIN_END();
+    if (pname == GL_LIGHT_MODEL_COLOR_CONTROL)
+        IL_OUTSIDE_BEGIN_END(); /* the colour sum is the rasterizer's */
+    else
+        IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     struct il_lighting_group *lg = &ctx->s.lighting;
     switch (pname) {
     case GL_LIGHT_MODEL_AMBIENT:
@@ -352,7 +355,7 @@ IL_EXPORT void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode)
 {
     IL_GET_CONTEXT();
     IL_LIST_RECORD(ctx, OP_COLORMATERIAL, IL_A_E(face), IL_A_E(mode));
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     if (!face_mask(face) || !material_bits(mode)) {
         il_error(ctx, GL_INVALID_ENUM);
         return;
@@ -367,7 +370,7 @@ IL_EXPORT void GLAPIENTRY glShadeModel(GLenum mode)
 {
     IL_GET_CONTEXT();
     IL_LIST_RECORD(ctx, OP_SHADEMODEL, IL_A_E(mode));
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     if (mode != GL_FLAT && mode != GL_SMOOTH) {
         il_error(ctx, GL_INVALID_ENUM);
         return;

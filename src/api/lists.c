@@ -436,10 +436,35 @@ static void run_geometry(struct il_context *ctx, const struct il_geom *g)
     }
 }
 
+/* The commands a list may run between primitives without drawing the
+ * triangles queued before them: those of a vertex, the primitives, and
+ * those whose effect is all in the vertex stage (as their entry points'
+ * IL_OUTSIDE_BEGIN_END_VERTEX_STAGE). */
+static int vertex_op(enum il_op_code code)
+{
+    switch (code) {
+    case OP_GEOMETRY: case OP_BEGIN: case OP_END: case OP_COLOR: case OP_SECONDARYCOLOR: case OP_NORMAL:
+    case OP_TEXCOORD: case OP_MULTITEXCOORD: case OP_FOGCOORD: case OP_EDGEFLAG: case OP_MATERIALFV:
+    case OP_MATERIALIV: case OP_MATERIALF: case OP_CALLLIST: case OP_CALLLISTS: case OP_EVALCOORD1:
+    case OP_EVALCOORD2: case OP_EVALPOINT1: case OP_EVALPOINT2:
+    case OP_MATRIXMODE: case OP_LOADIDENTITY: case OP_LOADMATRIX: case OP_MULTMATRIX: case OP_TRANSLATE:
+    case OP_ROTATE: case OP_SCALE: case OP_FRUSTUM: case OP_ORTHO: case OP_PUSHMATRIX: case OP_POPMATRIX:
+    case OP_LIGHTFV: case OP_LIGHTIV: case OP_LIGHTF: case OP_COLORMATERIAL: case OP_SHADEMODEL:
+    case OP_CULLFACE: case OP_FRONTFACE: case OP_POLYGONMODE: case OP_POLYGONOFFSET: case OP_CLIPPLANE:
+        return 1;
+    default:
+        return 0;
+    }
+}
+
 static void run_op(struct il_context *ctx, enum il_op_code code, const union il_arg *a)
 {
 #define F4(n) ((const GLfloat[4]){ a[n].f, a[n + 1].f, a[n + 2].f, a[n + 3].f })
 #define I4(n) ((const GLint[4]){ a[n].i, a[n + 1].i, a[n + 2].i, a[n + 3].i })
+    /* as the entry points' IL_OUTSIDE_BEGIN_END would (some below run
+     * beneath their entry points) */
+    if (ctx->tris_pending && !ctx->in_begin && !vertex_op(code))
+        raster_flush(ctx);
     switch (code) {
     case OP_ENABLE: glEnable(a[0].e); break;
     case OP_DISABLE: glDisable(a[0].e); break;

@@ -38,7 +38,7 @@ static void matrix_changed(struct il_context *ctx)
 static void matrix_multiply(const il_mat4 *m)
 {
     IL_GET_CONTEXT();
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     il_mat4 *c = current_matrix(ctx);
     mat4_mul(c, c, m);
     matrix_changed(ctx);
@@ -48,7 +48,7 @@ IL_EXPORT void GLAPIENTRY glMatrixMode(GLenum mode)
 {
     IL_GET_CONTEXT();
     IL_LIST_RECORD(ctx, OP_MATRIXMODE, IL_A_E(mode));
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) {
         il_error(ctx, GL_INVALID_ENUM);
         return;
@@ -60,7 +60,7 @@ IL_EXPORT void GLAPIENTRY glLoadIdentity(void)
 {
     IL_GET_CONTEXT();
     IL_LIST_RECORD(ctx, OP_LOADIDENTITY);
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     mat4_identity(current_matrix(ctx));
     matrix_changed(ctx);
 }
@@ -76,7 +76,7 @@ IL_EXPORT void GLAPIENTRY glLoadMatrixd(const GLdouble *m)
     if (!m)
         return;
     RECORD_M16(ctx, OP_LOADMATRIX, m);
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     il_mat4 *c = current_matrix(ctx);
     for (int i = 0; i < 16; i++)
         c->m[i] = m[i];
@@ -216,7 +216,7 @@ IL_EXPORT void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble
 {
     IL_GET_CONTEXT();
     IL_LIST_RECORD(ctx, OP_FRUSTUM, IL_A_D(l), IL_A_D(r), IL_A_D(b), IL_A_D(t), IL_A_D(n), IL_A_D(f));
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     if (!(n > 0.0) || !(f > 0.0) || l == r || b == t || n == f) {
         il_error(ctx, GL_INVALID_VALUE);
         return;
@@ -236,7 +236,7 @@ IL_EXPORT void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t
 {
     IL_GET_CONTEXT();
     IL_LIST_RECORD(ctx, OP_ORTHO, IL_A_D(l), IL_A_D(r), IL_A_D(b), IL_A_D(t), IL_A_D(n), IL_A_D(f));
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     if (l == r || b == t || n == f) {
         il_error(ctx, GL_INVALID_VALUE);
         return;
@@ -256,7 +256,7 @@ IL_EXPORT void GLAPIENTRY glPushMatrix(void)
 {
     IL_GET_CONTEXT();
     IL_LIST_RECORD(ctx, OP_PUSHMATRIX);
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     int *depth, max;
     il_mat4 *stack = current_stack(ctx, &depth, &max);
     if (*depth >= max) {
@@ -271,7 +271,7 @@ IL_EXPORT void GLAPIENTRY glPopMatrix(void)
 {
     IL_GET_CONTEXT();
     IL_LIST_RECORD(ctx, OP_POPMATRIX);
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     int *depth, max;
     current_stack(ctx, &depth, &max);
     if (*depth <= 1) {

@@ -16,7 +16,7 @@ IL_EXPORT void GLAPIENTRY glCullFace(GLenum mode)
 {
     IL_GET_CONTEXT();
     IL_LIST_RECORD(ctx, OP_CULLFACE, IL_A_E(mode));
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) {
         il_error(ctx, GL_INVALID_ENUM);
         return;
@@ -28,7 +28,7 @@ IL_EXPORT void GLAPIENTRY glFrontFace(GLenum mode)
 {
     IL_GET_CONTEXT();
     IL_LIST_RECORD(ctx, OP_FRONTFACE, IL_A_E(mode));
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     if (mode != GL_CW && mode != GL_CCW) {
         il_error(ctx, GL_INVALID_ENUM);
         return;
@@ -40,7 +40,7 @@ IL_EXPORT void GLAPIENTRY glPolygonMode(GLenum face, GLenum mode)
 {
     IL_GET_CONTEXT();
     IL_LIST_RECORD(ctx, OP_POLYGONMODE, IL_A_E(face), IL_A_E(mode));
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     if ((face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) ||
         (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL)) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -54,7 +54,7 @@ IL_EXPORT void GLAPIENTRY glPolygonOffset(GLfloat factor, GLfloat units)
 {
     IL_GET_CONTEXT();
     IL_LIST_RECORD(ctx, OP_POLYGONOFFSET, IL_A_F(factor), IL_A_F(units));
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     ctx->s.polygon.offset_factor = factor;
     ctx->s.polygon.offset_units = units;
 }
@@ -185,7 +185,7 @@ IL_EXPORT void GLAPIENTRY glClipPlane(GLenum plane, const GLdouble *equation)
     if (equation)
         IL_LIST_RECORD(ctx, OP_CLIPPLANE, IL_A_E(plane), IL_A_D(equation[0]), IL_A_D(equation[1]),
                        IL_A_D(equation[2]), IL_A_D(equation[3]));
-    IL_OUTSIDE_BEGIN_END();
+    IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     if (plane < GL_CLIP_PLANE0 || plane >= GL_CLIP_PLANE0 + IL_MAX_CLIP_PLANES) {
         il_error(ctx, GL_INVALID_ENUM);
         return;

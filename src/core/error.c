@@ -4,7 +4,13 @@
 static _Thread_local struct il_context *current_context;
 
 struct il_context *il_current(void) { return current_context; }
-void il_set_current(struct il_context *ctx) { current_context = ctx; }
+void il_set_current(struct il_context *ctx)
+{
+    /* a context leaves the thread with its triangles drawn */
+    if (current_context && current_context != ctx && current_context->tris_pending)
+        raster_flush(current_context);
+    current_context = ctx;
+}
 
 void il_error(struct il_context *ctx, GLenum error)
 {

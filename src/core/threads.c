@@ -15,10 +15,39 @@ static struct {
     pthread_cond_t start, done;
     unsigned long generation;    /* one more per job */
     int running;                 /* workers still on the current job */
+    int async;                   /* the job runs on the workers alone (threads_start) */
     void (*fn)(void *, int, int);
     void *arg;
 } pool = { .once = PTHREAD_ONCE_INIT, .busy = PTHREAD_MUTEX_INITIALIZER, .lock = PTHREAD_MUTEX_INITIALIZER,
            .start = PTHREAD_COND_INITIALIZER, .done = PTHREAD_COND_INITIALIZER };
+
+/* A thread about to wait for a job, or for the others to finish one,
+ * first spins for a while (about a millisecond): draws follow each other
+ * closely, and on a virtual machine waking a sleeping thread costs
+ * hundreds of microseconds (its virtual processor is halted). generation
+ * and running are written under the lock and read atomically. */
+#define SPINS 8000
+
+static void relax(void)
+{
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#elif defined(__aarch64__)
+    __asm__ __volatile__("yield");
+#endif
+}
+
+static void spin_while_generation(unsigned long seen)
+{
+    for (int i = 0; i < SPINS && __atomic_load_n(&pool.generation, __ATOMIC_ACQUIRE) == seen; i++)
+        relax();
+}
+
+static void spin_while_running(void)
+{
+    for (int i = 0; i < SPINS && __atomic_load_n(&pool.running, __ATOMIC_ACQUIRE) > 0; i++)
+        relax();
+}
 
 static void *worker(void *p)
 {
@@ -26,16 +55,25 @@ static void *worker(void *p)
     unsigned long seen = 0;
     pthread_mutex_lock(&pool.lock);
     for (;;) {
-        while (pool.generation == seen)
+        if (__atomic_load_n(&pool.generation, __ATOMIC_ACQUIRE) == seen) {
+            pthread_mutex_unlock(&pool.lock);
+            spin_while_generation(seen);
+            pthread_mutex_lock(&pool.lock);
+        }
+        while (__atomic_load_n(&pool.generation, __ATOMIC_ACQUIRE) == seen)
             pthread_cond_wait(&pool.start, &pool.lock);
         seen = pool.generation;
         void (*fn)(void *, int, int) = pool.fn;
         void *arg = pool.arg;
+        int async = pool.async;
         pthread_mutex_unlock(&pool.lock);
-        fn(arg, index, pool.count);
+        if (async)
+            fn(arg, index - 1, pool.count - 1);
+        else
+            fn(arg, index, pool.count);
         pthread_mutex_lock(&pool.lock);
-        if (--pool.running == 0)
-            pthread_cond_signal(&pool.done);
+        if (__atomic_sub_fetch(&pool.running, 1, __ATOMIC_RELEASE) == 0)
+            pthread_cond_broadcast(&pool.done); /* the job's owner, and a fork, may wait */
     }
     return NULL;
 }
@@ -54,9 +92,19 @@ static void child_after_fork(void)
     pool.count = 1;
 }
 
+/* The parent lets a job started by threads_start finish before it forks,
+ * so that the child's copy of memory has all of it. */
+static void before_fork(void)
+{
+    pthread_mutex_lock(&pool.lock);
+    while (__atomic_load_n(&pool.running, __ATOMIC_ACQUIRE) > 0)
+        pthread_cond_wait(&pool.done, &pool.lock);
+    pthread_mutex_unlock(&pool.lock);
+}
+
 static void pool_init(void)
 {
-    pthread_atfork(NULL, NULL, child_after_fork);
+    pthread_atfork(before_fork, NULL, child_after_fork);
     long n = sysconf(_SC_NPROCESSORS_ONLN);
     const char *env = getenv("ILUMINA_THREADS");
     if (env && *env) {
@@ -112,15 +160,42 @@ int threads_run(void (*fn)(void *arg, int index, int count), void *arg)
     pthread_mutex_lock(&pool.lock);
     pool.fn = fn;
     pool.arg = arg;
-    pool.running = pool.count - 1;
-    pool.generation++;
+    pool.async = 0;
+    __atomic_store_n(&pool.running, pool.count - 1, __ATOMIC_RELAXED);
+    __atomic_add_fetch(&pool.generation, 1, __ATOMIC_RELEASE);
     pthread_cond_broadcast(&pool.start);
     pthread_mutex_unlock(&pool.lock);
     fn(arg, 0, pool.count);
+    spin_while_running();
     pthread_mutex_lock(&pool.lock);
-    while (pool.running > 0)
+    while (__atomic_load_n(&pool.running, __ATOMIC_ACQUIRE) > 0)
         pthread_cond_wait(&pool.done, &pool.lock);
     pthread_mutex_unlock(&pool.lock);
     pthread_mutex_unlock(&pool.busy);
     return 1;
+}
+
+int threads_start(void (*fn)(void *arg, int index, int count), void *arg)
+{
+    if (threads_count() == 1 || pthread_mutex_trylock(&pool.busy) != 0)
+        return 0;
+    pthread_mutex_lock(&pool.lock);
+    pool.fn = fn;
+    pool.arg = arg;
+    pool.async = 1;
+    __atomic_store_n(&pool.running, pool.count - 1, __ATOMIC_RELAXED);
+    __atomic_add_fetch(&pool.generation, 1, __ATOMIC_RELEASE);
+    pthread_cond_broadcast(&pool.start);
+    pthread_mutex_unlock(&pool.lock);
+    return 1;
+}
+
+void threads_finish(void)
+{
+    spin_while_running();
+    pthread_mutex_lock(&pool.lock);
+    while (__atomic_load_n(&pool.running, __ATOMIC_ACQUIRE) > 0)
+        pthread_cond_wait(&pool.done, &pool.lock);
+    pthread_mutex_unlock(&pool.lock);
+    pthread_mutex_unlock(&pool.busy);
 }

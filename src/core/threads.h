@@ -26,4 +26,12 @@ double threads_parallel_pixels(void);
  * calling thread; 1 when done, 0 (nothing run) if the pool is busy. */
 int threads_run(void (*fn)(void *arg, int index, int count), void *arg);
 
+/* Start fn(arg, index, count) on the pool's other threads alone, index 0
+ * .. count-1 over them, and return at once: the caller goes on with other
+ * work, then calls threads_finish (it must, before any other job). 1 if
+ * started; 0 (nothing started) if the pool has no other thread or is
+ * busy. A fork waits for the job first. */
+int threads_start(void (*fn)(void *arg, int index, int count), void *arg);
+void threads_finish(void);
+
 #endif

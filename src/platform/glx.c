@@ -780,6 +780,8 @@ static struct glx_surface *surface_for(struct glx_display *d, GLXDrawable id,
 
 static Bool make_current(Display *dpy, GLXDrawable draw, GLXDrawable read, GLXContext ctx)
 {
+    if (current && current->gl.tris_pending) /* before any surface is resized or let go */
+        raster_flush(&current->gl);
     if (!ctx) {
         if (draw != None || read != None)
             return False; /* BadMatch */
@@ -1008,10 +1010,12 @@ IL_EXPORT void glXSwapBuffers(Display *dpy, GLXDrawable drawable)
 {
     struct glx_display *d = display_of(dpy);
     struct glx_surface *s = d ? surface_find(d, drawable) : NULL;
+    if (current && current->draw == s && current->gl.tris_pending)
+        raster_flush(&current->gl); /* 3.3.10's implicit glFlush */
     if (!s || !s->back)
         return; /* no back buffer: nothing to do */
     /* 3.3.10: an implicit glFlush of the current context if it draws here;
-     * ilumina draws synchronously, so the pixels are all there. The back
+     * queued triangles are drawn above, so the pixels are all there. The back
      * buffer becomes the front; its own contents stay (they may be
      * "undefined", and a copy is what programs that draw incrementally
      * hope for). */
@@ -1034,6 +1038,8 @@ IL_EXPORT Display *glXGetCurrentDisplay(void) { return current ? current->displa
 
 IL_EXPORT void glXWaitGL(void)
 {
+    if (current && current->gl.tris_pending)
+        raster_flush(&current->gl);
     if (current)
         winsys_flush(&current->gl, 1);
 }

@@ -11,6 +11,7 @@
 #include "platform/glcontext.h"
 #include "ilumina/ilumina.h"
 #include "core/simd.h"
+#include "raster/raster.h"
 
 #include <GL/osmesa.h>
 #include <stdlib.h>
@@ -110,6 +111,7 @@ IL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
 {
     if (!c)
         return;
+    raster_discard(&c->gl); /* its buffer may be gone already */
     if (il_current() == &c->gl)
         il_set_current(NULL);
     free(c->gl.fb.depth);
@@ -153,6 +155,8 @@ static int bind_buffers(OSMesaContext c, void *buffer, GLsizei w, GLsizei h)
 IL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, GLenum type,
                                                  GLsizei width, GLsizei height)
 {
+    if (il_current() && il_current()->tris_pending) /* before any buffer changes */
+        raster_flush(il_current());
     if (!c && !buffer) { /* release the current context */
         il_set_current(NULL);
         return GL_TRUE;
@@ -190,6 +194,8 @@ IL_EXPORT void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value)
     OSMesaContext c = OSMesaGetCurrentContext();
     if (!c)
         return;
+    if (c->gl.tris_pending) /* drawn into the buffer as it was */
+        raster_flush(&c->gl);
     switch (pname) {
     case OSMESA_ROW_LENGTH:
         if (value < 0) {
@@ -235,6 +241,8 @@ IL_EXPORT void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint *value)
 IL_EXPORT GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint *width, GLint *height,
                                                     GLint *bytesPerValue, void **buffer)
 {
+    if (c && il_current() == &c->gl && c->gl.tris_pending)
+        raster_flush(&c->gl); /* the caller will read what was drawn */
     if (!c || !c->gl.fb.depth) {
         if (width) *width = 0;
         if (height) *height = 0;
@@ -252,6 +260,8 @@ IL_EXPORT GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint *widt
 IL_EXPORT GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint *width, GLint *height,
                                                     GLint *format, void **buffer)
 {
+    if (c && il_current() == &c->gl && c->gl.tris_pending)
+        raster_flush(&c->gl); /* the caller will read what was drawn */
     if (!c || !c->gl.fb.front) {
         if (width) *width = 0;
         if (height) *height = 0;

@@ -14,17 +14,29 @@
 /* v snapped to the sub-pixel grid */
 double raster_snap(double v);
 
-/* A triangle joins the context's queue; raster_flush draws the queue, on
- * the worker pool when it is large enough. Each thread owns the rows of
- * every (ROW_BLOCK)-row block whose number modulo the thread count is its
- * index, and draws the queued triangles in order there (those that can
- * reach its blocks: triangles are binned by thread as they are queued),
- * so every pixel sees the same fragments in the same order whatever the
- * thread count.
- * pipeline_draw flushes at its end, and before any line or point. */
+/* A triangle joins the context's queue. raster_flush draws everything
+ * queued before it returns, on the worker pool when that is large
+ * enough: each thread owns the rows of every (ROW_BLOCK)-row block whose
+ * number modulo the thread count is its index, and draws the queued
+ * triangles in order there (those that can reach its blocks: triangles
+ * are binned by thread as they are queued), so every pixel sees the same
+ * fragments in the same order whatever the thread count.
+ * A queue is drawn with the state the rasterizer read when its first
+ * triangle came (struct il_raster_state). raster_end_draw, at the end of
+ * each draw, keeps a few untextured triangles for the next draw's, or
+ * hands the queue to the pool's other threads and returns at once (the
+ * next draw's vertices are then processed while it is drawn);
+ * raster_begin_draw, at the start of a draw, draws the queue first if the
+ * state it was made under has changed. Everything else that draws, reads
+ * the buffers or changes the state flushes first: IL_OUTSIDE_BEGIN_END,
+ * lines and points, list replay, and the window systems (platform/). raster_discard forgets the queue (a context being
+ * destroyed, whose buffer may be gone). */
 void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
                      const struct il_wvert *c, double zoffset);
 void raster_flush(struct il_context *ctx);
+void raster_begin_draw(struct il_context *ctx);
+void raster_end_draw(struct il_context *ctx);
+void raster_discard(struct il_context *ctx);
 /* The region fragments may land in: the framebuffer, cut by the scissor. */
 struct il_rect { int x0, y0, x1, y1; };
 struct il_rect raster_bounds(const struct il_context *ctx);

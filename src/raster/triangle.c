@@ -80,6 +80,7 @@ struct rows { int index, count; };
  * has no other use). */
 void raster_state_init(struct il_context *ctx, struct il_raster_state *rs)
 {
+    memset(rs, 0, sizeof *rs); /* padding too: raster_begin_draw compares them whole */
     const struct il_framebuffer *fb = &ctx->fb;
     const struct il_depth_group *dg = &ctx->s.depth;
     const struct il_lighting_group *lg = &ctx->s.lighting;
@@ -426,9 +427,17 @@ int raster_blocks_touch(int32_t lo, int32_t hi, int index, int count)
 
 #define QUEUE_MAX 2048
 
+/* A queue drawn while the caller goes on (raster_end_draw) holds fewer
+ * pixels than this; a larger one is worth every thread at once. */
+#define ASYNC_PIXELS 131072.0
+/* and holds at least this many triangles, unless the draw ends with fewer
+ * pixels queued than a wake of the pool is worth */
+#define HANDOFF_TRIANGLES 512
+
 /* The queue keeps, besides the triangles, each thread's list of those that
  * can reach its row blocks (binned as they are queued), so that a thread
- * sets up only its own. */
+ * sets up only its own; and, once it is drawn, the state to draw it with,
+ * read when it was handed over. */
 struct il_tri_queue {
     struct queued { struct il_wvert v[3]; double zoffset; } t[QUEUE_MAX];
     int n;
@@ -436,23 +445,54 @@ struct il_tri_queue {
     int threads;                 /* the pool's, when the queue was made */
     int nbin[IL_MAX_THREADS];
     uint16_t bin[IL_MAX_THREADS][QUEUE_MAX];
+    struct il_context *ctx;
+    struct il_raster_state rs;
 };
+
+static struct il_tri_queue *queue_new(void)
+{
+    struct il_tri_queue *q = calloc(1, sizeof *q);
+    if (q)
+        q->threads = threads_count();
+    return q;
+}
+
+static void queue_reset(struct il_tri_queue *q)
+{
+    q->n = 0;
+    q->pixels = 0.0;
+    memset(q->nbin, 0, sizeof q->nbin);
+}
+
+static void pending_update(struct il_context *ctx)
+{
+    ctx->tris_pending = ctx->tris_async || (ctx->tris && ctx->tris->n > 0);
+}
+
+static void raster_handoff(struct il_context *ctx);
 
 void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
                      const struct il_wvert *c, double zoffset)
 {
     struct il_tri_queue *q = ctx->tris;
-    if (!q && (q = ctx->tris = calloc(1, sizeof *q)))
-        q->threads = threads_count();
+    if (!q)
+        q = ctx->tris = queue_new();
     if (!q) { /* no memory for a queue: draw now */
         struct il_raster_state rs;
         raster_state_init(ctx, &rs);
         draw_triangle(ctx, &rs, a, b, c, zoffset, (struct rows){ 0, 1 });
         return;
     }
-    if (q->n == QUEUE_MAX)
-        raster_flush(ctx);
+    if (q->n == QUEUE_MAX) {
+        raster_handoff(ctx);
+        q = ctx->tris; /* the handoff may have swapped the queues */
+    }
+    if (q->n == 0) { /* the state its triangles are drawn with */
+        q->ctx = ctx;
+        raster_state_init(ctx, &q->rs);
+    }
     struct queued *t = &q->t[q->n++];
+    ctx->tris_pending = 1;
     t->v[0] = *a;
     t->v[1] = *b;
     t->v[2] = *c;
@@ -481,40 +521,121 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const str
     }
 }
 
-static void flush_job(void *arg, int index, int count)
+/* A queue's triangles in order, in the rows of thread index of count. */
+static void queue_job(void *arg, int index, int count)
 {
-    struct il_context *ctx = arg;
-    struct il_tri_queue *q = ctx->tris;
-    struct il_raster_state rs;
-    raster_state_init(ctx, &rs);
+    const struct il_tri_queue *q = arg;
     if (count == q->threads && count > 1) { /* this thread's bin */
         for (int j = 0; j < q->nbin[index]; j++) {
             const struct queued *t = &q->t[q->bin[index][j]];
-            draw_triangle(ctx, &rs, &t->v[0], &t->v[1], &t->v[2], t->zoffset, (struct rows){ index, count });
+            draw_triangle(q->ctx, &q->rs, &t->v[0], &t->v[1], &t->v[2], t->zoffset, (struct rows){ index, count });
         }
         return;
     }
     for (int i = 0; i < q->n; i++)
-        draw_triangle(ctx, &rs, &q->t[i].v[0], &q->t[i].v[1], &q->t[i].v[2], q->t[i].zoffset,
+        draw_triangle(q->ctx, &q->rs, &q->t[i].v[0], &q->t[i].v[1], &q->t[i].v[2], q->t[i].zoffset,
                       (struct rows){ index, count });
+}
+
+/* The queue handed over last is drawn. */
+static void finish_async(struct il_context *ctx)
+{
+    if (!ctx->tris_async)
+        return;
+    threads_finish();
+    queue_reset(ctx->tris_spare);
+    ctx->tris_async = 0;
+}
+
+/* Draw the queue now: on every thread when it is large enough (a small
+ * one draws on the calling thread: waking the pool would cost more than
+ * it saves). */
+static void draw_now(struct il_context *ctx, struct il_tri_queue *q)
+{
+    (void)ctx;
+    if (!(q->pixels >= threads_parallel_pixels() && threads_run(queue_job, q)))
+        queue_job(q, 0, 1);
+    queue_reset(q);
 }
 
 void raster_flush(struct il_context *ctx)
 {
+    finish_async(ctx);
+    if (ctx->tris && ctx->tris->n > 0)
+        draw_now(ctx, ctx->tris);
+    pending_update(ctx);
+}
+
+/* The queue is handed to the pool's other threads, which draw it while
+ * this one goes on assembling the next (into the spare queue): the vertex
+ * stage and the rasterizer overlap. Queues are drawn one after the
+ * other, in order, so every pixel still sees its fragments in submission
+ * order. Drawn at once instead: large queues (every thread at once pays
+ * more), and textured ones (their texture objects may be shared with
+ * contexts on other threads, and the draw that follows rewrites the
+ * units' derived state). */
+static void raster_handoff(struct il_context *ctx)
+{
+    finish_async(ctx);
+    struct il_tri_queue *q = ctx->tris;
+    if (!q || q->n == 0) {
+        pending_update(ctx);
+        return;
+    }
+    if (q->rs.texturing || q->pixels >= ASYNC_PIXELS || q->threads < 2 ||
+        (!ctx->tris_spare && !(ctx->tris_spare = queue_new()))) {
+        draw_now(ctx, q);
+        pending_update(ctx);
+        return;
+    }
+    ctx->tris = ctx->tris_spare;
+    ctx->tris_spare = q;
+    if (threads_start(queue_job, q)) {
+        ctx->tris_async = 1;
+    } else { /* the pool is busy: draw it here */
+        ctx->tris_spare = ctx->tris;
+        ctx->tris = q;
+        draw_now(ctx, q);
+    }
+    pending_update(ctx);
+}
+
+void raster_begin_draw(struct il_context *ctx)
+{
     struct il_tri_queue *q = ctx->tris;
     if (!q || q->n == 0)
         return;
-    /* a small flush draws on the calling thread: waking the pool would
-     * cost more than it saves */
-    if (!(q->pixels >= threads_parallel_pixels() && threads_run(flush_job, ctx)))
-        flush_job(ctx, 0, 1);
-    q->n = 0;
-    q->pixels = 0.0;
-    memset(q->nbin, 0, sizeof q->nbin);
+    struct il_raster_state now;
+    raster_state_init(ctx, &now);
+    if (memcmp(&now, &q->rs, sizeof now) != 0) /* the queue was made under other state */
+        raster_handoff(ctx);
+}
+
+void raster_end_draw(struct il_context *ctx)
+{
+    /* a few untextured triangles wait for the next draw's (the next
+     * command that is not a vertex's draws them, IL_OUTSIDE_BEGIN_END):
+     * handing over every small draw would cost more than it overlaps */
+    struct il_tri_queue *q = ctx->tris;
+    if (q && q->n > 0 && q->n < HANDOFF_TRIANGLES && q->pixels < ASYNC_PIXELS && q->threads > 1 &&
+        !ctx->texturing)
+        return;
+    raster_handoff(ctx);
+}
+
+void raster_discard(struct il_context *ctx)
+{
+    finish_async(ctx);
+    if (ctx->tris)
+        queue_reset(ctx->tris);
+    pending_update(ctx);
 }
 
 void raster_context_end(struct il_context *ctx)
 {
+    finish_async(ctx);
     free(ctx->tris);
-    ctx->tris = NULL;
+    free(ctx->tris_spare);
+    ctx->tris = ctx->tris_spare = NULL;
+    ctx->tris_pending = 0;
 }

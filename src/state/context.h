@@ -484,6 +484,9 @@ struct il_context {
     GLenum begin_mode;
     struct il_batch *batch;                  /* the vertices of this glBegin/glEnd */
     struct il_tri_queue *tris;               /* triangles waiting for raster_flush (raster/) */
+    struct il_tri_queue *tris_spare;         /* the other queue, drawn by the pool when tris_async */
+    int tris_async;
+    int tris_pending;                        /* triangles queued or being drawn: raster_flush first */
     GLboolean whole_primitive;               /* inside glRect, glDrawArrays, glDrawElements */
 
     unsigned line_stipple_counter;           /* 3.4.2, reset at each new line */
@@ -554,7 +557,22 @@ static inline il_mat4 *il_top_texture(struct il_context *ctx)
     struct il_context *ctx = il_current(); \
     if (!ctx) return ret
 
+/* Triangles queued (or being drawn, raster.h) are drawn before any
+ * command that is not allowed inside glBegin/glEnd runs: every such
+ * command may change what they would draw or read what they draw (the
+ * state, the buffers, glFinish), so they land as if drawn at once. */
+void raster_flush(struct il_context *ctx);
 #define IL_OUTSIDE_BEGIN_END(ret) \
+    do { \
+        if (ctx->in_begin) { il_error(ctx, GL_INVALID_OPERATION); return ret; } \
+        if (ctx->tris_pending) raster_flush(ctx); \
+    } while (0)
+/* The same for a command whose effect is all in the vertex stage, before
+ * triangles are queued (the matrices, the lights, the shading model,
+ * facing, culling and polygon modes, clip planes): queued triangles need
+ * not be drawn first. (raster_begin_draw still compares the state the
+ * rasterizer reads at each draw.) */
+#define IL_OUTSIDE_BEGIN_END_VERTEX_STAGE(ret) \
     do { if (ctx->in_begin) { il_error(ctx, GL_INVALID_OPERATION); return ret; } } while (0)
 
 #endif

@@ -560,9 +560,11 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
         il_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
+    if (st.sink == &raster_sink)
+        raster_begin_draw(ctx);
     if (!parallel_walk(&st, mode, el, n))
         walk(&st, mode, el, n);
-    raster_flush(ctx);
+    raster_end_draw(ctx);
 }
 
 /* The primitives of a draw, in order, to the stage's sink. */
@@ -648,6 +650,7 @@ static int parallel_walk(struct stage *st, GLenum mode, const uint32_t *el, size
         return 0;
     if (!(n >= PARALLEL_VERTICES || (n > 3 && threads_parallel_pixels() == 0.0)))
         return 0;
+    raster_flush(ctx); /* earlier triangles first */
     struct walk_job job = { st, mode, el, n };
     return threads_run(walk_job_run, &job);
 }

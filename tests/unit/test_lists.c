@@ -35,7 +35,9 @@ static void quad(float x0, float y0, float x1, float y1)
     glBegin(GL_QUADS); glVertex2f(x0, y0); glVertex2f(x1, y0); glVertex2f(x1, y1); glVertex2f(x0, y1); glEnd();
 }
 
-static const unsigned char *px(int x, int y) { return buf + (y * W + x) * 4; }
+/* glFinish first: the client's buffer holds what was drawn once a command
+ * that is not a vertex's has run (as with Mesa, which needs glFinish) */
+static const unsigned char *px(int x, int y) { glFinish(); return buf + (y * W + x) * 4; }
 
 int main(void)
 {

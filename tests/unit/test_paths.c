@@ -9,7 +9,11 @@
  * walked on every thread of the pool; see docs/design.md): a mesh of 22500
  * vertices drawn at once, by each draw call and from a display list, must
  * give the bytes the same mesh gives drawn a row at a time, whose draws
- * are small enough to stay on the serial paths. */
+ * are small enough to stay on the serial paths.
+ *
+ * The buffers are read after glFinish: triangles may still be queued, or
+ * being drawn by the pool, until a command that is not a vertex's runs
+ * (Mesa's OSMesa needs glFinish too). */
 #include "../common/check.h"
 
 #define GL_GLEXT_PROTOTYPES 1
@@ -234,6 +238,7 @@ static void large_draws(OSMesaContext c, int lit)
     big_clear();
     for (int j = 0; j + 1 < G; j++)
         glDrawElements(GL_TRIANGLES, (G - 1) * 6, GL_UNSIGNED_INT, gi + (size_t)j * (G - 1) * 6);
+    glFinish();
     memcpy(bigref, big, sizeof big);
     int covered = 0;
     for (int i = 0; i < BW * BW; i++) covered += big[4 * i + 3] != 0;
@@ -242,21 +247,25 @@ static void large_draws(OSMesaContext c, int lit)
     const GLsizei count = (G - 1) * (G - 1) * 6;
     big_clear();
     glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, gi);
+    glFinish();
     CHECK(memcmp(bigref, big, sizeof big) == 0, "lit %d: one glDrawElements", lit);
     big_clear();
     glBegin(GL_TRIANGLES);
     for (GLsizei k = 0; k < count; k++) glArrayElement((GLint)gi[k]);
     glEnd();
+    glFinish();
     CHECK(memcmp(bigref, big, sizeof big) == 0, "lit %d: glArrayElement in one glBegin/glEnd", lit);
     glNewList(3, GL_COMPILE);
     glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, gi);
     glEndList();
     big_clear();
     glCallList(3);
+    glFinish();
     CHECK(memcmp(bigref, big, sizeof big) == 0, "lit %d: a display list", lit);
     big_arrays(ev, en, ec);
     big_clear();
     glDrawArrays(GL_TRIANGLES, 0, count);
+    glFinish();
     CHECK(memcmp(bigref, big, sizeof big) == 0, "lit %d: one glDrawArrays", lit);
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
@@ -290,6 +299,7 @@ int main(void)
                 combos++;
                 clear();
                 immediate(vt, nt, ct, ccomps);
+                glFinish();
                 memcpy(ref, fb, sizeof fb);
                 GLsizei sv, sn, sc;
                 const void *pv = fill(0, vt, 3, as4(vx), pad, 0, &sv);
@@ -303,24 +313,29 @@ int main(void)
                 glEnableClientState(GL_COLOR_ARRAY);
                 clear();
                 glDrawArrays(GL_TRIANGLES, 0, N);
+                glFinish();
                 CHECK(memcmp(ref, fb, sizeof fb) == 0, "glDrawArrays: types 0x%x 0x%x 0x%x, pad %d, %d colours", vt, nt, ct, pad, ccomps);
                 clear();
                 glBegin(GL_TRIANGLES);
                 for (int i = 0; i < N; i++) glArrayElement(i);
                 glEnd();
+                glFinish();
                 CHECK(memcmp(ref, fb, sizeof fb) == 0, "glArrayElement: 0x%x 0x%x 0x%x", vt, nt, ct);
                 GLushort us[N]; GLubyte ubi[N];
                 for (int i = 0; i < N; i++) { us[i] = (GLushort)i; ubi[i] = (GLubyte)i; }
                 clear();
                 glDrawElements(GL_TRIANGLES, N, GL_UNSIGNED_SHORT, us);
+                glFinish();
                 CHECK(memcmp(ref, fb, sizeof fb) == 0, "glDrawElements ushort");
                 clear();
                 glDrawRangeElements(GL_TRIANGLES, 0, N - 1, N, GL_UNSIGNED_BYTE, ubi);
+                glFinish();
                 CHECK(memcmp(ref, fb, sizeof fb) == 0, "glDrawRangeElements ubyte");
                 clear();
                 const GLint first[2] = { 0, 30 };
                 const GLsizei count[2] = { 30, 30 };
                 glMultiDrawArrays(GL_TRIANGLES, first, count, 2);
+                glFinish();
                 CHECK(memcmp(ref, fb, sizeof fb) == 0, "glMultiDrawArrays");
                 /* display lists: compiled from the arrays, and from immediate mode */
                 glNewList(1, GL_COMPILE);
@@ -331,12 +346,14 @@ int main(void)
                 glDisableClientState(GL_COLOR_ARRAY);
                 clear();
                 glCallList(1);
+                glFinish();
                 CHECK(memcmp(ref, fb, sizeof fb) == 0, "list of arrays: 0x%x 0x%x 0x%x", vt, nt, ct);
                 glNewList(2, GL_COMPILE);
                 immediate(vt, nt, ct, ccomps);
                 glEndList();
                 clear();
                 glCallList(2);
+                glFinish();
                 CHECK(memcmp(ref, fb, sizeof fb) == 0, "list of immediate mode");
             }
     }
@@ -373,6 +390,7 @@ int main(void)
             if (vn == 2) glVertex2fv(vv); else if (vn == 3) glVertex3fv(vv); else glVertex4fv(vv);
         }
         glEnd();
+        glFinish();
         memcpy(ref, fb, sizeof fb);
         glColor4f(0.5f, 0.5f, 0.5f, 1); /* the state immediate mode started from */
         glNormal3f(0, 0, 1);
@@ -380,6 +398,7 @@ int main(void)
         clear();
         glInterleavedArrays(fmt, stride * (GLsizei)sizeof(float), data);
         glDrawArrays(GL_TRIANGLES, 0, N);
+        glFinish();
         CHECK(memcmp(ref, fb, sizeof fb) == 0, "interleaved format 0x%x", fmt);
         GLboolean ve = GL_FALSE;
         glGetBooleanv(GL_VERTEX_ARRAY, &ve);

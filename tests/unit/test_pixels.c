@@ -13,7 +13,9 @@
 
 #define W 32
 static unsigned char fb[W * W * 4];
-static const unsigned char *px(int x, int y) { return fb + (y * W + x) * 4; }
+/* glFinish first: the client's buffer holds what was drawn once a command
+ * that is not a vertex's has run (as with Mesa, which needs glFinish) */
+static const unsigned char *px(int x, int y) { glFinish(); return fb + (y * W + x) * 4; }
 static int lit(int x, int y) { return px(x, y)[0] | px(x, y)[1] | px(x, y)[2]; }
 static void clear(void) { glClearColor(0, 0, 0, 0); glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); }
 static int count(void) { int n = 0; for (int i = 0; i < W * W; i++) n += lit(i % W, i / W) != 0; return n; }

@@ -34,7 +34,9 @@ static void fresh(void)
     glMatrixMode(GL_MODELVIEW);
 }
 
-static const unsigned char *px(int x, int y) { return buf + (y * W + x) * 4; }
+/* glFinish first: the client's buffer holds what was drawn once a command
+ * that is not a vertex's has run (as with Mesa, which needs glFinish) */
+static const unsigned char *px(int x, int y) { glFinish(); return buf + (y * W + x) * 4; }
 static int lit(int x, int y) { return px(x, y)[0] | px(x, y)[1] | px(x, y)[2]; }
 static void clear(void) { glClearColor(0, 0, 0, 0); glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); }
 
@@ -328,6 +330,7 @@ static void test_formats(void)
             glMatrixMode(GL_PROJECTION); glOrtho(0, 8, 0, 4, -1, 1); glMatrixMode(GL_MODELVIEW);
             glColor3f(1, 0.5f, 0.25f);
             glBegin(GL_QUADS); glVertex2f(0, 0); glVertex2f(8, 0); glVertex2f(8, 1); glVertex2f(0, 1); glEnd(); /* row 0 */
+            glFinish();
             const unsigned char *row0 = mem + (yup ? 0 : 3) * 8 * fmts[i].bpp;
             const unsigned char *row1 = mem + (yup ? 1 : 2) * 8 * fmts[i].bpp;
             if (fmts[i].bpp == 2) {
