@@ -14,6 +14,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(ILUMINA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ILUMINA_TSAN "Build with ThreadSanitizer" OFF)
 option(ILUMINA_MESA_TESTS "Build the differential tests against Mesa's libOSMesa" ON)
 option(ILUMINA_REQUIRE_MESA "Fail the configuration if Mesa's libOSMesa is missing" OFF)
 
@@ -35,6 +36,10 @@ if(ILUMINA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(ILUMINA_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_path(ILUMINA_SYSTEM_GL_INCLUDE GL/gl.h)

@@ -1,6 +1,8 @@
 #!/bin/sh
 # test.sh: build ilumina and run the whole test suite, twice: an optimized
-# build, and a build with AddressSanitizer and UndefinedBehaviorSanitizer.
+# build, and a build with AddressSanitizer and UndefinedBehaviorSanitizer;
+# then the tests that draw on several threads once more, in a build with
+# ThreadSanitizer (any report fails them).
 # Installs what it needs on Debian 12 when run as root (Mesa's libOSMesa is
 # the reference the differential tests compare with).
 set -eu
@@ -10,16 +12,21 @@ need_packages cmake gcc libc6-dev make binutils pkg-config libgl-dev libpng-dev 
     libx11-dev libxext-dev xvfb mesa-utils freeglut3-dev piglit gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user
 jobs=$(nproc)
 status=0
-for config in release asan; do
+for config in release asan tsan; do
     dir=build
     flags="-DCMAKE_BUILD_TYPE=Release"
+    tests=.
     if [ "$config" = asan ]; then
         dir=build-asan
         flags="-DCMAKE_BUILD_TYPE=Debug -DILUMINA_SANITIZE=ON"
+    elif [ "$config" = tsan ]; then
+        dir=build-tsan
+        flags="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DILUMINA_TSAN=ON"
+        tests='^(paths|lists|raster|fork|stress|determinism|osmesa)$'
     fi
     echo "== $config build ($dir)"
     cmake -S . -B "$dir" $flags -DBUILD_TESTING=ON -DILUMINA_REQUIRE_MESA=ON > /dev/null
     cmake --build "$dir" -j "$jobs" > /dev/null
-    (cd "$dir" && ctest --output-on-failure -j "$jobs") || status=1
+    (cd "$dir" && ctest --output-on-failure -j "$jobs" -R "$tests") || status=1
 done
 exit $status
