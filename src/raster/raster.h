@@ -18,8 +18,8 @@ double raster_snap(double v);
  * queued before it returns, on the worker pool when that is large
  * enough: each thread owns the rows of every (ROW_BLOCK)-row block whose
  * number modulo the thread count is its index, and draws the queued
- * triangles in order there (those that can reach its blocks: triangles
- * are binned by thread as they are queued), so every pixel sees the same
+ * triangles in order there (those that can reach its blocks: the queue
+ * is binned by thread first), so every pixel sees the same
  * fragments in the same order whatever the thread count.
  * A queue is drawn with the state the rasterizer read when its first
  * triangle came (struct il_raster_state). raster_end_draw, at the end of
@@ -57,6 +57,7 @@ struct il_raster_state {
     uint8_t *color;
     size_t row_length;
     int height, y_up;
+    enum il_pixel_format format;
 };
 void raster_state_init(struct il_context *ctx, struct il_raster_state *rs);
 

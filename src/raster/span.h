@@ -19,11 +19,17 @@ struct plain_span {
  * (le 1) and depth writes, four pixels at a time (span_avx2.c): the
  * scalar loop's operations lane by lane, so the same bits. d and out are
  * the span's first depth value and pixel, n its length, w1 and w2 the
- * edge functions at its first pixel. Returns how many pixels it did, from
- * the first (the caller does the rest); 0 when the span's edge values or
- * depth could leave the range where the conversions are exact. */
+ * edge functions at its first pixel (a last group shorter than four is
+ * done with the lanes past the span masked off). Returns how many pixels
+ * it did: n, or 0 when the span's edge values or depth could leave the
+ * range where the conversions are exact (the caller then does them). */
 int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w1,
                                  int64_t w2, int le);
+/* The interpolated-colour span, the same way: with that depth test and
+ * writes (d), or no depth test (d NULL); bgra: the buffer's byte order
+ * (RGBA8 else). */
+int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w0,
+                               int64_t w1, int64_t w2, int le, int bgra);
 #endif
 
 #endif

@@ -26,10 +26,17 @@ static int fits(int64_t w, int64_t step, int64_t n)
 
 static int finite(double x) { return x - x == 0.0; }
 
+/* lanes 0 .. k-1 set (k >= 1; 4 and more: all) */
+static inline __m128i lanes_before(int64_t k)
+{
+    return _mm_cmpgt_epi32(_mm_set1_epi32(k > 4 ? 4 : (int)k), _mm_setr_epi32(0, 1, 2, 3));
+}
+
 int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w1,
                                  int64_t w2, int le)
 {
-    if (n < 4 || !fits(w1, p->step1, n) || !fits(w2, p->step2, n) || !finite(p->z0) || !finite(p->dz1) ||
+    int64_t n4 = (n + 3) & ~(int64_t)3; /* the last group's lanes past n are computed, not stored */
+    if (n < 1 || !fits(w1, p->step1, n4) || !fits(w2, p->step2, n4) || !finite(p->z0) || !finite(p->dz1) ||
         !finite(p->dz2) || !finite(p->zoffset) || !finite(p->inv_area))
         return 0;
     const __m256d inv = _mm256_set1_pd(p->inv_area), z0 = _mm256_set1_pd(p->z0), dz1 = _mm256_set1_pd(p->dz1);
@@ -44,7 +51,8 @@ int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_
     __m256i b = _mm256_setr_epi64x(w2, w2 + p->step2, w2 + 2 * p->step2, w2 + 3 * p->step2);
     const __m256i sa = _mm256_set1_epi64x(4 * p->step1), sb = _mm256_set1_epi64x(4 * p->step2);
     int64_t j = 0;
-    for (; j + 4 <= n; j += 4, a = _mm256_add_epi64(a, sa), b = _mm256_add_epi64(b, sb)) {
+    for (; j < n; j += 4, a = _mm256_add_epi64(a, sa), b = _mm256_add_epi64(b, sb)) {
+        __m128i in = lanes_before(n - j);
         __m256d l1 = _mm256_mul_pd(exact_pd(a), inv), l2 = _mm256_mul_pd(exact_pd(b), inv);
         /* ((z0 + l1 dz1) + l2 dz2) + zoffset, then il_clamp01 */
         __m256d z = _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(z0, _mm256_mul_pd(l1, dz1)), _mm256_mul_pd(l2, dz2)), zoff);
@@ -54,13 +62,85 @@ int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_
         __m128i high = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
             _mm256_castpd_si256(_mm256_cmp_pd(v, max, _CMP_GE_OQ)), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
         __m128i zi = _mm_blendv_epi8(_mm256_cvttpd_epi32(v), maxi, high);
-        __m128i stored = _mm_loadu_si128((const __m128i *)(const void *)(d + j));
+        __m128i stored = _mm_maskload_epi32((const int *)(const void *)(d + j), in);
         __m128i pass = le ? _mm_andnot_si128(_mm_cmpgt_epi32(zi, stored), all) : _mm_cmplt_epi32(zi, stored);
+        pass = _mm_and_si128(pass, in);
         if (_mm_testz_si128(pass, pass))
             continue;
         _mm_maskstore_epi32((int *)(void *)(d + j), pass, zi);
         _mm_maskstore_epi32((int *)(void *)(out + 4 * j), pass, color);
     }
-    return j;
+    return n;
+}
+#endif
+
+#if defined(__x86_64__)
+int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w0,
+                               int64_t w1, int64_t w2, int le, int bgra)
+{
+    int64_t n4 = (n + 3) & ~(int64_t)3; /* the last group's lanes past n are computed, not stored */
+    if (n < 1 || !fits(w0, p->step0, n4) || !fits(w1, p->step1, n4) || !fits(w2, p->step2, n4) ||
+        (d && (!finite(p->z0) || !finite(p->dz1) || !finite(p->dz2) || !finite(p->zoffset))) || !finite(p->inv_area))
+        return 0;
+    const __m256d inv = _mm256_set1_pd(p->inv_area), z0 = _mm256_set1_pd(p->z0), dz1 = _mm256_set1_pd(p->dz1);
+    const __m256d dz2 = _mm256_set1_pd(p->dz2), zoff = _mm256_set1_pd(p->zoffset);
+    const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), max = _mm256_set1_pd(p->rs->max);
+    const __m256d half = _mm256_set1_pd(0.5), c255 = _mm256_set1_pd(255.0);
+    const __m256d iw0 = _mm256_set1_pd(p->iw[0]), iw1 = _mm256_set1_pd(p->iw[1]), iw2 = _mm256_set1_pd(p->iw[2]);
+    const __m128i maxi = _mm_set1_epi32((int)p->rs->max), all = _mm_set1_epi32(-1);
+    __m256d c0[4], d1[4], d2[4];
+    for (int k = 0; k < 4; k++) {
+        c0[k] = _mm256_set1_pd(p->c0[k]);
+        d1[k] = _mm256_set1_pd(p->d1[k]);
+        d2[k] = _mm256_set1_pd(p->d2[k]);
+    }
+    /* the byte each channel goes to in a pixel's 32 bits (little-endian) */
+    const int shift[4] = { bgra ? 16 : 0, 8, bgra ? 0 : 16, 24 };
+    __m256i a0 = _mm256_setr_epi64x(w0, w0 + p->step0, w0 + 2 * p->step0, w0 + 3 * p->step0);
+    __m256i a1 = _mm256_setr_epi64x(w1, w1 + p->step1, w1 + 2 * p->step1, w1 + 3 * p->step1);
+    __m256i a2 = _mm256_setr_epi64x(w2, w2 + p->step2, w2 + 2 * p->step2, w2 + 3 * p->step2);
+    const __m256i s0 = _mm256_set1_epi64x(4 * p->step0), s1 = _mm256_set1_epi64x(4 * p->step1);
+    const __m256i s2 = _mm256_set1_epi64x(4 * p->step2);
+    int64_t j = 0;
+    for (; j < n; j += 4, a0 = _mm256_add_epi64(a0, s0), a1 = _mm256_add_epi64(a1, s1),
+                 a2 = _mm256_add_epi64(a2, s2)) {
+        __m128i in = lanes_before(n - j);
+        __m256d l1 = _mm256_mul_pd(exact_pd(a1), inv), l2 = _mm256_mul_pd(exact_pd(a2), inv);
+        __m128i pass = in, zi = all;
+        if (d) { /* the depth test first, as the scalar loop */
+            __m256d z = _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(z0, _mm256_mul_pd(l1, dz1)), _mm256_mul_pd(l2, dz2)),
+                                      zoff);
+            z = _mm256_blendv_pd(z, zero, _mm256_cmp_pd(z, zero, _CMP_LT_OQ));
+            z = _mm256_blendv_pd(z, one, _mm256_cmp_pd(z, one, _CMP_GT_OQ));
+            __m256d v = _mm256_add_pd(_mm256_mul_pd(z, max), half);
+            __m128i high = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
+                _mm256_castpd_si256(_mm256_cmp_pd(v, max, _CMP_GE_OQ)), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
+            zi = _mm_blendv_epi8(_mm256_cvttpd_epi32(v), maxi, high);
+            __m128i stored = _mm_maskload_epi32((const int *)(const void *)(d + j), in);
+            pass = le ? _mm_andnot_si128(_mm_cmpgt_epi32(zi, stored), all) : _mm_cmplt_epi32(zi, stored);
+            pass = _mm_and_si128(pass, in);
+            if (_mm_testz_si128(pass, pass))
+                continue;
+        }
+        /* c0 + (p1 d1 + p2 d2) / q, rounded to float; then to 8 bits as
+         * fragment_to8: clamped, times 255, plus 1/2, truncated */
+        __m256d l0 = _mm256_mul_pd(exact_pd(a0), inv);
+        __m256d p1 = _mm256_mul_pd(l1, iw1), p2 = _mm256_mul_pd(l2, iw2);
+        __m256d q = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(l0, iw0), p1), p2);
+        __m128i px = _mm_setzero_si128();
+        for (int k = 0; k < 4; k++) {
+            __m256d c = _mm256_add_pd(c0[k], _mm256_div_pd(_mm256_add_pd(_mm256_mul_pd(p1, d1[k]),
+                                                                         _mm256_mul_pd(p2, d2[k])), q));
+            c = _mm256_cvtps_pd(_mm256_cvtpd_ps(c));
+            c = _mm256_blendv_pd(c, zero, _mm256_cmp_pd(c, zero, _CMP_LT_OQ));
+            c = _mm256_blendv_pd(c, one, _mm256_cmp_pd(c, one, _CMP_GT_OQ));
+            __m128i b = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(c, c255), half));
+            px = _mm_or_si128(px, _mm_slli_epi32(_mm_and_si128(b, _mm_set1_epi32(0xff)), shift[k]));
+        }
+        if (d)
+            _mm_maskstore_epi32((int *)(void *)(d + j), pass, zi);
+        _mm_maskstore_epi32((int *)(void *)(out + 4 * j), pass, px);
+    }
+    return n;
 }
 #endif

@@ -103,6 +103,7 @@ void raster_state_init(struct il_context *ctx, struct il_raster_state *rs)
     rs->row_length = (size_t)fb->row_length;
     rs->height = fb->height;
     rs->y_up = fb->y_up;
+    rs->format = fb->format;
 }
 
 static inline int depth_passes(GLenum func, uint32_t v, uint32_t stored)
@@ -149,7 +150,22 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
         }
         return;
     }
-    for (int64_t px = s0; px < s1; px++, w0 += p->step0, w1 += p->step1, w2 += p->step2, out += 4) {
+    int64_t from = s0;
+#if defined(__x86_64__)
+    if (p->rs->avx2 && !p->constant &&
+        (p->rs->depth_bits == 0 ||
+         (p->rs->depth_bits == 24 && p->rs->mask && (p->rs->func == GL_LESS || p->rs->func == GL_LEQUAL)))) {
+        /* four at a time, the same operations */
+        int64_t j = plain_span_smooth_avx2(p, p->rs->depth_bits ? (uint32_t *)p->rs->depth + zi0 : NULL, out, s1 - s0,
+                                           w0, w1, w2, p->rs->func == GL_LEQUAL, p->rs->format == IL_FMT_BGRA8);
+        from += j;
+        w0 += j * p->step0;
+        w1 += j * p->step1;
+        w2 += j * p->step2;
+        out += 4 * j;
+    }
+#endif
+    for (int64_t px = from; px < s1; px++, w0 += p->step0, w1 += p->step1, w2 += p->step2, out += 4) {
         double l1 = (double)w1 * p->inv_area, l2 = (double)w2 * p->inv_area;
         if (p->rs->depth_bits) {
             double z = p->z0 + l1 * p->dz1 + l2 * p->dz2 + p->zoffset;
@@ -434,15 +450,16 @@ int raster_blocks_touch(int32_t lo, int32_t hi, int index, int count)
  * pixels queued than a wake of the pool is worth */
 #define HANDOFF_TRIANGLES 512
 
-/* The queue keeps, besides the triangles, each thread's list of those that
- * can reach its row blocks (binned as they are queued), so that a thread
- * sets up only its own; and, once it is drawn, the state to draw it with,
- * read when it was handed over. */
+/* The queue keeps, besides the triangles, the state to draw them with
+ * (read when the first came), and, when every thread draws it at once,
+ * each thread's list of those that can reach its row blocks, so that a
+ * thread sets up only its own. */
 struct il_tri_queue {
     struct queued { struct il_wvert v[3]; double zoffset; } t[QUEUE_MAX];
     int n;
     double pixels;               /* the bounding boxes' areas, roughly */
     int threads;                 /* the pool's, when the queue was made */
+    int binned;                  /* bin and nbin are made (queue_bin) */
     int nbin[IL_MAX_THREADS];
     uint16_t bin[IL_MAX_THREADS][QUEUE_MAX];
     struct il_context *ctx;
@@ -461,7 +478,7 @@ static void queue_reset(struct il_tri_queue *q)
 {
     q->n = 0;
     q->pixels = 0.0;
-    memset(q->nbin, 0, sizeof q->nbin);
+    q->binned = 0;
 }
 
 static void pending_update(struct il_context *ctx)
@@ -502,30 +519,39 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const str
     minx = c->x < minx ? c->x : minx; maxx = c->x > maxx ? c->x : maxx;
     miny = c->y < miny ? c->y : miny; maxy = c->y > maxy ? c->y : maxy;
     q->pixels += (maxx - minx + 1) * (maxy - miny + 1);
-    int32_t b0 = INT32_MAX, b1 = INT32_MIN;
-    for (int k = 0; k < 3 && q->threads > 1; k++) {
-        int32_t lo, hi;
-        raster_row_blocks(t->v[k].y, &lo, &hi);
-        b0 = lo < b0 ? lo : b0;
-        b1 = hi > b1 ? hi : b1;
-    }
-    if (q->threads > 1 && b0 <= b1) {
-        uint16_t i = (uint16_t)(q->n - 1);
+}
+
+/* Each thread's list of the triangles that can reach its row blocks, for
+ * a queue drawn by all of them at once. */
+static void queue_bin(struct il_tri_queue *q)
+{
+    memset(q->nbin, 0, sizeof q->nbin);
+    for (int i = 0; i < q->n; i++) {
+        int32_t b0 = INT32_MAX, b1 = INT32_MIN;
+        for (int k = 0; k < 3; k++) {
+            int32_t lo, hi;
+            raster_row_blocks(q->t[i].v[k].y, &lo, &hi);
+            b0 = lo < b0 ? lo : b0;
+            b1 = hi > b1 ? hi : b1;
+        }
+        if (b0 > b1)
+            continue;
         if (b1 - b0 + 1 >= q->threads)
-            for (int k = 0; k < q->threads; k++) q->bin[k][q->nbin[k]++] = i;
+            for (int k = 0; k < q->threads; k++) q->bin[k][q->nbin[k]++] = (uint16_t)i;
         else
             for (int32_t bl = b0; bl <= b1; bl++) { /* distinct threads */
                 int k = (int)(bl % q->threads);
-                q->bin[k][q->nbin[k]++] = i;
+                q->bin[k][q->nbin[k]++] = (uint16_t)i;
             }
     }
+    q->binned = 1;
 }
 
 /* A queue's triangles in order, in the rows of thread index of count. */
 static void queue_job(void *arg, int index, int count)
 {
     const struct il_tri_queue *q = arg;
-    if (count == q->threads && count > 1) { /* this thread's bin */
+    if (q->binned && count == q->threads && count > 1) { /* this thread's bin */
         for (int j = 0; j < q->nbin[index]; j++) {
             const struct queued *t = &q->t[q->bin[index][j]];
             draw_triangle(q->ctx, &q->rs, &t->v[0], &t->v[1], &t->v[2], t->zoffset, (struct rows){ index, count });
@@ -553,7 +579,10 @@ static void finish_async(struct il_context *ctx)
 static void draw_now(struct il_context *ctx, struct il_tri_queue *q)
 {
     (void)ctx;
-    if (!(q->pixels >= threads_parallel_pixels() && threads_run(queue_job, q)))
+    int parallel = q->pixels >= threads_parallel_pixels() && q->threads > 1;
+    if (parallel)
+        queue_bin(q);
+    if (!(parallel && threads_run(queue_job, q)))
         queue_job(q, 0, 1);
     queue_reset(q);
 }

@@ -11,10 +11,16 @@
  * in the last bit shows), are compared with light_eval_batch_scalar's,
  * bit for bit.
  *
- * The AVX2 depth span (raster/span_avx2.c) is held the same way to the
+ * The AVX2 spans (raster/span_avx2.c) are held the same way to the
  * scalar steps of the plain fragment path, written out here: random spans
  * whose depths straddle 0 and 1 and fall near the rounding points of the
- * 24-bit conversion, over random stored depths, with LESS and LEQUAL. */
+ * 24-bit conversion, over random stored depths, with LESS and LEQUAL; and
+ * perspective-interpolated colours, some at the 8-bit rounding points,
+ * in both byte orders, with and without the depth test. (The spans'
+ * results are bytes: a last-bit change in an intermediate shows only when
+ * it crosses a rounding point, so these checks catch a changed operation
+ * often, not always; the scenes of the determinism test add millions of
+ * fragments.) */
 #include "../common/check.h"
 
 #include "core/simd.h"
@@ -229,7 +235,7 @@ int main(void)
                 }
             }
             int64_t done = plain_span_constant_avx2(&p, dgot, cgot, n, w1, w2, le);
-            CHECK(done == (n / 4) * 4 || n < 4, "span of %lld: %lld done", (long long)n, (long long)done);
+            CHECK(done == n, "span of %lld: %lld done", (long long)n, (long long)done);
             /* the rest as the caller does it */
             for (int64_t j = done; j < n; j++) {
                 double l1 = (double)(w1 + j * p.step1) * p.inv_area, l2 = (double)(w2 + j * p.step2) * p.inv_area;
@@ -248,6 +254,80 @@ int main(void)
         }
         CHECK(bad == 0, "avx2 depth span: %ld of %ld spans differ", bad, spans);
         printf("avx2 depth span: %ld spans (%ld fragments written), %ld differ from scalar\n", spans, written, bad);
+        bad = spans = written = 0;
+        for (int trial = 0; trial < 3000; trial++) { /* interpolated colours, with and without the depth test */
+            struct il_raster_state rs = { .max = 16777215.0, .depth_bits = 24 };
+            struct plain_span p = { .rs = &rs };
+            int64_t n = 1 + (int64_t)(next() % SPAN);
+            int64_t area = 1 + (int64_t)(next() % (1ull << 40));
+            p.inv_area = 1.0 / (double)area;
+            p.step0 = (int64_t)(next() % (1ull << 30)) - (1 << 29);
+            p.step1 = (int64_t)(next() % (1ull << 30)) - (1 << 29);
+            p.step2 = -p.step0 - p.step1; /* the weights sum to the area */
+            int64_t w1 = (int64_t)(next() % (uint64_t)area), w2 = (int64_t)(next() % (uint64_t)(area - w1 + 1));
+            int64_t w0 = area - w1 - w2;
+            p.z0 = range(-0.2, 1.2);
+            p.dz1 = range(-1, 1);
+            p.dz2 = range(-1, 1);
+            for (int k = 0; k < 3; k++) p.iw[k] = next() % 5 == 0 ? 1.0 : range(0.01, 10);
+            for (int k = 0; k < 4; k++) {
+                float c0 = (float)unit(), c1 = (float)unit(), c2 = (float)unit();
+                if (trial % 3 == 0) { /* near the rounding points of 8 bits */
+                    c0 = (float)(((double)(next() % 255) + 0.5) / 255.0);
+                    c1 = c2 = c0;
+                }
+                p.c0[k] = c0;
+                p.d1[k] = c1 - p.c0[k];
+                p.d2[k] = c2 - p.c0[k];
+            }
+            int le = (int)(next() % 2), depth = (int)(next() % 3 != 0), bgra = (int)(next() % 2);
+            static uint32_t dref[SPAN], dgot[SPAN];
+            static uint8_t cref[SPAN * 4], cgot[SPAN * 4];
+            for (int64_t j = 0; j < n; j++) {
+                dref[j] = dgot[j] = (uint32_t)(next() % 16777216);
+                uint32_t c0 = (uint32_t)next();
+                memcpy(cref + 4 * j, &c0, 4);
+                memcpy(cgot + 4 * j, &c0, 4);
+            }
+            int64_t done = plain_span_smooth_avx2(&p, depth ? dgot : NULL, cgot, n, w0, w1, w2, le, bgra);
+            for (int64_t j = 0; j < n; j++) { /* the scalar steps (for the rest, as the caller does them) */
+                uint32_t *dd = j < done ? dref : dgot;
+                uint8_t *cc = j < done ? cref : cgot;
+                double l1 = (double)(w1 + j * p.step1) * p.inv_area, l2 = (double)(w2 + j * p.step2) * p.inv_area;
+                if (depth) {
+                    double z = p.z0 + l1 * p.dz1 + l2 * p.dz2 + p.zoffset;
+                    double c = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
+                    double v = c * rs.max + 0.5;
+                    uint32_t zi = v >= rs.max ? (uint32_t)rs.max : (uint32_t)v;
+                    if (!(zi < dd[j] || (le && zi == dd[j])))
+                        continue;
+                    dd[j] = zi;
+                }
+                double l0 = (double)(w0 + j * p.step0) * p.inv_area;
+                double p1 = l1 * p.iw[1], p2 = l2 * p.iw[2], q = l0 * p.iw[0] + p1 + p2;
+                uint8_t px[4];
+                for (int k = 0; k < 4; k++) {
+                    double c = (float)(p.c0[k] + (p1 * p.d1[k] + p2 * p.d2[k]) / q);
+                    c = c < 0.0 ? 0.0 : (c > 1.0 ? 1.0 : c);
+                    px[k] = (uint8_t)(uint32_t)(c * 255.0 + 0.5);
+                }
+                uint8_t o[4] = { bgra ? px[2] : px[0], px[1], bgra ? px[0] : px[2], px[3] };
+                memcpy(cc + 4 * j, o, 4);
+                if (j < done)
+                    written++;
+            }
+            /* the reference did the vector part's pixels in dref/cref, the rest in dgot/cgot: merge */
+            for (int64_t j = done; j < n; j++) {
+                dref[j] = dgot[j];
+                memcpy(cref + 4 * j, cgot + 4 * j, 4);
+            }
+            spans++;
+            CHECK(done == n, "smooth span of %lld: %lld done", (long long)n, (long long)done);
+            if (memcmp(dref, dgot, (size_t)n * 4) || memcmp(cref, cgot, (size_t)n * 4))
+                bad++;
+        }
+        CHECK(bad == 0, "avx2 smooth span: %ld of %ld spans differ", bad, spans);
+        printf("avx2 smooth span: %ld spans (%ld fragments written), %ld differ from scalar\n", spans, written, bad);
     }
 #endif
     printf("level in use: %s; %d SIMD kernels tested\n", simd_name(simd_level()), tested);
