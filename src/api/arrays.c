@@ -451,21 +451,53 @@ static GLuint element(GLenum type, const void *indices, GLsizei i)
  * lowest to the highest index), lit once, then the primitives by index.
  * 0 if the range is too sparse for that to pay (or memory is short): the
  * caller draws element by element. */
+/* The lowest and highest of count indices (count >= 1). */
+static void index_range(GLenum type, const void *indices, GLsizei count, GLuint *lo, GLuint *hi)
+{
+    GLuint l = 0xffffffffu, h = 0;
+    if (type == GL_UNSIGNED_INT && ((uintptr_t)indices & 3) == 0) {
+        const GLuint *p = indices;
+        for (GLsizei i = 0; i < count; i++) {
+            l = p[i] < l ? p[i] : l;
+            h = p[i] > h ? p[i] : h;
+        }
+    } else {
+        for (GLsizei i = 0; i < count; i++) {
+            GLuint e = element(type, indices, i);
+            l = e < l ? e : l;
+            h = e > h ? e : h;
+        }
+    }
+    *lo = l;
+    *hi = h;
+}
+
 static int draw_elements_direct(struct il_context *ctx, GLenum mode, GLsizei count, GLenum type, const void *indices)
 {
-    GLuint lo = 0xffffffffu, hi = 0;
-    for (GLsizei i = 0; i < count; i++) {
-        GLuint e = element(type, indices, i);
-        lo = e < lo ? e : lo;
-        hi = e > hi ? e : hi;
+    if (count == 0)
+        return 0;
+    GLuint lo, hi;
+    index_range(type, indices, count, &lo, &hi);
+    if (hi > 0x7fffffffu || (size_t)(hi - lo) > 4 * (size_t)count + 1024)
+        return 0;
+    /* the indices relative to the lowest: the caller's own when they are
+     * already (aligned 32-bit indices from 0), else in the context's
+     * buffer, kept from draw to draw */
+    const uint32_t *el;
+    if (type == GL_UNSIGNED_INT && lo == 0 && ((uintptr_t)indices & 3) == 0) {
+        el = indices;
+    } else {
+        if (ctx->element_cap < (size_t)count) {
+            uint32_t *buf = realloc(ctx->element_buf, (size_t)count * sizeof *buf);
+            if (!buf)
+                return 0;
+            ctx->element_buf = buf;
+            ctx->element_cap = (size_t)count;
+        }
+        for (GLsizei i = 0; i < count; i++)
+            ctx->element_buf[i] = element(type, indices, i) - lo;
+        el = ctx->element_buf;
     }
-    if (count == 0 || hi > 0x7fffffffu || (size_t)(hi - lo) > 4 * (size_t)count + 1024)
-        return 0;
-    uint32_t *el = malloc((size_t)count * sizeof *el);
-    if (!el)
-        return 0;
-    for (GLsizei i = 0; i < count; i++)
-        el[i] = element(type, indices, i) - lo;
     if (begin_primitive(ctx, mode)) {
         fill_range(ctx, lo, (size_t)(hi - lo) + 1);
         /* the current values are those of the last element drawn */
@@ -480,7 +512,6 @@ static int draw_elements_direct(struct il_context *ctx, GLenum mode, GLsizei cou
         }
         batch_reset(b);
     }
-    free(el);
     return 1;
 }
 

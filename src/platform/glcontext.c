@@ -37,6 +37,9 @@ void gl_context_teardown(struct il_context *ctx)
 {
     batch_destroy(ctx->batch);
     raster_context_end(ctx);
+    free(ctx->element_buf);
+    ctx->element_buf = NULL;
+    ctx->element_cap = 0;
     free(ctx->fb.accum);
     ctx->fb.accum = NULL;
     lists_context_end(ctx);

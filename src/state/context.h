@@ -483,6 +483,8 @@ struct il_context {
     GLboolean in_begin;                      /* between glBegin and glEnd */
     GLenum begin_mode;
     struct il_batch *batch;                  /* the vertices of this glBegin/glEnd */
+    uint32_t *element_buf;                   /* glDrawElements' indices, rebased (api/arrays.c) */
+    size_t element_cap;
     struct il_tri_queue *tris;               /* triangles waiting for raster_flush (raster/) */
     struct il_tri_queue *tris_spare;         /* the other queue, drawn by the pool when tris_async */
     int tris_async;
