@@ -11,8 +11,14 @@
  * before rasterization. */
 #define IL_SUBPIXEL_BITS 8
 
-/* v snapped to the sub-pixel grid */
+/* v snapped to the sub-pixel grid: as a double, and in sub-pixel units */
 double raster_snap(double v);
+int32_t raster_snap_fixed(double v);
+/* 1 if a triangle whose snapped vertices (sub-pixel units) have this
+ * bounding box holds no pixel centre inside r: the rasterizer's first
+ * test, for rejecting polygons before any setup */
+struct il_rect;
+int raster_box_empty(const struct il_rect *r, int32_t minx, int32_t maxx, int32_t miny, int32_t maxy);
 
 /* A triangle joins the context's queue. raster_flush draws everything
  * queued before it returns, on the worker pool when that is large

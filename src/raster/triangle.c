@@ -35,6 +35,24 @@ static int64_t snap(double v)
 }
 
 double raster_snap(double v) { return (double)snap(v) / ONE; }
+int32_t raster_snap_fixed(double v) { return (int32_t)snap(v); } /* within +-2^30 */
+
+/* The pixels whose centres (px * ONE + ONE/2) can lie in [min, max]:
+ * [*p0, *p1), cut to [lo, hi). */
+static void centre_range(int64_t min, int64_t max, int lo, int hi, int64_t *p0, int64_t *p1)
+{
+    int64_t a = (min - ONE / 2 + ONE - 1) >> IL_SUBPIXEL_BITS, b = ((max - ONE / 2) >> IL_SUBPIXEL_BITS) + 1;
+    *p0 = a < lo ? lo : a;
+    *p1 = b > hi ? hi : b;
+}
+
+int raster_box_empty(const struct il_rect *r, int32_t minx, int32_t maxx, int32_t miny, int32_t maxy)
+{
+    int64_t bx0, bx1, by0, by1;
+    centre_range(minx, maxx, r->x0, r->x1, &bx0, &bx1);
+    centre_range(miny, maxy, r->y0, r->y1, &by0, &by1);
+    return bx0 >= bx1 || by0 >= by1;
+}
 
 /* floor(n / d) for n >= 0 and d >= ONE (a step of an edge function), inv
  * being 1.0 / d: in exact integers without a division per row (an integer
@@ -230,13 +248,9 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
     int64_t maxx = x0 > x1 ? (x0 > x2 ? x0 : x2) : (x1 > x2 ? x1 : x2);
     int64_t miny = y0 < y1 ? (y0 < y2 ? y0 : y2) : (y1 < y2 ? y1 : y2);
     int64_t maxy = y0 > y1 ? (y0 > y2 ? y0 : y2) : (y1 > y2 ? y1 : y2);
-    /* pixels whose centres can lie inside: centre = px * ONE + ONE/2 */
-    int64_t bx0 = (minx - ONE / 2 + ONE - 1) >> IL_SUBPIXEL_BITS, bx1 = ((maxx - ONE / 2) >> IL_SUBPIXEL_BITS) + 1;
-    int64_t by0 = (miny - ONE / 2 + ONE - 1) >> IL_SUBPIXEL_BITS, by1 = ((maxy - ONE / 2) >> IL_SUBPIXEL_BITS) + 1;
-    if (bx0 < r.x0) bx0 = r.x0;
-    if (by0 < r.y0) by0 = r.y0;
-    if (bx1 > r.x1) bx1 = r.x1;
-    if (by1 > r.y1) by1 = r.y1;
+    int64_t bx0, bx1, by0, by1; /* the pixels whose centres can lie inside */
+    centre_range(minx, maxx, r.x0, r.x1, &bx0, &bx1);
+    centre_range(miny, maxy, r.y0, r.y1, &by0, &by1);
     if (bx0 >= bx1 || by0 >= by1)
         return;
     if (rows.count > 1) { /* the first and last row of this thread's blocks there */

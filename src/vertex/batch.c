@@ -32,8 +32,10 @@ static void free_arrays(struct il_batch *b)
     for (int k = 0; k < 5; k++) free(b->win[k]);
     free(b->inside);
     free(b->psize);
-    free(b->blk[0]);
-    free(b->blk[1]);
+    for (int k = 0; k < 2; k++) {
+        free(b->blk[k]);
+        free(b->snap[k]);
+    }
 }
 
 void batch_destroy(struct il_batch *b)

@@ -36,6 +36,7 @@ struct il_batch {
     double *win[5];
     float *psize;
     int32_t *blk[2];             /* the row blocks it can reach (raster_row_blocks) */
+    int32_t *snap[2];            /* x and y snapped to the sub-pixel grid (raster_snap_fixed) */
 };
 
 struct il_batch *batch_create(void);

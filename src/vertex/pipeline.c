@@ -31,6 +31,10 @@ struct stage {
      * part_index; part_count 0 when one thread draws through the sink */
     int part_index, part_count;
     struct il_raster_state rs;   /* for a part: the state the rasterizer reads */
+    /* filled polygons to the framebuffer: those of inside vertices that
+     * hold no pixel centre of the bounds are dropped before any setup */
+    int reject_empty;
+    struct il_rect bounds;
 };
 
 /* ---- clipping ---- */
@@ -239,6 +243,9 @@ static int prepare_vertices(struct stage *st)
             int32_t *bl = realloc(b->blk[k], cap * sizeof *bl);
             if (!bl) return 0;
             b->blk[k] = bl;
+            int32_t *sn = realloc(b->snap[k], cap * sizeof *sn);
+            if (!sn) return 0;
+            b->snap[k] = sn;
         }
         b->post_cap = cap;
     }
@@ -284,6 +291,8 @@ static void prepare_range(const struct stage *st, size_t s, size_t e)
             b->win[0][i] = w.x; b->win[1][i] = w.y; b->win[2][i] = w.z; b->win[3][i] = w.w; b->win[4][i] = w.fog;
             b->psize[i] = w.size;
             raster_row_blocks(w.y, &b->blk[0][i], &b->blk[1][i]);
+            b->snap[0][i] = raster_snap_fixed(w.x);
+            b->snap[1][i] = raster_snap_fixed(w.y);
         }
     }
 }
@@ -391,6 +400,16 @@ static int stage_polygon_inside(struct stage *st, const size_t *idx, int n, size
         }
         if (!raster_blocks_touch(lo, hi, st->part_index, st->part_count))
             return 1; /* none of this thread's rows */
+    }
+    if (st->reject_empty) {
+        int32_t x0 = b->snap[0][idx[0]], x1 = x0, y0 = b->snap[1][idx[0]], y1 = y0;
+        for (int i = 1; i < n; i++) {
+            int32_t x = b->snap[0][idx[i]], y = b->snap[1][idx[i]];
+            x0 = x < x0 ? x : x0; x1 = x > x1 ? x : x1;
+            y0 = y < y0 ? y : y0; y1 = y > y1 ? y : y1;
+        }
+        if (raster_box_empty(&st->bounds, x0, x1, y0, y1))
+            return 1; /* the rasterizer would draw nothing */
     }
     struct il_wvert w[4];
     for (int i = 0; i < n; i++) {
@@ -560,8 +579,11 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
         il_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
-    if (st.sink == &raster_sink)
+    if (st.sink == &raster_sink) {
         raster_begin_draw(ctx);
+        st.reject_empty = ctx->s.polygon.mode[0] == GL_FILL && ctx->s.polygon.mode[1] == GL_FILL;
+        st.bounds = raster_bounds(ctx);
+    }
     if (!parallel_walk(&st, mode, el, n))
         walk(&st, mode, el, n);
     raster_end_draw(ctx);
