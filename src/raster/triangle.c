@@ -57,11 +57,11 @@ int raster_box_empty(const struct il_rect *r, int32_t minx, int32_t maxx, int32_
 /* floor(n / d) for n >= 0 and d >= ONE (a step of an edge function), inv
  * being 1.0 / d: in exact integers without a division per row (an integer
  * division costs tens of cycles, several times a row). The estimate from
- * the reciprocal is within one of the quotient (it is below 2^55), and
- * the products decide. */
+ * the reciprocal (or, inv 0, a double division) is within one of the
+ * quotient (it is below 2^55), and the products decide. */
 static int64_t floor_div(int64_t n, int64_t d, double inv)
 {
-    int64_t q = (int64_t)((double)n * inv);
+    int64_t q = (int64_t)(inv != 0.0 ? (double)n * inv : (double)n / (double)d);
     while (q > 0 && q * d > n) q--;
     while ((q + 1) * d <= n) q++;
     return q;
@@ -83,7 +83,7 @@ static void edge_setup(struct edge *e, int64_t px, int64_t py, int64_t qx, int64
     e->b = dx;
     e->c = dy * px - dx * py;
     e->bias = (dy < 0 || (dy == 0 && dx < 0)) ? 0 : 1;
-    e->inv = dy != 0 ? 1.0 / (double)((dy < 0 ? -dy : dy) * ONE) : 0.0;
+    e->inv = 0.0; /* set by draw_triangle when the triangle has rows enough to pay for it */
 }
 
 /* The rows a thread draws: those of the blocks b with b % count == index. */
@@ -150,7 +150,7 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
         const int le = p->rs->func == GL_LEQUAL;
         int64_t j = 0, n = s1 - s0;
 #if defined(__x86_64__)
-        if (p->rs->avx2 && p->rs->depth_bits == 24) { /* four at a time, the same operations */
+        if (p->rs->avx2 && p->rs->depth_bits == 24 && n >= 8) { /* four at a time, the same operations */
             j = plain_span_constant_avx2(p, d, out, n, w1, w2, le);
             w1 += j * p->step1;
             w2 += j * p->step2;
@@ -170,7 +170,7 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
     }
     int64_t from = s0;
 #if defined(__x86_64__)
-    if (p->rs->avx2 && !p->constant &&
+    if (p->rs->avx2 && !p->constant && s1 - s0 >= 8 &&
         (p->rs->depth_bits == 0 ||
          (p->rs->depth_bits == 24 && p->rs->mask && (p->rs->func == GL_LESS || p->rs->func == GL_LEQUAL)))) {
         /* four at a time, the same operations */
@@ -273,6 +273,10 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
     edge_setup(&e0, x1, y1, x2, y2);
     edge_setup(&e1, x2, y2, x0, y0);
     edge_setup(&e2, x0, y0, x1, y1);
+    if (by1 - by0 >= 4) /* the rows' span bounds by reciprocals: three divisions, once */
+        for (struct edge *e = &e0; e; e = e == &e0 ? &e1 : e == &e1 ? &e2 : NULL)
+            if (e->a != 0)
+                e->inv = 1.0 / (double)((e->a < 0 ? -e->a : e->a) * ONE);
     const int stipple = rs->stipple, fogged = rs->fogged, plain = rs->plain;
 
     /* perspective: interpolate c/w and 1/w */
