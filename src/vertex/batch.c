@@ -31,6 +31,7 @@ static void free_arrays(struct il_batch *b)
     }
     for (int k = 0; k < 5; k++) free(b->win[k]);
     free(b->inside);
+    free(b->outcode);
     free(b->psize);
     for (int k = 0; k < 2; k++) {
         free(b->blk[k]);

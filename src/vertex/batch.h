@@ -33,6 +33,7 @@ struct il_batch {
      * (x, y, z, clip w), fog coordinate and point size: primitives of such
      * vertices skip clipping and projection */
     unsigned char *inside;
+    uint32_t *outcode;           /* bit p: outside clip plane p (pipeline.c's numbering, at most 18) */
     double *win[5];
     float *psize;
     int32_t *blk[2];             /* the row blocks it can reach (raster_row_blocks) */

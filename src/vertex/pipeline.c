@@ -236,6 +236,9 @@ static int prepare_vertices(struct stage *st)
         unsigned char *in = realloc(b->inside, cap);
         if (!in) return 0;
         b->inside = in;
+        uint32_t *oc = realloc(b->outcode, cap * sizeof *oc);
+        if (!oc) return 0;
+        b->outcode = oc;
         float *ps = realloc(b->psize, cap * sizeof *ps);
         if (!ps) return 0;
         b->psize = ps;
@@ -283,7 +286,12 @@ static void prepare_range(const struct stage *st, size_t s, size_t e)
         memcpy(c.clip, clip, sizeof clip);
         memcpy(c.eye, eye, sizeof eye);
         c.fogc = b->fogc[i];
-        int in = point_inside(st, &c) && clip[3] > 0.0;
+        uint32_t code = 0;
+        for (int p = 0; p < plane_count(st); p++)
+            if (!(plane_distance(st, p, &c) >= 0.0))
+                code |= 1u << p;
+        b->outcode[i] = code;
+        int in = code == 0 && clip[3] > 0.0;
         b->inside[i] = (unsigned char)in;
         if (in) {
             struct il_wvert w;
@@ -435,6 +443,12 @@ static void stage_polygon(struct stage *st, const size_t *idx, int n, size_t pro
 {
     if (n <= 4 && stage_polygon_inside(st, idx, n, provoking, all_edges))
         return;
+    if (n <= 4) { /* every vertex outside one plane: clipping leaves nothing */
+        uint32_t all = 0xffffffffu;
+        for (int i = 0; i < n; i++) all &= st->b->outcode[idx[i]];
+        if (all)
+            return;
+    }
     enum { SMALL = 32 };
     struct il_cvert small[2][SMALL], *v = small[0], *tmp = small[1];
     struct il_wvert wsmall[SMALL], *w = wsmall;
