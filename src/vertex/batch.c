@@ -135,11 +135,10 @@ static void light_range(struct il_context *ctx, size_t s, size_t e)
             for (int f = 0; f < 2; f++)
                 for (int k2 = 0; k2 < 2; k2++)
                     for (int k = 0; k < 4; k++) out.color[f][k2][k] = b->out[f][k2][k] + o;
+            /* one-sided, the back colours are not computed: a back face
+             * shows the front colour (pipeline.c reads the back ones only
+             * under two-sided lighting) */
             light_eval_batch(&ctx->derived, m, vx, vy, vz, nx, ny, nz, &out);
-            if (!out.want_back) /* one-sided: the back face shows the front colour */
-                for (int k2 = 0; k2 < 2; k2++)
-                    for (int k = 0; k < 4; k++)
-                        memcpy(b->out[1][k2][k] + o, b->out[0][k2][k] + o, m * sizeof(float));
         }
     } else {
         for (size_t i = s; i < e; i++) {

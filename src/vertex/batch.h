@@ -19,7 +19,7 @@ struct il_batch {
     float *secondary[3];
     float *fogc;                 /* current fog coordinate */
     float *tex[IL_MAX_TEXTURE_UNITS][4]; /* current texture coordinates, per unit */
-    float *out[2][2][4];         /* lit colours [face][primary/secondary][rgba] */
+    float *out[2][2][4];         /* lit colours [face][primary/secondary][rgba]; the back face's only under two-sided lighting */
     double *eye[4];              /* eye coordinates */
     unsigned char *edge;
     int failed;                  /* an allocation failed: the primitive is dropped */
