@@ -149,6 +149,19 @@ double threads_parallel_pixels(void)
     return pool.parallel_pixels;
 }
 
+/* Hand fn to the workers (the pool is busy, held by the caller). */
+static void launch(void (*fn)(void *, int, int), void *arg, int async)
+{
+    pthread_mutex_lock(&pool.lock);
+    pool.fn = fn;
+    pool.arg = arg;
+    pool.async = async;
+    __atomic_store_n(&pool.running, pool.count - 1, __ATOMIC_RELAXED);
+    __atomic_add_fetch(&pool.generation, 1, __ATOMIC_RELEASE);
+    pthread_cond_broadcast(&pool.start);
+    pthread_mutex_unlock(&pool.lock);
+}
+
 int threads_run(void (*fn)(void *arg, int index, int count), void *arg)
 {
     if (threads_count() == 1) {
@@ -157,21 +170,9 @@ int threads_run(void (*fn)(void *arg, int index, int count), void *arg)
     }
     if (pthread_mutex_trylock(&pool.busy) != 0)
         return 0;
-    pthread_mutex_lock(&pool.lock);
-    pool.fn = fn;
-    pool.arg = arg;
-    pool.async = 0;
-    __atomic_store_n(&pool.running, pool.count - 1, __ATOMIC_RELAXED);
-    __atomic_add_fetch(&pool.generation, 1, __ATOMIC_RELEASE);
-    pthread_cond_broadcast(&pool.start);
-    pthread_mutex_unlock(&pool.lock);
+    launch(fn, arg, 0);
     fn(arg, 0, pool.count);
-    spin_while_running();
-    pthread_mutex_lock(&pool.lock);
-    while (__atomic_load_n(&pool.running, __ATOMIC_ACQUIRE) > 0)
-        pthread_cond_wait(&pool.done, &pool.lock);
-    pthread_mutex_unlock(&pool.lock);
-    pthread_mutex_unlock(&pool.busy);
+    threads_finish();
     return 1;
 }
 
@@ -179,14 +180,7 @@ int threads_start(void (*fn)(void *arg, int index, int count), void *arg)
 {
     if (threads_count() == 1 || pthread_mutex_trylock(&pool.busy) != 0)
         return 0;
-    pthread_mutex_lock(&pool.lock);
-    pool.fn = fn;
-    pool.arg = arg;
-    pool.async = 1;
-    __atomic_store_n(&pool.running, pool.count - 1, __ATOMIC_RELAXED);
-    __atomic_add_fetch(&pool.generation, 1, __ATOMIC_RELEASE);
-    pthread_cond_broadcast(&pool.start);
-    pthread_mutex_unlock(&pool.lock);
+    launch(fn, arg, 1);
     return 1;
 }
 

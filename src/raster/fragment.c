@@ -22,22 +22,6 @@ struct il_rect raster_bounds(const struct il_context *ctx)
     return r;
 }
 
-/* The comparison of the alpha, stencil and depth tests: does value pass
- * against the stored (or reference) one? */
-static int compare_passes(GLenum func, uint32_t value, uint32_t against)
-{
-    switch (func) {
-    case GL_NEVER: return 0;
-    case GL_LESS: return value < against;
-    case GL_EQUAL: return value == against;
-    case GL_LEQUAL: return value <= against;
-    case GL_GREATER: return value > against;
-    case GL_NOTEQUAL: return value != against;
-    case GL_GEQUAL: return value >= against;
-    default: return 1; /* GL_ALWAYS */
-    }
-}
-
 static uint32_t unorm8(double v) { return (uint32_t)il_floor(il_clamp01(v) * 255.0 + 0.5); }
 
 /* 4.1.5: apply a stencil operation to the stored value, through the
@@ -200,7 +184,7 @@ void fragment_write(struct il_context *ctx, int x, int y, double z, double fogc,
     }
 
     /* 4.1.4: alpha and reference compared as 8-bit fixed-point values */
-    if (cg->alpha_test && !compare_passes(cg->alpha_func, unorm8(c[3]), unorm8(cg->alpha_ref)))
+    if (cg->alpha_test && !fragment_compare(cg->alpha_func, unorm8(c[3]), unorm8(cg->alpha_ref)))
         return;
 
     /* 4.1.5: with no stencil buffer the test always passes and nothing is written */
@@ -209,7 +193,7 @@ void fragment_write(struct il_context *ctx, int x, int y, double z, double fogc,
     if (sp) {
         uint32_t m = st->value_mask & 0xff;
         uint32_t ref = st->ref < 0 ? 0u : st->ref > 255 ? 255u : (uint32_t)st->ref;
-        if (!compare_passes(st->func, ref & m, *sp & m)) {
+        if (!fragment_compare(st->func, ref & m, *sp & m)) {
             stencil_apply(ctx, sp, st->fail);
             return;
         }
@@ -219,7 +203,7 @@ void fragment_write(struct il_context *ctx, int x, int y, double z, double fogc,
     const struct il_depth_group *dg = &ctx->s.depth;
     if (dg->test && fb->depth) {
         uint32_t zi = fb_depth_fixed(fb, z);
-        if (!compare_passes(dg->func, zi, fb_depth_get(fb, x, y))) {
+        if (!fragment_compare(dg->func, zi, fb_depth_get(fb, x, y))) {
             if (sp)
                 stencil_apply(ctx, sp, st->zfail);
             return;
@@ -261,7 +245,7 @@ void fragment_write_plain(const struct il_context *ctx, int x, int y, double z, 
         uint32_t zi = v >= max ? (uint32_t)max : (uint32_t)v;
         size_t i = (size_t)y * (size_t)fb->width + (size_t)x;
         uint32_t stored = fb->depth_bits == 16 ? ((const uint16_t *)fb->depth)[i] : ((const uint32_t *)fb->depth)[i];
-        if (!compare_passes(dg->func, zi, stored))
+        if (!fragment_compare(dg->func, zi, stored))
             return;
         if (dg->mask) {
             if (fb->depth_bits == 16) ((uint16_t *)fb->depth)[i] = (uint16_t)zi;

@@ -99,6 +99,22 @@ void fragment_write(struct il_context *ctx, int x, int y, double z, double fog, 
  * exactly what fragment_write would, with the colour packed beforehand by
  * fragment_pack_plain (once, for a constant colour). */
 int fragment_plain(const struct il_context *ctx);
+/* The comparison of the alpha, stencil and depth tests: does value pass
+ * against the stored (or reference) one? */
+static inline int fragment_compare(GLenum func, uint32_t value, uint32_t against)
+{
+    switch (func) {
+    case GL_NEVER: return 0;
+    case GL_LESS: return value < against;
+    case GL_EQUAL: return value == against;
+    case GL_LEQUAL: return value <= against;
+    case GL_GREATER: return value > against;
+    case GL_NOTEQUAL: return value != against;
+    case GL_GEQUAL: return value >= against;
+    default: return 1; /* GL_ALWAYS */
+    }
+}
+
 static inline uint8_t fragment_to8(double c)
 {
     /* floor(v) of a v in [0, 2^32) is its truncation: the same value

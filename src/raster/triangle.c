@@ -124,20 +124,6 @@ void raster_state_init(struct il_context *ctx, struct il_raster_state *rs)
     rs->format = fb->format;
 }
 
-static inline int depth_passes(GLenum func, uint32_t v, uint32_t stored)
-{
-    switch (func) { /* as fragment.c's compare_passes */
-    case GL_NEVER: return 0;
-    case GL_LESS: return v < stored;
-    case GL_EQUAL: return v == stored;
-    case GL_LEQUAL: return v <= stored;
-    case GL_GREATER: return v > stored;
-    case GL_NOTEQUAL: return v != stored;
-    case GL_GEQUAL: return v >= stored;
-    default: return 1;
-    }
-}
-
 static void plain_span(struct il_context *ctx, const struct plain_span *p, int64_t py, int64_t s0, int64_t s1,
                        int64_t w0, int64_t w1, int64_t w2)
 {
@@ -192,13 +178,13 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
             size_t i = zi0 + (size_t)(px - s0);
             if (p->rs->depth_bits == 16) {
                 uint16_t *d = (uint16_t *)p->rs->depth + i;
-                if (!depth_passes(p->rs->func, zi, *d))
+                if (!fragment_compare(p->rs->func, zi, *d))
                     continue;
                 if (p->rs->mask)
                     *d = (uint16_t)zi;
             } else {
                 uint32_t *d = (uint32_t *)p->rs->depth + i;
-                if (!depth_passes(p->rs->func, zi, *d))
+                if (!fragment_compare(p->rs->func, zi, *d))
                     continue;
                 if (p->rs->mask)
                     *d = zi;

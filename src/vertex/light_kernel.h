@@ -43,6 +43,17 @@ static inline VD v_dot3(VD ax, VD ay, VD az, VD bx, VD by, VD bz)
     return v_add(v_add(v_mul(ax, bx), v_mul(ay, by)), v_mul(az, bz));
 }
 
+/* (x, y, z) times 1 / len on the lanes where len > 0, as light.c makes a
+ * unit vector; the others keep theirs (and divide by 1, not 0). */
+static inline void v_unit3(VD *x, VD *y, VD *z, VD len)
+{
+    VM m = v_gt(len, v_set1(0.0));
+    VD inv = v_div(v_set1(1.0), v_sel(m, len, v_set1(1.0)));
+    *x = v_sel(m, v_mul(*x, inv), *x);
+    *y = v_sel(m, v_mul(*y, inv), *y);
+    *z = v_sel(m, v_mul(*z, inv), *z);
+}
+
 /* il_pow(x, y) on each lane, y the same for all. */
 static inline VD v_pow(VD x, double y)
 {
@@ -103,12 +114,7 @@ kernel_face(const struct il_derived *d, const struct il_face_terms *f, const uns
             pz = v_sub(v_set1(L->position[2]), vz);
             VD dist2 = v_dot3(px, py, pz, px, py, pz);
             VD dist = v_sqrt(dist2);
-            VM m = v_gt(dist, zero);
-            VD safe = v_sel(m, dist, one);
-            VD inv = v_div(one, safe);
-            px = v_sel(m, v_mul(px, inv), px);
-            py = v_sel(m, v_mul(py, inv), py);
-            pz = v_sel(m, v_mul(pz, inv), pz);
+            v_unit3(&px, &py, &pz, dist);
             if (!(known & K_NO_ATT) && L->attenuated)
                 att = v_div(one, v_add(v_add(v_set1(L->attenuation[0]), v_mul(v_set1(L->attenuation[1]), dist)),
                                        v_mul(v_set1(L->attenuation[2]), dist2)));
@@ -141,13 +147,7 @@ kernel_face(const struct il_derived *d, const struct il_face_terms *f, const uns
                 hx = px; hy = py; hz = pz;
                 if (local) { hx = v_add(hx, ux); hy = v_add(hy, uy); hz = v_add(hz, uz); }
                 else hz = v_add(hz, one);
-                VD hl = v_sqrt(v_dot3(hx, hy, hz, hx, hy, hz));
-                VM m = v_gt(hl, zero);
-                VD safe = v_sel(m, hl, one);
-                VD inv = v_div(one, safe);
-                hx = v_sel(m, v_mul(hx, inv), hx);
-                hy = v_sel(m, v_mul(hy, inv), hy);
-                hz = v_sel(m, v_mul(hz, inv), hz);
+                v_unit3(&hx, &hy, &hz, v_sqrt(v_dot3(hx, hy, hz, hx, hy, hz)));
             }
             VD ndh = v_dot3(nx, ny, nz, hx, hy, hz);
             spec = v_sel(lit, v_pow(v_sel(v_gt(ndh, zero), ndh, zero), f->shininess), zero);

@@ -96,6 +96,45 @@ static void random_state(struct il_derived *d, int specials)
     }
 }
 
+#if defined(__x86_64__) /* the AVX2 spans' tests */
+/* The plain path's scalar steps for one fragment's depth, written out:
+ * the barycentric weights l1, l2 to a 24-bit depth. */
+static uint32_t scalar_depth(const struct plain_span *p, double l1, double l2)
+{
+    double z = p->z0 + l1 * p->dz1 + l2 * p->dz2 + p->zoffset;
+    double c = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
+    double v = c * p->rs->max + 0.5;
+    return v >= p->rs->max ? (uint32_t)p->rs->max : (uint32_t)v;
+}
+
+/* and the constant-colour span's, from pixel `from` on */
+static long scalar_constant_span(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t from, int64_t n,
+                                 int64_t w1, int64_t w2, int le)
+{
+    long written = 0;
+    for (int64_t j = from; j < n; j++) {
+        uint32_t zi = scalar_depth(p, (double)(w1 + j * p->step1) * p->inv_area, (double)(w2 + j * p->step2) * p->inv_area);
+        if (zi < d[j] || (le && zi == d[j])) {
+            d[j] = zi;
+            memcpy(out + 4 * j, p->packed, 4);
+            written++;
+        }
+    }
+    return written;
+}
+
+/* Random stored depths and colours, the same in both copies. */
+static void span_buffers(int64_t n, uint32_t *dref, uint32_t *dgot, uint8_t *cref, uint8_t *cgot)
+{
+    for (int64_t j = 0; j < n; j++) {
+        dref[j] = dgot[j] = (uint32_t)(next() % 16777216);
+        uint32_t c0 = (uint32_t)next();
+        memcpy(cref + 4 * j, &c0, 4);
+        memcpy(cgot + 4 * j, &c0, 4);
+    }
+}
+#endif
+
 enum { MAXN = 67 };
 struct outputs { float c[2][2][4][MAXN]; double sum[2][2][3][MAXN]; };
 
@@ -215,39 +254,11 @@ int main(void)
             int le = (int)(next() % 2);
             static uint32_t dref[SPAN], dgot[SPAN];
             static uint8_t cref[SPAN * 4], cgot[SPAN * 4];
-            for (int64_t j = 0; j < n; j++) {
-                dref[j] = dgot[j] = (uint32_t)(next() % 16777216);
-                uint32_t c0 = (uint32_t)next();
-                memcpy(cref + 4 * j, &c0, 4);
-                memcpy(cgot + 4 * j, &c0, 4);
-            }
-            /* the scalar steps */
-            for (int64_t j = 0; j < n; j++) {
-                double l1 = (double)(w1 + j * p.step1) * p.inv_area, l2 = (double)(w2 + j * p.step2) * p.inv_area;
-                double z = p.z0 + l1 * p.dz1 + l2 * p.dz2 + p.zoffset;
-                double c = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
-                double v = c * rs.max + 0.5;
-                uint32_t zi = v >= rs.max ? (uint32_t)rs.max : (uint32_t)v;
-                if (zi < dref[j] || (le && zi == dref[j])) {
-                    dref[j] = zi;
-                    memcpy(cref + 4 * j, p.packed, 4);
-                    written++;
-                }
-            }
+            span_buffers(n, dref, dgot, cref, cgot);
+            written += scalar_constant_span(&p, dref, cref, 0, n, w1, w2, le);
             int64_t done = plain_span_constant_avx2(&p, dgot, cgot, n, w1, w2, le);
             CHECK(done == n, "span of %lld: %lld done", (long long)n, (long long)done);
-            /* the rest as the caller does it */
-            for (int64_t j = done; j < n; j++) {
-                double l1 = (double)(w1 + j * p.step1) * p.inv_area, l2 = (double)(w2 + j * p.step2) * p.inv_area;
-                double z = p.z0 + l1 * p.dz1 + l2 * p.dz2 + p.zoffset;
-                double c = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
-                double v = c * rs.max + 0.5;
-                uint32_t zi = v >= rs.max ? (uint32_t)rs.max : (uint32_t)v;
-                if (zi < dgot[j] || (le && zi == dgot[j])) {
-                    dgot[j] = zi;
-                    memcpy(cgot + 4 * j, p.packed, 4);
-                }
-            }
+            scalar_constant_span(&p, dgot, cgot, done, n, w1, w2, le); /* the rest, as the caller does it */
             spans++;
             if (memcmp(dref, dgot, (size_t)n * 4) || memcmp(cref, cgot, (size_t)n * 4))
                 bad++;
@@ -283,22 +294,14 @@ int main(void)
             int le = (int)(next() % 2), depth = (int)(next() % 3 != 0), bgra = (int)(next() % 2);
             static uint32_t dref[SPAN], dgot[SPAN];
             static uint8_t cref[SPAN * 4], cgot[SPAN * 4];
-            for (int64_t j = 0; j < n; j++) {
-                dref[j] = dgot[j] = (uint32_t)(next() % 16777216);
-                uint32_t c0 = (uint32_t)next();
-                memcpy(cref + 4 * j, &c0, 4);
-                memcpy(cgot + 4 * j, &c0, 4);
-            }
+            span_buffers(n, dref, dgot, cref, cgot);
             int64_t done = plain_span_smooth_avx2(&p, depth ? dgot : NULL, cgot, n, w0, w1, w2, le, bgra);
             for (int64_t j = 0; j < n; j++) { /* the scalar steps (for the rest, as the caller does them) */
                 uint32_t *dd = j < done ? dref : dgot;
                 uint8_t *cc = j < done ? cref : cgot;
                 double l1 = (double)(w1 + j * p.step1) * p.inv_area, l2 = (double)(w2 + j * p.step2) * p.inv_area;
                 if (depth) {
-                    double z = p.z0 + l1 * p.dz1 + l2 * p.dz2 + p.zoffset;
-                    double c = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
-                    double v = c * rs.max + 0.5;
-                    uint32_t zi = v >= rs.max ? (uint32_t)rs.max : (uint32_t)v;
+                    uint32_t zi = scalar_depth(&p, l1, l2);
                     if (!(zi < dd[j] || (le && zi == dd[j])))
                         continue;
                     dd[j] = zi;
