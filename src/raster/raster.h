@@ -72,12 +72,10 @@ void raster_state_init(struct il_context *ctx, struct il_raster_state *rs);
  * at once (pipeline.c). */
 void raster_polygon_rows(struct il_context *ctx, const struct il_raster_state *rs, const struct il_wvert *v, int n,
                          double zoffset, int index, int count);
-/* The row blocks a vertex at window y can reach, [lo, hi] (hi < lo: none);
- * a polygon reaches at most the blocks from its vertices' lowest lo to
- * their highest hi. raster_blocks_touch: does [lo, hi] hold a block b with
- * b % count == index? (a cheap test before setting a polygon up) */
-void raster_row_blocks(double y, int32_t *lo, int32_t *hi);
-int raster_blocks_touch(int32_t lo, int32_t hi, int index, int count);
+/* Does a polygon whose snapped vertices span miny .. maxy (sub-pixel
+ * units) have a pixel-centre row inside r in a block b with b % count ==
+ * index? (a cheap test before setting it up, for one thread's part) */
+int raster_box_touches(const struct il_rect *r, int32_t miny, int32_t maxy, int index, int count);
 void raster_context_end(struct il_context *ctx); /* frees the queue */
 void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
                  int first, double zoffset);

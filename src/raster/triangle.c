@@ -420,24 +420,27 @@ void raster_polygon_rows(struct il_context *ctx, const struct il_raster_state *r
         draw_triangle(ctx, rs, &v[0], &v[i], &v[i + 1], zoffset, (struct rows){ index, count });
 }
 
-void raster_row_blocks(double y, int32_t *lo, int32_t *hi)
+/* The row blocks holding the pixel-centre rows inside r of a polygon
+ * whose snapped vertices span miny .. maxy: [*b0, *b1]; 0 if none. */
+static int box_blocks(const struct il_rect *r, int64_t miny, int64_t maxy, int64_t *b0, int64_t *b1)
 {
-    /* y as snap() holds it, then a row more on each side than the snapped
-     * vertex can reach (rows below 0 do not exist: hi may be below lo) */
-    const double limit = 4194304.0;
-    y = y != y ? 0.0 : y < -limit ? -limit : y > limit ? limit : y;
-    int64_t f = (int64_t)il_floor(y), r0 = f - 1 < 0 ? 0 : f - 1, r1 = f + 1;
-    *lo = (int32_t)(r0 >> ROW_BLOCK_SHIFT);
-    *hi = (int32_t)(r1 >> ROW_BLOCK_SHIFT);
+    int64_t by0, by1;
+    centre_range(miny, maxy, r->y0, r->y1, &by0, &by1);
+    if (by0 >= by1)
+        return 0;
+    *b0 = by0 >> ROW_BLOCK_SHIFT;
+    *b1 = (by1 - 1) >> ROW_BLOCK_SHIFT;
+    return 1;
 }
 
-int raster_blocks_touch(int32_t lo, int32_t hi, int index, int count)
+int raster_box_touches(const struct il_rect *r, int32_t miny, int32_t maxy, int index, int count)
 {
-    if (hi < lo)
+    int64_t b0, b1;
+    if (!box_blocks(r, miny, maxy, &b0, &b1))
         return 0;
-    if (hi - lo + 1 >= count)
+    if (b1 - b0 + 1 >= count)
         return 1;
-    for (int32_t b = lo; b <= hi; b++)
+    for (int64_t b = b0; b <= b1; b++)
         if (b % count == index)
             return 1;
     return 0;
@@ -531,19 +534,16 @@ static void queue_bin(struct il_tri_queue *q)
 {
     memset(q->nbin, 0, sizeof q->nbin);
     for (int i = 0; i < q->n; i++) {
-        int32_t b0 = INT32_MAX, b1 = INT32_MIN;
-        for (int k = 0; k < 3; k++) {
-            int32_t lo, hi;
-            raster_row_blocks(q->t[i].v[k].y, &lo, &hi);
-            b0 = lo < b0 ? lo : b0;
-            b1 = hi > b1 ? hi : b1;
-        }
-        if (b0 > b1)
+        const struct il_wvert *v = q->t[i].v;
+        int64_t y0 = snap(v[0].y), y1 = snap(v[1].y), y2 = snap(v[2].y), b0, b1;
+        int64_t lo = y0 < y1 ? (y0 < y2 ? y0 : y2) : (y1 < y2 ? y1 : y2);
+        int64_t hi = y0 > y1 ? (y0 > y2 ? y0 : y2) : (y1 > y2 ? y1 : y2);
+        if (!box_blocks(&q->rs.bounds, lo, hi, &b0, &b1))
             continue;
         if (b1 - b0 + 1 >= q->threads)
             for (int k = 0; k < q->threads; k++) q->bin[k][q->nbin[k]++] = (uint16_t)i;
         else
-            for (int32_t bl = b0; bl <= b1; bl++) { /* distinct threads */
+            for (int64_t bl = b0; bl <= b1; bl++) { /* distinct threads */
                 int k = (int)(bl % q->threads);
                 q->bin[k][q->nbin[k]++] = (uint16_t)i;
             }
@@ -580,9 +580,8 @@ static void finish_async(struct il_context *ctx)
 /* Draw the queue now: on every thread when it is large enough (a small
  * one draws on the calling thread: waking the pool would cost more than
  * it saves). */
-static void draw_now(struct il_context *ctx, struct il_tri_queue *q)
+static void draw_now(struct il_tri_queue *q)
 {
-    (void)ctx;
     int parallel = q->pixels >= threads_parallel_pixels() && q->threads > 1;
     if (parallel)
         queue_bin(q);
@@ -595,7 +594,7 @@ void raster_flush(struct il_context *ctx)
 {
     finish_async(ctx);
     if (ctx->tris && ctx->tris->n > 0)
-        draw_now(ctx, ctx->tris);
+        draw_now(ctx->tris);
     pending_update(ctx);
 }
 
@@ -617,7 +616,7 @@ static void raster_handoff(struct il_context *ctx)
     }
     if (q->rs.texturing || q->pixels >= ASYNC_PIXELS || q->threads < 2 ||
         (!ctx->tris_spare && !(ctx->tris_spare = queue_new()))) {
-        draw_now(ctx, q);
+        draw_now(q);
         pending_update(ctx);
         return;
     }
@@ -628,7 +627,7 @@ static void raster_handoff(struct il_context *ctx)
     } else { /* the pool is busy: draw it here */
         ctx->tris_spare = ctx->tris;
         ctx->tris = q;
-        draw_now(ctx, q);
+        draw_now(q);
     }
     pending_update(ctx);
 }

@@ -33,10 +33,7 @@ static void free_arrays(struct il_batch *b)
     free(b->inside);
     free(b->outcode);
     free(b->psize);
-    for (int k = 0; k < 2; k++) {
-        free(b->blk[k]);
-        free(b->snap[k]);
-    }
+    for (int k = 0; k < 2; k++) free(b->snap[k]);
 }
 
 void batch_destroy(struct il_batch *b)

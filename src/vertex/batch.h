@@ -36,7 +36,6 @@ struct il_batch {
     uint32_t *outcode;           /* bit p: outside clip plane p (pipeline.c's numbering, at most 18) */
     double *win[5];
     float *psize;
-    int32_t *blk[2];             /* the row blocks it can reach (raster_row_blocks) */
     int32_t *snap[2];            /* x and y snapped to the sub-pixel grid (raster_snap_fixed) */
 };
 

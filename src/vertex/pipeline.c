@@ -26,13 +26,14 @@ struct stage {
     /* the units whose texture coordinates a sink reads: those that
      * texture, and unit 0 for feedback; the others are not computed */
     int need[IL_MAX_TEXTURE_UNITS];
-    /* a part of a draw walked by several threads at once (draw_parts):
+    /* a part of a draw walked by several threads at once (parallel_walk):
      * this thread rasterizes the row blocks b with b % part_count ==
      * part_index; part_count 0 when one thread draws through the sink */
     int part_index, part_count;
     struct il_raster_state rs;   /* for a part: the state the rasterizer reads */
-    /* filled polygons to the framebuffer: those of inside vertices that
-     * hold no pixel centre of the bounds are dropped before any setup */
+    /* filled polygons to the framebuffer (always so for a part): those of
+     * inside vertices that hold no pixel centre of the bounds, or none in
+     * a part's rows, are dropped before any setup */
     int reject_empty;
     struct il_rect bounds;
 };
@@ -243,9 +244,6 @@ static int prepare_vertices(struct stage *st)
         if (!ps) return 0;
         b->psize = ps;
         for (int k = 0; k < 2; k++) {
-            int32_t *bl = realloc(b->blk[k], cap * sizeof *bl);
-            if (!bl) return 0;
-            b->blk[k] = bl;
             int32_t *sn = realloc(b->snap[k], cap * sizeof *sn);
             if (!sn) return 0;
             b->snap[k] = sn;
@@ -298,7 +296,6 @@ static void prepare_range(const struct stage *st, size_t s, size_t e)
             project_position(ctx, &c, &w);
             b->win[0][i] = w.x; b->win[1][i] = w.y; b->win[2][i] = w.z; b->win[3][i] = w.w; b->win[4][i] = w.fog;
             b->psize[i] = w.size;
-            raster_row_blocks(w.y, &b->blk[0][i], &b->blk[1][i]);
             b->snap[0][i] = raster_snap_fixed(w.x);
             b->snap[1][i] = raster_snap_fixed(w.y);
         }
@@ -399,17 +396,7 @@ static int stage_polygon_inside(struct stage *st, const size_t *idx, int n, size
     for (int i = 0; i < n; i++)
         if (!b->inside[idx[i]])
             return 0;
-    if (st->part_count) {
-        int32_t lo = b->blk[0][idx[0]], hi = b->blk[1][idx[0]];
-        for (int i = 1; i < n; i++) {
-            int32_t l = b->blk[0][idx[i]], h = b->blk[1][idx[i]];
-            lo = l < lo ? l : lo;
-            hi = h > hi ? h : hi;
-        }
-        if (!raster_blocks_touch(lo, hi, st->part_index, st->part_count))
-            return 1; /* none of this thread's rows */
-    }
-    if (st->reject_empty) {
+    if (st->reject_empty) { /* from the snapped box, before any setup */
         int32_t x0 = b->snap[0][idx[0]], x1 = x0, y0 = b->snap[1][idx[0]], y1 = y0;
         for (int i = 1; i < n; i++) {
             int32_t x = b->snap[0][idx[i]], y = b->snap[1][idx[i]];
@@ -418,6 +405,8 @@ static int stage_polygon_inside(struct stage *st, const size_t *idx, int n, size
         }
         if (raster_box_empty(&st->bounds, x0, x1, y0, y1))
             return 1; /* the rasterizer would draw nothing */
+        if (st->part_count && !raster_box_touches(&st->bounds, y0, y1, st->part_index, st->part_count))
+            return 1; /* none of this thread's rows */
     }
     struct il_wvert w[4];
     for (int i = 0; i < n; i++) {
@@ -663,7 +652,7 @@ static void walk(struct stage *st_, GLenum mode, const uint32_t *el, size_t n)
  * thread of the pool at once, each drawing only its own row blocks, the
  * rasterizer's rule: a pixel is written by one thread, in primitive order,
  * as a single thread would write it. Each thread sets up only the
- * primitives that reach its rows (raster_blocks_touch). 0 if the draw is
+ * primitives that reach its rows (raster_box_touches). 0 if the draw is
  * not one of those (or the pool is busy): the caller walks it alone. */
 struct walk_job { const struct stage *st; GLenum mode; const uint32_t *el; size_t n; };
 
