@@ -16,6 +16,8 @@ static struct {
     unsigned long generation;    /* one more per job */
     int running;                 /* workers still on the current job */
     int async;                   /* the job runs on the workers alone (threads_start) */
+    int started;                 /* a threads_start job awaits its threads_finish, */
+    pthread_t starter;           /* from this thread */
     void (*fn)(void *, int, int);
     void *arg;
 } pool = { .once = PTHREAD_ONCE_INIT, .busy = PTHREAD_MUTEX_INITIALIZER, .lock = PTHREAD_MUTEX_INITIALIZER,
@@ -90,6 +92,10 @@ static void child_after_fork(void)
     pool.done = fresh_cond;
     pool.running = 0;
     pool.count = 1;
+    /* the job the forking thread started was drawn (before_fork): its
+     * threads_finish, still to come, unlocks busy */
+    if (pool.started && pthread_equal(pool.starter, pthread_self()))
+        pthread_mutex_lock(&pool.busy);
 }
 
 /* The parent lets a job started by threads_start finish before it forks,
@@ -180,12 +186,15 @@ int threads_start(void (*fn)(void *arg, int index, int count), void *arg)
 {
     if (threads_count() == 1 || pthread_mutex_trylock(&pool.busy) != 0)
         return 0;
+    pool.started = 1;
+    pool.starter = pthread_self();
     launch(fn, arg, 1);
     return 1;
 }
 
 void threads_finish(void)
 {
+    pool.started = 0;
     spin_while_running();
     pthread_mutex_lock(&pool.lock);
     while (__atomic_load_n(&pool.running, __ATOMIC_ACQUIRE) > 0)
