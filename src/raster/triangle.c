@@ -90,6 +90,13 @@ static void edge_setup(struct edge *e, int64_t px, int64_t py, int64_t qx, int64
 #define ROW_BLOCK_SHIFT 4
 struct rows { int index, count; };
 
+/* The first block from b that is the thread's (count > 1). */
+static int64_t own_block_from(int64_t b, struct rows rows)
+{
+    return b + ((rows.index - b % rows.count) + rows.count) % rows.count;
+}
+
+
 /* The plain fragment path (fragment_plain) for a whole span, with what
  * fragment_write_plain reads from the state taken once per triangle: the
  * same depth values, tests and writes, pixel by pixel. The depth test
@@ -173,7 +180,7 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
         double l1 = (double)w1 * p->inv_area, l2 = (double)w2 * p->inv_area;
         if (p->rs->depth_bits) {
             double z = p->z0 + l1 * p->dz1 + l2 * p->dz2 + p->zoffset;
-            double v = il_clamp01(il_clamp01(z)) * p->rs->max + 0.5;
+            double v = il_clamp01(z) * p->rs->max + 0.5;
             uint32_t zi = v >= p->rs->max ? (uint32_t)p->rs->max : (uint32_t)v;
             size_t i = zi0 + (size_t)(px - s0);
             if (p->rs->depth_bits == 16) {
@@ -241,7 +248,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
         return;
     if (rows.count > 1) { /* the first and last row of this thread's blocks there */
         int64_t b0 = by0 >> ROW_BLOCK_SHIFT, b1 = (by1 - 1) >> ROW_BLOCK_SHIFT;
-        int64_t b = b0 + ((rows.index - b0 % rows.count) + rows.count) % rows.count;
+        int64_t b = own_block_from(b0, rows);
         if (b > b1)
             return;
         if (b > b0)
@@ -305,32 +312,23 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
     uint8_t packed[4] = { 0, 0, 0, 0 };
     if (plain)
         fragment_pack_plain(ctx, colors[0], packed);
-    struct plain_span ps;
     const int fast = plain && !stipple;
-    ps.rs = rs;
-    {
-        ps.inv_area = inv_area;
-        ps.z0 = v0->z;
-        ps.dz1 = v1->z - v0->z;
-        ps.dz2 = v2->z - v0->z;
-        ps.zoffset = zoffset;
-        memcpy(ps.iw, iw, sizeof iw);
-        ps.step0 = e0.a * ONE; ps.step1 = e1.a * ONE; ps.step2 = e2.a * ONE;
-        for (int k = 0; k < 4; k++) { /* (double)c1 - c0, as the general loop computes it */
-            ps.c0[k] = v0->color[0][k];
-            ps.d1[k] = v1->color[0][k] - ps.c0[k];
-            ps.d2[k] = v2->color[0][k] - ps.c0[k];
-        }
-        ps.constant = constant;
-        memcpy(ps.packed, packed, 4);
+    struct plain_span ps = {
+        .rs = rs, .inv_area = inv_area, .z0 = v0->z, .dz1 = v1->z - v0->z, .dz2 = v2->z - v0->z,
+        .zoffset = zoffset, .iw = { iw[0], iw[1], iw[2] },
+        .step0 = e0.a * ONE, .step1 = e1.a * ONE, .step2 = e2.a * ONE, .constant = constant,
+    };
+    memcpy(ps.packed, packed, 4);
+    for (int k = 0; k < 4; k++) { /* (double)c1 - c0, as the general loop computes it */
+        ps.c0[k] = v0->color[0][k];
+        ps.d1[k] = v1->color[0][k] - ps.c0[k];
+        ps.d2[k] = v2->color[0][k] - ps.c0[k];
     }
     const struct edge *es[3] = { &e0, &e1, &e2 };
     for (int64_t py = by0; py < by1; py++) {
         if (rows.count > 1 && ((py >> ROW_BLOCK_SHIFT) % rows.count) != rows.index) {
             /* on to the first row of this thread's next block */
-            int64_t b = py >> ROW_BLOCK_SHIFT;
-            b += ((rows.index - b % rows.count) + rows.count) % rows.count;
-            py = (b << ROW_BLOCK_SHIFT) - 1;
+            py = (own_block_from(py >> ROW_BLOCK_SHIFT, rows) << ROW_BLOCK_SHIFT) - 1;
             continue;
         }
         int64_t cy = py * ONE + ONE / 2, cx = bx0 * ONE + ONE / 2;
@@ -436,14 +434,7 @@ static int box_blocks(const struct il_rect *r, int64_t miny, int64_t maxy, int64
 int raster_box_touches(const struct il_rect *r, int32_t miny, int32_t maxy, int index, int count)
 {
     int64_t b0, b1;
-    if (!box_blocks(r, miny, maxy, &b0, &b1))
-        return 0;
-    if (b1 - b0 + 1 >= count)
-        return 1;
-    for (int64_t b = b0; b <= b1; b++)
-        if (b % count == index)
-            return 1;
-    return 0;
+    return box_blocks(r, miny, maxy, &b0, &b1) && own_block_from(b0, (struct rows){ index, count }) <= b1;
 }
 
 /* ---- the queue ---- */
@@ -453,8 +444,9 @@ int raster_box_touches(const struct il_rect *r, int32_t miny, int32_t maxy, int 
 /* A queue drawn while the caller goes on (raster_end_draw) holds fewer
  * pixels than this; a larger one is worth every thread at once. */
 #define ASYNC_PIXELS 131072.0
-/* and holds at least this many triangles, unless the draw ends with fewer
- * pixels queued than a wake of the pool is worth */
+/* A draw that ends with fewer triangles than this queued (and fewer
+ * pixels than ASYNC_PIXELS) leaves them for the next draw's: handing
+ * over so little would cost more than it overlaps. */
 #define HANDOFF_TRIANGLES 512
 
 /* The queue keeps, besides the triangles, the state to draw them with

@@ -144,12 +144,14 @@ static int clip_line(const struct stage *st, struct il_cvert *a, struct il_cvert
     return 1;
 }
 
-static int point_inside(const struct stage *st, const struct il_cvert *v)
+/* Bit p set: v is outside plane p (or the distance is NaN). */
+static uint32_t outcode(const struct stage *st, const struct il_cvert *v)
 {
+    uint32_t code = 0;
     for (int p = 0; p < plane_count(st); p++)
         if (!(plane_distance(st, p, v) >= 0.0))
-            return 0;
-    return 1;
+            code |= 1u << p;
+    return code;
 }
 
 /* ---- projection ---- */
@@ -284,10 +286,7 @@ static void prepare_range(const struct stage *st, size_t s, size_t e)
         memcpy(c.clip, clip, sizeof clip);
         memcpy(c.eye, eye, sizeof eye);
         c.fogc = b->fogc[i];
-        uint32_t code = 0;
-        for (int p = 0; p < plane_count(st); p++)
-            if (!(plane_distance(st, p, &c) >= 0.0))
-                code |= 1u << p;
+        uint32_t code = outcode(st, &c);
         b->outcode[i] = code;
         int in = code == 0 && clip[3] > 0.0;
         b->inside[i] = (unsigned char)in;
@@ -335,7 +334,7 @@ static void stage_point(struct stage *st, size_t i)
 {
     struct il_cvert c;
     load(st, i, &c);
-    if (!point_inside(st, &c) || !(c.clip[3] > 0.0))
+    if (outcode(st, &c) || !(c.clip[3] > 0.0))
         return;
     struct il_wvert w;
     pipeline_project(st->ctx, &c, IL_FRONT, &w);
