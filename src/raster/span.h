@@ -30,6 +30,16 @@ int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_
  * (RGBA8 else). */
 int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w0,
                                int64_t w1, int64_t w2, int le, int bgra);
+/* The rows of a triangle whose pixel-centre box is at most 8 columns wide,
+ * by testing every column: for row r < nrows and column j < width,
+ * pixel (j, r) is inside when, for each edge k, room[k] + r ystep[k] + j
+ * xstep[k] >= 0 (room being the edge's value at the box's first pixel
+ * less its bias). Since the inside of a row is an interval, row r's is
+ * [s0[r], s1[r]) (s0[r] == s1[r] when empty): the pixels the scalar span
+ * bounds give. The values must stay within int64, as the scalar ones. */
+#define NARROW_COLUMNS 8
+void narrow_spans_avx2(const int64_t room[3], const int64_t xstep[3], const int64_t ystep[3], int width, int nrows,
+                       uint8_t *s0, uint8_t *s1);
 #endif
 
 #endif

@@ -122,15 +122,15 @@ int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t 
             if (_mm_testz_si128(pass, pass))
                 continue;
         }
-        /* c0 + (p1 d1 + p2 d2) / q, rounded to float; then to 8 bits as
+        /* c0 + (p1 d1 + p2 d2) r, rounded to float; then to 8 bits as
          * fragment_to8: clamped, times 255, plus 1/2, truncated */
         __m256d l0 = _mm256_mul_pd(exact_pd(a0), inv);
         __m256d p1 = _mm256_mul_pd(l1, iw1), p2 = _mm256_mul_pd(l2, iw2);
-        __m256d q = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(l0, iw0), p1), p2);
+        __m256d r = _mm256_div_pd(one, _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(l0, iw0), p1), p2));
         __m128i px = _mm_setzero_si128();
         for (int k = 0; k < 4; k++) {
-            __m256d c = _mm256_add_pd(c0[k], _mm256_div_pd(_mm256_add_pd(_mm256_mul_pd(p1, d1[k]),
-                                                                         _mm256_mul_pd(p2, d2[k])), q));
+            __m256d c = _mm256_add_pd(c0[k], _mm256_mul_pd(_mm256_add_pd(_mm256_mul_pd(p1, d1[k]),
+                                                                         _mm256_mul_pd(p2, d2[k])), r));
             c = _mm256_cvtps_pd(_mm256_cvtpd_ps(c));
             c = _mm256_blendv_pd(c, zero, _mm256_cmp_pd(c, zero, _CMP_LT_OQ));
             c = _mm256_blendv_pd(c, one, _mm256_cmp_pd(c, one, _CMP_GT_OQ));
@@ -142,5 +142,35 @@ int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t 
         _mm_maskstore_epi32((int *)(void *)(out + 4 * j), pass, px);
     }
     return n;
+}
+#endif
+
+#if defined(__x86_64__)
+void narrow_spans_avx2(const int64_t room[3], const int64_t xstep[3], const int64_t ystep[3], int width, int nrows,
+                       uint8_t *s0, uint8_t *s1)
+{
+    __m256i lo[3], hi[3], dy[3]; /* columns 0-3 and 4-7 */
+    for (int k = 0; k < 3; k++) {
+        int64_t r = room[k], x = xstep[k];
+        lo[k] = _mm256_setr_epi64x(r, r + x, r + 2 * x, r + 3 * x);
+        hi[k] = _mm256_add_epi64(lo[k], _mm256_set1_epi64x(4 * x));
+        dy[k] = _mm256_set1_epi64x(ystep[k]);
+    }
+    const __m256i below = _mm256_set1_epi64x(-1); /* v >= 0: v > -1 */
+    const unsigned columns = (1u << width) - 1;
+    for (int r = 0; r < nrows; r++) {
+        __m256i a = _mm256_and_si256(_mm256_and_si256(_mm256_cmpgt_epi64(lo[0], below), _mm256_cmpgt_epi64(lo[1], below)),
+                                     _mm256_cmpgt_epi64(lo[2], below));
+        __m256i b = _mm256_and_si256(_mm256_and_si256(_mm256_cmpgt_epi64(hi[0], below), _mm256_cmpgt_epi64(hi[1], below)),
+                                     _mm256_cmpgt_epi64(hi[2], below));
+        unsigned m = ((unsigned)_mm256_movemask_pd(_mm256_castsi256_pd(a)) |
+                      (unsigned)_mm256_movemask_pd(_mm256_castsi256_pd(b)) << 4) & columns;
+        s0[r] = m ? (uint8_t)__builtin_ctz(m) : 0;
+        s1[r] = m ? (uint8_t)(32 - __builtin_clz(m)) : 0;
+        for (int k = 0; k < 3; k++) {
+            lo[k] = _mm256_add_epi64(lo[k], dy[k]);
+            hi[k] = _mm256_add_epi64(hi[k], dy[k]);
+        }
+    }
 }
 #endif

@@ -88,6 +88,8 @@ static void edge_setup(struct edge *e, int64_t px, int64_t py, int64_t qx, int64
 
 /* The rows a thread draws: those of the blocks b with b % count == index. */
 #define ROW_BLOCK_SHIFT 4
+/* the most rows a triangle's narrow spans (narrow_spans_avx2) are found for at once */
+#define NARROW_ROWS 64
 struct rows { int index, count; };
 
 /* The first block from b that is the thread's (count > 1). */
@@ -143,7 +145,7 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
         const int le = p->rs->func == GL_LEQUAL;
         int64_t j = 0, n = s1 - s0;
 #if defined(__x86_64__)
-        if (p->rs->avx2 && p->rs->depth_bits == 24 && n >= 8) { /* four at a time, the same operations */
+        if (p->rs->avx2 && p->rs->depth_bits == 24 && n >= 4) { /* four at a time, the same operations */
             j = plain_span_constant_avx2(p, d, out, n, w1, w2, le);
             w1 += j * p->step1;
             w2 += j * p->step2;
@@ -163,7 +165,7 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
     }
     int64_t from = s0;
 #if defined(__x86_64__)
-    if (p->rs->avx2 && !p->constant && s1 - s0 >= 8 &&
+    if (p->rs->avx2 && !p->constant && s1 - s0 >= 4 &&
         (p->rs->depth_bits == 0 ||
          (p->rs->depth_bits == 24 && p->rs->mask && (p->rs->func == GL_LESS || p->rs->func == GL_LEQUAL)))) {
         /* four at a time, the same operations */
@@ -202,15 +204,15 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
             continue;
         }
         double l0 = (double)w0 * p->inv_area;
-        double p1 = l1 * p->iw[1], p2 = l2 * p->iw[2], q = l0 * p->iw[0] + p1 + p2;
+        double p1 = l1 * p->iw[1], p2 = l2 * p->iw[2], r = 1.0 / (l0 * p->iw[0] + p1 + p2);
         float color[4];
 #if defined(__x86_64__)
         if (p->rs->pairs) {
-            __m128d P1 = _mm_set1_pd(p1), P2 = _mm_set1_pd(p2), Q = _mm_set1_pd(q);
+            __m128d P1 = _mm_set1_pd(p1), P2 = _mm_set1_pd(p2), R = _mm_set1_pd(r);
             for (int k = 0; k < 4; k += 2) {
                 __m128d c = _mm_add_pd(_mm_loadu_pd(p->c0 + k),
-                                       _mm_div_pd(_mm_add_pd(_mm_mul_pd(P1, _mm_loadu_pd(p->d1 + k)),
-                                                             _mm_mul_pd(P2, _mm_loadu_pd(p->d2 + k))), Q));
+                                       _mm_mul_pd(_mm_add_pd(_mm_mul_pd(P1, _mm_loadu_pd(p->d1 + k)),
+                                                             _mm_mul_pd(P2, _mm_loadu_pd(p->d2 + k))), R));
                 float t[4];
                 _mm_storeu_ps(t, _mm_cvtpd_ps(c));
                 color[k] = t[0];
@@ -219,21 +221,32 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
         } else
 #endif
         for (int k = 0; k < 4; k++)
-            color[k] = (float)(p->c0[k] + (p1 * p->d1[k] + p2 * p->d2[k]) / q);
+            color[k] = (float)(p->c0[k] + (p1 * p->d1[k] + p2 * p->d2[k]) * r);
         uint8_t packed[4];
         fragment_pack_plain(ctx, color, packed);
         memcpy(out, packed, 4);
     }
 }
 
-static void draw_triangle(struct il_context *ctx, const struct il_raster_state *rs, const struct il_wvert *v0,
-                          const struct il_wvert *v1, const struct il_wvert *v2, double zoffset, struct rows rows)
+/* A triangle's vertices snapped (sub-pixel units), and twice its signed area. */
+struct snapped { int32_t x[3], y[3]; int64_t area; };
+
+static struct snapped snap_triangle(const struct il_wvert *a, const struct il_wvert *b, const struct il_wvert *c)
 {
-    int64_t x0 = snap(v0->x), y0 = snap(v0->y), x1 = snap(v1->x), y1 = snap(v1->y);
-    int64_t x2 = snap(v2->x), y2 = snap(v2->y);
+    struct snapped s = { { (int32_t)snap(a->x), (int32_t)snap(b->x), (int32_t)snap(c->x) },
+                         { (int32_t)snap(a->y), (int32_t)snap(b->y), (int32_t)snap(c->y) }, 0 };
+    s.area = ((int64_t)s.x[1] - s.x[0]) * ((int64_t)s.y[2] - s.y[0]) - ((int64_t)s.x[2] - s.x[0]) * ((int64_t)s.y[1] - s.y[0]);
+    return s;
+}
+
+static void draw_triangle(struct il_context *ctx, const struct il_raster_state *rs, const struct il_wvert *v0,
+                          const struct il_wvert *v1, const struct il_wvert *v2, const struct snapped *sn,
+                          double zoffset, struct rows rows)
+{
+    int64_t x0 = sn->x[0], y0 = sn->y[0], x1 = sn->x[1], y1 = sn->y[1], x2 = sn->x[2], y2 = sn->y[2];
     /* rejected before setup: no area, or no pixel centre of this thread's
      * rows in the bounding box */
-    int64_t area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+    int64_t area = sn->area;
     if (area == 0)
         return;
     const struct il_rect r = rs->bounds;
@@ -325,6 +338,21 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
         ps.d2[k] = v2->color[0][k] - ps.c0[k];
     }
     const struct edge *es[3] = { &e0, &e1, &e2 };
+    /* a narrow triangle's spans: every column tested at once */
+    uint8_t ns0[NARROW_ROWS], ns1[NARROW_ROWS];
+    int narrow = 0;
+#if defined(__x86_64__)
+    if (rs->avx2 && bx1 - bx0 <= NARROW_COLUMNS && by1 - by0 >= 2 && by1 - by0 <= NARROW_ROWS) {
+        int64_t cy = by0 * ONE + ONE / 2, cx = bx0 * ONE + ONE / 2, room[3], xstep[3], ystep[3];
+        for (int k = 0; k < 3; k++) {
+            room[k] = es[k]->a * cx + es[k]->b * cy + es[k]->c - es[k]->bias;
+            xstep[k] = es[k]->a * ONE;
+            ystep[k] = es[k]->b * ONE;
+        }
+        narrow_spans_avx2(room, xstep, ystep, (int)(bx1 - bx0), (int)(by1 - by0), ns0, ns1);
+        narrow = 1;
+    }
+#endif
     for (int64_t py = by0; py < by1; py++) {
         if (rows.count > 1 && ((py >> ROW_BLOCK_SHIFT) % rows.count) != rows.index) {
             /* on to the first row of this thread's next block */
@@ -340,7 +368,11 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
          * each one) */
         int64_t s0 = bx0, s1 = bx1;
         const int64_t wv[3] = { w0, w1, w2 };
-        for (int k = 0; k < 3 && s0 < s1; k++) {
+        if (narrow) {
+            s0 = bx0 + ns0[py - by0];
+            s1 = bx0 + ns1[py - by0];
+        }
+        for (int k = 0; k < 3 && s0 < s1 && !narrow; k++) {
             int64_t step = es[k]->a * ONE, room = wv[k] - es[k]->bias; /* room + step j >= 0 */
             if (step > 0) { /* the first j: ceil(-room / step) */
                 int64_t j = room >= 0 ? 0 : floor_div(-room + step - 1, step, es[k]->inv);
@@ -367,13 +399,15 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
              * vertices (a flat colour, a constant depth) is that value exactly */
             double l1 = (double)w1 * inv_area, l2 = (double)w2 * inv_area, l0 = (double)w0 * inv_area;
             double z = v0->z + l1 * (v1->z - v0->z) + l2 * (v2->z - v0->z) + zoffset;
-            double p1 = l1 * iw[1], p2 = l2 * iw[2], q = l0 * iw[0] + p1 + p2;
+            /* perspective: the weights p_i = l_i / w_i over their sum, by
+             * its reciprocal r, once per fragment */
+            double p1 = l1 * iw[1], p2 = l2 * iw[2], r = 1.0 / (l0 * iw[0] + p1 + p2);
             if (!constant || texturing) /* texturing replaced the last fragment's primary colour */
                 for (int c = 0; c < ncolors; c++)
                     for (int k = 0; k < 4; k++) {
                         double c0 = v[0]->color[c][k];
                         colors[c][k] = constant ? (float)c0
-                                     : (float)(c0 + (p1 * (v[1]->color[c][k] - c0) + p2 * (v[2]->color[c][k] - c0)) / q);
+                                     : (float)(c0 + (p1 * (v[1]->color[c][k] - c0) + p2 * (v[2]->color[c][k] - c0)) * r);
                     }
             if (stipple) { /* 3.5.2: bit (x mod 32, y mod 32) of the pattern */
                 unsigned sx = (unsigned)px & 31, sy = (unsigned)py & 31;
@@ -405,7 +439,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
                 continue;
             }
             double f0 = v[0]->fog; /* interpolated only when fog will use it */
-            double fog = fogged ? f0 + (p1 * (v[1]->fog - f0) + p2 * (v[2]->fog - f0)) / q : f0;
+            double fog = fogged ? f0 + (p1 * (v[1]->fog - f0) + p2 * (v[2]->fog - f0)) * r : f0;
             fragment_write(ctx, (int)px, (int)py, il_clamp01(z), fog, colors);
         }
     }
@@ -414,8 +448,10 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
 void raster_polygon_rows(struct il_context *ctx, const struct il_raster_state *rs, const struct il_wvert *v, int n,
                          double zoffset, int index, int count)
 {
-    for (int i = 1; i + 1 < n; i++) /* a fan, as raster_polygon */
-        draw_triangle(ctx, rs, &v[0], &v[i], &v[i + 1], zoffset, (struct rows){ index, count });
+    for (int i = 1; i + 1 < n; i++) { /* a fan, as raster_polygon */
+        struct snapped sn = snap_triangle(&v[0], &v[i], &v[i + 1]);
+        draw_triangle(ctx, rs, &v[0], &v[i], &v[i + 1], &sn, zoffset, (struct rows){ index, count });
+    }
 }
 
 /* The row blocks holding the pixel-centre rows inside r of a polygon
@@ -454,7 +490,7 @@ int raster_box_touches(const struct il_rect *r, int32_t miny, int32_t maxy, int 
  * each thread's list of those that can reach its row blocks, so that a
  * thread sets up only its own. */
 struct il_tri_queue {
-    struct queued { struct il_wvert v[3]; double zoffset; } t[QUEUE_MAX];
+    struct queued { struct il_wvert v[3]; struct snapped sn; double zoffset; } t[QUEUE_MAX];
     int n;
     double pixels;               /* the bounding boxes' areas, roughly */
     int threads;                 /* the pool's, when the queue was made */
@@ -490,13 +526,17 @@ static void raster_handoff(struct il_context *ctx);
 void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
                      const struct il_wvert *c, double zoffset)
 {
+    /* snapped here, so that a triangle of no area is not queued */
+    struct snapped sn = snap_triangle(a, b, c);
+    if (sn.area == 0)
+        return;
     struct il_tri_queue *q = ctx->tris;
     if (!q)
         q = ctx->tris = queue_new();
     if (!q) { /* no memory for a queue: draw now */
         struct il_raster_state rs;
         raster_state_init(ctx, &rs);
-        draw_triangle(ctx, &rs, a, b, c, zoffset, (struct rows){ 0, 1 });
+        draw_triangle(ctx, &rs, a, b, c, &sn, zoffset, (struct rows){ 0, 1 });
         return;
     }
     if (q->n == QUEUE_MAX) {
@@ -512,12 +552,13 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const str
     t->v[0] = *a;
     t->v[1] = *b;
     t->v[2] = *c;
+    t->sn = sn;
     t->zoffset = zoffset;
-    double minx = a->x < b->x ? a->x : b->x, maxx = a->x > b->x ? a->x : b->x;
-    double miny = a->y < b->y ? a->y : b->y, maxy = a->y > b->y ? a->y : b->y;
-    minx = c->x < minx ? c->x : minx; maxx = c->x > maxx ? c->x : maxx;
-    miny = c->y < miny ? c->y : miny; maxy = c->y > maxy ? c->y : maxy;
-    q->pixels += (maxx - minx + 1) * (maxy - miny + 1);
+    int32_t minx = sn.x[0] < sn.x[1] ? sn.x[0] : sn.x[1], maxx = sn.x[0] > sn.x[1] ? sn.x[0] : sn.x[1];
+    int32_t miny = sn.y[0] < sn.y[1] ? sn.y[0] : sn.y[1], maxy = sn.y[0] > sn.y[1] ? sn.y[0] : sn.y[1];
+    minx = sn.x[2] < minx ? sn.x[2] : minx; maxx = sn.x[2] > maxx ? sn.x[2] : maxx;
+    miny = sn.y[2] < miny ? sn.y[2] : miny; maxy = sn.y[2] > maxy ? sn.y[2] : maxy;
+    q->pixels += ((double)(maxx - minx) / ONE + 1) * ((double)(maxy - miny) / ONE + 1);
 }
 
 /* Each thread's list of the triangles that can reach its row blocks, for
@@ -526,8 +567,8 @@ static void queue_bin(struct il_tri_queue *q)
 {
     memset(q->nbin, 0, sizeof q->nbin);
     for (int i = 0; i < q->n; i++) {
-        const struct il_wvert *v = q->t[i].v;
-        int64_t y0 = snap(v[0].y), y1 = snap(v[1].y), y2 = snap(v[2].y), b0, b1;
+        const int32_t *y = q->t[i].sn.y;
+        int64_t y0 = y[0], y1 = y[1], y2 = y[2], b0, b1;
         int64_t lo = y0 < y1 ? (y0 < y2 ? y0 : y2) : (y1 < y2 ? y1 : y2);
         int64_t hi = y0 > y1 ? (y0 > y2 ? y0 : y2) : (y1 > y2 ? y1 : y2);
         if (!box_blocks(&q->rs.bounds, lo, hi, &b0, &b1))
@@ -550,12 +591,13 @@ static void queue_job(void *arg, int index, int count)
     if (q->binned && count == q->threads && count > 1) { /* this thread's bin */
         for (int j = 0; j < q->nbin[index]; j++) {
             const struct queued *t = &q->t[q->bin[index][j]];
-            draw_triangle(q->ctx, &q->rs, &t->v[0], &t->v[1], &t->v[2], t->zoffset, (struct rows){ index, count });
+            draw_triangle(q->ctx, &q->rs, &t->v[0], &t->v[1], &t->v[2], &t->sn, t->zoffset,
+                          (struct rows){ index, count });
         }
         return;
     }
     for (int i = 0; i < q->n; i++)
-        draw_triangle(q->ctx, &q->rs, &q->t[i].v[0], &q->t[i].v[1], &q->t[i].v[2], q->t[i].zoffset,
+        draw_triangle(q->ctx, &q->rs, &q->t[i].v[0], &q->t[i].v[1], &q->t[i].v[2], &q->t[i].sn, q->t[i].zoffset,
                       (struct rows){ index, count });
 }
 

@@ -16,7 +16,9 @@
  * whose depths straddle 0 and 1 and fall near the rounding points of the
  * 24-bit conversion, over random stored depths, with LESS and LEQUAL; and
  * perspective-interpolated colours, some at the 8-bit rounding points,
- * in both byte orders, with and without the depth test. (The spans'
+ * in both byte orders, with and without the depth test. The narrow
+ * spans (every column of a row tested at once) are held to each pixel's
+ * three edge tests. (The spans'
  * results are bytes: a last-bit change in an intermediate shows only when
  * it crosses a rounding point, so these checks catch a changed operation
  * often, not always; the scenes of the determinism test add millions of
@@ -307,10 +309,10 @@ int main(void)
                     dd[j] = zi;
                 }
                 double l0 = (double)(w0 + j * p.step0) * p.inv_area;
-                double p1 = l1 * p.iw[1], p2 = l2 * p.iw[2], q = l0 * p.iw[0] + p1 + p2;
+                double p1 = l1 * p.iw[1], p2 = l2 * p.iw[2], r = 1.0 / (l0 * p.iw[0] + p1 + p2);
                 uint8_t px[4];
                 for (int k = 0; k < 4; k++) {
-                    double c = (float)(p.c0[k] + (p1 * p.d1[k] + p2 * p.d2[k]) / q);
+                    double c = (float)(p.c0[k] + (p1 * p.d1[k] + p2 * p.d2[k]) * r);
                     c = c < 0.0 ? 0.0 : (c > 1.0 ? 1.0 : c);
                     px[k] = (uint8_t)(uint32_t)(c * 255.0 + 0.5);
                 }
@@ -331,6 +333,46 @@ int main(void)
         }
         CHECK(bad == 0, "avx2 smooth span: %ld of %ld spans differ", bad, spans);
         printf("avx2 smooth span: %ld spans (%ld fragments written), %ld differ from scalar\n", spans, written, bad);
+        /* the narrow spans: random edges through a box of at most 8
+         * columns, many of them through pixel centres (vertices on the
+         * 1/256 grid's half-pixel points) and horizontal or vertical, held
+         * to each pixel's three tests */
+        long rows = 0, inside = 0;
+        bad = 0;
+        for (int trial = 0; trial < 20000; trial++) {
+            int width = 1 + (int)(next() % NARROW_COLUMNS), nrows = 1 + (int)(next() % 64);
+            int64_t room[3], xs[3], ys[3];
+            for (int k = 0; k < 3; k++) {
+                int64_t a = (int64_t)(next() % 2001) - 1000, b = (int64_t)(next() % 2001) - 1000;
+                if (next() % 4 == 0) a = 0;
+                else if (next() % 4 == 0) b = 0;
+                xs[k] = a * 256;
+                ys[k] = b * 256;
+                /* the value at the first pixel: often exactly on the edge */
+                int64_t c = (int64_t)(next() % 4000001) - 2000000;
+                room[k] = (next() % 3 == 0 ? 0 : c * 128) - (int64_t)(next() % 2);
+            }
+            uint8_t s0[64], s1[64];
+            narrow_spans_avx2(room, xs, ys, width, nrows, s0, s1);
+            for (int r = 0; r < nrows; r++, rows++) {
+                int first = -1, last = -1;
+                for (int j = 0; j < width; j++) {
+                    int in = 1;
+                    for (int k = 0; k < 3; k++)
+                        in &= room[k] + r * ys[k] + j * xs[k] >= 0;
+                    if (in) {
+                        if (first < 0) first = j;
+                        last = j;
+                    }
+                }
+                int e0 = first < 0 ? 0 : first, e1 = first < 0 ? 0 : last + 1;
+                inside += e1 - e0;
+                if (!(s0[r] == e0 && s1[r] == e1) && !(e0 == e1 && s0[r] >= s1[r]) && bad++ < 5)
+                    fprintf(stderr, "narrow trial %d row %d: [%d, %d) for [%d, %d)\n", trial, r, s0[r], s1[r], e0, e1);
+            }
+        }
+        CHECK(bad == 0, "narrow spans: %ld of %ld rows differ", bad, rows);
+        printf("narrow spans: %ld rows (%ld pixels inside), %ld differ from the pixels' tests\n", rows, inside, bad);
     }
 #endif
     printf("level in use: %s; %d SIMD kernels tested\n", simd_name(simd_level()), tested);
