@@ -15,6 +15,7 @@ endif()
 
 option(ILUMINA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ILUMINA_TSAN "Build with ThreadSanitizer" OFF)
+option(ILUMINA_FUZZ "Build with clang's libFuzzer, ASan and UBSan (the fuzz target tests/fuzz/fuzz_gl)" OFF)
 option(ILUMINA_MESA_TESTS "Build the differential tests against Mesa's libOSMesa" ON)
 option(ILUMINA_REQUIRE_MESA "Fail the configuration if Mesa's libOSMesa is missing" OFF)
 
@@ -34,6 +35,14 @@ if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
 endif()
 if(ILUMINA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ILUMINA_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ILUMINA_FUZZ needs clang (CC=clang): libFuzzer is clang's")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()

@@ -18,6 +18,41 @@ foreach(t defaults errors attrib osmesa lighting raster feedback lists paths pix
   target_link_libraries(test_${t} PRIVATE ilumina m)
   add_test(NAME ${t} COMMAND test_${t})
 endforeach()
+# The fuzz interpreter (tests/fuzz/fuzz.h): bytes to calls of every entry
+# point, its table generated from src/entry/entries.h and the GL headers.
+# fuzz_corpus replays the regression corpus and fuzz_random a fixed set of
+# random sessions in every tree; the libFuzzer target is built in the
+# clang tree (-DILUMINA_FUZZ=ON, tools/test.sh), whose fuzz test fuzzes
+# for ILUMINA_FUZZ_SECONDS.
+find_package(Python3 COMPONENTS Interpreter)
+find_file(ILUMINA_GLEXT_H GL/glext.h PATHS ${ILUMINA_SYSTEM_GL_INCLUDE} NO_DEFAULT_PATH)
+if(Python3_FOUND AND ILUMINA_GLEXT_H)
+  set(fuzz_gen ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/gen_calls.py)
+  set(gl_h ${ILUMINA_SYSTEM_GL_INCLUDE}/GL/gl.h)
+  add_custom_command(OUTPUT calls_gen.inc
+                     COMMAND ${Python3_EXECUTABLE} ${fuzz_gen} ${CMAKE_SOURCE_DIR}/src/entry/entries.h ${gl_h}
+                             ${ILUMINA_GLEXT_H} > calls_gen.inc
+                     DEPENDS ${fuzz_gen} ${CMAKE_SOURCE_DIR}/src/entry/entries.h)
+  add_custom_command(OUTPUT enums_gen.inc
+                     COMMAND ${Python3_EXECUTABLE} ${fuzz_gen} --enums ${gl_h} ${ILUMINA_GLEXT_H} > enums_gen.inc
+                     DEPENDS ${fuzz_gen})
+  add_library(fuzz_calls STATIC fuzz/calls.c ${CMAKE_CURRENT_BINARY_DIR}/calls_gen.inc
+                                ${CMAKE_CURRENT_BINARY_DIR}/enums_gen.inc)
+  target_include_directories(fuzz_calls PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${ILUMINA_OSMESA_INCLUDE})
+  target_link_libraries(fuzz_calls PUBLIC ilumina m)
+  add_executable(fuzz_replay fuzz/replay.c)
+  target_link_libraries(fuzz_replay PRIVATE fuzz_calls)
+  add_test(NAME fuzz_corpus COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+  add_test(NAME fuzz_random COMMAND fuzz_replay --random 2000 1)
+  if(ILUMINA_FUZZ)
+    add_executable(fuzz_gl fuzz/fuzz_gl.c)
+    target_link_libraries(fuzz_gl PRIVATE fuzz_calls)
+    target_link_options(fuzz_gl PRIVATE -fsanitize=fuzzer)
+    set(ILUMINA_FUZZ_SECONDS 60 CACHE STRING "How long the fuzz test fuzzes")
+    add_test(NAME fuzz COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.sh $<TARGET_FILE:fuzz_gl>
+                               ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus ${ILUMINA_FUZZ_SECONDS})
+  endif()
+endif()
 add_executable(test_math unit/test_math.c)
 target_link_libraries(test_math PRIVATE ilumina_static m)
 add_test(NAME math COMMAND test_math)

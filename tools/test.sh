@@ -2,17 +2,19 @@
 # test.sh: build ilumina and run the whole test suite, twice: an optimized
 # build, and a build with AddressSanitizer and UndefinedBehaviorSanitizer;
 # then the tests that draw on several threads once more, in a build with
-# ThreadSanitizer (any report fails them).
+# ThreadSanitizer (any report fails them); then a clang build with
+# libFuzzer, ASan and UBSan, which replays the fuzz corpus and fuzzes for
+# a minute (tests/fuzz).
 # Installs what it needs on Debian 12 when run as root (Mesa's libOSMesa is
 # the reference the differential tests compare with).
 set -eu
 cd "$(dirname "$0")/.."
 . tools/packages.sh
 need_packages cmake gcc libc6-dev make binutils pkg-config libgl-dev libpng-dev libosmesa6-dev python3 python3-opengl \
-    libx11-dev libxext-dev xvfb mesa-utils freeglut3-dev piglit gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user
+    libx11-dev libxext-dev xvfb mesa-utils freeglut3-dev piglit gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user clang
 jobs=$(nproc)
 status=0
-for config in release asan tsan; do
+for config in release asan tsan fuzz; do
     dir=build
     flags="-DCMAKE_BUILD_TYPE=Release"
     tests=.
@@ -23,10 +25,18 @@ for config in release asan tsan; do
         dir=build-tsan
         flags="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DILUMINA_TSAN=ON"
         tests='^(paths|lists|raster|fork|stress|determinism|osmesa)$'
+    elif [ "$config" = fuzz ]; then
+        dir=build-fuzz
+        flags="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DILUMINA_FUZZ=ON -DCMAKE_C_COMPILER=clang"
+        tests='^fuzz'
     fi
     echo "== $config build ($dir)"
     cmake -S . -B "$dir" $flags -DBUILD_TESTING=ON -DILUMINA_REQUIRE_MESA=ON > /dev/null
-    cmake --build "$dir" -j "$jobs" > /dev/null
+    if [ "$config" = fuzz ]; then
+        cmake --build "$dir" -j "$jobs" --target fuzz_gl fuzz_replay > /dev/null
+    else
+        cmake --build "$dir" -j "$jobs" > /dev/null
+    fi
     (cd "$dir" && ctest --output-on-failure -j "$jobs" -R "$tests") || status=1
 done
 exit $status

@@ -87,6 +87,22 @@ static void fetch_element(const struct il_array *a, size_t i, struct element *e)
     }
 }
 
+/* An enabled array that a draw reads whose pointer lies in the first page
+ * (NULL, or an offset meant for a buffer object, which GL 1.x has not) can
+ * only crash the program: ilumina draws nothing and answers
+ * GL_INVALID_OPERATION (the specification leaves such pointers undefined;
+ * docs/mesa-differences.md). Colour indices are not read in RGBA. */
+static int arrays_readable(struct il_context *ctx)
+{
+    const struct il_array *a = ctx->client.array;
+    for (int k = 0; k < IL_ARRAY_COUNT; k++)
+        if (k != IL_ARRAY_INDEX && a[k].enabled && (uintptr_t)a[k].pointer < 4096) {
+            il_error(ctx, GL_INVALID_OPERATION);
+            return 0;
+        }
+    return 1;
+}
+
 /* 2.8: the entry points, in the order glArrayElement calls them */
 static void array_element(struct il_context *ctx, GLint i)
 {
@@ -360,7 +376,8 @@ IL_EXPORT void GLAPIENTRY glGetPointervEXT(GLenum pname, void **params) { glGetP
 IL_EXPORT void GLAPIENTRY glArrayElement(GLint i)
 {
     IL_GET_CONTEXT();
-    array_element(ctx, i);
+    if (arrays_readable(ctx))
+        array_element(ctx, i);
 }
 
 IL_EXPORT void GLAPIENTRY glArrayElementEXT(GLint i) { glArrayElement(i); }
@@ -400,6 +417,8 @@ static int compile_in_begin(struct il_context *ctx, void (*draw)(struct il_conte
  * that draws nothing, as calling it there would be. */
 static void draw_arrays(struct il_context *ctx, GLenum mode, GLint first, GLsizei count)
 {
+    if (!arrays_readable(ctx))
+        return;
     if (direct_ok(ctx)) {
         if (!begin_primitive(ctx, mode))
             return;
@@ -517,6 +536,8 @@ static int draw_elements_direct(struct il_context *ctx, GLenum mode, GLsizei cou
 
 static void draw_elements(struct il_context *ctx, GLenum mode, GLsizei count, GLenum type, const void *indices)
 {
+    if (!arrays_readable(ctx))
+        return;
     if (direct_ok(ctx) && draw_elements_direct(ctx, mode, count, type, indices))
         return;
     ctx->whole_primitive = GL_TRUE;

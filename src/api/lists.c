@@ -109,11 +109,19 @@ static void push_op(struct il_list *l, enum il_op_code code, int n, const union 
 
 /* ---- the shared table ---- */
 
+/* A name is used (5.4) when it has a list in the hash table, or lies in
+ * one of the ranges glGenLists reserved: an empty list each, kept as a
+ * range, so that reserving (or deleting) a billion names costs no more
+ * than one. A name may be in both; glDeleteLists takes it from both. */
+struct il_name_range { uint64_t first, end; }; /* [first, end) */
+
 struct il_lists {
     int refs;
     GLuint *names;              /* open addressing; 0 = empty */
     struct il_list **lists;
     size_t cap, count;
+    struct il_name_range *reserved; /* sorted, disjoint */
+    size_t nreserved, capreserved;
     GLuint next;                /* where glGenLists starts looking */
 };
 
@@ -138,6 +146,7 @@ void lists_release(struct il_lists *t)
             list_free(t->lists[i]);
     free(t->names);
     free(t->lists);
+    free(t->reserved);
     free(t);
 }
 
@@ -229,6 +238,104 @@ static int install(struct il_lists *t, GLuint name, struct il_list *l)
     }
     t->lists[i] = l;
     return 1;
+}
+
+static int reserved_has(const struct il_lists *t, uint64_t name)
+{
+    size_t lo = 0, hi = t->nreserved; /* the first range ending after name */
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (t->reserved[mid].end <= name) lo = mid + 1;
+        else hi = mid;
+    }
+    return lo < t->nreserved && t->reserved[lo].first <= name;
+}
+
+static int reserve_room(struct il_lists *t, size_t more)
+{
+    if (t->nreserved + more <= t->capreserved)
+        return 1;
+    size_t cap = t->capreserved ? 2 * t->capreserved : 8;
+    while (cap < t->nreserved + more)
+        cap *= 2;
+    struct il_name_range *r = realloc(t->reserved, cap * sizeof *r);
+    if (!r)
+        return 0;
+    t->reserved = r;
+    t->capreserved = cap;
+    return 1;
+}
+
+/* [first, end) leaves the reserved ranges. A range holding it inside is
+ * split in two (0 if there is no memory for the second); any other range
+ * it meets loses its part in it. */
+static int unreserve(struct il_lists *t, uint64_t first, uint64_t end)
+{
+    struct il_name_range *r = t->reserved;
+    for (size_t i = 0; i < t->nreserved; i++)
+        if (r[i].first < first && r[i].end > end) {
+            if (!reserve_room(t, 1))
+                return 0;
+            r = t->reserved;
+            memmove(r + i + 2, r + i + 1, (t->nreserved - i - 1) * sizeof *r);
+            r[i + 1] = (struct il_name_range){ end, r[i].end };
+            r[i].end = first;
+            t->nreserved++;
+            return 1;
+        }
+    size_t out = 0;
+    for (size_t i = 0; i < t->nreserved; i++) {
+        struct il_name_range a = r[i];
+        if (a.first < first && a.end > first) a.end = first;      /* its tail is cut */
+        else if (a.first >= first && a.first < end) a.first = end; /* its head, or all of it */
+        if (a.first < a.end)
+            r[out++] = a;
+    }
+    t->nreserved = out;
+    return 1;
+}
+
+/* [first, end), unused, becomes reserved */
+static int reserve(struct il_lists *t, uint64_t first, uint64_t end)
+{
+    if (!reserve_room(t, 1))
+        return 0;
+    size_t i = 0;
+    while (i < t->nreserved && t->reserved[i].first < first)
+        i++;
+    memmove(t->reserved + i + 1, t->reserved + i, (t->nreserved - i) * sizeof *t->reserved);
+    t->reserved[i] = (struct il_name_range){ first, end };
+    t->nreserved++;
+    return 1;
+}
+
+static int range_order(const void *a, const void *b)
+{
+    const struct il_name_range *x = a, *y = b;
+    return x->first < y->first ? -1 : x->first > y->first;
+}
+
+/* The first name n >= from with [n, n + range) unused and below 2^32, or
+ * 0; -1 when memory for the search is lacking. */
+static int64_t find_unused(const struct il_lists *t, uint64_t from, uint64_t range)
+{
+    size_t n = t->nreserved + t->count;
+    struct il_name_range *used = malloc((n ? n : 1) * sizeof *used);
+    if (!used)
+        return -1;
+    if (t->nreserved)
+        memcpy(used, t->reserved, t->nreserved * sizeof *used);
+    size_t k = t->nreserved;
+    for (size_t i = 0; i < t->cap; i++)
+        if (t->names[i])
+            used[k++] = (struct il_name_range){ t->names[i], (uint64_t)t->names[i] + 1 };
+    qsort(used, k, sizeof *used, range_order);
+    uint64_t start = from;
+    for (size_t i = 0; i < k && used[i].first < start + range; i++)
+        if (used[i].end > start)
+            start = used[i].end;
+    free(used);
+    return start + range - 1 <= 0xffffffffull ? (int64_t)start : 0;
 }
 
 /* ---- compiling ---- */
@@ -781,33 +888,19 @@ IL_EXPORT GLuint GLAPIENTRY glGenLists(GLsizei range)
     if (range == 0)
         return 0;
     struct il_lists *t = ctx->lists;
-    /* the first run of `range` unused names from t->next on, then from 1 */
-    uint64_t start = t->next;
-    for (int wrapped = 0;;) {
-        if (start + (uint64_t)range - 1 > 0xffffffffull) {
-            if (wrapped++)
-                return 0; /* no such run: 0, no error (5.4) */
-            start = 1;
-            continue;
-        }
-        uint64_t used = 0;
-        for (uint64_t k = start; k < start + (uint64_t)range && !used; k++)
-            if (lookup(t, (GLuint)k))
-                used = k;
-        if (!used)
-            break;
-        start = used + 1;
+    /* the first run of `range` unused names from t->next on, then from 1;
+     * none: 0, and no error (5.4) */
+    int64_t start = find_unused(t, t->next, (uint64_t)range);
+    if (start == 0 && t->next > 1)
+        start = find_unused(t, 1, (uint64_t)range);
+    if (start < 0 || (start > 0 && !reserve(t, (uint64_t)start, (uint64_t)start + (uint64_t)range))) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return 0;
     }
-    for (uint64_t k = start; k < start + (uint64_t)range; k++) {
-        struct il_list *empty = calloc(1, sizeof *empty); /* the names are now lists (5.4) */
-        if (!empty || !install(t, (GLuint)k, empty)) {
-            free(empty);
-            for (uint64_t j = start; j < k; j++) remove_name(t, (GLuint)j);
-            il_error(ctx, GL_OUT_OF_MEMORY);
-            return 0;
-        }
-    }
-    t->next = (GLuint)(start + (uint64_t)range);
+    if (start > 0)
+        t->next = (GLuint)(((uint64_t)start + (uint64_t)range) & 0xffffffffu);
+    if (t->next == 0)
+        t->next = 1;
     return (GLuint)start;
 }
 
@@ -819,10 +912,25 @@ IL_EXPORT void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range)
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    for (uint64_t n = list; n < (uint64_t)list + (uint64_t)range && n <= 0xffffffffull; n++) {
-        if (ctx->lists->count == 0)
-            break;
-        remove_name(ctx->lists, (GLuint)n);
+    struct il_lists *t = ctx->lists;
+    uint64_t first = list, end = (uint64_t)list + (uint64_t)range;
+    if (!unreserve(t, first, end)) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    if ((uint64_t)range <= t->cap) {
+        for (uint64_t n = first; n < end && t->count > 0; n++)
+            remove_name(t, (GLuint)n);
+        return;
+    }
+    /* more names than the table has slots: through the table instead (a
+     * removal only moves entries into the slot it emptied or later ones,
+     * so the emptied slot is looked at again) */
+    for (size_t i = 0; i < t->cap && t->count > 0;) {
+        if (t->names[i] && t->names[i] >= first && t->names[i] < end)
+            remove_name(t, t->names[i]);
+        else
+            i++;
     }
 }
 
@@ -830,7 +938,7 @@ IL_EXPORT GLboolean GLAPIENTRY glIsList(GLuint list)
 {
     IL_GET_CONTEXT(GL_FALSE);
     IL_OUTSIDE_BEGIN_END(GL_FALSE);
-    return lookup(ctx->lists, list) != NULL;
+    return list != 0 && (lookup(ctx->lists, list) != NULL || reserved_has(ctx->lists, list));
 }
 
 void lists_context_end(struct il_context *ctx)

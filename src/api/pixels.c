@@ -311,11 +311,11 @@ static float *unpack_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum 
 static void pixel_span(double start, double end, int64_t *a, int64_t *b)
 {
     if (start <= end) { /* centres c with start <= c < end */
-        *a = (int64_t)-il_floor(-(start - 0.5));
-        *b = (int64_t)-il_floor(-(end - 0.5));
+        *a = il_to_i64(-il_floor(-(start - 0.5)));
+        *b = il_to_i64(-il_floor(-(end - 0.5)));
     } else {            /* centres c with end < c <= start */
-        *a = (int64_t)il_floor(end - 0.5) + 1;
-        *b = (int64_t)il_floor(start - 0.5) + 1;
+        *a = il_to_i64(il_floor(end - 0.5)) + 1;
+        *b = il_to_i64(il_floor(start - 0.5)) + 1;
     }
 }
 
@@ -487,8 +487,8 @@ void bitmap_draw(struct il_context *ctx, GLsizei w, GLsizei h, GLfloat xorig, GL
         feedback_raster_token(ctx, GL_BITMAP_TOKEN);
     } else if (bits) {
         struct il_rect r = raster_bounds(ctx);
-        int64_t x0 = (int64_t)il_floor(cur->raster_position[0] - xorig);
-        int64_t y0 = (int64_t)il_floor(cur->raster_position[1] - yorig);
+        int64_t x0 = il_to_i64(il_floor(cur->raster_position[0] - xorig));
+        int64_t y0 = il_to_i64(il_floor(cur->raster_position[1] - yorig));
         float colors[2][4];
         memcpy(colors[0], cur->raster_color, sizeof colors[0]);
         memcpy(colors[1], cur->raster_secondary, sizeof colors[1]);

@@ -289,7 +289,7 @@ IL_EXPORT void GLAPIENTRY glTexGend(GLenum coord, GLenum pname, GLdouble param)
     {                                                                                             \
         if (!params) return;                                                                      \
         double v[4] = { params[0], 0, 0, 0 };                                                     \
-        if (pname != GL_TEXTURE_GEN_MODE)                                                         \
+        if (pname == GL_OBJECT_PLANE || pname == GL_EYE_PLANE) /* only planes have four */        \
             for (int k = 1; k < 4; k++) v[k] = params[k];                                         \
         tex_gen(coord, pname, v, 1);                                                              \
     }

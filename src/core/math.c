@@ -149,11 +149,23 @@ void il_sincos_deg(double deg, double *s, double *c)
         return;
     }
     /* Reduce in degrees, where 90 is exact: deg = 90 q + r, |r| <= 45. */
-    double turns = deg / 360.0;
-    double whole = (double)(int64_t)turns;
-    if (turns > 9.0e15 || turns < -9.0e15)
-        whole = turns; /* beyond 2^53 every double is a whole turn */
-    double d = deg - whole * 360.0; /* (-360, 360) */
+    double d; /* deg less whole turns: (-360, 360) */
+    if (deg >= 4503599627370496.0 || deg <= -4503599627370496.0) {
+        /* |deg| >= 2^52 is a whole number, m 2^k (m < 2^53): its remainder
+         * modulo 360, exactly, in integers */
+        uint64_t bits;
+        memcpy(&bits, &deg, sizeof bits);
+        uint64_t m = (bits & 0xfffffffffffffull) | 0x10000000000000ull;
+        int k = (int)((bits >> 52) & 0x7ff) - 1075;
+        uint64_t r = m % 360, p = 1;
+        for (; k > 0; k--) p = p * 2 % 360;
+        d = (double)(r * p % 360);
+        if (deg < 0.0)
+            d = -d;
+    } else {
+        double turns = deg / 360.0;
+        d = deg - (double)(int64_t)turns * 360.0;
+    }
     double qf = (double)(int64_t)(d < 0.0 ? d / 90.0 - 0.5 : d / 90.0 + 0.5);
     double r = d - qf * 90.0;
     int q = ((int)qf % 4 + 4) % 4;

@@ -15,6 +15,8 @@
 #ifndef IL_CORE_MATH_H
 #define IL_CORE_MATH_H
 
+#include <stdint.h>
+
 double il_log2(double x);
 double il_exp2(double x);
 double il_pow(double x, double y);
@@ -23,8 +25,20 @@ double il_sin_deg(double degrees);
 void il_sincos_deg(double degrees, double *s, double *c);
 
 static inline double il_sqrt(double x) { return __builtin_sqrt(x); }
-static inline double il_clamp01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
+/* x held to [0, 1]; NaN (a caller's, or Inf - Inf) is 0, so that every
+ * conversion after it is defined */
+static inline double il_clamp01(double x) { return x > 0.0 ? (x < 1.0 ? x : 1.0) : 0.0; }
 
+
+/* A whole double as an integer, held to +-2^62 (NaN: 0): for converting
+ * coordinates that a caller's huge or undefined values may have sent
+ * beyond any integer type (the conversion would be undefined). */
+static inline int64_t il_to_i64(double v)
+{
+    const double limit = 4611686018427387904.0;
+    return v != v ? 0 : v <= -limit ? -(int64_t)4611686018427387904 : v >= limit ? (int64_t)4611686018427387904
+                                                                                  : (int64_t)v;
+}
 
 /* floor without libm: exact for every double */
 static inline double il_floor(double x)

@@ -26,6 +26,15 @@ static int fits(int64_t w, int64_t step, int64_t n)
 
 static int finite(double x) { return x - x == 0.0; }
 
+/* il_clamp01 on each lane: x in (0, 1) stays, 1 and above is 1, and the
+ * rest (0 and below, NaN) is 0 */
+static inline __m256d clamp01(__m256d x)
+{
+    const __m256d one = _mm256_set1_pd(1.0);
+    __m256d below_one = _mm256_blendv_pd(one, x, _mm256_cmp_pd(x, one, _CMP_LT_OQ));
+    return _mm256_and_pd(below_one, _mm256_cmp_pd(x, _mm256_setzero_pd(), _CMP_GT_OQ));
+}
+
 /* lanes 0 .. k-1 set (k >= 1; 4 and more: all) */
 static inline __m128i lanes_before(int64_t k)
 {
@@ -41,7 +50,7 @@ int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_
         return 0;
     const __m256d inv = _mm256_set1_pd(p->inv_area), z0 = _mm256_set1_pd(p->z0), dz1 = _mm256_set1_pd(p->dz1);
     const __m256d dz2 = _mm256_set1_pd(p->dz2), zoff = _mm256_set1_pd(p->zoffset);
-    const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), max = _mm256_set1_pd(p->rs->max);
+    const __m256d max = _mm256_set1_pd(p->rs->max);
     const __m256d half = _mm256_set1_pd(0.5);
     const __m128i maxi = _mm_set1_epi32((int)p->rs->max);
     int32_t c;
@@ -56,8 +65,7 @@ int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_
         __m256d l1 = _mm256_mul_pd(exact_pd(a), inv), l2 = _mm256_mul_pd(exact_pd(b), inv);
         /* ((z0 + l1 dz1) + l2 dz2) + zoffset, then il_clamp01 */
         __m256d z = _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(z0, _mm256_mul_pd(l1, dz1)), _mm256_mul_pd(l2, dz2)), zoff);
-        z = _mm256_blendv_pd(z, zero, _mm256_cmp_pd(z, zero, _CMP_LT_OQ));
-        z = _mm256_blendv_pd(z, one, _mm256_cmp_pd(z, one, _CMP_GT_OQ));
+        z = clamp01(z);
         __m256d v = _mm256_add_pd(_mm256_mul_pd(z, max), half);
         __m128i high = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
             _mm256_castpd_si256(_mm256_cmp_pd(v, max, _CMP_GE_OQ)), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
@@ -84,7 +92,7 @@ int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t 
         return 0;
     const __m256d inv = _mm256_set1_pd(p->inv_area), z0 = _mm256_set1_pd(p->z0), dz1 = _mm256_set1_pd(p->dz1);
     const __m256d dz2 = _mm256_set1_pd(p->dz2), zoff = _mm256_set1_pd(p->zoffset);
-    const __m256d zero = _mm256_setzero_pd(), one = _mm256_set1_pd(1.0), max = _mm256_set1_pd(p->rs->max);
+    const __m256d one = _mm256_set1_pd(1.0), max = _mm256_set1_pd(p->rs->max);
     const __m256d half = _mm256_set1_pd(0.5), c255 = _mm256_set1_pd(255.0);
     const __m256d iw0 = _mm256_set1_pd(p->iw[0]), iw1 = _mm256_set1_pd(p->iw[1]), iw2 = _mm256_set1_pd(p->iw[2]);
     const __m128i maxi = _mm_set1_epi32((int)p->rs->max), all = _mm_set1_epi32(-1);
@@ -110,8 +118,7 @@ int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t 
         if (d) { /* the depth test first, as the scalar loop */
             __m256d z = _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(z0, _mm256_mul_pd(l1, dz1)), _mm256_mul_pd(l2, dz2)),
                                       zoff);
-            z = _mm256_blendv_pd(z, zero, _mm256_cmp_pd(z, zero, _CMP_LT_OQ));
-            z = _mm256_blendv_pd(z, one, _mm256_cmp_pd(z, one, _CMP_GT_OQ));
+            z = clamp01(z);
             __m256d v = _mm256_add_pd(_mm256_mul_pd(z, max), half);
             __m128i high = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
                 _mm256_castpd_si256(_mm256_cmp_pd(v, max, _CMP_GE_OQ)), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
@@ -132,8 +139,7 @@ int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t 
             __m256d c = _mm256_add_pd(c0[k], _mm256_mul_pd(_mm256_add_pd(_mm256_mul_pd(p1, d1[k]),
                                                                          _mm256_mul_pd(p2, d2[k])), r));
             c = _mm256_cvtps_pd(_mm256_cvtpd_ps(c));
-            c = _mm256_blendv_pd(c, zero, _mm256_cmp_pd(c, zero, _CMP_LT_OQ));
-            c = _mm256_blendv_pd(c, one, _mm256_cmp_pd(c, one, _CMP_GT_OQ));
+            c = clamp01(c);
             __m128i b = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(c, c255), half));
             px = _mm_or_si128(px, _mm_slli_epi32(_mm_and_si128(b, _mm_set1_epi32(0xff)), shift[k]));
         }

@@ -168,10 +168,11 @@ kernel_face(const struct il_derived *d, const struct il_face_terms *f, const uns
     }
 }
 
+/* il_clamp01: x in (0, 1) stays, 1 and above is 1, the rest (NaN too) 0 */
 static inline VD v_clamp01(VD x)
 {
     const VD zero = v_set1(0.0), one = v_set1(1.0);
-    return v_sel(v_lt(x, zero), zero, v_sel(v_gt(x, one), one, x));
+    return v_sel(v_gt(x, zero), v_sel(v_lt(x, one), x, one), zero);
 }
 
 /* a[i] and a[i-1] the same bits, as light.c's same() */

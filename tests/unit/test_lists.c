@@ -277,6 +277,37 @@ int main(void)
     glDeleteLists(1, 100000);
     CHECK(!glIsList(1) && !glIsList(300), "glDeleteLists of a range");
 
+    /* Names by the hundred million (issue 8: resource limits): glGenLists
+     * makes every name of its range a list, at once, and glDeleteLists
+     * takes ranges out whole, however large. (Before, both went name by
+     * name: a billion allocations, or a loop of 2^31.) */
+    GLuint big = glGenLists(300000000);
+    CHECK_ERROR(GL_NO_ERROR);
+    CHECK(big != 0 && glIsList(big) && glIsList(big + 299999999u) && !glIsList(big + 300000000u),
+          "glGenLists(300000000): %u, its last name %d, the next %d", big, glIsList(big + 299999999u),
+          glIsList(big + 300000000u));
+    glDeleteLists(big + 10, 100);
+    CHECK(glIsList(big + 9) && !glIsList(big + 10) && !glIsList(big + 109) && glIsList(big + 110),
+          "a hole deleted in the middle of a reserved range");
+    glNewList(big + 50, GL_COMPILE); glTranslatef(1, 0, 0); glEndList(); /* a list in the hole */
+    glNewList(big + 5, GL_COMPILE); glTranslatef(2, 0, 0); glEndList(); /* one in the reserved names */
+    CHECK(glIsList(big + 50) && glIsList(big + 5), "lists compiled into the hole and the reserved range");
+    GLuint after = glGenLists(1000);
+    CHECK(after >= big + 300000000u || after + 1000 <= big, "glGenLists after: %u (big %u)", after, big);
+    GLuint small = glGenLists(20); /* 0x7fffffff more still fit below 2^32 with the rest */
+    GLuint huge1 = glGenLists(0x7fffffff), huge2 = glGenLists(0x7fffffff);
+    CHECK_ERROR(GL_NO_ERROR);
+    CHECK(small != 0 && huge1 != 0 && huge2 == 0, "2^31 - 1 names fit once more, not twice: %u %u", huge1, huge2);
+    glDeleteLists(1, 0x7fffffff);
+    glDeleteLists(0x80000000u, 0x7fffffff);
+    glDeleteLists(0xffffffffu, 1);
+    CHECK_ERROR(GL_NO_ERROR);
+    CHECK(!glIsList(big) && !glIsList(big + 5) && !glIsList(big + 50) && !glIsList(after) && !glIsList(huge1),
+          "every name deleted");
+    CHECK(glGenLists(0x7fffffff) != 0, "the names free again");
+    glDeleteLists(1, 0x7fffffff);
+    glDeleteLists(0x80000000u, 0x7fffffff);
+
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
     return check_finish("test_lists");

@@ -53,6 +53,20 @@ int main(void)
     CHECK(isnan(nan_s) && isnan(nan_c), "sincos NaN");
     il_sincos_deg(INFINITY, &nan_s, &nan_c);
     CHECK(isnan(nan_s), "sincos Inf");
+    /* Huge angles (a fuzzed glRotate): every double from 2^52 on is a whole
+     * number of degrees, reduced modulo 360 exactly. The remainders were
+     * computed apart, in Python's integers. */
+    static const struct { double deg, rem; } huge[] = {
+        { 1e30, 16 }, { -8.3e34, -216 }, { 1152921504606847232.0, 32 }, { 13510798882114008.0, 48 },
+        { 1.7976931348623157e308, 128 }, { 4503599627370495.0, 15 }, { 4503599627370497.0, 17 },
+    };
+    for (size_t i = 0; i < sizeof huge / sizeof huge[0]; i++) {
+        double s1, c1, s2, c2;
+        il_sincos_deg(huge[i].deg, &s1, &c1);
+        il_sincos_deg(huge[i].rem, &s2, &c2);
+        CHECK(s1 == s2 && c1 == c2, "sincos of %g: (%g, %g), of its remainder %g: (%g, %g)", huge[i].deg, s1, c1,
+              huge[i].rem, s2, c2);
+    }
     CHECK(isnan(il_log2(-1.0)) && il_log2(0.0) == -INFINITY, "log2 domain");
     CHECK(il_pow(5e-324, 2.0) == 0.0, "subnormal base");
 
