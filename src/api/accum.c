@@ -34,7 +34,8 @@ static int16_t *accum_buffer(struct il_context *ctx)
 
 static int16_t to_fixed(double v)
 {
-    double x = il_floor((v < -1.0 ? -1.0 : v > 1.0 ? 1.0 : v) * 32767.0 + 0.5);
+    /* held to [-1, 1] (4.2.4); NaN is 0 */
+    double x = il_floor((v < -1.0 ? -1.0 : v > 1.0 ? 1.0 : v == v ? v : 0.0) * 32767.0 + 0.5);
     return (int16_t)x;
 }
 

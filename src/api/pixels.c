@@ -161,8 +161,8 @@ static double map_entry_integer(const struct il_pixel_group *p, int m, int i, do
 {
     double v = p->map[m][i];
     if (!is_index_map(m))
-        return il_floor(v * max + 0.5);
-    return v < 0.0 ? 0.0 : v > max ? max : il_floor(v);
+        return il_floor(il_clamp01(v) * max + 0.5);
+    return v > 0.0 ? (v < max ? il_floor(v) : max) : 0.0; /* NaN: 0 */
 }
 
 IL_EXPORT void GLAPIENTRY glGetPixelMapuiv(GLenum map, GLuint *values)

@@ -316,7 +316,7 @@ static void sample(const struct il_texactive *a, const struct il_texcoord *tc, d
 
 /* ---- environments (3.8.13) ---- */
 
-static double clamp01(double x) { return x < 0.0 ? 0.0 : x > 1.0 ? 1.0 : x; }
+static double clamp01(double x) { return il_clamp01(x); }
 
 /* Tables 3.22 and 3.23: REPLACE, MODULATE, DECAL, BLEND, ADD by base format.
  * ct is the texel with table 3.15's expansion. */
