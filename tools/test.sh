@@ -4,7 +4,8 @@
 # then the tests that draw on several threads once more, in a build with
 # ThreadSanitizer (any report fails them); then a clang build with
 # libFuzzer, ASan and UBSan, which replays the fuzz corpus and fuzzes for
-# a minute (tests/fuzz).
+# a minute (tests/fuzz). Naming configurations (release asan tsan fuzz)
+# runs only those.
 # Installs what it needs on Debian 12 when run as root (Mesa's libOSMesa is
 # the reference the differential tests compare with).
 set -eu
@@ -14,7 +15,7 @@ need_packages cmake gcc libc6-dev make binutils pkg-config libgl-dev libpng-dev 
     libx11-dev libxext-dev xvfb mesa-utils freeglut3-dev piglit gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user clang
 jobs=$(nproc)
 status=0
-for config in release asan tsan fuzz; do
+for config in ${*:-release asan tsan fuzz}; do
     dir=build
     flags="-DCMAKE_BUILD_TYPE=Release"
     tests=.
