@@ -5,6 +5,7 @@
 #include "api/texture.h"
 #include "vertex/batch.h"
 
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -116,6 +117,12 @@ static void push_op(struct il_list *l, enum il_op_code code, int n, const union 
 struct il_name_range { uint64_t first, end; }; /* [first, end) */
 
 struct il_lists {
+    /* The table is shared by the contexts of a share group, which may be
+     * current on different threads: every use of it holds the lock, and a
+     * list runs outside it (its contents never change once installed; a
+     * list replaced or deleted while running is freed by its last
+     * glCallList). */
+    pthread_mutex_t lock;
     int refs;
     GLuint *names;              /* open addressing; 0 = empty */
     struct il_list **lists;
@@ -128,6 +135,10 @@ struct il_lists {
 struct il_lists *lists_create(void)
 {
     struct il_lists *t = calloc(1, sizeof *t);
+    if (t && pthread_mutex_init(&t->lock, NULL) != 0) {
+        free(t);
+        return NULL;
+    }
     if (t) {
         t->refs = 1;
         t->next = 1;
@@ -135,12 +146,23 @@ struct il_lists *lists_create(void)
     return t;
 }
 
-void lists_retain(struct il_lists *t) { t->refs++; }
+void lists_retain(struct il_lists *t)
+{
+    pthread_mutex_lock(&t->lock);
+    t->refs++;
+    pthread_mutex_unlock(&t->lock);
+}
 
 void lists_release(struct il_lists *t)
 {
-    if (!t || --t->refs > 0)
+    if (!t)
         return;
+    pthread_mutex_lock(&t->lock);
+    int last = --t->refs == 0;
+    pthread_mutex_unlock(&t->lock);
+    if (!last)
+        return;
+    pthread_mutex_destroy(&t->lock);
     for (size_t i = 0; i < t->cap; i++)
         if (t->names[i])
             list_free(t->lists[i]);
@@ -752,10 +774,16 @@ static void run_op(struct il_context *ctx, enum il_op_code code, const union il_
 
 void list_call(struct il_context *ctx, GLuint name)
 {
-    struct il_list *l = lookup(ctx->lists, name);
-    if (!l || ctx->list_replaying >= MAX_NESTING) /* 5.4: deeper calls are ignored */
+    struct il_lists *t = ctx->lists;
+    if (ctx->list_replaying >= MAX_NESTING) /* 5.4: deeper calls are ignored */
         return;
-    l->executing++;
+    pthread_mutex_lock(&t->lock);
+    struct il_list *l = lookup(t, name);
+    if (l)
+        l->executing++;
+    pthread_mutex_unlock(&t->lock);
+    if (!l)
+        return;
     ctx->list_replaying++;
     for (size_t i = 0; i < l->n;) {
         GLuint h = l->ops[i].u;
@@ -764,7 +792,10 @@ void list_call(struct il_context *ctx, GLuint name)
         i += (size_t)n + 1;
     }
     ctx->list_replaying--;
-    if (--l->executing == 0 && l->orphaned)
+    pthread_mutex_lock(&t->lock);
+    int done = --l->executing == 0 && l->orphaned;
+    pthread_mutex_unlock(&t->lock);
+    if (done)
         list_free(l);
 }
 
@@ -809,7 +840,10 @@ IL_EXPORT void GLAPIENTRY glEndList(void)
     ctx->list_compiling = GL_FALSE;
     ctx->list_new = NULL;
     close_geometry(l);
-    if (l->failed || !install(ctx->lists, ctx->list_new_name, l)) {
+    pthread_mutex_lock(&ctx->lists->lock);
+    int installed = !l->failed && install(ctx->lists, ctx->list_new_name, l);
+    pthread_mutex_unlock(&ctx->lists->lock);
+    if (!installed) {
         list_free(l);
         il_error(ctx, GL_OUT_OF_MEMORY);
     }
@@ -877,6 +911,23 @@ IL_EXPORT void GLAPIENTRY glListBase(GLuint base)
     ctx->s.list.base = base;
 }
 
+/* The first run of range unused names from t->next on, then from 1, now
+ * reserved: its first name; 0 if there is none (5.4: no error); -1 when
+ * memory is lacking. */
+static int64_t gen_names(struct il_lists *t, GLsizei range)
+{
+    int64_t start = find_unused(t, t->next, (uint64_t)range);
+    if (start == 0 && t->next > 1)
+        start = find_unused(t, 1, (uint64_t)range);
+    if (start < 0 || (start > 0 && !reserve(t, (uint64_t)start, (uint64_t)start + (uint64_t)range)))
+        return -1;
+    if (start > 0)
+        t->next = (GLuint)(((uint64_t)start + (uint64_t)range) & 0xffffffffu);
+    if (t->next == 0)
+        t->next = 1;
+    return start;
+}
+
 IL_EXPORT GLuint GLAPIENTRY glGenLists(GLsizei range)
 {
     IL_GET_CONTEXT(0);
@@ -887,41 +938,25 @@ IL_EXPORT GLuint GLAPIENTRY glGenLists(GLsizei range)
     }
     if (range == 0)
         return 0;
-    struct il_lists *t = ctx->lists;
-    /* the first run of `range` unused names from t->next on, then from 1;
-     * none: 0, and no error (5.4) */
-    int64_t start = find_unused(t, t->next, (uint64_t)range);
-    if (start == 0 && t->next > 1)
-        start = find_unused(t, 1, (uint64_t)range);
-    if (start < 0 || (start > 0 && !reserve(t, (uint64_t)start, (uint64_t)start + (uint64_t)range))) {
+    pthread_mutex_lock(&ctx->lists->lock);
+    int64_t start = gen_names(ctx->lists, range);
+    pthread_mutex_unlock(&ctx->lists->lock);
+    if (start < 0) {
         il_error(ctx, GL_OUT_OF_MEMORY);
         return 0;
     }
-    if (start > 0)
-        t->next = (GLuint)(((uint64_t)start + (uint64_t)range) & 0xffffffffu);
-    if (t->next == 0)
-        t->next = 1;
     return (GLuint)start;
 }
 
-IL_EXPORT void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range)
+/* Names [first, end) are unused now; 0 if memory is lacking (nothing changed). */
+static int delete_names(struct il_lists *t, uint64_t first, uint64_t end)
 {
-    IL_GET_CONTEXT();
-    IL_OUTSIDE_BEGIN_END();
-    if (range < 0) {
-        il_error(ctx, GL_INVALID_VALUE);
-        return;
-    }
-    struct il_lists *t = ctx->lists;
-    uint64_t first = list, end = (uint64_t)list + (uint64_t)range;
-    if (!unreserve(t, first, end)) {
-        il_error(ctx, GL_OUT_OF_MEMORY);
-        return;
-    }
-    if ((uint64_t)range <= t->cap) {
+    if (!unreserve(t, first, end))
+        return 0;
+    if (end - first <= t->cap) {
         for (uint64_t n = first; n < end && t->count > 0; n++)
             remove_name(t, (GLuint)n);
-        return;
+        return 1;
     }
     /* more names than the table has slots: through the table instead (a
      * removal only moves entries into the slot it emptied or later ones,
@@ -932,13 +967,32 @@ IL_EXPORT void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range)
         else
             i++;
     }
+    return 1;
+}
+
+IL_EXPORT void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if (range < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
+    pthread_mutex_lock(&ctx->lists->lock);
+    int done = delete_names(ctx->lists, list, (uint64_t)list + (uint64_t)range);
+    pthread_mutex_unlock(&ctx->lists->lock);
+    if (!done)
+        il_error(ctx, GL_OUT_OF_MEMORY);
 }
 
 IL_EXPORT GLboolean GLAPIENTRY glIsList(GLuint list)
 {
     IL_GET_CONTEXT(GL_FALSE);
     IL_OUTSIDE_BEGIN_END(GL_FALSE);
-    return list != 0 && (lookup(ctx->lists, list) != NULL || reserved_has(ctx->lists, list));
+    pthread_mutex_lock(&ctx->lists->lock);
+    GLboolean is = list != 0 && (lookup(ctx->lists, list) != NULL || reserved_has(ctx->lists, list));
+    pthread_mutex_unlock(&ctx->lists->lock);
+    return is;
 }
 
 void lists_context_end(struct il_context *ctx)

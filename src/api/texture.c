@@ -29,7 +29,7 @@
 /* ---- objects and the name table ---- */
 
 struct il_textures {
-    int refs;
+    atomic_int refs;            /* contexts sharing it, on any thread */
     GLuint *names;              /* open addressing; 0 = empty */
     struct il_texobj **objs;
     size_t cap, count;
@@ -80,11 +80,11 @@ struct il_textures *textures_create(void)
     return t;
 }
 
-void textures_retain(struct il_textures *t) { t->refs++; }
+void textures_retain(struct il_textures *t) { atomic_fetch_add(&t->refs, 1); }
 
 void textures_release(struct il_textures *t)
 {
-    if (!t || --t->refs > 0)
+    if (!t || atomic_fetch_sub(&t->refs, 1) > 1)
         return;
     for (size_t i = 0; i < t->cap; i++)
         if (t->names[i])

@@ -4,12 +4,46 @@
 static _Thread_local struct il_context *current_context;
 
 struct il_context *il_current(void) { return current_context; }
+
+int il_claim(struct il_context *ctx)
+{
+    int free_ = IL_FREE;
+    return ctx == current_context || atomic_compare_exchange_strong(&ctx->binding, &free_, IL_BOUND);
+}
+
+void il_unclaim(struct il_context *ctx)
+{
+    if (ctx != current_context)
+        atomic_store(&ctx->binding, IL_FREE);
+}
+
 void il_set_current(struct il_context *ctx)
 {
-    /* a context leaves the thread with its triangles drawn */
-    if (current_context && current_context != ctx && current_context->tris_pending)
-        raster_flush(current_context);
+    struct il_context *old = current_context;
     current_context = ctx;
+    if (!old || old == ctx)
+        return;
+    if (old->tris_pending) /* a context leaves the thread with its triangles drawn */
+        raster_flush(old);
+    if (atomic_exchange(&old->binding, IL_FREE) == IL_DOOMED)
+        old->free_later(old);
+}
+
+int il_release_for_destroy(struct il_context *ctx, void (*free_later)(struct il_context *ctx))
+{
+    if (ctx == current_context) { /* let go here, and freed by the caller alone */
+        current_context = NULL;
+        atomic_store(&ctx->binding, IL_DOOMED);
+        return 1;
+    }
+    ctx->free_later = free_later; /* before the exchange that hands it over */
+    for (;;) {
+        int state = atomic_load(&ctx->binding);
+        if (state == IL_DOOMED)
+            return 0; /* destroyed twice: the first one stands */
+        if (atomic_compare_exchange_strong(&ctx->binding, &state, IL_DOOMED))
+            return state == IL_FREE; /* bound: its thread frees it */
+    }
 }
 
 void il_error(struct il_context *ctx, GLenum error)

@@ -789,15 +789,16 @@ static Bool make_current(Display *dpy, GLXDrawable draw, GLXDrawable read, GLXCo
         return True;
     }
     struct glx_display *d = display_of(dpy);
-    if (!d || draw == None || read != draw || ctx->destroyed || (ctx->current && ctx != current))
+    if (!d || draw == None || read != draw || ctx->destroyed)
         return False; /* a separate read drawable is not provided */
+    if (!il_claim(&ctx->gl))
+        return False; /* current on another thread (BadAccess) */
     struct glx_surface *s = surface_for(d, draw, ctx->config);
-    if (!s || s->config->visualid != ctx->config->visualid)
+    int w, h;
+    if (!s || s->config->visualid != ctx->config->visualid ||
+        (s->kind == SURF_WINDOW && drawable_size(dpy, s->target, &w, &h) && !surface_resize(s, w, h))) {
+        il_unclaim(&ctx->gl);
         return False;
-    if (s->kind == SURF_WINDOW) {
-        int w, h;
-        if (drawable_size(dpy, s->target, &w, &h) && !surface_resize(s, w, h))
-            return False;
     }
     s->bound++;
     if (current != ctx)

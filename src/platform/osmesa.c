@@ -107,17 +107,23 @@ IL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribL
     return OSMesaCreateContextExt(format, depth, stencil, accum, sharelist);
 }
 
-IL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
+static void context_free(struct il_context *gl)
 {
-    if (!c)
-        return;
+    OSMesaContext c = (OSMesaContext)gl;
     raster_discard(&c->gl); /* its buffer may be gone already */
-    if (il_current() == &c->gl)
-        il_set_current(NULL);
     free(c->gl.fb.depth);
     free(c->gl.fb.stencil);
     gl_context_teardown(&c->gl);
     free(c);
+}
+
+/* A context current on another thread stays that thread's until it lets
+ * it go, and is freed then (using it there meanwhile is the program's
+ * business; freeing it under that thread would crash it). */
+IL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
+{
+    if (c && il_release_for_destroy(&c->gl, context_free))
+        context_free(&c->gl);
 }
 
 static int bind_buffers(OSMesaContext c, void *buffer, GLsizei w, GLsizei h)
@@ -165,10 +171,12 @@ IL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, 
         width > IL_MAX_VIEWPORT_DIM || height > IL_MAX_VIEWPORT_DIM)
         return GL_FALSE;
     GLenum want = c->format == OSMESA_RGB_565 ? GL_UNSIGNED_SHORT_5_6_5 : GL_UNSIGNED_BYTE;
-    if (type != want)
+    if (type != want || !il_claim(&c->gl)) /* current on another thread: left alone */
         return GL_FALSE;
-    if (!bind_buffers(c, buffer, width, height))
+    if (!bind_buffers(c, buffer, width, height)) {
+        il_unclaim(&c->gl);
         return GL_FALSE;
+    }
     c->type = type;
     if (!c->gl.ever_current) { /* 2.11.1, 4.1.2: initialised to the window */
         struct il_state *s = &c->gl.s;

@@ -13,6 +13,7 @@
 #define IL_STATE_CONTEXT_H
 
 #include "core/glheaders.h"
+#include <stdatomic.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -528,11 +529,31 @@ struct il_context {
     GLboolean ever_current;                  /* viewport/scissor set on first bind */
     GLboolean doublebuffer;                  /* GL_DOUBLEBUFFER */
     const struct il_winsys *winsys;          /* NULL: nothing to do */
+    /* which thread may use it: IL_FREE, or current on one (IL_BOUND), and
+     * destroyed meanwhile by another (IL_DOOMED: its thread frees it
+     * with free_later when it lets it go) */
+    atomic_int binding;
+    void (*free_later)(struct il_context *ctx);
 };
+enum { IL_FREE, IL_BOUND, IL_DOOMED };
 
 /* The calling thread's current context, or NULL. */
 struct il_context *il_current(void);
+/* A context is current on one thread at a time. il_claim holds ctx for
+ * the calling thread: 1 if it was free or is already the thread's, 0 if
+ * another thread has it (OSMesa and GLX then fail, before they change
+ * anything of it). il_unclaim gives back a claim that did not lead to
+ * il_set_current. */
+int il_claim(struct il_context *ctx);
+void il_unclaim(struct il_context *ctx);
+/* ctx (claimed, or NULL) becomes the thread's current context. The one the
+ * thread had is let go: its queued triangles drawn, and, if another thread
+ * destroyed it meanwhile, freed. */
 void il_set_current(struct il_context *ctx);
+/* Destroying a context: 1 if the caller may free it now (it was free, or
+ * the caller's, which it let go); 0 if it is current on another thread,
+ * which will free it (free_later) when it lets it go. */
+int il_release_for_destroy(struct il_context *ctx, void (*free_later)(struct il_context *ctx));
 
 void il_error(struct il_context *ctx, GLenum error); /* keeps the first */
 
