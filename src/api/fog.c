@@ -6,14 +6,25 @@
 
 #include "api/lists.h"
 
+/* An enum passed as a float (glFogf, glFogfv): 1 if v is a whole number an
+ * enum can be, and *e that enum (any other value, NaN and huge ones
+ * included, is none). */
+static int float_enum(GLfloat v, GLenum *e)
+{
+    if (!(v >= 0.0f && v < 4294967296.0f) || (GLfloat)(uint32_t)v != v)
+        return 0;
+    *e = (GLenum)(uint32_t)v;
+    return 1;
+}
+
 /* n values (1, or 4 for FOG_COLOR) already converted to float */
 static void fog_set(struct il_context *ctx, GLenum pname, const GLfloat *v, int vector)
 {
     struct il_fog_group *f = &ctx->s.fog;
     switch (pname) {
     case GL_FOG_MODE: {
-        GLenum m = (GLenum)(GLint)v[0];
-        if ((GLfloat)(GLint)v[0] != v[0] || (m != GL_LINEAR && m != GL_EXP && m != GL_EXP2)) {
+        GLenum m = 0;
+        if (!float_enum(v[0], &m) || (m != GL_LINEAR && m != GL_EXP && m != GL_EXP2)) {
             il_error(ctx, GL_INVALID_ENUM);
             return;
         }
@@ -31,8 +42,8 @@ static void fog_set(struct il_context *ctx, GLenum pname, const GLfloat *v, int 
     case GL_FOG_END: f->end = v[0]; return;
     case GL_FOG_INDEX: f->index = v[0]; return;
     case GL_FOG_COORD_SRC: { /* GL 1.4 */
-        GLenum c = (GLenum)(GLint)v[0];
-        if ((GLfloat)(GLint)v[0] != v[0] || (c != GL_FOG_COORD && c != GL_FRAGMENT_DEPTH))
+        GLenum c = 0;
+        if (!float_enum(v[0], &c) || (c != GL_FOG_COORD && c != GL_FRAGMENT_DEPTH))
             break;
         f->coord_src = c;
         return;
