@@ -415,10 +415,28 @@ static int compile_in_begin(struct il_context *ctx, void (*draw)(struct il_conte
 /* A display list compiles an array draw as one command (5.4): whole_primitive
  * marks its vertices so that replaying it inside glBegin/glEnd is an error
  * that draws nothing, as calling it there would be. */
+/* Without a vertex array a draw makes no vertex (2.8): of its elements
+ * only the last one's attributes remain current, so only it is read (the
+ * same as reading them all, and a count of hundreds of millions costs
+ * nothing). Still a primitive of its own, as the draw is. */
+static void draw_without_vertices(struct il_context *ctx, GLenum mode, int64_t last)
+{
+    ctx->whole_primitive = GL_TRUE;
+    glBegin(mode);
+    if (last >= 0)
+        array_element(ctx, (GLint)last);
+    glEnd();
+    ctx->whole_primitive = GL_FALSE;
+}
+
 static void draw_arrays(struct il_context *ctx, GLenum mode, GLint first, GLsizei count)
 {
     if (!arrays_readable(ctx))
         return;
+    if (!ctx->client.array[IL_ARRAY_VERTEX].enabled) {
+        draw_without_vertices(ctx, mode, count > 0 ? (int64_t)first + count - 1 : -1);
+        return;
+    }
     if (direct_ok(ctx)) {
         if (!begin_primitive(ctx, mode))
             return;
@@ -538,6 +556,10 @@ static void draw_elements(struct il_context *ctx, GLenum mode, GLsizei count, GL
 {
     if (!arrays_readable(ctx))
         return;
+    if (!ctx->client.array[IL_ARRAY_VERTEX].enabled) {
+        draw_without_vertices(ctx, mode, count > 0 ? (int64_t)element(type, indices, count - 1) : -1);
+        return;
+    }
     if (direct_ok(ctx) && draw_elements_direct(ctx, mode, count, type, indices))
         return;
     ctx->whole_primitive = GL_TRUE;

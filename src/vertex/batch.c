@@ -1,4 +1,5 @@
 /* batch.c: see batch.h. */
+#define _POSIX_C_SOURCE 200809L /* sysconf */
 #include "vertex/batch.h"
 
 #include "core/math.h"
@@ -8,6 +9,7 @@
 
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 struct il_batch *batch_create(void)
 {
@@ -59,10 +61,26 @@ static int grow1(void **p, size_t elem, size_t cap)
     return 1;
 }
 
+/* The bytes a vertex takes in the batch's arrays (grow). */
+#define VERTEX_BYTES (4 * (2 * sizeof(float) + IL_MAX_TEXTURE_UNITS * sizeof(float) + sizeof(double) + \
+                           4 * sizeof(float)) + 3 * 2 * sizeof(float) + 1 + sizeof(float))
+
+/* A batch is held to a quarter of the machine's memory: a draw past that
+ * is GL_OUT_OF_MEMORY, rather than pages the system promised and cannot
+ * give, which would kill the program. (ilumina does not stream a draw in
+ * pieces: a primitive may span the whole draw.) */
+static size_t batch_budget(void)
+{
+    long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+    if (pages <= 0 || size <= 0)
+        return (size_t)1 << 34;
+    return (size_t)pages / 4 * (size_t)size;
+}
+
 static int grow(struct il_batch *b)
 {
     size_t cap = b->cap ? b->cap * 2 : 256;
-    if (cap > ((size_t)1 << 40))
+    if (cap > ((size_t)1 << 40) || cap > batch_budget() / VERTEX_BYTES)
         return 0;
     int ok = 1;
     for (int k = 0; k < 4; k++) {
@@ -180,8 +198,10 @@ void batch_light_pending(struct il_context *ctx)
 size_t batch_reserve(struct il_context *ctx, size_t n)
 {
     struct il_batch *b = ctx->batch;
-    if (b->failed)
+    if (b->failed || n > batch_budget() / VERTEX_BYTES - b->n) { /* known too large: no growing first */
+        b->failed = 1;
         return (size_t)-1;
+    }
     while (b->cap - b->n < n)
         if (!grow(b)) {
             b->failed = 1;
