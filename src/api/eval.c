@@ -488,8 +488,7 @@ IL_EXPORT void GLAPIENTRY glGetMapiv(GLenum target, GLenum query, GLint *v)
     static _Thread_local double tmp[GETMAP_MAX];
     int n = get_map(target, query, tmp, GETMAP_MAX);
     for (int i = 0; v && i < n; i++) /* 6.1.2: rounded */
-        v[i] = tmp[i] >= 2147483647.0 ? 2147483647 : tmp[i] <= -2147483648.0 ? (-2147483647 - 1)
-             : (GLint)il_floor(tmp[i] + 0.5);
+        v[i] = il_round_to_int(tmp[i]);
 }
 
 void eval_free_maps(struct il_context *ctx)

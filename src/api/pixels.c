@@ -32,8 +32,8 @@ static void pixel_transfer(GLenum pname, double v)
     switch (pname) {
     case GL_MAP_COLOR: p->map_color = v != 0.0; return;
     case GL_MAP_STENCIL: p->map_stencil = v != 0.0; return;
-    case GL_INDEX_SHIFT: p->index_shift = (GLint)(v > 1e9 ? 1e9 : v < -1e9 ? -1e9 : v); return;
-    case GL_INDEX_OFFSET: p->index_offset = (GLint)(v > 1e9 ? 1e9 : v < -1e9 ? -1e9 : v); return;
+    case GL_INDEX_SHIFT: p->index_shift = (GLint)(v > 1e9 ? 1e9 : v < -1e9 ? -1e9 : v == v ? v : 0.0); return;
+    case GL_INDEX_OFFSET: p->index_offset = (GLint)(v > 1e9 ? 1e9 : v < -1e9 ? -1e9 : v == v ? v : 0.0); return;
     case GL_RED_SCALE: p->scale[0] = (float)v; return;
     case GL_GREEN_SCALE: p->scale[1] = (float)v; return;
     case GL_BLUE_SCALE: p->scale[2] = (float)v; return;

@@ -32,8 +32,7 @@ static void pixel_store(GLenum pname, double v)
         return;
     }
     /* 3.6.1: booleans take v != 0; integers round; ranges checked */
-    GLint i = v >= 2147483647.0 ? 2147483647 : v <= -2147483648.0 ? (-2147483647 - 1)
-            : (GLint)il_floor(v + 0.5);
+    GLint i = il_round_to_int(v);
     switch (pname) {
     case GL_PACK_SWAP_BYTES: case GL_UNPACK_SWAP_BYTES: p->swap_bytes = v != 0.0; return;
     case GL_PACK_LSB_FIRST: case GL_UNPACK_LSB_FIRST: p->lsb_first = v != 0.0; return;
