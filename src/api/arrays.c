@@ -620,10 +620,8 @@ IL_EXPORT void GLAPIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint 
 IL_EXPORT void GLAPIENTRY glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount)
 {
     IL_GET_CONTEXT();
-    if (primcount < 0) {
-        il_error(ctx, GL_INVALID_VALUE);
+    if (!draw_check(ctx, mode, primcount)) /* the mode's and glBegin's errors, whatever primcount is */
         return;
-    }
     for (GLsizei p = 0; first && count && p < primcount; p++)
         if (draw_check(ctx, mode, count[p]) && first[p] >= 0)
             draw_arrays(ctx, mode, first[p], count[p]);
@@ -633,10 +631,8 @@ IL_EXPORT void GLAPIENTRY glMultiDrawElements(GLenum mode, const GLsizei *count,
                                               const void *const *indices, GLsizei primcount)
 {
     IL_GET_CONTEXT();
-    if (primcount < 0) {
-        il_error(ctx, GL_INVALID_VALUE);
+    if (!draw_check(ctx, mode, primcount)) /* the mode's and glBegin's errors, whatever primcount is */
         return;
-    }
     if (!index_size(type)) {
         il_error(ctx, GL_INVALID_ENUM);
         return;

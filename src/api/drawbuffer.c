@@ -22,7 +22,7 @@ static int buffers_named(GLenum mode)
     case GL_FRONT_AND_BACK: return BUF_FRONT | BUF_BACK;
     case GL_FRONT_RIGHT: case GL_BACK_RIGHT: case GL_RIGHT: return 0;
     default:
-        if (mode >= GL_AUX0 && mode < GL_AUX0 + 256) /* GL_AUXi, any i */
+        if (mode >= GL_AUX0 && mode <= GL_AUX3) /* the GL_AUXi the headers name */
             return 0;
         return -1;
     }

@@ -125,6 +125,7 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_CURRENT_RASTER_POSITION: return put4f(v, s->current.raster_position, 4);
     case GL_CURRENT_RASTER_DISTANCE: v[0] = s->current.raster_distance; return 1;
     case GL_CURRENT_INDEX: v[0] = s->current.index; return 1;
+    case GL_CURRENT_RASTER_INDEX: v[0] = 1.0; return 1; /* its initial value: 2.13 sets it in colour-index mode only */
     case GL_FOG_DENSITY: v[0] = s->fog.density; return 1;
     case GL_FOG_START: v[0] = s->fog.start; return 1;
     case GL_FOG_END: v[0] = s->fog.end; return 1;

@@ -29,6 +29,10 @@ int main(void)
     }
     glDrawBuffer(GL_TEXTURE_2D);
     CHECK_ERROR(GL_INVALID_ENUM);
+    glDrawBuffer(GL_AUX3 + 1); /* past the GL_AUXi the headers name: no buffer (found by the differential run) */
+    CHECK_ERROR(GL_INVALID_ENUM);
+    glReadBuffer(GL_AUX3 + 1);
+    CHECK_ERROR(GL_INVALID_ENUM);
     glReadBuffer(GL_NONE);
     CHECK_ERROR(GL_INVALID_ENUM);
     glReadBuffer(GL_FRONT_AND_BACK);

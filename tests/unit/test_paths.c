@@ -457,6 +457,11 @@ int main(void)
     glDrawElements(GL_TRIANGLES, 3, GL_INT, dummy); CHECK_ERROR(GL_INVALID_ENUM);
     glDrawRangeElements(GL_TRIANGLES, 5, 4, 3, GL_UNSIGNED_BYTE, dummy); CHECK_ERROR(GL_INVALID_VALUE);
     glMultiDrawArrays(GL_TRIANGLES, NULL, NULL, -1); CHECK_ERROR(GL_INVALID_VALUE);
+    /* the mode is checked when no draw is made, too (the reference pages;
+     * found by the differential run against Mesa) */
+    glMultiDrawArrays(GL_POLYGON + 1, NULL, NULL, 0); CHECK_ERROR(GL_INVALID_ENUM);
+    glMultiDrawElements(GL_POLYGON + 1, NULL, GL_UNSIGNED_BYTE, NULL, 0); CHECK_ERROR(GL_INVALID_ENUM);
+    glBegin(GL_POINTS); glMultiDrawArrays(GL_POINTS, NULL, NULL, 0); glEnd(); CHECK_ERROR(GL_INVALID_OPERATION);
     glInterleavedArrays(GL_RGBA, 0, dummy); CHECK_ERROR(GL_INVALID_ENUM);
     glInterleavedArrays(GL_V3F, -1, dummy); CHECK_ERROR(GL_INVALID_VALUE);
     glBegin(GL_POINTS); glDrawArrays(GL_POINTS, 0, 0); glEnd(); CHECK_ERROR(GL_INVALID_OPERATION);

@@ -21,7 +21,7 @@ struct q { GLenum pname; int count; int normalized; };
 static const struct q table[] = {
     /* 6.5 current values */
     { GL_CURRENT_COLOR, 4, 1 }, { GL_CURRENT_SECONDARY_COLOR, 4, 1 }, { GL_CURRENT_TEXTURE_COORDS, 4, 0 },
-    { GL_CURRENT_NORMAL, 3, 1 }, { GL_CURRENT_RASTER_POSITION, 4, 0 }, { GL_CURRENT_RASTER_DISTANCE, 1, 0 },
+    { GL_CURRENT_NORMAL, 3, 1 }, { GL_CURRENT_RASTER_POSITION, 4, 0 }, { GL_CURRENT_RASTER_DISTANCE, 1, 0 }, { GL_CURRENT_RASTER_INDEX, 1, 0 },
     { GL_CURRENT_RASTER_COLOR, 4, 1 }, { GL_CURRENT_RASTER_SECONDARY_COLOR, 4, 1 },
     { GL_CURRENT_RASTER_TEXTURE_COORDS, 4, 0 }, { GL_CURRENT_RASTER_POSITION_VALID, 1, 0 }, { GL_EDGE_FLAG, 1, 0 },
     /* 6.6 vertex arrays */
@@ -218,6 +218,13 @@ int main(void)
         glIsEnabled(absent[i]);
         glGetError();
     }
+    /* the raster index keeps its initial value in RGBA mode (2.13; found
+     * missing by the differential run) */
+    glIndexf(5);
+    glRasterPos2f(0, 0);
+    GLfloat raster_index = 0;
+    glGetFloatv(GL_CURRENT_RASTER_INDEX, &raster_index);
+    CHECK(raster_index == 1.0f, "GL_CURRENT_RASTER_INDEX %g", raster_index);
     /* the extension string names what exists, and nothing of what does not */
     const char *ext = (const char *)glGetString(GL_EXTENSIONS);
     CHECK(ext && strstr(ext, "GL_EXT_vertex_array") && strstr(ext, "GL_ARB_window_pos") &&
