@@ -13,7 +13,7 @@ target_link_libraries(test_oracle PRIVATE ilumina_static m)
 add_test(NAME oracle COMMAND test_oracle 20000)
 add_executable(test_compiler_rounding unit/test_compiler_rounding.c)
 add_test(NAME compiler_rounding COMMAND test_compiler_rounding)
-foreach(t defaults errors attrib osmesa lighting raster feedback lists paths pixels eval queries drawbuffer fragops texture stress fork threads limits)
+foreach(t defaults errors attrib osmesa lighting raster feedback lists paths pixels eval queries drawbuffer fragops texture stress fork threads limits departures)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE ilumina m)
   add_test(NAME ${t} COMMAND test_${t})
@@ -229,4 +229,20 @@ if(TARGET ilumina_gl)
       message(FATAL_ERROR "freeglut not found: apt-get install freeglut3-dev")
     endif()
   endif()
+endif()
+
+# The differential run (issue 8): the same careful random sessions on
+# ilumina and on Mesa's libOSMesa, compared call by call.
+if(TARGET fuzz_calls AND ILUMINA_MESA_OSMESA)
+  add_executable(diff_calls_ilumina fuzz/diff_calls.c)
+  target_link_libraries(diff_calls_ilumina PRIVATE fuzz_calls)
+  add_executable(diff_calls_mesa fuzz/diff_calls.c fuzz/calls.c ${CMAKE_CURRENT_BINARY_DIR}/calls_gen.inc
+                                 ${CMAKE_CURRENT_BINARY_DIR}/enums_gen.inc)
+  target_compile_definitions(diff_calls_mesa PRIVATE FZ_MESA)
+  target_include_directories(diff_calls_mesa PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
+  target_link_libraries(diff_calls_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
+  add_test(NAME mesa_calls
+           COMMAND sh -c "d=$(mktemp -d) && $<TARGET_FILE:diff_calls_ilumina> 1000 1 > $d/il && $<TARGET_FILE:diff_calls_mesa> 1000 1 > $d/mesa && ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/diff_compare.py $d/il $d/mesa ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/known-differences.txt; r=$?; rm -rf $d; exit $r")
+  # llvmpipe's own allocations are not ilumina's to answer for
+  set_tests_properties(mesa_calls PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
 endif()

@@ -10,7 +10,9 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
+#ifndef FZ_MESA
 #include <ilumina/ilumina.h>
+#endif
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -71,16 +73,30 @@ static uint32_t fz_u32(struct fz *f)
     return v;
 }
 
-#include "enums_gen.inc" /* fz_enums: every GL_ constant of the headers */
+#include "enums_gen.inc" /* fz_enums: every GL_ constant of the headers; fz_enums14: GL 1.4's */
 
 static GLenum fz_enum(struct fz *f)
 {
     unsigned b = fz_byte(f);
+    if (b < 224 && f->opt->safe) /* the careful run: GL 1.4's enums, which both implementations have */
+        return fz_enums14[(b << 8 | fz_byte(f)) % (sizeof fz_enums14 / sizeof fz_enums14[0])];
     if (b < 224)
         return fz_enums[(b << 8 | fz_byte(f)) % (sizeof fz_enums / sizeof fz_enums[0])];
     if (b < 240)
         return b - 224; /* 0 .. 15: GL_POINTS .. GL_POLYGON, GL_FALSE, GL_NONE */
     return fz_u32(f);
+}
+
+/* A texture unit: one of the first two, which every implementation has,
+ * one past them up to the enum's range, or any enum. */
+static GLenum fz_unit(struct fz *f)
+{
+    unsigned b = fz_byte(f);
+    if (b < 192)
+        return GL_TEXTURE0 + b % 2;
+    if (b < 224 && !f->opt->safe) /* the careful run: not past the units ilumina has (Mesa has more) */
+        return GL_TEXTURE0 + b % 32;
+    return fz_enum(f);
 }
 
 static GLint fz_int(struct fz *f)
@@ -357,6 +373,12 @@ static void call_teximage(struct fz *f, int dims, int sub, int ext)
         if (dims > 2) z = fz_int(f);
     }
     long w = fz_int(f), h = dims > 1 ? fz_int(f) : 1, d = dims > 2 ? fz_int(f) : 1;
+    if (f->opt->safe) { /* within both implementations' limits (ilumina's are the smaller) */
+        long most = dims > 2 ? 256 : 2048;
+        w = fz_bound(w, most);
+        h = fz_bound(h, most);
+        d = fz_bound(d, most);
+    }
     if (!sub)
         border = fz_int(f);
     GLenum format = fz_enum(f), type = fz_enum(f);
@@ -566,6 +588,20 @@ static void call_glNewList(struct fz *f)
     glNewList(list, mode);
 }
 static void call_glEndList(struct fz *f) { (void)f; glEndList(); }
+/* Ranges of names as they come; the careful run keeps them small, since
+ * Mesa allocates a list per name and a range of hundreds of millions
+ * takes it down (ilumina keeps ranges: docs/robustness.md). */
+static GLsizei fz_range(struct fz *f)
+{
+    GLint v = fz_int(f);
+    return f->opt->safe ? (GLsizei)fz_bound(v, 64) : v;
+}
+static void call_glGenLists(struct fz *f) { fz_result(f, glGenLists(fz_range(f))); }
+static void call_glDeleteLists(struct fz *f)
+{
+    GLuint list = (GLuint)fz_int(f);
+    glDeleteLists(list, fz_range(f));
+}
 static void call_glCallList(struct fz *f)
 {
     GLuint list = (GLuint)fz_int(f);
@@ -652,7 +688,15 @@ static void call_glGetString(struct fz *f)
 
 /* Client arrays: every pointer is into one of the session's blocks, which
  * hold FZ_MAXV elements at any stride passed; draws use no index past it. */
-static GLsizei fz_stride(struct fz *f) { return (GLsizei)fz_bound(fz_int(f), FZ_STRIDE); }
+/* The careful run passes no negative stride: Mesa keeps a rejected one
+ * and reads before the array (docs/mesa-differences.md). */
+static GLsizei fz_stride(struct fz *f)
+{
+    GLint v = fz_int(f);
+    if (f->opt->safe && v < 0)
+        v = v == -2147483647 - 1 ? 0 : -v;
+    return (GLsizei)fz_bound(v, FZ_STRIDE);
+}
 static const void *fz_array(struct fz *f, enum fz_array a)
 {
     if (fz_null(f))
@@ -954,18 +998,25 @@ static void os_current(struct fz *f)
 }
 
 static void os_color_clamp(struct fz *f) { OSMesaColorClamp(fz_bool(f)); }
+#ifndef FZ_MESA
 static void il_version(struct fz *f) { fz_result(f, (long long)strlen(ilumina_version())); }
 static void il_simd(struct fz *f) { fz_result(f, (long long)strlen(ilumina_simd())); }
+#endif
 
 static const struct fz_entry fz_other_entries[] = {
     { "OSMesaCreateContext", os_create },   { "OSMesaMakeCurrent", os_make_current },
     { "OSMesaDestroyContext", os_destroy }, { "OSMesaPixelStore", os_pixel_store },
     { "OSMesaGetIntegerv", os_get_integer }, { "OSMesaGetBuffer", os_get_buffer },
     { "OSMesaGetProcAddress", os_get_proc }, { "OSMesaGetCurrentContext", os_current },
-    { "OSMesaColorClamp", os_color_clamp },  { "ilumina_version", il_version },
-    { "ilumina_simd", il_simd },
+    { "OSMesaColorClamp", os_color_clamp },
+#ifndef FZ_MESA
+    { "ilumina_version", il_version },       { "ilumina_simd", il_simd },
+#endif
 };
 
+#ifdef FZ_MESA /* built against Mesa's libOSMesa, which has it under its GL 2.0 name */
+#define glBlendEquationSeparateEXT glBlendEquationSeparate
+#endif
 #include "calls_gen.inc" /* fz_gl_entries */
 
 #define NGL (int)(sizeof fz_gl_entries / sizeof fz_gl_entries[0])
@@ -1000,14 +1051,39 @@ int fz_run(const uint8_t *input, size_t size, const struct fz_options *options)
     f.ctx[0] = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, NULL);
     if (!f.ctx[0] || !OSMesaMakeCurrent(f.ctx[0], fz_color_buffer(&f, 32, 32), GL_UNSIGNED_BYTE, 32, 32))
         abort();
-    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &f.max_texture);
-    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &f.max_texture_3d);
-    glGetIntegerv(GL_MAX_PIXEL_MAP_TABLE, &f.max_pixel_map);
-    glGetIntegerv(GL_MAX_EVAL_ORDER, &f.max_eval_order);
-    OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &f.max_size);
+    if (f.opt->safe) {
+        /* the same calls on every implementation: no limit is asked for
+         * (Mesa's are larger), every image is bounded, and the maps are
+         * sized for the specification's minimums, which both have */
+        f.max_texture = f.max_texture_3d = 1 << 30;
+        f.max_pixel_map = 256;
+        f.max_eval_order = 30;
+        f.max_size = 16384;
+    } else {
+        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &f.max_texture);
+        glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &f.max_texture_3d);
+        glGetIntegerv(GL_MAX_PIXEL_MAP_TABLE, &f.max_pixel_map);
+        glGetIntegerv(GL_MAX_EVAL_ORDER, &f.max_eval_order);
+        OSMesaGetIntegerv(OSMESA_MAX_WIDTH, &f.max_size);
+    }
+    if (f.opt->safe) { /* every array has a pointer before any is enabled: Mesa reads a NULL one */
+        glVertexPointer(4, GL_FLOAT, 0, f.array[FZ_A_VERTEX]);
+        glNormalPointer(GL_FLOAT, 0, f.array[FZ_A_NORMAL]);
+        glColorPointer(4, GL_FLOAT, 0, f.array[FZ_A_COLOR]);
+        glSecondaryColorPointer(3, GL_FLOAT, 0, f.array[FZ_A_SECONDARY]);
+        glIndexPointer(GL_FLOAT, 0, f.array[FZ_A_INDEX]);
+        glFogCoordPointer(GL_FLOAT, 0, f.array[FZ_A_FOG]);
+        glEdgeFlagPointer(0, f.array[FZ_A_EDGE]);
+        for (int u = 0; u < 2; u++) {
+            glClientActiveTexture(GL_TEXTURE0 + (GLenum)u);
+            glTexCoordPointer(4, GL_FLOAT, 0, f.array[FZ_A_TEXCOORD]);
+        }
+        glClientActiveTexture(GL_TEXTURE0);
+    }
     int calls = 0;
     for (; f.n > 0 && calls < max_calls; calls++) {
-        unsigned op = (fz_byte(&f) << 8 | fz_byte(&f)) % (unsigned)fz_entry_total();
+        /* the careful run calls GL only (the OSMesa calls' formats and types differ) */
+        unsigned op = (fz_byte(&f) << 8 | fz_byte(&f)) % (unsigned)(f.opt->safe ? NGL : fz_entry_total());
         f.result = 0;
         if ((int)op < NGL)
             fz_gl_entries[op].call(&f);
