@@ -23,13 +23,21 @@
 #include "core/math.h"
 #include "raster/framebuffer.h"
 
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
 /* ---- objects and the name table ---- */
 
+/* The name table is shared by the contexts that share objects, on any
+ * thread: every use of it is under its lock, and an object's count of
+ * references (the table's and each binding's) is atomic. What a program
+ * does to one object from two threads at once (an image specified while
+ * another thread draws with it) is its own race, as in any GL (GL 2.1
+ * appendix D). */
 struct il_textures {
     atomic_int refs;            /* contexts sharing it, on any thread */
+    pthread_mutex_t lock;       /* the name table below */
     GLuint *names;              /* open addressing; 0 = empty */
     struct il_texobj **objs;
     size_t cap, count;
@@ -64,7 +72,7 @@ static void texobj_free_images(struct il_texobj *t)
 
 static void texobj_release(struct il_texobj *t)
 {
-    if (t && t->name != 0 && --t->refs == 0) {
+    if (t && t->name != 0 && atomic_fetch_sub(&t->refs, 1) == 1) {
         texobj_free_images(t);
         free(t);
     }
@@ -73,6 +81,10 @@ static void texobj_release(struct il_texobj *t)
 struct il_textures *textures_create(void)
 {
     struct il_textures *t = calloc(1, sizeof *t);
+    if (t && pthread_mutex_init(&t->lock, NULL) != 0) {
+        free(t);
+        return NULL;
+    }
     if (t) {
         t->refs = 1;
         t->next = 1;
@@ -91,6 +103,7 @@ void textures_release(struct il_textures *t)
             texobj_release(t->objs[i]);
     free(t->names);
     free(t->objs);
+    pthread_mutex_destroy(&t->lock);
     free(t);
 }
 
@@ -199,7 +212,7 @@ static void bind(struct il_context *ctx, unsigned u, int target, struct il_texob
 {
     struct il_texobj *old = ctx->bound[u][target];
     if (o->name)
-        o->refs++;
+        atomic_fetch_add(&o->refs, 1);
     ctx->bound[u][target] = o;
     ctx->s.texture.unit[u].binding[target] = o->name;
     texobj_release(old);
@@ -933,6 +946,7 @@ IL_EXPORT void GLAPIENTRY glGenTextures(GLsizei n, GLuint *names)
         return;
     }
     struct il_textures *tab = ctx->textures;
+    pthread_mutex_lock(&tab->lock);
     for (GLsizei i = 0; names && i < n; i++) {
         GLuint name = tab->next;
         while (name == 0 || lookup(tab, name))
@@ -941,11 +955,12 @@ IL_EXPORT void GLAPIENTRY glGenTextures(GLsizei n, GLuint *names)
          * with no target yet */
         if (!insert(tab, name, -1)) {
             il_error(ctx, GL_OUT_OF_MEMORY);
-            return;
+            break;
         }
         tab->next = name + 1;
         names[i] = name;
     }
+    pthread_mutex_unlock(&tab->lock);
 }
 
 IL_EXPORT void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint *names)
@@ -956,25 +971,31 @@ IL_EXPORT void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint *names)
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
+    pthread_mutex_lock(&ctx->textures->lock);
     for (GLsizei i = 0; names && i < n; i++) {
         struct il_texobj *o = lookup(ctx->textures, names[i]);
         if (!o)
             continue;
-        /* 3.8.12: bindings to it in this context revert to the default */
+        /* 3.8.12: bindings to it in this context revert to the default;
+         * other contexts' keep it until they bind another */
         for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
             for (int t = 0; t < IL_TEX_TARGETS; t++)
                 if (ctx->bound[u][t] == o)
                     bind(ctx, u, t, &ctx->default_texture[t]);
         remove_name(ctx->textures, names[i]);
     }
+    pthread_mutex_unlock(&ctx->textures->lock);
 }
 
 IL_EXPORT GLboolean GLAPIENTRY glIsTexture(GLuint name)
 {
     IL_GET_CONTEXT(GL_FALSE);
     IL_OUTSIDE_BEGIN_END(GL_FALSE);
+    pthread_mutex_lock(&ctx->textures->lock);
     const struct il_texobj *o = lookup(ctx->textures, name);
-    return o && o->target >= 0; /* a name only generated is not yet a texture */
+    GLboolean is = o && o->target >= 0; /* a name only generated is not yet a texture */
+    pthread_mutex_unlock(&ctx->textures->lock);
+    return is;
 }
 
 void texture_bind(struct il_context *ctx, GLenum target, GLuint name)
@@ -984,20 +1005,20 @@ void texture_bind(struct il_context *ctx, GLenum target, GLuint name)
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
+    pthread_mutex_lock(&ctx->textures->lock);
     struct il_texobj *o = name ? lookup(ctx->textures, name) : &ctx->default_texture[t];
-    if (o && o->target >= 0 && o->target != t) { /* 3.8.12 */
+    if (o && o->target >= 0 && o->target != t) /* 3.8.12 */
         il_error(ctx, GL_INVALID_OPERATION);
-        return;
-    }
-    if (!o && !(o = insert(ctx->textures, name, t))) {
+    else if (!o && !(o = insert(ctx->textures, name, t)))
         il_error(ctx, GL_OUT_OF_MEMORY);
-        return;
+    else {
+        if (o->target < 0) {
+            o->target = t;
+            texparams_defaults(&o->p);
+        }
+        bind(ctx, ctx->s.texture.active, t, o);
     }
-    if (o->target < 0) {
-        o->target = t;
-        texparams_defaults(&o->p);
-    }
-    bind(ctx, ctx->s.texture.active, t, o);
+    pthread_mutex_unlock(&ctx->textures->lock);
 }
 
 IL_EXPORT void GLAPIENTRY glBindTexture(GLenum target, GLuint name)
@@ -1012,11 +1033,13 @@ IL_EXPORT void GLAPIENTRY glBindTextureEXT(GLenum target, GLuint name) { glBindT
 
 void texture_prioritize(struct il_context *ctx, GLsizei n, const GLuint *names, const GLclampf *priorities)
 {
+    pthread_mutex_lock(&ctx->textures->lock);
     for (GLsizei i = 0; i < n; i++) {
         struct il_texobj *o = lookup(ctx->textures, names[i]);
         if (o) /* names that are not textures are ignored (3.8.12) */
             o->p.priority = (float)il_clamp01(priorities[i]);
     }
+    pthread_mutex_unlock(&ctx->textures->lock);
 }
 
 IL_EXPORT void GLAPIENTRY glPrioritizeTextures(GLsizei n, const GLuint *names, const GLclampf *priorities)
@@ -1051,12 +1074,16 @@ IL_EXPORT GLboolean GLAPIENTRY glAreTexturesResident(GLsizei n, const GLuint *na
         il_error(ctx, GL_INVALID_VALUE);
         return GL_FALSE;
     }
-    for (GLsizei i = 0; names && i < n; i++) {
+    int all = 1;
+    pthread_mutex_lock(&ctx->textures->lock);
+    for (GLsizei i = 0; all && names && i < n; i++) {
         const struct il_texobj *o = lookup(ctx->textures, names[i]);
-        if (!o || o->target < 0) { /* 3.8.12: zero or not a texture */
-            il_error(ctx, GL_INVALID_VALUE);
-            return GL_FALSE;
-        }
+        all = o && o->target >= 0; /* 3.8.12: zero or not a texture */
+    }
+    pthread_mutex_unlock(&ctx->textures->lock);
+    if (!all) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return GL_FALSE;
     }
     (void)residences; /* all resident: the array is left alone (3.8.12) */
     return GL_TRUE;
@@ -1335,6 +1362,7 @@ void texture_attrib_save(struct il_context *ctx, struct il_state *saved)
 void texture_attrib_restore(struct il_context *ctx, const struct il_state *o)
 {
     GLuint active = o->texture.active;
+    pthread_mutex_lock(&ctx->textures->lock);
     for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
         ctx->s.texture.unit[u] = o->texture.unit[u];
         for (int t = 0; t < IL_TEX_TARGETS; t++) {
@@ -1349,6 +1377,7 @@ void texture_attrib_restore(struct il_context *ctx, const struct il_state *o)
             obj->p = o->texture.unit[u].saved[t];
         }
     }
+    pthread_mutex_unlock(&ctx->textures->lock);
     ctx->s.texture.active = active;
 }
 

@@ -421,7 +421,7 @@ struct il_teximage {
 struct il_texobj {
     GLuint name;
     int target;                  /* IL_TEX_*, or -1 until first bound */
-    int refs;                    /* the name table and every binding */
+    atomic_int refs;             /* the name table and every binding, on any thread */
     struct il_texparams p;
     struct il_teximage image[6][IL_MAX_TEXTURE_LEVELS]; /* [cube face or 0][level] */
 };

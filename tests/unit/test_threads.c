@@ -12,6 +12,10 @@
  * - Display lists shared by four contexts: two threads compile and
  *   replace lists while two others call them, all at once. Every call
  *   draws one whole version of the list.
+ * - Texture objects shared by four contexts: two threads bind shared
+ *   textures and draw with them while two others make, fill and delete
+ *   their own in the same name table; a texture deleted while bound in
+ *   another context stays there, whole.
  *
  * The tree built with ThreadSanitizer runs this too; any report fails it.
  * Checks are counted on the main thread only (check.h is not atomic). */
@@ -258,11 +262,124 @@ static void test_shared_lists(void)
     OSMesaDestroyContext(shared_root);
 }
 
+/* ---- shared texture objects ---- */
+
+enum { TEXTURES = 4, TEX_ROUNDS = 200 };
+static GLuint shared_textures[TEXTURES];
+
+/* A 2x2 texture of one colour, (40 i + 20, 100, 7) for texture i. */
+static void define_texture(GLuint name, int i)
+{
+    GLubyte texels[2 * 2 * 4];
+    for (int p = 0; p < 4; p++) {
+        texels[4 * p] = (GLubyte)(40 * i + 20);
+        texels[4 * p + 1] = 100;
+        texels[4 * p + 2] = 7;
+        texels[4 * p + 3] = 255;
+    }
+    glBindTexture(GL_TEXTURE_2D, name);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+}
+
+/* Two threads bind the shared textures and draw with them; the two others
+ * make, fill, bind and delete textures of their own in the same table. */
+static void *texture_thread(void *arg)
+{
+    struct list_worker *w = arg;
+    static _Thread_local uint8_t buf[8 * 8 * 4];
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, shared_root);
+    if (!c || !OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, 8, 8)) {
+        w->bad = -1;
+        return NULL;
+    }
+    glEnable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    for (int r = 0; r < TEX_ROUNDS; r++) {
+        if (w->index < 2) {
+            int i = (r + w->index) % TEXTURES;
+            glBindTexture(GL_TEXTURE_2D, shared_textures[i]);
+            glBegin(GL_QUADS);
+            glTexCoord2f(0, 0); glVertex2f(-1, -1);
+            glTexCoord2f(1, 0); glVertex2f(1, -1);
+            glTexCoord2f(1, 1); glVertex2f(1, 1);
+            glTexCoord2f(0, 1); glVertex2f(-1, 1);
+            glEnd();
+            glFinish();
+            for (int p = 0; p < 8 * 8; p++)
+                if (buf[4 * p] != 40 * i + 20 || buf[4 * p + 1] != 100 || buf[4 * p + 2] != 7)
+                    w->bad++;
+            if (!glIsTexture(shared_textures[i]))
+                w->bad++;
+        } else {
+            GLuint mine[3];
+            glGenTextures(3, mine);
+            for (int k = 0; k < 3; k++)
+                define_texture(mine[k], k);
+            GLboolean resident[3];
+            if (!glAreTexturesResident(3, mine, resident))
+                w->bad++;
+            glBindTexture(GL_TEXTURE_2D, shared_textures[r % TEXTURES]); /* bound here too */
+            glDeleteTextures(3, mine);
+        }
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(c);
+    return NULL;
+}
+
+static void test_shared_textures(void)
+{
+    static uint8_t buf[8 * 8 * 4];
+    shared_root = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    CHECK(shared_root && OSMesaMakeCurrent(shared_root, buf, GL_UNSIGNED_BYTE, 8, 8), "the sharing root");
+    glGenTextures(TEXTURES, shared_textures);
+    for (int i = 0; i < TEXTURES; i++)
+        define_texture(shared_textures[i], i);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    pthread_t t[4];
+    struct list_worker w[4];
+    for (int i = 0; i < 4; i++) {
+        w[i] = (struct list_worker){ i, 0 };
+        pthread_create(&t[i], NULL, texture_thread, &w[i]);
+    }
+    for (int i = 0; i < 4; i++) {
+        pthread_join(t[i], NULL);
+        CHECK(w[i].bad == 0, "texture thread %d: %d wrong pixels or answers", i, w[i].bad);
+    }
+    /* deleted while bound elsewhere: the other context keeps the object */
+    OSMesaContext other = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, shared_root);
+    CHECK(other && OSMesaMakeCurrent(other, buf, GL_UNSIGNED_BYTE, 8, 8), "another sharer");
+    glBindTexture(GL_TEXTURE_2D, shared_textures[1]);
+    CHECK(OSMesaMakeCurrent(shared_root, buf, GL_UNSIGNED_BYTE, 8, 8), "the root again");
+    glDeleteTextures(TEXTURES, shared_textures);
+    CHECK(!glIsTexture(shared_textures[1]), "a deleted name is a texture");
+    CHECK(OSMesaMakeCurrent(other, buf, GL_UNSIGNED_BYTE, 8, 8), "back to the other");
+    glEnable(GL_TEXTURE_2D);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0); glVertex2f(-1, -1);
+    glTexCoord2f(1, 0); glVertex2f(1, -1);
+    glTexCoord2f(1, 1); glVertex2f(1, 1);
+    glTexCoord2f(0, 1); glVertex2f(-1, 1);
+    glEnd();
+    glFinish();
+    CHECK(buf[0] == 60 && buf[1] == 100 && buf[2] == 7, "the object bound elsewhere went with its name: %u %u %u",
+          buf[0], buf[1], buf[2]);
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(other);
+    OSMesaDestroyContext(shared_root);
+}
+
 int main(void)
 {
     test_parallel_contexts();
     test_one_thread_at_a_time();
     test_destroy_elsewhere();
     test_shared_lists();
+    test_shared_textures();
     return check_finish("test_threads");
 }
