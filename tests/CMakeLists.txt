@@ -181,6 +181,9 @@ if(TARGET ilumina_gl)
     add_test(NAME glx COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh $<TARGET_FILE:test_glx>)
     # the same without MIT-SHM: XPutImage, as over a network
     add_test(NAME glx_xputimage COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh $<TARGET_FILE:test_glx>)
+    add_executable(test_glx_threads glx/test_glx_threads.c)
+    target_link_libraries(test_glx_threads PRIVATE ilumina_gl ${X11_LIBRARIES} m)
+    add_test(NAME glx_threads COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh $<TARGET_FILE:test_glx_threads>)
     set_tests_properties(glx_xputimage PROPERTIES ENVIRONMENT "ILUMINA_NO_SHM=1")
 
     # Unmodified programs linked against Debian's libGL, run with ilumina-run.

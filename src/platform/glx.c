@@ -198,6 +198,10 @@ static void make_configs(struct glx_display *d, int screen)
     XFree(v);
 }
 
+/* XShmAttach fails on a remote server with an X error, which a handler
+ * traps. Xlib's handler is the process's, so attaching is one thread at a
+ * time (an unrelated error another thread meets then is trapped too). */
+static pthread_mutex_t shm_lock = PTHREAD_MUTEX_INITIALIZER;
 static int shm_error;
 static int trap_error(Display *dpy, XErrorEvent *e) { (void)dpy; (void)e; shm_error = 1; return 0; }
 
@@ -526,13 +530,16 @@ static XImage *shm_image(struct glx_surface *s, Visual *vis, int w, int h)
         return NULL;
     }
     XSync(dpy, False);
+    pthread_mutex_lock(&shm_lock);
     shm_error = 0;
     int (*old)(Display *, XErrorEvent *) = XSetErrorHandler(trap_error);
     Status ok = XShmAttach(dpy, &s->shm);
     XSync(dpy, False);
     XSetErrorHandler(old);
+    int failed = !ok || shm_error;
+    pthread_mutex_unlock(&shm_lock);
     shmctl(s->shm.shmid, IPC_RMID, NULL); /* goes when both sides detach */
-    if (!ok || shm_error) {
+    if (failed) {
         shmdt(s->shm.shmaddr);
         s->shm.shmaddr = img->data = NULL;
         XDestroyImage(img);
@@ -746,18 +753,25 @@ static void context_free(struct __GLXcontextRec *c)
     free(c);
 }
 
+/* The calling thread lets its context go. Destroyed on this thread while
+ * current, it is freed here; destroyed on another, letting it go hands it
+ * to the free_later that thread left (il_set_current), so nothing of it
+ * is touched after that. */
 static void release_current(void)
 {
     struct __GLXcontextRec *c = current;
     if (!c)
         return;
-    il_set_current(NULL);
+    if (c->gl.tris_pending) /* drawn while its surface is still bound */
+        raster_flush(&c->gl);
     current = NULL;
     c->current = 0;
     surface_unbind(c->draw);
     c->draw = NULL;
     c->draw_id = c->read_id = None;
-    if (c->destroyed)
+    int destroyed_here = c->destroyed;
+    il_set_current(NULL); /* the last use of c, unless destroyed here */
+    if (destroyed_here)
         context_free(c);
 }
 
@@ -980,14 +994,20 @@ IL_EXPORT GLXContext glXCreateContext(Display *dpy, XVisualInfo *vis, GLXContext
     return create_context(d, config_of_visual(d, vis->visualid), shareList);
 }
 
+static void context_free_later(struct il_context *gl) { context_free((struct __GLXcontextRec *)gl); }
+
 IL_EXPORT void glXDestroyContext(Display *dpy, GLXContext ctx)
 {
     (void)dpy;
     if (!ctx || ctx->destroyed)
         return;
-    if (ctx->current)
+    if (ctx == current) {
         ctx->destroyed = 1; /* 3.3.7: goes when no longer current */
-    else
+        return;
+    }
+    /* not current here: free now, or, current on another thread, when
+     * that thread lets it go (3.3.7) */
+    if (il_release_for_destroy(&ctx->gl, context_free_later))
         context_free(ctx);
 }
 
