@@ -7,12 +7,14 @@
 # a minute (tests/fuzz). Naming configurations (release asan tsan fuzz)
 # runs only those.
 # Installs what it needs on Debian 12 when run as root (Mesa's libOSMesa is
-# the reference the differential tests compare with).
+# the reference the differential tests compare with; libclang-rt-14-dev
+# holds clang's sanitizer and libFuzzer runtimes, only recommended by clang,
+# and need_packages installs no recommendations).
 set -eu
 cd "$(dirname "$0")/.."
 . tools/packages.sh
 need_packages cmake gcc libc6-dev make binutils pkg-config libgl-dev libpng-dev libosmesa6-dev python3 python3-opengl \
-    libx11-dev libxext-dev xvfb mesa-utils freeglut3-dev piglit gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user clang
+    libx11-dev libxext-dev xvfb mesa-utils freeglut3-dev piglit gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user clang libclang-rt-14-dev
 jobs=$(nproc)
 status=0
 for config in ${*:-release asan tsan fuzz}; do
