@@ -244,8 +244,15 @@ if(TARGET fuzz_calls AND ILUMINA_MESA_OSMESA)
   target_compile_definitions(diff_calls_mesa PRIVATE FZ_MESA)
   target_include_directories(diff_calls_mesa PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
   target_link_libraries(diff_calls_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
+  # 1000 sessions; 300 in the sanitizer trees, where it is there for the
+  # memory checks (three times slower, beside piglit)
+  if(ILUMINA_SANITIZE)
+    set(diff_sessions 300)
+  else()
+    set(diff_sessions 1000)
+  endif()
   add_test(NAME mesa_calls
-           COMMAND sh -c "d=$(mktemp -d) && $<TARGET_FILE:diff_calls_ilumina> 1000 1 > $d/il && $<TARGET_FILE:diff_calls_mesa> 1000 1 > $d/mesa && ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/diff_compare.py $d/il $d/mesa ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/known-differences.txt; r=$?; rm -rf $d; exit $r")
+           COMMAND sh -c "d=$(mktemp -d) && $<TARGET_FILE:diff_calls_ilumina> ${diff_sessions} 1 > $d/il && $<TARGET_FILE:diff_calls_mesa> ${diff_sessions} 1 > $d/mesa && ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/diff_compare.py $d/il $d/mesa ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/known-differences.txt; r=$?; rm -rf $d; exit $r")
   # llvmpipe's own allocations are not ilumina's to answer for
   set_tests_properties(mesa_calls PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
 endif()
