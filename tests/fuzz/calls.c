@@ -703,91 +703,51 @@ static const void *fz_array(struct fz *f, enum fz_array a)
         return NULL;
     return f->array[a] + fz_byte(f) % 16;
 }
-static void call_glVertexPointer(struct fz *f)
-{
-    GLint size = fz_int(f);
-    GLenum type = fz_enum(f);
-    GLsizei stride = fz_stride(f);
-    glVertexPointer(size, type, stride, fz_array(f, FZ_A_VERTEX));
-}
-static void call_glVertexPointerEXT(struct fz *f)
-{
-    GLint size = fz_int(f);
-    GLenum type = fz_enum(f);
-    GLsizei stride = fz_stride(f), count = fz_int(f);
-    glVertexPointerEXT(size, type, stride, count, fz_array(f, FZ_A_VERTEX));
-}
-static void call_glColorPointer(struct fz *f)
-{
-    GLint size = fz_int(f);
-    GLenum type = fz_enum(f);
-    GLsizei stride = fz_stride(f);
-    glColorPointer(size, type, stride, fz_array(f, FZ_A_COLOR));
-}
-static void call_glColorPointerEXT(struct fz *f)
-{
-    GLint size = fz_int(f);
-    GLenum type = fz_enum(f);
-    GLsizei stride = fz_stride(f), count = fz_int(f);
-    glColorPointerEXT(size, type, stride, count, fz_array(f, FZ_A_COLOR));
-}
-static void call_glSecondaryColorPointer(struct fz *f)
-{
-    GLint size = fz_int(f);
-    GLenum type = fz_enum(f);
-    GLsizei stride = fz_stride(f);
-    glSecondaryColorPointer(size, type, stride, fz_array(f, FZ_A_SECONDARY));
-}
-static void call_glTexCoordPointer(struct fz *f)
-{
-    GLint size = fz_int(f);
-    GLenum type = fz_enum(f);
-    GLsizei stride = fz_stride(f);
-    glTexCoordPointer(size, type, stride, fz_array(f, FZ_A_TEXCOORD));
-}
-static void call_glTexCoordPointerEXT(struct fz *f)
-{
-    GLint size = fz_int(f);
-    GLenum type = fz_enum(f);
-    GLsizei stride = fz_stride(f), count = fz_int(f);
-    glTexCoordPointerEXT(size, type, stride, count, fz_array(f, FZ_A_TEXCOORD));
-}
-static void call_glNormalPointer(struct fz *f)
-{
-    GLenum type = fz_enum(f);
-    GLsizei stride = fz_stride(f);
-    glNormalPointer(type, stride, fz_array(f, FZ_A_NORMAL));
-}
-static void call_glNormalPointerEXT(struct fz *f)
-{
-    GLenum type = fz_enum(f);
-    GLsizei stride = fz_stride(f), count = fz_int(f);
-    glNormalPointerEXT(type, stride, count, fz_array(f, FZ_A_NORMAL));
-}
-static void call_glIndexPointer(struct fz *f)
-{
-    GLenum type = fz_enum(f);
-    GLsizei stride = fz_stride(f);
-    glIndexPointer(type, stride, fz_array(f, FZ_A_INDEX));
-}
-static void call_glIndexPointerEXT(struct fz *f)
-{
-    GLenum type = fz_enum(f);
-    GLsizei stride = fz_stride(f), count = fz_int(f);
-    glIndexPointerEXT(type, stride, count, fz_array(f, FZ_A_INDEX));
-}
-static void call_glFogCoordPointer(struct fz *f)
-{
-    GLenum type = fz_enum(f);
-    GLsizei stride = fz_stride(f);
-    glFogCoordPointer(type, stride, fz_array(f, FZ_A_FOG));
-}
-static void call_glFogCoordPointerEXT(struct fz *f)
-{
-    GLenum type = fz_enum(f);
-    GLsizei stride = fz_stride(f);
-    glFogCoordPointerEXT(type, stride, fz_array(f, FZ_A_FOG));
-}
+/* The array calls: their arguments drawn in order (size, type, stride,
+ * the EXT forms' count, the pointer), so that an input means one thing. */
+#define FZ_SIZED_POINTER(fn, array)                                            \
+    static void call_##fn(struct fz *f)                                        \
+    {                                                                          \
+        GLint size = fz_int(f);                                                \
+        GLenum type = fz_enum(f);                                              \
+        GLsizei stride = fz_stride(f);                                         \
+        fn(size, type, stride, fz_array(f, array));                            \
+    }
+#define FZ_SIZED_POINTER_EXT(fn, array)                                        \
+    static void call_##fn(struct fz *f)                                        \
+    {                                                                          \
+        GLint size = fz_int(f);                                                \
+        GLenum type = fz_enum(f);                                              \
+        GLsizei stride = fz_stride(f), count = fz_int(f);                      \
+        fn(size, type, stride, count, fz_array(f, array));                     \
+    }
+#define FZ_TYPED_POINTER(fn, array)                                            \
+    static void call_##fn(struct fz *f)                                        \
+    {                                                                          \
+        GLenum type = fz_enum(f);                                              \
+        GLsizei stride = fz_stride(f);                                         \
+        fn(type, stride, fz_array(f, array));                                  \
+    }
+#define FZ_TYPED_POINTER_EXT(fn, array)                                        \
+    static void call_##fn(struct fz *f)                                        \
+    {                                                                          \
+        GLenum type = fz_enum(f);                                              \
+        GLsizei stride = fz_stride(f), count = fz_int(f);                      \
+        fn(type, stride, count, fz_array(f, array));                           \
+    }
+FZ_SIZED_POINTER(glVertexPointer, FZ_A_VERTEX)
+FZ_SIZED_POINTER_EXT(glVertexPointerEXT, FZ_A_VERTEX)
+FZ_SIZED_POINTER(glColorPointer, FZ_A_COLOR)
+FZ_SIZED_POINTER_EXT(glColorPointerEXT, FZ_A_COLOR)
+FZ_SIZED_POINTER(glSecondaryColorPointer, FZ_A_SECONDARY)
+FZ_SIZED_POINTER(glTexCoordPointer, FZ_A_TEXCOORD)
+FZ_SIZED_POINTER_EXT(glTexCoordPointerEXT, FZ_A_TEXCOORD)
+FZ_TYPED_POINTER(glNormalPointer, FZ_A_NORMAL)
+FZ_TYPED_POINTER_EXT(glNormalPointerEXT, FZ_A_NORMAL)
+FZ_TYPED_POINTER(glIndexPointer, FZ_A_INDEX)
+FZ_TYPED_POINTER_EXT(glIndexPointerEXT, FZ_A_INDEX)
+FZ_TYPED_POINTER(glFogCoordPointer, FZ_A_FOG)
+FZ_TYPED_POINTER(glFogCoordPointerEXT, FZ_A_FOG)
 static void call_glEdgeFlagPointer(struct fz *f) { GLsizei s = fz_stride(f); glEdgeFlagPointer(s, fz_array(f, FZ_A_EDGE)); }
 static void call_glEdgeFlagPointerEXT(struct fz *f)
 {

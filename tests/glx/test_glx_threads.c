@@ -19,6 +19,7 @@
  * The ThreadSanitizer tree runs this too. Checks are counted on the main
  * thread only (check.h is not atomic). */
 #include "../common/check.h"
+#include "../common/lit_sphere.h"
 
 #include <GL/gl.h>
 #include <GL/glx.h>
@@ -34,34 +35,8 @@ enum { W = 48, H = 40, FRAMES = 8, THREADS = 4 };
 
 static void scene(int frame)
 {
-    static const float pos[4] = { 1, 2, 3, 0 }, red[4] = { 0.9f, 0.3f, 0.2f, 1 };
     glViewport(0, 0, W, H);
-    glEnable(GL_DEPTH_TEST);
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glMaterialfv(GL_FRONT, GL_DIFFUSE, red);
-    glClearColor(0.1f, 0.1f, 0.2f, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glFrustum(-1, 1, -1, 1, 2, 10);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glLightfv(GL_LIGHT0, GL_POSITION, pos);
-    glTranslatef(0, 0, -4);
-    glRotatef((float)frame * 9, 0.3f, 1, 0);
-    for (int i = 0; i < 12; i++) {
-        double t0 = M_PI * i / 12 - M_PI / 2, t1 = M_PI * (i + 1) / 12 - M_PI / 2;
-        glBegin(GL_QUAD_STRIP);
-        for (int j = 0; j <= 24; j++) {
-            double p = 2 * M_PI * j / 24;
-            glNormal3d(cos(t1) * cos(p), sin(t1), cos(t1) * sin(p));
-            glVertex3d(cos(t1) * cos(p), sin(t1), cos(t1) * sin(p));
-            glNormal3d(cos(t0) * cos(p), sin(t0), cos(t0) * sin(p));
-            glVertex3d(cos(t0) * cos(p), sin(t0), cos(t0) * sin(p));
-        }
-        glEnd();
-    }
+    lit_sphere(frame, 12);
 }
 
 /* A connection, a double-buffered RGBA visual with depth, a window. */

@@ -20,6 +20,7 @@
  * The tree built with ThreadSanitizer runs this too; any report fails it.
  * Checks are counted on the main thread only (check.h is not atomic). */
 #include "../common/check.h"
+#include "../common/lit_sphere.h"
 
 #include <GL/gl.h>
 #include <GL/osmesa.h>
@@ -33,33 +34,7 @@ enum { W = 64, H = 64, FRAMES = 12, THREADS = 4 };
 
 static void scene(int frame)
 {
-    static const float pos[4] = { 1, 2, 3, 0 }, red[4] = { 0.9f, 0.3f, 0.2f, 1 };
-    glEnable(GL_DEPTH_TEST);
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
-    glMaterialfv(GL_FRONT, GL_DIFFUSE, red);
-    glClearColor(0.1f, 0.1f, 0.2f, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glFrustum(-1, 1, -1, 1, 2, 10);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glLightfv(GL_LIGHT0, GL_POSITION, pos); /* in eye space, whatever came before */
-    glTranslatef(0, 0, -4);
-    glRotatef((float)frame * 7, 0.3f, 1, 0);
-    for (int i = 0; i < 16; i++) { /* a sphere of quad strips */
-        double t0 = M_PI * i / 16 - M_PI / 2, t1 = M_PI * (i + 1) / 16 - M_PI / 2;
-        glBegin(GL_QUAD_STRIP);
-        for (int j = 0; j <= 32; j++) {
-            double p = 2 * M_PI * j / 32;
-            glNormal3d(cos(t1) * cos(p), sin(t1), cos(t1) * sin(p));
-            glVertex3d(cos(t1) * cos(p), sin(t1), cos(t1) * sin(p));
-            glNormal3d(cos(t0) * cos(p), sin(t0), cos(t0) * sin(p));
-            glVertex3d(cos(t0) * cos(p), sin(t0), cos(t0) * sin(p));
-        }
-        glEnd();
-    }
+    lit_sphere(frame, 16);
     glFinish();
 }
 
@@ -283,6 +258,16 @@ static void define_texture(GLuint name, int i)
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
 }
 
+static void textured_quad(void)
+{
+    glBegin(GL_QUADS);
+    glTexCoord2f(0, 0); glVertex2f(-1, -1);
+    glTexCoord2f(1, 0); glVertex2f(1, -1);
+    glTexCoord2f(1, 1); glVertex2f(1, 1);
+    glTexCoord2f(0, 1); glVertex2f(-1, 1);
+    glEnd();
+}
+
 /* Two threads bind the shared textures and draw with them; the two others
  * make, fill, bind and delete textures of their own in the same table. */
 static void *texture_thread(void *arg)
@@ -300,12 +285,7 @@ static void *texture_thread(void *arg)
         if (w->index < 2) {
             int i = (r + w->index) % TEXTURES;
             glBindTexture(GL_TEXTURE_2D, shared_textures[i]);
-            glBegin(GL_QUADS);
-            glTexCoord2f(0, 0); glVertex2f(-1, -1);
-            glTexCoord2f(1, 0); glVertex2f(1, -1);
-            glTexCoord2f(1, 1); glVertex2f(1, 1);
-            glTexCoord2f(0, 1); glVertex2f(-1, 1);
-            glEnd();
+            textured_quad();
             glFinish();
             for (int p = 0; p < 8 * 8; p++)
                 if (buf[4 * p] != 40 * i + 20 || buf[4 * p + 1] != 100 || buf[4 * p + 2] != 7)
@@ -360,12 +340,7 @@ static void test_shared_textures(void)
     CHECK(OSMesaMakeCurrent(other, buf, GL_UNSIGNED_BYTE, 8, 8), "back to the other");
     glEnable(GL_TEXTURE_2D);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-    glBegin(GL_QUADS);
-    glTexCoord2f(0, 0); glVertex2f(-1, -1);
-    glTexCoord2f(1, 0); glVertex2f(1, -1);
-    glTexCoord2f(1, 1); glVertex2f(1, 1);
-    glTexCoord2f(0, 1); glVertex2f(-1, 1);
-    glEnd();
+    textured_quad();
     glFinish();
     CHECK(buf[0] == 60 && buf[1] == 100 && buf[2] == 7, "the object bound elsewhere went with its name: %u %u %u",
           buf[0], buf[1], buf[2]);
