@@ -188,12 +188,24 @@ static void compile_list(GLuint name, int version)
     glEndList();
 }
 
+/* A context sharing shared_root's lists and textures, current on this
+ * thread with an 8x8 buffer; NULL if not. */
+static OSMesaContext sharer(uint8_t *buf)
+{
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, shared_root);
+    if (c && !OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, 8, 8)) {
+        OSMesaDestroyContext(c);
+        c = NULL;
+    }
+    return c;
+}
+
 static void *list_thread(void *arg)
 {
     struct list_worker *w = arg;
     static _Thread_local uint8_t buf[8 * 8 * 4];
-    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, shared_root);
-    if (!c || !OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, 8, 8)) {
+    OSMesaContext c = sharer(buf);
+    if (!c) {
         w->bad = -1;
         return NULL;
     }
@@ -274,8 +286,8 @@ static void *texture_thread(void *arg)
 {
     struct list_worker *w = arg;
     static _Thread_local uint8_t buf[8 * 8 * 4];
-    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, shared_root);
-    if (!c || !OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, 8, 8)) {
+    OSMesaContext c = sharer(buf);
+    if (!c) {
         w->bad = -1;
         return NULL;
     }
