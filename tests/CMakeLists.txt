@@ -204,8 +204,15 @@ if(TARGET ilumina_gl)
     if(EXISTS ${ILUMINA_PIGLIT_BIN}/two-sided-lighting)
       add_test(NAME piglit COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh
                sh ${CMAKE_CURRENT_SOURCE_DIR}/piglit/run.sh ${CMAKE_BINARY_DIR}/bin/ilumina-run)
+      # a test's time on ilumina: the unoptimized sanitizer tree is ten
+      # times slower (gl-1.0-blend-func: 22 s here, 220 s there)
+      if(ILUMINA_SANITIZE)
+        set(piglit_timeout 600)
+      else()
+        set(piglit_timeout 120)
+      endif()
       set_tests_properties(piglit PROPERTIES ENVIRONMENT
-        "PIGLIT_BIN=${ILUMINA_PIGLIT_BIN};ILUMINA_PRELOAD=${ILUMINA_SANITIZER_PRELOAD};ASAN_OPTIONS=detect_leaks=0")
+        "PIGLIT_BIN=${ILUMINA_PIGLIT_BIN};PIGLIT_TIMEOUT=${piglit_timeout};ILUMINA_PRELOAD=${ILUMINA_SANITIZER_PRELOAD};ASAN_OPTIONS=detect_leaks=0")
     elseif(ILUMINA_REQUIRE_MESA)
       message(FATAL_ERROR "piglit not found: apt-get install piglit")
     endif()

@@ -25,7 +25,9 @@ grep -v '^#' "$list" | while read -r t args; do
     [ -n "$t" ] || continue
     # shellcheck disable=SC2086
     # ILUMINA_PRELOAD: the sanitizer runtimes, for a sanitized ilumina
-    il=$(result timeout 120 env LD_PRELOAD="${ILUMINA_PRELOAD:-}" "$run" "$bin/$t" $args)
+    # PIGLIT_TIMEOUT: seconds a test may take on ilumina (the sanitizer
+    # tree's unoptimized build needs more)
+    il=$(result timeout "${PIGLIT_TIMEOUT:-120}" env LD_PRELOAD="${ILUMINA_PRELOAD:-}" "$run" "$bin/$t" $args)
     # shellcheck disable=SC2086
     # Mesa is the comparison, not the subject: some tests take it minutes
     # (gl-1.0-blend-func), so it gets 30 s
