@@ -161,15 +161,6 @@ static void *holder(void *arg)
     return NULL;
 }
 
-static int x_errors;
-static int count_error(Display *dpy, XErrorEvent *e)
-{
-    (void)dpy;
-    (void)e;
-    x_errors++;
-    return 0;
-}
-
 /* ---- display lists shared between two threads ---- */
 
 static GLXContext compiler_ctx;
@@ -247,17 +238,15 @@ int main(void)
     pthread_create(&h, NULL, holder, NULL);
     wait_step(1);
     CHECK(holder_made_current, "the holder's glXMakeCurrent");
-    int (*old)(Display *, XErrorEvent *) = XSetErrorHandler(count_error);
+    /* GLX 1.4, 3.3.7: BadAccess, which ilumina's client-side GLX reports
+     * as the False returned */
     CHECK(!glXMakeCurrent(shared.dpy, shared.w, one), "made current on two threads");
-    XSync(shared.dpy, False);
-    XSetErrorHandler(old);
     CHECK(glXGetCurrentContext() == NULL, "the failed glXMakeCurrent made something current");
     glXDestroyContext(shared.dpy, one); /* current on the holder: it goes when let go */
     atomic_store(&step, 2);
     wait_step(3);
     pthread_join(h, NULL);
     CHECK(holder_drew, "the holder drew another image with the context destroyed elsewhere");
-    (void)x_errors; /* ilumina's GLX is client-side: BadAccess is the False returned */
 
     /* a context released on one thread is current on the next */
     GLXContext handed = glXCreateContext(shared.dpy, shared.vi, NULL, True);
