@@ -212,7 +212,8 @@ int main(void)
     }
     glXMakeCurrent(main_win.dpy, None, NULL);
     glXDestroyContext(main_win.dpy, ref);
-    win_close(&main_win);
+    /* main_win's connection stays open to the end: an X server resets
+     * when its last client goes, and refuses connections meanwhile */
 
     /* four at once, twice */
     for (int round = 0; round < 2; round++) {
@@ -273,5 +274,6 @@ int main(void)
     glXDestroyContext(shared.dpy, caller);
     glXDestroyContext(shared.dpy, compiler_ctx);
     win_close(&shared);
+    win_close(&main_win);
     return check_finish("glx_threads");
 }
