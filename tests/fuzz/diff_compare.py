@@ -40,7 +40,9 @@ def read(path):
         f = line.split()
         if len(f) < 6 or f[5] != 'state':
             continue
-        out.setdefault(int(f[0]), []).append((f[2], f[3][6:], f[4][7:], f[6:]))
+        # a verbose session's digests carry their values after a colon: for
+        # people, not for the comparison
+        out.setdefault(int(f[0]), []).append((f[2], f[3][6:], f[4][7:], [d.split(':')[0] for d in f[6:]]))
     return queries, out
 
 
@@ -53,13 +55,13 @@ def differences(x, y, queries, evaluated):
         return ['desync %s %s' % (x[0], y[0])]
     names = []
     # a difference where one side holds a value that is not finite
-    nonfinite = any('~' in a + b for a, b in zip(x[3], y[3]) if a.split(':')[0] != b.split(':')[0])
+    nonfinite = any('~' in a + b for a, b in zip(x[3], y[3]) if a != b)
     if x[1] != y[1]:
         names.append('error %s %s %s%s' % (x[0], x[1], y[1], ' non-finite' if nonfinite else ''))
     if x[2] != y[2]:
         names.append('result %s' % x[0])
     for i, (a, b) in enumerate(zip(x[3], y[3])):
-        if a.split(':')[0] != b.split(':')[0]:
+        if a != b:
             q = queries[i] if i < len(queries) else str(i)
             names.append('state %s %s%s%s' % (x[0], q, ' non-finite' if '~' in a + b else '',
                                                ' after glEvalCoord' if evaluated and q.startswith(CURRENT) else ''))
@@ -96,7 +98,7 @@ def main():
         for x, y in zip(a, b):
             compared += 1
             evaluated |= x[0].startswith('glEval') and x[1] == '0x0'
-            if x == y or [v.split(':')[0] for v in x[3]] == [v.split(':')[0] for v in y[3]] and x[:3] == y[:3]:
+            if x == y:
                 agreed += 1
                 continue
             names = differences(x, y, queries, evaluated)
@@ -107,7 +109,7 @@ def main():
             # both rejected the call, with different errors, and the states
             # agree: the comparison goes on. Where one side took the call,
             # the states may have parted in what no query sees (yet).
-            same_state = [v.split(':')[0] for v in x[3]] == [v.split(':')[0] for v in y[3]]
+            same_state = x[3] == y[3]
             both_rejected = x[1] != '0x0' and y[1] != '0x0'
             if all(is_known(n) for n in names) and same_state and both_rejected:
                 documented += 1
