@@ -5,6 +5,8 @@ add_library(ilumina_objs OBJECT
   core/error.c
   core/threads.c
   core/simd.c
+  explain/explain.c
+  explain/report.c
   state/defaults.c
   state/derive.c
   vertex/transform.c

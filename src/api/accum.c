@@ -9,6 +9,7 @@
 
 #include "api/lists.h"
 #include "core/math.h"
+#include "explain/explain.h"
 #include "raster/framebuffer.h"
 #include "raster/raster.h"
 
@@ -116,6 +117,8 @@ IL_EXPORT void GLAPIENTRY glAccum(GLenum op, GLfloat value)
                 for (int k = 0; k < 4; k++) out[k] = il_clamp01(p[k] / 32767.0 * v);
                 fb_pack_double(fb->format, out, px);
                 fb_write(fb, x, y, px, ctx->s.color.mask);
+                if (explain_at(ctx, x, y) && fb->color)
+                    explain_note_write(ctx, IL_WRITER_ACCUM, out);
                 break;
             }
             }

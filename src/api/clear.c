@@ -11,6 +11,7 @@
 #include "api/lists.h"
 
 #include "core/math.h"
+#include "explain/explain.h"
 #include "raster/framebuffer.h"
 #include "raster/raster.h"
 
@@ -55,6 +56,12 @@ static void clear_color(struct il_context *ctx, struct il_rect r)
         else
             for (int x = r.x0; x < r.x1; x++)
                 fb_write(fb, x, y, px, m);
+    }
+    struct il_explain *e = ctx->explain;
+    if (e && e->x >= r.x0 && e->x < r.x1 && e->y >= r.y0 && e->y < r.y1 && fb->color && (m[0] || m[1] || m[2] || m[3])) {
+        double c[4];
+        fb_read_buffer_double(fb, fb->color, e->x, e->y, c);
+        explain_note_write(ctx, IL_WRITER_CLEAR, c);
     }
 }
 
@@ -129,4 +136,6 @@ IL_EXPORT void GLAPIENTRY glFinish(void)
     IL_OUTSIDE_BEGIN_END();
     if (ctx->winsys && ctx->winsys->flush)
         ctx->winsys->flush(ctx, 1);
+    if (ctx->explain)
+        explain_emit(ctx, 0); /* ILUMINA_EXPLAIN's report of the frame */
 }

@@ -13,6 +13,7 @@
 #include "api/pixelformat.h"
 
 #include "core/math.h"
+#include "explain/explain.h"
 #include "raster/framebuffer.h"
 #include "raster/raster.h"
 
@@ -319,8 +320,11 @@ static void pixel_span(double start, double end, int64_t *a, int64_t *b)
     }
 }
 
-static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum format, const float *img)
+static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum format, const float *img,
+                       enum il_explain_writer writer)
 {
+    if (ctx->explain)
+        ctx->explain->writer = writer;
     struct il_current_group *cur = &ctx->s.current;
     if (!cur->raster_valid)
         return;
@@ -388,7 +392,7 @@ static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum form
 /* The image, unpacked and transferred, drawn (also from display lists). */
 void pixels_draw_unpacked(struct il_context *ctx, GLsizei w, GLsizei h, GLenum format, const void *image)
 {
-    draw_image(ctx, w, h, format, image);
+    draw_image(ctx, w, h, format, image, IL_WRITER_DRAW_PIXELS);
 }
 
 IL_EXPORT void GLAPIENTRY glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const void *pixels)
@@ -421,7 +425,7 @@ IL_EXPORT void GLAPIENTRY glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLen
     if (!il_recording(ctx) ||
         !list_record_blob(ctx, OP_DRAWPIXELS, 4, args, 3, img,
                           (size_t)w * (size_t)h * (kind == GL_RGBA ? 4 : 1) * sizeof(float)))
-        draw_image(ctx, w, h, kind, img);
+        draw_image(ctx, w, h, kind, img, IL_WRITER_DRAW_PIXELS);
     free(img);
 }
 
@@ -469,7 +473,8 @@ IL_EXPORT void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, G
                 o[0] = fb->stencil[(size_t)wy * (size_t)fb->width + (size_t)wx];
             }
         }
-    draw_image(ctx, w, h, type == GL_COLOR ? GL_RGBA : type == GL_DEPTH ? GL_DEPTH_COMPONENT : GL_STENCIL_INDEX, img);
+    draw_image(ctx, w, h, type == GL_COLOR ? GL_RGBA : type == GL_DEPTH ? GL_DEPTH_COMPONENT : GL_STENCIL_INDEX, img,
+               IL_WRITER_COPY_PIXELS);
     free(img);
 }
 
@@ -486,6 +491,8 @@ void bitmap_draw(struct il_context *ctx, GLsizei w, GLsizei h, GLfloat xorig, GL
     } else if (ctx->render_mode == GL_FEEDBACK) {
         feedback_raster_token(ctx, GL_BITMAP_TOKEN);
     } else if (bits) {
+        if (ctx->explain)
+            ctx->explain->writer = IL_WRITER_BITMAP;
         struct il_rect r = raster_bounds(ctx);
         int64_t x0 = il_to_i64(il_floor(cur->raster_position[0] - xorig));
         int64_t y0 = il_to_i64(il_floor(cur->raster_position[1] - yorig));

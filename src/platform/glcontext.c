@@ -3,6 +3,7 @@
 
 #include "api/api.h"
 #include "api/texture.h"
+#include "explain/explain.h"
 #include "raster/raster.h"
 #include "vertex/batch.h"
 
@@ -30,6 +31,7 @@ int gl_context_setup(struct il_context *ctx, struct il_context *share)
     }
     context_init(ctx);
     texture_context_init(ctx);
+    explain_from_environment(ctx);
     return 1;
 }
 
@@ -37,6 +39,8 @@ void gl_context_teardown(struct il_context *ctx)
 {
     batch_destroy(ctx->batch);
     raster_context_end(ctx);
+    explain_emit(ctx, 1); /* ILUMINA_EXPLAIN's last report */
+    explain_free(ctx);
     free(ctx->element_buf);
     ctx->element_buf = NULL;
     ctx->element_cap = 0;

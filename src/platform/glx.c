@@ -26,6 +26,7 @@
 #include "api/api.h"
 #include "api/texture.h"
 #include "entry/procs.h"
+#include "explain/explain.h"
 #include "platform/glcontext.h"
 
 #include <X11/Xlib.h>
@@ -1033,6 +1034,8 @@ IL_EXPORT void glXSwapBuffers(Display *dpy, GLXDrawable drawable)
     struct glx_surface *s = d ? surface_find(d, drawable) : NULL;
     if (current && current->draw == s && current->gl.tris_pending)
         raster_flush(&current->gl); /* 3.3.10's implicit glFlush */
+    if (current && current->draw == s && current->gl.explain)
+        explain_emit(&current->gl, 0); /* ILUMINA_EXPLAIN's report of the frame */
     if (!s || !s->back)
         return; /* no back buffer: nothing to do */
     /* 3.3.10: an implicit glFlush of the current context if it draws here;

@@ -4,6 +4,7 @@
 #include "raster/raster.h"
 
 #include "core/math.h"
+#include "explain/explain.h"
 #include "raster/framebuffer.h"
 
 #include <string.h>
@@ -118,12 +119,15 @@ static uint8_t logic(GLenum op, uint8_t s, uint8_t d)
     return (uint8_t)r;
 }
 
-/* Blending or the logic op, then the masked write, into one colour buffer. */
-static void write_buffer(const struct il_context *ctx, void *buffer, int x, int y, const double c[4])
+/* Blending or the logic op, then the masked write, into one colour
+ * buffer; with rec, only what would be written is recorded. */
+static void write_buffer(const struct il_context *ctx, void *buffer, int x, int y, const double c[4],
+                         struct ilumina_fragment *rec)
 {
     const struct il_framebuffer *fb = &ctx->fb;
     const struct il_color_buffer_group *cg = &ctx->s.color;
     uint8_t px[4];
+    double out[4] = { c[0], c[1], c[2], c[3] };
     if (cg->logic_op) { /* 4.1.10: it replaces blending */
         uint8_t d[4];
         fb_pack_double(fb->format, c, px);
@@ -131,14 +135,39 @@ static void write_buffer(const struct il_context *ctx, void *buffer, int x, int 
         for (int k = 0; k < 4; k++)
             px[k] = logic(cg->logic_opcode, px[k], d[k]);
     } else if (cg->blend) {
-        double d[4], out[4];
+        double d[4];
         fb_read_buffer_double(fb, buffer, x, y, d);
         blend(cg, c, d, out);
         fb_pack_double(fb->format, out, px);
+        if (rec) {
+            rec->blended = 1;
+            memcpy(rec->blend_src, c, sizeof rec->blend_src);
+            memcpy(rec->blend_dst, d, sizeof rec->blend_dst);
+            memcpy(rec->blend_result, out, sizeof rec->blend_result);
+        }
     } else {
         fb_pack_double(fb->format, c, px);
     }
-    fb_write_buffer(fb, buffer, x, y, px, cg->mask);
+    if (!rec) {
+        fb_write_buffer(fb, buffer, x, y, px, cg->mask);
+        return;
+    }
+    /* what the buffer would hold, as R G B A in 8 bits */
+    double now[4];
+    fb_read_buffer_double(fb, buffer, x, y, now);
+    rec->logic_op = cg->logic_op != GL_FALSE;
+    for (int k = 0; k < 4; k++)
+        rec->color_mask[k] = cg->mask[k] != GL_FALSE;
+    for (int k = 0; k < 4; k++)
+        rec->written[k] = cg->mask[k] && !cg->logic_op ? (uint8_t)unorm8(out[k]) : (uint8_t)unorm8(now[k]);
+    if (cg->logic_op) { /* the bytes themselves, in RGBA8 and BGRA8 order */
+        uint8_t d[4];
+        fb_load_buffer(fb, buffer, x, y, d);
+        for (int k = 0; k < 4 && (fb->format == IL_FMT_RGBA8 || fb->format == IL_FMT_BGRA8); k++) {
+            int byte = fb->format == IL_FMT_BGRA8 && k < 3 ? 2 - k : k;
+            rec->written[k] = cg->mask[k] ? px[byte] : d[byte];
+        }
+    }
 }
 
 /* 4.1.4 - 4.1.10, in the spec's order: the alpha test, the stencil test,
@@ -166,26 +195,48 @@ static double fog_factor(const struct il_fog_group *fg, double c)
     return il_clamp01(f);
 }
 
-void fragment_write(struct il_context *ctx, int x, int y, double z, double fogc, const float colors[2][4])
+/* fragment_apply's body; with rec NULL (a constant) it inlines to the plain writes */
+static inline int fragment_run(struct il_context *ctx, int x, int y, double z, double fogc, const float colors[2][4],
+                               struct ilumina_fragment *rec)
 {
     const struct il_framebuffer *fb = &ctx->fb;
     const struct il_color_buffer_group *cg = &ctx->s.color;
     const struct il_lighting_group *lg = &ctx->s.lighting;
+    if (rec) {
+        memset(rec, 0, sizeof *rec);
+        rec->z = z;
+        memcpy(rec->interpolated, colors, sizeof rec->interpolated);
+        memcpy(rec->textured_color, colors[0], sizeof rec->textured_color);
+        rec->alpha_test = rec->stencil_test = rec->depth_test = -1;
+        rec->fog_coord = fogc;
+    }
     /* the colour from here on is double, rounded once when it is written */
     double c[4] = { colors[0][0], colors[0][1], colors[0][2], colors[0][3] };
-    if (ctx->s.fog.color_sum || (lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR))
+    if (ctx->s.fog.color_sum || (lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR)) {
         for (int k = 0; k < 3; k++) /* 3.9: the sum is clamped to [0,1] (and kept as a float) */
             c[k] = (float)il_clamp01(c[k] + colors[1][k]);
+        if (rec) rec->color_sum = 1;
+    }
+    if (rec) memcpy(rec->after_sum, c, sizeof c);
     const struct il_fog_group *fg = &ctx->s.fog;
     if (fg->enabled) { /* 3.10: after the colour sum; alpha is not fogged */
         double f = fog_factor(fg, fogc);
         for (int k = 0; k < 3; k++)
             c[k] = f * c[k] + (1.0 - f) * fg->color[k];
+        if (rec) {
+            rec->fogged = 1;
+            rec->fog_factor = f;
+        }
     }
+    if (rec) memcpy(rec->after_fog, c, sizeof c);
 
     /* 4.1.4: alpha and reference compared as 8-bit fixed-point values */
-    if (cg->alpha_test && !fragment_compare(cg->alpha_func, unorm8(c[3]), unorm8(cg->alpha_ref)))
-        return;
+    if (cg->alpha_test) {
+        int pass = fragment_compare(cg->alpha_func, unorm8(c[3]), unorm8(cg->alpha_ref));
+        if (rec) rec->alpha_test = pass;
+        if (!pass)
+            return 0;
+    }
 
     /* 4.1.5: with no stencil buffer the test always passes and nothing is written */
     const struct il_stencil_group *st = &ctx->s.stencil;
@@ -193,34 +244,62 @@ void fragment_write(struct il_context *ctx, int x, int y, double z, double fogc,
     if (sp) {
         uint32_t m = st->value_mask & 0xff;
         uint32_t ref = st->ref < 0 ? 0u : st->ref > 255 ? 255u : (uint32_t)st->ref;
-        if (!fragment_compare(st->func, ref & m, *sp & m)) {
-            stencil_apply(ctx, sp, st->fail);
-            return;
+        int pass = fragment_compare(st->func, ref & m, *sp & m);
+        if (rec) rec->stencil_test = pass;
+        if (!pass) {
+            if (!rec)
+                stencil_apply(ctx, sp, st->fail);
+            return 0;
         }
     }
 
     /* 4.1.6: with no depth buffer the test always passes */
     const struct il_depth_group *dg = &ctx->s.depth;
     if (dg->test && fb->depth) {
-        uint32_t zi = fb_depth_fixed(fb, z);
-        if (!fragment_compare(dg->func, zi, fb_depth_get(fb, x, y))) {
-            if (sp)
-                stencil_apply(ctx, sp, st->zfail);
-            return;
+        uint32_t zi = fb_depth_fixed(fb, z), stored = fb_depth_get(fb, x, y);
+        int pass = fragment_compare(dg->func, zi, stored);
+        if (rec) {
+            rec->depth_test = pass;
+            rec->depth_value = zi;
+            rec->depth_stored = stored;
         }
-        if (dg->mask)
+        if (!pass) {
+            if (sp && !rec)
+                stencil_apply(ctx, sp, st->zfail);
+            return 0;
+        }
+        if (dg->mask && !rec)
             fb_depth_put(fb, x, y, zi);
     }
-    if (sp)
+    if (sp && !rec)
         stencil_apply(ctx, sp, st->zpass);
 
     const GLboolean *m = cg->mask;
     if (!m[0] && !m[1] && !m[2] && !m[3])
-        return;
+        return 0;
     if (fb->color)
-        write_buffer(ctx, fb->color, x, y, c);
+        write_buffer(ctx, fb->color, x, y, c, rec);
     if (fb->color_also)
-        write_buffer(ctx, fb->color_also, x, y, c);
+        write_buffer(ctx, fb->color_also, x, y, c, rec && !fb->color ? rec : NULL);
+    return fb->color || fb->color_also;
+}
+
+int fragment_apply(struct il_context *ctx, int x, int y, double z, double fogc, const float colors[2][4],
+                   struct ilumina_fragment *rec)
+{
+    return fragment_run(ctx, x, y, z, fogc, colors, rec);
+}
+
+void fragment_write_unexplained(struct il_context *ctx, int x, int y, double z, double fogc, const float colors[2][4])
+{
+    fragment_run(ctx, x, y, z, fogc, colors, NULL);
+}
+
+void fragment_write(struct il_context *ctx, int x, int y, double z, double fogc, const float colors[2][4])
+{
+    if (explain_at(ctx, x, y))
+        explain_fragment(ctx, x, y, z, fogc, colors);
+    fragment_run(ctx, x, y, z, fogc, colors, NULL);
 }
 
 int fragment_plain(const struct il_context *ctx)
@@ -235,7 +314,8 @@ int fragment_plain(const struct il_context *ctx)
            (fb->format == IL_FMT_RGBA8 || fb->format == IL_FMT_BGRA8);
 }
 
-void fragment_write_plain(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4])
+static inline int fragment_plain_run(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4],
+                                     struct ilumina_fragment *rec)
 {
     const struct il_framebuffer *fb = &ctx->fb;
     const struct il_depth_group *dg = &ctx->s.depth;
@@ -245,13 +325,39 @@ void fragment_write_plain(const struct il_context *ctx, int x, int y, double z, 
         uint32_t zi = v >= max ? (uint32_t)max : (uint32_t)v;
         size_t i = (size_t)y * (size_t)fb->width + (size_t)x;
         uint32_t stored = fb->depth_bits == 16 ? ((const uint16_t *)fb->depth)[i] : ((const uint32_t *)fb->depth)[i];
-        if (!fragment_compare(dg->func, zi, stored))
-            return;
-        if (dg->mask) {
+        int pass = fragment_compare(dg->func, zi, stored);
+        if (rec) {
+            rec->depth_test = pass;
+            rec->depth_value = zi;
+            rec->depth_stored = stored;
+        }
+        if (!pass)
+            return 0;
+        if (dg->mask && !rec) {
             if (fb->depth_bits == 16) ((uint16_t *)fb->depth)[i] = (uint16_t)zi;
             else ((uint32_t *)fb->depth)[i] = zi;
         }
     }
+    if (rec) { /* px is RGBA8 or BGRA8 (fragment_plain), every channel written */
+        int bgra = fb->format == IL_FMT_BGRA8;
+        for (int k = 0; k < 4; k++) {
+            rec->written[k] = px[bgra && k < 3 ? 2 - k : k];
+            rec->color_mask[k] = 1;
+        }
+        return 1;
+    }
     int row = fb->y_up ? y : fb->height - 1 - y;
     memcpy((uint8_t *)fb->color + ((size_t)row * (size_t)fb->row_length + (size_t)x) * 4, px, 4);
+    return 1;
+}
+
+int fragment_plain_apply(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4],
+                         struct ilumina_fragment *rec)
+{
+    return fragment_plain_run(ctx, x, y, z, px, rec);
+}
+
+void fragment_write_plain(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4])
+{
+    fragment_plain_run(ctx, x, y, z, px, NULL);
 }

@@ -11,6 +11,7 @@
 #include "raster/raster.h"
 
 #include "core/math.h"
+#include "explain/explain.h"
 #include "raster/texture.h"
 
 #include <string.h>
@@ -133,6 +134,12 @@ void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct 
             line_texcoords(ctx, a, b, t, len, tc);
             texture_fragment(ctx, tc, colors[0]);
         }
+        if (ctx->explain) { /* the inspector: b's weights, for fragment_write's hook */
+            double ia = (1.0 - t) / a->w, ib = t / b->w;
+            ctx->explain->line_weight = ib / (ia + ib);
+            ctx->explain->line_linear = t;
+            ctx->explain->writer = IL_WRITER_LINE;
+        }
         int64_t col = sign > 0 ? i : -i - 1; /* back from the mirrored column */
         int64_t j0 = width == 1 ? (int64_t)j : (int64_t)-il_floor(-(vline - width * 0.5 - 0.5));
         for (int64_t k = j0; k < j0 + width; k++) {
@@ -161,6 +168,8 @@ void raster_point(struct il_context *ctx, const struct il_wvert *v, double zoffs
         raster_constant_texcoords(ctx, v->tex, tc);
         texture_fragment(ctx, tc, colors[0]);
     }
+    if (ctx->explain)
+        ctx->explain->writer = IL_WRITER_POINT;
     for (int dy = 0; dy < size; dy++)
         for (int dx = 0; dx < size; dx++) {
             double x = x0 + dx, y = y0 + dy;
@@ -171,8 +180,11 @@ void raster_point(struct il_context *ctx, const struct il_wvert *v, double zoffs
 
 static void raster_polygon(struct il_context *ctx, const struct il_wvert *v, int n, double zoffset)
 {
-    for (int i = 1; i + 1 < n; i++) /* a fan: polygons are convex (2.6.1) */
+    for (int i = 1; i + 1 < n; i++) { /* a fan: polygons are convex (2.6.1) */
+        ctx->explain_fan = i - 1;
         raster_triangle(ctx, &v[0], &v[i], &v[i + 1], zoffset);
+    }
+    ctx->explain_fan = 0;
 }
 
 const struct il_sink raster_sink = { raster_point, raster_line, raster_polygon };

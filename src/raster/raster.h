@@ -89,6 +89,13 @@ void raster_constant_texcoords(const struct il_context *ctx, const float tex[IL_
  * the per-fragment operations, the writes. colors: primary and secondary,
  * in [0,1]; fog: the fog coordinate (3.10). */
 void fragment_write(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4]);
+/* fragment_write without the inspector's hook (triangles explain
+ * themselves): with rec, nothing is written, and rec gets every step. 1
+ * if the fragment is (or would be) written to a colour buffer. */
+struct ilumina_fragment;
+int fragment_apply(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4],
+                   struct ilumina_fragment *rec);
+void fragment_write_unexplained(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4]);
 
 /* The common case in one step: 1 if the state leaves a fragment only the
  * depth test and a write of its primary colour to one RGBA8 or BGRA8
@@ -127,5 +134,8 @@ static inline void fragment_pack_plain(const struct il_context *ctx, const float
     else { px[0] = b; px[1] = g; px[2] = r; px[3] = a; }
 }
 void fragment_write_plain(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4]);
+/* The same, recording into rec (and writing nothing) when rec is set. */
+int fragment_plain_apply(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4],
+                         struct ilumina_fragment *rec);
 
 #endif

@@ -11,6 +11,7 @@
 #include "core/math.h"
 #include "core/simd.h"
 #include "core/threads.h"
+#include "explain/explain.h"
 #include "raster/span.h"
 #include "raster/texture.h"
 
@@ -239,9 +240,140 @@ static struct snapped snap_triangle(const struct il_wvert *a, const struct il_wv
     return s;
 }
 
+/* A triangle's interpolation (3.5.1), set up once by draw_triangle: its
+ * fragment loop and the inspector's probe compute a fragment with these
+ * same functions. */
+struct interp {
+    const struct il_wvert *v[3];
+    double iw[3], inv_area, zoffset;
+    int ncolors, constant;
+    /* texture coordinates: (s, t, r, q)/w interpolate linearly, so each
+     * N_k = sum l_i tex_ik / w_i has constant derivatives (the barycentric
+     * weights' are e.a ONE / area per pixel in x, e.b ONE / area in y), and
+     * s = N_s / N_q has the derivatives of a quotient */
+    struct { double a[3][4], gx[4], gy[4]; } tx[IL_MAX_TEXTURE_UNITS];
+};
+
+/* The weights at edge values w0, w1, w2: written relative to v0, so that
+ * an attribute equal at the three vertices (a flat colour, a constant
+ * depth) is that value exactly; perspective: p_i = l_i / w_i over their
+ * sum, by its reciprocal r, once per fragment. */
+struct weights { double l0, l1, l2, p1, p2, r, z; };
+
+static inline void interp_weights(const struct interp *t, int64_t w0, int64_t w1, int64_t w2, struct weights *o)
+{
+    o->l1 = (double)w1 * t->inv_area;
+    o->l2 = (double)w2 * t->inv_area;
+    o->l0 = (double)w0 * t->inv_area;
+    o->z = t->v[0]->z + o->l1 * (t->v[1]->z - t->v[0]->z) + o->l2 * (t->v[2]->z - t->v[0]->z) + t->zoffset;
+    o->p1 = o->l1 * t->iw[1];
+    o->p2 = o->l2 * t->iw[2];
+    o->r = 1.0 / (o->l0 * t->iw[0] + o->p1 + o->p2);
+}
+
+static inline void interp_colors(const struct interp *t, const struct weights *w, float colors[2][4])
+{
+    for (int c = 0; c < t->ncolors; c++)
+        for (int k = 0; k < 4; k++) {
+            double c0 = t->v[0]->color[c][k];
+            colors[c][k] = t->constant ? (float)c0
+                         : (float)(c0 + (w->p1 * (t->v[1]->color[c][k] - c0) + w->p2 * (t->v[2]->color[c][k] - c0)) * w->r);
+        }
+}
+
+static inline void interp_texcoords(const struct il_context *ctx, const struct interp *t, const struct weights *w,
+                                    struct il_texcoord tc[IL_MAX_TEXTURE_UNITS])
+{
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+        if (!ctx->texactive[u].tex)
+            continue;
+        double nk[4];
+        for (int k = 0; k < 4; k++)
+            nk[k] = w->l0 * t->tx[u].a[0][k] + w->l1 * t->tx[u].a[1][k] + w->l2 * t->tx[u].a[2][k];
+        double iq = 1.0 / nk[3];
+        double c3[3] = { nk[0] * iq, nk[1] * iq, nk[2] * iq };
+        tc[u].s = c3[0]; tc[u].t = c3[1]; tc[u].r = c3[2];
+        for (int k = 0; k < 3; k++) { /* (N_k' - s N_q') / N_q */
+            tc[u].dx[k] = (t->tx[u].gx[k] - c3[k] * t->tx[u].gx[3]) * iq;
+            tc[u].dy[k] = (t->tx[u].gy[k] - c3[k] * t->tx[u].gy[3]) * iq;
+        }
+    }
+}
+
+/* the fog coordinate, interpolated only when fog will use it */
+static inline double interp_fog(const struct interp *t, const struct weights *w, int fogged)
+{
+    double f0 = t->v[0]->fog;
+    return fogged ? f0 + (w->p1 * (t->v[1]->fog - f0) + w->p2 * (t->v[2]->fog - f0)) * w->r : f0;
+}
+
+static int stipple_passes(const struct il_context *ctx, int64_t px, int64_t py)
+{
+    unsigned sx = (unsigned)px & 31, sy = (unsigned)py & 31; /* 3.5.2: bit (x mod 32, y mod 32) */
+    return (ctx->s.stipple.pattern[sy * 4 + sx / 8] >> (7 - sx % 8)) & 1;
+}
+
+/* The inspector (explain.h): the fragment this triangle gives the
+ * explained pixel, if it has one in this thread's rows, computed as the
+ * loop below computes it and taken through the fragment operations
+ * without a write, before the triangle is drawn. Its vertices are listed
+ * in the order drawn (order: the fan's 0, 1, 2 as v[0..2] hold them). */
+static void triangle_probe(struct il_context *ctx, const struct il_raster_state *rs, const struct interp *t,
+                           const struct edge *const es[3], int64_t bx0, int64_t bx1, int64_t by0, int64_t by1,
+                           struct rows rows, const uint8_t packed[4], uint32_t tag, int fan, int swapped)
+{
+    struct il_explain *e = ctx->explain;
+    int64_t px = e->x, py = e->y;
+    if (px < bx0 || px >= bx1 || py < by0 || py >= by1 ||
+        (rows.count > 1 && ((py >> ROW_BLOCK_SHIFT) % rows.count) != rows.index))
+        return;
+    int64_t cx = px * ONE + ONE / 2, cy = py * ONE + ONE / 2, w[3];
+    for (int k = 0; k < 3; k++) {
+        w[k] = es[k]->a * cx + es[k]->b * cy + es[k]->c;
+        if (w[k] - es[k]->bias < 0)
+            return;
+    }
+    if (rs->stipple && !stipple_passes(ctx, px, py))
+        return;
+    e->fragments++;
+    struct weights wt;
+    interp_weights(t, w[0], w[1], w[2], &wt);
+    float colors[2][4], interpolated[2][4];
+    memcpy(colors, t->v[0]->color, sizeof colors);
+    interp_colors(t, &wt, colors);
+    memcpy(interpolated, colors, sizeof colors);
+    if (rs->texturing) {
+        struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
+        interp_texcoords(ctx, t, &wt, tc);
+        texture_fragment(ctx, tc, colors[0]);
+    }
+    struct ilumina_fragment rec;
+    int written;
+    if (rs->plain) {
+        uint8_t pk[4];
+        if (t->constant) memcpy(pk, packed, 4);
+        else fragment_pack_plain(ctx, colors[0], pk);
+        memset(&rec, 0, sizeof rec);
+        rec.alpha_test = rec.stencil_test = rec.depth_test = -1;
+        for (int k = 0; k < 4; k++) rec.after_sum[k] = rec.after_fog[k] = colors[0][k];
+        written = fragment_plain_apply(ctx, (int)px, (int)py, il_clamp01(wt.z), pk, &rec);
+        rec.z = il_clamp01(wt.z);
+    } else {
+        written = fragment_apply(ctx, (int)px, (int)py, il_clamp01(wt.z), interp_fog(t, &wt, rs->fogged), colors, &rec);
+    }
+    memcpy(rec.interpolated, interpolated, sizeof interpolated);
+    memcpy(rec.textured_color, colors[0], sizeof rec.textured_color);
+    rec.textured = rs->texturing;
+    if (!written)
+        return;
+    double lin[3] = { wt.l0, wt.l1, wt.l2 };
+    double per[3] = { wt.l0 * t->iw[0] * wt.r, wt.p1 * wt.r, wt.p2 * wt.r };
+    explain_hit(ctx, tag, IL_WRITER_TRIANGLE, fan | (swapped ? EXPLAIN_SWAPPED : 0), lin, per, &rec);
+}
+
 static void draw_triangle(struct il_context *ctx, const struct il_raster_state *rs, const struct il_wvert *v0,
                           const struct il_wvert *v1, const struct il_wvert *v2, const struct snapped *sn,
-                          double zoffset, struct rows rows)
+                          double zoffset, struct rows rows, uint32_t tag, int fan)
 {
     int64_t x0 = sn->x[0], y0 = sn->y[0], x1 = sn->x[1], y1 = sn->y[1], x2 = sn->x[2], y2 = sn->y[2];
     /* rejected before setup: no area, or no pixel centre of this thread's
@@ -270,6 +402,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
         if (last < b1)
             by1 = (last + 1) << ROW_BLOCK_SHIFT;
     }
+    int swapped = area < 0;
     if (area < 0) { /* make it counter-clockwise */
         const struct il_wvert *t = v1; v1 = v2; v2 = t;
         int64_t tx = x1, ty = y1; x1 = x2; y1 = y2; x2 = tx; y2 = ty;
@@ -286,15 +419,10 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
     const int stipple = rs->stipple, fogged = rs->fogged, plain = rs->plain;
 
     /* perspective: interpolate c/w and 1/w */
-    double iw[3] = { 1.0 / v0->w, 1.0 / v1->w, 1.0 / v2->w };
-    const struct il_wvert *v[3] = { v0, v1, v2 };
-    double inv_area = 1.0 / (double)area;
-
-    /* texture coordinates: (s, t, r, q)/w interpolate linearly, so each
-     * N_k = sum l_i tex_ik / w_i has constant derivatives (the barycentric
-     * weights' are e.a ONE / area per pixel in x, e.b ONE / area in y), and
-     * s = N_s / N_q has the derivatives of a quotient */
-    struct { double a[3][4], gx[4], gy[4]; } tx[IL_MAX_TEXTURE_UNITS];
+    struct interp ti = { .v = { v0, v1, v2 }, .iw = { 1.0 / v0->w, 1.0 / v1->w, 1.0 / v2->w },
+                         .inv_area = 1.0 / (double)area, .zoffset = zoffset, .ncolors = rs->ncolors };
+    const double inv_area = ti.inv_area;
+    const struct il_wvert *const *v = ti.v;
     const int texturing = rs->texturing;
     if (texturing) {
         double dlx[3] = { (double)(e0.a * ONE) * inv_area, (double)(e1.a * ONE) * inv_area, (double)(e2.a * ONE) * inv_area };
@@ -303,11 +431,11 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
             if (!ctx->texactive[u].tex)
                 continue;
             for (int k = 0; k < 4; k++) {
-                tx[u].gx[k] = tx[u].gy[k] = 0.0;
+                ti.tx[u].gx[k] = ti.tx[u].gy[k] = 0.0;
                 for (int i = 0; i < 3; i++) {
-                    tx[u].a[i][k] = v[i]->tex[u][k] * iw[i];
-                    tx[u].gx[k] += dlx[i] * tx[u].a[i][k];
-                    tx[u].gy[k] += dly[i] * tx[u].a[i][k];
+                    ti.tx[u].a[i][k] = v[i]->tex[u][k] * ti.iw[i];
+                    ti.tx[u].gx[k] += dlx[i] * ti.tx[u].a[i][k];
+                    ti.tx[u].gy[k] += dly[i] * ti.tx[u].a[i][k];
                 }
             }
         }
@@ -320,6 +448,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
     for (int c = 0; c < ncolors; c++)
         for (int k = 0; k < 4; k++)
             constant &= v0->color[c][k] == v1->color[c][k] && v0->color[c][k] == v2->color[c][k];
+    ti.constant = constant;
     float colors[2][4];
     memcpy(colors, v0->color, sizeof colors);
     uint8_t packed[4] = { 0, 0, 0, 0 };
@@ -328,7 +457,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
     const int fast = plain && !stipple;
     struct plain_span ps = {
         .rs = rs, .inv_area = inv_area, .z0 = v0->z, .dz1 = v1->z - v0->z, .dz2 = v2->z - v0->z,
-        .zoffset = zoffset, .iw = { iw[0], iw[1], iw[2] },
+        .zoffset = zoffset, .iw = { ti.iw[0], ti.iw[1], ti.iw[2] },
         .step0 = e0.a * ONE, .step1 = e1.a * ONE, .step2 = e2.a * ONE, .constant = constant,
     };
     memcpy(ps.packed, packed, 4);
@@ -337,7 +466,9 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
         ps.d1[k] = v1->color[0][k] - ps.c0[k];
         ps.d2[k] = v2->color[0][k] - ps.c0[k];
     }
-    const struct edge *es[3] = { &e0, &e1, &e2 };
+    const struct edge *const es[3] = { &e0, &e1, &e2 };
+    if (tag && ctx->explain)
+        triangle_probe(ctx, rs, &ti, es, bx0, bx1, by0, by1, rows, packed, tag, fan, swapped);
     /* a narrow triangle's spans: every column tested at once */
     uint8_t ns0[NARROW_ROWS], ns1[NARROW_ROWS];
     int narrow = 0;
@@ -395,52 +526,24 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
             continue;
         }
         for (int64_t px = s0; px < s1; px++, w0 += e0.a * ONE, w1 += e1.a * ONE, w2 += e2.a * ONE) {
-            /* written relative to v0, so that an attribute equal at the three
-             * vertices (a flat colour, a constant depth) is that value exactly */
-            double l1 = (double)w1 * inv_area, l2 = (double)w2 * inv_area, l0 = (double)w0 * inv_area;
-            double z = v0->z + l1 * (v1->z - v0->z) + l2 * (v2->z - v0->z) + zoffset;
-            /* perspective: the weights p_i = l_i / w_i over their sum, by
-             * its reciprocal r, once per fragment */
-            double p1 = l1 * iw[1], p2 = l2 * iw[2], r = 1.0 / (l0 * iw[0] + p1 + p2);
+            struct weights wt;
+            interp_weights(&ti, w0, w1, w2, &wt);
             if (!constant || texturing) /* texturing replaced the last fragment's primary colour */
-                for (int c = 0; c < ncolors; c++)
-                    for (int k = 0; k < 4; k++) {
-                        double c0 = v[0]->color[c][k];
-                        colors[c][k] = constant ? (float)c0
-                                     : (float)(c0 + (p1 * (v[1]->color[c][k] - c0) + p2 * (v[2]->color[c][k] - c0)) * r);
-                    }
-            if (stipple) { /* 3.5.2: bit (x mod 32, y mod 32) of the pattern */
-                unsigned sx = (unsigned)px & 31, sy = (unsigned)py & 31;
-                if (!((ctx->s.stipple.pattern[sy * 4 + sx / 8] >> (7 - sx % 8)) & 1))
-                    continue;
-            }
+                interp_colors(&ti, &wt, colors);
+            if (stipple && !stipple_passes(ctx, px, py))
+                continue;
             if (texturing) {
                 struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
-                for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
-                    if (!ctx->texactive[u].tex)
-                        continue;
-                    double nk[4];
-                    for (int k = 0; k < 4; k++)
-                        nk[k] = l0 * tx[u].a[0][k] + l1 * tx[u].a[1][k] + l2 * tx[u].a[2][k];
-                    double iq = 1.0 / nk[3];
-                    double c3[3] = { nk[0] * iq, nk[1] * iq, nk[2] * iq };
-                    tc[u].s = c3[0]; tc[u].t = c3[1]; tc[u].r = c3[2];
-                    for (int k = 0; k < 3; k++) { /* (N_k' - s N_q') / N_q */
-                        tc[u].dx[k] = (tx[u].gx[k] - c3[k] * tx[u].gx[3]) * iq;
-                        tc[u].dy[k] = (tx[u].gy[k] - c3[k] * tx[u].gy[3]) * iq;
-                    }
-                }
+                interp_texcoords(ctx, &ti, &wt, tc);
                 texture_fragment(ctx, tc, colors[0]);
             }
             if (plain) {
                 if (!constant)
                     fragment_pack_plain(ctx, colors[0], packed);
-                fragment_write_plain(ctx, (int)px, (int)py, il_clamp01(z), packed);
+                fragment_write_plain(ctx, (int)px, (int)py, il_clamp01(wt.z), packed);
                 continue;
             }
-            double f0 = v[0]->fog; /* interpolated only when fog will use it */
-            double fog = fogged ? f0 + (p1 * (v[1]->fog - f0) + p2 * (v[2]->fog - f0)) * r : f0;
-            fragment_write(ctx, (int)px, (int)py, il_clamp01(z), fog, colors);
+            fragment_write_unexplained(ctx, (int)px, (int)py, il_clamp01(wt.z), interp_fog(&ti, &wt, fogged), colors);
         }
     }
 }
@@ -450,7 +553,7 @@ void raster_polygon_rows(struct il_context *ctx, const struct il_raster_state *r
 {
     for (int i = 1; i + 1 < n; i++) { /* a fan, as raster_polygon */
         struct snapped sn = snap_triangle(&v[0], &v[i], &v[i + 1]);
-        draw_triangle(ctx, rs, &v[0], &v[i], &v[i + 1], &sn, zoffset, (struct rows){ index, count });
+        draw_triangle(ctx, rs, &v[0], &v[i], &v[i + 1], &sn, zoffset, (struct rows){ index, count }, 0, 0);
     }
 }
 
@@ -490,7 +593,13 @@ int raster_box_touches(const struct il_rect *r, int32_t miny, int32_t maxy, int 
  * each thread's list of those that can reach its row blocks, so that a
  * thread sets up only its own. */
 struct il_tri_queue {
-    struct queued { struct il_wvert v[3]; struct snapped sn; double zoffset; } t[QUEUE_MAX];
+    struct queued {
+        struct il_wvert v[3];
+        struct snapped sn;
+        double zoffset;
+        uint32_t tag;            /* the inspector's candidate, or 0 (explain.h) */
+        int fan;
+    } t[QUEUE_MAX];
     int n;
     double pixels;               /* the bounding boxes' areas, roughly */
     int threads;                 /* the pool's, when the queue was made */
@@ -536,7 +645,7 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const str
     if (!q) { /* no memory for a queue: draw now */
         struct il_raster_state rs;
         raster_state_init(ctx, &rs);
-        draw_triangle(ctx, &rs, a, b, c, &sn, zoffset, (struct rows){ 0, 1 });
+        draw_triangle(ctx, &rs, a, b, c, &sn, zoffset, (struct rows){ 0, 1 }, ctx->explain_tag, ctx->explain_fan);
         return;
     }
     if (q->n == QUEUE_MAX) {
@@ -554,6 +663,8 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const str
     t->v[2] = *c;
     t->sn = sn;
     t->zoffset = zoffset;
+    t->tag = ctx->explain_tag;
+    t->fan = ctx->explain_fan;
     int32_t minx = sn.x[0] < sn.x[1] ? sn.x[0] : sn.x[1], maxx = sn.x[0] > sn.x[1] ? sn.x[0] : sn.x[1];
     int32_t miny = sn.y[0] < sn.y[1] ? sn.y[0] : sn.y[1], maxy = sn.y[0] > sn.y[1] ? sn.y[0] : sn.y[1];
     minx = sn.x[2] < minx ? sn.x[2] : minx; maxx = sn.x[2] > maxx ? sn.x[2] : maxx;
@@ -592,13 +703,13 @@ static void queue_job(void *arg, int index, int count)
         for (int j = 0; j < q->nbin[index]; j++) {
             const struct queued *t = &q->t[q->bin[index][j]];
             draw_triangle(q->ctx, &q->rs, &t->v[0], &t->v[1], &t->v[2], &t->sn, t->zoffset,
-                          (struct rows){ index, count });
+                          (struct rows){ index, count }, t->tag, t->fan);
         }
         return;
     }
     for (int i = 0; i < q->n; i++)
         draw_triangle(q->ctx, &q->rs, &q->t[i].v[0], &q->t[i].v[1], &q->t[i].v[2], &q->t[i].sn, q->t[i].zoffset,
-                      (struct rows){ index, count });
+                      (struct rows){ index, count }, q->t[i].tag, q->t[i].fan);
 }
 
 /* The queue handed over last is drawn. */

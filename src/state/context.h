@@ -443,6 +443,7 @@ struct il_attrib_entry {
 
 struct il_batch;
 struct il_tri_queue;
+struct il_explain;
 struct il_lists;
 struct il_list;
 struct il_context;
@@ -490,6 +491,9 @@ struct il_context {
     struct il_tri_queue *tris_spare;         /* the other queue, drawn by the pool when tris_async */
     int tris_async;
     int tris_pending;                        /* triangles queued or being drawn: raster_flush first */
+    struct il_explain *explain;              /* the inspector's pixel, or NULL (explain/) */
+    uint32_t explain_tag;                    /* the primitive going to the sink, when a candidate */
+    int explain_fan;                         /* the fan triangle raster_polygon is queueing */
     GLboolean whole_primitive;               /* inside glRect, glDrawArrays, glDrawElements */
 
     unsigned line_stipple_counter;           /* 3.4.2, reset at each new line */
@@ -564,6 +568,9 @@ void context_init(struct il_context *ctx);
 
 /* derive.c */
 void derive_update(struct il_context *ctx);
+/* One face's terms for material m under the lights of d (derive_update's own). */
+void derive_face_terms(const struct il_lighting_group *lg, const struct il_derived *d,
+                       const struct il_material *m, struct il_face_terms *f);
 
 static inline il_mat4 *il_top_modelview(struct il_context *ctx)
 { return &ctx->modelview[ctx->modelview_depth - 1]; }

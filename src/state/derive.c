@@ -45,10 +45,9 @@ static void derive_light(const struct il_light *l, int local_viewer, struct il_l
         (l->attenuation[0] != 1.0f || l->attenuation[1] != 0.0f || l->attenuation[2] != 0.0f);
 }
 
-static void derive_face(const struct il_lighting_group *lg, const struct il_derived *d,
-                        int face, struct il_face_terms *f)
+void derive_face_terms(const struct il_lighting_group *lg, const struct il_derived *d,
+                       const struct il_material *m, struct il_face_terms *f)
 {
-    const struct il_material *m = &lg->material[face];
     for (int k = 0; k < 3; k++)
         f->scene[k] = (double)m->emission[k] + (double)m->ambient[k] * (double)lg->model_ambient[k];
     f->scene[3] = m->diffuse[3];
@@ -83,8 +82,8 @@ void derive_update(struct il_context *ctx)
         d->separate_specular = lg->color_control == GL_SEPARATE_SPECULAR_COLOR;
         for (unsigned j = 0; j < d->nlights; j++)
             derive_light(&lg->light[d->light_index[j]], d->local_viewer, &d->light[j]);
-        derive_face(lg, d, IL_FRONT, &d->face[IL_FRONT]);
-        derive_face(lg, d, IL_BACK, &d->face[IL_BACK]);
+        derive_face_terms(lg, d, &lg->material[IL_FRONT], &d->face[IL_FRONT]);
+        derive_face_terms(lg, d, &lg->material[IL_BACK], &d->face[IL_BACK]);
     }
     ctx->dirty = 0;
 }

@@ -2,8 +2,10 @@
 #define _POSIX_C_SOURCE 200809L /* sysconf */
 #include "vertex/batch.h"
 
+
 #include "core/math.h"
 #include "core/threads.h"
+#include "explain/explain.h"
 #include "vertex/light.h"
 #include "vertex/transform.h"
 
@@ -138,8 +140,7 @@ static void light_range(struct il_context *ctx, size_t s, size_t e)
         for (size_t c = 0; c < n; c += CHUNK) {
             size_t m = n - c < CHUNK ? n - c : CHUNK, o = s + c;
             for (size_t i = 0; i < m; i++) {
-                double w = b->eye[3][o + i];
-                double inv = (w != 0.0 && w != 1.0) ? w : 1.0;
+                double inv = batch_eye_divisor(b->eye[3][o + i]);
                 vx[i] = b->eye[0][o + i] / inv;
                 vy[i] = b->eye[1][o + i] / inv;
                 vz[i] = b->eye[2][o + i] / inv;
@@ -180,6 +181,17 @@ static void light_job_run(void *arg, int index, int count)
         light_range(j->ctx, c, c + LIGHT_CHUNK < j->e ? c + LIGHT_CHUNK : j->e);
 }
 
+void batch_lighting_inputs(struct il_context *ctx, size_t i, double v[3], double n_eye[3], double n_used[3])
+{
+    const struct il_batch *b = ctx->batch;
+    double inv = batch_eye_divisor(b->eye[3][i]);
+    for (int k = 0; k < 3; k++) v[k] = b->eye[k][i] / inv;
+    const float *nx = b->normal[0] + i, *ny = b->normal[1] + i, *nz = b->normal[2] + i;
+    transform_normals(&ctx->derived, 0, 0, 1, nx, ny, nz, &n_eye[0], &n_eye[1], &n_eye[2]);
+    transform_normals(&ctx->derived, ctx->s.transform.rescale_normal, ctx->s.transform.normalize, 1, nx, ny, nz,
+                      &n_used[0], &n_used[1], &n_used[2]);
+}
+
 void batch_light_pending(struct il_context *ctx)
 {
     struct il_batch *b = ctx->batch;
@@ -188,6 +200,8 @@ void batch_light_pending(struct il_context *ctx)
     if (ctx->dirty)
         derive_update(ctx);
     size_t s = b->lit, n = b->n - s;
+    if (ctx->explain)
+        explain_note_lighting(ctx, s, b->n);
     struct light_job job = { ctx, s, b->n };
     if (!((n >= PARALLEL_VERTICES || (n > LIGHT_CHUNK && threads_parallel_pixels() == 0.0)) &&
           threads_run(light_job_run, &job)))

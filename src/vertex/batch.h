@@ -49,5 +49,11 @@ void batch_add(struct il_context *ctx, float x, float y, float z, float w);
 size_t batch_reserve(struct il_context *ctx, size_t n);
 /* Transform and light the vertices not lit yet. */
 void batch_light_pending(struct il_context *ctx);
+/* What lighting takes for lit vertex i: the eye-space point v (2.14.1:
+ * divided by w), the normal n M^-1, and that normal after rescaling and
+ * normalizing (the one lit with). */
+void batch_lighting_inputs(struct il_context *ctx, size_t i, double v[3], double n_eye[3], double n_used[3]);
+/* The eye-space point of homogeneous eye coordinates is xyz divided by this. */
+static inline double batch_eye_divisor(double w) { return (w != 0.0 && w != 1.0) ? w : 1.0; }
 
 #endif

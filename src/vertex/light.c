@@ -13,6 +13,7 @@
 
 #include "core/math.h"
 #include "core/simd.h"
+#include "ilumina/ilumina.h"
 
 #include <string.h>
 
@@ -23,10 +24,12 @@ static double dot3(double ax, double ay, double az, double bx, double by, double
 
 static float clampf(double v) { return (float)il_clamp01(v); }
 
-static void light_vertex_face(const struct il_derived *d, const struct il_face_terms *f,
-                              double vx, double vy, double vz,
-                              double nx, double ny, double nz,
-                              double pri[4], double sec[4])
+/* rec (NULL when drawing, where the call inlines without it): every term
+ * as it is added, for the inspector */
+static inline void light_vertex_face(const struct il_derived *d, const struct il_face_terms *f,
+                                     double vx, double vy, double vz,
+                                     double nx, double ny, double nz,
+                                     double pri[4], double sec[4], struct ilumina_color_terms *rec)
 {
     pri[0] = f->scene[0]; pri[1] = f->scene[1]; pri[2] = f->scene[2]; pri[3] = f->scene[3];
     sec[0] = sec[1] = sec[2] = sec[3] = 0.0;
@@ -58,11 +61,24 @@ static void light_vertex_face(const struct il_derived *d, const struct il_face_t
             px = L->direction[0]; py = L->direction[1]; pz = L->direction[2];
         }
 
+        struct ilumina_light_term *R = rec ? &rec->light[j] : NULL;
+        if (R) {
+            memset(R, 0, sizeof *R);
+            R->index = d->light_index[j];
+            R->positional = L->positional;
+            R->vp[0] = px; R->vp[1] = py; R->vp[2] = pz;
+            R->distance = L->positional ? il_sqrt(dot3(L->position[0] - vx, L->position[1] - vy, L->position[2] - vz,
+                                                       L->position[0] - vx, L->position[1] - vy, L->position[2] - vz)) : 0.0;
+            R->attenuation = att;
+            R->n_dot_vp = dot3(nx, ny, nz, px, py, pz);
+        }
         double spot = 1.0;
         if (L->spot) { /* 2.14.1, spotlight factor: PV . s_dl */
             double c = -dot3(px, py, pz, L->spot_direction[0], L->spot_direction[1], L->spot_direction[2]);
-            if (!(c >= L->spot_cos_cutoff))
+            if (!(c >= L->spot_cos_cutoff)) {
+                if (R) R->outside_cone = 1;
                 continue; /* outside the cone: the whole contribution is zero */
+            }
             spot = il_pow(c < 0.0 ? 0.0 : c, L->spot_exponent);
         }
         double scale = att * spot;
@@ -86,7 +102,14 @@ static void light_vertex_face(const struct il_derived *d, const struct il_face_t
             }
             double ndh = dot3(nx, ny, nz, hx, hy, hz);
             spec = il_pow(ndh > 0.0 ? ndh : 0.0, f->shininess);
+            if (R) {
+                R->f = 1;
+                R->h[0] = hx; R->h[1] = hy; R->h[2] = hz;
+                R->n_dot_h = ndh;
+            }
         }
+        if (R)
+            R->spot = spot;
 
         for (int k = 0; k < 3; k++) {
             double a = f->ambient[j][k] + diff * f->diffuse[j][k];
@@ -96,6 +119,13 @@ static void light_vertex_face(const struct il_derived *d, const struct il_face_t
                 sec[k] += scale * s;
             } else {
                 pri[k] += scale * (a + s);
+            }
+            if (R) {
+                R->ambient[k] = f->ambient[j][k];
+                R->diffuse[k] = diff * f->diffuse[j][k];
+                R->specular[k] = s;
+                R->primary[k] = d->separate_specular ? scale * a : scale * (a + s);
+                R->secondary[k] = d->separate_specular ? scale * s : 0.0;
             }
         }
     }
@@ -133,7 +163,7 @@ void light_eval_batch_scalar(const struct il_derived *d, size_t n,
             double sign = face == IL_FRONT ? 1.0 : -1.0;
             double pri[4], sec[4];
             light_vertex_face(d, &d->face[face], ex[i], ey[i], ez[i],
-                              sign * nx[i], sign * ny[i], sign * nz[i], pri, sec);
+                              sign * nx[i], sign * ny[i], sign * nz[i], pri, sec, NULL);
             for (int k = 0; k < 4; k++) {
                 out->color[face][0][k][i] = clampf(pri[k]);
                 out->color[face][1][k][i] = clampf(sec[k]);
@@ -145,6 +175,25 @@ void light_eval_batch_scalar(const struct il_derived *d, size_t n,
                 }
         }
     }
+}
+
+void light_explain_vertex(const struct il_derived *d, const struct il_face_terms *f, const double v[3],
+                          const double n[3], struct ilumina_color_terms *out)
+{
+    double pri[4], sec[4];
+    out->nlights = (int)d->nlights;
+    out->separate_specular = d->separate_specular;
+    light_vertex_face(d, f, v[0], v[1], v[2], n[0], n[1], n[2], pri, sec, out);
+    for (int k = 0; k < 4; k++) {
+        if (k < 3) {
+            out->scene[k] = f->scene[k];
+            out->sum[k] = pri[k];
+            out->secondary_sum[k] = sec[k];
+        }
+        out->clamped[k] = clampf(pri[k]);
+        out->secondary[k] = clampf(sec[k]);
+    }
+    out->sum[3] = pri[3];
 }
 
 void light_eval_batch(const struct il_derived *d, size_t n,

@@ -25,6 +25,14 @@ void light_eval_batch(const struct il_derived *d, size_t n,
                       const double *nx, const double *ny, const double *nz,
                       const struct il_lit_out *out);
 
+/* The reference kernel's terms for one face of one vertex at eye-space
+ * point v with normal n (the inspector: ilumina.h). The sums and clamped
+ * colours are the bits every kernel gives; emission and scene_ambient are
+ * the caller's (f->scene is their sum). */
+struct ilumina_color_terms;
+void light_explain_vertex(const struct il_derived *d, const struct il_face_terms *f, const double v[3],
+                          const double n[3], struct ilumina_color_terms *out);
+
 /* The kernels, each giving the same bits: the scalar reference (light.c)
  * and its SIMD copies (light_kernel.h), present where the target has them. */
 typedef void il_light_kernel(const struct il_derived *d, size_t n,

@@ -3,12 +3,14 @@
 
 #include "core/math.h"
 #include "core/threads.h"
+#include "explain/explain.h"
 #include "raster/raster.h"
 #include "raster/texture.h"
 #include "vertex/batch.h"
 #include "vertex/texgen.h"
 #include "vertex/transform.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -36,7 +38,57 @@ struct stage {
      * a part's rows, are dropped before any setup */
     int reject_empty;
     struct il_rect bounds;
+    /* the inspector (explain.h): the draw's mode, the primitive's number
+     * in it, and a polygon's vertices in the batch */
+    GLenum mode;
+    long prim_index;
+    const size_t *poly_idx;
+    int poly_n;
 };
+
+/* ---- the inspector ---- */
+
+static int memchr_long(const long *a, int n, long value)
+{
+    for (int i = 0; i < n; i++)
+        if (a[i] == value)
+            return 1;
+    return 0;
+}
+
+/* Which batch vertex each of n clipped vertices is (-1: made by
+ * clipping): an inside vertex comes out of clipping unchanged. */
+static void explain_origins(const struct stage *st, const struct il_cvert *v, int n, const size_t *idx, int idx_n,
+                            long *orig)
+{
+    for (int i = 0; i < n; i++) {
+        orig[i] = -1;
+        for (int j = 0; j < idx_n && orig[i] < 0; j++) {
+            int same = 1;
+            for (int k = 0; k < 4; k++)
+                same &= v[i].clip[k] == st->b->clip[k][idx[j]];
+            if (same)
+                orig[i] = (long)idx[j];
+        }
+    }
+}
+
+/* The primitive is a candidate if its box may hold the pixel: its tag
+ * goes with it to the rasterizer (ctx->explain_tag). */
+static void explain_primitive(struct stage *st, enum il_explain_writer writer, const struct il_wvert *w, int n,
+                              const long *orig, int front, int clipped, size_t provoking)
+{
+    struct il_context *ctx = st->ctx;
+    ctx->explain_tag = 0;
+    if (!ctx->explain || st->sink != &raster_sink)
+        return;
+    struct ilumina_primitive prim = {
+        .draw = ctx->explain->draws, .index = st->prim_index, .front = front, .clipped = clipped,
+        .flat = st->flat, .provoking = st->flat ? (int)provoking : -1, .polygon_vertices = n,
+    };
+    snprintf(prim.mode, sizeof prim.mode, "%s", explain_mode_name(st->mode));
+    ctx->explain_tag = explain_candidate(ctx, writer, w, n, orig, &prim);
+}
 
 /* ---- clipping ---- */
 
@@ -332,17 +384,24 @@ static void take_colors(struct il_cvert *c, const struct il_cvert *provoking)
 
 static void stage_point(struct stage *st, size_t i)
 {
+    st->prim_index++;
     struct il_cvert c;
     load(st, i, &c);
     if (outcode(st, &c) || !(c.clip[3] > 0.0))
         return;
     struct il_wvert w;
     pipeline_project(st->ctx, &c, IL_FRONT, &w);
+    if (st->ctx->explain) {
+        long orig = (long)i;
+        explain_primitive(st, IL_WRITER_POINT, &w, 1, &orig, 1, 0, i);
+    }
     st->sink->point(st->ctx, &w, 0.0);
+    st->ctx->explain_tag = 0;
 }
 
 static void stage_line(struct stage *st, size_t i, size_t j, size_t provoking, int first)
 {
+    st->prim_index++;
     struct il_cvert a, b;
     load(st, i, &a);
     load(st, j, &b);
@@ -357,7 +416,16 @@ static void stage_line(struct stage *st, size_t i, size_t j, size_t provoking, i
     struct il_wvert wa, wb;
     pipeline_project(st->ctx, &a, IL_FRONT, &wa);
     pipeline_project(st->ctx, &b, IL_FRONT, &wb);
+    if (st->ctx->explain) {
+        struct il_wvert w[2] = { wa, wb };
+        struct il_cvert cv[2] = { a, b };
+        size_t idx[2] = { i, j };
+        long orig[2];
+        explain_origins(st, cv, 2, idx, 2, orig);
+        explain_primitive(st, IL_WRITER_LINE, w, 2, orig, 1, orig[0] < 0 || orig[1] < 0, provoking);
+    }
     st->sink->line(st->ctx, &wa, &wb, first, 0.0);
+    st->ctx->explain_tag = 0;
 }
 
 /* 3.5.5: the depth slope of a polygon, for glPolygonOffset. */
@@ -429,6 +497,9 @@ static int stage_polygon_inside(struct stage *st, const size_t *idx, int n, size
 /* all_edges: strips and fans, whose edges are all boundary edges (2.6.2) */
 static void stage_polygon(struct stage *st, const size_t *idx, int n, size_t provoking, int all_edges)
 {
+    st->prim_index++;
+    st->poly_idx = idx;
+    st->poly_n = n;
     if (n <= 4 && stage_polygon_inside(st, idx, n, provoking, all_edges))
         return;
     if (n <= 4) { /* every vertex outside one plane: clipping leaves nothing */
@@ -506,6 +577,17 @@ static void finish_polygon(struct stage *st, struct il_wvert *w, int n, const st
                     }
                 }
             GLenum mode = pg->mode[front ? 0 : 1];
+            long small[16], *orig = NULL;
+            if (ctx->explain && st->sink == &raster_sink) {
+                orig = n <= 16 ? small : malloc((size_t)n * sizeof *orig);
+                if (orig && v)
+                    explain_origins(st, v, n, st->poly_idx, st->poly_n, orig);
+                else if (orig)
+                    for (int i = 0; i < n; i++) orig[i] = (long)idx[i];
+                if (orig && mode == GL_FILL)
+                    explain_primitive(st, IL_WRITER_TRIANGLE, w, n, orig, front,
+                                      v && (n != st->poly_n || memchr_long(orig, n, -1)), provoking);
+            }
             if (mode == GL_FILL && st->part_count) {
                 raster_polygon_rows(ctx, &st->rs, w, n, polygon_offset(ctx, w, n, pg->offset_fill),
                                     st->part_index, st->part_count);
@@ -514,14 +596,27 @@ static void finish_polygon(struct stage *st, struct il_wvert *w, int n, const st
             } else if (mode == GL_LINE) { /* 3.5.4: boundary edges as independent lines */
                 double zoff = polygon_offset(ctx, w, n, pg->offset_line);
                 for (int i = 0; i < n; i++)
-                    if (w[i].edge)
-                        st->sink->line(ctx, &w[i], &w[i + 1 == n ? 0 : i + 1], 1, zoff);
+                    if (w[i].edge) {
+                        int i1 = i + 1 == n ? 0 : i + 1;
+                        if (orig) {
+                            struct il_wvert e2[2] = { w[i], w[i1] };
+                            long o2[2] = { orig[i], orig[i1] };
+                            explain_primitive(st, IL_WRITER_LINE, e2, 2, o2, front, v != NULL, provoking);
+                        }
+                        st->sink->line(ctx, &w[i], &w[i1], 1, zoff);
+                    }
             } else { /* GL_POINT: vertices that start a boundary edge */
                 double zoff = polygon_offset(ctx, w, n, pg->offset_point);
                 for (int i = 0; i < n; i++)
-                    if (w[i].edge)
+                    if (w[i].edge) {
+                        if (orig)
+                            explain_primitive(st, IL_WRITER_POINT, &w[i], 1, &orig[i], front, v != NULL, provoking);
                         st->sink->point(ctx, &w[i], zoff);
+                    }
             }
+            ctx->explain_tag = 0;
+            if (orig != small)
+                free(orig);
         }
     }
 }
@@ -568,8 +663,10 @@ void pipeline_draw(struct il_context *ctx, GLenum mode)
 void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *el, size_t n)
 {
     struct il_batch *b = ctx->batch;
-    struct stage st = { .ctx = ctx, .b = b };
+    struct stage st = { .ctx = ctx, .b = b, .mode = mode, .prim_index = -1 };
     texture_prepare(ctx);
+    if (ctx->explain && ctx->render_mode == GL_RENDER)
+        explain_note_draw(ctx);
     st.sink = ctx->render_mode == GL_FEEDBACK ? &feedback_sink
             : ctx->render_mode == GL_SELECT ? &select_sink : &raster_sink;
     st.flat = ctx->s.lighting.shade_model == GL_FLAT;
@@ -652,7 +749,9 @@ static void walk(struct stage *st_, GLenum mode, const uint32_t *el, size_t n)
  * rasterizer's rule: a pixel is written by one thread, in primitive order,
  * as a single thread would write it. Each thread sets up only the
  * primitives that reach its rows (raster_box_touches). 0 if the draw is
- * not one of those (or the pool is busy): the caller walks it alone. */
+ * not one of those (or the pool is busy): the caller walks it alone; so
+ * too when the inspector is on, which counts primitives in order (the
+ * pixels are the same either way). */
 struct walk_job { const struct stage *st; GLenum mode; const uint32_t *el; size_t n; };
 
 static void walk_job_run(void *arg, int index, int count)
@@ -669,7 +768,7 @@ static int parallel_walk(struct stage *st, GLenum mode, const uint32_t *el, size
 {
     struct il_context *ctx = st->ctx;
     const struct il_polygon_group *pg = &ctx->s.polygon;
-    if (st->sink != &raster_sink || mode < GL_TRIANGLES || mode == GL_POLYGON ||
+    if (st->sink != &raster_sink || mode < GL_TRIANGLES || mode == GL_POLYGON || ctx->explain ||
         pg->mode[0] != GL_FILL || pg->mode[1] != GL_FILL || threads_count() < 2)
         return 0;
     if (!(n >= PARALLEL_VERTICES || (n > 3 && threads_parallel_pixels() == 0.0)))

@@ -26,8 +26,20 @@
 static unsigned char pixels[W * H * 4];
 static const char *outdir;
 
+/* A program that includes this file may watch each scene: SCENE_HOOKS
+ * names its functions, called as a scene begins (its context current) and
+ * when its pixels are read (in pixels, RGBA, bottom row first). */
+#ifdef SCENE_HOOKS
+static void scene_hook_begin(void);
+static void scene_hook_end(const char *name);
+#else
+static void scene_hook_begin(void) {}
+static void scene_hook_end(const char *name) { (void)name; }
+#endif
+
 static void begin_scene(void)
 {
+    scene_hook_begin();
     glPushAttrib(GL_ALL_ATTRIB_BITS);
     glMatrixMode(GL_PROJECTION);
     glLoadIdentity();
@@ -41,6 +53,9 @@ static void begin_scene(void)
 
 static void write_scene(const char *name)
 {
+    scene_hook_end(name);
+    if (!outdir)
+        return;
     char path[512];
     snprintf(path, sizeof path, "%s/%s.rgba", outdir, name);
     FILE *f = fopen(path, "wb");
@@ -1453,7 +1468,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "usage: scenes OUTDIR\n");
         return 2;
     }
-    outdir = argv[1];
+    outdir = argv[1][0] ? argv[1] : NULL; /* "": only the hooks see the scenes */
     static unsigned char buffer[W * H * 4];
     OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
     if (!c || !OSMesaMakeCurrent(c, buffer, GL_UNSIGNED_BYTE, W, H))
