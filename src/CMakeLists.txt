@@ -103,12 +103,17 @@ if(X11_FOUND AND X11_Xext_FOUND)
   # ilumina-run, relative to where it lies: bin/ -> lib/ in the build tree,
   # bin/ -> lib/ilumina/ when installed
   file(RELATIVE_PATH ILUMINA_RUN_LIBDIR ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
-  configure_file(ilumina-run.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/ilumina-run @ONLY
-                 FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
-                 WORLD_READ WORLD_EXECUTE)
+  # and ilumina-explain (Python), which runs a program the same way
+  foreach(script ilumina-run ilumina-explain)
+    configure_file(${script}.in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/${script} @ONLY
+                   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                   WORLD_READ WORLD_EXECUTE)
+  endforeach()
   file(RELATIVE_PATH ILUMINA_RUN_LIBDIR /p/${CMAKE_INSTALL_BINDIR} /p/${CMAKE_INSTALL_LIBDIR}/ilumina)
   configure_file(ilumina-run.in ${CMAKE_BINARY_DIR}/install/ilumina-run @ONLY)
   install(PROGRAMS ${CMAKE_BINARY_DIR}/install/ilumina-run DESTINATION ${CMAKE_INSTALL_BINDIR})
+  configure_file(ilumina-explain.in ${CMAKE_BINARY_DIR}/install/ilumina-explain @ONLY)
+  install(PROGRAMS ${CMAKE_BINARY_DIR}/install/ilumina-explain DESTINATION ${CMAKE_INSTALL_BINDIR})
   set(ILUMINA_HAVE_GLX ON PARENT_SCOPE)
 else()
   message(STATUS "libX11/libXext not found: no libGL.so.1 (apt-get install libx11-dev libxext-dev)")

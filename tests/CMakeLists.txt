@@ -223,6 +223,17 @@ if(TARGET ilumina_gl)
                env LD_PRELOAD=${ILUMINA_SANITIZER_PRELOAD} ${CMAKE_BINARY_DIR}/bin/ilumina-run
                ${ILUMINA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pyopengl_glx.py)
       set_tests_properties(pyopengl_glx PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+      # ilumina-explain's JSON, on the gallery, the lesson and glxgears
+      if(TARGET gallery)
+        add_test(NAME explain_cli COMMAND ${ILUMINA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_explain_cli.py
+                 ${CMAKE_BINARY_DIR}/bin/ilumina-explain $<TARGET_FILE:gallery> $<TARGET_FILE:lesson>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh)
+        set(explain_env "ASAN_OPTIONS=detect_leaks=0")
+        if(ILUMINA_SANITIZE) # glxgears is not built with the sanitizers ilumina's libGL needs
+          list(APPEND explain_env "LD_PRELOAD=${ILUMINA_SANITIZER_PRELOAD}")
+        endif()
+        set_tests_properties(explain_cli PROPERTIES ENVIRONMENT "${explain_env}")
+      endif()
     endif()
     find_library(ILUMINA_SYSTEM_GLUT glut PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} NO_DEFAULT_PATH)
     find_library(ILUMINA_SYSTEM_LIBGL GL PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} NO_DEFAULT_PATH)

@@ -43,10 +43,13 @@ const char *ilumina_simd(void);
  *   if (ilumina_explain_get(&e) && e.written) printf("%u\n", e.color[0]);
  *
  * The environment variable ILUMINA_EXPLAIN=X,Y turns it on for every
- * context at its creation; the explanation is then written at each
- * glXSwapBuffers and glFinish, when the context is destroyed and at exit:
- * as JSON to the file ILUMINA_EXPLAIN_OUTPUT names, or as text to stderr
- * (the command ilumina-explain does this for any program).
+ * context at its creation. The explanation is then written to the file
+ * ILUMINA_EXPLAIN_OUTPUT names (replaced whole each time) at every
+ * glXSwapBuffers, glFlush and glFinish, when the context is destroyed and
+ * at exit; without that file, as text to stderr when the context is
+ * destroyed or at exit. ILUMINA_EXPLAIN_FORMAT=json or text chooses the
+ * form (JSON for a file, text for stderr, by default). The command
+ * ilumina-explain does all this for any program.
  *
  * Off, it costs nothing; on, one comparison per fragment of the points,
  * lines and pixel rectangles, one per triangle, and the breakdown of the

@@ -128,6 +128,8 @@ IL_EXPORT void GLAPIENTRY glFlush(void)
     IL_OUTSIDE_BEGIN_END();
     if (ctx->winsys && ctx->winsys->flush)
         ctx->winsys->flush(ctx, 0);
+    if (ctx->explain)
+        explain_emit(ctx, 0); /* a single-buffered frame may end here */
 }
 
 IL_EXPORT void GLAPIENTRY glFinish(void)

@@ -420,9 +420,11 @@ void explain_emit(struct il_context *ctx, int final)
     struct ilumina_explanation *e = malloc(sizeof *e);
     if (!e)
         return;
+    const char *format = getenv("ILUMINA_EXPLAIN_FORMAT");
+    int json = format ? strcmp(format, "json") == 0 : to_file;
     char *s = NULL;
     if (explain_get(ctx, e, !final))
-        s = to_file ? explain_json(e) : explain_text(e);
+        s = json ? explain_json(e) : explain_text(e);
     free(e);
     if (!s)
         return;

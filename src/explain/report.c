@@ -90,7 +90,7 @@ static void jtest(struct out *o, const char *name, int t)
 
 static void json_terms(struct out *o, const struct ilumina_color_terms *t, const char *in)
 {
-    put(o, "{\n%s  ", in);
+    put(o, "{\n%s  \"separate_specular\": %s,\n%s  ", in, t->separate_specular ? "true" : "false", in);
     jdv(o, "emission", t->emission, 3); put(o, ",\n%s  ", in);
     jdv(o, "scene_ambient", t->scene_ambient, 3); put(o, ",\n%s  ", in);
     jdv(o, "scene", t->scene, 3); put(o, ",\n%s  \"lights\": [", in);
@@ -192,8 +192,10 @@ char *explain_json(const struct ilumina_explanation *e)
         jdv(&o, "blend_src", f->blend_src, 4); put(&o, ", ");
         jdv(&o, "blend_dst", f->blend_dst, 4); put(&o, ", ");
         jdv(&o, "blend_result", f->blend_result, 4);
-        put(&o, ",\n    \"logic_op\": %s, \"written\": [%u, %u, %u, %u]}", f->logic_op ? "true" : "false",
-            f->written[0], f->written[1], f->written[2], f->written[3]);
+        put(&o, ",\n    \"logic_op\": %s, \"color_mask\": [%s, %s, %s, %s], \"written\": [%u, %u, %u, %u]}",
+            f->logic_op ? "true" : "false", f->color_mask[0] ? "true" : "false", f->color_mask[1] ? "true" : "false",
+            f->color_mask[2] ? "true" : "false", f->color_mask[3] ? "true" : "false", f->written[0], f->written[1],
+            f->written[2], f->written[3]);
     } else {
         put(&o, "null");
     }
