@@ -120,6 +120,19 @@ if(ILUMINA_SYSTEM_PYTHON)
   set_tests_properties(pyopengl_osmesa PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${pyenv}")
 endif()
 
+# The interactive lesson, end to end: Playwright drives Debian's chromium
+# (tools/test.sh installs both). Strict builds must run it.
+if(ILUMINA_SYSTEM_PYTHON)
+  add_test(NAME lesson_page COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lesson/run.sh ${CMAKE_BINARY_DIR}/lib)
+  if(NOT ILUMINA_REQUIRE_MESA)
+    set_tests_properties(lesson_page PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+  if(ILUMINA_SANITIZE) # the server (python) loads the sanitized library; the browser must not
+    set_tests_properties(lesson_page PROPERTIES ENVIRONMENT
+      "LESSON_SERVER_PRELOAD=${ILUMINA_SANITIZER_PRELOAD};ASAN_OPTIONS=detect_leaks=0")
+  endif()
+endif()
+
 # The main example checks every colour against its hand formula.
 add_test(NAME lesson COMMAND lesson)
 

@@ -9,12 +9,19 @@
 # Installs what it needs on Debian 12 when run as root (Mesa's libOSMesa is
 # the reference the differential tests compare with; libclang-rt-14-dev
 # holds clang's sanitizer and libFuzzer runtimes, only recommended by clang,
-# and need_packages installs no recommendations).
+# and need_packages installs no recommendations). The lesson page's test
+# drives Debian's chromium with Playwright, which comes from PyPI into
+# .venv (a virtual environment that also sees Debian's PyOpenGL).
 set -eu
 cd "$(dirname "$0")/.."
 . tools/packages.sh
 need_packages cmake gcc libc6-dev make binutils pkg-config libgl-dev libpng-dev libosmesa6-dev python3 python3-opengl \
-    libx11-dev libxext-dev xvfb mesa-utils freeglut3-dev piglit gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user clang libclang-rt-14-dev
+    libx11-dev libxext-dev xvfb mesa-utils freeglut3-dev piglit gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user clang libclang-rt-14-dev \
+    chromium python3-venv
+if ! .venv/bin/python -c 'import playwright' 2>/dev/null; then
+    /usr/bin/python3 -m venv --system-site-packages .venv
+    .venv/bin/pip install -q playwright==1.66.0
+fi
 jobs=$(nproc)
 status=0
 for config in ${*:-release asan tsan fuzz}; do
