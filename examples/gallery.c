@@ -1,18 +1,23 @@
 /* gallery.c: one image for each concept of the lesson (shared/seed), and a
  * labelled contact sheet of all of them.
  *
- *   gallery [OUTDIR]      writes OUTDIR/NN-name.png and OUTDIR/contact-sheet.png
+ *   gallery [OUTDIR]      writes OUTDIR/NN-name.png, OUTDIR/contact-sheet.png
+ *                         and OUTDIR/captions.md
  *
  * Each tile is a small scene drawn with the GL calls the lesson teaches,
  * usually two or three variations side by side so the concept shows as a
- * difference. Runs on any OSMesa; the images in docs/ come from ilumina. */
+ * difference. Each gets a caption from ilumina's lighting inspector: one
+ * pixel (marked with a cross on the contact sheet) with its formula and
+ * numbers. The images in docs/ come from here. */
 #include "font5x7.h"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
+#include <ilumina/ilumina.h>
 #include <math.h>
 #include <png.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -302,21 +307,23 @@ static void color_material(void)
     at(0, 0, 0, 1.6f, rainbow_sphere);
 }
 
-struct concept { const char *file, *label; void (*draw)(void); };
+/* x, y: the pixel the caption explains (image coordinates, top row 0) */
+struct concept { const char *file, *label; void (*draw)(void); int x, y; };
+static int explained; /* the inspector took the pixel (ILUMINA_EXPLAIN may hold it) */
 
 static const struct concept concepts[] = {
-    { "01-emission", "EMISION", emission },
-    { "02-global-ambient", "AMBIENTE GLOBAL: 0 / 0.35", global_ambient },
-    { "03-ambient-diffuse-specular", "AMBIENTE / DIFUSA / ESPECULAR", ambient_diffuse_specular },
-    { "04-shininess", "BRILLO: 4 / 25 / 120", shininess },
-    { "05-attenuation", "ATENUACION", attenuation },
-    { "06-spot-cutoff", "FOCO, CORTE: 15 / 30", spot_cutoff },
-    { "07-spot-exponent", "FOCO, EXPONENTE: 0 / 40", spot_exponent },
-    { "08-directional-positional", "DIRECCIONAL / POSICIONAL", directional_positional },
-    { "09-flat-gouraud", "GL_FLAT / GL_SMOOTH", flat_gouraud },
-    { "10-normalize", "ESCALA 0.5: SIN / CON NORMALIZE", normalize_scaled },
-    { "11-two-sided", "UNA CARA / DOS CARAS", two_sided },
-    { "12-color-material", "GL_COLOR_MATERIAL", color_material },
+    { "01-emission", "EMISION", emission, 170, 112 },
+    { "02-global-ambient", "AMBIENTE GLOBAL: 0 / 0.35", global_ambient, 150, 140 },
+    { "03-ambient-diffuse-specular", "AMBIENTE / DIFUSA / ESPECULAR", ambient_diffuse_specular, 200, 108 },
+    { "04-shininess", "BRILLO: 4 / 25 / 120", shininess, 122, 96 },
+    { "05-attenuation", "ATENUACION", attenuation, 112, 170 },
+    { "06-spot-cutoff", "FOCO, CORTE: 15 / 30", spot_cutoff, 50, 172 },
+    { "07-spot-exponent", "FOCO, EXPONENTE: 0 / 40", spot_exponent, 168, 172 },
+    { "08-directional-positional", "DIRECCIONAL / POSICIONAL", directional_positional, 186, 167 },
+    { "09-flat-gouraud", "GL_FLAT / GL_SMOOTH", flat_gouraud, 52, 92 },
+    { "10-normalize", "ESCALA 0.5: SIN / CON NORMALIZE", normalize_scaled, 56, 112 },
+    { "11-two-sided", "UNA CARA / DOS CARAS", two_sided, 168, 97 },
+    { "12-color-material", "GL_COLOR_MATERIAL", color_material, 112, 112 },
 };
 #define NCONCEPTS ((int)(sizeof concepts / sizeof concepts[0]))
 
@@ -347,6 +354,7 @@ static int write_png(const char *path, int w, int h, const unsigned char *rgb_to
 
 static void render(const struct concept *c)
 {
+    explained = ilumina_explain_pixel(c->x, TILE - 1 - c->y); /* GL's window y goes up */
     glPushAttrib(GL_ALL_ATTRIB_BITS);
     glClearColor(0.07f, 0.07f, 0.1f, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -356,6 +364,79 @@ static void render(const struct concept *c)
     c->draw();
     glFinish();
     glPopAttrib();
+}
+
+/* ---- captions, from the inspector (docs/explain.md) ---- */
+
+static int put(char *out, size_t n, size_t *at, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int m = *at < n ? vsnprintf(out + *at, n - *at, fmt, ap) : 0;
+    va_end(ap);
+    if (m > 0) *at += (size_t)m;
+    return m;
+}
+
+#define RGB3(v) (v)[0], (v)[1], (v)[2]
+
+/* One explained pixel: what drew it, and the lesson's formula with the
+ * numbers of the vertex that weighs most (under GL_FLAT, the provoking
+ * vertex's colour is every vertex's). */
+static void caption(const struct concept *c, char *out, size_t n)
+{
+    struct ilumina_explanation e;
+    size_t at = 0;
+    out[0] = 0;
+    if (!explained) {
+        put(out, n, &at, "(no caption: ILUMINA_EXPLAIN chose another pixel)");
+        return;
+    }
+    if (!ilumina_explain_get(&e) || !e.written || e.nvertices == 0) {
+        put(out, n, &at, "pixel (%d, %d): background", c->x, c->y);
+        return;
+    }
+    put(out, n, &at, "pixel (%d, %d) = RGB (%u, %u, %u), written by a %s of a %s, %s face, %s shading.", c->x, c->y,
+        RGB3(e.color), e.writer, e.primitive.mode, e.primitive.front ? "front" : "back",
+        e.primitive.flat ? "flat" : "smooth");
+    int best = 0;
+    for (int i = 1; i < e.nvertices; i++)
+        if (e.vertex[i].weight > e.vertex[best].weight) best = i;
+    const struct ilumina_vertex *v = e.has_provoking ? &e.provoking : &e.vertex[best];
+    if (e.has_provoking)
+        put(out, n, &at, " Every vertex has the provoking vertex's colour.");
+    if (!v->lit) {
+        put(out, n, &at, " Unlit.");
+        return;
+    }
+    const struct ilumina_color_terms *t = v->two_sided && !e.primitive.front ? &v->back : &v->front;
+    put(out, n, &at, " Vertex %d (weight %.3f, %s material): emission (%.3f, %.3f, %.3f)"
+        " + global ambient x a_cm (%.3f, %.3f, %.3f)", v->index, v->weight, t == &v->back ? "back" : "front",
+        RGB3(t->emission), RGB3(t->scene_ambient));
+    for (int j = 0; j < t->nlights; j++) {
+        const struct ilumina_light_term *L = &t->light[j];
+        if (L->outside_cone) {
+            put(out, n, &at, " + GL_LIGHT%d: outside the cone, 0", L->index);
+            continue;
+        }
+        put(out, n, &at, " + GL_LIGHT%d: %.3f x %.3f x [ambient (%.3f, %.3f, %.3f) + n.VP %.3f x d (%.3f, %.3f, %.3f)",
+            L->index, L->attenuation, L->spot, RGB3(L->ambient), L->n_dot_vp,
+            RGB3(L->diffuse));
+        if (L->f)
+            put(out, n, &at, " + (n.h %.3f)^%g x s = (%.3f, %.3f, %.3f)", L->n_dot_h, (double)t->shininess,
+                RGB3(L->specular));
+        put(out, n, &at, "]");
+    }
+    put(out, n, &at, " = (%.3f, %.3f, %.3f), clamped (%.3f, %.3f, %.3f).", RGB3(t->sum),
+        (double)t->clamped[0], (double)t->clamped[1], (double)t->clamped[2]);
+    if (e.nvertices > 1) {
+        put(out, n, &at, " The weights");
+        for (int i = 0; i < e.nvertices; i++)
+            put(out, n, &at, "%s %.3f", i ? "," : "", e.vertex[i].weight);
+        put(out, n, &at, " give (%.4f, %.4f, %.4f);", (double)e.fragment.interpolated[0][0],
+            (double)e.fragment.interpolated[0][1], (double)e.fragment.interpolated[0][2]);
+    }
+    put(out, n, &at, " x 255, rounded: (%u, %u, %u).", RGB3(e.fragment.written));
 }
 
 /* the contact sheet: tiles in a grid, each with its label underneath */
@@ -395,21 +476,42 @@ int main(int argc, char **argv)
         return 1;
     memset(sheet, 24, (size_t)sw * (size_t)sh * 3);
     char path[1024];
+    snprintf(path, sizeof path, "%s/captions.md", out);
+    FILE *captions = fopen(path, "w");
+    if (!captions) {
+        perror(path);
+        return 1;
+    }
+    fprintf(captions, "# The gallery, explained\n\nEach image with one pixel explained by ilumina's lighting inspector "
+                      "(docs/explain.md), generated by `gallery`.\n\n");
+    static char text[8192];
     for (int i = 0; i < NCONCEPTS; i++) {
         render(&concepts[i]);
+        caption(&concepts[i], text, sizeof text);
+        ilumina_explain_off();
         for (int y = 0; y < TILE; y++) /* GL rows are bottom first, PNG rows top first */
             for (int x = 0; x < TILE; x++)
                 memcpy(rgb + ((size_t)y * TILE + (size_t)x) * 3, tile + ((size_t)(TILE - 1 - y) * TILE + (size_t)x) * 4, 3);
         snprintf(path, sizeof path, "%s/%s.png", out, concepts[i].file);
         if (!write_png(path, TILE, TILE, rgb))
             return 1;
-        printf("%s  %s\n", path, concepts[i].label);
+        printf("%s  %s\n    %s\n", path, concepts[i].label, text);
+        fprintf(captions, "- **%s** (`%s.png`): %s\n", concepts[i].label, concepts[i].file, text);
         int tx = PAD + (i % COLS) * (TILE + PAD), ty = PAD + (i / COLS) * (TILE + LABEL + PAD);
         for (int y = 0; y < TILE; y++)
             memcpy(sheet + ((size_t)(ty + y) * (size_t)sw + (size_t)tx) * 3, rgb + (size_t)y * TILE * 3, TILE * 3);
+        static const unsigned char magenta[3] = { 255, 0, 255 };
+        int cx = concepts[i].x, cy = concepts[i].y;
+        for (int d = 2; d <= 4; d++) /* a small cross around the explained pixel */
+            for (int q = 0; q < 4; q++) {
+                int px = cx + (q == 0 ? d : q == 1 ? -d : 0), py = cy + (q == 2 ? d : q == 3 ? -d : 0);
+                if (px >= 0 && px < TILE && py >= 0 && py < TILE)
+                    memcpy(sheet + ((size_t)(ty + py) * (size_t)sw + (size_t)(tx + px)) * 3, magenta, 3);
+            }
         int len = (int)strlen(concepts[i].label) * 6 - 1;
         draw_text(sheet, sw, tx + (TILE - len) / 2, ty + TILE + 6, concepts[i].label);
     }
+    fclose(captions);
     snprintf(path, sizeof path, "%s/contact-sheet.png", out);
     if (!write_png(path, sw, sh, sheet))
         return 1;

@@ -175,7 +175,7 @@ endif()
 if(TARGET gallery)
   add_executable(pngcmp unit/pngcmp.c)
   target_link_libraries(pngcmp PRIVATE PNG::PNG)
-  add_test(NAME gallery COMMAND sh -c "d=$(mktemp -d) && $<TARGET_FILE:gallery> $d > /dev/null && $<TARGET_FILE:pngcmp> $d/contact-sheet.png ${CMAKE_SOURCE_DIR}/docs/gallery.png; r=$?; rm -rf $d; exit $r")
+  add_test(NAME gallery COMMAND sh -c "d=$(mktemp -d) && $<TARGET_FILE:gallery> $d > /dev/null && $<TARGET_FILE:pngcmp> $d/contact-sheet.png ${CMAKE_SOURCE_DIR}/docs/gallery.png && cmp $d/captions.md ${CMAKE_SOURCE_DIR}/docs/gallery-captions.md; r=$?; rm -rf $d; exit $r")
 endif()
 
 # GLX (libGL.so.1) under a private Xvfb: tests/glx/xvfb.sh starts one.

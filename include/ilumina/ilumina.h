@@ -155,12 +155,17 @@ struct ilumina_explanation {
     struct ilumina_primitive primitive;
     int nvertices;               /* 3 for a triangle, 2 for a line, 1 for a point */
     struct ilumina_vertex vertex[3];
+    /* under GL_FLAT, the vertex whose colour every vertex took (it may be
+     * none of the three of a polygon's fan triangle); its weight is 1 */
+    int has_provoking;
+    struct ilumina_vertex provoking;
     struct ilumina_fragment fragment;
 };
 
 /* Start explaining pixel (x, y) of the current context, forgetting what
- * was recorded before. 0 if no context is current or the pixel is
- * negative. */
+ * was recorded before. 0 if no context is current, the pixel is negative,
+ * or ILUMINA_EXPLAIN is set (the environment's pixel then stays, and
+ * ilumina_explain_off does nothing either). */
 int ilumina_explain_pixel(int x, int y);
 /* Stop explaining (the current context). */
 void ilumina_explain_off(void);

@@ -321,17 +321,35 @@ int explain_get(struct il_context *ctx, struct ilumina_explanation *out, int liv
         out->vertex[i].weight = c->writer == IL_WRITER_POINT ? 1.0 : e->hit.weight[i];
         out->vertex[i].linear_weight = c->writer == IL_WRITER_POINT ? 1.0 : e->hit.linear[i];
     }
+    for (int j = 0; j < c->n && c->prim.flat && !out->has_provoking; j++)
+        if (c->v[j].index == c->prim.provoking) {
+            out->has_provoking = 1;
+            out->provoking = c->v[j];
+            out->provoking.weight = out->provoking.linear_weight = 1.0;
+        }
     return 1;
 }
 
 /* ---- the public API ---- */
 
+/* ILUMINA_EXPLAIN=X,Y, if set and well formed */
+static int environment_pixel(int *x, int *y)
+{
+    const char *s = getenv("ILUMINA_EXPLAIN");
+    char end;
+    return s && sscanf(s, "%d,%d%c", x, y, &end) == 2 && *x >= 0 && *y >= 0;
+}
+
 static _Thread_local char *last_string; /* ilumina_explain_json's, until the next call */
 
+/* Under ILUMINA_EXPLAIN the environment chooses the pixel: the program's
+ * own choices are refused, so that what is explained from outside stays
+ * what was asked for. */
 IL_EXPORT int ilumina_explain_pixel(int x, int y)
 {
     struct il_context *ctx = il_current();
-    if (!ctx || x < 0 || y < 0)
+    int ex, ey;
+    if (!ctx || x < 0 || y < 0 || environment_pixel(&ex, &ey))
         return 0;
     return explain_start(ctx, x, y);
 }
@@ -339,7 +357,8 @@ IL_EXPORT int ilumina_explain_pixel(int x, int y)
 IL_EXPORT void ilumina_explain_off(void)
 {
     struct il_context *ctx = il_current();
-    if (ctx)
+    int ex, ey;
+    if (ctx && !environment_pixel(&ex, &ey))
         explain_start(ctx, -1, -1);
 }
 
@@ -383,10 +402,8 @@ static void emit_at_exit(void)
 
 void explain_from_environment(struct il_context *ctx)
 {
-    const char *s = getenv("ILUMINA_EXPLAIN");
     int x, y;
-    char end;
-    if (!s || sscanf(s, "%d,%d%c", &x, &y, &end) != 2 || x < 0 || y < 0)
+    if (!environment_pixel(&x, &y))
         return;
     if (!explain_start(ctx, x, y))
         return;

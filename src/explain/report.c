@@ -123,6 +123,34 @@ static void json_terms(struct out *o, const struct ilumina_color_terms *t, const
     put(o, "}\n%s}", in);
 }
 
+static void json_vertex(struct out *o, const struct ilumina_vertex *v)
+{
+    put(o, "{\"index\": ");
+    if (v->index >= 0) put(o, "%d", v->index);
+    else put(o, "null");
+    put(o, ", \"weight\": ");
+    jd(o, v->weight); put(o, ", \"linear_weight\": ");
+    jd(o, v->linear_weight); put(o, ",\n     ");
+    jdv(o, "window", v->window, 4); put(o, ",\n     ");
+    jfv(o, "color", v->color[0], 4); put(o, ", ");
+    jfv(o, "secondary_color", v->color[1], 4); put(o, ",\n     \"lit\": %s", v->lit ? "true" : "false");
+    if (v->index >= 0) {
+        put(o, ", ");
+        jdv(o, "eye", v->eye, 4); put(o, ", ");
+        jfv(o, "input_color", v->input_color, 4);
+    }
+    if (v->lit) {
+        put(o, ",\n     ");
+        jdv(o, "normal", v->normal, 3); put(o, ", ");
+        jdv(o, "normal_used", v->normal_used, 3); put(o, ",\n     \"front\": ");
+        json_terms(o, &v->front, "     ");
+        put(o, ",\n     \"back\": ");
+        if (v->two_sided) json_terms(o, &v->back, "     ");
+        else put(o, "null");
+    }
+    put(o, "}");
+}
+
 char *explain_json(const struct ilumina_explanation *e)
 {
     struct out o = { 0 };
@@ -146,33 +174,13 @@ char *explain_json(const struct ilumina_explanation *e)
     }
     put(&o, ",\n  \"vertices\": [");
     for (int i = 0; i < e->nvertices; i++) {
-        const struct ilumina_vertex *v = &e->vertex[i];
-        put(&o, "%s\n    {\"index\": ", i ? "," : "");
-        if (v->index >= 0) put(&o, "%d", v->index);
-        else put(&o, "null");
-        put(&o, ", \"weight\": ");
-        jd(&o, v->weight); put(&o, ", \"linear_weight\": ");
-        jd(&o, v->linear_weight); put(&o, ",\n     ");
-        jdv(&o, "window", v->window, 4); put(&o, ",\n     ");
-        jfv(&o, "color", v->color[0], 4); put(&o, ", ");
-        jfv(&o, "secondary_color", v->color[1], 4); put(&o, ",\n     \"lit\": %s", v->lit ? "true" : "false");
-        if (v->index >= 0) {
-            put(&o, ", ");
-            jdv(&o, "eye", v->eye, 4); put(&o, ", ");
-            jfv(&o, "input_color", v->input_color, 4);
-        }
-        if (v->lit) {
-            put(&o, ",\n     ");
-            jdv(&o, "normal", v->normal, 3); put(&o, ", ");
-            jdv(&o, "normal_used", v->normal_used, 3); put(&o, ",\n     \"front\": ");
-            json_terms(&o, &v->front, "     ");
-            put(&o, ",\n     \"back\": ");
-            if (v->two_sided) json_terms(&o, &v->back, "     ");
-            else put(&o, "null");
-        }
-        put(&o, "}");
+        put(&o, "%s\n    ", i ? "," : "");
+        json_vertex(&o, &e->vertex[i]);
     }
-    put(&o, "],\n  \"fragment\": ");
+    put(&o, "],\n  \"provoking_vertex\": ");
+    if (e->has_provoking) json_vertex(&o, &e->provoking);
+    else put(&o, "null");
+    put(&o, ",\n  \"fragment\": ");
     if (e->written) {
         const struct ilumina_fragment *f = &e->fragment;
         put(&o, "{\"z\": ");
@@ -237,6 +245,23 @@ static void text_terms(struct out *o, const char *face, const struct ilumina_col
     if (separate) { put(o, "      secondary colour                   = "); t4f(o, t->secondary); put(o, "\n"); }
 }
 
+static void text_vertex(struct out *o, const struct ilumina_vertex *v)
+{
+    if (v->index < 0) {
+        put(o, "  a vertex made by clipping: colour "); t4f(o, v->color[0]); put(o, "\n");
+        return;
+    }
+    put(o, "  vertex %d", v->index);
+    if (!v->lit) {
+        put(o, ": lighting off, its colour is glColor "); t4f(o, v->input_color); put(o, " clamped\n");
+        return;
+    }
+    put(o, ": eye position "); t3(o, v->eye); put(o, ", normal n M^-1 "); t3(o, v->normal);
+    put(o, ", lit with "); t3(o, v->normal_used); put(o, "\n");
+    text_terms(o, "front", &v->front, v->front.separate_specular);
+    if (v->two_sided) text_terms(o, "back", &v->back, v->back.separate_specular);
+}
+
 char *explain_text(const struct ilumina_explanation *e)
 {
     struct out o = { 0 };
@@ -281,24 +306,11 @@ char *explain_text(const struct ilumina_explanation *e)
     }
     put(&o, "  written: (%u, %u, %u, %u) = round(255 x colour)\n", f->written[0], f->written[1], f->written[2],
         f->written[3]);
-    for (int i = 0; i < e->nvertices; i++) {
-        const struct ilumina_vertex *v = &e->vertex[i];
-        if (v->index < 0) {
-            put(&o, "  a vertex made by clipping: colour "); t4f(&o, v->color[0]); put(&o, "\n");
-            continue;
-        }
-        put(&o, "  vertex %d", v->index);
-        if (!v->lit) {
-            put(&o, ": lighting off, its colour is glColor "); t4f(&o, v->input_color); put(&o, " clamped\n");
-            continue;
-        }
-        put(&o, ": eye position "); t3(&o, v->eye); put(&o, ", normal n M^-1 "); t3(&o, v->normal);
-        put(&o, ", lit with "); t3(&o, v->normal_used); put(&o, "\n");
-        int separate = 0;
-        for (int j = 0; j < v->front.nlights; j++)
-            for (int k = 0; k < 3; k++) separate |= v->front.light[j].secondary[k] != 0.0;
-        text_terms(&o, "front", &v->front, separate);
-        if (v->two_sided) text_terms(&o, "back", &v->back, separate);
+    if (e->has_provoking) {
+        put(&o, "  flat shading: the colour is the provoking vertex's,");
+        text_vertex(&o, &e->provoking);
     }
+    for (int i = 0; i < e->nvertices; i++)
+        text_vertex(&o, &e->vertex[i]);
     return finish(&o);
 }

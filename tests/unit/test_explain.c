@@ -163,6 +163,16 @@ static void scene_hook_end(const char *name)
                       (double)f->interpolated[0][k], to8(f->interpolated[0][k]), px[k]);
         triangles_checked++;
     }
+    if (e.nvertices && e.primitive.flat && e.has_provoking && e.provoking.lit) {
+        /* 2.14.7: every vertex carries the provoking vertex's colour */
+        const struct ilumina_vertex *pv = &e.provoking;
+        const struct ilumina_color_terms *t = pv->two_sided && !e.primitive.front ? &pv->back : &pv->front;
+        check_terms(name, t);
+        for (int i = 0; i < e.nvertices; i++)
+            CHECK(memcmp(e.vertex[i].color[0], t->clamped, sizeof t->clamped) == 0,
+                  "flat: vertex %d does not carry provoking vertex %d's colour", e.vertex[i].index, pv->index);
+        vertices_checked++;
+    }
     for (int i = 0; i < e.nvertices; i++) {
         const struct ilumina_vertex *v = &e.vertex[i];
         if (!v->lit)

@@ -189,7 +189,8 @@ function showExplanation(e, text) {
     + " + " + triple(f.blend_dst) + " → " + triple(f.blend_result) }));
   steps.append(el("li", {}, swatch(f.written, false), "RGBA (" + f.written.join(", ") + ") = round(255 × …)"));
   box.append(steps);
-  e.vertices.forEach((v) => {
+  const shown = e.provoking_vertex ? [e.provoking_vertex] : e.vertices;  // GL_FLAT: the one colour that counts
+  shown.forEach((v) => {
     const title = ui.vertex + " " + (v.index === null ? "(" + ui.clipped + ")" : v.index) + " — " + ui.weight + " " + fmt(v.weight);
     box.append(el("h4", {}, swatch(v.color, true), title));
     if (!v.lit) { if (v.index !== null) box.append(el("p", { textContent: ui.unlit + " " + triple(v.input_color) })); return; }
