@@ -419,8 +419,12 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
     const int stipple = rs->stipple, fogged = rs->fogged, plain = rs->plain;
 
     /* perspective: interpolate c/w and 1/w */
-    struct interp ti = { .v = { v0, v1, v2 }, .iw = { 1.0 / v0->w, 1.0 / v1->w, 1.0 / v2->w },
-                         .inv_area = 1.0 / (double)area, .zoffset = zoffset, .ncolors = rs->ncolors };
+    struct interp ti; /* filled field by field: the texture part only when texturing */
+    ti.v[0] = v0; ti.v[1] = v1; ti.v[2] = v2;
+    ti.iw[0] = 1.0 / v0->w; ti.iw[1] = 1.0 / v1->w; ti.iw[2] = 1.0 / v2->w;
+    ti.inv_area = 1.0 / (double)area;
+    ti.zoffset = zoffset;
+    ti.ncolors = rs->ncolors;
     const double inv_area = ti.inv_area;
     const struct il_wvert *const *v = ti.v;
     const int texturing = rs->texturing;

@@ -396,7 +396,8 @@ static void stage_point(struct stage *st, size_t i)
         explain_primitive(st, IL_WRITER_POINT, &w, 1, &orig, 1, 0, i);
     }
     st->sink->point(st->ctx, &w, 0.0);
-    st->ctx->explain_tag = 0;
+    if (st->ctx->explain)
+        st->ctx->explain_tag = 0;
 }
 
 static void stage_line(struct stage *st, size_t i, size_t j, size_t provoking, int first)
@@ -425,7 +426,8 @@ static void stage_line(struct stage *st, size_t i, size_t j, size_t provoking, i
         explain_primitive(st, IL_WRITER_LINE, w, 2, orig, 1, orig[0] < 0 || orig[1] < 0, provoking);
     }
     st->sink->line(st->ctx, &wa, &wb, first, 0.0);
-    st->ctx->explain_tag = 0;
+    if (st->ctx->explain)
+        st->ctx->explain_tag = 0;
 }
 
 /* 3.5.5: the depth slope of a polygon, for glPolygonOffset. */
@@ -451,13 +453,18 @@ static double polygon_offset(const struct il_context *ctx, const struct il_wvert
     return m * ctx->s.polygon.offset_factor + r * ctx->s.polygon.offset_units;
 }
 
-static void finish_polygon(struct stage *st, struct il_wvert *w, int n, const struct il_cvert *v,
-                           const size_t *idx, size_t provoking);
+/* finish_polygon and stage_polygon_inside are inlined into stage_polygon,
+ * where they run once per polygon: GCC stopped doing so on its own when the
+ * inspector's hooks made them larger, and the calls cost the largest draws
+ * a few per cent */
+#define IL_INLINE static inline __attribute__((always_inline))
+IL_INLINE void finish_polygon(struct stage *st, struct il_wvert *w, int n, const struct il_cvert *v,
+                              const size_t *idx, size_t provoking);
 
 /* A triangle or quad whose vertices are all inside (the usual case): their
  * window coordinates were computed once per vertex (prepare_vertices), so
  * neither clipping nor projection runs; the same values result. */
-static int stage_polygon_inside(struct stage *st, const size_t *idx, int n, size_t provoking, int all_edges)
+IL_INLINE int stage_polygon_inside(struct stage *st, const size_t *idx, int n, size_t provoking, int all_edges)
 {
     const struct il_batch *b = st->b;
     for (int i = 0; i < n; i++)
@@ -546,10 +553,45 @@ static void stage_polygon(struct stage *st, const size_t *idx, int n, size_t pro
     free(heap);
 }
 
+/* The inspector's part of finish_polygon, kept out of its way: the batch
+ * vertex of each of the polygon's window vertices (for its edges and
+ * points too), and the polygon itself as a candidate when it is filled.
+ * The caller frees what it returns (NULL: no memory). */
+static __attribute__((noinline, cold)) long *explain_polygon(struct stage *st, const struct il_wvert *w, int n,
+                                                            const struct il_cvert *v, const size_t *idx, GLenum mode,
+                                                            int front, size_t provoking)
+{
+    long *orig = malloc((size_t)n * sizeof *orig);
+    if (!orig)
+        return NULL;
+    if (v)
+        explain_origins(st, v, n, st->poly_idx, st->poly_n, orig);
+    else
+        for (int i = 0; i < n; i++) orig[i] = (long)idx[i];
+    if (mode == GL_FILL)
+        explain_primitive(st, IL_WRITER_TRIANGLE, w, n, orig, front,
+                          v && (n != st->poly_n || memchr_long(orig, n, -1)), provoking);
+    return orig;
+}
+
+/* The inspector: a polygon's edge i-j drawn as a line, or its vertex i
+ * as a point (j < 0), is a candidate. */
+static __attribute__((noinline, cold)) void explain_edge(struct stage *st, const struct il_wvert *w, const long *orig,
+                                                        int i, int j, int front, int clipped, size_t provoking)
+{
+    if (j < 0) {
+        explain_primitive(st, IL_WRITER_POINT, &w[i], 1, &orig[i], front, clipped, provoking);
+        return;
+    }
+    struct il_wvert e2[2] = { w[i], w[j] };
+    long o2[2] = { orig[i], orig[j] };
+    explain_primitive(st, IL_WRITER_LINE, e2, 2, o2, front, clipped, provoking);
+}
+
 /* Facing, culling and the polygon mode (3.5), from window coordinates;
  * back colours from the clipped vertices v, or from the batch (idx). */
-static void finish_polygon(struct stage *st, struct il_wvert *w, int n, const struct il_cvert *v,
-                           const size_t *idx, size_t provoking)
+IL_INLINE void finish_polygon(struct stage *st, struct il_wvert *w, int n, const struct il_cvert *v,
+                              const size_t *idx, size_t provoking)
 {
     {
         struct il_context *ctx = st->ctx;
@@ -577,17 +619,8 @@ static void finish_polygon(struct stage *st, struct il_wvert *w, int n, const st
                     }
                 }
             GLenum mode = pg->mode[front ? 0 : 1];
-            long small[16], *orig = NULL;
-            if (ctx->explain && st->sink == &raster_sink) {
-                orig = n <= 16 ? small : malloc((size_t)n * sizeof *orig);
-                if (orig && v)
-                    explain_origins(st, v, n, st->poly_idx, st->poly_n, orig);
-                else if (orig)
-                    for (int i = 0; i < n; i++) orig[i] = (long)idx[i];
-                if (orig && mode == GL_FILL)
-                    explain_primitive(st, IL_WRITER_TRIANGLE, w, n, orig, front,
-                                      v && (n != st->poly_n || memchr_long(orig, n, -1)), provoking);
-            }
+            long *orig = ctx->explain && st->sink == &raster_sink
+                       ? explain_polygon(st, w, n, v, idx, mode, front, provoking) : NULL;
             if (mode == GL_FILL && st->part_count) {
                 raster_polygon_rows(ctx, &st->rs, w, n, polygon_offset(ctx, w, n, pg->offset_fill),
                                     st->part_index, st->part_count);
@@ -598,11 +631,8 @@ static void finish_polygon(struct stage *st, struct il_wvert *w, int n, const st
                 for (int i = 0; i < n; i++)
                     if (w[i].edge) {
                         int i1 = i + 1 == n ? 0 : i + 1;
-                        if (orig) {
-                            struct il_wvert e2[2] = { w[i], w[i1] };
-                            long o2[2] = { orig[i], orig[i1] };
-                            explain_primitive(st, IL_WRITER_LINE, e2, 2, o2, front, v != NULL, provoking);
-                        }
+                        if (orig)
+                            explain_edge(st, w, orig, i, i1, front, v != NULL, provoking);
                         st->sink->line(ctx, &w[i], &w[i1], 1, zoff);
                     }
             } else { /* GL_POINT: vertices that start a boundary edge */
@@ -610,13 +640,14 @@ static void finish_polygon(struct stage *st, struct il_wvert *w, int n, const st
                 for (int i = 0; i < n; i++)
                     if (w[i].edge) {
                         if (orig)
-                            explain_primitive(st, IL_WRITER_POINT, &w[i], 1, &orig[i], front, v != NULL, provoking);
+                            explain_edge(st, w, orig, i, -1, front, v != NULL, provoking);
                         st->sink->point(ctx, &w[i], zoff);
                     }
             }
-            ctx->explain_tag = 0;
-            if (orig != small)
+            if (orig) { /* only then: the threads of a parallel walk share ctx, and a store costs them */
+                ctx->explain_tag = 0;
                 free(orig);
+            }
         }
     }
 }

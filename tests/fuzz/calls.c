@@ -961,6 +961,29 @@ static void os_color_clamp(struct fz *f) { OSMesaColorClamp(fz_bool(f)); }
 #ifndef FZ_MESA
 static void il_version(struct fz *f) { fz_result(f, (long long)strlen(ilumina_version())); }
 static void il_simd(struct fz *f) { fz_result(f, (long long)strlen(ilumina_simd())); }
+/* the inspector: mostly pixels inside the small buffers, some far out */
+static void il_explain_pixel(struct fz *f)
+{
+    unsigned b = fz_byte(f);
+    int x = b < 200 ? (int)(b % 80) : fz_int(f), y = b < 200 ? (int)(fz_byte(f) % 80) : fz_int(f);
+    fz_result(f, ilumina_explain_pixel(x, y));
+}
+static void il_explain_get(struct fz *f)
+{
+    struct ilumina_explanation *e = fz_null(f) ? NULL : fz_block(f, sizeof *e, 0);
+    fz_result(f, ilumina_explain_get(e));
+}
+static void il_explain_json(struct fz *f)
+{
+    const char *s = ilumina_explain_json();
+    fz_result(f, s ? (long long)strlen(s) : -1);
+}
+static void il_explain_text(struct fz *f)
+{
+    const char *s = ilumina_explain_text();
+    fz_result(f, s ? (long long)strlen(s) : -1);
+}
+static void il_explain_off(struct fz *f) { (void)f; ilumina_explain_off(); }
 #endif
 
 static const struct fz_entry fz_other_entries[] = {
@@ -971,6 +994,9 @@ static const struct fz_entry fz_other_entries[] = {
     { "OSMesaColorClamp", os_color_clamp },
 #ifndef FZ_MESA
     { "ilumina_version", il_version },       { "ilumina_simd", il_simd },
+    { "ilumina_explain_pixel", il_explain_pixel }, { "ilumina_explain_get", il_explain_get },
+    { "ilumina_explain_json", il_explain_json }, { "ilumina_explain_text", il_explain_text },
+    { "ilumina_explain_off", il_explain_off },
 #endif
 };
 
