@@ -2,6 +2,7 @@
 ilumina through its OSMesa drop-in (PyOpenGL's osmesa platform).
 
     PYOPENGL_PLATFORM=osmesa LD_LIBRARY_PATH=build/lib python3 server.py [--port 8000]
+    ... server.py --bench 20     the cost of a slider's change in each chapter
 
 (tools/lesson.sh builds ilumina and runs this.) The page asks:
     GET /api/chapters?lang=en|es     the chapters, their texts and parameters
@@ -194,12 +195,45 @@ class Handler(BaseHTTPRequestHandler):
             self.send(200, f.read(), kind)
 
 
+def bench(renderer, rounds):
+    """What a slider's change costs in each chapter: its first parameter
+    moved between two values, each image drawn, read and encoded as the
+    server does it (all but the network); the median and the worst; and
+    the median of the same with the centre pixel explained (a click)."""
+    print("%d x %d, %d changes per chapter, on %s" % (W, H, rounds, renderer.version))
+    print("%-14s %10s %10s %12s" % ("chapter", "median_ms", "max_ms", "explain_ms"))
+    for chapter in chapters.CHAPTERS:
+        first = chapter["params"][0]
+        values = ([first[3], first[4]] if first[1] == "slider" else [True, False] if first[1] == "toggle"
+                  else first[3][:2])
+        times, explain = [], []
+        for i in range(rounds + 1):
+            params = chapters.parse_params(chapter, {})
+            params[first[0]] = values[i % 2]
+            t0 = time.perf_counter()
+            rgba, code, _ = renderer.render(chapter, params)
+            png(rgba)
+            if i:  # the first draw compiles the shapes' lists
+                times.append((time.perf_counter() - t0) * 1000.0)
+            t0 = time.perf_counter()
+            rgba, code, _ = renderer.render(chapter, params, (W // 2, H // 2))
+            png(rgba)
+            explain.append((time.perf_counter() - t0) * 1000.0)
+        times.sort()
+        explain.sort()
+        print("%-14s %10.1f %10.1f %12.1f" % (chapter["id"], times[len(times) // 2], times[-1],
+                                             explain[len(explain) // 2]))
+
+
 def main():
     parser = argparse.ArgumentParser(description="The interactive lighting lesson, drawn by ilumina.")
     parser.add_argument("--port", type=int, default=8000)
     parser.add_argument("--host", default="127.0.0.1")
+    parser.add_argument("--bench", type=int, metavar="N", help="time N slider changes per chapter, then exit")
     args = parser.parse_args()
     Handler.renderer = Renderer()
+    if args.bench:
+        return bench(Handler.renderer, args.bench)
     server = ThreadingHTTPServer((args.host, args.port), Handler)
     print("the lesson, drawn by %s: http://%s:%d/" % (Handler.renderer.version, args.host, server.server_address[1]),
           flush=True)
