@@ -63,14 +63,20 @@ static void jf(struct out *o, float v)
     else put(o, "null");
 }
 
-static void jdv(struct out *o, const char *name, const double *v, int n)
+static void jdarray(struct out *o, const double *v, int n)
 {
-    put(o, "\"%s\": [", name);
+    put(o, "[");
     for (int i = 0; i < n; i++) {
         if (i) put(o, ", ");
         jd(o, v[i]);
     }
     put(o, "]");
+}
+
+static void jdv(struct out *o, const char *name, const double *v, int n)
+{
+    put(o, "\"%s\": ", name);
+    jdarray(o, v, n);
 }
 
 static void jfv(struct out *o, const char *name, const float *v, int n)
@@ -187,6 +193,12 @@ char *explain_json(const struct ilumina_explanation *e)
         jd(&o, f->z); put(&o, ",\n    ");
         jfv(&o, "interpolated", f->interpolated[0], 4); put(&o, ", ");
         jfv(&o, "interpolated_secondary", f->interpolated[1], 4); put(&o, ",\n    \"textured\": %s, ", f->textured ? "true" : "false");
+        put(&o, "\"texcoords\": [");
+        for (int u = 0; u < 2; u++) {
+            put(&o, "%s", u ? ", " : "");
+            jdarray(&o, f->texcoord[u], 3);
+        }
+        put(&o, "], ");
         jfv(&o, "textured_color", f->textured_color, 4); put(&o, ",\n    \"color_sum\": %s, ", f->color_sum ? "true" : "false");
         jdv(&o, "after_sum", f->after_sum, 4); put(&o, ",\n    \"fogged\": %s, \"fog_coord\": ", f->fogged ? "true" : "false");
         jd(&o, f->fog_coord); put(&o, ", \"fog_factor\": ");
@@ -291,7 +303,11 @@ char *explain_text(const struct ilumina_explanation *e)
     } else if (e->nvertices == 1) {
         put(&o, "  colour = the point's vertex colour "); t4f(&o, f->interpolated[0]); put(&o, "\n");
     }
-    if (f->textured) { put(&o, "  after texturing: "); t4f(&o, f->textured_color); put(&o, "\n"); }
+    if (f->textured) {
+        put(&o, "  texturing at (s, t, r) = "); t3(&o, f->texcoord[0]);
+        put(&o, " (unit 0) and "); t3(&o, f->texcoord[1]); put(&o, " (unit 1) gives "); t4f(&o, f->textured_color);
+        put(&o, "\n");
+    }
     if (f->color_sum) { put(&o, "  plus the secondary colour (3.9): "); t3(&o, f->after_sum); put(&o, "\n"); }
     if (f->fogged) {
         put(&o, "  fog: factor %.4f at coordinate %.4f, f C + (1 - f) C_fog = ", f->fog_factor, f->fog_coord);

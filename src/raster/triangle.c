@@ -342,10 +342,15 @@ static void triangle_probe(struct il_context *ctx, const struct il_raster_state 
     memcpy(colors, t->v[0]->color, sizeof colors);
     interp_colors(t, &wt, colors);
     memcpy(interpolated, colors, sizeof colors);
+    double texcoord[2][3] = { { 0 } };
     if (rs->texturing) {
         struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
         interp_texcoords(ctx, t, &wt, tc);
         texture_fragment(ctx, tc, colors[0]);
+        for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS && u < 2; u++)
+            if (ctx->texactive[u].tex) {
+                texcoord[u][0] = tc[u].s; texcoord[u][1] = tc[u].t; texcoord[u][2] = tc[u].r;
+            }
     }
     struct ilumina_fragment rec;
     int written;
@@ -364,6 +369,7 @@ static void triangle_probe(struct il_context *ctx, const struct il_raster_state 
     memcpy(rec.interpolated, interpolated, sizeof interpolated);
     memcpy(rec.textured_color, colors[0], sizeof rec.textured_color);
     rec.textured = rs->texturing;
+    memcpy(rec.texcoord, texcoord, sizeof texcoord);
     if (!written)
         return;
     double lin[3] = { wt.l0, wt.l1, wt.l2 };

@@ -29,7 +29,10 @@
 #define ROUNDS 8
 #define MAX_SCENES 128
 
-static int failures, checked, triangles_checked, vertices_checked, round_no;
+static int failures, checked, triangles_checked, lines_checked, vertices_checked, round_no;
+static int writers[8];
+static const char *const kinds[8] = { "triangle", "line", "point", "clear", "bitmap", "draw_pixels", "copy_pixels",
+                                      "accum" };
 static int scene_index;
 static unsigned char *reference[MAX_SCENES];
 static int target_x, target_y;
@@ -137,6 +140,9 @@ static void scene_hook_end(const char *name)
     if (eight_bit)
         CHECK(memcmp(e.fragment.written, e.color, rgb_only ? 3 : 4) == 0, "the %s wrote (%u %u %u %u)", e.writer,
               e.fragment.written[0], e.fragment.written[1], e.fragment.written[2], e.fragment.written[3]);
+    for (int k = 0; k < 8; k++)
+        if (strcmp(e.writer, kinds[k]) == 0)
+            writers[k]++;
     if (strcmp(e.writer, "triangle") == 0) {
         CHECK(e.nvertices == 3, "a triangle with %d vertices", e.nvertices);
         const struct ilumina_vertex *v = e.vertex;
@@ -173,6 +179,18 @@ static void scene_hook_end(const char *name)
                   "flat: vertex %d does not carry provoking vertex %d's colour", e.vertex[i].index, pv->index);
         vertices_checked++;
     }
+    if (strcmp(e.writer, "line") == 0 && e.nvertices == 2) {
+        /* docs/explain.md: t is the second vertex's linear weight */
+        const struct ilumina_vertex *v = e.vertex;
+        double t = v[1].linear_weight, ia = (1.0 - t) / v[0].window[3], ib = t / v[1].window[3], q = ia + ib;
+        for (int k = 0; k < 4; k++) {
+            double ca = v[0].color[0][k];
+            float got = (float)(ca + ib * (v[1].color[0][k] - ca) / q);
+            CHECK(got == e.fragment.interpolated[0][k], "line colour %d: t %.17g gives %.9g, drawn %.9g", k, t,
+                  (double)got, (double)e.fragment.interpolated[0][k]);
+        }
+        lines_checked++;
+    }
     for (int i = 0; i < e.nvertices; i++) {
         const struct ilumina_vertex *v = &e.vertex[i];
         if (!v->lit)
@@ -196,8 +214,14 @@ int main(void)
         scene_index = 0;
         scenes_main(2, (char *[]){ "test_explain", "", NULL }); /* "": no files written */
     }
-    printf("%d pixels explained, %d of them triangles, %d lit vertices: %d failures\n", checked, triangles_checked,
-           vertices_checked, failures);
+    printf("%d pixels explained; last written by:", checked);
+    for (int k = 0; k < 8; k++)
+        printf(" %s %d%s", kinds[k], writers[k], k < 7 ? "," : "");
+    printf("; %d triangles and %d lines rebuilt from their weights, %d lit vertices from their terms: %d failures\n",
+           triangles_checked, lines_checked, vertices_checked, failures);
+    /* the scenes have every kind of writer; enough of the main ones must have been met */
+    if (triangles_checked < 100 || lines_checked < 1 || writers[3] < 1 || vertices_checked < 100)
+        failures++;
     for (int s = 0; s < MAX_SCENES; s++)
         free(reference[s]);
     return failures ? 1 : (checked > 0 ? 0 : 1);
