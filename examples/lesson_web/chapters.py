@@ -196,6 +196,14 @@ def start(gl, floor=False):
     camera(gl, floor)
 
 
+def lit_start(gl, position=(1.0, 1.0, 2.0, 0.0), floor=False):
+    """start, with lighting and GL_LIGHT0 on at position."""
+    start(gl, floor)
+    gl.glEnable(GL.GL_LIGHTING)
+    gl.glEnable(GL.GL_LIGHT0)
+    gl.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, list(position))
+
+
 def rgb(p, prefix):
     return [p[prefix + "_r"], p[prefix + "_g"], p[prefix + "_b"], 1.0]
 
@@ -214,10 +222,7 @@ def ch_enable(gl, p):
 
 
 def ch_reflectivity(gl, p):
-    start(gl)
-    gl.glEnable(GL.GL_LIGHTING)
-    gl.glEnable(GL.GL_LIGHT0)
-    gl.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, [1.0, 1.0, 2.0, 0.0])
+    lit_start(gl)
     gl.glLightfv(GL.GL_LIGHT0, GL.GL_DIFFUSE, rgb(p, "light"))
     gl.glMaterialfv(GL.GL_FRONT, GL.GL_DIFFUSE, rgb(p, "refl"))
     gl.glMaterialfv(GL.GL_FRONT, GL.GL_AMBIENT, [0.0, 0.0, 0.0, 1.0])
@@ -328,10 +333,7 @@ def ch_alpha(gl, p):
 
 
 def ch_normal(gl, p):
-    start(gl)
-    gl.glEnable(GL.GL_LIGHTING)
-    gl.glEnable(GL.GL_LIGHT0)
-    gl.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, [1.0, 1.0, 2.0, 0.0])
+    lit_start(gl)
     gl.glMaterialfv(GL.GL_FRONT, GL.GL_DIFFUSE, [0.8, 0.3, 0.3, 1.0])
     mode = p["fix"]
     if mode == "GL_NORMALIZE":
@@ -344,10 +346,7 @@ def ch_normal(gl, p):
 
 
 def ch_shade(gl, p):
-    start(gl)
-    gl.glEnable(GL.GL_LIGHTING)
-    gl.glEnable(GL.GL_LIGHT0)
-    gl.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, [1.0, 1.0, 2.0, 0.0])
+    lit_start(gl)
     gl.glMaterialfv(GL.GL_FRONT, GL.GL_DIFFUSE, [0.4, 0.6, 0.9, 1.0])
     gl.glMaterialfv(GL.GL_FRONT, GL.GL_SPECULAR, [0.8, 0.8, 0.8, 1.0])
     gl.glMaterialf(GL.GL_FRONT, GL.GL_SHININESS, 30.0)
@@ -357,10 +356,7 @@ def ch_shade(gl, p):
 
 
 def ch_faces(gl, p):
-    start(gl)
-    gl.glEnable(GL.GL_LIGHTING)
-    gl.glEnable(GL.GL_LIGHT0)
-    gl.glLightfv(GL.GL_LIGHT0, GL.GL_POSITION, [1.0, 1.0, 2.0, 0.0])
+    lit_start(gl)
     face = {"GL_FRONT": GL.GL_FRONT, "GL_BACK": GL.GL_BACK, "GL_FRONT_AND_BACK": GL.GL_FRONT_AND_BACK}[p["face"]]
     gl.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_DIFFUSE, [0.8, 0.8, 0.8, 1.0])
     gl.glMaterialfv(face, GL.GL_DIFFUSE, rgb(p, "mat"))
