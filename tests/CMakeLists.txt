@@ -59,6 +59,9 @@ add_test(NAME math COMMAND test_math)
 add_executable(test_simd unit/test_simd.c)
 target_link_libraries(test_simd PRIVATE ilumina_static m)
 add_test(NAME simd COMMAND test_simd)
+add_executable(test_sampler unit/test_sampler.c)
+target_link_libraries(test_sampler PRIVATE ilumina_static m)
+add_test(NAME sampler COMMAND test_sampler)
 # The NEON kernel, cross-compiled and run under qemu where both are present
 # (tools/test.sh installs them); once, in the unsanitized tree.
 find_program(ILUMINA_AARCH64_CC aarch64-linux-gnu-gcc)

@@ -162,10 +162,35 @@ static void linear_index(GLenum mode, double s, long n, long *i0, long *i1, doub
     }
 }
 
-/* One level, one filter (NEAREST or LINEAR), at (s, t, r). */
-static void sample_level(const struct il_teximage *im, int target, const struct il_texparams *p, GLenum filter,
-                         double s, double t, double r, double out[4])
+/* LINEAR on a 2D image with no border, REPEAT on both axes (the usual
+ * case): sample_level's arithmetic in its order (the four weights, the
+ * texels by rows, the sum from 0), with the addressing worked out once.
+ * test_sampler holds the two to the same bits. */
+static void sample_linear_2d_repeat(const struct il_teximage *im, double s, double t, double out[4])
 {
+    long w = im->width, h = im->height, i0, i1, j0, j1;
+    double a, b;
+    linear_index(GL_REPEAT, s, w, &i0, &i1, &a);
+    linear_index(GL_REPEAT, t, h, &j0, &j1, &b);
+    const uint8_t *r0 = im->texels + 4 * (size_t)j0 * (size_t)w, *r1 = im->texels + 4 * (size_t)j1 * (size_t)w;
+    const uint8_t *q[4] = { r0 + 4 * i0, r0 + 4 * i1, r1 + 4 * i0, r1 + 4 * i1 };
+    const double wg[4] = { (1.0 - a) * (1.0 - b), a * (1.0 - b), (1.0 - a) * b, a * b };
+    double acc[4] = { 0, 0, 0, 0 };
+    for (int n = 0; n < 4; n++)
+        for (int c = 0; c < 4; c++) acc[c] += wg[n] * (q[n][c] * inv255);
+    memcpy(out, acc, sizeof acc);
+}
+
+/* One level, one filter (NEAREST or LINEAR), at (s, t, r); general
+ * chooses the general path always (for the test that compares). */
+static void sample_level_path(const struct il_teximage *im, int target, const struct il_texparams *p, GLenum filter,
+                              double s, double t, double r, double out[4], int general)
+{
+    if (!general && filter == GL_LINEAR && target == IL_TEX_2D && im->border == 0 && p->wrap[0] == GL_REPEAT &&
+        p->wrap[1] == GL_REPEAT && im->base != GL_DEPTH_COMPONENT) {
+        sample_linear_2d_repeat(im, s, t, out);
+        return;
+    }
     /* the reference a depth comparison takes: r clamped to [0, 1] */
     double ref = r != r ? 0.0 : r < 0.0 ? 0.0 : r > 1.0 ? 1.0 : r;
     const struct level lv = level_of(im, target);
@@ -196,6 +221,18 @@ static void sample_level(const struct il_teximage *im, int target, const struct 
                 for (int c = 0; c < 4; c++) acc[c] += wgt * tx[c];
             }
     for (int c = 0; c < 4; c++) out[c] = acc[c];
+}
+
+static void sample_level(const struct il_teximage *im, int target, const struct il_texparams *p, GLenum filter,
+                         double s, double t, double r, double out[4])
+{
+    sample_level_path(im, target, p, filter, s, t, r, out, 0);
+}
+
+void texture_sample_level_test(const struct il_teximage *im, int target, const struct il_texparams *p,
+                               GLenum filter, double s, double t, double r, double out[4], int general)
+{
+    sample_level_path(im, target, p, filter, s, t, r, out, general);
 }
 
 /* 3.8.6, table 3.19: the face a direction selects, and its (s, t) */

@@ -20,6 +20,13 @@ struct il_texcoord {
     double dx[3], dy[3];         /* d(s, t, r)/dx and /dy in window pixels */
 };
 
+/* For test_texture: one level sampled by the path drawing takes, or (general)
+ * by the general one, which must give the same bits. */
+struct il_teximage;
+struct il_texparams;
+void texture_sample_level_test(const struct il_teximage *im, int target, const struct il_texparams *p,
+                               GLenum filter, double s, double t, double r, double out[4], int general);
+
 /* Replace the fragment's primary colour by the last unit's result. */
 void texture_fragment(const struct il_context *ctx, const struct il_texcoord tc[IL_MAX_TEXTURE_UNITS],
                       float color[4]);
