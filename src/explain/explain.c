@@ -23,6 +23,19 @@ static const char *const writer_names[] = {
     "triangle", "line", "point", "clear", "bitmap", "draw_pixels", "copy_pixels", "accum"
 };
 
+/* Polygons with more vertices keep only some (explain_candidate). */
+#define SMALL_POLYGON 16
+
+/* Vertex j of a candidate, or NULL if it was not kept. */
+static const struct ilumina_vertex *candidate_vertex(const struct il_explain_candidate *c, int j)
+{
+    if (j < 0 || j >= c->n)
+        return NULL;
+    if (!c->map)
+        return &c->v[j];
+    return c->map[j] >= 0 ? &c->v[c->map[j]] : NULL;
+}
+
 /* Free the candidates, but the hit's when keep_hit. */
 static void candidates_drop(struct il_explain *e, int keep_hit)
 {
@@ -30,8 +43,10 @@ static void candidates_drop(struct il_explain *e, int keep_hit)
     for (size_t i = 0; i < e->ncand; i++) {
         if (keep_hit && e->have_hit && e->cand[i].tag == e->hit.tag)
             e->cand[k++] = e->cand[i];
-        else
+        else {
             free(e->cand[i].v);
+            free(e->cand[i].map);
+        }
     }
     e->ncand = k;
 }
@@ -166,9 +181,33 @@ uint32_t explain_candidate(struct il_context *ctx, enum il_explain_writer writer
         e->cand_cap = cap;
     }
     struct il_explain_candidate *c = &e->cand[e->ncand];
-    c->v = calloc((size_t)n, sizeof *c->v);
-    if (!c->v)
+    /* a polygon of many vertices keeps only those of the fan triangles
+     * whose box holds the pixel (and the provoking vertex): a vertex's
+     * breakdown is some kilobytes */
+    int m = n;
+    c->map = NULL;
+    if (n > SMALL_POLYGON) {
+        c->map = malloc((size_t)n * sizeof *c->map);
+        if (!c->map)
+            return 0;
+        for (int i = 0; i < n; i++) c->map[i] = i == 0 || (prim->flat && orig[i] == prim->provoking);
+        for (int i = 1; i + 1 < n; i++) {
+            double fx0 = w[0].x, fx1 = w[0].x, fy0 = w[0].y, fy1 = w[0].y;
+            for (int k = i; k <= i + 1; k++) {
+                fx0 = w[k].x < fx0 ? w[k].x : fx0; fx1 = w[k].x > fx1 ? w[k].x : fx1;
+                fy0 = w[k].y < fy0 ? w[k].y : fy0; fy1 = w[k].y > fy1 ? w[k].y : fy1;
+            }
+            if (cx >= fx0 - grow && cx <= fx1 + grow && cy >= fy0 - grow && cy <= fy1 + grow)
+                c->map[i] = c->map[i + 1] = 1;
+        }
+        m = 0;
+        for (int i = 0; i < n; i++) c->map[i] = c->map[i] ? m++ : -1;
+    }
+    c->v = calloc((size_t)m, sizeof *c->v);
+    if (!c->v) {
+        free(c->map);
         return 0;
+    }
     c->tag = e->next_tag++;
     if (e->next_tag == 0)
         e->next_tag = 1;
@@ -178,7 +217,9 @@ uint32_t explain_candidate(struct il_context *ctx, enum il_explain_writer writer
     const struct il_batch *b = ctx->batch;
     int lit = ctx->s.lighting.lighting != GL_FALSE;
     for (int i = 0; i < n; i++) {
-        struct ilumina_vertex *v = &c->v[i];
+        if (c->map && c->map[i] < 0)
+            continue;
+        struct ilumina_vertex *v = &c->v[c->map ? c->map[i] : i];
         v->index = (int)orig[i];
         v->window[0] = w[i].x; v->window[1] = w[i].y; v->window[2] = w[i].z; v->window[3] = w[i].w;
         memcpy(v->color, w[i].color, sizeof v->color);
@@ -314,17 +355,17 @@ int explain_get(struct il_context *ctx, struct ilumina_explanation *out, int liv
     int pick[3] = { 0, swapped ? fan + 2 : fan + 1, swapped ? fan + 1 : fan + 2 };
     out->nvertices = c->writer == IL_WRITER_TRIANGLE ? 3 : c->writer == IL_WRITER_LINE ? 2 : 1;
     for (int i = 0; i < out->nvertices && i < c->n; i++) {
-        int j = c->writer == IL_WRITER_TRIANGLE ? pick[i] : i;
-        if (j >= c->n)
+        const struct ilumina_vertex *v = candidate_vertex(c, c->writer == IL_WRITER_TRIANGLE ? pick[i] : i);
+        if (!v)
             break;
-        out->vertex[i] = c->v[j];
+        out->vertex[i] = *v;
         out->vertex[i].weight = c->writer == IL_WRITER_POINT ? 1.0 : e->hit.weight[i];
         out->vertex[i].linear_weight = c->writer == IL_WRITER_POINT ? 1.0 : e->hit.linear[i];
     }
     for (int j = 0; j < c->n && c->prim.flat && !out->has_provoking; j++)
-        if (c->v[j].index == c->prim.provoking) {
+        if (candidate_vertex(c, j) && candidate_vertex(c, j)->index == c->prim.provoking) {
             out->has_provoking = 1;
-            out->provoking = c->v[j];
+            out->provoking = *candidate_vertex(c, j);
             out->provoking.weight = out->provoking.linear_weight = 1.0;
         }
     return 1;

@@ -34,7 +34,8 @@ struct il_explain_candidate {
     enum il_explain_writer writer;
     struct ilumina_primitive prim;
     int n;                       /* vertices as rasterized */
-    struct ilumina_vertex *v;    /* n of them */
+    struct ilumina_vertex *v;    /* n of them, or those map keeps */
+    int *map;                    /* NULL, or for each of the n: its place in v, -1 if not kept */
 };
 
 /* in a hit's fan: the rasterizer swapped the triangle's last two vertices

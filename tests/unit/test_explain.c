@@ -208,11 +208,37 @@ static void scene_hook_end(const char *name)
     }
 }
 
+/* One more scene: a lit GL_POLYGON of 3000 vertices (smooth and flat), whose
+ * candidates keep only the vertices of the fan triangles near the pixel. */
+static void big_polygon_scene(GLenum shade)
+{
+    static unsigned char buffer[W * H * 4];
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    if (!c || !OSMesaMakeCurrent(c, buffer, GL_UNSIGNED_BYTE, W, H))
+        exit(2);
+    begin_scene();
+    ortho();
+    one_light();
+    glShadeModel(shade);
+    glBegin(GL_POLYGON);
+    for (int i = 0; i < 3000; i++) {
+        double a = 2 * M_PI * i / 3000;
+        glNormal3d(cos(3 * a), sin(5 * a), 1.0);
+        glVertex2d(80 + 70 * cos(a), 60 + 55 * sin(a));
+    }
+    glEnd();
+    end_scene(shade == GL_FLAT ? "big_polygon_flat" : "big_polygon");
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(c);
+}
+
 int main(void)
 {
     for (round_no = 0; round_no <= ROUNDS; round_no++) {
         scene_index = 0;
         scenes_main(2, (char *[]){ "test_explain", "", NULL }); /* "": no files written */
+        big_polygon_scene(GL_SMOOTH);
+        big_polygon_scene(GL_FLAT);
     }
     printf("%d pixels explained; last written by:", checked);
     for (int k = 0; k < 8; k++)
