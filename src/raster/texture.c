@@ -9,6 +9,9 @@
 #include "core/math.h"
 
 #include <string.h>
+#if defined(__x86_64__)
+#include <emmintrin.h>
+#endif
 
 void texture_prepare(struct il_context *ctx)
 {
@@ -106,8 +109,9 @@ static void texel(const struct level *l, const struct il_texparams *p, long i, l
     for (int c = 0; c < 4; c++) out[c] = t[c] * inv255;
 }
 
-/* 3.8.8: a coordinate wrapped or clamped, before it is scaled by n */
-static double wrap_coord(GLenum mode, double s, long n)
+/* 3.8.8: a coordinate wrapped or clamped, before it is scaled by n
+ * (inlined, so that a constant mode leaves only its own case) */
+static inline __attribute__((always_inline)) double wrap_coord(GLenum mode, double s, long n)
 {
     if (s != s)
         s = 0.0;
@@ -146,7 +150,8 @@ static long nearest_index(GLenum mode, double s, long n)
 }
 
 /* LINEAR: the two indices along one axis and the weight of the second */
-static void linear_index(GLenum mode, double s, long n, long *i0, long *i1, double *a)
+static inline __attribute__((always_inline)) void linear_index(GLenum mode, double s, long n, long *i0, long *i1,
+                                                              double *a)
 {
     double u = wrap_coord(mode, s, n) * (double)n - 0.5;
     double fl = il_floor(u);
@@ -175,10 +180,28 @@ static void sample_linear_2d_repeat(const struct il_teximage *im, double s, doub
     const uint8_t *r0 = im->texels + 4 * (size_t)j0 * (size_t)w, *r1 = im->texels + 4 * (size_t)j1 * (size_t)w;
     const uint8_t *q[4] = { r0 + 4 * i0, r0 + 4 * i1, r1 + 4 * i0, r1 + 4 * i1 };
     const double wg[4] = { (1.0 - a) * (1.0 - b), a * (1.0 - b), (1.0 - a) * b, a * b };
+#if defined(__x86_64__)
+    /* two channels at a time: the same products and sums (SSE2 is every
+     * x86-64's, and rounds each operation as the scalar code does) */
+    const __m128i zero = _mm_setzero_si128();
+    const __m128d k = _mm_set1_pd(inv255);
+    __m128d acc01 = _mm_setzero_pd(), acc23 = _mm_setzero_pd();
+    for (int n = 0; n < 4; n++) {
+        int32_t v;
+        memcpy(&v, q[n], 4);
+        __m128i w32 = _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(v), zero), zero);
+        __m128d lo = _mm_cvtepi32_pd(w32), hi = _mm_cvtepi32_pd(_mm_srli_si128(w32, 8)), wn = _mm_set1_pd(wg[n]);
+        acc01 = _mm_add_pd(acc01, _mm_mul_pd(wn, _mm_mul_pd(lo, k)));
+        acc23 = _mm_add_pd(acc23, _mm_mul_pd(wn, _mm_mul_pd(hi, k)));
+    }
+    _mm_storeu_pd(out, acc01);
+    _mm_storeu_pd(out + 2, acc23);
+#else
     double acc[4] = { 0, 0, 0, 0 };
     for (int n = 0; n < 4; n++)
         for (int c = 0; c < 4; c++) acc[c] += wg[n] * (q[n][c] * inv255);
     memcpy(out, acc, sizeof acc);
+#endif
 }
 
 /* One level, one filter (NEAREST or LINEAR), at (s, t, r); general
