@@ -19,8 +19,8 @@ need_packages cmake gcc libc6-dev make binutils pkg-config libgl-dev libpng-dev 
     libx11-dev libxext-dev xvfb mesa-utils freeglut3-dev piglit gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user clang libclang-rt-14-dev \
     chromium python3-venv
 if ! .venv/bin/python -c 'import playwright' 2>/dev/null; then
-    /usr/bin/python3 -m venv --system-site-packages .venv
-    .venv/bin/pip install -q playwright==1.66.0
+    { /usr/bin/python3 -m venv --system-site-packages .venv && .venv/bin/pip install -q playwright==1.66.0; } ||
+        echo "Playwright could not be installed into .venv: the lesson_page test will fail"
 fi
 jobs=$(nproc)
 status=0
