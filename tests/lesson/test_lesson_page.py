@@ -6,7 +6,8 @@ usage: test_lesson_page.py LIBDIR [SCREENSHOT.png]
 Starts examples/lesson_web/server.py on a free port with ilumina's
 libOSMesa from LIBDIR, then, in the page:
   - every chapter of the lesson is there, in order, and draws;
-  - moving a slider changes the image and the GL calls shown;
+  - moving a slider changes the image and the GL calls shown, and a
+    progress state shows while a render is on its way;
   - clicking a pixel of the sphere shows the inspector's breakdown, whose
     terms are checked against the JSON the server sent;
   - the Spanish text replaces the English;
@@ -121,6 +122,18 @@ def main():
             check("rendered in" in page.inner_text("#status"), "the status says it rendered")
             ms = float(page.inner_text("#status").split(" in ")[1].split(" ")[0])
             print("a slider's change re-rendered in %.1f ms (in the server)" % ms)
+            # the progress state: while a render is on its way (held back
+            # here), the overlay and the status say so
+            def slow(route):
+                time.sleep(0.4)
+                route.continue_()
+            page.route("**/api/render*", slow)
+            page.fill("#param-shininess", "60")
+            page.wait_for_function("!document.getElementById('busy').hidden")
+            check(page.inner_text("#status") == "rendering…", "the status while rendering: %r" % page.inner_text("#status"))
+            wait_idle()
+            page.unroute("**/api/render*")
+            check("GL_SHININESS, 60.0f" in page.inner_text("#code"), "the held-back render arrived")
             page.fill("#param-diffuse", "0.3")
             page.wait_for_function("document.getElementById('code').textContent.includes('GL_LIGHT0, GL_DIFFUSE, (GLfloat[]){0.3, 0.3, 0.3, 1.0}')")
 
