@@ -194,6 +194,7 @@ if(TARGET ilumina_gl)
   if(ILUMINA_XVFB)
     add_executable(test_glx glx/test_glx.c)
     target_link_libraries(test_glx PRIVATE ilumina_gl ${X11_LIBRARIES} m)
+    target_include_directories(test_glx PRIVATE ${CMAKE_SOURCE_DIR}/include)
     add_test(NAME glx COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh $<TARGET_FILE:test_glx>)
     # the same without MIT-SHM: XPutImage, as over a network
     add_test(NAME glx_xputimage COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh $<TARGET_FILE:test_glx>)

@@ -279,8 +279,8 @@ static inline int fragment_run(struct il_context *ctx, int x, int y, double z, d
         return 0;
     if (fb->color)
         write_buffer(ctx, fb->color, x, y, c, rec);
-    if (fb->color_also)
-        write_buffer(ctx, fb->color_also, x, y, c, rec && !fb->color ? rec : NULL);
+    if (fb->color_also && !(rec && fb->color)) /* a record describes the first buffer, and writes neither */
+        write_buffer(ctx, fb->color_also, x, y, c, rec);
     return fb->color || fb->color_also;
 }
 

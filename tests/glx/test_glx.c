@@ -8,6 +8,7 @@
 
 #define GLX_GLXEXT_PROTOTYPES 1
 #include <GL/glx.h>
+#include <ilumina/ilumina.h>
 #include <GL/glxext.h>
 #include <X11/Xlib.h>
 #include <X11/Xutil.h>
@@ -251,6 +252,45 @@ static void test_double_buffered(void)
     glReadBuffer(GL_FRONT);
     glReadPixels(10, 10, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
     CHECK(px[0] == 255 && px[1] == 0 && px[2] == 255, "FRONT_AND_BACK: front");
+    /* the inspector with two buffers and blending: explaining a pixel
+     * writes it once in each, like drawing without explaining */
+    CHECK(ilumina_explain_pixel(20, 20), "explaining a pixel");
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    glDisable(GL_LIGHTING);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_TEXTURE_2D);
+    glDisable(GL_CULL_FACE);
+    GLint view[4];
+    glGetIntegerv(GL_VIEWPORT, view);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glColor3f(0.0f, 0.25f, 0.0f);
+    glMatrixMode(GL_PROJECTION);
+    glPushMatrix();
+    glLoadIdentity();
+    glOrtho(view[0], view[0] + view[2], view[1], view[1] + view[3], -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glPushMatrix();
+    glLoadIdentity();
+    glRecti(0, 0, 40, 40);
+    glPopMatrix();
+    glMatrixMode(GL_PROJECTION);
+    glPopMatrix();
+    glMatrixMode(GL_MODELVIEW);
+    glPopAttrib();
+    struct ilumina_explanation ex;
+    CHECK(ilumina_explain_get(&ex) && ex.written && strcmp(ex.writer, "triangle") == 0 && ex.fragment.blended,
+          "the blended rectangle explained");
+    ilumina_explain_off();
+    GLubyte at[4], beside[4];
+    for (int b = 0; b < 2; b++) {
+        glReadBuffer(b ? GL_BACK : GL_FRONT);
+        glReadPixels(20, 20, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, at);
+        glReadPixels(30, 30, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, beside);
+        CHECK(at[1] == 64 && memcmp(at, beside, 4) == 0,
+              "FRONT_AND_BACK, blended once at the explained pixel (%s): %u, beside it %u", b ? "back" : "front",
+              at[1], beside[1]);
+    }
     glDrawBuffer(GL_BACK);
     glReadBuffer(GL_BACK);
     CHECK_ERROR(GL_NO_ERROR);
