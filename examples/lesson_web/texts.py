@@ -41,6 +41,10 @@ UI = {
         "unlit": "lighting off: the colour is glColor",
         "clipped": "made by clipping",
         "full_text": "The whole explanation, as ilumina-explain prints it",
+        "writers": {"triangle": "a triangle", "line": "a line", "point": "a point", "clear": "glClear",
+                    "bitmap": "glBitmap", "draw_pixels": "glDrawPixels", "copy_pixels": "glCopyPixels",
+                    "accum": "glAccum"},
+        "shading": {"smooth": "smooth shading", "flat": "flat shading"},
     },
     "es": {
         "title": "Iluminación y sombreado en OpenGL",
@@ -79,6 +83,10 @@ UI = {
         "unlit": "iluminación apagada: el color es glColor",
         "clipped": "creado por el recorte",
         "full_text": "La explicación completa, como la imprime ilumina-explain",
+        "writers": {"triangle": "un triángulo", "line": "una línea", "point": "un punto", "clear": "glClear",
+                    "bitmap": "glBitmap", "draw_pixels": "glDrawPixels", "copy_pixels": "glCopyPixels",
+                    "accum": "glAccum"},
+        "shading": {"smooth": "sombreado suave", "flat": "sombreado plano"},
     },
 }
 

@@ -145,7 +145,7 @@ def main():
             text = page.inner_text("#breakdown")
             e = data["explanation"]
             check(e["written"] and e["writer"] == "triangle", "the click hit the sphere: %r" % e.get("writer"))
-            check("GL_LIGHT0" in text and "written last by triangle" in text, "the breakdown names the light")
+            check("GL_LIGHT0" in text and "written last by a triangle" in text, "the breakdown names the light")
             v = e["vertices"][0]["front"]
             light = v["lights"][0]
             check(("%.4f" % light["n_dot_vp"]) in text, "the breakdown shows n.VP %.4f" % light["n_dot_vp"])

@@ -174,8 +174,9 @@ function showExplanation(e, text) {
   box.append(head);
   if (!e.written) { box.append(el("p", { textContent: ui.nothing })); return; }
   const p = e.primitive;
-  let who = ui.written_by + " " + e.writer;
-  if (p) who += ": " + p.mode + " #" + p.index + ", " + (p.face === "front" ? ui.front : ui.back) + ", " + p.shading
+  let who = ui.written_by + " " + (ui.writers[e.writer] || e.writer);
+  if (p) who += ": " + p.mode + " #" + p.index + ", " + (p.face === "front" ? ui.front : ui.back) + ", "
+    + (ui.shading[p.shading] || p.shading)
     + (p.provoking !== null ? " (" + ui.vertex + " " + p.provoking + ")" : "");
   box.append(el("p", { textContent: who }));
   const f = e.fragment;
