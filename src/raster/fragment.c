@@ -319,6 +319,11 @@ static inline int fragment_plain_run(const struct il_context *ctx, int x, int y,
 {
     const struct il_framebuffer *fb = &ctx->fb;
     const struct il_depth_group *dg = &ctx->s.depth;
+    if (rec) { /* as fragment_run starts one; the caller adds the colours */
+        memset(rec, 0, sizeof *rec);
+        rec->z = z;
+        rec->alpha_test = rec->stencil_test = rec->depth_test = -1;
+    }
     if (dg->test && fb->depth) { /* 4.1.6, as in fragment_write */
         double max = fb->depth_bits >= 32 ? 4294967295.0 : (double)((1ull << fb->depth_bits) - 1);
         double v = il_clamp01(z) * max + 0.5;

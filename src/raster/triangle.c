@@ -358,11 +358,8 @@ static void triangle_probe(struct il_context *ctx, const struct il_raster_state 
         uint8_t pk[4];
         if (t->constant) memcpy(pk, packed, 4);
         else fragment_pack_plain(ctx, colors[0], pk);
-        memset(&rec, 0, sizeof rec);
-        rec.alpha_test = rec.stencil_test = rec.depth_test = -1;
-        for (int k = 0; k < 4; k++) rec.after_sum[k] = rec.after_fog[k] = colors[0][k];
         written = fragment_plain_apply(ctx, (int)px, (int)py, il_clamp01(wt.z), pk, &rec);
-        rec.z = il_clamp01(wt.z);
+        for (int k = 0; k < 4; k++) rec.after_sum[k] = rec.after_fog[k] = colors[0][k]; /* no sum, no fog */
     } else {
         written = fragment_apply(ctx, (int)px, (int)py, il_clamp01(wt.z), interp_fog(t, &wt, rs->fogged), colors, &rec);
     }

@@ -48,7 +48,7 @@ struct stage {
 
 /* ---- the inspector ---- */
 
-static int memchr_long(const long *a, int n, long value)
+static int contains_long(const long *a, int n, long value)
 {
     for (int i = 0; i < n; i++)
         if (a[i] == value)
@@ -570,7 +570,7 @@ static __attribute__((noinline, cold)) long *explain_polygon(struct stage *st, c
         for (int i = 0; i < n; i++) orig[i] = (long)idx[i];
     if (mode == GL_FILL)
         explain_primitive(st, IL_WRITER_TRIANGLE, w, n, orig, front,
-                          v && (n != st->poly_n || memchr_long(orig, n, -1)), provoking);
+                          v && (n != st->poly_n || contains_long(orig, n, -1)), provoking);
     return orig;
 }
 

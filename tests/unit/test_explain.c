@@ -157,8 +157,8 @@ static void scene_hook_end(const char *name)
             for (int k = 0; k < 4; k++) {
                 double c0 = v[0].color[c][k];
                 float got = (float)(c0 + (p1 * (v[1].color[c][k] - c0) + p2 * (v[2].color[c][k] - c0)) * r);
-                if (c == 1 && got != e.fragment.interpolated[c][k])
-                    continue; /* the secondary colour is interpolated only when it is added */
+                if (c == 1 && !e.fragment.color_sum) /* not interpolated unless added (3.9): the first vertex's */
+                    got = v[0].color[1][k];
                 CHECK(got == e.fragment.interpolated[c][k], "colour %d.%d: weights give %.9g, drawn %.9g", c, k,
                       (double)got, (double)e.fragment.interpolated[c][k]);
             }
