@@ -41,6 +41,27 @@ static inline __m128i lanes_before(int64_t k)
     return _mm_cmpgt_epi32(_mm_set1_epi32(k > 4 ? 4 : (int)k), _mm_setr_epi32(0, 1, 2, 3));
 }
 
+/* Four 32-bit values at p (any alignment), or those of the lanes before
+ * k (k < 4: the rest of the span's group lies past its end). */
+static inline __m128i load_group(const void *p, __m128i in, int64_t k)
+{
+    return k >= 4 ? _mm_loadu_si128((const __m128i *)p) : _mm_maskload_epi32((const int *)p, in);
+}
+
+/* v's lanes set in pass stored at p, the others left as they are. A
+ * whole group (k >= 4) is the span's own: it is read, merged and stored
+ * whole, because the masked store is slow on some processors (a dozen
+ * cycles and more on AMD's); a last, shorter group uses it. */
+static inline void store_group(void *p, __m128i pass, __m128i v, int64_t k)
+{
+    if (k < 4)
+        _mm_maskstore_epi32((int *)p, pass, v);
+    else if (_mm_movemask_epi8(pass) == 0xffff)
+        _mm_storeu_si128((__m128i *)p, v);
+    else
+        _mm_storeu_si128((__m128i *)p, _mm_blendv_epi8(_mm_loadu_si128((const __m128i *)p), v, pass));
+}
+
 int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w1,
                                  int64_t w2, int le)
 {
@@ -70,13 +91,13 @@ int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_
         __m128i high = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
             _mm256_castpd_si256(_mm256_cmp_pd(v, max, _CMP_GE_OQ)), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
         __m128i zi = _mm_blendv_epi8(_mm256_cvttpd_epi32(v), maxi, high);
-        __m128i stored = _mm_maskload_epi32((const int *)(const void *)(d + j), in);
+        __m128i stored = load_group(d + j, in, n - j);
         __m128i pass = le ? _mm_andnot_si128(_mm_cmpgt_epi32(zi, stored), all) : _mm_cmplt_epi32(zi, stored);
         pass = _mm_and_si128(pass, in);
         if (_mm_testz_si128(pass, pass))
             continue;
-        _mm_maskstore_epi32((int *)(void *)(d + j), pass, zi);
-        _mm_maskstore_epi32((int *)(void *)(out + 4 * j), pass, color);
+        store_group(d + j, pass, zi, n - j);
+        store_group(out + 4 * j, pass, color, n - j);
     }
     return n;
 }
@@ -123,7 +144,7 @@ int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t 
             __m128i high = _mm256_castsi256_si128(_mm256_permutevar8x32_epi32(
                 _mm256_castpd_si256(_mm256_cmp_pd(v, max, _CMP_GE_OQ)), _mm256_setr_epi32(0, 2, 4, 6, 1, 3, 5, 7)));
             zi = _mm_blendv_epi8(_mm256_cvttpd_epi32(v), maxi, high);
-            __m128i stored = _mm_maskload_epi32((const int *)(const void *)(d + j), in);
+            __m128i stored = load_group(d + j, in, n - j);
             pass = le ? _mm_andnot_si128(_mm_cmpgt_epi32(zi, stored), all) : _mm_cmplt_epi32(zi, stored);
             pass = _mm_and_si128(pass, in);
             if (_mm_testz_si128(pass, pass))
@@ -144,8 +165,8 @@ int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t 
             px = _mm_or_si128(px, _mm_slli_epi32(_mm_and_si128(b, _mm_set1_epi32(0xff)), shift[k]));
         }
         if (d)
-            _mm_maskstore_epi32((int *)(void *)(d + j), pass, zi);
-        _mm_maskstore_epi32((int *)(void *)(out + 4 * j), pass, px);
+            store_group(d + j, pass, zi, n - j);
+        store_group(out + 4 * j, pass, px, n - j);
     }
     return n;
 }
