@@ -497,18 +497,11 @@ void list_vertex(struct il_context *ctx, float x, float y, float z, float w)
 
 /* ---- executing ---- */
 
-static void run_geometry(struct il_context *ctx, const struct il_geom *g)
+/* A run's vertices into the batch, with the current values for the
+ * attributes it gives only later (or never), and the current values it
+ * leaves (inside glBegin/glEnd). */
+static void geometry_vertices(struct il_context *ctx, const struct il_geom *g)
 {
-    if (g->whole_primitive && ctx->in_begin) { /* 2.8, 2.10: such a command inside glBegin/glEnd */
-        il_error(ctx, GL_INVALID_OPERATION);
-        return;
-    }
-    if (g->has_begin) {
-        if (ctx->in_begin)
-            il_error(ctx, GL_INVALID_OPERATION);
-        else
-            begin_primitive(ctx, g->mode);
-    }
     struct il_current_group *cur = &ctx->s.current;
     if (ctx->in_begin && g->n) {
         int cm = ctx->s.lighting.color_material && g->sets_color;
@@ -557,12 +550,63 @@ static void run_geometry(struct il_context *ctx, const struct il_geom *g)
     for (int a = 0; a < IL_ATTR_COUNT; a++) /* the current values the run leaves */
         if (g->sets[a])
             current_attr_set(ctx, (enum il_attr)a, g->last[a]);
+}
+
+static void run_geometry(struct il_context *ctx, const struct il_geom *g)
+{
+    if (g->whole_primitive && ctx->in_begin) { /* 2.8, 2.10: such a command inside glBegin/glEnd */
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    if (g->has_begin) {
+        if (ctx->in_begin)
+            il_error(ctx, GL_INVALID_OPERATION);
+        else
+            begin_primitive(ctx, g->mode);
+    }
+    geometry_vertices(ctx, g);
     if (g->has_end) {
         if (ctx->in_begin)
             end_primitive(ctx);
         else
             il_error(ctx, GL_INVALID_OPERATION);
     }
+}
+
+/* A whole glBegin/glEnd of mode that can join a draw of several: its
+ * vertices are copied, not replayed one by one (no colour material). */
+static const struct il_geom *joinable(const struct il_context *ctx, const struct il_list *l, size_t i, GLenum mode)
+{
+    if (i >= l->n || (l->ops[i].u & 0xffff) != OP_GEOMETRY)
+        return NULL;
+    const struct il_geom *g = l->ops[i + 1].p;
+    int cm = ctx->s.lighting.color_material && g->sets_color;
+    return g->has_begin && g->has_end && g->mode == mode && g->mode <= GL_POLYGON && g->n > 0 && !cm ? g : NULL;
+}
+
+/* The list's glBegin/glEnd pairs of one mode from op i on, with nothing
+ * between them (a sphere's strips, say), drawn as one draw whose batch
+ * holds each as a run (batch.h): the primitives, vertices and current
+ * values of drawing them one by one, with one draw's cost, and a large
+ * one lit and walked by every thread (pipeline.c). Not while the
+ * inspector numbers draws. Returns the op after them; i itself if there
+ * is no such pair of pairs. */
+static size_t run_joined(struct il_context *ctx, const struct il_list *l, size_t i)
+{
+    const struct il_geom *g = l->ops[i + 1].p;
+    size_t next = i + 2; /* an OP_GEOMETRY has one argument */
+    if (ctx->in_begin || ctx->explain || !joinable(ctx, l, i, g->mode) || !joinable(ctx, l, next, g->mode))
+        return i;
+    begin_primitive(ctx, g->mode);
+    for (; joinable(ctx, l, i, g->mode); i += 2) {
+        geometry_vertices(ctx, l->ops[i + 1].p);
+        if (!batch_end_run(ctx->batch)) { /* no memory for the runs: draw these, and go on */
+            end_primitive(ctx);
+            return i + 2;
+        }
+    }
+    end_primitive(ctx);
+    return i;
 }
 
 /* The commands a list may run between primitives without drawing the
@@ -788,6 +832,13 @@ void list_call(struct il_context *ctx, GLuint name)
     for (size_t i = 0; i < l->n;) {
         GLuint h = l->ops[i].u;
         int n = (int)(h >> 16);
+        if ((h & 0xffff) == OP_GEOMETRY) {
+            size_t j = run_joined(ctx, l, i);
+            if (j != i) {
+                i = j;
+                continue;
+            }
+        }
         run_op(ctx, (enum il_op_code)(h & 0xffff), &l->ops[i + 1]);
         i += (size_t)n + 1;
     }

@@ -9,6 +9,7 @@
 #include "vertex/light.h"
 #include "vertex/transform.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -38,6 +39,7 @@ static void free_arrays(struct il_batch *b)
     free(b->outcode);
     free(b->psize);
     for (int k = 0; k < 2; k++) free(b->snap[k]);
+    free(b->run_end);
 }
 
 void batch_destroy(struct il_batch *b)
@@ -52,6 +54,21 @@ void batch_reset(struct il_batch *b)
 {
     b->n = b->lit = 0;
     b->failed = 0;
+    b->nruns = 0;
+}
+
+int batch_end_run(struct il_batch *b)
+{
+    if (b->nruns == b->runs_cap) {
+        size_t cap = b->runs_cap ? 2 * b->runs_cap : 64;
+        size_t *r = cap <= SIZE_MAX / sizeof *r ? realloc(b->run_end, cap * sizeof *r) : NULL;
+        if (!r)
+            return 0;
+        b->run_end = r;
+        b->runs_cap = cap;
+    }
+    b->run_end[b->nruns++] = b->n;
+    return 1;
 }
 
 static int grow1(void **p, size_t elem, size_t cap)

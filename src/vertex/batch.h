@@ -37,6 +37,11 @@ struct il_batch {
     double *win[5];
     float *psize;
     int32_t *snap[2];            /* x and y snapped to the sub-pixel grid (raster_snap_fixed) */
+    /* A batch may hold several primitives of one mode, one after another
+     * (a display list's glBegin/glEnd pairs with nothing between them,
+     * lists.c): run r is the vertices [run_end[r - 1], run_end[r]), the
+     * first from 0. With no runs the batch is one primitive. */
+    size_t *run_end, nruns, runs_cap;
 };
 
 struct il_batch *batch_create(void);
@@ -47,6 +52,9 @@ void batch_add(struct il_context *ctx, float x, float y, float z, float w);
 /* Room for n more vertices, filled by the caller: returns the first new
  * index, or (size_t)-1 if memory ran out (the batch is then failed). */
 size_t batch_reserve(struct il_context *ctx, size_t n);
+/* The primitive begun at the last run's end (or at 0) ends here, and
+ * the next vertices start another: 0 if memory ran out (nothing changes). */
+int batch_end_run(struct il_batch *b);
 /* Transform and light the vertices not lit yet. */
 void batch_light_pending(struct il_context *ctx);
 /* What lighting takes for lit vertex i: the eye-space point v (2.14.1:

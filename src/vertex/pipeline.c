@@ -683,7 +683,7 @@ static void setup_planes(struct stage *st)
     if (hi_y > GUARD_BAND) { q = st->planes[st->user_planes + st->guard_planes++]; q[0] = 0; q[1] = -hh; q[2] = 0; q[3] = GUARD_BAND - vp->y - hh; }
 }
 
-static void walk(struct stage *st, GLenum mode, const uint32_t *el, size_t n);
+static void walk_draw(struct stage *st, GLenum mode, const uint32_t *el, size_t n);
 static int parallel_walk(struct stage *st, GLenum mode, const uint32_t *el, size_t n);
 
 void pipeline_draw(struct il_context *ctx, GLenum mode)
@@ -715,18 +715,19 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
         st.bounds = raster_bounds(ctx);
     }
     if (!parallel_walk(&st, mode, el, n))
-        walk(&st, mode, el, n);
+        walk_draw(&st, mode, el, n);
     raster_end_draw(ctx);
 }
 
-/* The primitives of a draw, in order, to the stage's sink. */
-static void walk(struct stage *st_, GLenum mode, const uint32_t *el, size_t n)
+/* The primitives of vertices base .. base + n - 1 (el NULL), or of
+ * elements el[0 .. n), in order, to the stage's sink. */
+static void walk(struct stage *st_, GLenum mode, const uint32_t *el, size_t base, size_t n)
 {
     struct stage st = *st_;
     struct il_context *ctx = st.ctx;
     size_t i;
     int first = st.first_convention;
-#define V(k) (el ? (size_t)el[k] : (size_t)(k))
+#define V(k) (el ? (size_t)el[k] : base + (size_t)(k))
     switch (mode) { /* 2.6.1, table 2.12 and ARB_provoking_vertex */
     case GL_POINTS:
         for (i = 0; i < n; i++) stage_point(&st, V(i));
@@ -775,6 +776,22 @@ static void walk(struct stage *st_, GLenum mode, const uint32_t *el, size_t n)
 #undef V
 }
 
+/* A draw's primitives: the batch's runs one after the other (batch.h),
+ * each as its own glBegin/glEnd would draw it. */
+static void walk_draw(struct stage *st, GLenum mode, const uint32_t *el, size_t n)
+{
+    const struct il_batch *b = st->b;
+    if (el || b->nruns == 0) {
+        walk(st, mode, el, 0, n);
+        return;
+    }
+    size_t from = 0;
+    for (size_t r = 0; r < b->nruns; from = b->run_end[r++])
+        walk(st, mode, NULL, from, b->run_end[r] - from);
+    if (from < n) /* vertices after the last run's end are one more */
+        walk(st, mode, NULL, from, n - from);
+}
+
 /* A large draw of filled polygons to the framebuffer is walked by every
  * thread of the pool at once, each drawing only its own row blocks, the
  * rasterizer's rule: a pixel is written by one thread, in primitive order,
@@ -792,7 +809,7 @@ static void walk_job_run(void *arg, int index, int count)
     st.part_index = index;
     st.part_count = count;
     raster_state_init(st.ctx, &st.rs);
-    walk(&st, j->mode, j->el, j->n);
+    walk_draw(&st, j->mode, j->el, j->n);
 }
 
 static int parallel_walk(struct stage *st, GLenum mode, const uint32_t *el, size_t n)

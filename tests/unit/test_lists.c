@@ -39,6 +39,56 @@ static void quad(float x0, float y0, float x1, float y1)
  * that is not a vertex's has run (as with Mesa, which needs glFinish) */
 static const unsigned char *px(int x, int y) { glFinish(); return buf + (y * W + x) * 4; }
 
+/* Consecutive glBegin/glEnd pairs of one mode, which a list draws as one
+ * draw (lists.c, run_joined): rows of quad strips over the window, the
+ * normal given from the second vertex on in odd rows (the first then takes
+ * the current normal), a colour only in the last row; then stippled line
+ * strips, each restarting the pattern, polygons and points. rows * (2
+ * slices + 2) vertices of strips. */
+static void joined_primitives(int rows, int slices)
+{
+    for (int r = 0; r < rows; r++) {
+        float y0 = (float)W * r / rows, y1 = (float)W * (r + 1) / rows;
+        glBegin(GL_QUAD_STRIP);
+        for (int j = 0; j <= slices; j++) {
+            float x = (float)W * j / slices, a = (float)((j + r) % 7) / 7.0f - 0.5f;
+            if (j > 0 || r % 2 == 0) glNormal3f(a, 0.3f, 0.8f);
+            if (r == rows - 1) glColor3f(0.2f, 0.9f, 0.4f);
+            glVertex2f(x, y1);
+            glVertex2f(x, y0);
+        }
+        glEnd();
+    }
+    glBegin(GL_LINE_STRIP); glVertex2f(1, 5); glVertex2f(30, 5); glVertex2f(30, 9); glEnd();
+    glBegin(GL_LINE_STRIP); glVertex2f(1, 11); glVertex2f(30, 11); glEnd();
+    glBegin(GL_POLYGON); glVertex2f(3, 20); glVertex2f(9, 20); glVertex2f(11, 25); glVertex2f(6, 28); glEnd();
+    glBegin(GL_POLYGON); glVertex2f(20, 20); glVertex2f(28, 21); glVertex2f(24, 29); glEnd();
+    glBegin(GL_POINTS); glVertex2f(14.5f, 14.5f); glEnd();
+    glBegin(GL_POINTS); glVertex2f(16.5f, 17.5f); glVertex2f(3.5f, 30.5f); glEnd();
+}
+
+/* joined_primitives from a list and immediately: the same pixels, and the
+ * same current normal and colour afterwards; 0 on a difference */
+static int joined_same(int rows, int slices)
+{
+    glNewList(40, GL_COMPILE);
+    joined_primitives(rows, slices);
+    glEndList();
+    float after[2][8];
+    for (int pass = 0; pass < 2; pass++) {
+        glColor3f(0.7f, 0.1f, 0.1f);
+        glNormal3f(0, 0, 1);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        if (pass == 0) glCallList(40); else joined_primitives(rows, slices);
+        glFinish();
+        if (pass == 0) memcpy(buf2, buf, sizeof buf);
+        glGetFloatv(GL_CURRENT_NORMAL, after[pass]);
+        glGetFloatv(GL_CURRENT_COLOR, after[pass] + 4);
+    }
+    glDeleteLists(40, 1);
+    return memcmp(buf, buf2, sizeof buf) == 0 && memcmp(after[0], after[1], 7 * sizeof(float)) == 0;
+}
+
 int main(void)
 {
     OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
@@ -214,6 +264,27 @@ int main(void)
     glEnd();
     CHECK(memcmp(buf, buf2, sizeof buf) == 0, "colour material in a list");
     glDisable(GL_COLOR_MATERIAL);
+    glDisable(GL_LIGHTING);
+
+    /* consecutive glBegin/glEnd pairs, drawn as one draw: small, and
+     * large enough (9 * 1026 vertices of strips) for every thread */
+    glEnable(GL_LIGHTING);
+    glEnable(GL_COLOR_MATERIAL);
+    glEnable(GL_LINE_STIPPLE);
+    glLineStipple(1, 0x0f0f);
+    glPointSize(3);
+    CHECK(joined_same(4, 6), "consecutive primitives in a list, colour material");
+    glDisable(GL_COLOR_MATERIAL);
+    CHECK(joined_same(4, 6), "consecutive primitives in a list");
+    glShadeModel(GL_FLAT);
+    CHECK(joined_same(9, 512), "consecutive primitives in a list, 9234 vertices, flat");
+    glShadeModel(GL_SMOOTH);
+    CHECK(joined_same(9, 512), "consecutive primitives in a list, 9234 vertices");
+    unsigned long lit = 0;
+    for (int i = 0; i < W * W; i++) lit += buf[4 * i + 1] > 0;
+    CHECK(lit > W * W / 2, "the joined primitives drew: %lu pixels", lit);
+    glPointSize(1);
+    glDisable(GL_LINE_STIPPLE);
     glDisable(GL_LIGHTING);
 
     /* glBegin in one list, vertices in a second, glEnd in a third */
