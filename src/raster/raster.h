@@ -14,11 +14,6 @@
 /* v snapped to the sub-pixel grid: as a double, and in sub-pixel units */
 double raster_snap(double v);
 int32_t raster_snap_fixed(double v);
-/* 1 if a triangle whose snapped vertices (sub-pixel units) have this
- * bounding box holds no pixel centre inside r: the rasterizer's first
- * test, for rejecting polygons before any setup */
-struct il_rect;
-int raster_box_empty(const struct il_rect *r, int32_t minx, int32_t maxx, int32_t miny, int32_t maxy);
 
 /* A triangle joins the context's queue. raster_flush draws everything
  * queued before it returns, on the worker pool when that is large
@@ -47,6 +42,45 @@ void raster_discard(struct il_context *ctx);
 struct il_rect { int x0, y0, x1, y1; };
 struct il_rect raster_bounds(const struct il_context *ctx);
 
+/* The pixels whose centres (p + 1/2 pixel, in sub-pixel units) can lie
+ * in [min, max] (sub-pixel units): [*p0, *p1), cut to [lo, hi). */
+static inline void raster_centre_range(int64_t min, int64_t max, int lo, int hi, int64_t *p0, int64_t *p1)
+{
+    const int64_t one = (int64_t)1 << IL_SUBPIXEL_BITS;
+    int64_t a = (min - one / 2 + one - 1) >> IL_SUBPIXEL_BITS, b = ((max - one / 2) >> IL_SUBPIXEL_BITS) + 1;
+    *p0 = a < lo ? lo : a;
+    *p1 = b > hi ? hi : b;
+}
+
+/* 1 if a triangle whose snapped vertices (sub-pixel units) have this
+ * bounding box holds no pixel centre inside r: the rasterizer's first
+ * test, for rejecting polygons before any setup (inline: a large draw
+ * asks it of every triangle on every thread) */
+static inline int raster_box_empty(const struct il_rect *r, int32_t minx, int32_t maxx, int32_t miny, int32_t maxy)
+{
+    int64_t bx0, bx1, by0, by1;
+    raster_centre_range(minx, maxx, r->x0, r->x1, &bx0, &bx1);
+    raster_centre_range(miny, maxy, r->y0, r->y1, &by0, &by1);
+    return bx0 >= bx1 || by0 >= by1;
+}
+
+/* Rows belong to threads by blocks of 2^RASTER_ROW_BLOCK_SHIFT: thread
+ * index of count draws the blocks b with b mod count == index. */
+#define RASTER_ROW_BLOCK_SHIFT 4
+/* b mod count, for b >= 0 (a power of two, the usual count, by a mask:
+ * an integer division costs tens of cycles, and the question is asked
+ * per triangle and per row) */
+static inline int64_t raster_block_mod(int64_t b, int count)
+{
+    return (count & (count - 1)) == 0 ? (b & (count - 1)) : b % count;
+}
+/* The first block from b >= 0 that is thread index's. */
+static inline int64_t raster_own_block_from(int64_t b, int index, int count)
+{
+    int64_t d = index - raster_block_mod(b, count);
+    return b + (d < 0 ? d + count : d);
+}
+
 /* What the rasterizer reads from the state: the same for every triangle
  * drawn until the state changes, so read once (raster_state_init). */
 struct il_raster_state {
@@ -69,13 +103,22 @@ void raster_state_init(struct il_context *ctx, struct il_raster_state *rs);
 
 /* A convex polygon drawn now (not queued), only the rows of the blocks b
  * with b % count == index: one thread's part of a draw that several walk
- * at once (pipeline.c). */
+ * at once (pipeline.c). sx and sy: the vertices' raster_snap_fixed x and
+ * y when known (NULL: they are computed). */
 void raster_polygon_rows(struct il_context *ctx, const struct il_raster_state *rs, const struct il_wvert *v, int n,
-                         double zoffset, int index, int count);
+                         const int32_t *sx, const int32_t *sy, double zoffset, int index, int count);
 /* Does a polygon whose snapped vertices span miny .. maxy (sub-pixel
  * units) have a pixel-centre row inside r in a block b with b % count ==
  * index? (a cheap test before setting it up, for one thread's part) */
-int raster_box_touches(const struct il_rect *r, int32_t miny, int32_t maxy, int index, int count);
+static inline int raster_box_touches(const struct il_rect *r, int32_t miny, int32_t maxy, int index, int count)
+{
+    int64_t by0, by1;
+    raster_centre_range(miny, maxy, r->y0, r->y1, &by0, &by1);
+    if (by0 >= by1)
+        return 0;
+    int64_t b0 = by0 >> RASTER_ROW_BLOCK_SHIFT, b1 = (by1 - 1) >> RASTER_ROW_BLOCK_SHIFT;
+    return raster_own_block_from(b0, index, count) <= b1;
+}
 void raster_context_end(struct il_context *ctx); /* frees the queue */
 void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
                  int first, double zoffset);

@@ -38,23 +38,6 @@ static int64_t snap(double v)
 double raster_snap(double v) { return (double)snap(v) / ONE; }
 int32_t raster_snap_fixed(double v) { return (int32_t)snap(v); } /* within +-2^30 */
 
-/* The pixels whose centres (px * ONE + ONE/2) can lie in [min, max]:
- * [*p0, *p1), cut to [lo, hi). */
-static void centre_range(int64_t min, int64_t max, int lo, int hi, int64_t *p0, int64_t *p1)
-{
-    int64_t a = (min - ONE / 2 + ONE - 1) >> IL_SUBPIXEL_BITS, b = ((max - ONE / 2) >> IL_SUBPIXEL_BITS) + 1;
-    *p0 = a < lo ? lo : a;
-    *p1 = b > hi ? hi : b;
-}
-
-int raster_box_empty(const struct il_rect *r, int32_t minx, int32_t maxx, int32_t miny, int32_t maxy)
-{
-    int64_t bx0, bx1, by0, by1;
-    centre_range(minx, maxx, r->x0, r->x1, &bx0, &bx1);
-    centre_range(miny, maxy, r->y0, r->y1, &by0, &by1);
-    return bx0 >= bx1 || by0 >= by1;
-}
-
 /* floor(n / d) for n >= 0 and d >= ONE (a step of an edge function), inv
  * being 1.0 / d: in exact integers without a division per row (an integer
  * division costs tens of cycles, several times a row). The estimate from
@@ -88,7 +71,7 @@ static void edge_setup(struct edge *e, int64_t px, int64_t py, int64_t qx, int64
 }
 
 /* The rows a thread draws: those of the blocks b with b % count == index. */
-#define ROW_BLOCK_SHIFT 4
+#define ROW_BLOCK_SHIFT RASTER_ROW_BLOCK_SHIFT
 /* the most rows a triangle's narrow spans (narrow_spans_avx2) are found for at once */
 #define NARROW_ROWS 64
 struct rows { int index, count; };
@@ -96,7 +79,7 @@ struct rows { int index, count; };
 /* The first block from b that is the thread's (count > 1). */
 static int64_t own_block_from(int64_t b, struct rows rows)
 {
-    return b + ((rows.index - b % rows.count) + rows.count) % rows.count;
+    return raster_own_block_from(b, rows.index, rows.count);
 }
 
 
@@ -232,12 +215,17 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
 /* A triangle's vertices snapped (sub-pixel units), and twice its signed area. */
 struct snapped { int32_t x[3], y[3]; int64_t area; };
 
-static struct snapped snap_triangle(const struct il_wvert *a, const struct il_wvert *b, const struct il_wvert *c)
+static struct snapped snapped_of(int32_t x0, int32_t y0, int32_t x1, int32_t y1, int32_t x2, int32_t y2)
 {
-    struct snapped s = { { (int32_t)snap(a->x), (int32_t)snap(b->x), (int32_t)snap(c->x) },
-                         { (int32_t)snap(a->y), (int32_t)snap(b->y), (int32_t)snap(c->y) }, 0 };
+    struct snapped s = { { x0, x1, x2 }, { y0, y1, y2 }, 0 };
     s.area = ((int64_t)s.x[1] - s.x[0]) * ((int64_t)s.y[2] - s.y[0]) - ((int64_t)s.x[2] - s.x[0]) * ((int64_t)s.y[1] - s.y[0]);
     return s;
+}
+
+static struct snapped snap_triangle(const struct il_wvert *a, const struct il_wvert *b, const struct il_wvert *c)
+{
+    return snapped_of((int32_t)snap(a->x), (int32_t)snap(a->y), (int32_t)snap(b->x), (int32_t)snap(b->y),
+                      (int32_t)snap(c->x), (int32_t)snap(c->y));
 }
 
 /* A triangle's interpolation (3.5.1), set up once by draw_triangle: its
@@ -325,7 +313,7 @@ static void triangle_probe(struct il_context *ctx, const struct il_raster_state 
     struct il_explain *e = ctx->explain;
     int64_t px = e->x, py = e->y;
     if (px < bx0 || px >= bx1 || py < by0 || py >= by1 ||
-        (rows.count > 1 && ((py >> ROW_BLOCK_SHIFT) % rows.count) != rows.index))
+        (rows.count > 1 && raster_block_mod(py >> ROW_BLOCK_SHIFT, rows.count) != rows.index))
         return;
     int64_t cx = px * ONE + ONE / 2, cy = py * ONE + ONE / 2, w[3];
     for (int k = 0; k < 3; k++) {
@@ -390,8 +378,8 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
     int64_t miny = y0 < y1 ? (y0 < y2 ? y0 : y2) : (y1 < y2 ? y1 : y2);
     int64_t maxy = y0 > y1 ? (y0 > y2 ? y0 : y2) : (y1 > y2 ? y1 : y2);
     int64_t bx0, bx1, by0, by1; /* the pixels whose centres can lie inside */
-    centre_range(minx, maxx, r.x0, r.x1, &bx0, &bx1);
-    centre_range(miny, maxy, r.y0, r.y1, &by0, &by1);
+    raster_centre_range(minx, maxx, r.x0, r.x1, &bx0, &bx1);
+    raster_centre_range(miny, maxy, r.y0, r.y1, &by0, &by1);
     if (bx0 >= bx1 || by0 >= by1)
         return;
     if (rows.count > 1) { /* the first and last row of this thread's blocks there */
@@ -401,7 +389,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
             return;
         if (b > b0)
             by0 = b << ROW_BLOCK_SHIFT;
-        int64_t last = b1 - ((b1 % rows.count - rows.index) + rows.count) % rows.count;
+        int64_t d = raster_block_mod(b1, rows.count) - rows.index, last = b1 - (d < 0 ? d + rows.count : d);
         if (last < b1)
             by1 = (last + 1) << ROW_BLOCK_SHIFT;
     }
@@ -492,7 +480,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
     }
 #endif
     for (int64_t py = by0; py < by1; py++) {
-        if (rows.count > 1 && ((py >> ROW_BLOCK_SHIFT) % rows.count) != rows.index) {
+        if (rows.count > 1 && raster_block_mod(py >> ROW_BLOCK_SHIFT, rows.count) != rows.index) {
             /* on to the first row of this thread's next block */
             py = (own_block_from(py >> ROW_BLOCK_SHIFT, rows) << ROW_BLOCK_SHIFT) - 1;
             continue;
@@ -556,10 +544,11 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
 }
 
 void raster_polygon_rows(struct il_context *ctx, const struct il_raster_state *rs, const struct il_wvert *v, int n,
-                         double zoffset, int index, int count)
+                         const int32_t *sx, const int32_t *sy, double zoffset, int index, int count)
 {
     for (int i = 1; i + 1 < n; i++) { /* a fan, as raster_polygon */
-        struct snapped sn = snap_triangle(&v[0], &v[i], &v[i + 1]);
+        struct snapped sn = sx ? snapped_of(sx[0], sy[0], sx[i], sy[i], sx[i + 1], sy[i + 1]) /* given */
+                               : snap_triangle(&v[0], &v[i], &v[i + 1]);
         draw_triangle(ctx, rs, &v[0], &v[i], &v[i + 1], &sn, zoffset, (struct rows){ index, count }, 0, 0);
     }
 }
@@ -569,18 +558,12 @@ void raster_polygon_rows(struct il_context *ctx, const struct il_raster_state *r
 static int box_blocks(const struct il_rect *r, int64_t miny, int64_t maxy, int64_t *b0, int64_t *b1)
 {
     int64_t by0, by1;
-    centre_range(miny, maxy, r->y0, r->y1, &by0, &by1);
+    raster_centre_range(miny, maxy, r->y0, r->y1, &by0, &by1);
     if (by0 >= by1)
         return 0;
     *b0 = by0 >> ROW_BLOCK_SHIFT;
     *b1 = (by1 - 1) >> ROW_BLOCK_SHIFT;
     return 1;
-}
-
-int raster_box_touches(const struct il_rect *r, int32_t miny, int32_t maxy, int index, int count)
-{
-    int64_t b0, b1;
-    return box_blocks(r, miny, maxy, &b0, &b1) && own_block_from(b0, (struct rows){ index, count }) <= b1;
 }
 
 /* ---- the queue ---- */

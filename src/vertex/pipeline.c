@@ -501,14 +501,12 @@ IL_INLINE int stage_polygon_inside(struct stage *st, const size_t *idx, int n, s
     return 1;
 }
 
-/* all_edges: strips and fans, whose edges are all boundary edges (2.6.2) */
-static void stage_polygon(struct stage *st, const size_t *idx, int n, size_t provoking, int all_edges)
+/* A polygon with a vertex outside a clip plane (or more than four):
+ * clipped, then projected. Not inlined: its buffers make a frame of
+ * kilobytes, which the usual polygon, all inside, should not pay for. */
+static __attribute__((noinline)) void stage_polygon_clipped(struct stage *st, const size_t *idx, int n,
+                                                            size_t provoking, int all_edges)
 {
-    st->prim_index++;
-    st->poly_idx = idx;
-    st->poly_n = n;
-    if (n <= 4 && stage_polygon_inside(st, idx, n, provoking, all_edges))
-        return;
     if (n <= 4) { /* every vertex outside one plane: clipping leaves nothing */
         uint32_t all = 0xffffffffu;
         for (int i = 0; i < n; i++) all &= st->b->outcode[idx[i]];
@@ -551,6 +549,17 @@ static void stage_polygon(struct stage *st, const size_t *idx, int n, size_t pro
         finish_polygon(st, w, n, v, NULL, provoking);
     }
     free(heap);
+}
+
+/* all_edges: strips and fans, whose edges are all boundary edges (2.6.2) */
+static void stage_polygon(struct stage *st, const size_t *idx, int n, size_t provoking, int all_edges)
+{
+    st->prim_index++;
+    st->poly_idx = idx;
+    st->poly_n = n;
+    if (n <= 4 && stage_polygon_inside(st, idx, n, provoking, all_edges))
+        return;
+    stage_polygon_clipped(st, idx, n, provoking, all_edges);
 }
 
 /* The inspector's part of finish_polygon, kept out of its way: the batch
@@ -622,8 +631,14 @@ IL_INLINE void finish_polygon(struct stage *st, struct il_wvert *w, int n, const
             long *orig = ctx->explain && st->sink == &raster_sink
                        ? explain_polygon(st, w, n, v, idx, mode, front, provoking) : NULL;
             if (mode == GL_FILL && st->part_count) {
-                raster_polygon_rows(ctx, &st->rs, w, n, polygon_offset(ctx, w, n, pg->offset_fill),
-                                    st->part_index, st->part_count);
+                int32_t sx[4], sy[4]; /* the batch's snapped vertices, of polygons that were not clipped */
+                for (int i = 0; i < n && idx && n <= 4; i++) {
+                    sx[i] = st->b->snap[0][idx[i]];
+                    sy[i] = st->b->snap[1][idx[i]];
+                }
+                int given = idx && n <= 4;
+                raster_polygon_rows(ctx, &st->rs, w, n, given ? sx : NULL, given ? sy : NULL,
+                                    polygon_offset(ctx, w, n, pg->offset_fill), st->part_index, st->part_count);
             } else if (mode == GL_FILL) {
                 st->sink->polygon(ctx, w, n, polygon_offset(ctx, w, n, pg->offset_fill));
             } else if (mode == GL_LINE) { /* 3.5.4: boundary edges as independent lines */
