@@ -577,6 +577,9 @@ static int box_blocks(const struct il_rect *r, int64_t miny, int64_t maxy, int64
  * pixels than ASYNC_PIXELS) leaves them for the next draw's: handing
  * over so little would cost more than it overlaps. */
 #define HANDOFF_TRIANGLES 512
+/* How many untextured fragments a textured one costs, roughly: a
+ * textured queue is worth every thread at this fraction of the pixels. */
+#define TEXTURED_PIXEL_COST 8.0
 
 /* The queue keeps, besides the triangles, the state to draw them with
  * (read when the first came), and, when every thread draws it at once,
@@ -717,7 +720,9 @@ static void finish_async(struct il_context *ctx)
  * it saves). */
 static void draw_now(struct il_tri_queue *q)
 {
-    int parallel = q->pixels >= threads_parallel_pixels() && q->threads > 1;
+    /* a textured fragment costs several untextured ones */
+    double enough = q->rs.texturing ? threads_parallel_pixels() / TEXTURED_PIXEL_COST : threads_parallel_pixels();
+    int parallel = q->pixels >= enough && q->threads > 1;
     if (parallel)
         queue_bin(q);
     if (!(parallel && threads_run(queue_job, q)))
@@ -784,8 +789,7 @@ void raster_end_draw(struct il_context *ctx)
      * command that is not a vertex's draws them, IL_OUTSIDE_BEGIN_END):
      * handing over every small draw would cost more than it overlaps */
     struct il_tri_queue *q = ctx->tris;
-    if (q && q->n > 0 && q->n < HANDOFF_TRIANGLES && q->pixels < ASYNC_PIXELS && q->threads > 1 &&
-        !ctx->texturing)
+    if (q && q->n > 0 && (q->n < HANDOFF_TRIANGLES || q->rs.texturing) && q->pixels < ASYNC_PIXELS && q->threads > 1)
         return;
     raster_handoff(ctx);
 }
