@@ -12,6 +12,7 @@
 #include "core/simd.h"
 #include "core/threads.h"
 #include "explain/explain.h"
+#include "raster/framebuffer.h"
 #include "raster/span.h"
 #include "raster/texture.h"
 
@@ -115,6 +116,7 @@ void raster_state_init(struct il_context *ctx, struct il_raster_state *rs)
     rs->height = fb->height;
     rs->y_up = fb->y_up;
     rs->format = fb->format;
+    rs->early_depth = rs->depth_bits && !(ctx->s.stencil.test && fb->stencil);
 }
 
 static void plain_span(struct il_context *ctx, const struct plain_span *p, int64_t py, int64_t s0, int64_t s1,
@@ -407,7 +409,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
         for (struct edge *e = &e0; e; e = e == &e0 ? &e1 : e == &e1 ? &e2 : NULL)
             if (e->a != 0)
                 e->inv = 1.0 / (double)((e->a < 0 ? -e->a : e->a) * ONE);
-    const int stipple = rs->stipple, fogged = rs->fogged, plain = rs->plain;
+    const int stipple = rs->stipple, fogged = rs->fogged, plain = rs->plain, early_depth = rs->early_depth && !plain;
 
     /* perspective: interpolate c/w and 1/w */
     struct interp ti; /* filled field by field: the texture part only when texturing */
@@ -523,10 +525,14 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
         for (int64_t px = s0; px < s1; px++, w0 += e0.a * ONE, w1 += e1.a * ONE, w2 += e2.a * ONE) {
             struct weights wt;
             interp_weights(&ti, w0, w1, w2, &wt);
-            if (!constant || texturing) /* texturing replaced the last fragment's primary colour */
-                interp_colors(&ti, &wt, colors);
             if (stipple && !stipple_passes(ctx, px, py))
                 continue;
+            /* early depth rejection: the test fragment_write makes, before the work it would discard */
+            if (early_depth && !fragment_compare(rs->func, fb_depth_fixed(&ctx->fb, il_clamp01(wt.z)),
+                                                 fb_depth_get(&ctx->fb, (int)px, (int)py)))
+                continue;
+            if (!constant || texturing) /* texturing replaced the last fragment's primary colour */
+                interp_colors(&ti, &wt, colors);
             if (texturing) {
                 struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
                 interp_texcoords(ctx, &ti, &wt, tc);
