@@ -159,29 +159,3 @@ void fb_read_buffer_double(const struct il_framebuffer *fb, const void *buffer, 
         c[k] = where[k] < 0 ? 1.0 : p[where[k]] / 255.0;
 }
 
-uint32_t fb_depth_max(const struct il_framebuffer *fb)
-{
-    return fb->depth_bits >= 32 ? 0xffffffffu : (uint32_t)((1ull << fb->depth_bits) - 1);
-}
-
-uint32_t fb_depth_fixed(const struct il_framebuffer *fb, double z)
-{
-    double max = (double)fb_depth_max(fb);
-    double v = il_floor(il_clamp01(z) * max + 0.5);
-    return v >= max ? (uint32_t)max : (uint32_t)v;
-}
-
-uint32_t fb_depth_get(const struct il_framebuffer *fb, int x, int y)
-{
-    size_t i = (size_t)y * (size_t)fb->width + (size_t)x;
-    return fb->depth_bits == 16 ? ((const uint16_t *)fb->depth)[i] : ((const uint32_t *)fb->depth)[i];
-}
-
-void fb_depth_put(const struct il_framebuffer *fb, int x, int y, uint32_t z)
-{
-    size_t i = (size_t)y * (size_t)fb->width + (size_t)x;
-    if (fb->depth_bits == 16)
-        ((uint16_t *)fb->depth)[i] = (uint16_t)z;
-    else
-        ((uint32_t *)fb->depth)[i] = z;
-}

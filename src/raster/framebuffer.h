@@ -4,6 +4,7 @@
 #ifndef IL_RASTER_FRAMEBUFFER_H
 #define IL_RASTER_FRAMEBUFFER_H
 
+#include "core/math.h"
 #include "state/context.h"
 
 int fb_bytes_per_pixel(enum il_pixel_format f);
@@ -22,9 +23,32 @@ void fb_write_buffer(const struct il_framebuffer *fb, void *buffer, int x, int y
                      const GLboolean mask[4]);
 void fb_load_buffer(const struct il_framebuffer *fb, const void *buffer, int x, int y, uint8_t px[4]);
 
-uint32_t fb_depth_max(const struct il_framebuffer *fb);      /* 2^bits - 1 */
-uint32_t fb_depth_fixed(const struct il_framebuffer *fb, double z); /* z in [0,1] */
-uint32_t fb_depth_get(const struct il_framebuffer *fb, int x, int y);
-void fb_depth_put(const struct il_framebuffer *fb, int x, int y, uint32_t z);
+/* The depth buffer, inline: every fragment tested asks them. */
+static inline uint32_t fb_depth_max(const struct il_framebuffer *fb) /* 2^bits - 1 */
+{
+    return fb->depth_bits >= 32 ? 0xffffffffu : (uint32_t)((1ull << fb->depth_bits) - 1);
+}
+
+static inline uint32_t fb_depth_fixed(const struct il_framebuffer *fb, double z) /* z in [0,1] */
+{
+    double max = (double)fb_depth_max(fb);
+    double v = il_floor(il_clamp01(z) * max + 0.5);
+    return v >= max ? (uint32_t)max : (uint32_t)v;
+}
+
+static inline uint32_t fb_depth_get(const struct il_framebuffer *fb, int x, int y)
+{
+    size_t i = (size_t)y * (size_t)fb->width + (size_t)x;
+    return fb->depth_bits == 16 ? ((const uint16_t *)fb->depth)[i] : ((const uint32_t *)fb->depth)[i];
+}
+
+static inline void fb_depth_put(const struct il_framebuffer *fb, int x, int y, uint32_t z)
+{
+    size_t i = (size_t)y * (size_t)fb->width + (size_t)x;
+    if (fb->depth_bits == 16)
+        ((uint16_t *)fb->depth)[i] = (uint16_t)z;
+    else
+        ((uint32_t *)fb->depth)[i] = z;
+}
 
 #endif
