@@ -449,7 +449,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
     float colors[2][4];
     memcpy(colors, v0->color, sizeof colors);
     uint8_t packed[4] = { 0, 0, 0, 0 };
-    if (plain)
+    if (plain && constant) /* else each fragment packs its own */
         fragment_pack_plain(ctx, colors[0], packed);
     const int fast = plain && !stipple;
     struct plain_span ps = {
@@ -499,8 +499,11 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
         if (narrow) {
             s0 = bx0 + ns0[py - by0];
             s1 = bx0 + ns1[py - by0];
+        } else if (bx1 - bx0 == 1) { /* one column (a tiny triangle): the loop below's bounds, directly */
+            if (w0 - e0.bias < 0 || w1 - e1.bias < 0 || w2 - e2.bias < 0)
+                continue;
         }
-        for (int k = 0; k < 3 && s0 < s1 && !narrow; k++) {
+        for (int k = 0; k < 3 && s0 < s1 && !narrow && bx1 - bx0 > 1; k++) {
             int64_t step = es[k]->a * ONE, room = wv[k] - es[k]->bias; /* room + step j >= 0 */
             if (step > 0) { /* the first j: ceil(-room / step) */
                 int64_t j = room >= 0 ? 0 : floor_div(-room + step - 1, step, es[k]->inv);
