@@ -38,6 +38,12 @@ struct stage {
      * a part's rows, are dropped before any setup */
     int reject_empty;
     struct il_rect bounds;
+    /* what the rasterizer reads of an inside polygon's vertices besides
+     * position, depth, w and the primary colour (the others are set to
+     * 0, not copied): the secondary colour (when the colour sum adds it),
+     * the fog coordinate, the point size and edge flags (point and line
+     * modes); everything for the other sinks and the inspector */
+    int need_secondary, need_fog, need_edges;
     /* the inspector (explain.h): the draw's mode, the primitive's number
      * in it, and a polygon's vertices in the batch */
     GLenum mode;
@@ -486,16 +492,16 @@ IL_INLINE int stage_polygon_inside(struct stage *st, const size_t *idx, int n, s
     for (int i = 0; i < n; i++) {
         size_t j = idx[i], c = st->flat ? provoking : j;
         w[i].x = b->win[0][j]; w[i].y = b->win[1][j]; w[i].z = b->win[2][j]; w[i].w = b->win[3][j];
-        w[i].fog = b->win[4][j];
-        w[i].size = b->psize[j];
-        for (int k = 0; k < 4; k++) {
+        w[i].fog = st->need_fog ? b->win[4][j] : 0.0;
+        w[i].size = st->need_edges ? b->psize[j] : 0.0f;
+        for (int k = 0; k < 4; k++)
             w[i].color[0][k] = b->out[IL_FRONT][0][k][c];
-            w[i].color[1][k] = b->out[IL_FRONT][1][k][c];
-        }
+        for (int k = 0; k < 4; k++)
+            w[i].color[1][k] = st->need_secondary ? b->out[IL_FRONT][1][k][c] : 0.0f;
         for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
             if (st->need[u])
                 for (int k = 0; k < 4; k++) w[i].tex[u][k] = b->ttex[u][k][j];
-        w[i].edge = all_edges ? 1 : b->edge[j];
+        w[i].edge = all_edges || !st->need_edges ? 1 : b->edge[j];
     }
     finish_polygon(st, w, n, NULL, idx, provoking);
     return 1;
@@ -724,10 +730,17 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
         il_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
+    st.need_secondary = st.need_fog = st.need_edges = 1;
     if (st.sink == &raster_sink) {
         raster_begin_draw(ctx);
         st.reject_empty = ctx->s.polygon.mode[0] == GL_FILL && ctx->s.polygon.mode[1] == GL_FILL;
         st.bounds = raster_bounds(ctx);
+        if (!ctx->explain) { /* as raster_state_init's ncolors and fogged */
+            const struct il_lighting_group *lg = &ctx->s.lighting;
+            st.need_secondary = ctx->s.fog.color_sum || (lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR);
+            st.need_fog = ctx->s.fog.enabled;
+            st.need_edges = !st.reject_empty;
+        }
     }
     if (!parallel_walk(&st, mode, el, n))
         walk_draw(&st, mode, el, n);
