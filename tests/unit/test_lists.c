@@ -74,7 +74,7 @@ static int joined_same(int rows, int slices)
     glNewList(40, GL_COMPILE);
     joined_primitives(rows, slices);
     glEndList();
-    float after[2][8];
+    float after[2][8] = { { 0 } }; /* the normal's three, a float left 0, the colour's four */
     for (int pass = 0; pass < 2; pass++) {
         glColor3f(0.7f, 0.1f, 0.1f);
         glNormal3f(0, 0, 1);
@@ -86,7 +86,7 @@ static int joined_same(int rows, int slices)
         glGetFloatv(GL_CURRENT_COLOR, after[pass] + 4);
     }
     glDeleteLists(40, 1);
-    return memcmp(buf, buf2, sizeof buf) == 0 && memcmp(after[0], after[1], 7 * sizeof(float)) == 0;
+    return memcmp(buf, buf2, sizeof buf) == 0 && memcmp(after[0], after[1], sizeof after[0]) == 0;
 }
 
 int main(void)
