@@ -180,11 +180,15 @@ void raster_point(struct il_context *ctx, const struct il_wvert *v, double zoffs
 
 static void raster_polygon(struct il_context *ctx, const struct il_wvert *v, int n, double zoffset)
 {
-    for (int i = 1; i + 1 < n; i++) { /* a fan: polygons are convex (2.6.1) */
-        ctx->explain_fan = i - 1;
-        raster_triangle(ctx, &v[0], &v[i], &v[i + 1], zoffset);
+    if (n <= 4) { /* a triangle or a quad: one entry of the queue */
+        const struct il_wvert *p[4] = { &v[0], &v[1], &v[2], n == 4 ? &v[3] : NULL };
+        raster_fan(ctx, p, n, zoffset, 0);
+        return;
     }
-    ctx->explain_fan = 0;
+    for (int i = 1; i + 1 < n; i++) { /* a fan: polygons are convex (2.6.1) */
+        const struct il_wvert *p[3] = { &v[0], &v[i], &v[i + 1] };
+        raster_fan(ctx, p, 3, zoffset, i - 1);
+    }
 }
 
 const struct il_sink raster_sink = { raster_point, raster_line, raster_polygon };

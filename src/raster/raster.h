@@ -15,7 +15,7 @@
 double raster_snap(double v);
 int32_t raster_snap_fixed(double v);
 
-/* A triangle joins the context's queue. raster_flush draws everything
+/* Triangles join the context's queue. raster_flush draws everything
  * queued before it returns, on the worker pool when that is large
  * enough: each thread owns the rows of every (ROW_BLOCK)-row block whose
  * number modulo the thread count is its index, and draws the queued
@@ -32,8 +32,10 @@ int32_t raster_snap_fixed(double v);
  * the buffers or changes the state flushes first: IL_OUTSIDE_BEGIN_END,
  * lines and points, list replay, and the window systems (platform/). raster_discard forgets the queue (a context being
  * destroyed, whose buffer may be gone). */
-void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
-                     const struct il_wvert *c, double zoffset);
+/* The polygon v[0], v[1], ..., v[n - 1] (n 3 or 4), drawn as the fan of
+ * triangles (v[0], v[i], v[i + 1]) whose fan indices (the inspector's)
+ * start at fan, joins the queue as one entry. */
+void raster_fan(struct il_context *ctx, const struct il_wvert *const *v, int n, double zoffset, int fan);
 void raster_flush(struct il_context *ctx);
 void raster_begin_draw(struct il_context *ctx);
 void raster_end_draw(struct il_context *ctx);

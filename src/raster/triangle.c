@@ -595,12 +595,13 @@ static int box_blocks(const struct il_rect *r, int64_t miny, int64_t maxy, int64
  * each thread's list of those that can reach its row blocks, so that a
  * thread sets up only its own. */
 struct il_tri_queue {
-    struct queued {
-        struct il_wvert v[3];
-        struct snapped sn;
+    struct queued {              /* a fan of one or two triangles: a triangle or a quad */
+        struct il_wvert v[4];
+        int32_t sx[4], sy[4];    /* snapped (raster_snap_fixed) */
         double zoffset;
         uint32_t tag;            /* the inspector's candidate, or 0 (explain.h) */
-        int fan;
+        int fan;                 /* the fan index of its first triangle in the polygon */
+        int n;                   /* 3 or 4 */
     } t[QUEUE_MAX];
     int n;
     double pixels;               /* the bounding boxes' areas, roughly */
@@ -634,12 +635,28 @@ static void pending_update(struct il_context *ctx)
 
 static void raster_handoff(struct il_context *ctx);
 
-void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
-                     const struct il_wvert *c, double zoffset)
+/* An entry's fan triangles, in order, in the rows of thread index of count. */
+static void draw_queued(struct il_context *ctx, const struct il_raster_state *rs, const struct queued *t,
+                        struct rows rows)
 {
-    /* snapped here, so that a triangle of no area is not queued */
-    struct snapped sn = snap_triangle(a, b, c);
-    if (sn.area == 0)
+    for (int i = 1; i + 1 < t->n; i++) {
+        struct snapped sn = snapped_of(t->sx[0], t->sy[0], t->sx[i], t->sy[i], t->sx[i + 1], t->sy[i + 1]);
+        draw_triangle(ctx, rs, &t->v[0], &t->v[i], &t->v[i + 1], &sn, t->zoffset, rows, t->tag, t->fan + i - 1);
+    }
+}
+
+void raster_fan(struct il_context *ctx, const struct il_wvert *const *v, int n, double zoffset, int fan)
+{
+    /* snapped here, so that a polygon of no area is not queued */
+    int32_t sx[4], sy[4];
+    for (int i = 0; i < n; i++) {
+        sx[i] = (int32_t)snap(v[i]->x);
+        sy[i] = (int32_t)snap(v[i]->y);
+    }
+    int area = 0;
+    for (int i = 1; i + 1 < n; i++)
+        area |= snapped_of(sx[0], sy[0], sx[i], sy[i], sx[i + 1], sy[i + 1]).area != 0;
+    if (!area)
         return;
     struct il_tri_queue *q = ctx->tris;
     if (!q)
@@ -647,7 +664,11 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const str
     if (!q) { /* no memory for a queue: draw now */
         struct il_raster_state rs;
         raster_state_init(ctx, &rs);
-        draw_triangle(ctx, &rs, a, b, c, &sn, zoffset, (struct rows){ 0, 1 }, ctx->explain_tag, ctx->explain_fan);
+        for (int i = 1; i + 1 < n; i++) {
+            struct snapped sn = snapped_of(sx[0], sy[0], sx[i], sy[i], sx[i + 1], sy[i + 1]);
+            draw_triangle(ctx, &rs, v[0], v[i], v[i + 1], &sn, zoffset, (struct rows){ 0, 1 }, ctx->explain_tag,
+                          fan + i - 1);
+        }
         return;
     }
     if (q->n == QUEUE_MAX) {
@@ -660,17 +681,18 @@ void raster_triangle(struct il_context *ctx, const struct il_wvert *a, const str
     }
     struct queued *t = &q->t[q->n++];
     ctx->tris_pending = 1;
-    t->v[0] = *a;
-    t->v[1] = *b;
-    t->v[2] = *c;
-    t->sn = sn;
+    int32_t minx = sx[0], maxx = sx[0], miny = sy[0], maxy = sy[0];
+    for (int i = 0; i < n; i++) {
+        t->v[i] = *v[i];
+        t->sx[i] = sx[i];
+        t->sy[i] = sy[i];
+        minx = sx[i] < minx ? sx[i] : minx; maxx = sx[i] > maxx ? sx[i] : maxx;
+        miny = sy[i] < miny ? sy[i] : miny; maxy = sy[i] > maxy ? sy[i] : maxy;
+    }
+    t->n = n;
     t->zoffset = zoffset;
     t->tag = ctx->explain_tag;
-    t->fan = ctx->explain_fan;
-    int32_t minx = sn.x[0] < sn.x[1] ? sn.x[0] : sn.x[1], maxx = sn.x[0] > sn.x[1] ? sn.x[0] : sn.x[1];
-    int32_t miny = sn.y[0] < sn.y[1] ? sn.y[0] : sn.y[1], maxy = sn.y[0] > sn.y[1] ? sn.y[0] : sn.y[1];
-    minx = sn.x[2] < minx ? sn.x[2] : minx; maxx = sn.x[2] > maxx ? sn.x[2] : maxx;
-    miny = sn.y[2] < miny ? sn.y[2] : miny; maxy = sn.y[2] > maxy ? sn.y[2] : maxy;
+    t->fan = fan;
     q->pixels += ((double)(maxx - minx) / ONE + 1) * ((double)(maxy - miny) / ONE + 1);
 }
 
@@ -680,10 +702,12 @@ static void queue_bin(struct il_tri_queue *q)
 {
     memset(q->nbin, 0, sizeof q->nbin);
     for (int i = 0; i < q->n; i++) {
-        const int32_t *y = q->t[i].sn.y;
-        int64_t y0 = y[0], y1 = y[1], y2 = y[2], b0, b1;
-        int64_t lo = y0 < y1 ? (y0 < y2 ? y0 : y2) : (y1 < y2 ? y1 : y2);
-        int64_t hi = y0 > y1 ? (y0 > y2 ? y0 : y2) : (y1 > y2 ? y1 : y2);
+        const int32_t *y = q->t[i].sy;
+        int64_t lo = y[0], hi = y[0], b0, b1;
+        for (int k = 1; k < q->t[i].n; k++) {
+            lo = y[k] < lo ? y[k] : lo;
+            hi = y[k] > hi ? y[k] : hi;
+        }
         if (!box_blocks(&q->rs.bounds, lo, hi, &b0, &b1))
             continue;
         if (b1 - b0 + 1 >= q->threads)
@@ -702,16 +726,12 @@ static void queue_job(void *arg, int index, int count)
 {
     const struct il_tri_queue *q = arg;
     if (q->binned && count == q->threads && count > 1) { /* this thread's bin */
-        for (int j = 0; j < q->nbin[index]; j++) {
-            const struct queued *t = &q->t[q->bin[index][j]];
-            draw_triangle(q->ctx, &q->rs, &t->v[0], &t->v[1], &t->v[2], &t->sn, t->zoffset,
-                          (struct rows){ index, count }, t->tag, t->fan);
-        }
+        for (int j = 0; j < q->nbin[index]; j++)
+            draw_queued(q->ctx, &q->rs, &q->t[q->bin[index][j]], (struct rows){ index, count });
         return;
     }
     for (int i = 0; i < q->n; i++)
-        draw_triangle(q->ctx, &q->rs, &q->t[i].v[0], &q->t[i].v[1], &q->t[i].v[2], &q->t[i].sn, q->t[i].zoffset,
-                      (struct rows){ index, count }, q->t[i].tag, q->t[i].fan);
+        draw_queued(q->ctx, &q->rs, &q->t[i], (struct rows){ index, count });
 }
 
 /* The queue handed over last is drawn. */

@@ -493,7 +493,6 @@ struct il_context {
     int tris_pending;                        /* triangles queued or being drawn: raster_flush first */
     struct il_explain *explain;              /* the inspector's pixel, or NULL (explain/) */
     uint32_t explain_tag;                    /* the primitive going to the sink, when a candidate */
-    int explain_fan;                         /* the fan triangle raster_polygon is queueing */
     GLboolean whole_primitive;               /* inside glRect, glDrawArrays, glDrawElements */
 
     unsigned line_stipple_counter;           /* 3.4.2, reset at each new line */
