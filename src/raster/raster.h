@@ -100,9 +100,10 @@ struct il_raster_state {
     size_t row_length;
     int height, y_up;
     enum il_pixel_format format;
-    /* the general path may test depth before texturing and colouring a
-     * fragment: the depth test is on and the stencil test off, so a
-     * fragment it rejects changes nothing, whichever test comes first */
+    /* the general path (not plain, which tests depth first anyway) may
+     * test depth before texturing and colouring a fragment: the depth
+     * test is on and the stencil test off, so a fragment it rejects
+     * changes nothing, whichever test comes first */
     int early_depth;
 };
 void raster_state_init(struct il_context *ctx, struct il_raster_state *rs);

@@ -116,7 +116,7 @@ void raster_state_init(struct il_context *ctx, struct il_raster_state *rs)
     rs->height = fb->height;
     rs->y_up = fb->y_up;
     rs->format = fb->format;
-    rs->early_depth = rs->depth_bits && !(ctx->s.stencil.test && fb->stencil);
+    rs->early_depth = !rs->plain && rs->depth_bits && !(ctx->s.stencil.test && fb->stencil);
 }
 
 static void plain_span(struct il_context *ctx, const struct plain_span *p, int64_t py, int64_t s0, int64_t s1,
@@ -409,7 +409,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
         for (struct edge *e = &e0; e; e = e == &e0 ? &e1 : e == &e1 ? &e2 : NULL)
             if (e->a != 0)
                 e->inv = 1.0 / (double)((e->a < 0 ? -e->a : e->a) * ONE);
-    const int stipple = rs->stipple, fogged = rs->fogged, plain = rs->plain, early_depth = rs->early_depth && !plain;
+    const int stipple = rs->stipple, fogged = rs->fogged, plain = rs->plain, early_depth = rs->early_depth;
 
     /* perspective: interpolate c/w and 1/w */
     struct interp ti; /* filled field by field: the texture part only when texturing */
@@ -502,8 +502,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
         } else if (bx1 - bx0 == 1) { /* one column (a tiny triangle): the loop below's bounds, directly */
             if (w0 - e0.bias < 0 || w1 - e1.bias < 0 || w2 - e2.bias < 0)
                 continue;
-        }
-        for (int k = 0; k < 3 && s0 < s1 && !narrow && bx1 - bx0 > 1; k++) {
+        } else for (int k = 0; k < 3 && s0 < s1; k++) {
             int64_t step = es[k]->a * ONE, room = wv[k] - es[k]->bias; /* room + step j >= 0 */
             if (step > 0) { /* the first j: ceil(-room / step) */
                 int64_t j = room >= 0 ? 0 : floor_div(-room + step - 1, step, es[k]->inv);

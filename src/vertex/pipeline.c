@@ -638,11 +638,11 @@ IL_INLINE void finish_polygon(struct stage *st, struct il_wvert *w, int n, const
                        ? explain_polygon(st, w, n, v, idx, mode, front, provoking) : NULL;
             if (mode == GL_FILL && st->part_count) {
                 int32_t sx[4], sy[4]; /* the batch's snapped vertices, of polygons that were not clipped */
-                for (int i = 0; i < n && idx && n <= 4; i++) {
+                int given = idx && n <= 4;
+                for (int i = 0; given && i < n; i++) {
                     sx[i] = st->b->snap[0][idx[i]];
                     sy[i] = st->b->snap[1][idx[i]];
                 }
-                int given = idx && n <= 4;
                 raster_polygon_rows(ctx, &st->rs, w, n, given ? sx : NULL, given ? sy : NULL,
                                     polygon_offset(ctx, w, n, pg->offset_fill), st->part_index, st->part_count);
             } else if (mode == GL_FILL) {
