@@ -130,7 +130,7 @@ struct ilumina_fragment {
     double z;                /* window z, after polygon offset and clamping */
     float interpolated[2][4]; /* primary and secondary */
     int textured;
-    double texcoord[2][3];   /* each texture unit's (s, t, r) at the fragment, divided by q (triangles) */
+    double texcoord[2][3];   /* each texture unit's (s, t, r) at the fragment, divided by q */
     float textured_color[4]; /* the primary after texturing */
     int color_sum;           /* 3.9 applied */
     double after_sum[4];

@@ -380,6 +380,8 @@ static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum form
             } else {
                 memcpy(colors[0], px, sizeof colors[0]);
             }
+            if (ctx->explain)
+                explain_note_texturing(ctx, ctx->texturing ? colors[0] : NULL, tc);
             if (ctx->texturing)
                 texture_fragment(ctx, tc, colors[0]);
             for (int64_t y = y0; y < y1; y++)
@@ -500,11 +502,13 @@ void bitmap_draw(struct il_context *ctx, GLsizei w, GLsizei h, GLfloat xorig, GL
         memcpy(colors[0], cur->raster_color, sizeof colors[0]);
         memcpy(colors[1], cur->raster_secondary, sizeof colors[1]);
         texture_prepare(ctx); /* 3.7: bitmap fragments are textured with the raster texture coordinates */
-        if (ctx->texturing) {
-            struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
+        struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
+        if (ctx->texturing)
             raster_constant_texcoords(ctx, (const float (*)[4])cur->raster_texcoord, tc);
+        if (ctx->explain)
+            explain_note_texturing(ctx, ctx->texturing ? colors[0] : NULL, tc);
+        if (ctx->texturing)
             texture_fragment(ctx, tc, colors[0]);
-        }
         size_t row = ((size_t)w + 7) / 8;
         for (GLsizei j = 0; j < h; j++)
             for (GLsizei i = 0; i < w; i++) {

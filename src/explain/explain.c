@@ -264,6 +264,20 @@ void explain_hit(struct il_context *ctx, uint32_t tag, enum il_explain_writer wr
     h->frag = *rec;
 }
 
+void explain_note_texturing(struct il_context *ctx, const float untextured[4], const struct il_texcoord *tc)
+{
+    struct il_explain *e = ctx->explain;
+    e->textured = untextured != NULL;
+    memset(e->texcoord, 0, sizeof e->texcoord);
+    if (!untextured)
+        return;
+    memcpy(e->untextured, untextured, sizeof e->untextured);
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS && u < 2; u++)
+        if (ctx->texactive[u].tex) {
+            e->texcoord[u][0] = tc[u].s; e->texcoord[u][1] = tc[u].t; e->texcoord[u][2] = tc[u].r;
+        }
+}
+
 void explain_fragment(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4])
 {
     struct il_explain *e = ctx->explain;
@@ -271,6 +285,11 @@ void explain_fragment(struct il_context *ctx, int x, int y, double z, double fog
     e->fragments++;
     if (!fragment_apply(ctx, x, y, z, fog, colors, &rec))
         return;
+    if (e->textured) { /* colors is the textured colour: it was interpolated before */
+        memcpy(rec.interpolated[0], e->untextured, sizeof rec.interpolated[0]);
+        memcpy(rec.texcoord, e->texcoord, sizeof rec.texcoord);
+        rec.textured = 1;
+    }
     double lin[3] = { 1.0 - e->line_linear, e->line_linear, 0.0 };
     double wt[3] = { 1.0 - e->line_weight, e->line_weight, 0.0 };
     int line = e->writer == IL_WRITER_LINE, point = e->writer == IL_WRITER_POINT;

@@ -66,6 +66,9 @@ struct il_explain {
     /* set by whoever draws, for fragment_write's hook */
     enum il_explain_writer writer;
     double line_weight, line_linear; /* of a line's second vertex */
+    int textured;                /* explain_note_texturing */
+    float untextured[4];
+    double texcoord[2][3];
     char *out;                   /* the last JSON or text made */
 };
 
@@ -86,6 +89,11 @@ uint32_t explain_candidate(struct il_context *ctx, enum il_explain_writer writer
  * fragment_apply). fan, linear and weight for triangles. */
 void explain_hit(struct il_context *ctx, uint32_t tag, enum il_explain_writer writer, int fan,
                  const double linear[3], const double weight[3], const struct ilumina_fragment *rec);
+/* A line's, point's or pixel rectangle's next fragments: their primary
+ * colour before texturing and their texture coordinates (untextured
+ * NULL: not textured), for fragment_write's hook. */
+struct il_texcoord;
+void explain_note_texturing(struct il_context *ctx, const float untextured[4], const struct il_texcoord *tc);
 /* fragment_write's hook: lines, points and pixel rectangles. */
 void explain_fragment(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4]);
 /* clear.c, accum.c: the pixel was written with no fragment. */

@@ -129,17 +129,18 @@ void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct 
         double z, fog;
         float colors[2][4];
         shade(a, b, t, zoffset, &z, &fog, colors);
-        if (ctx->texturing) {
-            struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
+        struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
+        if (ctx->texturing)
             line_texcoords(ctx, a, b, t, len, tc);
-            texture_fragment(ctx, tc, colors[0]);
-        }
         if (ctx->explain) { /* the inspector: b's weights, for fragment_write's hook */
             double ia = (1.0 - t) / a->w, ib = t / b->w;
             ctx->explain->line_weight = ib / (ia + ib);
             ctx->explain->line_linear = t;
             ctx->explain->writer = IL_WRITER_LINE;
+            explain_note_texturing(ctx, ctx->texturing ? colors[0] : NULL, tc);
         }
+        if (ctx->texturing)
+            texture_fragment(ctx, tc, colors[0]);
         int64_t col = sign > 0 ? i : -i - 1; /* back from the mirrored column */
         int64_t j0 = width == 1 ? (int64_t)j : (int64_t)-il_floor(-(vline - width * 0.5 - 0.5));
         for (int64_t k = j0; k < j0 + width; k++) {
@@ -163,13 +164,15 @@ void raster_point(struct il_context *ctx, const struct il_wvert *v, double zoffs
     double z = il_clamp01(v->z + zoffset);
     float colors[2][4];
     memcpy(colors, v->color, sizeof colors);
-    if (ctx->texturing) {
-        struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
+    struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
+    if (ctx->texturing)
         raster_constant_texcoords(ctx, v->tex, tc);
-        texture_fragment(ctx, tc, colors[0]);
-    }
-    if (ctx->explain)
+    if (ctx->explain) {
         ctx->explain->writer = IL_WRITER_POINT;
+        explain_note_texturing(ctx, ctx->texturing ? colors[0] : NULL, tc);
+    }
+    if (ctx->texturing)
+        texture_fragment(ctx, tc, colors[0]);
     for (int dy = 0; dy < size; dy++)
         for (int dx = 0; dx < size; dx++) {
             double x = x0 + dx, y = y0 + dy;

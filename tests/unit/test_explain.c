@@ -232,6 +232,62 @@ static void big_polygon_scene(GLenum shade)
     OSMesaDestroyContext(c);
 }
 
+/* A textured line, point and bitmap: the fragment's interpolated colour
+ * is the one before texturing (the vertex's, the raster colour's), its
+ * textured colour the texel modulating it, with the texture coordinates
+ * at the fragment. A texture of one texel makes the texel known. */
+static void textured_writers(void)
+{
+    const char *name = "textured_writers"; /* for CHECK */
+    target_x = 40;
+    target_y = 30;
+    static unsigned char buffer[W * H * 4];
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    if (!c || !OSMesaMakeCurrent(c, buffer, GL_UNSIGNED_BYTE, W, H))
+        exit(2);
+    glMatrixMode(GL_PROJECTION);
+    glOrtho(0, W, 0, H, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    static const unsigned char texel[4] = { 102, 204, 51, 255 };
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glEnable(GL_TEXTURE_2D);
+    glColor4f(0.5f, 1.0f, 0.25f, 1.0f);
+    static const char *const writer[3] = { "line", "point", "bitmap" };
+    static const GLubyte bits[4] = { 0xff, 0xff, 0xff, 0xff };
+    for (int w = 0; w < 3; w++) {
+        glClear(GL_COLOR_BUFFER_BIT);
+        ilumina_explain_pixel(40, 30);
+        glTexCoord2f(0.25f, 0.75f);
+        if (w == 0) {
+            glBegin(GL_LINES); glVertex2f(10, 30.5f); glVertex2f(90, 30.5f); glEnd();
+        } else if (w == 1) {
+            glPointSize(3);
+            glBegin(GL_POINTS); glVertex2f(40.5f, 30.5f); glEnd();
+        } else {
+            glRasterPos2f(39.5f, 29.5f);
+            glBitmap(8, 4, 0, 0, 0, 0, bits);
+        }
+        struct ilumina_explanation e;
+        CHECK(ilumina_explain_get(&e) && e.written, "textured %s: not written", writer[w]);
+        CHECK(strcmp(e.writer, writer[w]) == 0, "textured %s: written by %s", writer[w], e.writer);
+        const float color[4] = { 0.5f, 1.0f, 0.25f, 1.0f };
+        CHECK(e.fragment.textured, "textured %s: not textured", writer[w]);
+        for (int k = 0; k < 4; k++) {
+            CHECK(e.fragment.interpolated[0][k] == color[k], "textured %s: interpolated %d is %.9g, not the colour %.9g",
+                  writer[w], k, (double)e.fragment.interpolated[0][k], (double)color[k]);
+            float modulated = (float)(texel[k] / 255.0 * color[k]);
+            CHECK(fabs(e.fragment.textured_color[k] - modulated) < 1e-6, "textured %s: textured %d is %.9g, not %.9g",
+                  writer[w], k, (double)e.fragment.textured_color[k], (double)modulated);
+        }
+        CHECK(e.fragment.texcoord[0][0] == 0.25 && e.fragment.texcoord[0][1] == 0.75,
+              "textured %s: texture coordinates %g %g", writer[w], e.fragment.texcoord[0][0], e.fragment.texcoord[0][1]);
+        ilumina_explain_off();
+    }
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(c);
+}
+
 int main(void)
 {
     for (round_no = 0; round_no <= ROUNDS; round_no++) {
@@ -240,6 +296,7 @@ int main(void)
         big_polygon_scene(GL_SMOOTH);
         big_polygon_scene(GL_FLAT);
     }
+    textured_writers();
     printf("%d pixels explained; last written by:", checked);
     for (int k = 0; k < 8; k++)
         printf(" %s %d%s", kinds[k], writers[k], k < 7 ? "," : "");
