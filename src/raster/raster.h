@@ -83,6 +83,79 @@ static inline int64_t raster_own_block_from(int64_t b, int index, int count)
     return b + (d < 0 ? d + count : d);
 }
 
+/* A triangle's edge function E(x, y) = a x + b y + c, exact in 64-bit
+ * integers of sub-pixel units. */
+struct il_edge {
+    int64_t a, b, c;
+    int64_t bias;        /* 0 for top-left edges, 1 otherwise: E - bias >= 0 is inside */
+    double inv;          /* 1 / |a ONE|, for the span bounds (triangle.c; 0 until set) */
+};
+
+/* The edge from p to q of a counter-clockwise triangle (window y up): the
+ * inside is on the left. Left edges go down (dy < 0); top edges are
+ * horizontal and go left (dy == 0, dx < 0). A pixel centre on an edge
+ * belongs to the triangle only if the edge is a top or a left edge, so
+ * triangles sharing an edge never both draw, nor both miss, a pixel. */
+static inline void raster_edge_setup(struct il_edge *e, int64_t px, int64_t py, int64_t qx, int64_t qy)
+{
+    int64_t dx = qx - px, dy = qy - py;
+    e->a = -dy;
+    e->b = dx;
+    e->c = dy * px - dx * py;
+    e->bias = (dy < 0 || (dy == 0 && dx < 0)) ? 0 : 1;
+    e->inv = 0.0;
+}
+
+/* A box holding at most this many pixel centres is small enough for
+ * raster_fan_misses to test each one. */
+#define RASTER_FEW_CENTRES 4
+
+/* 1 if the fan (v0, vi, vi+1) of a polygon's snapped vertices sx, sy (n
+ * of them, their box minx .. maxy) covers no pixel centre inside r in the
+ * rows of the blocks b with b mod count == index (count 0: every row),
+ * found by testing each centre of a small box with the rasterizer's own
+ * edge functions: such a polygon would draw nothing, and is dropped
+ * before any setup. 0 when it covers one, or its box is not small. */
+static inline int raster_fan_misses(const struct il_rect *r, const int32_t *sx, const int32_t *sy, int n,
+                                    int32_t minx, int32_t maxx, int32_t miny, int32_t maxy, int index, int count)
+{
+    const int64_t one = (int64_t)1 << IL_SUBPIXEL_BITS;
+    int64_t bx0, bx1, by0, by1;
+    raster_centre_range(minx, maxx, r->x0, r->x1, &bx0, &bx1);
+    raster_centre_range(miny, maxy, r->y0, r->y1, &by0, &by1);
+    if (bx0 >= bx1 || by0 >= by1)
+        return 1;
+    if ((bx1 - bx0) * (by1 - by0) > RASTER_FEW_CENTRES)
+        return 0;
+    for (int i = 1; i + 1 < n; i++) {
+        int64_t x0 = sx[0], y0 = sy[0], x1 = sx[i], y1 = sy[i], x2 = sx[i + 1], y2 = sy[i + 1];
+        int64_t area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
+        if (area == 0)
+            continue;
+        if (area < 0) { /* counter-clockwise, as the rasterizer makes it */
+            int64_t tx = x1, ty = y1;
+            x1 = x2; y1 = y2; x2 = tx; y2 = ty;
+        }
+        struct il_edge e[3];
+        raster_edge_setup(&e[0], x1, y1, x2, y2);
+        raster_edge_setup(&e[1], x2, y2, x0, y0);
+        raster_edge_setup(&e[2], x0, y0, x1, y1);
+        for (int64_t py = by0; py < by1; py++) {
+            if (count > 1 && raster_block_mod(py >> RASTER_ROW_BLOCK_SHIFT, count) != index)
+                continue;
+            int64_t cy = py * one + one / 2;
+            for (int64_t px = bx0; px < bx1; px++) {
+                int64_t cx = px * one + one / 2;
+                if (e[0].a * cx + e[0].b * cy + e[0].c - e[0].bias >= 0 &&
+                    e[1].a * cx + e[1].b * cy + e[1].c - e[1].bias >= 0 &&
+                    e[2].a * cx + e[2].b * cy + e[2].c - e[2].bias >= 0)
+                    return 0;
+            }
+        }
+    }
+    return 1;
+}
+
 /* What the rasterizer reads from the state: the same for every triangle
  * drawn until the state changes, so read once (raster_state_init). */
 struct il_raster_state {

@@ -52,25 +52,6 @@ static int64_t floor_div(int64_t n, int64_t d, double inv)
     return q;
 }
 
-struct edge {
-    int64_t a, b, c;     /* E(x, y) = a x + b y + c, in fixed point */
-    int64_t bias;        /* 0 for top-left edges, 1 otherwise: E - bias >= 0 is inside */
-    double inv;          /* 1 / |a ONE|, for floor_div (a != 0) */
-};
-
-/* Edge from p to q of a counter-clockwise triangle (window y up): the inside
- * is on the left. Left edges go down (dy < 0); top edges are horizontal and
- * go left (dy == 0, dx < 0). */
-static void edge_setup(struct edge *e, int64_t px, int64_t py, int64_t qx, int64_t qy)
-{
-    int64_t dx = qx - px, dy = qy - py;
-    e->a = -dy;
-    e->b = dx;
-    e->c = dy * px - dx * py;
-    e->bias = (dy < 0 || (dy == 0 && dx < 0)) ? 0 : 1;
-    e->inv = 0.0; /* set by draw_triangle when the triangle has rows enough to pay for it */
-}
-
 /* The rows a thread draws: those of the blocks b with b % count == index. */
 #define ROW_BLOCK_SHIFT RASTER_ROW_BLOCK_SHIFT
 /* the most rows a triangle's narrow spans (narrow_spans_avx2) are found for at once */
@@ -309,7 +290,7 @@ static int stipple_passes(const struct il_context *ctx, int64_t px, int64_t py)
  * without a write, before the triangle is drawn. Its vertices are listed
  * in the order drawn (order: the fan's 0, 1, 2 as v[0..2] hold them). */
 static void triangle_probe(struct il_context *ctx, const struct il_raster_state *rs, const struct interp *t,
-                           const struct edge *const es[3], int64_t bx0, int64_t bx1, int64_t by0, int64_t by1,
+                           const struct il_edge *const es[3], int64_t bx0, int64_t bx1, int64_t by0, int64_t by1,
                            struct rows rows, const uint8_t packed[4], uint32_t tag, int fan, int swapped)
 {
     struct il_explain *e = ctx->explain;
@@ -401,12 +382,12 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
         int64_t tx = x1, ty = y1; x1 = x2; y1 = y2; x2 = tx; y2 = ty;
         area = -area;
     }
-    struct edge e0, e1, e2; /* e0 is opposite v0, and so on */
-    edge_setup(&e0, x1, y1, x2, y2);
-    edge_setup(&e1, x2, y2, x0, y0);
-    edge_setup(&e2, x0, y0, x1, y1);
+    struct il_edge e0, e1, e2; /* e0 is opposite v0, and so on */
+    raster_edge_setup(&e0, x1, y1, x2, y2);
+    raster_edge_setup(&e1, x2, y2, x0, y0);
+    raster_edge_setup(&e2, x0, y0, x1, y1);
     if (by1 - by0 >= 4) /* the rows' span bounds by reciprocals: three divisions, once */
-        for (struct edge *e = &e0; e; e = e == &e0 ? &e1 : e == &e1 ? &e2 : NULL)
+        for (struct il_edge *e = &e0; e; e = e == &e0 ? &e1 : e == &e1 ? &e2 : NULL)
             if (e->a != 0)
                 e->inv = 1.0 / (double)((e->a < 0 ? -e->a : e->a) * ONE);
     const int stipple = rs->stipple, fogged = rs->fogged, plain = rs->plain, early_depth = rs->early_depth;
@@ -463,7 +444,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
         ps.d1[k] = v1->color[0][k] - ps.c0[k];
         ps.d2[k] = v2->color[0][k] - ps.c0[k];
     }
-    const struct edge *const es[3] = { &e0, &e1, &e2 };
+    const struct il_edge *const es[3] = { &e0, &e1, &e2 };
     if (tag && ctx->explain)
         triangle_probe(ctx, rs, &ti, es, bx0, bx1, by0, by1, rows, packed, tag, fan, swapped);
     /* a narrow triangle's spans: every column tested at once */

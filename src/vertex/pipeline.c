@@ -38,6 +38,11 @@ struct stage {
      * a part's rows, are dropped before any setup */
     int reject_empty;
     struct il_rect bounds;
+    /* and (reject_empty, the inspector off) those of small boxes that
+     * cover none of the centres there (raster_fan_misses): most of a
+     * dense mesh's triangles. The inspector keeps them: it picks its
+     * candidates by their boxes (explain_candidate). */
+    int reject_uncovered;
     /* what the rasterizer reads of an inside polygon's vertices besides
      * position, depth, w and the primary colour (the others are set to
      * 0, not copied): the secondary colour (when the colour sum adds it),
@@ -477,16 +482,23 @@ IL_INLINE int stage_polygon_inside(struct stage *st, const size_t *idx, int n, s
         if (!b->inside[idx[i]])
             return 0;
     if (st->reject_empty) { /* from the snapped box, before any setup */
-        int32_t x0 = b->snap[0][idx[0]], x1 = x0, y0 = b->snap[1][idx[0]], y1 = y0;
+        int32_t sx[4], sy[4];
+        for (int i = 0; i < n; i++) {
+            sx[i] = b->snap[0][idx[i]];
+            sy[i] = b->snap[1][idx[i]];
+        }
+        int32_t x0 = sx[0], x1 = x0, y0 = sy[0], y1 = y0;
         for (int i = 1; i < n; i++) {
-            int32_t x = b->snap[0][idx[i]], y = b->snap[1][idx[i]];
-            x0 = x < x0 ? x : x0; x1 = x > x1 ? x : x1;
-            y0 = y < y0 ? y : y0; y1 = y > y1 ? y : y1;
+            x0 = sx[i] < x0 ? sx[i] : x0; x1 = sx[i] > x1 ? sx[i] : x1;
+            y0 = sy[i] < y0 ? sy[i] : y0; y1 = sy[i] > y1 ? sy[i] : y1;
         }
         if (raster_box_empty(&st->bounds, x0, x1, y0, y1))
             return 1; /* the rasterizer would draw nothing */
         if (st->part_count && !raster_box_touches(&st->bounds, y0, y1, st->part_index, st->part_count))
             return 1; /* none of this thread's rows */
+        if (st->reject_uncovered &&
+            raster_fan_misses(&st->bounds, sx, sy, n, x0, x1, y0, y1, st->part_index, st->part_count))
+            return 1; /* a small polygon between the pixel centres */
     }
     struct il_wvert w[4];
     for (int i = 0; i < n; i++) {
@@ -735,6 +747,7 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
         raster_begin_draw(ctx);
         st.reject_empty = ctx->s.polygon.mode[0] == GL_FILL && ctx->s.polygon.mode[1] == GL_FILL;
         st.bounds = raster_bounds(ctx);
+        st.reject_uncovered = st.reject_empty && !ctx->explain;
         if (!ctx->explain) { /* as raster_state_init's ncolors and fogged */
             const struct il_lighting_group *lg = &ctx->s.lighting;
             st.need_secondary = ctx->s.fog.color_sum || (lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR);

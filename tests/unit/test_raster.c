@@ -2,6 +2,8 @@
  *
  * - shared edges: a fan of 1000 triangles draws every pixel of its disc
  *   exactly once (each triangle is drawn alone and the coverage summed);
+ * - triangles far smaller than a pixel, a watertight grid of them: every
+ *   pixel centre inside drawn exactly once (counted by the stencil);
  * - pixel centres and the top-left rule;
  * - provoking colours of clipped primitives, both conventions;
  * - polygon modes with edge flags; culling and facing; two-sided colours;
@@ -540,6 +542,95 @@ static void test_polygon_stipple(void)
     CHECK_ERROR(GL_NO_ERROR);
 }
 
+/* Triangles far smaller than a pixel: a jittered grid of 0.2-pixel cells
+ * over a rectangle whose sides lie between pixel centres, counted with
+ * the stencil buffer (GL_INCR per fragment). The grid is watertight, so
+ * by the top-left rule every centre inside is drawn exactly once and none
+ * outside: a triangle dropped wrongly leaves a centre at 0 (most of these
+ * triangles cover no centre, and the pipeline drops those before setup).
+ * As indexed triangles of both windings (a draw large enough to be
+ * walked by every thread), as quads, and as immediate-mode strips. */
+enum { CELLS = 200 };
+static float tiny_v[(CELLS + 1) * (CELLS + 1)][2];
+static GLuint tiny_i[CELLS * CELLS * 6];
+
+static void tiny_counts(const char *what, int x0, int y0, int x1, int y1)
+{
+    static GLubyte st[W * H];
+    glFinish();
+    glReadPixels(0, 0, W, H, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, st);
+    int wrong = 0, first = -1;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            int inside = x >= x0 && x < x1 && y >= y0 && y < y1;
+            if (st[y * W + x] != inside) {
+                wrong++;
+                if (first < 0) first = y * W + x;
+            }
+        }
+    CHECK(wrong == 0, "%s: %d pixels not drawn exactly once (the first at %d, %d: %d times)", what, wrong,
+          first % W, first / W, first >= 0 ? st[first] : 0);
+}
+
+static void test_tiny_triangles(void)
+{
+    fresh();
+    /* the rectangle [6.7, 46.7] x [3.9, 43.9]: the centres of columns 7 ..
+     * 46 and rows 4 .. 43 */
+    const double ox = 6.7, oy = 3.9, cell = 0.2;
+    unsigned seed = 12345;
+    for (int j = 0; j <= CELLS; j++)
+        for (int i = 0; i <= CELLS; i++) {
+            double dx = 0, dy = 0;
+            seed = seed * 1103515245u + 12345u;
+            if (i > 0 && i < CELLS) dx = ((seed >> 8) % 1000 / 1000.0 - 0.5) * 0.6 * cell;
+            seed = seed * 1103515245u + 12345u;
+            if (j > 0 && j < CELLS) dy = ((seed >> 8) % 1000 / 1000.0 - 0.5) * 0.6 * cell;
+            tiny_v[j * (CELLS + 1) + i][0] = (float)(ox + i * cell + dx);
+            tiny_v[j * (CELLS + 1) + i][1] = (float)(oy + j * cell + dy);
+        }
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 0, 0xff);
+    glStencilOp(GL_INCR, GL_INCR, GL_INCR);
+    glVertexPointer(2, GL_FLOAT, 0, tiny_v);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    for (int winding = 0; winding < 2; winding++) {
+        int k = 0;
+        for (int j = 0; j < CELLS; j++)
+            for (int i = 0; i < CELLS; i++) {
+                GLuint a = (GLuint)(j * (CELLS + 1) + i), b = a + 1, c = a + CELLS + 1, d = c + 1;
+                GLuint t[6] = { a, b, d, a, d, c };
+                for (int m = 0; m < 6; m++) tiny_i[k++] = t[winding ? 5 - m : m];
+            }
+        glClearStencil(0);
+        glClear(GL_STENCIL_BUFFER_BIT);
+        glDrawElements(GL_TRIANGLES, k, GL_UNSIGNED_INT, tiny_i);
+        tiny_counts(winding ? "clockwise triangles" : "counter-clockwise triangles", 7, 4, 47, 44);
+    }
+    int k = 0;
+    for (int j = 0; j < CELLS; j++)
+        for (int i = 0; i < CELLS; i++) {
+            GLuint a = (GLuint)(j * (CELLS + 1) + i);
+            tiny_i[k++] = a; tiny_i[k++] = a + 1; tiny_i[k++] = a + CELLS + 2; tiny_i[k++] = a + CELLS + 1;
+        }
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glDrawElements(GL_QUADS, k, GL_UNSIGNED_INT, tiny_i);
+    tiny_counts("quads", 7, 4, 47, 44);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    for (int j = 0; j < CELLS; j++) {
+        glBegin(GL_TRIANGLE_STRIP);
+        for (int i = 0; i <= CELLS; i++) {
+            glVertex2fv(tiny_v[(j + 1) * (CELLS + 1) + i]);
+            glVertex2fv(tiny_v[j * (CELLS + 1) + i]);
+        }
+        glEnd();
+    }
+    tiny_counts("immediate strips", 7, 4, 47, 44);
+    glDisable(GL_STENCIL_TEST);
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
 /* The invariance piglit's quad-invariance asks for (a warning there, and
  * where llvmpipe warns): a smooth quad drawn alone on the left half and
  * the same quad drawn on the right half together with a second, clipped
@@ -626,6 +717,7 @@ int main(void)
     test_quad_invariance();
     test_polygon_stipple();
     test_fan();
+    test_tiny_triangles();
     test_pixel_centres();
     test_provoking();
     test_polygon_modes();
