@@ -7,7 +7,8 @@
  * frustum and user planes), flat and smooth shading, both provoking-vertex
  * conventions, faces, culling, two-sided lighting, polygon modes with edge
  * flags, polygon offset, lines (widths, stipple), points (sizes), the depth
- * test, scissor, colour mask, perspective, and lit meshes. */
+ * test, scissor, colour mask, perspective, and lit meshes (one of
+ * triangles far smaller than a pixel). */
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -577,6 +578,45 @@ static void arrays_scene(void)
     glDrawArrays(GL_POINTS, 0, 25 * 13);
     glDrawRangeElements(GL_LINE_STRIP, 0, 50, 50, GL_UNSIGNED_SHORT, mesh_i);
     glPopMatrix();
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glDisableClientState(GL_NORMAL_ARRAY);
+}
+
+/* A lit mesh of triangles far smaller than a pixel (a 256 x 256 grid
+ * over some 110 x 90 pixels): most cover no pixel centre, and the
+ * pipeline drops them before setup; the draw is large enough for every
+ * thread to walk it. */
+enum { DENSE = 256 };
+static float dense_v[(DENSE + 1) * (DENSE + 1)][3], dense_n[(DENSE + 1) * (DENSE + 1)][3];
+static GLuint dense_i[DENSE * DENSE * 6];
+
+static void dense_mesh_scene(void)
+{
+    for (int j = 0; j <= DENSE; j++)
+        for (int i = 0; i <= DENSE; i++) {
+            double x = -2.2 + 4.4 * i / DENSE, y = -1.8 + 3.6 * j / DENSE;
+            double dzdx = 0.5 * cos(3 * x) * cos(2 * y), dzdy = -0.33 * sin(3 * x) * sin(2 * y);
+            double l = sqrt(dzdx * dzdx + dzdy * dzdy + 1);
+            float *v = dense_v[j * (DENSE + 1) + i], *n = dense_n[j * (DENSE + 1) + i];
+            v[0] = (float)x; v[1] = (float)y; v[2] = (float)(0.167 * sin(3 * x) * cos(2 * y));
+            n[0] = (float)(-dzdx / l); n[1] = (float)(-dzdy / l); n[2] = (float)(1 / l);
+        }
+    int k = 0;
+    for (int j = 0; j < DENSE; j++)
+        for (int i = 0; i < DENSE; i++) {
+            GLuint a = (GLuint)(j * (DENSE + 1) + i), b = a + 1, c = a + DENSE + 1, d = c + 1;
+            dense_i[k++] = a; dense_i[k++] = b; dense_i[k++] = d;
+            dense_i[k++] = a; dense_i[k++] = d; dense_i[k++] = c;
+        }
+    lit_setup();
+    float diffuse[4] = { 0.8f, 0.5f, 0.3f, 1 };
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, diffuse);
+    glRotatef(-25, 1, 0, 0);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_NORMAL_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, dense_v);
+    glNormalPointer(GL_FLOAT, 0, dense_n);
+    glDrawElements(GL_TRIANGLES, k, GL_UNSIGNED_INT, dense_i);
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_NORMAL_ARRAY);
 }
@@ -1506,6 +1546,7 @@ int main(int argc, char **argv)
     begin_scene(); color_material_scene(); end_scene("color_material_separate_specular");
     build_mesh();
     begin_scene(); arrays_scene(); end_scene("arrays");
+    begin_scene(); dense_mesh_scene(); end_scene("dense_mesh");
     begin_scene(); interleaved_scene(); end_scene("interleaved_arrays");
     begin_scene(); lists_scene(); end_scene("display_lists");
     begin_scene(); pixels_scene(); end_scene("pixel_rectangles");
