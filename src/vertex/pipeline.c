@@ -685,16 +685,55 @@ IL_INLINE void finish_polygon(struct stage *st, struct il_wvert *w, int n, const
     }
 }
 
-static void stage_triangle(struct stage *st, size_t a, size_t b, size_t c, size_t provoking, int all_edges)
+/* The polygons of the modes GL_TRIANGLES .. GL_QUAD_STRIP, numbered in
+ * the order they are drawn (2.6.1, table 2.12 and ARB_provoking_vertex):
+ * how many n vertices make, and polygon k's vertices (their count
+ * returned), provoking vertex, and whether all its edges are boundary
+ * edges (strips and fans, 2.6.2). The vertices are base + j, or el[j]. */
+static size_t polygon_count(GLenum mode, size_t n)
 {
-    size_t idx[3] = { a, b, c };
-    stage_polygon(st, idx, 3, provoking, all_edges);
+    switch (mode) {
+    case GL_TRIANGLES: return n / 3;
+    case GL_TRIANGLE_STRIP:
+    case GL_TRIANGLE_FAN: return n >= 3 ? n - 2 : 0;
+    case GL_QUADS: return n / 4;
+    case GL_QUAD_STRIP: return n >= 4 ? (n - 2) / 2 : 0;
+    }
+    return 0;
 }
 
-static void stage_quad(struct stage *st, size_t a, size_t b, size_t c, size_t d, size_t provoking, int all_edges)
+IL_INLINE int polygon_of(GLenum mode, const uint32_t *el, size_t base, size_t k, int first, size_t idx[4],
+                         size_t *provoking, int *all_edges)
 {
-    size_t idx[4] = { a, b, c, d };
-    stage_polygon(st, idx, 4, provoking, all_edges);
+#define V(j) (el ? (size_t)el[j] : base + (size_t)(j))
+    switch (mode) {
+    case GL_TRIANGLES:
+        idx[0] = V(3 * k); idx[1] = V(3 * k + 1); idx[2] = V(3 * k + 2);
+        *provoking = first ? idx[0] : idx[2];
+        *all_edges = 0;
+        return 3;
+    case GL_TRIANGLE_STRIP: /* every other one turned back to the strip's winding */
+        idx[k & 1] = V(k); idx[!(k & 1)] = V(k + 1); idx[2] = V(k + 2);
+        *provoking = first ? V(k) : idx[2];
+        *all_edges = 1;
+        return 3;
+    case GL_TRIANGLE_FAN:
+        idx[0] = V(0); idx[1] = V(k + 1); idx[2] = V(k + 2);
+        *provoking = first ? idx[1] : idx[2];
+        *all_edges = 1;
+        return 3;
+    case GL_QUADS:
+        idx[0] = V(4 * k); idx[1] = V(4 * k + 1); idx[2] = V(4 * k + 2); idx[3] = V(4 * k + 3);
+        *provoking = first ? idx[0] : idx[3];
+        *all_edges = 0;
+        return 4;
+    default: /* GL_QUAD_STRIP */
+        idx[0] = V(2 * k); idx[1] = V(2 * k + 1); idx[2] = V(2 * k + 3); idx[3] = V(2 * k + 2);
+        *provoking = first ? idx[0] : idx[2];
+        *all_edges = 1;
+        return 4;
+    }
+#undef V
 }
 
 static void setup_planes(struct stage *st)
@@ -782,25 +821,19 @@ static void walk(struct stage *st_, GLenum mode, const uint32_t *el, size_t base
         if (mode == GL_LINE_LOOP && n >= 2)
             stage_line(&st, V(n - 1), V(0), first ? V(n - 1) : V(0), 0); /* the pattern continues */
         break;
-    case GL_TRIANGLES:
-        for (i = 0; i + 2 < n; i += 3) stage_triangle(&st, V(i), V(i + 1), V(i + 2), first ? V(i) : V(i + 2), 0);
-        break;
-    case GL_TRIANGLE_STRIP:
-        for (i = 0; i + 2 < n; i++) {
-            size_t p = first ? V(i) : V(i + 2);
-            if (i & 1) stage_triangle(&st, V(i + 1), V(i), V(i + 2), p, 1);
-            else stage_triangle(&st, V(i), V(i + 1), V(i + 2), p, 1);
-        }
-        break;
-    case GL_TRIANGLE_FAN:
-        for (i = 1; i + 1 < n; i++) stage_triangle(&st, V(0), V(i), V(i + 1), first ? V(i) : V(i + 1), 1);
-        break;
-    case GL_QUADS:
-        for (i = 0; i + 3 < n; i += 4) stage_quad(&st, V(i), V(i + 1), V(i + 2), V(i + 3), first ? V(i) : V(i + 3), 0);
-        break;
-    case GL_QUAD_STRIP:
-        for (i = 0; i + 3 < n; i += 2) stage_quad(&st, V(i), V(i + 1), V(i + 3), V(i + 2), first ? V(i) : V(i + 3), 1);
-        break;
+    /* each mode its own loop, polygon_of inlined for it */
+#define POLYGONS(M)                                                                        \
+    for (size_t k = 0, count = polygon_count(M, n); k < count; k++) {                      \
+        size_t idx[4], provoking;                                                          \
+        int all_edges, nv = polygon_of(M, el, base, k, first, idx, &provoking, &all_edges); \
+        stage_polygon(&st, idx, nv, provoking, all_edges);                                 \
+    }
+    case GL_TRIANGLES: POLYGONS(GL_TRIANGLES) break;
+    case GL_TRIANGLE_STRIP: POLYGONS(GL_TRIANGLE_STRIP) break;
+    case GL_TRIANGLE_FAN: POLYGONS(GL_TRIANGLE_FAN) break;
+    case GL_QUADS: POLYGONS(GL_QUADS) break;
+    case GL_QUAD_STRIP: POLYGONS(GL_QUAD_STRIP) break;
+#undef POLYGONS
     case GL_POLYGON:
         if (n >= 3 && n < ((size_t)1 << 28)) {
             size_t small[64], *idx = n <= 64 ? small : malloc(n * sizeof *idx);
