@@ -615,6 +615,17 @@ static void pending_update(struct il_context *ctx)
 
 static void raster_handoff(struct il_context *ctx);
 
+/* Entries ahead of the one being drawn are fetched into the cache: one
+ * thread queues them and another draws them, and without this each
+ * entry's first read waits for its lines to come across from the other
+ * core. */
+#define QUEUE_PREFETCH 2
+static inline void queued_prefetch(const struct queued *t)
+{
+    for (size_t b = 0; b < sizeof *t; b += 64)
+        __builtin_prefetch((const char *)t + b, 0);
+}
+
 /* An entry's fan triangles, in order, in the rows of thread index of count. */
 static void draw_queued(struct il_context *ctx, const struct il_raster_state *rs, const struct queued *t,
                         struct rows rows)
@@ -706,12 +717,19 @@ static void queue_job(void *arg, int index, int count)
 {
     const struct il_tri_queue *q = arg;
     if (q->binned && count == q->threads && count > 1) { /* this thread's bin */
-        for (int j = 0; j < q->nbin[index]; j++)
-            draw_queued(q->ctx, &q->rs, &q->t[q->bin[index][j]], (struct rows){ index, count });
+        const uint16_t *bin = q->bin[index];
+        for (int j = 0; j < q->nbin[index]; j++) {
+            if (j + QUEUE_PREFETCH < q->nbin[index])
+                queued_prefetch(&q->t[bin[j + QUEUE_PREFETCH]]);
+            draw_queued(q->ctx, &q->rs, &q->t[bin[j]], (struct rows){ index, count });
+        }
         return;
     }
-    for (int i = 0; i < q->n; i++)
+    for (int i = 0; i < q->n; i++) {
+        if (i + QUEUE_PREFETCH < q->n)
+            queued_prefetch(&q->t[i + QUEUE_PREFETCH]);
         draw_queued(q->ctx, &q->rs, &q->t[i], (struct rows){ index, count });
+    }
 }
 
 /* The queue handed over last is drawn. */
