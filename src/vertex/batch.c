@@ -30,10 +30,8 @@ static void free_arrays(struct il_batch *b)
     for (int k = 0; k < 3; k++) { free(b->normal[k]); free(b->secondary[k]); }
     free(b->edge);
     free(b->fogc);
-    for (int k = 0; k < 4; k++) {
-        free(b->clip[k]);
+    for (int k = 0; k < 4; k++)
         for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++) free(b->ttex[u][k]);
-    }
     for (int k = 0; k < 5; k++) free(b->win[k]);
     free(b->inside);
     free(b->outcode);

@@ -23,15 +23,16 @@ struct il_batch {
     double *eye[4];              /* eye coordinates */
     unsigned char *edge;
     int failed;                  /* an allocation failed: the primitive is dropped */
-    /* per vertex, once a draw begins (pipeline.c): clip coordinates and the
-     * final texture coordinates, computed once however often primitives
-     * share the vertex */
+    /* per vertex, once a draw begins (pipeline.c): the final texture
+     * coordinates, computed once however often primitives share the
+     * vertex (clip coordinates are not kept: a product of eye, computed
+     * again where needed) */
     size_t post_cap;
-    double *clip[4];
     float *ttex[IL_MAX_TEXTURE_UNITS][4];
     /* and, for a vertex inside every clip plane, its window coordinates
-     * (x, y, z, clip w), fog coordinate and point size: primitives of such
-     * vertices skip clipping and projection */
+     * (x, y, z, clip w), fog coordinate and point size (those two only
+     * when the draw reads them): primitives of such vertices skip
+     * clipping and projection */
     unsigned char *inside;
     uint32_t *outcode;           /* bit p: outside clip plane p (pipeline.c's numbering, at most 18) */
     double *win[5];

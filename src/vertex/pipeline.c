@@ -67,6 +67,16 @@ static int contains_long(const long *a, int n, long value)
     return 0;
 }
 
+/* Batch vertex i's clip coordinates: computed again where they are
+ * needed (clipping, the other sinks, the inspector) by the same product
+ * prepare_range takes, rather than stored for every vertex. */
+static void vertex_clip(const struct stage *st, size_t i, double clip[4])
+{
+    const struct il_batch *b = st->b;
+    double eye[4] = { b->eye[0][i], b->eye[1][i], b->eye[2][i], b->eye[3][i] };
+    mat4_transform(il_top_projection(st->ctx), eye, clip);
+}
+
 /* Which batch vertex each of n clipped vertices is (-1: made by
  * clipping): an inside vertex comes out of clipping unchanged. */
 static void explain_origins(const struct stage *st, const struct il_cvert *v, int n, const size_t *idx, int idx_n,
@@ -75,9 +85,11 @@ static void explain_origins(const struct stage *st, const struct il_cvert *v, in
     for (int i = 0; i < n; i++) {
         orig[i] = -1;
         for (int j = 0; j < idx_n && orig[i] < 0; j++) {
+            double clip[4];
+            vertex_clip(st, idx[j], clip);
             int same = 1;
             for (int k = 0; k < 4; k++)
-                same &= v[i].clip[k] == st->b->clip[k][idx[j]];
+                same &= v[i].clip[k] == clip[k];
             if (same)
                 orig[i] = (long)idx[j];
         }
@@ -275,19 +287,16 @@ struct prepare_job { const struct stage *st; size_t s, n; };
 static void prepare_range(const struct stage *st, size_t s, size_t e);
 static void prepare_job_run(void *arg, int index, int count);
 
-/* Clip coordinates and final texture coordinates of every batch vertex,
- * once per draw: 2.11 and 2.11.4. A unit's coordinates are computed when
- * it textures, and unit 0's for feedback too; the others stay as given.
- * 0 if memory ran out. */
+/* The final texture coordinates of every batch vertex, once per draw, and
+ * the window coordinates of those inside every clip plane: 2.11 and
+ * 2.11.4. A unit's coordinates are computed when it textures, and unit
+ * 0's for feedback too; the others stay as given. 0 if memory ran out. */
 static int prepare_vertices(struct stage *st)
 {
     struct il_batch *b = st->b;
     if (b->post_cap < b->n) {
         size_t cap = b->n;
         for (int k = 0; k < 4; k++) {
-            double *c = realloc(b->clip[k], cap * sizeof *c);
-            if (!c) return 0;
-            b->clip[k] = c;
             for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
                 float *t = realloc(b->ttex[u][k], cap * sizeof *t);
                 if (!t) return 0;
@@ -334,7 +343,6 @@ static void prepare_range(const struct stage *st, size_t s, size_t e)
     for (size_t i = s; i < e; i++) {
         double eye[4] = { b->eye[0][i], b->eye[1][i], b->eye[2][i], b->eye[3][i] }, clip[4];
         mat4_transform(p, eye, clip);
-        for (int k = 0; k < 4; k++) b->clip[k][i] = clip[k];
         for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
             if (!st->need[u])
                 continue;
@@ -356,8 +364,11 @@ static void prepare_range(const struct stage *st, size_t s, size_t e)
         if (in) {
             struct il_wvert w;
             project_position(ctx, &c, &w);
-            b->win[0][i] = w.x; b->win[1][i] = w.y; b->win[2][i] = w.z; b->win[3][i] = w.w; b->win[4][i] = w.fog;
-            b->psize[i] = w.size;
+            b->win[0][i] = w.x; b->win[1][i] = w.y; b->win[2][i] = w.z; b->win[3][i] = w.w;
+            if (st->need_fog)
+                b->win[4][i] = w.fog;
+            if (st->need_edges)
+                b->psize[i] = w.size;
             b->snap[0][i] = raster_snap_fixed(w.x);
             b->snap[1][i] = raster_snap_fixed(w.y);
         }
@@ -374,9 +385,10 @@ static void prepare_job_run(void *arg, int index, int count)
 static void load(const struct stage *st, size_t i, struct il_cvert *c)
 {
     const struct il_batch *b = st->b;
-    for (int k = 0; k < 4; k++) {
+    for (int k = 0; k < 4; k++)
         c->eye[k] = b->eye[k][i];
-        c->clip[k] = b->clip[k][i];
+    vertex_clip(st, i, c->clip);
+    for (int k = 0; k < 4; k++) {
         for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) /* unread ones zero, for clipping */
             c->tex[u][k] = st->need[u] ? b->ttex[u][k][i] : 0.0f;
     }
@@ -777,13 +789,8 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
     setup_planes(&st);
     for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
         st.need[u] = ctx->texactive[u].tex || (u == 0 && ctx->render_mode == GL_FEEDBACK);
-    if (!prepare_vertices(&st)) {
-        il_error(ctx, GL_OUT_OF_MEMORY);
-        return;
-    }
     st.need_secondary = st.need_fog = st.need_edges = 1;
     if (st.sink == &raster_sink) {
-        raster_begin_draw(ctx);
         st.reject_empty = ctx->s.polygon.mode[0] == GL_FILL && ctx->s.polygon.mode[1] == GL_FILL;
         st.bounds = raster_bounds(ctx);
         st.reject_uncovered = st.reject_empty && !ctx->explain;
@@ -794,6 +801,12 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
             st.need_edges = !st.reject_empty;
         }
     }
+    if (!prepare_vertices(&st)) {
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
+    }
+    if (st.sink == &raster_sink)
+        raster_begin_draw(ctx);
     if (!parallel_walk(&st, mode, el, n))
         walk_draw(&st, mode, el, n);
     raster_end_draw(ctx);
