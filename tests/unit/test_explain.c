@@ -254,7 +254,7 @@ static void textured_writers(void)
     glEnable(GL_TEXTURE_2D);
     glColor4f(0.5f, 1.0f, 0.25f, 1.0f);
     static const char *const writer[3] = { "line", "point", "bitmap" };
-    static const GLubyte bits[4] = { 0xff, 0xff, 0xff, 0xff };
+    static const GLubyte bits[16] = { 0xff, 0, 0, 0, 0xff, 0, 0, 0, 0xff, 0, 0, 0, 0xff, 0, 0, 0 }; /* rows of 4 bytes: GL_UNPACK_ALIGNMENT */
     for (int w = 0; w < 3; w++) {
         glClear(GL_COLOR_BUFFER_BIT);
         ilumina_explain_pixel(40, 30);
