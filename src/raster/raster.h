@@ -36,6 +36,14 @@ int32_t raster_snap_fixed(double v);
  * triangles (v[0], v[i], v[i + 1]) whose fan indices (the inspector's)
  * start at fan, joins the queue as one entry. */
 void raster_fan(struct il_context *ctx, const struct il_wvert *const *v, int n, double zoffset, int fan);
+/* The same in place: raster_fan_slot gives the queue's next entry (NULL:
+ * no memory for a queue; then raster_fan), whose vertices the caller
+ * writes; raster_fan_commit queues them as raster_fan would, their
+ * snapped x and y given (as raster_snap_fixed makes them) or NULL. Nothing
+ * may draw, flush or queue between the two; without a commit the entry
+ * is not queued. */
+struct il_wvert *raster_fan_slot(struct il_context *ctx);
+void raster_fan_commit(struct il_context *ctx, int n, const int32_t *sx, const int32_t *sy, double zoffset, int fan);
 void raster_flush(struct il_context *ctx);
 void raster_begin_draw(struct il_context *ctx);
 void raster_end_draw(struct il_context *ctx);

@@ -636,23 +636,61 @@ static void draw_queued(struct il_context *ctx, const struct il_raster_state *rs
     }
 }
 
-void raster_fan(struct il_context *ctx, const struct il_wvert *const *v, int n, double zoffset, int fan)
+struct il_wvert *raster_fan_slot(struct il_context *ctx)
 {
-    /* snapped here, so that a polygon of no area is not queued */
-    int32_t sx[4], sy[4];
-    for (int i = 0; i < n; i++) {
-        sx[i] = (int32_t)snap(v[i]->x);
-        sy[i] = (int32_t)snap(v[i]->y);
-    }
-    int area = 0;
-    for (int i = 1; i + 1 < n; i++)
-        area |= snapped_of(sx[0], sy[0], sx[i], sy[i], sx[i + 1], sy[i + 1]).area != 0;
-    if (!area)
-        return;
     struct il_tri_queue *q = ctx->tris;
     if (!q)
         q = ctx->tris = queue_new();
-    if (!q) { /* no memory for a queue: draw now */
+    if (!q)
+        return NULL;
+    if (q->n == QUEUE_MAX) {
+        raster_handoff(ctx);
+        q = ctx->tris; /* the handoff may have swapped the queues */
+    }
+    return q->t[q->n].v;
+}
+
+void raster_fan_commit(struct il_context *ctx, int n, const int32_t *given_x, const int32_t *given_y, double zoffset,
+                       int fan)
+{
+    struct il_tri_queue *q = ctx->tris;
+    struct queued *t = &q->t[q->n];
+    for (int i = 0; i < n; i++) { /* snapped here (or given), so that a polygon of no area is not queued */
+        t->sx[i] = given_x ? given_x[i] : (int32_t)snap(t->v[i].x);
+        t->sy[i] = given_y ? given_y[i] : (int32_t)snap(t->v[i].y);
+    }
+    int area = 0;
+    for (int i = 1; i + 1 < n; i++)
+        area |= snapped_of(t->sx[0], t->sy[0], t->sx[i], t->sy[i], t->sx[i + 1], t->sy[i + 1]).area != 0;
+    if (!area)
+        return;
+    if (q->n == 0) { /* the state its triangles are drawn with */
+        q->ctx = ctx;
+        raster_state_init(ctx, &q->rs);
+    }
+    q->n++;
+    ctx->tris_pending = 1;
+    int32_t minx = t->sx[0], maxx = t->sx[0], miny = t->sy[0], maxy = t->sy[0];
+    for (int i = 1; i < n; i++) {
+        minx = t->sx[i] < minx ? t->sx[i] : minx; maxx = t->sx[i] > maxx ? t->sx[i] : maxx;
+        miny = t->sy[i] < miny ? t->sy[i] : miny; maxy = t->sy[i] > maxy ? t->sy[i] : maxy;
+    }
+    t->n = n;
+    t->zoffset = zoffset;
+    t->tag = ctx->explain_tag;
+    t->fan = fan;
+    q->pixels += ((double)(maxx - minx) / ONE + 1) * ((double)(maxy - miny) / ONE + 1);
+}
+
+void raster_fan(struct il_context *ctx, const struct il_wvert *const *v, int n, double zoffset, int fan)
+{
+    struct il_wvert *slot = raster_fan_slot(ctx);
+    if (!slot) { /* no memory for a queue: draw now */
+        int32_t sx[4], sy[4];
+        for (int i = 0; i < n; i++) {
+            sx[i] = (int32_t)snap(v[i]->x);
+            sy[i] = (int32_t)snap(v[i]->y);
+        }
         struct il_raster_state rs;
         raster_state_init(ctx, &rs);
         for (int i = 1; i + 1 < n; i++) {
@@ -662,29 +700,8 @@ void raster_fan(struct il_context *ctx, const struct il_wvert *const *v, int n, 
         }
         return;
     }
-    if (q->n == QUEUE_MAX) {
-        raster_handoff(ctx);
-        q = ctx->tris; /* the handoff may have swapped the queues */
-    }
-    if (q->n == 0) { /* the state its triangles are drawn with */
-        q->ctx = ctx;
-        raster_state_init(ctx, &q->rs);
-    }
-    struct queued *t = &q->t[q->n++];
-    ctx->tris_pending = 1;
-    int32_t minx = sx[0], maxx = sx[0], miny = sy[0], maxy = sy[0];
-    for (int i = 0; i < n; i++) {
-        t->v[i] = *v[i];
-        t->sx[i] = sx[i];
-        t->sy[i] = sy[i];
-        minx = sx[i] < minx ? sx[i] : minx; maxx = sx[i] > maxx ? sx[i] : maxx;
-        miny = sy[i] < miny ? sy[i] : miny; maxy = sy[i] > maxy ? sy[i] : maxy;
-    }
-    t->n = n;
-    t->zoffset = zoffset;
-    t->tag = ctx->explain_tag;
-    t->fan = fan;
-    q->pixels += ((double)(maxx - minx) / ONE + 1) * ((double)(maxy - miny) / ONE + 1);
+    for (int i = 0; i < n; i++) slot[i] = *v[i];
+    raster_fan_commit(ctx, n, NULL, NULL, zoffset, fan);
 }
 
 /* Each thread's list of the triangles that can reach its row blocks, for

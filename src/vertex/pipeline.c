@@ -43,6 +43,10 @@ struct stage {
      * dense mesh's triangles. The inspector keeps them: it picks its
      * candidates by their boxes (explain_candidate). */
     int reject_uncovered;
+    /* and (reject_empty, the inspector off, one thread) an inside polygon
+     * is written straight into the rasterizer's queue (raster_fan_slot),
+     * not copied there from the stack */
+    int direct, in_slot;         /* in_slot: this polygon's window vertices are the queue's */
     /* what the rasterizer reads of an inside polygon's vertices besides
      * position, depth, w and the primary colour (the others are set to
      * 0, not copied): the secondary colour (when the colour sum adds it),
@@ -512,7 +516,10 @@ IL_INLINE int stage_polygon_inside(struct stage *st, const size_t *idx, int n, s
             raster_fan_misses(&st->bounds, sx, sy, n, x0, x1, y0, y1, st->part_index, st->part_count))
             return 1; /* a small polygon between the pixel centres */
     }
-    struct il_wvert w[4];
+    struct il_wvert local[4], *w = st->direct ? raster_fan_slot(st->ctx) : NULL;
+    st->in_slot = w != NULL;
+    if (!w)
+        w = local;
     for (int i = 0; i < n; i++) {
         size_t j = idx[i], c = st->flat ? provoking : j;
         w[i].x = b->win[0][j]; w[i].y = b->win[1][j]; w[i].z = b->win[2][j]; w[i].w = b->win[3][j];
@@ -660,15 +667,17 @@ IL_INLINE void finish_polygon(struct stage *st, struct il_wvert *w, int n, const
             GLenum mode = pg->mode[front ? 0 : 1];
             long *orig = ctx->explain && st->sink == &raster_sink
                        ? explain_polygon(st, w, n, v, idx, mode, front, provoking) : NULL;
+            int32_t sx[4], sy[4]; /* the batch's snapped vertices, of polygons that were not clipped */
+            int given = idx && n <= 4 && mode == GL_FILL;
+            for (int i = 0; given && i < n; i++) {
+                sx[i] = st->b->snap[0][idx[i]];
+                sy[i] = st->b->snap[1][idx[i]];
+            }
             if (mode == GL_FILL && st->part_count) {
-                int32_t sx[4], sy[4]; /* the batch's snapped vertices, of polygons that were not clipped */
-                int given = idx && n <= 4;
-                for (int i = 0; given && i < n; i++) {
-                    sx[i] = st->b->snap[0][idx[i]];
-                    sy[i] = st->b->snap[1][idx[i]];
-                }
                 raster_polygon_rows(ctx, &st->rs, w, n, given ? sx : NULL, given ? sy : NULL,
                                     polygon_offset(ctx, w, n, pg->offset_fill), st->part_index, st->part_count);
+            } else if (mode == GL_FILL && idx && st->in_slot) { /* w is the queue's entry */
+                raster_fan_commit(ctx, n, sx, sy, polygon_offset(ctx, w, n, pg->offset_fill), 0);
             } else if (mode == GL_FILL) {
                 st->sink->polygon(ctx, w, n, polygon_offset(ctx, w, n, pg->offset_fill));
             } else if (mode == GL_LINE) { /* 3.5.4: boundary edges as independent lines */
@@ -794,6 +803,7 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
         st.reject_empty = ctx->s.polygon.mode[0] == GL_FILL && ctx->s.polygon.mode[1] == GL_FILL;
         st.bounds = raster_bounds(ctx);
         st.reject_uncovered = st.reject_empty && !ctx->explain;
+        st.direct = st.reject_empty && !ctx->explain; /* walk_job_run's parts turn it off */
         if (!ctx->explain) { /* as raster_state_init's ncolors and fogged */
             const struct il_lighting_group *lg = &ctx->s.lighting;
             st.need_secondary = ctx->s.fog.color_sum || (lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR);
@@ -895,6 +905,7 @@ static void walk_job_run(void *arg, int index, int count)
     struct stage st = *j->st;
     st.part_index = index;
     st.part_count = count;
+    st.direct = 0; /* the queue is the calling thread's */
     raster_state_init(st.ctx, &st.rs);
     walk_draw(&st, j->mode, j->el, j->n);
 }
