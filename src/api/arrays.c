@@ -182,18 +182,22 @@ static void fill_columns(const struct il_context *ctx, size_t first, size_t s, s
     static const float unset[4] = { 0, 0, 0, 1 };
     for (int k = 0; k < 4; k++)
         fill_column(&a[IL_ARRAY_VERTEX], first, count, k, 0, unset[k], b->obj[k] + s);
+    const int colors = (b->reads & BATCH_READS_COLORS) != 0; /* what the draw reads (batch.h) */
     for (int k = 0; k < 3; k++) {
         if (a[IL_ARRAY_NORMAL].enabled) fill_column(&a[IL_ARRAY_NORMAL], first, count, k, 1, 0.0f, b->normal[k] + s);
         else fill_constant(cur->normal[k], count, b->normal[k] + s);
+        if (!colors) continue;
         if (a[IL_ARRAY_SECONDARY].enabled)
             fill_column(&a[IL_ARRAY_SECONDARY], first, count, k, 1, 0.0f, b->secondary[k] + s);
         else fill_constant(cur->secondary_color[k], count, b->secondary[k] + s);
     }
     for (int k = 0; k < 4; k++) {
-        if (a[IL_ARRAY_COLOR].enabled) fill_column(&a[IL_ARRAY_COLOR], first, count, k, 1, unset[k], b->color[k] + s);
+        if (!colors) {
+        } else if (a[IL_ARRAY_COLOR].enabled) fill_column(&a[IL_ARRAY_COLOR], first, count, k, 1, unset[k], b->color[k] + s);
         else fill_constant(cur->color[k], count, b->color[k] + s);
         for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
             const struct il_array *t = &a[IL_ARRAY_TEXCOORD + u];
+            if (!(b->reads & ((unsigned)BATCH_READS_TEX0 << u))) continue;
             if (t->enabled) fill_column(t, first, count, k, 0, unset[k], b->tex[u][k] + s);
             else fill_constant(cur->texcoord[u][k], count, b->tex[u][k] + s);
         }

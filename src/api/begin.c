@@ -19,6 +19,7 @@ int begin_primitive(struct il_context *ctx, GLenum mode)
     ctx->in_begin = GL_TRUE;
     ctx->begin_mode = mode;
     batch_reset(ctx->batch);
+    ctx->batch->reads = batch_reads(ctx);
     return 1;
 }
 

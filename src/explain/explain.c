@@ -65,6 +65,11 @@ int explain_start(struct il_context *ctx, int x, int y)
     e->y = y;
     e->next_tag = 1;
     ctx->explain = e;
+    if (ctx->in_begin) { /* begun inside glBegin/glEnd: the vertices so far may lack their colours */
+        if (!(ctx->batch->reads & BATCH_READS_COLORS))
+            ctx->batch->stored_from = ctx->batch->n;
+        ctx->batch->reads = BATCH_READS_ALL;
+    }
     return 1;
 }
 
@@ -226,9 +231,10 @@ uint32_t explain_candidate(struct il_context *ctx, enum il_explain_writer writer
         if (orig[i] < 0)
             continue;
         size_t j = (size_t)orig[i];
-        for (int k = 0; k < 4; k++) {
+        for (int k = 0; k < 4; k++) { /* a vertex made before explaining began in its glBegin/glEnd,
+                                          * while lit, was not given its colour: the current one */
             v->eye[k] = b->eye[k][j];
-            v->input_color[k] = b->color[k][j];
+            v->input_color[k] = j >= b->stored_from ? b->color[k][j] : ctx->s.current.color[k];
         }
         if (!lit)
             continue;

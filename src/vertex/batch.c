@@ -16,7 +16,22 @@
 
 struct il_batch *batch_create(void)
 {
-    return calloc(1, sizeof(struct il_batch));
+    struct il_batch *b = calloc(1, sizeof(struct il_batch));
+    if (b)
+        b->reads = BATCH_READS_ALL;
+    return b;
+}
+
+unsigned batch_reads(const struct il_context *ctx)
+{
+    if (ctx->explain || ctx->render_mode != GL_RENDER)
+        return BATCH_READS_ALL;
+    unsigned r = ctx->s.lighting.lighting ? 0 : BATCH_READS_COLORS;
+    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+        for (int t = 0; t < IL_TEX_TARGETS; t++)
+            if (ctx->s.texture.unit[u].enabled[t])
+                r |= (unsigned)BATCH_READS_TEX0 << u;
+    return r;
 }
 
 static void free_arrays(struct il_batch *b)
@@ -53,6 +68,8 @@ void batch_reset(struct il_batch *b)
     b->n = b->lit = 0;
     b->failed = 0;
     b->nruns = 0;
+    b->reads = BATCH_READS_ALL;
+    b->stored_from = 0;
 }
 
 int batch_end_run(struct il_batch *b)
@@ -132,10 +149,13 @@ void batch_add(struct il_context *ctx, float x, float y, float z, float w)
     size_t i = b->n++;
     b->obj[0][i] = x; b->obj[1][i] = y; b->obj[2][i] = z; b->obj[3][i] = w;
     for (int k = 0; k < 3; k++) b->normal[k][i] = cur->normal[k];
-    for (int k = 0; k < 4; k++) b->color[k][i] = cur->color[k];
-    for (int k = 0; k < 3; k++) b->secondary[k][i] = cur->secondary_color[k];
+    if (b->reads & BATCH_READS_COLORS) {
+        for (int k = 0; k < 4; k++) b->color[k][i] = cur->color[k];
+        for (int k = 0; k < 3; k++) b->secondary[k][i] = cur->secondary_color[k];
+    }
     for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
-        for (int k = 0; k < 4; k++) b->tex[u][k][i] = cur->texcoord[u][k];
+        if (b->reads & ((unsigned)BATCH_READS_TEX0 << u))
+            for (int k = 0; k < 4; k++) b->tex[u][k][i] = cur->texcoord[u][k];
     b->edge[i] = cur->edge_flag;
     b->fogc[i] = cur->fog_coord;
 }

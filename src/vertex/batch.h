@@ -43,7 +43,25 @@ struct il_batch {
      * lists.c): run r is the vertices [run_end[r - 1], run_end[r]), the
      * first from 0. With no runs the batch is one primitive. */
     size_t *run_end, nruns, runs_cap;
+    /* The attributes besides position, normal, fog coordinate and edge
+     * flag that the draw reads (batch_reads, at begin_primitive): the
+     * others need not be stored, and those who fill the batch may skip
+     * them. stored_from: the first vertex from which every attribute is
+     * stored (the inspector, begun inside glBegin/glEnd, reads colours). */
+    unsigned reads;
+    size_t stored_from;
 };
+
+enum {
+    BATCH_READS_COLORS = 1,      /* primary and secondary: read when unlit */
+    BATCH_READS_TEX0 = 2,        /* unit u's texture coordinates: BATCH_READS_TEX0 << u */
+    BATCH_READS_ALL = ~0u,
+};
+/* Which of those attributes a draw made under the context's state reads:
+ * the colours unless lighting is on, a unit's texture coordinates when a
+ * target of it is enabled; all of them in feedback and select modes and
+ * while the inspector is on. None of it can change inside glBegin/glEnd. */
+unsigned batch_reads(const struct il_context *ctx);
 
 struct il_batch *batch_create(void);
 void batch_destroy(struct il_batch *b);
