@@ -107,7 +107,9 @@ struct ilumina_vertex {
     double eye[4];               /* eye-space position */
     double normal[3];            /* eye-space normal, n M^-1 */
     double normal_used[3];       /* after GL_RESCALE_NORMAL and GL_NORMALIZE: what lighting used */
-    float input_color[4];        /* glColor at the vertex (the colour when unlit) */
+    float input_color[4];        /* glColor at the vertex (the colour when unlit); for a lit vertex
+                                  * given before explaining began inside its glBegin/glEnd, the
+                                  * current colour when it ended */
     int two_sided;               /* the back terms are set */
     struct ilumina_color_terms front, back;
 };
