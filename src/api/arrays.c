@@ -167,6 +167,17 @@ static void fill_constant(float v, size_t count, float *dst)
     for (size_t i = 0; i < count; i++) dst[i] = v;
 }
 
+/* Component k of an attribute for those elements: its array's, or the
+ * current value when it has none (which no element changes). */
+static void fill_attr(const struct il_array *a, size_t first, size_t count, int k, int normalized, float dflt,
+                      float current, float *dst)
+{
+    if (a->enabled)
+        fill_column(a, first, count, k, normalized, dflt, dst);
+    else
+        fill_constant(current, count, dst);
+}
+
 /* What fill_vertex(ctx, first + i, 1) does for i = 0 .. count - 1, one
  * attribute at a time into the batch: an attribute with an array takes its
  * elements, one without the current value (which no element changes). The
@@ -184,26 +195,18 @@ static void fill_columns(const struct il_context *ctx, size_t first, size_t s, s
         fill_column(&a[IL_ARRAY_VERTEX], first, count, k, 0, unset[k], b->obj[k] + s);
     const int colors = (b->reads & BATCH_READS_COLORS) != 0; /* what the draw reads (batch.h) */
     for (int k = 0; k < 3; k++) {
-        if (a[IL_ARRAY_NORMAL].enabled) fill_column(&a[IL_ARRAY_NORMAL], first, count, k, 1, 0.0f, b->normal[k] + s);
-        else fill_constant(cur->normal[k], count, b->normal[k] + s);
-        if (!colors) continue;
-        if (a[IL_ARRAY_SECONDARY].enabled)
-            fill_column(&a[IL_ARRAY_SECONDARY], first, count, k, 1, 0.0f, b->secondary[k] + s);
-        else fill_constant(cur->secondary_color[k], count, b->secondary[k] + s);
+        fill_attr(&a[IL_ARRAY_NORMAL], first, count, k, 1, 0.0f, cur->normal[k], b->normal[k] + s);
+        if (colors)
+            fill_attr(&a[IL_ARRAY_SECONDARY], first, count, k, 1, 0.0f, cur->secondary_color[k], b->secondary[k] + s);
     }
     for (int k = 0; k < 4; k++) {
-        if (!colors) {
-        } else if (a[IL_ARRAY_COLOR].enabled) fill_column(&a[IL_ARRAY_COLOR], first, count, k, 1, unset[k], b->color[k] + s);
-        else fill_constant(cur->color[k], count, b->color[k] + s);
-        for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
-            const struct il_array *t = &a[IL_ARRAY_TEXCOORD + u];
-            if (!(b->reads & ((unsigned)BATCH_READS_TEX0 << u))) continue;
-            if (t->enabled) fill_column(t, first, count, k, 0, unset[k], b->tex[u][k] + s);
-            else fill_constant(cur->texcoord[u][k], count, b->tex[u][k] + s);
-        }
+        if (colors)
+            fill_attr(&a[IL_ARRAY_COLOR], first, count, k, 1, unset[k], cur->color[k], b->color[k] + s);
+        for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
+            if (batch_reads_tex(b, u))
+                fill_attr(&a[IL_ARRAY_TEXCOORD + u], first, count, k, 0, unset[k], cur->texcoord[u][k], b->tex[u][k] + s);
     }
-    if (a[IL_ARRAY_FOGCOORD].enabled) fill_column(&a[IL_ARRAY_FOGCOORD], first, count, 0, 0, 0.0f, b->fogc + s);
-    else fill_constant(cur->fog_coord, count, b->fogc + s);
+    fill_attr(&a[IL_ARRAY_FOGCOORD], first, count, 0, 0, 0.0f, cur->fog_coord, b->fogc + s);
     if (a[IL_ARRAY_EDGEFLAG].enabled) {
         size_t stride = a[IL_ARRAY_EDGEFLAG].stride ? (size_t)a[IL_ARRAY_EDGEFLAG].stride : 1;
         const GLboolean *p = a[IL_ARRAY_EDGEFLAG].pointer;

@@ -537,7 +537,7 @@ static void geometry_vertices(struct il_context *ctx, const struct il_geom *g)
                 for (int a = 0; a < IL_ATTR_EDGE; a++) {
                     int unit = a - IL_ATTR_TEXCOORD;
                     if (((a == IL_ATTR_COLOR || a == IL_ATTR_SECONDARY) && !(b->reads & BATCH_READS_COLORS)) ||
-                        (unit >= 0 && unit < IL_MAX_TEXTURE_UNITS && !(b->reads & ((unsigned)BATCH_READS_TEX0 << unit))))
+                        (unit >= 0 && unit < IL_MAX_TEXTURE_UNITS && !batch_reads_tex(b, (unsigned)unit)))
                         continue; /* the draw does not read them (batch.h) */
                     size_t from = g->known_from[a] < g->n ? g->known_from[a] : g->n;
                     for (int k = 0; k < attr_size[a]; k++) {

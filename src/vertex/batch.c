@@ -154,7 +154,7 @@ void batch_add(struct il_context *ctx, float x, float y, float z, float w)
         for (int k = 0; k < 3; k++) b->secondary[k][i] = cur->secondary_color[k];
     }
     for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
-        if (b->reads & ((unsigned)BATCH_READS_TEX0 << u))
+        if (batch_reads_tex(b, u))
             for (int k = 0; k < 4; k++) b->tex[u][k][i] = cur->texcoord[u][k];
     b->edge[i] = cur->edge_flag;
     b->fogc[i] = cur->fog_coord;

@@ -62,6 +62,10 @@ enum {
  * target of it is enabled; all of them in feedback and select modes and
  * while the inspector is on. None of it can change inside glBegin/glEnd. */
 unsigned batch_reads(const struct il_context *ctx);
+static inline int batch_reads_tex(const struct il_batch *b, unsigned u)
+{
+    return (b->reads & ((unsigned)BATCH_READS_TEX0 << u)) != 0;
+}
 
 struct il_batch *batch_create(void);
 void batch_destroy(struct il_batch *b);
