@@ -114,6 +114,22 @@ static inline void raster_edge_setup(struct il_edge *e, int64_t px, int64_t py, 
     e->inv = 0.0;
 }
 
+/* The edges of the triangle of snapped vertices 0, 1, 2, made
+ * counter-clockwise (swap: its signed area is negative, and vertices 1
+ * and 2 are taken the other way round); e0 is opposite vertex 0, and so
+ * on. */
+static inline void raster_triangle_edges(int64_t x0, int64_t y0, int64_t x1, int64_t y1, int64_t x2, int64_t y2,
+                                         int swap, struct il_edge *e0, struct il_edge *e1, struct il_edge *e2)
+{
+    if (swap) {
+        int64_t tx = x1, ty = y1;
+        x1 = x2; y1 = y2; x2 = tx; y2 = ty;
+    }
+    raster_edge_setup(e0, x1, y1, x2, y2);
+    raster_edge_setup(e1, x2, y2, x0, y0);
+    raster_edge_setup(e2, x0, y0, x1, y1);
+}
+
 /* A box holding at most this many pixel centres is small enough for
  * raster_fan_misses to test each one. */
 #define RASTER_FEW_CENTRES 4
@@ -140,14 +156,8 @@ static inline int raster_fan_misses(const struct il_rect *r, const int32_t *sx, 
         int64_t area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
         if (area == 0)
             continue;
-        if (area < 0) { /* counter-clockwise, as the rasterizer makes it */
-            int64_t tx = x1, ty = y1;
-            x1 = x2; y1 = y2; x2 = tx; y2 = ty;
-        }
-        struct il_edge e[3];
-        raster_edge_setup(&e[0], x1, y1, x2, y2);
-        raster_edge_setup(&e[1], x2, y2, x0, y0);
-        raster_edge_setup(&e[2], x0, y0, x1, y1);
+        struct il_edge e[3]; /* as the rasterizer makes them */
+        raster_triangle_edges(x0, y0, x1, y1, x2, y2, area < 0, &e[0], &e[1], &e[2]);
         for (int64_t py = by0; py < by1; py++) {
             if (count > 1 && raster_block_mod(py >> RASTER_ROW_BLOCK_SHIFT, count) != index)
                 continue;

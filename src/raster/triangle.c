@@ -377,15 +377,12 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
             by1 = (last + 1) << ROW_BLOCK_SHIFT;
     }
     int swapped = area < 0;
-    if (area < 0) { /* make it counter-clockwise */
+    struct il_edge e0, e1, e2; /* e0 is opposite v0, and so on */
+    raster_triangle_edges(x0, y0, x1, y1, x2, y2, swapped, &e0, &e1, &e2);
+    if (swapped) { /* make it counter-clockwise */
         const struct il_wvert *t = v1; v1 = v2; v2 = t;
-        int64_t tx = x1, ty = y1; x1 = x2; y1 = y2; x2 = tx; y2 = ty;
         area = -area;
     }
-    struct il_edge e0, e1, e2; /* e0 is opposite v0, and so on */
-    raster_edge_setup(&e0, x1, y1, x2, y2);
-    raster_edge_setup(&e1, x2, y2, x0, y0);
-    raster_edge_setup(&e2, x0, y0, x1, y1);
     if (by1 - by0 >= 4) /* the rows' span bounds by reciprocals: three divisions, once */
         for (struct il_edge *e = &e0; e; e = e == &e0 ? &e1 : e == &e1 ? &e2 : NULL)
             if (e->a != 0)
