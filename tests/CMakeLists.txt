@@ -71,6 +71,8 @@ if(ILUMINA_AARCH64_CC AND ILUMINA_QEMU_AARCH64 AND NOT ILUMINA_SANITIZE
   add_test(NAME simd_neon COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_neon.sh ${CMAKE_SOURCE_DIR}
            ${ILUMINA_AARCH64_CC} ${ILUMINA_QEMU_AARCH64})
 endif()
+# The layers point down (docs/design.md): no include under src/ reaches up.
+add_test(NAME layers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_layers.sh ${CMAKE_SOURCE_DIR}/src)
 add_test(NAME exports COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_exports.sh
          $<TARGET_FILE:ilumina> ${CMAKE_SOURCE_DIR}/src/entry/entries.h)
 
