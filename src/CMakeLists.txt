@@ -2,7 +2,7 @@
 # the white-box tests take the same objects.
 add_library(ilumina_objs OBJECT
   core/math.c
-  core/error.c
+  state/error.c
   core/threads.c
   core/simd.c
   explain/explain.c

@@ -181,3 +181,29 @@ void il_sincos_deg(double deg, double *s, double *c)
 
 double il_cos_deg(double deg) { double s, c; il_sincos_deg(deg, &s, &c); return c; }
 double il_sin_deg(double deg) { double s, c; il_sincos_deg(deg, &s, &c); return s; }
+
+/* The normal matrix's inverse (2.11.3): cofactors over the determinant. */
+int mat3_inverse_of_upper(const double m[16], double out[9])
+{
+    /* a[r][c] = m[c*4 + r] */
+#define A(r, c) (m[(c) * 4 + (r)])
+    double c00 = A(1, 1) * A(2, 2) - A(1, 2) * A(2, 1);
+    double c01 = A(1, 2) * A(2, 0) - A(1, 0) * A(2, 2);
+    double c02 = A(1, 0) * A(2, 1) - A(1, 1) * A(2, 0);
+    double det = A(0, 0) * c00 + A(0, 1) * c01 + A(0, 2) * c02;
+    if (det == 0.0 || det != det) {
+        memset(out, 0, 9 * sizeof *out);
+        return 0;
+    }
+    out[0] = c00 / det;
+    out[1] = (A(0, 2) * A(2, 1) - A(0, 1) * A(2, 2)) / det;
+    out[2] = (A(0, 1) * A(1, 2) - A(0, 2) * A(1, 1)) / det;
+    out[3] = c01 / det;
+    out[4] = (A(0, 0) * A(2, 2) - A(0, 2) * A(2, 0)) / det;
+    out[5] = (A(0, 2) * A(1, 0) - A(0, 0) * A(1, 2)) / det;
+    out[6] = c02 / det;
+    out[7] = (A(0, 1) * A(2, 0) - A(0, 0) * A(2, 1)) / det;
+    out[8] = (A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0)) / det;
+#undef A
+    return 1;
+}

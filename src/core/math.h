@@ -11,6 +11,7 @@
  *   il_log2, il_exp2
  *   il_cos_deg, il_sin_deg   angles in degrees; multiples of 90 are exact
  *   il_sqrt          the correctly rounded square root
+ *   mat3_inverse_of_upper   the normal matrix (state/derive.c)
  */
 #ifndef IL_CORE_MATH_H
 #define IL_CORE_MATH_H
@@ -48,5 +49,9 @@ static inline double il_floor(double x)
     double t = (double)(long long)x;
     return t > x ? t - 1.0 : t;
 }
+
+/* The inverse of the upper-left 3x3 of a column-major 4x4 m, row-major
+ * in out[9]; 0 (and out zero) if singular. */
+int mat3_inverse_of_upper(const double m[16], double out[9]);
 
 #endif

@@ -4,7 +4,6 @@
 #include "state/context.h"
 
 #include "core/math.h"
-#include "vertex/transform.h"
 
 static void unit3(const double in[3], double out[3])
 {
@@ -66,7 +65,7 @@ void derive_update(struct il_context *ctx)
 {
     struct il_derived *d = &ctx->derived;
     if (ctx->dirty & IL_DIRTY_MODELVIEW) {
-        mat3_inverse_of_upper(il_top_modelview(ctx), d->normal_matrix);
+        mat3_inverse_of_upper(il_top_modelview(ctx)->m, d->normal_matrix);
         const double *q = d->normal_matrix; /* 2.11.3: third row of M^-1 */
         double len = il_sqrt(q[6] * q[6] + q[7] * q[7] + q[8] * q[8]);
         d->rescale = len > 0.0 ? 1.0 / len : 0.0;

@@ -7,8 +7,6 @@
 
 void mat4_identity(il_mat4 *m);
 void mat4_mul(il_mat4 *out, const il_mat4 *a, const il_mat4 *b); /* out = a b */
-/* The inverse of the upper-left 3x3, row-major in out[9]; 0 if singular. */
-int mat3_inverse_of_upper(const il_mat4 *m, double out[9]);
 void mat4_transform(const il_mat4 *m, const double in[4], double out[4]);
 /* The inverse of a 4x4; 0 if singular. */
 int mat4_inverse(const il_mat4 *m, il_mat4 *out);

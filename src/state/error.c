@@ -1,4 +1,7 @@
-/* error.c: the error flag (2.5) and the per-thread current context. */
+/* error.c: the error flag (2.5) and the per-thread current context.
+ * (A context let go draws its queued triangles first: raster_flush is
+ * declared in context.h for the entry-point prologues, and is the one
+ * call up that state/ makes.) */
 #include "state/context.h"
 
 static _Thread_local struct il_context *current_context;
