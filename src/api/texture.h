@@ -1,6 +1,6 @@
 /* texture.h: what texture.c and texenv.c offer the rest of the library:
- * the shared name table, the context's texture setup, the parts display
- * lists replay, and completeness for the rasterizer. */
+ * the shared name table, the context's texture setup, and the parts display
+ * lists replay. */
 #ifndef IL_API_TEXTURE_H
 #define IL_API_TEXTURE_H
 
@@ -15,9 +15,6 @@ void texture_context_end(struct il_context *ctx);  /* bindings released */
 
 int texture_target_index(GLenum target);           /* IL_TEX_*, or -1 */
 GLenum texture_base_format(GLenum internal);       /* table 3.16; 0 if not a format */
-
-/* levels a unit samples from base_level, 0 if incomplete (3.8.10) */
-int texture_complete(const struct il_texobj *o, int target);
 
 /* display-list replay */
 void texture_image_unpacked(struct il_context *ctx, int dims, GLenum target, GLint level, GLint internal,

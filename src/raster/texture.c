@@ -2,16 +2,69 @@
  *
  * Texels are RGBA8 (api/texture.c); they are filtered in double, in a
  * fixed order, and the result is one double colour per unit. Nothing here
- * depends on the CPU or the libc. */
+ * depends on the CPU or the libc. Completeness (3.8.10) is decided here
+ * too, at each draw (texture_prepare). */
 #include "raster/texture.h"
 
-#include "api/texture.h"
 #include "core/math.h"
 
 #include <string.h>
 #if defined(__x86_64__)
 #include <emmintrin.h>
 #endif
+
+/* ---- completeness (3.8.10) ---- */
+
+/* The size of an image without its border, in the target's dimensions. */
+static void inner_size(const struct il_teximage *im, int t, int *w, int *h, int *d)
+{
+    *w = im->width - 2 * im->border;
+    *h = t >= IL_TEX_2D ? im->height - 2 * im->border : 1;
+    *d = t == IL_TEX_3D ? im->depth - 2 * im->border : 1;
+}
+
+static int image_matches(const struct il_teximage *a, const struct il_teximage *base, int t, int w, int h, int d)
+{
+    int aw, ah, ad;
+    inner_size(a, t, &aw, &ah, &ad);
+    return a->texels && a->border == base->border && a->internal_format == base->internal_format &&
+           aw == w && ah == h && ad == d;
+}
+
+/* The number of levels from base_level a unit samples (>= 1), or 0 if the
+ * texture is not complete, which turns the unit off (3.8.15). */
+int texture_complete(const struct il_texobj *o, int t)
+{
+    const struct il_texparams *p = &o->p;
+    int nlev = texture_max_levels(t);
+    if (p->base_level >= nlev || p->base_level > p->max_level)
+        return 0;
+    int faces = t == IL_TEX_CUBE ? 6 : 1;
+    const struct il_teximage *base = &o->image[0][p->base_level];
+    if (!base->texels)
+        return 0;
+    int w, h, d;
+    inner_size(base, t, &w, &h, &d);
+    for (int f = 1; f < faces; f++) /* cube completeness */
+        if (!image_matches(&o->image[f][p->base_level], base, t, w, h, d) || w != h)
+            return 0;
+    int mip = p->min_filter != GL_NEAREST && p->min_filter != GL_LINEAR;
+    if (!mip)
+        return 1;
+    /* 3.8.10: levels base .. q, each half the one before */
+    int levels = 1, lw = w, lh = h, ld = d;
+    while ((lw > 1 || lh > 1 || ld > 1) && p->base_level + levels <= p->max_level &&
+           p->base_level + levels < nlev) {
+        lw = lw > 1 ? lw / 2 : 1;
+        lh = lh > 1 ? lh / 2 : 1;
+        ld = ld > 1 ? ld / 2 : 1;
+        for (int f = 0; f < faces; f++)
+            if (!image_matches(&o->image[f][p->base_level + levels], base, t, lw, lh, ld))
+                return 0;
+        levels++;
+    }
+    return levels;
+}
 
 void texture_prepare(struct il_context *ctx)
 {

@@ -11,6 +11,14 @@
 
 #include "state/context.h"
 
+/* How many mipmap levels a target's images have room for. */
+static inline int texture_max_levels(int t)
+{
+    return t == IL_TEX_3D ? IL_MAX_3D_TEXTURE_LEVELS : t == IL_TEX_CUBE ? IL_MAX_CUBE_LEVELS : IL_MAX_TEXTURE_LEVELS;
+}
+/* levels a unit samples from base_level, 0 if incomplete (3.8.10) */
+int texture_complete(const struct il_texobj *o, int target);
+
 /* Decide which units texture at the next draw: ctx->texactive and
  * ctx->texturing. Cheap; call before each primitive batch or rectangle. */
 void texture_prepare(struct il_context *ctx);
