@@ -65,7 +65,16 @@ static void feedback_polygon(struct il_context *ctx, const struct il_wvert *v, i
         fb_vertex(ctx, &v[i]);
 }
 
-const struct il_sink feedback_sink = { feedback_point, feedback_line, feedback_polygon };
+/* 5.3: a vertex's texture coordinates are unit 0's, texturing or not */
+static unsigned feedback_reads(const struct il_context *ctx)
+{
+    (void)ctx;
+    return IL_SINK_READS_ALL | IL_SINK_READS_TEX0;
+}
+
+const struct il_sink feedback_sink = {
+    .point = feedback_point, .line = feedback_line, .polygon = feedback_polygon, .reads = feedback_reads,
+};
 
 /* 5.3: glBitmap, glDrawPixels and glCopyPixels write a token and the
  * raster position as a vertex */
@@ -119,7 +128,7 @@ static void select_polygon(struct il_context *ctx, const struct il_wvert *v, int
         select_hit(ctx, v[i].z);
 }
 
-const struct il_sink select_sink = { select_point, select_line, select_polygon };
+const struct il_sink select_sink = { .point = select_point, .line = select_line, .polygon = select_polygon };
 
 void select_raster_hit(struct il_context *ctx, double z) { select_hit(ctx, z); }
 

@@ -250,6 +250,95 @@ uint32_t explain_candidate(struct il_context *ctx, enum il_explain_writer writer
     return c->tag;
 }
 
+/* ---- the pipeline's hooks (inspector.h) ---- */
+
+static int contains_long(const long *a, int n, long value)
+{
+    for (int i = 0; i < n; i++)
+        if (a[i] == value)
+            return 1;
+    return 0;
+}
+
+/* Which batch vertex each of n clipped vertices is (-1: made by
+ * clipping): an inside vertex comes out of clipping unchanged. */
+static void explain_origins(struct il_context *ctx, const struct il_cvert *v, int n, const size_t *idx, int idx_n,
+                            long *orig)
+{
+    for (int i = 0; i < n; i++) {
+        orig[i] = -1;
+        for (int j = 0; j < idx_n && orig[i] < 0; j++) {
+            double clip[4];
+            pipeline_vertex_clip(ctx, idx[j], clip);
+            int same = 1;
+            for (int k = 0; k < 4; k++)
+                same &= v[i].clip[k] == clip[k];
+            if (same)
+                orig[i] = (long)idx[j];
+        }
+    }
+}
+
+/* The primitive is a candidate if its box may hold the pixel: its tag
+ * goes with it to the rasterizer (ctx->explain_tag). */
+static void explain_primitive(struct il_context *ctx, const struct il_explain_source *src,
+                              enum il_explain_writer writer, const struct il_wvert *w, int n, const long *orig,
+                              int front, int clipped, size_t provoking)
+{
+    ctx->explain_tag = 0;
+    struct ilumina_primitive prim = {
+        .draw = ctx->explain->draws, .index = src->index, .front = front, .clipped = clipped,
+        .flat = src->flat, .provoking = src->flat ? (int)provoking : -1, .polygon_vertices = n,
+    };
+    snprintf(prim.mode, sizeof prim.mode, "%s", explain_mode_name(src->mode));
+    ctx->explain_tag = explain_candidate(ctx, writer, w, n, orig, &prim);
+}
+
+void explain_point(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w, size_t i)
+{
+    long orig = (long)i;
+    explain_primitive(ctx, src, IL_WRITER_POINT, w, 1, &orig, 1, 0, i);
+}
+
+void explain_line(struct il_context *ctx, const struct il_explain_source *src, const struct il_cvert *a,
+                  const struct il_cvert *b, const struct il_wvert *wa, const struct il_wvert *wb,
+                  const size_t idx[2], size_t provoking)
+{
+    struct il_wvert w[2] = { *wa, *wb };
+    struct il_cvert cv[2] = { *a, *b };
+    long orig[2];
+    explain_origins(ctx, cv, 2, idx, 2, orig);
+    explain_primitive(ctx, src, IL_WRITER_LINE, w, 2, orig, 1, orig[0] < 0 || orig[1] < 0, provoking);
+}
+
+long *explain_polygon(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w, int n,
+                      const struct il_cvert *v, const size_t *idx, GLenum mode, int front, size_t provoking)
+{
+    long *orig = malloc((size_t)n * sizeof *orig);
+    if (!orig)
+        return NULL;
+    if (v)
+        explain_origins(ctx, v, n, src->poly_idx, src->poly_n, orig);
+    else
+        for (int i = 0; i < n; i++) orig[i] = (long)idx[i];
+    if (mode == GL_FILL)
+        explain_primitive(ctx, src, IL_WRITER_TRIANGLE, w, n, orig, front,
+                          v && (n != src->poly_n || contains_long(orig, n, -1)), provoking);
+    return orig;
+}
+
+void explain_edge(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w,
+                  const long *orig, int i, int j, int front, int clipped, size_t provoking)
+{
+    if (j < 0) {
+        explain_primitive(ctx, src, IL_WRITER_POINT, &w[i], 1, &orig[i], front, clipped, provoking);
+        return;
+    }
+    struct il_wvert e2[2] = { w[i], w[j] };
+    long o2[2] = { orig[i], orig[j] };
+    explain_primitive(ctx, src, IL_WRITER_LINE, e2, 2, o2, front, clipped, provoking);
+}
+
 /* ---- the rasterizer ---- */
 
 void explain_hit(struct il_context *ctx, uint32_t tag, enum il_explain_writer writer, int fan,

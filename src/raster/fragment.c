@@ -4,7 +4,7 @@
 #include "raster/raster.h"
 
 #include "core/math.h"
-#include "explain/explain.h"
+#include "state/inspector.h"
 #include "raster/framebuffer.h"
 
 #include <string.h>

@@ -11,7 +11,7 @@
 #include "raster/raster.h"
 
 #include "core/math.h"
-#include "explain/explain.h"
+#include "state/inspector.h"
 #include "raster/texture.h"
 
 #include <string.h>
@@ -194,4 +194,16 @@ static void raster_polygon(struct il_context *ctx, const struct il_wvert *v, int
     }
 }
 
-const struct il_sink raster_sink = { raster_point, raster_line, raster_polygon };
+const struct il_sink raster_sink = {
+    .point = raster_point, .line = raster_line, .polygon = raster_polygon,
+    .reads = raster_reads,
+    .explained = 1,
+    .begin_draw = raster_begin_draw,
+    .end_draw = raster_end_draw,
+    .bounds = raster_bounds,
+    .polygon_slot = raster_fan_slot,
+    .polygon_commit = raster_fan_commit,
+    .flush = raster_flush,
+    .part_run = raster_part_run,
+    .part_polygon = raster_part_polygon,
+};

@@ -4,16 +4,9 @@
 #define IL_RASTER_RASTER_H
 
 #include "core/math.h"
+#include "raster/coverage.h"
 #include "raster/texture.h"
 #include "vertex/pipeline.h"
-
-/* Sub-pixel precision: every primitive's window x and y snap to 1/256 pixel
- * before rasterization. */
-#define IL_SUBPIXEL_BITS 8
-
-/* v snapped to the sub-pixel grid: as a double, and in sub-pixel units */
-double raster_snap(double v);
-int32_t raster_snap_fixed(double v);
 
 /* Triangles join the context's queue. raster_flush draws everything
  * queued before it returns, on the worker pool when that is large
@@ -49,130 +42,7 @@ void raster_begin_draw(struct il_context *ctx);
 void raster_end_draw(struct il_context *ctx);
 void raster_discard(struct il_context *ctx);
 /* The region fragments may land in: the framebuffer, cut by the scissor. */
-struct il_rect { int x0, y0, x1, y1; };
 struct il_rect raster_bounds(const struct il_context *ctx);
-
-/* The pixels whose centres (p + 1/2 pixel, in sub-pixel units) can lie
- * in [min, max] (sub-pixel units): [*p0, *p1), cut to [lo, hi). */
-static inline void raster_centre_range(int64_t min, int64_t max, int lo, int hi, int64_t *p0, int64_t *p1)
-{
-    const int64_t one = (int64_t)1 << IL_SUBPIXEL_BITS;
-    int64_t a = (min - one / 2 + one - 1) >> IL_SUBPIXEL_BITS, b = ((max - one / 2) >> IL_SUBPIXEL_BITS) + 1;
-    *p0 = a < lo ? lo : a;
-    *p1 = b > hi ? hi : b;
-}
-
-/* 1 if a triangle whose snapped vertices (sub-pixel units) have this
- * bounding box holds no pixel centre inside r: the rasterizer's first
- * test, for rejecting polygons before any setup (inline: a large draw
- * asks it of every triangle on every thread) */
-static inline int raster_box_empty(const struct il_rect *r, int32_t minx, int32_t maxx, int32_t miny, int32_t maxy)
-{
-    int64_t bx0, bx1, by0, by1;
-    raster_centre_range(minx, maxx, r->x0, r->x1, &bx0, &bx1);
-    raster_centre_range(miny, maxy, r->y0, r->y1, &by0, &by1);
-    return bx0 >= bx1 || by0 >= by1;
-}
-
-/* Rows belong to threads by blocks of 2^RASTER_ROW_BLOCK_SHIFT: thread
- * index of count draws the blocks b with b mod count == index. */
-#define RASTER_ROW_BLOCK_SHIFT 4
-/* b mod count, for b >= 0 (a power of two, the usual count, by a mask:
- * an integer division costs tens of cycles, and the question is asked
- * per triangle and per row) */
-static inline int64_t raster_block_mod(int64_t b, int count)
-{
-    return (count & (count - 1)) == 0 ? (b & (count - 1)) : b % count;
-}
-/* The first block from b >= 0 that is thread index's. */
-static inline int64_t raster_own_block_from(int64_t b, int index, int count)
-{
-    int64_t d = index - raster_block_mod(b, count);
-    return b + (d < 0 ? d + count : d);
-}
-
-/* A triangle's edge function E(x, y) = a x + b y + c, exact in 64-bit
- * integers of sub-pixel units. */
-struct il_edge {
-    int64_t a, b, c;
-    int64_t bias;        /* 0 for top-left edges, 1 otherwise: E - bias >= 0 is inside */
-    double inv;          /* 1 / |a ONE|, for the span bounds (triangle.c; 0 until set) */
-};
-
-/* The edge from p to q of a counter-clockwise triangle (window y up): the
- * inside is on the left. Left edges go down (dy < 0); top edges are
- * horizontal and go left (dy == 0, dx < 0). A pixel centre on an edge
- * belongs to the triangle only if the edge is a top or a left edge, so
- * triangles sharing an edge never both draw, nor both miss, a pixel. */
-static inline void raster_edge_setup(struct il_edge *e, int64_t px, int64_t py, int64_t qx, int64_t qy)
-{
-    int64_t dx = qx - px, dy = qy - py;
-    e->a = -dy;
-    e->b = dx;
-    e->c = dy * px - dx * py;
-    e->bias = (dy < 0 || (dy == 0 && dx < 0)) ? 0 : 1;
-    e->inv = 0.0;
-}
-
-/* The edges of the triangle of snapped vertices 0, 1, 2, made
- * counter-clockwise (swap: its signed area is negative, and vertices 1
- * and 2 are taken the other way round); e0 is opposite vertex 0, and so
- * on. */
-static inline void raster_triangle_edges(int64_t x0, int64_t y0, int64_t x1, int64_t y1, int64_t x2, int64_t y2,
-                                         int swap, struct il_edge *e0, struct il_edge *e1, struct il_edge *e2)
-{
-    if (swap) {
-        int64_t tx = x1, ty = y1;
-        x1 = x2; y1 = y2; x2 = tx; y2 = ty;
-    }
-    raster_edge_setup(e0, x1, y1, x2, y2);
-    raster_edge_setup(e1, x2, y2, x0, y0);
-    raster_edge_setup(e2, x0, y0, x1, y1);
-}
-
-/* A box holding at most this many pixel centres is small enough for
- * raster_fan_misses to test each one. */
-#define RASTER_FEW_CENTRES 4
-
-/* 1 if the fan (v0, vi, vi+1) of a polygon's snapped vertices sx, sy (n
- * of them, their box minx .. maxy) covers no pixel centre inside r in the
- * rows of the blocks b with b mod count == index (count 0: every row),
- * found by testing each centre of a small box with the rasterizer's own
- * edge functions: such a polygon would draw nothing, and is dropped
- * before any setup. 0 when it covers one, or its box is not small. */
-static inline int raster_fan_misses(const struct il_rect *r, const int32_t *sx, const int32_t *sy, int n,
-                                    int32_t minx, int32_t maxx, int32_t miny, int32_t maxy, int index, int count)
-{
-    const int64_t one = (int64_t)1 << IL_SUBPIXEL_BITS;
-    int64_t bx0, bx1, by0, by1;
-    raster_centre_range(minx, maxx, r->x0, r->x1, &bx0, &bx1);
-    raster_centre_range(miny, maxy, r->y0, r->y1, &by0, &by1);
-    if (bx0 >= bx1 || by0 >= by1)
-        return 1;
-    if ((bx1 - bx0) * (by1 - by0) > RASTER_FEW_CENTRES)
-        return 0;
-    for (int i = 1; i + 1 < n; i++) {
-        int64_t x0 = sx[0], y0 = sy[0], x1 = sx[i], y1 = sy[i], x2 = sx[i + 1], y2 = sy[i + 1];
-        int64_t area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0);
-        if (area == 0)
-            continue;
-        struct il_edge e[3]; /* as the rasterizer makes them */
-        raster_triangle_edges(x0, y0, x1, y1, x2, y2, area < 0, &e[0], &e[1], &e[2]);
-        for (int64_t py = by0; py < by1; py++) {
-            if (count > 1 && raster_block_mod(py >> RASTER_ROW_BLOCK_SHIFT, count) != index)
-                continue;
-            int64_t cy = py * one + one / 2;
-            for (int64_t px = bx0; px < bx1; px++) {
-                int64_t cx = px * one + one / 2;
-                if (e[0].a * cx + e[0].b * cy + e[0].c - e[0].bias >= 0 &&
-                    e[1].a * cx + e[1].b * cy + e[1].c - e[1].bias >= 0 &&
-                    e[2].a * cx + e[2].b * cy + e[2].c - e[2].bias >= 0)
-                    return 0;
-            }
-        }
-    }
-    return 1;
-}
 
 /* What the rasterizer reads from the state: the same for every triangle
  * drawn until the state changes, so read once (raster_state_init). */
@@ -198,6 +68,10 @@ struct il_raster_state {
     int early_depth;
 };
 void raster_state_init(struct il_context *ctx, struct il_raster_state *rs);
+/* What the rasterizer reads of a vertex (il_sink.reads), as
+ * raster_state_init decides ncolors and fogged; edge flags and point
+ * sizes only when a polygon mode is not GL_FILL. */
+unsigned raster_reads(const struct il_context *ctx);
 
 /* A convex polygon drawn now (not queued), only the rows of the blocks b
  * with b % count == index: one thread's part of a draw that several walk
@@ -205,18 +79,11 @@ void raster_state_init(struct il_context *ctx, struct il_raster_state *rs);
  * y when known (NULL: they are computed). */
 void raster_polygon_rows(struct il_context *ctx, const struct il_raster_state *rs, const struct il_wvert *v, int n,
                          const int32_t *sx, const int32_t *sy, double zoffset, int index, int count);
-/* Does a polygon whose snapped vertices span miny .. maxy (sub-pixel
- * units) have a pixel-centre row inside r in a block b with b % count ==
- * index? (a cheap test before setting it up, for one thread's part) */
-static inline int raster_box_touches(const struct il_rect *r, int32_t miny, int32_t maxy, int index, int count)
-{
-    int64_t by0, by1;
-    raster_centre_range(miny, maxy, r->y0, r->y1, &by0, &by1);
-    if (by0 >= by1)
-        return 0;
-    int64_t b0 = by0 >> RASTER_ROW_BLOCK_SHIFT, b1 = (by1 - 1) >> RASTER_ROW_BLOCK_SHIFT;
-    return raster_own_block_from(b0, index, count) <= b1;
-}
+/* The sink's parallel walk (pipeline.h): walk runs with a thread's own
+ * il_raster_state, which raster_part_polygon draws with. */
+void raster_part_run(struct il_context *ctx, void (*walk)(void *arg, const void *part), void *arg);
+void raster_part_polygon(struct il_context *ctx, const void *part, const struct il_wvert *v, int n,
+                         const int32_t *sx, const int32_t *sy, double zoffset, int index, int count);
 void raster_context_end(struct il_context *ctx); /* frees the queue */
 void raster_line(struct il_context *ctx, const struct il_wvert *a, const struct il_wvert *b,
                  int first, double zoffset);

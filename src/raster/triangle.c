@@ -11,7 +11,7 @@
 #include "core/math.h"
 #include "core/simd.h"
 #include "core/threads.h"
-#include "explain/explain.h"
+#include "state/inspector.h"
 #include "raster/framebuffer.h"
 #include "raster/span.h"
 #include "raster/texture.h"
@@ -71,6 +71,19 @@ static int64_t own_block_from(int64_t b, struct rows rows)
  * comes first, so that the colour of a fragment it rejects is not
  * interpolated (early depth rejection, which changes nothing: the colour
  * has no other use). */
+unsigned raster_reads(const struct il_context *ctx)
+{
+    const struct il_lighting_group *lg = &ctx->s.lighting;
+    unsigned r = 0;
+    if (ctx->s.fog.color_sum || (lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR))
+        r |= IL_SINK_READS_SECONDARY;
+    if (ctx->s.fog.enabled)
+        r |= IL_SINK_READS_FOG;
+    if (ctx->s.polygon.mode[0] != GL_FILL || ctx->s.polygon.mode[1] != GL_FILL)
+        r |= IL_SINK_READS_EDGES;
+    return r;
+}
+
 void raster_state_init(struct il_context *ctx, struct il_raster_state *rs)
 {
     memset(rs, 0, sizeof *rs); /* padding too: raster_begin_draw compares them whole */
@@ -284,7 +297,7 @@ static int stipple_passes(const struct il_context *ctx, int64_t px, int64_t py)
     return (ctx->s.stipple.pattern[sy * 4 + sx / 8] >> (7 - sx % 8)) & 1;
 }
 
-/* The inspector (explain.h): the fragment this triangle gives the
+/* The inspector (state/inspector.h): the fragment this triangle gives the
  * explained pixel, if it has one in this thread's rows, computed as the
  * loop below computes it and taken through the fragment operations
  * without a write, before the triangle is drawn. Its vertices are listed
@@ -539,6 +552,19 @@ void raster_polygon_rows(struct il_context *ctx, const struct il_raster_state *r
     }
 }
 
+void raster_part_run(struct il_context *ctx, void (*walk)(void *arg, const void *part), void *arg)
+{
+    struct il_raster_state rs;
+    raster_state_init(ctx, &rs);
+    walk(arg, &rs);
+}
+
+void raster_part_polygon(struct il_context *ctx, const void *part, const struct il_wvert *v, int n,
+                         const int32_t *sx, const int32_t *sy, double zoffset, int index, int count)
+{
+    raster_polygon_rows(ctx, part, v, n, sx, sy, zoffset, index, count);
+}
+
 /* The row blocks holding the pixel-centre rows inside r of a polygon
  * whose snapped vertices span miny .. maxy: [*b0, *b1]; 0 if none. */
 static int box_blocks(const struct il_rect *r, int64_t miny, int64_t maxy, int64_t *b0, int64_t *b1)
@@ -576,7 +602,7 @@ struct il_tri_queue {
         struct il_wvert v[4];
         int32_t sx[4], sy[4];    /* snapped (raster_snap_fixed) */
         double zoffset;
-        uint32_t tag;            /* the inspector's candidate, or 0 (explain.h) */
+        uint32_t tag;            /* the inspector's candidate, or 0 (state/inspector.h) */
         int fan;                 /* the fan index of its first triangle in the polygon */
         int n;                   /* 3 or 4 */
     } t[QUEUE_MAX];

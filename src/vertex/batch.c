@@ -5,7 +5,7 @@
 
 #include "core/math.h"
 #include "core/threads.h"
-#include "explain/explain.h"
+#include "state/inspector.h"
 #include "vertex/light.h"
 #include "vertex/transform.h"
 

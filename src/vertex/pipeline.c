@@ -3,8 +3,7 @@
 
 #include "core/math.h"
 #include "core/threads.h"
-#include "explain/explain.h"
-#include "raster/raster.h"
+#include "state/inspector.h"
 #include "raster/texture.h"
 #include "vertex/batch.h"
 #include "vertex/texgen.h"
@@ -32,10 +31,10 @@ struct stage {
      * this thread rasterizes the row blocks b with b % part_count ==
      * part_index; part_count 0 when one thread draws through the sink */
     int part_index, part_count;
-    struct il_raster_state rs;   /* for a part: the state the rasterizer reads */
-    /* filled polygons to the framebuffer (always so for a part): those of
-     * inside vertices that hold no pixel centre of the bounds, or none in
-     * a part's rows, are dropped before any setup */
+    const void *part;            /* for a part: the sink's state for it (il_sink.part_run) */
+    /* filled polygons to a sink with a box test (always so for a part):
+     * those of inside vertices that hold no pixel centre of the bounds,
+     * or none in a part's rows, are dropped before any setup */
     int reject_empty;
     struct il_rect bounds;
     /* and (reject_empty, the inspector off) those of small boxes that
@@ -43,33 +42,19 @@ struct stage {
      * dense mesh's triangles. The inspector keeps them: it picks its
      * candidates by their boxes (explain_candidate). */
     int reject_uncovered;
-    /* and (reject_empty, the inspector off, one thread) an inside polygon
-     * is written straight into the rasterizer's queue (raster_fan_slot),
-     * not copied there from the stack */
+    /* and (reject_empty, the inspector off, one thread, a sink with a
+     * polygon slot) an inside polygon is written straight into the sink's
+     * storage (the rasterizer's queue), not copied there from the stack */
     int direct, in_slot;         /* in_slot: this polygon's window vertices are the queue's */
-    /* what the rasterizer reads of an inside polygon's vertices besides
-     * position, depth, w and the primary colour (the others are set to
-     * 0, not copied): the secondary colour (when the colour sum adds it),
-     * the fog coordinate, the point size and edge flags (point and line
-     * modes); everything for the other sinks and the inspector */
+    /* what the sink reads of an inside polygon's vertices besides
+     * position, depth, w and the primary colour (il_sink.reads; the
+     * others are set to 0, not copied): everything for the inspector */
     int need_secondary, need_fog, need_edges;
-    /* the inspector (explain.h): the draw's mode, the primitive's number
-     * in it, and a polygon's vertices in the batch */
-    GLenum mode;
-    long prim_index;
-    const size_t *poly_idx;
-    int poly_n;
+    /* the inspector watches this draw (ctx->explain, and a sink it
+     * explains), and what it is told of each primitive (inspector.h) */
+    int explaining;
+    struct il_explain_source src;
 };
-
-/* ---- the inspector ---- */
-
-static int contains_long(const long *a, int n, long value)
-{
-    for (int i = 0; i < n; i++)
-        if (a[i] == value)
-            return 1;
-    return 0;
-}
 
 /* Batch vertex i's clip coordinates: computed again where they are
  * needed (clipping, the other sinks, the inspector) by the same product
@@ -81,40 +66,10 @@ static void vertex_clip(const struct stage *st, size_t i, double clip[4])
     mat4_transform(il_top_projection(st->ctx), eye, clip);
 }
 
-/* Which batch vertex each of n clipped vertices is (-1: made by
- * clipping): an inside vertex comes out of clipping unchanged. */
-static void explain_origins(const struct stage *st, const struct il_cvert *v, int n, const size_t *idx, int idx_n,
-                            long *orig)
+void pipeline_vertex_clip(struct il_context *ctx, size_t i, double clip[4])
 {
-    for (int i = 0; i < n; i++) {
-        orig[i] = -1;
-        for (int j = 0; j < idx_n && orig[i] < 0; j++) {
-            double clip[4];
-            vertex_clip(st, idx[j], clip);
-            int same = 1;
-            for (int k = 0; k < 4; k++)
-                same &= v[i].clip[k] == clip[k];
-            if (same)
-                orig[i] = (long)idx[j];
-        }
-    }
-}
-
-/* The primitive is a candidate if its box may hold the pixel: its tag
- * goes with it to the rasterizer (ctx->explain_tag). */
-static void explain_primitive(struct stage *st, enum il_explain_writer writer, const struct il_wvert *w, int n,
-                              const long *orig, int front, int clipped, size_t provoking)
-{
-    struct il_context *ctx = st->ctx;
-    ctx->explain_tag = 0;
-    if (!ctx->explain || st->sink != &raster_sink)
-        return;
-    struct ilumina_primitive prim = {
-        .draw = ctx->explain->draws, .index = st->prim_index, .front = front, .clipped = clipped,
-        .flat = st->flat, .provoking = st->flat ? (int)provoking : -1, .polygon_vertices = n,
-    };
-    snprintf(prim.mode, sizeof prim.mode, "%s", explain_mode_name(st->mode));
-    ctx->explain_tag = explain_candidate(ctx, writer, w, n, orig, &prim);
+    struct stage st = { .ctx = ctx, .b = ctx->batch };
+    vertex_clip(&st, i, clip);
 }
 
 /* ---- clipping ---- */
@@ -373,7 +328,7 @@ static void prepare_range(const struct stage *st, size_t s, size_t e)
                 b->win[4][i] = w.fog;
             if (st->need_edges)
                 b->psize[i] = w.size;
-            b->snap[0][i] = raster_snap_fixed(w.x);
+            b->snap[0][i] = raster_snap_fixed(w.x); /* for the box test (raster/coverage.h) */
             b->snap[1][i] = raster_snap_fixed(w.y);
         }
     }
@@ -411,25 +366,23 @@ static void take_colors(struct il_cvert *c, const struct il_cvert *provoking)
 
 static void stage_point(struct stage *st, size_t i)
 {
-    st->prim_index++;
+    st->src.index++;
     struct il_cvert c;
     load(st, i, &c);
     if (outcode(st, &c) || !(c.clip[3] > 0.0))
         return;
     struct il_wvert w;
     pipeline_project(st->ctx, &c, IL_FRONT, &w);
-    if (st->ctx->explain) {
-        long orig = (long)i;
-        explain_primitive(st, IL_WRITER_POINT, &w, 1, &orig, 1, 0, i);
-    }
+    if (st->explaining)
+        explain_point(st->ctx, &st->src, &w, i);
     st->sink->point(st->ctx, &w, 0.0);
-    if (st->ctx->explain)
+    if (st->explaining)
         st->ctx->explain_tag = 0;
 }
 
 static void stage_line(struct stage *st, size_t i, size_t j, size_t provoking, int first)
 {
-    st->prim_index++;
+    st->src.index++;
     struct il_cvert a, b;
     load(st, i, &a);
     load(st, j, &b);
@@ -444,16 +397,10 @@ static void stage_line(struct stage *st, size_t i, size_t j, size_t provoking, i
     struct il_wvert wa, wb;
     pipeline_project(st->ctx, &a, IL_FRONT, &wa);
     pipeline_project(st->ctx, &b, IL_FRONT, &wb);
-    if (st->ctx->explain) {
-        struct il_wvert w[2] = { wa, wb };
-        struct il_cvert cv[2] = { a, b };
-        size_t idx[2] = { i, j };
-        long orig[2];
-        explain_origins(st, cv, 2, idx, 2, orig);
-        explain_primitive(st, IL_WRITER_LINE, w, 2, orig, 1, orig[0] < 0 || orig[1] < 0, provoking);
-    }
+    if (st->explaining)
+        explain_line(st->ctx, &st->src, &a, &b, &wa, &wb, (size_t[2]){ i, j }, provoking);
     st->sink->line(st->ctx, &wa, &wb, first, 0.0);
-    if (st->ctx->explain)
+    if (st->explaining)
         st->ctx->explain_tag = 0;
 }
 
@@ -516,7 +463,7 @@ IL_INLINE int stage_polygon_inside(struct stage *st, const size_t *idx, int n, s
             raster_fan_misses(&st->bounds, sx, sy, n, x0, x1, y0, y1, st->part_index, st->part_count))
             return 1; /* a small polygon between the pixel centres */
     }
-    struct il_wvert local[4], *w = st->direct ? raster_fan_slot(st->ctx) : NULL;
+    struct il_wvert local[4], *w = st->direct ? st->sink->polygon_slot(st->ctx) : NULL;
     st->in_slot = w != NULL;
     if (!w)
         w = local;
@@ -591,47 +538,12 @@ static __attribute__((noinline)) void stage_polygon_clipped(struct stage *st, co
 /* all_edges: strips and fans, whose edges are all boundary edges (2.6.2) */
 static void stage_polygon(struct stage *st, const size_t *idx, int n, size_t provoking, int all_edges)
 {
-    st->prim_index++;
-    st->poly_idx = idx;
-    st->poly_n = n;
+    st->src.index++;
+    st->src.poly_idx = idx;
+    st->src.poly_n = n;
     if (n <= 4 && stage_polygon_inside(st, idx, n, provoking, all_edges))
         return;
     stage_polygon_clipped(st, idx, n, provoking, all_edges);
-}
-
-/* The inspector's part of finish_polygon, kept out of its way: the batch
- * vertex of each of the polygon's window vertices (for its edges and
- * points too), and the polygon itself as a candidate when it is filled.
- * The caller frees what it returns (NULL: no memory). */
-static __attribute__((noinline, cold)) long *explain_polygon(struct stage *st, const struct il_wvert *w, int n,
-                                                            const struct il_cvert *v, const size_t *idx, GLenum mode,
-                                                            int front, size_t provoking)
-{
-    long *orig = malloc((size_t)n * sizeof *orig);
-    if (!orig)
-        return NULL;
-    if (v)
-        explain_origins(st, v, n, st->poly_idx, st->poly_n, orig);
-    else
-        for (int i = 0; i < n; i++) orig[i] = (long)idx[i];
-    if (mode == GL_FILL)
-        explain_primitive(st, IL_WRITER_TRIANGLE, w, n, orig, front,
-                          v && (n != st->poly_n || contains_long(orig, n, -1)), provoking);
-    return orig;
-}
-
-/* The inspector: a polygon's edge i-j drawn as a line, or its vertex i
- * as a point (j < 0), is a candidate. */
-static __attribute__((noinline, cold)) void explain_edge(struct stage *st, const struct il_wvert *w, const long *orig,
-                                                        int i, int j, int front, int clipped, size_t provoking)
-{
-    if (j < 0) {
-        explain_primitive(st, IL_WRITER_POINT, &w[i], 1, &orig[i], front, clipped, provoking);
-        return;
-    }
-    struct il_wvert e2[2] = { w[i], w[j] };
-    long o2[2] = { orig[i], orig[j] };
-    explain_primitive(st, IL_WRITER_LINE, e2, 2, o2, front, clipped, provoking);
 }
 
 /* Facing, culling and the polygon mode (3.5), from window coordinates;
@@ -665,8 +577,7 @@ IL_INLINE void finish_polygon(struct stage *st, struct il_wvert *w, int n, const
                     }
                 }
             GLenum mode = pg->mode[front ? 0 : 1];
-            long *orig = ctx->explain && st->sink == &raster_sink
-                       ? explain_polygon(st, w, n, v, idx, mode, front, provoking) : NULL;
+            long *orig = st->explaining ? explain_polygon(ctx, &st->src, w, n, v, idx, mode, front, provoking) : NULL;
             int32_t sx[4], sy[4]; /* the batch's snapped vertices, of polygons that were not clipped */
             int given = idx && n <= 4 && mode == GL_FILL;
             for (int i = 0; given && i < n; i++) {
@@ -674,10 +585,10 @@ IL_INLINE void finish_polygon(struct stage *st, struct il_wvert *w, int n, const
                 sy[i] = st->b->snap[1][idx[i]];
             }
             if (mode == GL_FILL && st->part_count) {
-                raster_polygon_rows(ctx, &st->rs, w, n, given ? sx : NULL, given ? sy : NULL,
-                                    polygon_offset(ctx, w, n, pg->offset_fill), st->part_index, st->part_count);
-            } else if (mode == GL_FILL && idx && st->in_slot) { /* w is the queue's entry */
-                raster_fan_commit(ctx, n, sx, sy, polygon_offset(ctx, w, n, pg->offset_fill), 0);
+                st->sink->part_polygon(ctx, st->part, w, n, given ? sx : NULL, given ? sy : NULL,
+                                       polygon_offset(ctx, w, n, pg->offset_fill), st->part_index, st->part_count);
+            } else if (mode == GL_FILL && idx && st->in_slot) { /* w is the sink's slot */
+                st->sink->polygon_commit(ctx, n, sx, sy, polygon_offset(ctx, w, n, pg->offset_fill), 0);
             } else if (mode == GL_FILL) {
                 st->sink->polygon(ctx, w, n, polygon_offset(ctx, w, n, pg->offset_fill));
             } else if (mode == GL_LINE) { /* 3.5.4: boundary edges as independent lines */
@@ -686,7 +597,7 @@ IL_INLINE void finish_polygon(struct stage *st, struct il_wvert *w, int n, const
                     if (w[i].edge) {
                         int i1 = i + 1 == n ? 0 : i + 1;
                         if (orig)
-                            explain_edge(st, w, orig, i, i1, front, v != NULL, provoking);
+                            explain_edge(ctx, &st->src, w, orig, i, i1, front, v != NULL, provoking);
                         st->sink->line(ctx, &w[i], &w[i1], 1, zoff);
                     }
             } else { /* GL_POINT: vertices that start a boundary edge */
@@ -694,7 +605,7 @@ IL_INLINE void finish_polygon(struct stage *st, struct il_wvert *w, int n, const
                 for (int i = 0; i < n; i++)
                     if (w[i].edge) {
                         if (orig)
-                            explain_edge(st, w, orig, i, -1, front, v != NULL, provoking);
+                            explain_edge(ctx, &st->src, w, orig, i, -1, front, v != NULL, provoking);
                         st->sink->point(ctx, &w[i], zoff);
                     }
             }
@@ -787,39 +698,42 @@ void pipeline_draw(struct il_context *ctx, GLenum mode)
 void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *el, size_t n)
 {
     struct il_batch *b = ctx->batch;
-    struct stage st = { .ctx = ctx, .b = b, .mode = mode, .prim_index = -1 };
+    struct stage st = { .ctx = ctx, .b = b, .src = { .mode = mode, .index = -1 } };
     texture_prepare(ctx);
-    if (ctx->explain && ctx->render_mode == GL_RENDER)
+    const struct il_sink *sink = ctx->render_mode == GL_FEEDBACK ? &feedback_sink
+                               : ctx->render_mode == GL_SELECT ? &select_sink : &raster_sink;
+    st.sink = sink;
+    st.explaining = ctx->explain && sink->explained;
+    if (st.explaining)
         explain_note_draw(ctx);
-    st.sink = ctx->render_mode == GL_FEEDBACK ? &feedback_sink
-            : ctx->render_mode == GL_SELECT ? &select_sink : &raster_sink;
-    st.flat = ctx->s.lighting.shade_model == GL_FLAT;
+    st.flat = st.src.flat = ctx->s.lighting.shade_model == GL_FLAT;
     st.first_convention = ctx->s.lighting.provoking_vertex == GL_FIRST_VERTEX_CONVENTION;
     setup_planes(&st);
+    unsigned reads = sink->reads ? sink->reads(ctx) : IL_SINK_READS_ALL;
+    if (ctx->explain) /* the inspector reads every vertex whole */
+        reads |= IL_SINK_READS_ALL;
     for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
-        st.need[u] = ctx->texactive[u].tex || (u == 0 && ctx->render_mode == GL_FEEDBACK);
-    st.need_secondary = st.need_fog = st.need_edges = 1;
-    if (st.sink == &raster_sink) {
+        st.need[u] = ctx->texactive[u].tex || (u == 0 && (reads & IL_SINK_READS_TEX0));
+    st.need_secondary = (reads & IL_SINK_READS_SECONDARY) != 0;
+    st.need_fog = (reads & IL_SINK_READS_FOG) != 0;
+    st.need_edges = (reads & IL_SINK_READS_EDGES) != 0;
+    if (sink->bounds) {
         st.reject_empty = ctx->s.polygon.mode[0] == GL_FILL && ctx->s.polygon.mode[1] == GL_FILL;
-        st.bounds = raster_bounds(ctx);
+        st.bounds = sink->bounds(ctx);
         st.reject_uncovered = st.reject_empty && !ctx->explain;
-        st.direct = st.reject_empty && !ctx->explain; /* walk_job_run's parts turn it off */
-        if (!ctx->explain) { /* as raster_state_init's ncolors and fogged */
-            const struct il_lighting_group *lg = &ctx->s.lighting;
-            st.need_secondary = ctx->s.fog.color_sum || (lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR);
-            st.need_fog = ctx->s.fog.enabled;
-            st.need_edges = !st.reject_empty;
-        }
+        /* walk_job_run's parts turn it off */
+        st.direct = st.reject_empty && !ctx->explain && sink->polygon_slot && sink->polygon_commit;
     }
     if (!prepare_vertices(&st)) {
         il_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
-    if (st.sink == &raster_sink)
-        raster_begin_draw(ctx);
+    if (sink->begin_draw)
+        sink->begin_draw(ctx);
     if (!parallel_walk(&st, mode, el, n))
         walk_draw(&st, mode, el, n);
-    raster_end_draw(ctx);
+    if (sink->end_draw) /* (the recorders: nothing is queued, glRenderMode drew the queue) */
+        sink->end_draw(ctx);
 }
 
 /* The primitives of vertices base .. base + n - 1 (el NULL), or of
@@ -899,27 +813,34 @@ static void walk_draw(struct stage *st, GLenum mode, const uint32_t *el, size_t 
  * pixels are the same either way). */
 struct walk_job { const struct stage *st; GLenum mode; const uint32_t *el; size_t n; };
 
+struct walk_part { const struct walk_job *j; struct stage st; };
+
+static void walk_part_run(void *arg, const void *part)
+{
+    struct walk_part *p = arg;
+    p->st.part = part;
+    walk_draw(&p->st, p->j->mode, p->j->el, p->j->n);
+}
+
 static void walk_job_run(void *arg, int index, int count)
 {
-    const struct walk_job *j = arg;
-    struct stage st = *j->st;
-    st.part_index = index;
-    st.part_count = count;
-    st.direct = 0; /* the queue is the calling thread's */
-    raster_state_init(st.ctx, &st.rs);
-    walk_draw(&st, j->mode, j->el, j->n);
+    struct walk_part p = { arg, *((const struct walk_job *)arg)->st };
+    p.st.part_index = index;
+    p.st.part_count = count;
+    p.st.direct = 0; /* the slot is the calling thread's */
+    p.st.sink->part_run(p.st.ctx, walk_part_run, &p);
 }
 
 static int parallel_walk(struct stage *st, GLenum mode, const uint32_t *el, size_t n)
 {
     struct il_context *ctx = st->ctx;
     const struct il_polygon_group *pg = &ctx->s.polygon;
-    if (st->sink != &raster_sink || mode < GL_TRIANGLES || mode == GL_POLYGON || ctx->explain ||
+    if (!st->sink->part_run || !st->sink->bounds || mode < GL_TRIANGLES || mode == GL_POLYGON || ctx->explain ||
         pg->mode[0] != GL_FILL || pg->mode[1] != GL_FILL || threads_count() < 2)
         return 0;
     if (!(n >= PARALLEL_VERTICES || (n > 3 && threads_parallel_pixels() == 0.0)))
         return 0;
-    raster_flush(ctx); /* earlier triangles first */
+    st->sink->flush(ctx); /* earlier triangles first */
     struct walk_job job = { st, mode, el, n };
     return threads_run(walk_job_run, &job);
 }
