@@ -72,7 +72,7 @@ static unsigned feedback_reads(const struct il_context *ctx)
     return IL_SINK_READS_ALL | IL_SINK_READS_TEX0;
 }
 
-const struct il_sink feedback_sink = {
+static const struct il_sink feedback_sink = {
     .point = feedback_point, .line = feedback_line, .polygon = feedback_polygon, .reads = feedback_reads,
 };
 
@@ -128,7 +128,7 @@ static void select_polygon(struct il_context *ctx, const struct il_wvert *v, int
         select_hit(ctx, v[i].z);
 }
 
-const struct il_sink select_sink = { .point = select_point, .line = select_line, .polygon = select_polygon };
+static const struct il_sink select_sink = { .point = select_point, .line = select_line, .polygon = select_polygon };
 
 void select_raster_hit(struct il_context *ctx, double z) { select_hit(ctx, z); }
 
@@ -190,6 +190,7 @@ IL_EXPORT GLint GLAPIENTRY glRenderMode(GLenum mode)
         break;
     }
     ctx->render_mode = mode;
+    ctx->sink = mode == GL_FEEDBACK ? &feedback_sink : mode == GL_SELECT ? &select_sink : NULL;
     if (mode == GL_SELECT) {
         ctx->select.count = 0;
         ctx->select.hits = 0;

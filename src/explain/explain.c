@@ -51,6 +51,8 @@ static void candidates_drop(struct il_explain *e, int keep_hit)
     e->ncand = k;
 }
 
+static const struct il_explain_hooks hooks;
+
 int explain_start(struct il_context *ctx, int x, int y)
 {
     if (ctx->tris_pending)
@@ -64,6 +66,7 @@ int explain_start(struct il_context *ctx, int x, int y)
     e->x = x;
     e->y = y;
     e->next_tag = 1;
+    e->hooks = &hooks;
     ctx->explain = e;
     if (ctx->in_begin) { /* begun inside glBegin/glEnd: the vertices so far may lack their colours */
         if (!(ctx->batch->reads & BATCH_READS_COLORS))
@@ -91,7 +94,7 @@ void explain_free(struct il_context *ctx)
 
 /* ---- the vertex stage ---- */
 
-void explain_note_lighting(struct il_context *ctx, size_t s, size_t e_)
+static void hook_note_lighting(struct il_context *ctx, size_t s, size_t e_)
 {
     struct il_explain *e = ctx->explain;
     if (s == 0)
@@ -120,7 +123,7 @@ void explain_note_lighting(struct il_context *ctx, size_t s, size_t e_)
         e->vertex_material[i] = (uint32_t)(e->nmaterial - 1);
 }
 
-void explain_note_draw(struct il_context *ctx)
+static void hook_note_draw(struct il_context *ctx)
 {
     ctx->explain->draws++;
 }
@@ -294,15 +297,15 @@ static void explain_primitive(struct il_context *ctx, const struct il_explain_so
     ctx->explain_tag = explain_candidate(ctx, writer, w, n, orig, &prim);
 }
 
-void explain_point(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w, size_t i)
+static void hook_point(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w, size_t i)
 {
     long orig = (long)i;
     explain_primitive(ctx, src, IL_WRITER_POINT, w, 1, &orig, 1, 0, i);
 }
 
-void explain_line(struct il_context *ctx, const struct il_explain_source *src, const struct il_cvert *a,
-                  const struct il_cvert *b, const struct il_wvert *wa, const struct il_wvert *wb,
-                  const size_t idx[2], size_t provoking)
+static void hook_line(struct il_context *ctx, const struct il_explain_source *src, const struct il_cvert *a,
+                      const struct il_cvert *b, const struct il_wvert *wa, const struct il_wvert *wb,
+                      const size_t idx[2], size_t provoking)
 {
     struct il_wvert w[2] = { *wa, *wb };
     struct il_cvert cv[2] = { *a, *b };
@@ -311,8 +314,8 @@ void explain_line(struct il_context *ctx, const struct il_explain_source *src, c
     explain_primitive(ctx, src, IL_WRITER_LINE, w, 2, orig, 1, orig[0] < 0 || orig[1] < 0, provoking);
 }
 
-long *explain_polygon(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w, int n,
-                      const struct il_cvert *v, const size_t *idx, GLenum mode, int front, size_t provoking)
+static long *hook_polygon(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w, int n,
+                          const struct il_cvert *v, const size_t *idx, GLenum mode, int front, size_t provoking)
 {
     long *orig = malloc((size_t)n * sizeof *orig);
     if (!orig)
@@ -327,8 +330,8 @@ long *explain_polygon(struct il_context *ctx, const struct il_explain_source *sr
     return orig;
 }
 
-void explain_edge(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w,
-                  const long *orig, int i, int j, int front, int clipped, size_t provoking)
+static void hook_edge(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w,
+                      const long *orig, int i, int j, int front, int clipped, size_t provoking)
 {
     if (j < 0) {
         explain_primitive(ctx, src, IL_WRITER_POINT, &w[i], 1, &orig[i], front, clipped, provoking);
@@ -341,8 +344,8 @@ void explain_edge(struct il_context *ctx, const struct il_explain_source *src, c
 
 /* ---- the rasterizer ---- */
 
-void explain_hit(struct il_context *ctx, uint32_t tag, enum il_explain_writer writer, int fan,
-                 const double linear[3], const double weight[3], const struct ilumina_fragment *rec)
+static void hook_hit(struct il_context *ctx, uint32_t tag, enum il_explain_writer writer, int fan,
+                     const double linear[3], const double weight[3], const struct ilumina_fragment *rec)
 {
     struct il_explain *e = ctx->explain;
     e->have_hit = 1;
@@ -359,7 +362,7 @@ void explain_hit(struct il_context *ctx, uint32_t tag, enum il_explain_writer wr
     h->frag = *rec;
 }
 
-void explain_note_texturing(struct il_context *ctx, const float untextured[4], const struct il_texcoord *tc)
+static void hook_note_texturing(struct il_context *ctx, const float untextured[4], const struct il_texcoord *tc)
 {
     struct il_explain *e = ctx->explain;
     e->textured = untextured != NULL;
@@ -373,7 +376,7 @@ void explain_note_texturing(struct il_context *ctx, const float untextured[4], c
         }
 }
 
-void explain_fragment(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4])
+static void hook_fragment(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4])
 {
     struct il_explain *e = ctx->explain;
     struct ilumina_fragment rec;
@@ -388,8 +391,14 @@ void explain_fragment(struct il_context *ctx, int x, int y, double z, double fog
     double lin[3] = { 1.0 - e->line_linear, e->line_linear, 0.0 };
     double wt[3] = { 1.0 - e->line_weight, e->line_weight, 0.0 };
     int line = e->writer == IL_WRITER_LINE, point = e->writer == IL_WRITER_POINT;
-    explain_hit(ctx, line || point ? ctx->explain_tag : 0, e->writer, 0, line ? lin : NULL, line ? wt : NULL, &rec);
+    hook_hit(ctx, line || point ? ctx->explain_tag : 0, e->writer, 0, line ? lin : NULL, line ? wt : NULL, &rec);
 }
+
+static const struct il_explain_hooks hooks = {
+    .note_lighting = hook_note_lighting, .note_draw = hook_note_draw, .point = hook_point, .line = hook_line,
+    .polygon = hook_polygon, .edge = hook_edge, .hit = hook_hit, .note_texturing = hook_note_texturing,
+    .fragment = hook_fragment,
+};
 
 void explain_note_write(struct il_context *ctx, enum il_explain_writer writer, const double color[4])
 {
@@ -402,7 +411,7 @@ void explain_note_write(struct il_context *ctx, enum il_explain_writer writer, c
         rec.written[k] = (uint8_t)(uint32_t)il_floor(il_clamp01(color[k]) * 255.0 + 0.5);
         rec.color_mask[k] = ctx->s.color.mask[k] != GL_FALSE;
     }
-    explain_hit(ctx, 0, writer, 0, NULL, NULL, &rec);
+    hook_hit(ctx, 0, writer, 0, NULL, NULL, &rec);
 }
 
 void explain_prune(struct il_context *ctx)

@@ -442,6 +442,7 @@ struct il_attrib_entry {
 };
 
 struct il_batch;
+struct il_sink;
 struct il_tri_queue;
 struct il_explain;
 struct il_lists;
@@ -507,6 +508,7 @@ struct il_context {
     int list_replaying;                      /* depth of glCallList being executed */
 
     GLenum render_mode;                      /* RENDER_MODE */
+    const struct il_sink *sink;              /* its sink (api/feedback.c), NULL: the rasterizer's */
     struct il_feedback {                     /* glFeedbackBuffer, 5.3 */
         GLfloat *buffer;
         GLsizei size;

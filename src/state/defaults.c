@@ -215,6 +215,7 @@ void context_init(struct il_context *ctx)
     }
     ctx->client.active_texture = 0;
     ctx->render_mode = GL_RENDER;                 /* table 6.31 */
+    ctx->sink = NULL;                             /* the rasterizer */
     ctx->attrib_depth = 0;
     ctx->error = GL_NO_ERROR;
     ctx->in_begin = GL_FALSE;

@@ -1,10 +1,11 @@
 /* inspector.h: the lighting inspector's record (explain/explain.h has
  * the full account) and the hooks that the layers below it call: the
  * vertex stage (vertex/batch.c, vertex/pipeline.c) and the rasterizer
- * (raster/). The hooks are defined in explain/, above the pipeline; every
- * call to one is behind a test of ctx->explain (once per draw, per
- * primitive and per triangle) and in a cold path, so that off, the
- * pipeline and the rasterizer are untouched. */
+ * (raster/). The hooks are explain/'s, above the pipeline, reached
+ * through a table the inspector sets when it starts; every call to one
+ * is behind a test of ctx->explain (once per draw, per primitive and per
+ * triangle) and in a cold path, so that off, the pipeline and the
+ * rasterizer are untouched. */
 #ifndef IL_STATE_INSPECTOR_H
 #define IL_STATE_INSPECTOR_H
 
@@ -39,7 +40,9 @@ struct il_explain_hit {
     struct ilumina_fragment frag;
 };
 
+struct il_explain_hooks;
 struct il_explain {
+    const struct il_explain_hooks *hooks;
     int x, y;
     long draws, fragments, writes;
     /* the batch's vertices: the material snapshot each was lit with */
@@ -61,10 +64,6 @@ struct il_explain {
     char *out;                   /* the last JSON or text made */
 };
 
-/* batch.c: vertices [s, e) are being lit with the current materials. */
-void explain_note_lighting(struct il_context *ctx, size_t s, size_t e);
-/* pipeline.c: a draw to the rasterizer begins. */
-void explain_note_draw(struct il_context *ctx);
 /* What the pipeline knows of the primitive it hands the rasterizer: the
  * draw's mode, the primitive's number in it, flat shading, and a
  * polygon's vertices in the batch (ctx->batch). */
@@ -75,36 +74,74 @@ struct il_explain_source {
     const size_t *poly_idx;
     int poly_n;
 };
+
+/* The hooks, set by explain_start (explain/explain.c): the layers below
+ * reach the inspector through these, and name none of its functions.
+ * Each is called through the inline explain_* below, only while
+ * ctx->explain is set. */
 struct il_cvert;
+struct il_texcoord;
+struct il_explain_hooks {
+    void (*note_lighting)(struct il_context *ctx, size_t s, size_t e);
+    void (*note_draw)(struct il_context *ctx);
+    void (*point)(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w, size_t i);
+    void (*line)(struct il_context *ctx, const struct il_explain_source *src, const struct il_cvert *a,
+                 const struct il_cvert *b, const struct il_wvert *wa, const struct il_wvert *wb, const size_t idx[2],
+                 size_t provoking);
+    long *(*polygon)(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w, int n,
+                     const struct il_cvert *v, const size_t *idx, GLenum mode, int front, size_t provoking);
+    void (*edge)(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w,
+                 const long *orig, int i, int j, int front, int clipped, size_t provoking);
+    void (*hit)(struct il_context *ctx, uint32_t tag, enum il_explain_writer writer, int fan, const double linear[3],
+                const double weight[3], const struct ilumina_fragment *rec);
+    void (*note_texturing)(struct il_context *ctx, const float untextured[4], const struct il_texcoord *tc);
+    void (*fragment)(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4]);
+};
+
+/* batch.c: vertices [s, e) are being lit with the current materials. */
+static inline void explain_note_lighting(struct il_context *ctx, size_t s, size_t e)
+{ ctx->explain->hooks->note_lighting(ctx, s, e); }
+/* pipeline.c: a draw to the rasterizer begins. */
+static inline void explain_note_draw(struct il_context *ctx) { ctx->explain->hooks->note_draw(ctx); }
 /* pipeline.c: a point (batch vertex i) or a line (batch vertices idx,
  * clipped to a and b, wa and wb in window coordinates) goes to the
  * rasterizer: ctx->explain_tag becomes its tag if its box may hold the
  * pixel, else 0. */
-void explain_point(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w, size_t i);
-void explain_line(struct il_context *ctx, const struct il_explain_source *src, const struct il_cvert *a,
-                  const struct il_cvert *b, const struct il_wvert *wa, const struct il_wvert *wb,
-                  const size_t idx[2], size_t provoking);
+static inline void explain_point(struct il_context *ctx, const struct il_explain_source *src,
+                                 const struct il_wvert *w, size_t i)
+{ ctx->explain->hooks->point(ctx, src, w, i); }
+static inline void explain_line(struct il_context *ctx, const struct il_explain_source *src, const struct il_cvert *a,
+                                const struct il_cvert *b, const struct il_wvert *wa, const struct il_wvert *wb,
+                                const size_t idx[2], size_t provoking)
+{ ctx->explain->hooks->line(ctx, src, a, b, wa, wb, idx, provoking); }
 /* pipeline.c: a polygon of n window vertices w (clipped vertices v, or
  * NULL and its batch vertices idx) drawn in polygon mode `mode`: the
  * batch vertex of each of w (for its edges and points too), in a new
  * array the caller frees (NULL: no memory); a filled one becomes a
  * candidate. explain_edge: its edge i-j drawn as a line, or its vertex i
  * as a point (j < 0), is a candidate. */
-long *explain_polygon(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w, int n,
-                      const struct il_cvert *v, const size_t *idx, GLenum mode, int front, size_t provoking);
-void explain_edge(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w,
-                  const long *orig, int i, int j, int front, int clipped, size_t provoking);
+static inline long *explain_polygon(struct il_context *ctx, const struct il_explain_source *src,
+                                    const struct il_wvert *w, int n, const struct il_cvert *v, const size_t *idx,
+                                    GLenum mode, int front, size_t provoking)
+{ return ctx->explain->hooks->polygon(ctx, src, w, n, v, idx, mode, front, provoking); }
+static inline void explain_edge(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w,
+                                const long *orig, int i, int j, int front, int clipped, size_t provoking)
+{ ctx->explain->hooks->edge(ctx, src, w, orig, i, j, front, clipped, provoking); }
 /* raster/: a fragment at the pixel that passed every test (rec filled by
  * fragment_apply). fan, linear and weight for triangles. */
-void explain_hit(struct il_context *ctx, uint32_t tag, enum il_explain_writer writer, int fan,
-                 const double linear[3], const double weight[3], const struct ilumina_fragment *rec);
+static inline void explain_hit(struct il_context *ctx, uint32_t tag, enum il_explain_writer writer, int fan,
+                               const double linear[3], const double weight[3], const struct ilumina_fragment *rec)
+{ ctx->explain->hooks->hit(ctx, tag, writer, fan, linear, weight, rec); }
 /* A line's, point's or pixel rectangle's next fragments: their primary
  * colour before texturing and their texture coordinates (untextured
  * NULL: not textured), for fragment_write's hook. */
-struct il_texcoord;
-void explain_note_texturing(struct il_context *ctx, const float untextured[4], const struct il_texcoord *tc);
+static inline void explain_note_texturing(struct il_context *ctx, const float untextured[4],
+                                          const struct il_texcoord *tc)
+{ ctx->explain->hooks->note_texturing(ctx, untextured, tc); }
 /* fragment_write's hook: lines, points and pixel rectangles. */
-void explain_fragment(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4]);
+static inline void explain_fragment(struct il_context *ctx, int x, int y, double z, double fog,
+                                    const float colors[2][4])
+{ ctx->explain->hooks->fragment(ctx, x, y, z, fog, colors); }
 
 /* Is (x, y) the pixel? (one comparison's worth, inline in the hooks) */
 static inline int explain_at(const struct il_context *ctx, int x, int y)

@@ -700,8 +700,7 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
     struct il_batch *b = ctx->batch;
     struct stage st = { .ctx = ctx, .b = b, .src = { .mode = mode, .index = -1 } };
     texture_prepare(ctx);
-    const struct il_sink *sink = ctx->render_mode == GL_FEEDBACK ? &feedback_sink
-                               : ctx->render_mode == GL_SELECT ? &select_sink : &raster_sink;
+    const struct il_sink *sink = ctx->sink ? ctx->sink : &raster_sink;
     st.sink = sink;
     st.explaining = ctx->explain && sink->explained;
     if (st.explaining)

@@ -87,7 +87,9 @@ enum {
     IL_SINK_READS_ALL = 7
 };
 
-extern const struct il_sink raster_sink, feedback_sink, select_sink;
+/* The rasterizer's (raster/line.c), where primitives go unless
+ * glRenderMode chose another (ctx->sink). */
+extern const struct il_sink raster_sink;
 
 /* Draw the context's batch as primitives of mode (GL_POINTS..GL_POLYGON). */
 void pipeline_draw(struct il_context *ctx, GLenum mode);
