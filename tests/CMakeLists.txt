@@ -71,8 +71,10 @@ if(ILUMINA_AARCH64_CC AND ILUMINA_QEMU_AARCH64 AND NOT ILUMINA_SANITIZE
   add_test(NAME simd_neon COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_neon.sh ${CMAKE_SOURCE_DIR}
            ${ILUMINA_AARCH64_CC} ${ILUMINA_QEMU_AARCH64})
 endif()
-# The layers point down (docs/design.md): no include under src/ reaches up.
-add_test(NAME layers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_layers.sh ${CMAKE_SOURCE_DIR}/src)
+# The layers point down (docs/design.md): no include under src/, and no
+# reference between the library's objects, reaches up.
+add_test(NAME layers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_layers.sh ${CMAKE_SOURCE_DIR}/src
+         "$<TARGET_OBJECTS:ilumina_objs>")
 add_test(NAME exports COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_exports.sh
          $<TARGET_FILE:ilumina> ${CMAKE_SOURCE_DIR}/src/entry/entries.h)
 

@@ -30,6 +30,7 @@ int gl_context_setup(struct il_context *ctx, struct il_context *share)
         textures_retain(share->textures);
     }
     context_init(ctx);
+    ctx->draw_queued = raster_flush;
     texture_context_init(ctx);
     explain_from_environment(ctx);
     return 1;

@@ -539,6 +539,9 @@ struct il_context {
      * with free_later when it lets it go) */
     atomic_int binding;
     void (*free_later)(struct il_context *ctx);
+    /* draws the triangles queued (raster_flush): il_set_current lets a
+     * context go with them drawn (set by platform/glcontext.c) */
+    void (*draw_queued)(struct il_context *ctx);
 };
 enum { IL_FREE, IL_BOUND, IL_DOOMED };
 

@@ -1,7 +1,4 @@
-/* error.c: the error flag (2.5) and the per-thread current context.
- * (A context let go draws its queued triangles first: raster_flush is
- * declared in context.h for the entry-point prologues, and is the one
- * call up that state/ makes.) */
+/* error.c: the error flag (2.5) and the per-thread current context. */
 #include "state/context.h"
 
 static _Thread_local struct il_context *current_context;
@@ -27,7 +24,7 @@ void il_set_current(struct il_context *ctx)
     if (!old || old == ctx)
         return;
     if (old->tris_pending) /* a context leaves the thread with its triangles drawn */
-        raster_flush(old);
+        old->draw_queued(old);
     if (atomic_exchange(&old->binding, IL_FREE) == IL_DOOMED)
         old->free_later(old);
 }
