@@ -1,5 +1,7 @@
-/* explain.c: the lighting inspector's record and its public API (see
- * explain.h for how the pieces fit). */
+/* explain.c: the lighting inspector's record, its public API, and the
+ * hooks the pipeline and the rasterizer reach it through (the table
+ * explain_start sets, state/inspector.h). See explain.h for how the
+ * pieces fit. */
 #include "explain/explain.h"
 
 #include "core/glheaders.h"

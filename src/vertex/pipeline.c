@@ -59,18 +59,13 @@ struct stage {
 /* Batch vertex i's clip coordinates: computed again where they are
  * needed (clipping, the other sinks, the inspector) by the same product
  * prepare_range takes, rather than stored for every vertex. */
-static void vertex_clip(const struct stage *st, size_t i, double clip[4])
+static inline void batch_clip(struct il_context *ctx, const struct il_batch *b, size_t i, double clip[4])
 {
-    const struct il_batch *b = st->b;
     double eye[4] = { b->eye[0][i], b->eye[1][i], b->eye[2][i], b->eye[3][i] };
-    mat4_transform(il_top_projection(st->ctx), eye, clip);
+    mat4_transform(il_top_projection(ctx), eye, clip);
 }
-
-void pipeline_vertex_clip(struct il_context *ctx, size_t i, double clip[4])
-{
-    struct stage st = { .ctx = ctx, .b = ctx->batch };
-    vertex_clip(&st, i, clip);
-}
+static void vertex_clip(const struct stage *st, size_t i, double clip[4]) { batch_clip(st->ctx, st->b, i, clip); }
+void pipeline_vertex_clip(struct il_context *ctx, size_t i, double clip[4]) { batch_clip(ctx, ctx->batch, i, clip); }
 
 /* ---- clipping ---- */
 
