@@ -1,5 +1,7 @@
-/* explain.c: the lighting inspector's record and its public API (see
- * explain.h for how the pieces fit). */
+/* explain.c: the lighting inspector's record, its public API, and the
+ * hooks the pipeline and the rasterizer reach it through (the table
+ * explain_start sets, state/inspector.h). See explain.h for how the
+ * pieces fit. */
 #include "explain/explain.h"
 
 #include "core/glheaders.h"
@@ -51,6 +53,8 @@ static void candidates_drop(struct il_explain *e, int keep_hit)
     e->ncand = k;
 }
 
+static const struct il_explain_hooks hooks;
+
 int explain_start(struct il_context *ctx, int x, int y)
 {
     if (ctx->tris_pending)
@@ -64,6 +68,7 @@ int explain_start(struct il_context *ctx, int x, int y)
     e->x = x;
     e->y = y;
     e->next_tag = 1;
+    e->hooks = &hooks;
     ctx->explain = e;
     if (ctx->in_begin) { /* begun inside glBegin/glEnd: the vertices so far may lack their colours */
         if (!(ctx->batch->reads & BATCH_READS_COLORS))
@@ -91,7 +96,7 @@ void explain_free(struct il_context *ctx)
 
 /* ---- the vertex stage ---- */
 
-void explain_note_lighting(struct il_context *ctx, size_t s, size_t e_)
+static void hook_note_lighting(struct il_context *ctx, size_t s, size_t e_)
 {
     struct il_explain *e = ctx->explain;
     if (s == 0)
@@ -120,7 +125,7 @@ void explain_note_lighting(struct il_context *ctx, size_t s, size_t e_)
         e->vertex_material[i] = (uint32_t)(e->nmaterial - 1);
 }
 
-void explain_note_draw(struct il_context *ctx)
+static void hook_note_draw(struct il_context *ctx)
 {
     ctx->explain->draws++;
 }
@@ -250,10 +255,99 @@ uint32_t explain_candidate(struct il_context *ctx, enum il_explain_writer writer
     return c->tag;
 }
 
+/* ---- the pipeline's hooks (inspector.h) ---- */
+
+static int contains_long(const long *a, int n, long value)
+{
+    for (int i = 0; i < n; i++)
+        if (a[i] == value)
+            return 1;
+    return 0;
+}
+
+/* Which batch vertex each of n clipped vertices is (-1: made by
+ * clipping): an inside vertex comes out of clipping unchanged. */
+static void explain_origins(struct il_context *ctx, const struct il_cvert *v, int n, const size_t *idx, int idx_n,
+                            long *orig)
+{
+    for (int i = 0; i < n; i++) {
+        orig[i] = -1;
+        for (int j = 0; j < idx_n && orig[i] < 0; j++) {
+            double clip[4];
+            pipeline_vertex_clip(ctx, idx[j], clip);
+            int same = 1;
+            for (int k = 0; k < 4; k++)
+                same &= v[i].clip[k] == clip[k];
+            if (same)
+                orig[i] = (long)idx[j];
+        }
+    }
+}
+
+/* The primitive is a candidate if its box may hold the pixel: its tag
+ * goes with it to the rasterizer (ctx->explain_tag). */
+static void explain_primitive(struct il_context *ctx, const struct il_explain_source *src,
+                              enum il_explain_writer writer, const struct il_wvert *w, int n, const long *orig,
+                              int front, int clipped, size_t provoking)
+{
+    ctx->explain_tag = 0;
+    struct ilumina_primitive prim = {
+        .draw = ctx->explain->draws, .index = src->index, .front = front, .clipped = clipped,
+        .flat = src->flat, .provoking = src->flat ? (int)provoking : -1, .polygon_vertices = n,
+    };
+    snprintf(prim.mode, sizeof prim.mode, "%s", explain_mode_name(src->mode));
+    ctx->explain_tag = explain_candidate(ctx, writer, w, n, orig, &prim);
+}
+
+static void hook_point(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w, size_t i)
+{
+    long orig = (long)i;
+    explain_primitive(ctx, src, IL_WRITER_POINT, w, 1, &orig, 1, 0, i);
+}
+
+static void hook_line(struct il_context *ctx, const struct il_explain_source *src, const struct il_cvert *a,
+                      const struct il_cvert *b, const struct il_wvert *wa, const struct il_wvert *wb,
+                      const size_t idx[2], size_t provoking)
+{
+    struct il_wvert w[2] = { *wa, *wb };
+    struct il_cvert cv[2] = { *a, *b };
+    long orig[2];
+    explain_origins(ctx, cv, 2, idx, 2, orig);
+    explain_primitive(ctx, src, IL_WRITER_LINE, w, 2, orig, 1, orig[0] < 0 || orig[1] < 0, provoking);
+}
+
+static long *hook_polygon(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w, int n,
+                          const struct il_cvert *v, const size_t *idx, GLenum mode, int front, size_t provoking)
+{
+    long *orig = malloc((size_t)n * sizeof *orig);
+    if (!orig)
+        return NULL;
+    if (v)
+        explain_origins(ctx, v, n, src->poly_idx, src->poly_n, orig);
+    else
+        for (int i = 0; i < n; i++) orig[i] = (long)idx[i];
+    if (mode == GL_FILL)
+        explain_primitive(ctx, src, IL_WRITER_TRIANGLE, w, n, orig, front,
+                          v && (n != src->poly_n || contains_long(orig, n, -1)), provoking);
+    return orig;
+}
+
+static void hook_edge(struct il_context *ctx, const struct il_explain_source *src, const struct il_wvert *w,
+                      const long *orig, int i, int j, int front, int clipped, size_t provoking)
+{
+    if (j < 0) {
+        explain_primitive(ctx, src, IL_WRITER_POINT, &w[i], 1, &orig[i], front, clipped, provoking);
+        return;
+    }
+    struct il_wvert e2[2] = { w[i], w[j] };
+    long o2[2] = { orig[i], orig[j] };
+    explain_primitive(ctx, src, IL_WRITER_LINE, e2, 2, o2, front, clipped, provoking);
+}
+
 /* ---- the rasterizer ---- */
 
-void explain_hit(struct il_context *ctx, uint32_t tag, enum il_explain_writer writer, int fan,
-                 const double linear[3], const double weight[3], const struct ilumina_fragment *rec)
+static void hook_hit(struct il_context *ctx, uint32_t tag, enum il_explain_writer writer, int fan,
+                     const double linear[3], const double weight[3], const struct ilumina_fragment *rec)
 {
     struct il_explain *e = ctx->explain;
     e->have_hit = 1;
@@ -270,7 +364,7 @@ void explain_hit(struct il_context *ctx, uint32_t tag, enum il_explain_writer wr
     h->frag = *rec;
 }
 
-void explain_note_texturing(struct il_context *ctx, const float untextured[4], const struct il_texcoord *tc)
+static void hook_note_texturing(struct il_context *ctx, const float untextured[4], const struct il_texcoord *tc)
 {
     struct il_explain *e = ctx->explain;
     e->textured = untextured != NULL;
@@ -284,7 +378,7 @@ void explain_note_texturing(struct il_context *ctx, const float untextured[4], c
         }
 }
 
-void explain_fragment(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4])
+static void hook_fragment(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4])
 {
     struct il_explain *e = ctx->explain;
     struct ilumina_fragment rec;
@@ -299,8 +393,14 @@ void explain_fragment(struct il_context *ctx, int x, int y, double z, double fog
     double lin[3] = { 1.0 - e->line_linear, e->line_linear, 0.0 };
     double wt[3] = { 1.0 - e->line_weight, e->line_weight, 0.0 };
     int line = e->writer == IL_WRITER_LINE, point = e->writer == IL_WRITER_POINT;
-    explain_hit(ctx, line || point ? ctx->explain_tag : 0, e->writer, 0, line ? lin : NULL, line ? wt : NULL, &rec);
+    hook_hit(ctx, line || point ? ctx->explain_tag : 0, e->writer, 0, line ? lin : NULL, line ? wt : NULL, &rec);
 }
+
+static const struct il_explain_hooks hooks = {
+    .note_lighting = hook_note_lighting, .note_draw = hook_note_draw, .point = hook_point, .line = hook_line,
+    .polygon = hook_polygon, .edge = hook_edge, .hit = hook_hit, .note_texturing = hook_note_texturing,
+    .fragment = hook_fragment,
+};
 
 void explain_note_write(struct il_context *ctx, enum il_explain_writer writer, const double color[4])
 {
@@ -313,7 +413,7 @@ void explain_note_write(struct il_context *ctx, enum il_explain_writer writer, c
         rec.written[k] = (uint8_t)(uint32_t)il_floor(il_clamp01(color[k]) * 255.0 + 0.5);
         rec.color_mask[k] = ctx->s.color.mask[k] != GL_FALSE;
     }
-    explain_hit(ctx, 0, writer, 0, NULL, NULL, &rec);
+    hook_hit(ctx, 0, writer, 0, NULL, NULL, &rec);
 }
 
 void explain_prune(struct il_context *ctx)

@@ -442,6 +442,7 @@ struct il_attrib_entry {
 };
 
 struct il_batch;
+struct il_sink;
 struct il_tri_queue;
 struct il_explain;
 struct il_lists;
@@ -507,6 +508,7 @@ struct il_context {
     int list_replaying;                      /* depth of glCallList being executed */
 
     GLenum render_mode;                      /* RENDER_MODE */
+    const struct il_sink *sink;              /* its sink (api/feedback.c), NULL: the rasterizer's */
     struct il_feedback {                     /* glFeedbackBuffer, 5.3 */
         GLfloat *buffer;
         GLsizei size;
@@ -537,6 +539,9 @@ struct il_context {
      * with free_later when it lets it go) */
     atomic_int binding;
     void (*free_later)(struct il_context *ctx);
+    /* draws the triangles queued (raster_flush): il_set_current lets a
+     * context go with them drawn (set by platform/glcontext.c) */
+    void (*draw_queued)(struct il_context *ctx);
 };
 enum { IL_FREE, IL_BOUND, IL_DOOMED };
 

@@ -24,7 +24,7 @@ void il_set_current(struct il_context *ctx)
     if (!old || old == ctx)
         return;
     if (old->tris_pending) /* a context leaves the thread with its triangles drawn */
-        raster_flush(old);
+        old->draw_queued(old);
     if (atomic_exchange(&old->binding, IL_FREE) == IL_DOOMED)
         old->free_later(old);
 }
