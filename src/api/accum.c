@@ -3,8 +3,10 @@
  *
  * Values are 16-bit signed fixed point, v * 32767 in [-32767, 32767]
  * (ACCUM_*_BITS 16), each operation rounding once to the nearest. The
- * buffer is made on first use at the drawable's size; the operations
- * apply inside the scissor box. */
+ * buffer is the draw framebuffer's accum plane, made here on first use at
+ * the framebuffer's size and owned by the context (state/framebuffer.h);
+ * the operations apply inside the scissor box, reading read_planes and
+ * writing draw_planes. */
 #include "api/api.h"
 
 #include "api/lists.h"
@@ -18,19 +20,21 @@
 /* The buffer at the drawable's size (zeroed when made), or NULL. */
 static int16_t *accum_buffer(struct il_context *ctx)
 {
-    struct il_framebuffer *fb = &ctx->fb;
-    if (!fb->accum_bits || !fb->front)
+    struct il_framebuffer *fb = ctx->draw_fb;
+    struct il_plane *accum = &fb->accum;
+    if (!accum->bits || !framebuffer_ready(fb))
         return NULL;
-    if (!fb->accum || fb->accum_width != fb->width || fb->accum_height != fb->height) {
+    if (!accum->data || accum->width != fb->width || accum->height != fb->height) {
         int16_t *a = calloc((size_t)fb->width * (size_t)fb->height * 4, sizeof *a);
         if (!a)
             return NULL;
-        free(fb->accum);
-        fb->accum = a;
-        fb->accum_width = fb->width;
-        fb->accum_height = fb->height;
+        free(accum->data);
+        accum->data = a;
+        accum->width = accum->row_length = fb->width;
+        accum->height = fb->height;
+        accum->y_up = 1;
     }
-    return fb->accum;
+    return accum->data;
 }
 
 static int16_t to_fixed(double v)
@@ -42,8 +46,8 @@ static int16_t to_fixed(double v)
 
 void accum_clear(struct il_context *ctx, const struct il_rect *r)
 {
-    struct il_framebuffer *fb = &ctx->fb;
-    if (!fb->accum_bits)
+    const struct il_plane *accum = &ctx->draw_fb->accum;
+    if (!accum->bits)
         return; /* 4.2.3: clearing a buffer that is not there does nothing */
     int16_t *a = accum_buffer(ctx);
     if (!a) {
@@ -56,7 +60,7 @@ void accum_clear(struct il_context *ctx, const struct il_rect *r)
     for (int y = r->y0; y < r->y1; y++)
         for (int x = r->x0; x < r->x1; x++)
             for (int k = 0; k < 4; k++)
-                a[((size_t)y * (size_t)fb->width + (size_t)x) * 4 + (size_t)k] = v[k];
+                a[((size_t)y * (size_t)accum->row_length + (size_t)x) * 4 + (size_t)k] = v[k];
 }
 
 IL_EXPORT void GLAPIENTRY glClearAccum(GLfloat r, GLfloat g, GLfloat b, GLfloat al)
@@ -78,13 +82,14 @@ IL_EXPORT void GLAPIENTRY glAccum(GLenum op, GLfloat value)
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    struct il_framebuffer *fb = &ctx->fb;
-    if (!fb->accum_bits) {
+    const struct il_plane *accum = &ctx->draw_fb->accum;
+    if (!accum->bits) {
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
-    if (!fb->front)
+    if (!framebuffer_ready(ctx->draw_fb))
         return;
+    const struct il_planes *fb = &ctx->draw_planes, *src = &ctx->read_planes;
     int16_t *a = accum_buffer(ctx);
     if (!a) {
         il_error(ctx, GL_OUT_OF_MEMORY);
@@ -94,10 +99,10 @@ IL_EXPORT void GLAPIENTRY glAccum(GLenum op, GLfloat value)
     const double v = value;
     for (int y = r.y0; y < r.y1; y++)
         for (int x = r.x0; x < r.x1; x++) {
-            int16_t *p = &a[((size_t)y * (size_t)fb->width + (size_t)x) * 4];
+            int16_t *p = &a[((size_t)y * (size_t)accum->row_length + (size_t)x) * 4];
             double c[4] = { 0, 0, 0, 0 };
             if (op == GL_ACCUM || op == GL_LOAD) /* from the read buffer */
-                fb_read_buffer_double(fb, fb->read, x, y, c);
+                fb_read_buffer_double(src, src->color, x, y, c);
             switch (op) {
             case GL_ACCUM:
                 for (int k = 0; k < 4; k++) p[k] = to_fixed(p[k] / 32767.0 + v * c[k]);

@@ -17,9 +17,10 @@ extern const int il_enable_cap_count;
 /* light.c: glColor with COLOR_MATERIAL on updates the tracked material. */
 void material_track_color(struct il_context *ctx);
 
-/* drawbuffer.c: point fb.color/color_also/read at the buffers that
- * DRAW_BUFFER and READ_BUFFER name; after either changes and whenever the
- * window system binds new buffers */
+/* drawbuffer.c: copy into draw_planes and read_planes the planes of the
+ * bound framebuffers that DRAW_BUFFER and READ_BUFFER name; after either
+ * changes, a binding changes, or the window system binds, resizes or
+ * relays out its buffers (state/framebuffer.h) */
 void framebuffer_select(struct il_context *ctx);
 
 /* accum.c: glClear's part (the scissored rectangle r) */

@@ -550,7 +550,7 @@ static int draw_elements_direct(struct il_context *ctx, GLenum mode, GLsizei cou
         ctx->in_begin = GL_FALSE;
         if (b->failed) {
             il_error(ctx, GL_OUT_OF_MEMORY);
-        } else if (ctx->fb.front) {
+        } else if (framebuffer_ready(ctx->draw_fb)) {
             batch_light_pending(ctx);
             pipeline_draw_indexed(ctx, mode, el, (size_t)count);
         }

@@ -28,7 +28,7 @@ void end_primitive(struct il_context *ctx)
     ctx->in_begin = GL_FALSE;
     if (ctx->batch->failed) {
         il_error(ctx, GL_OUT_OF_MEMORY);
-    } else if (ctx->batch->n > 0 && ctx->fb.front) {
+    } else if (ctx->batch->n > 0 && framebuffer_ready(ctx->draw_fb)) {
         batch_light_pending(ctx);
         pipeline_draw(ctx, ctx->begin_mode);
     }

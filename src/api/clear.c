@@ -46,7 +46,7 @@ IL_EXPORT void GLAPIENTRY glClearStencil(GLint s)
 /* 4.2.3: the colour, depth and stencil writemasks apply to glClear */
 static void clear_color(struct il_context *ctx, struct il_rect r)
 {
-    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_planes *fb = &ctx->draw_planes;
     const GLboolean *m = ctx->s.color.mask;
     uint8_t px[4];
     fb_pack(fb->format, ctx->s.clear.color, px);
@@ -67,7 +67,7 @@ static void clear_color(struct il_context *ctx, struct il_rect r)
 
 static void clear_depth(struct il_context *ctx, struct il_rect r)
 {
-    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_planes *fb = &ctx->draw_planes;
     if (!fb->depth || !ctx->s.depth.mask)
         return;
     uint32_t z = fb_depth_fixed(fb, ctx->s.clear.depth);
@@ -87,7 +87,7 @@ static void clear_depth(struct il_context *ctx, struct il_rect r)
 
 static void clear_stencil(struct il_context *ctx, struct il_rect r)
 {
-    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_planes *fb = &ctx->draw_planes;
     if (!fb->stencil)
         return;
     uint8_t v = (uint8_t)(ctx->s.clear.stencil & 0xff); /* masked to the buffer's bits */
@@ -112,9 +112,8 @@ IL_EXPORT void GLAPIENTRY glClear(GLbitfield mask)
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    const struct il_framebuffer *fb = &ctx->fb;
     struct il_rect r = raster_bounds(ctx);
-    if (!fb->front || r.x0 >= r.x1 || r.y0 >= r.y1)
+    if (!framebuffer_ready(ctx->draw_fb) || r.x0 >= r.x1 || r.y0 >= r.y1)
         return;
     if (mask & GL_COLOR_BUFFER_BIT) clear_color(ctx, r);
     if (mask & GL_DEPTH_BUFFER_BIT) clear_depth(ctx, r);

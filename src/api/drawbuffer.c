@@ -33,23 +33,39 @@ static int existing(const struct il_context *ctx, int bufs)
     return bufs & (ctx->doublebuffer ? BUF_FRONT | BUF_BACK : BUF_FRONT);
 }
 
-static void *buffer_of(const struct il_framebuffer *fb, int buf)
+/* BACK on a drawable without one is its front buffer (see above). */
+static const struct il_plane *plane_of(const struct il_framebuffer *fb, int buf)
 {
-    return buf == BUF_BACK && fb->back ? fb->back : fb->front;
+    return buf == BUF_BACK && fb->color[IL_FB_BACK].data ? &fb->color[IL_FB_BACK] : &fb->color[IL_FB_FRONT];
+}
+
+/* The planes of fb, colour from color and color_also, laid out as the
+ * colour plane layout says. */
+static void planes_take(struct il_planes *p, const struct il_framebuffer *fb, const struct il_plane *layout,
+                        void *color, void *color_also)
+{
+    p->color = color;
+    p->color_also = color_also;
+    p->format = layout->format;
+    p->width = fb->width;
+    p->height = fb->height;
+    p->row_length = layout->row_length;
+    p->y_up = layout->y_up;
+    p->depth = fb->depth.data;
+    p->depth_bits = fb->depth.bits;
+    p->stencil = fb->stencil.data;
 }
 
 void framebuffer_select(struct il_context *ctx)
 {
-    struct il_framebuffer *fb = &ctx->fb;
+    const struct il_framebuffer *dfb = ctx->draw_fb, *rfb = ctx->read_fb;
     int draw = buffers_named(ctx->s.color.draw_buffer);
     int read = buffers_named(ctx->s.pixel.read_buffer);
-    fb->color = fb->color_also = NULL;
-    if (draw > 0) {
-        fb->color = buffer_of(fb, draw & BUF_FRONT ? BUF_FRONT : BUF_BACK);
-        if (draw == (BUF_FRONT | BUF_BACK) && fb->back)
-            fb->color_also = fb->back;
-    }
-    fb->read = buffer_of(fb, read > 0 ? read : BUF_FRONT);
+    const struct il_plane *first = plane_of(dfb, draw > 0 && !(draw & BUF_FRONT) ? BUF_BACK : BUF_FRONT);
+    void *also = draw == (BUF_FRONT | BUF_BACK) ? dfb->color[IL_FB_BACK].data : NULL;
+    planes_take(&ctx->draw_planes, dfb, first, draw > 0 ? first->data : NULL, also);
+    const struct il_plane *source = plane_of(rfb, read > 0 ? read : BUF_FRONT);
+    planes_take(&ctx->read_planes, rfb, source, source->data, NULL);
 }
 
 IL_EXPORT void GLAPIENTRY glDrawBuffer(GLenum mode)

@@ -30,7 +30,7 @@ static int put_matrix(double *v, const il_mat4 *m, int transpose)
     return 16;
 }
 
-static void channel_bits(const struct il_framebuffer *fb, int bits[4])
+static void channel_bits(const struct il_planes *fb, int bits[4])
 {
     static const int rgba[4] = { 8, 8, 8, 8 }, rgb[4] = { 8, 8, 8, 0 }, r565[4] = { 5, 6, 5, 0 };
     const int *b = fb->format == IL_FMT_RGB565 ? r565
@@ -291,15 +291,15 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_UNPACK_SKIP_PIXELS: v[0] = ctx->client.unpack.skip_pixels; return 1;
     case GL_UNPACK_SKIP_IMAGES: v[0] = ctx->client.unpack.skip_images; return 1;
     case GL_UNPACK_ALIGNMENT: v[0] = ctx->client.unpack.alignment; return 1;
-    case GL_RED_BITS: channel_bits(&ctx->fb, bits); v[0] = bits[0]; return 1;
-    case GL_GREEN_BITS: channel_bits(&ctx->fb, bits); v[0] = bits[1]; return 1;
-    case GL_BLUE_BITS: channel_bits(&ctx->fb, bits); v[0] = bits[2]; return 1;
-    case GL_ALPHA_BITS: channel_bits(&ctx->fb, bits); v[0] = bits[3]; return 1;
-    case GL_DEPTH_BITS: v[0] = ctx->fb.depth_bits; return 1;
-    case GL_STENCIL_BITS: v[0] = ctx->fb.stencil_bits; return 1;
+    case GL_RED_BITS: channel_bits(&ctx->draw_planes, bits); v[0] = bits[0]; return 1;
+    case GL_GREEN_BITS: channel_bits(&ctx->draw_planes, bits); v[0] = bits[1]; return 1;
+    case GL_BLUE_BITS: channel_bits(&ctx->draw_planes, bits); v[0] = bits[2]; return 1;
+    case GL_ALPHA_BITS: channel_bits(&ctx->draw_planes, bits); v[0] = bits[3]; return 1;
+    case GL_DEPTH_BITS: v[0] = ctx->draw_fb->depth.bits; return 1;
+    case GL_STENCIL_BITS: v[0] = ctx->draw_fb->stencil.bits; return 1;
     case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS: case GL_ACCUM_BLUE_BITS:
     case GL_ACCUM_ALPHA_BITS:
-        v[0] = ctx->fb.accum_bits ? 16 : 0; return 1;
+        v[0] = ctx->draw_fb->accum.bits ? 16 : 0; return 1;
     case GL_INDEX_BITS: case GL_AUX_BUFFERS:
         v[0] = 0; return 1; /* no index mode, no aux buffers */
     }

@@ -335,7 +335,7 @@ static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum form
             feedback_raster_token(ctx, GL_DRAW_PIXEL_TOKEN);
         return;
     }
-    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_planes *fb = &ctx->draw_planes;
     if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil))
         return;
     struct il_rect r = raster_bounds(ctx);
@@ -444,7 +444,7 @@ IL_EXPORT void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, G
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_planes *fb = &ctx->read_planes;
     if ((type == GL_DEPTH && !fb->depth) || (type == GL_STENCIL && !fb->stencil)) {
         il_error(ctx, GL_INVALID_OPERATION);
         return;

@@ -127,7 +127,7 @@ static void put_component(uint8_t *dst, GLenum type, double c, int is_index, int
 static void read_color(struct il_context *ctx, GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
                        GLenum type, void *pixels)
 {
-    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_planes *fb = &ctx->read_planes;
     struct il_image_layout l;
     pixel_layout(&ctx->client.pack, width, height, format, type, &l);
     struct il_pixel_store one = ctx->client.pack;
@@ -168,12 +168,12 @@ IL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei 
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_planes *fb = &ctx->read_planes;
     if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil)) {
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
-    if (!pixels || width == 0 || height == 0 || !fb->front)
+    if (!pixels || width == 0 || height == 0 || !framebuffer_ready(ctx->read_fb))
         return;
     if (color) { /* read, transfer, then pack with every 1.2 format and type */
         read_color(ctx, x, y, width, height, format, type, pixels);

@@ -747,7 +747,7 @@ static float *read_rect(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLs
     float *img = calloc((size_t)w * (size_t)h * 4 + 4, sizeof *img);
     if (!img)
         return NULL;
-    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_planes *fb = &ctx->read_planes;
     double zmax = fb->depth ? (double)fb_depth_max(fb) : 1.0;
     for (GLsizei j = 0; j < h; j++)
         for (GLsizei i = 0; i < w; i++) {
@@ -758,7 +758,7 @@ static float *read_rect(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLs
                 o[0] = inside ? (float)pixel_transfer_depth(ctx, fb_depth_get(fb, (int)wx, (int)wy) / zmax) : 0.0f;
                 continue;
             }
-            if (fb->read && inside)
+            if (fb->color && inside)
                 fb_read(fb, (int)wx, (int)wy, o);
             pixel_transfer_rgba(ctx, o);
         }
@@ -769,7 +769,7 @@ static float *read_rect(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLs
  * buffer (INVALID_OPERATION); NULL with the error recorded. */
 static float *read_for_copy(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLsizei h, int depth)
 {
-    if (depth && !ctx->fb.depth) {
+    if (depth && !ctx->read_planes.depth) {
         il_error(ctx, GL_INVALID_OPERATION);
         return NULL;
     }

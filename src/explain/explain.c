@@ -352,7 +352,7 @@ int explain_get(struct il_context *ctx, struct ilumina_explanation *out, int liv
     out->fragments = e->fragments;
     out->writes = e->writes;
     out->primitive.provoking = -1;
-    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_planes *fb = &ctx->draw_planes;
     if (!live) {
         if (e->have_hit)
             memcpy(out->color, e->hit.frag.written, 4);

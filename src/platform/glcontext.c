@@ -44,8 +44,8 @@ void gl_context_teardown(struct il_context *ctx)
     free(ctx->element_buf);
     ctx->element_buf = NULL;
     ctx->element_cap = 0;
-    free(ctx->fb.accum);
-    ctx->fb.accum = NULL;
+    free(ctx->winsys_fb.accum.data); /* the context's (state/framebuffer.h) */
+    ctx->winsys_fb.accum.data = NULL;
     lists_context_end(ctx);
     eval_free_maps(ctx);
     lists_release(ctx->lists);

@@ -1,6 +1,7 @@
 /* glcontext.h: what every window-system binding does to make and end a GL
- * context. The binding owns the framebuffer's memory; these do not touch
- * it. */
+ * context. The binding provides framebuffer 0's planes and owns their
+ * memory, all but the accumulation buffer, which is the context's and
+ * freed here (the table in state/framebuffer.h). */
 #ifndef IL_PLATFORM_GLCONTEXT_H
 #define IL_PLATFORM_GLCONTEXT_H
 

@@ -704,21 +704,23 @@ static void present(struct glx_surface *s, int sync)
 
 static void bind_framebuffer(struct __GLXcontextRec *c)
 {
-    struct il_framebuffer *fb = &c->gl.fb;
+    struct il_framebuffer *fb = &c->gl.winsys_fb;
     struct glx_surface *s = c->draw;
-    fb->front = s->front;
-    fb->back = s->back;
-    fb->format = IL_FMT_BGRA8;
-    fb->width = fb->row_length = s->width;
+    /* every plane but the accumulation buffer is the surface's */
+    void *data[] = { s->front, s->back, s->depth, s->stencil };
+    struct il_plane *plane[] = { &fb->color[IL_FB_FRONT], &fb->color[IL_FB_BACK], &fb->depth, &fb->stencil };
+    int bits[] = { 0, 0, s->config->depth_bits, s->config->stencil_bits };
+    for (int k = 0; k < 4; k++) {
+        plane[k]->data = data[k];
+        plane[k]->format = IL_FMT_BGRA8; /* read for the colour planes only */
+        plane[k]->width = plane[k]->row_length = s->width;
+        plane[k]->height = s->height;
+        plane[k]->y_up = k >= 2; /* X rows go down; depth and stencil rows up */
+        plane[k]->bits = bits[k];
+    }
+    fb->width = s->width;
     fb->height = s->height;
-    fb->y_up = 0; /* X rows go down */
-    fb->depth_bits = s->config->depth_bits;
-    fb->stencil_bits = s->config->stencil_bits;
-    fb->accum_bits = s->config->accum_bits; /* the buffer itself is the context's */
-    fb->depth = s->depth;
-    fb->stencil = s->stencil;
-    fb->aux_width = s->width;
-    fb->aux_height = s->height;
+    fb->accum.bits = s->config->accum_bits; /* the buffer itself is the context's */
     framebuffer_select(&c->gl);
 }
 
@@ -736,8 +738,9 @@ static void follow_window_size(struct __GLXcontextRec *c)
 static void winsys_flush(struct il_context *gl, int finish)
 {
     struct __GLXcontextRec *c = (struct __GLXcontextRec *)gl;
-    const struct il_framebuffer *fb = &gl->fb;
-    if (c->draw && (fb->color == fb->front || fb->color_also == fb->front))
+    const struct il_planes *fb = &gl->draw_planes;
+    void *front = gl->winsys_fb.color[IL_FB_FRONT].data;
+    if (c->draw && (fb->color == front || fb->color_also == front))
         present(c->draw, finish); /* the front buffer was drawn to */
 }
 

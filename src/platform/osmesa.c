@@ -59,11 +59,12 @@ static OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint acc
     }
     c->format = format;
     c->clamp = GL_TRUE;
-    c->gl.fb.format = f;
-    c->gl.fb.depth_bits = depth_bits;
-    c->gl.fb.stencil_bits = stencil > 0 ? 8 : 0;
-    c->gl.fb.accum_bits = accum;
-    c->gl.fb.y_up = 1;
+    struct il_framebuffer *fb = &c->gl.winsys_fb; /* its planes, made at make-current */
+    fb->color[IL_FB_FRONT].format = f;
+    fb->color[IL_FB_FRONT].y_up = 1;
+    fb->depth.bits = depth_bits;
+    fb->stencil.bits = stencil > 0 ? 8 : 0;
+    fb->accum.bits = accum;
     return c;
 }
 
@@ -111,8 +112,8 @@ static void context_free(struct il_context *gl)
 {
     OSMesaContext c = (OSMesaContext)gl;
     raster_discard(&c->gl); /* its buffer may be gone already */
-    free(c->gl.fb.depth);
-    free(c->gl.fb.stencil);
+    free(c->gl.winsys_fb.depth.data);
+    free(c->gl.winsys_fb.stencil.data);
     gl_context_teardown(&c->gl);
     free(c);
 }
@@ -128,32 +129,36 @@ IL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
 
 static int bind_buffers(OSMesaContext c, void *buffer, GLsizei w, GLsizei h)
 {
-    struct il_framebuffer *fb = &c->gl.fb;
-    if (fb->aux_width != w || fb->aux_height != h) {
+    struct il_framebuffer *fb = &c->gl.winsys_fb;
+    struct il_plane *front = &fb->color[IL_FB_FRONT];
+    if (fb->depth.width != w || fb->depth.height != h) { /* depth and stencil: the context's */
         size_t n = (size_t)w * (size_t)h;
         void *depth = NULL;
         uint8_t *stencil = NULL;
-        if (fb->depth_bits)
-            depth = calloc(n, fb->depth_bits == 16 ? 2 : 4);
-        if (fb->stencil_bits)
+        if (fb->depth.bits)
+            depth = calloc(n, fb->depth.bits == 16 ? 2 : 4);
+        if (fb->stencil.bits)
             stencil = calloc(n, 1);
-        if ((fb->depth_bits && !depth) || (fb->stencil_bits && !stencil)) {
+        if ((fb->depth.bits && !depth) || (fb->stencil.bits && !stencil)) {
             free(depth);
             free(stencil);
             return 0;
         }
-        free(fb->depth);
-        free(fb->stencil);
-        fb->depth = depth;
-        fb->stencil = stencil;
-        fb->aux_width = w;
-        fb->aux_height = h;
+        free(fb->depth.data);
+        free(fb->stencil.data);
+        fb->depth.data = depth;
+        fb->stencil.data = stencil;
+        struct il_plane *aux[2] = { &fb->depth, &fb->stencil };
+        for (int k = 0; k < 2; k++) {
+            aux[k]->width = aux[k]->row_length = w;
+            aux[k]->height = h;
+            aux[k]->y_up = 1;
+        }
     }
-    fb->front = buffer;
-    fb->back = NULL;
-    fb->width = w;
-    fb->height = h;
-    fb->row_length = c->user_row_length > 0 ? c->user_row_length : w;
+    front->data = buffer; /* the application's */
+    front->width = fb->width = w;
+    front->height = fb->height = h;
+    front->row_length = c->user_row_length > 0 ? c->user_row_length : w;
     framebuffer_select(&c->gl);
     return 1;
 }
@@ -204,21 +209,24 @@ IL_EXPORT void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value)
         return;
     if (c->gl.tris_pending) /* drawn into the buffer as it was */
         raster_flush(&c->gl);
+    struct il_plane *front = &c->gl.winsys_fb.color[IL_FB_FRONT];
     switch (pname) {
     case OSMESA_ROW_LENGTH:
         if (value < 0) {
             il_error(&c->gl, GL_INVALID_VALUE);
             return;
         }
-        if (value > 0 && value < c->gl.fb.width) { /* rows would overlap */
+        if (value > 0 && value < front->width) { /* rows would overlap */
             il_error(&c->gl, GL_INVALID_VALUE);
             return;
         }
         c->user_row_length = value;
-        c->gl.fb.row_length = value > 0 ? value : c->gl.fb.width;
+        front->row_length = value > 0 ? value : front->width;
+        framebuffer_select(&c->gl);
         return;
     case OSMESA_Y_UP:
-        c->gl.fb.y_up = value != 0;
+        front->y_up = value != 0;
+        framebuffer_select(&c->gl);
         return;
     default:
         il_error(&c->gl, GL_INVALID_ENUM);
@@ -236,12 +244,12 @@ IL_EXPORT void GLAPIENTRY OSMesaGetIntegerv(GLint pname, GLint *value)
     if (!c)
         return;
     switch (pname) {
-    case OSMESA_WIDTH: *value = c->gl.fb.width; return;
-    case OSMESA_HEIGHT: *value = c->gl.fb.height; return;
+    case OSMESA_WIDTH: *value = c->gl.winsys_fb.width; return;
+    case OSMESA_HEIGHT: *value = c->gl.winsys_fb.height; return;
     case OSMESA_FORMAT: *value = (GLint)c->format; return;
     case OSMESA_TYPE: *value = (GLint)c->type; return;
     case OSMESA_ROW_LENGTH: *value = c->user_row_length; return;
-    case OSMESA_Y_UP: *value = c->gl.fb.y_up; return;
+    case OSMESA_Y_UP: *value = c->gl.winsys_fb.color[IL_FB_FRONT].y_up; return;
     default: il_error(&c->gl, GL_INVALID_ENUM);
     }
 }
@@ -251,17 +259,18 @@ IL_EXPORT GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint *widt
 {
     if (c && il_current() == &c->gl && c->gl.tris_pending)
         raster_flush(&c->gl); /* the caller will read what was drawn */
-    if (!c || !c->gl.fb.depth) {
+    if (!c || !c->gl.winsys_fb.depth.data) {
         if (width) *width = 0;
         if (height) *height = 0;
         if (bytesPerValue) *bytesPerValue = 0;
         if (buffer) *buffer = NULL;
         return GL_FALSE;
     }
-    if (width) *width = c->gl.fb.width;
-    if (height) *height = c->gl.fb.height;
-    if (bytesPerValue) *bytesPerValue = c->gl.fb.depth_bits == 16 ? 2 : 4;
-    if (buffer) *buffer = c->gl.fb.depth;
+    const struct il_plane *depth = &c->gl.winsys_fb.depth;
+    if (width) *width = c->gl.winsys_fb.width;
+    if (height) *height = c->gl.winsys_fb.height;
+    if (bytesPerValue) *bytesPerValue = depth->bits == 16 ? 2 : 4;
+    if (buffer) *buffer = depth->data;
     return GL_TRUE;
 }
 
@@ -270,17 +279,17 @@ IL_EXPORT GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint *widt
 {
     if (c && il_current() == &c->gl && c->gl.tris_pending)
         raster_flush(&c->gl); /* the caller will read what was drawn */
-    if (!c || !c->gl.fb.front) {
+    if (!c || !framebuffer_ready(&c->gl.winsys_fb)) {
         if (width) *width = 0;
         if (height) *height = 0;
         if (format) *format = 0;
         if (buffer) *buffer = NULL;
         return GL_FALSE;
     }
-    if (width) *width = c->gl.fb.width;
-    if (height) *height = c->gl.fb.height;
+    if (width) *width = c->gl.winsys_fb.width;
+    if (height) *height = c->gl.winsys_fb.height;
     if (format) *format = (GLint)c->format;
-    if (buffer) *buffer = c->gl.fb.front;
+    if (buffer) *buffer = c->gl.winsys_fb.color[IL_FB_FRONT].data;
     return GL_TRUE;
 }
 

@@ -11,7 +11,7 @@
 
 struct il_rect raster_bounds(const struct il_context *ctx)
 {
-    struct il_rect r = { 0, 0, ctx->fb.width, ctx->fb.height };
+    struct il_rect r = { 0, 0, ctx->draw_planes.width, ctx->draw_planes.height };
     const struct il_scissor_group *s = &ctx->s.scissor;
     if (s->enabled) {
         long long x1 = (long long)s->x + s->width, y1 = (long long)s->y + s->height;
@@ -124,7 +124,7 @@ static uint8_t logic(GLenum op, uint8_t s, uint8_t d)
 static void write_buffer(const struct il_context *ctx, void *buffer, int x, int y, const double c[4],
                          struct ilumina_fragment *rec)
 {
-    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_planes *fb = &ctx->draw_planes;
     const struct il_color_buffer_group *cg = &ctx->s.color;
     uint8_t px[4];
     double out[4] = { c[0], c[1], c[2], c[3] };
@@ -199,7 +199,7 @@ static double fog_factor(const struct il_fog_group *fg, double c)
 static inline int fragment_run(struct il_context *ctx, int x, int y, double z, double fogc, const float colors[2][4],
                                struct ilumina_fragment *rec)
 {
-    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_planes *fb = &ctx->draw_planes;
     const struct il_color_buffer_group *cg = &ctx->s.color;
     const struct il_lighting_group *lg = &ctx->s.lighting;
     if (rec) {
@@ -304,7 +304,7 @@ void fragment_write(struct il_context *ctx, int x, int y, double z, double fogc,
 
 int fragment_plain(const struct il_context *ctx)
 {
-    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_planes *fb = &ctx->draw_planes;
     const struct il_color_buffer_group *cg = &ctx->s.color;
     const struct il_lighting_group *lg = &ctx->s.lighting;
     return !ctx->texturing && !ctx->s.fog.enabled && !ctx->s.fog.color_sum &&
@@ -317,7 +317,7 @@ int fragment_plain(const struct il_context *ctx)
 static inline int fragment_plain_run(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4],
                                      struct ilumina_fragment *rec)
 {
-    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_planes *fb = &ctx->draw_planes;
     const struct il_depth_group *dg = &ctx->s.depth;
     if (rec) { /* as fragment_run starts one; the caller adds the colours */
         memset(rec, 0, sizeof *rec);

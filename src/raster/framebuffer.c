@@ -46,7 +46,7 @@ void fb_pack_double(enum il_pixel_format f, const double c[4], uint8_t out[4])
     }
 }
 
-static uint8_t *address(const struct il_framebuffer *fb, const void *buffer, int x, int y)
+static uint8_t *address(const struct il_planes *fb, const void *buffer, int x, int y)
 {
     int row = fb->y_up ? y : fb->height - 1 - y;
     return (uint8_t *)buffer +
@@ -55,7 +55,7 @@ static uint8_t *address(const struct il_framebuffer *fb, const void *buffer, int
 
 /* Writes go to the draw buffer and, for FRONT_AND_BACK, the other one too;
  * with DRAW_BUFFER NONE to neither. */
-void fb_write_span(const struct il_framebuffer *fb, int x0, int x1, int y, const uint8_t px[4])
+void fb_write_span(const struct il_planes *fb, int x0, int x1, int y, const uint8_t px[4])
 {
     int bpp = fb_bytes_per_pixel(fb->format);
     void *bufs[2] = { fb->color, fb->color_also };
@@ -84,7 +84,7 @@ static void channel_bytes(enum il_pixel_format f, int where[4])
     memcpy(where, w, sizeof rgba);
 }
 
-static void write_one(const struct il_framebuffer *fb, uint8_t *p, const uint8_t px[4], const GLboolean mask[4])
+static void write_one(const struct il_planes *fb, uint8_t *p, const uint8_t px[4], const GLboolean mask[4])
 {
     int bpp = fb_bytes_per_pixel(fb->format);
     if (mask[0] && mask[1] && mask[2] && mask[3]) {
@@ -108,7 +108,7 @@ static void write_one(const struct il_framebuffer *fb, uint8_t *p, const uint8_t
             p[where[c]] = px[where[c]];
 }
 
-void fb_write(const struct il_framebuffer *fb, int x, int y, const uint8_t px[4], const GLboolean mask[4])
+void fb_write(const struct il_planes *fb, int x, int y, const uint8_t px[4], const GLboolean mask[4])
 {
     if (fb->color)
         write_one(fb, address(fb, fb->color, x, y), px, mask);
@@ -116,24 +116,24 @@ void fb_write(const struct il_framebuffer *fb, int x, int y, const uint8_t px[4]
         write_one(fb, address(fb, fb->color_also, x, y), px, mask);
 }
 
-void fb_write_buffer(const struct il_framebuffer *fb, void *buffer, int x, int y, const uint8_t px[4],
+void fb_write_buffer(const struct il_planes *fb, void *buffer, int x, int y, const uint8_t px[4],
                      const GLboolean mask[4])
 {
     write_one(fb, address(fb, buffer, x, y), px, mask);
 }
 
-void fb_load_buffer(const struct il_framebuffer *fb, const void *buffer, int x, int y, uint8_t px[4])
+void fb_load_buffer(const struct il_planes *fb, const void *buffer, int x, int y, uint8_t px[4])
 {
     px[0] = px[1] = px[2] = px[3] = 0;
     memcpy(px, address(fb, buffer, x, y), (size_t)fb_bytes_per_pixel(fb->format));
 }
 
-void fb_read(const struct il_framebuffer *fb, int x, int y, float c[4])
+void fb_read(const struct il_planes *fb, int x, int y, float c[4])
 {
-    fb_read_buffer(fb, fb->read, x, y, c);
+    fb_read_buffer(fb, fb->color, x, y, c);
 }
 
-void fb_read_buffer(const struct il_framebuffer *fb, const void *buffer, int x, int y, float c[4])
+void fb_read_buffer(const struct il_planes *fb, const void *buffer, int x, int y, float c[4])
 {
     double d[4];
     fb_read_buffer_double(fb, buffer, x, y, d);
@@ -141,7 +141,7 @@ void fb_read_buffer(const struct il_framebuffer *fb, const void *buffer, int x, 
         c[k] = (float)d[k];
 }
 
-void fb_read_buffer_double(const struct il_framebuffer *fb, const void *buffer, int x, int y, double c[4])
+void fb_read_buffer_double(const struct il_planes *fb, const void *buffer, int x, int y, double c[4])
 {
     const uint8_t *p = address(fb, buffer, x, y);
     if (fb->format == IL_FMT_RGB565) {

@@ -1,6 +1,8 @@
-/* framebuffer.h: reading and writing the bound buffers, in the client's
- * pixel format (OSMesa) and orientation. Window y = 0 is the bottom row;
- * with Y_UP off it is the last row in memory. */
+/* framebuffer.h: reading and writing the selected planes (struct
+ * il_planes, state/framebuffer.h: the context's draw_planes or
+ * read_planes), in the client's pixel format (OSMesa) and orientation.
+ * Window y = 0 is the bottom row; with Y_UP off it is the last row in
+ * memory. */
 #ifndef IL_RASTER_FRAMEBUFFER_H
 #define IL_RASTER_FRAMEBUFFER_H
 
@@ -11,38 +13,39 @@ int fb_bytes_per_pixel(enum il_pixel_format f);
 /* c in [0,1]: 8 bits per channel with round to nearest (2.14.9), or 5/6/5 */
 void fb_pack(enum il_pixel_format f, const float c[4], uint8_t out[4]);
 void fb_pack_double(enum il_pixel_format f, const double c[4], uint8_t out[4]);
-void fb_write(const struct il_framebuffer *fb, int x, int y, const uint8_t px[4], const GLboolean mask[4]);
-void fb_write_span(const struct il_framebuffer *fb, int x0, int x1, int y, const uint8_t px[4]);
+void fb_write(const struct il_planes *fb, int x, int y, const uint8_t px[4], const GLboolean mask[4]);
+void fb_write_span(const struct il_planes *fb, int x0, int x1, int y, const uint8_t px[4]);
 /* The stored colour as [0,1] values (alpha 1 where the format has none),
- * from the read buffer or from a given one. */
-void fb_read(const struct il_framebuffer *fb, int x, int y, float c[4]);
-void fb_read_buffer(const struct il_framebuffer *fb, const void *buffer, int x, int y, float c[4]);
-void fb_read_buffer_double(const struct il_framebuffer *fb, const void *buffer, int x, int y, double c[4]);
+ * from the planes' colour buffer (the read buffer, in read_planes) or from
+ * a given one. */
+void fb_read(const struct il_planes *fb, int x, int y, float c[4]);
+void fb_read_buffer(const struct il_planes *fb, const void *buffer, int x, int y, float c[4]);
+void fb_read_buffer_double(const struct il_planes *fb, const void *buffer, int x, int y, double c[4]);
 /* One buffer's pixel: written (masked) or loaded, as fb_pack's bytes. */
-void fb_write_buffer(const struct il_framebuffer *fb, void *buffer, int x, int y, const uint8_t px[4],
+void fb_write_buffer(const struct il_planes *fb, void *buffer, int x, int y, const uint8_t px[4],
                      const GLboolean mask[4]);
-void fb_load_buffer(const struct il_framebuffer *fb, const void *buffer, int x, int y, uint8_t px[4]);
+void fb_load_buffer(const struct il_planes *fb, const void *buffer, int x, int y, uint8_t px[4]);
 
 /* The depth buffer, inline: every fragment tested asks them. */
-static inline uint32_t fb_depth_max(const struct il_framebuffer *fb) /* 2^bits - 1 */
+static inline uint32_t fb_depth_max(const struct il_planes *fb) /* 2^bits - 1 */
 {
     return fb->depth_bits >= 32 ? 0xffffffffu : (uint32_t)((1ull << fb->depth_bits) - 1);
 }
 
-static inline uint32_t fb_depth_fixed(const struct il_framebuffer *fb, double z) /* z in [0,1] */
+static inline uint32_t fb_depth_fixed(const struct il_planes *fb, double z) /* z in [0,1] */
 {
     double max = (double)fb_depth_max(fb);
     double v = il_floor(il_clamp01(z) * max + 0.5);
     return v >= max ? (uint32_t)max : (uint32_t)v;
 }
 
-static inline uint32_t fb_depth_get(const struct il_framebuffer *fb, int x, int y)
+static inline uint32_t fb_depth_get(const struct il_planes *fb, int x, int y)
 {
     size_t i = (size_t)y * (size_t)fb->width + (size_t)x;
     return fb->depth_bits == 16 ? ((const uint16_t *)fb->depth)[i] : ((const uint32_t *)fb->depth)[i];
 }
 
-static inline void fb_depth_put(const struct il_framebuffer *fb, int x, int y, uint32_t z)
+static inline void fb_depth_put(const struct il_planes *fb, int x, int y, uint32_t z)
 {
     size_t i = (size_t)y * (size_t)fb->width + (size_t)x;
     if (fb->depth_bits == 16)

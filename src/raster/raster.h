@@ -271,7 +271,7 @@ static inline void fragment_pack_plain(const struct il_context *ctx, const float
 {
     uint8_t r = fragment_to8(color[0]), g = fragment_to8(color[1]), b = fragment_to8(color[2]),
             a = fragment_to8(color[3]);
-    if (ctx->fb.format == IL_FMT_RGBA8) { px[0] = r; px[1] = g; px[2] = b; px[3] = a; }
+    if (ctx->draw_planes.format == IL_FMT_RGBA8) { px[0] = r; px[1] = g; px[2] = b; px[3] = a; }
     else { px[0] = b; px[1] = g; px[2] = r; px[3] = a; }
 }
 void fragment_write_plain(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4]);

@@ -74,7 +74,7 @@ static int64_t own_block_from(int64_t b, struct rows rows)
 void raster_state_init(struct il_context *ctx, struct il_raster_state *rs)
 {
     memset(rs, 0, sizeof *rs); /* padding too: raster_begin_draw compares them whole */
-    const struct il_framebuffer *fb = &ctx->fb;
+    const struct il_planes *fb = &ctx->draw_planes;
     const struct il_depth_group *dg = &ctx->s.depth;
     const struct il_lighting_group *lg = &ctx->s.lighting;
     rs->bounds = raster_bounds(ctx);
@@ -508,8 +508,8 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
             if (stipple && !stipple_passes(ctx, px, py))
                 continue;
             /* early depth rejection: the test fragment_write makes, before the work it would discard */
-            if (early_depth && !fragment_compare(rs->func, fb_depth_fixed(&ctx->fb, il_clamp01(wt.z)),
-                                                 fb_depth_get(&ctx->fb, (int)px, (int)py)))
+            if (early_depth && !fragment_compare(rs->func, fb_depth_fixed(&ctx->draw_planes, il_clamp01(wt.z)),
+                                                 fb_depth_get(&ctx->draw_planes, (int)px, (int)py)))
                 continue;
             if (!constant || texturing) /* texturing replaced the last fragment's primary colour */
                 interp_colors(&ti, &wt, colors);

@@ -7,12 +7,13 @@
  * flags. Defaults are in defaults.c, and nowhere else.
  *
  * Below the state: matrix stacks, the attribute stack, the error flag,
- * Begin/End bookkeeping, derived state (derive.c) and the framebuffer the
- * platform layer binds. */
+ * Begin/End bookkeeping, derived state (derive.c) and the bound
+ * framebuffers (framebuffer.h). */
 #ifndef IL_STATE_CONTEXT_H
 #define IL_STATE_CONTEXT_H
 
 #include "core/glheaders.h"
+#include "state/framebuffer.h"
 #include <stdatomic.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -378,34 +379,6 @@ struct il_derived {
     double rescale;              /* 2.11.3 rescale factor */
 };
 
-/* The colour buffer format, as bound by the platform layer. */
-enum il_pixel_format {
-    IL_FMT_RGBA8, IL_FMT_BGRA8, IL_FMT_ARGB8, IL_FMT_RGB8, IL_FMT_BGR8, IL_FMT_RGB565
-};
-
-struct il_framebuffer {
-    /* The colour buffers, set by the window system (not owned): front
-     * always, back when the drawable is double-buffered. */
-    void *front, *back;
-    /* What GL draws to and reads from, chosen from those by glDrawBuffer
-     * and glReadBuffer (framebuffer_select): color is the first buffer
-     * drawn to (NULL for GL_NONE), color_also the second (FRONT_AND_BACK). */
-    void *color, *color_also, *read;
-    enum il_pixel_format format;
-    int width, height;
-    int row_length;              /* pixels between rows */
-    int y_up;                    /* row 0 of memory is window y = 0 */
-    int depth_bits, stencil_bits, accum_bits;
-    /* The accumulation buffer (accum_bits 16): RGBA as 16-bit signed
-     * fixed point, v * 32767; the context's, made on first use at the
-     * drawable's size, owned. */
-    int16_t *accum;
-    int accum_width, accum_height;
-    void *depth;                 /* uint16_t (16 bits) or uint32_t (24, 32), owned */
-    uint8_t *stencil;            /* owned */
-    int aux_width, aux_height;   /* size of depth/stencil allocations */
-};
-
 /* One image of a texture (3.8.1): texels as RGBA8 after table 3.15's
  * expansion (luminance in R, G and B, a missing alpha 1), border
  * included, rows bottom first, images (3D) one after another. */
@@ -528,7 +501,13 @@ struct il_context {
     unsigned dirty;
     struct il_derived derived;
 
-    struct il_framebuffer fb;
+    /* Framebuffers (state/framebuffer.h): framebuffer 0, whose planes the
+     * platform layer provides; the bound draw and read framebuffers; and
+     * the planes selected from them, which everything that touches pixels
+     * reads (framebuffer_select keeps them). */
+    struct il_framebuffer winsys_fb;
+    struct il_framebuffer *draw_fb, *read_fb;
+    struct il_planes draw_planes, read_planes;
     GLboolean ever_current;                  /* viewport/scissor set on first bind */
     GLboolean doublebuffer;                  /* GL_DOUBLEBUFFER */
     const struct il_winsys *winsys;          /* NULL: nothing to do */

@@ -219,4 +219,5 @@ void context_init(struct il_context *ctx)
     ctx->error = GL_NO_ERROR;
     ctx->in_begin = GL_FALSE;
     ctx->dirty = IL_DIRTY_ALL;
+    ctx->draw_fb = ctx->read_fb = &ctx->winsys_fb; /* framebuffer 0 bound (DRAW_ and READ_FRAMEBUFFER_BINDING 0) */
 }

@@ -475,7 +475,7 @@ static double polygon_offset(const struct il_context *ctx, const struct il_wvert
         m = dzdx > dzdy ? dzdx : dzdy;
         break;
     }
-    int bits = ctx->fb.depth_bits ? ctx->fb.depth_bits : 16;
+    int bits = ctx->draw_planes.depth_bits ? ctx->draw_planes.depth_bits : 16;
     double r = 1.0 / (double)((1ull << bits) - 1); /* one step of the depth buffer */
     return m * ctx->s.polygon.offset_factor + r * ctx->s.polygon.offset_units;
 }

@@ -1,0 +1,115 @@
+/* framebuffer.h: framebuffers, the planes they hold, and which planes a
+ * draw writes and a read reads (GL 2.1 4.2.1 Selecting a Buffer for
+ * Writing, 4.3.2 Reading Pixels; 4.4 of EXT_framebuffer_object next).
+ *
+ * A framebuffer is a set of planes: colour buffers, depth, stencil and
+ * the accumulation buffer. The context holds two pointers, draw_fb and
+ * read_fb (GL 3.0's DRAW_FRAMEBUFFER and READ_FRAMEBUFFER). Both point at
+ * framebuffer 0, the window system's (il_context.winsys_fb), whose planes
+ * the platform layer provides; a framebuffer object (issue 12) will be
+ * one more struct il_framebuffer whose planes are its attachments.
+ *
+ * glDrawBuffer and glReadBuffer name planes of the bound framebuffers;
+ * framebuffer_select (api/drawbuffer.c) then copies what was named into
+ * the context's draw_planes and read_planes. Everything that touches
+ * pixels goes through those two: the rasterizer writes draw_planes (one
+ * load from the context per access, as before there were framebuffers,
+ * and raster_state_init copies them once per draw), glClear and glAccum
+ * write draw_planes, and glReadPixels, glCopyPixels, glCopyTexImage*,
+ * glAccum's reads and the inspector read read_planes (the inspector reads
+ * what a fragment found in draw_planes). So a new render target changes
+ * only what framebuffer_select copies, never the rasterizer's loops.
+ * framebuffer_select runs whenever a plane, a binding or a selection
+ * changes: after glDrawBuffer, glReadBuffer, glPopAttrib, and after the
+ * platform binds, resizes or relays out (OSMesaPixelStore) a framebuffer.
+ *
+ * Who owns each buffer of framebuffer 0 (the one place this is written):
+ *
+ *   buffer        OSMesa (platform/osmesa.c)         GLX (platform/glx.c)
+ *   ------------  ---------------------------------  ----------------------------------
+ *   front colour  the application: OSMesaMakeCurrent the surface: surface_resize makes
+ *                 is given its memory and never      it (an XShm segment, or calloc'd
+ *                 frees it                           under an XImage); freed by
+ *                                                    surface_release_buffers
+ *   back colour   none                               the surface (double-buffered
+ *                                                    configs), as the front
+ *   depth,        the context: bind_buffers          the surface, shared by every
+ *   stencil       allocates them at make-current     context bound to the drawable:
+ *                 when the size changes (and frees   surface_resize / surface_release_
+ *                 the old ones); context_free frees  buffers
+ *   accumulation  the context, on both: accum_buffer (api/accum.c) allocates it
+ *                 on first use at the framebuffer's size and again when that
+ *                 changes; gl_context_teardown (platform/glcontext.c) frees it
+ *   the struct    embedded in the context (il_context.winsys_fb), for both
+ *
+ * Nothing below platform/ frees a plane's memory except the accumulation
+ * buffer's. A framebuffer object's attachments will belong to their
+ * renderbuffers and textures (names module), not to the framebuffer. */
+#ifndef IL_STATE_FRAMEBUFFER_H
+#define IL_STATE_FRAMEBUFFER_H
+
+#include "core/glheaders.h"
+#include <stddef.h>
+#include <stdint.h>
+
+/* The colour buffer format, as bound by the platform layer. */
+enum il_pixel_format {
+    IL_FMT_RGBA8, IL_FMT_BGRA8, IL_FMT_ARGB8, IL_FMT_RGB8, IL_FMT_BGR8, IL_FMT_RGB565
+};
+
+/* One buffer of a framebuffer. Colour planes are in format, with rows
+ * row_length pixels apart, window y = 0 the first row in memory with y_up
+ * and the last without. Depth (bits 16: uint16_t; 24, 32: uint32_t) and
+ * stencil (bits 8: uint8_t) are always y_up with row_length = width; the
+ * accumulation buffer (bits 16) is RGBA as 16-bit signed fixed point,
+ * v * 32767, y_up, width values a row. data NULL: the framebuffer has no
+ * such buffer, or it is not made yet (bits still say what it will have). */
+struct il_plane {
+    void *data;
+    enum il_pixel_format format;   /* colour planes only */
+    int width, height;
+    int row_length;                /* pixels between rows */
+    int y_up;                      /* row 0 of memory is window y = 0 */
+    int bits;                      /* depth, stencil, accumulation (per channel) */
+};
+
+/* The colour planes. Framebuffer 0 has FRONT_LEFT always and BACK_LEFT
+ * when double-buffered (no stereo, no aux buffers); an object's colour
+ * attachments (COLOR_ATTACHMENT0...) will follow them in the array. */
+enum il_color_plane { IL_FB_FRONT, IL_FB_BACK, IL_FB_COLOR_PLANES };
+
+struct il_framebuffer {
+    GLuint name;                   /* 0: the window system's */
+    int width, height;             /* every plane's (EXT_framebuffer_object's
+                                    * completeness asks the same of objects) */
+    struct il_plane color[IL_FB_COLOR_PLANES];
+    struct il_plane depth, stencil, accum;
+};
+
+/* The planes a draw writes or a read reads, copied by framebuffer_select
+ * from the bound framebuffer: color is the first colour buffer drawn to
+ * (NULL for GL_NONE) or the one read, color_also the second one drawn to
+ * (FRONT_AND_BACK), NULL for reads. The colour buffers of one framebuffer
+ * share format and layout (framebuffer 0's do; EXT_framebuffer_object asks
+ * the same), so one format, row_length and y_up serve both. Depth and
+ * stencil are indexed y * width + x. */
+struct il_planes {
+    void *color, *color_also;
+    enum il_pixel_format format;
+    int width, height;
+    int row_length;
+    int y_up;
+    void *depth;
+    int depth_bits;
+    uint8_t *stencil;
+};
+
+/* Whether a framebuffer has pixels: framebuffer 0 once the platform has
+ * bound a buffer. Draws, clears and reads of one without do nothing; an
+ * object will ask its completeness here (EXT_framebuffer_object 4.4.4). */
+static inline int framebuffer_ready(const struct il_framebuffer *fb)
+{
+    return fb->color[IL_FB_FRONT].data != NULL;
+}
+
+#endif
