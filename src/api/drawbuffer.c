@@ -1,4 +1,7 @@
-/* drawbuffer.c: glDrawBuffer (4.2.1) and glReadBuffer (4.3.2).
+/* drawbuffer.c: glDrawBuffer (4.2.1) and glReadBuffer (4.3.2), and
+ * framebuffer_select, which copies the planes they name from the bound
+ * draw and read framebuffers into draw_planes and read_planes
+ * (state/framebuffer.h).
  *
  * ilumina's drawables have a front (left) colour buffer and, when double-
  * buffered, a back one; no right buffers (no stereo) and no aux buffers.
