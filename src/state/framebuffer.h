@@ -43,7 +43,9 @@
  *   the struct    embedded in the context (il_context.winsys_fb), for both
  *
  * Nothing below platform/ frees a plane's memory except the accumulation
- * buffer's. A framebuffer object's attachments will belong to their
+ * buffer's. A GLX context let go keeps pointers into its last surface,
+ * which may then be freed: framebuffer 0's planes are read only while the
+ * context is current, and binding it again replaces them. A framebuffer object's attachments will belong to their
  * renderbuffers and textures (names module), not to the framebuffer. */
 #ifndef IL_STATE_FRAMEBUFFER_H
 #define IL_STATE_FRAMEBUFFER_H
