@@ -9,6 +9,7 @@ add_library(ilumina_objs OBJECT
   explain/report.c
   state/defaults.c
   state/derive.c
+  state/names.c
   vertex/transform.c
   vertex/light.c
   vertex/light_sse2.c

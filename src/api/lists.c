@@ -5,7 +5,6 @@
 #include "api/texture.h"
 #include "vertex/batch.h"
 
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -34,8 +33,7 @@ struct il_list {
     size_t n, cap;
     void **owned;               /* blobs and geometry, freed with the list */
     size_t n_owned, cap_owned;
-    int executing;              /* how many glCallList are running it */
-    int orphaned;               /* deleted or replaced while running */
+    struct il_named named;      /* the namespace's reference and each running glCallList's */
     /* compile-time state */
     struct il_geom *open;
     float cur[IL_ATTR_COUNT][4];
@@ -108,257 +106,17 @@ static void push_op(struct il_list *l, enum il_op_code code, int n, const union 
         l->ops[l->n++] = args[i];
 }
 
-/* ---- the shared table ---- */
+/* ---- the namespace ---- */
 
-/* A name is used (5.4) when it has a list in the hash table, or lies in
- * one of the ranges glGenLists reserved: an empty list each, kept as a
- * range, so that reserving (or deleting) a billion names costs no more
- * than one. A name may be in both; glDeleteLists takes it from both. */
-struct il_name_range { uint64_t first, end; }; /* [first, end) */
+/* The lists are named in the share group's namespace (state/names.h); a
+ * list runs outside its lock (its contents never change once installed),
+ * holding a reference: a list deleted or replaced while it runs is freed
+ * by its last glCallList. */
+static struct il_names *list_names(const struct il_context *ctx) { return ctx->share->names[IL_NAMES_LISTS]; }
 
-struct il_lists {
-    /* The table is shared by the contexts of a share group, which may be
-     * current on different threads: every use of it holds the lock, and a
-     * list runs outside it (its contents never change once installed; a
-     * list replaced or deleted while running is freed by its last
-     * glCallList). */
-    pthread_mutex_t lock;
-    int refs;
-    GLuint *names;              /* open addressing; 0 = empty */
-    struct il_list **lists;
-    size_t cap, count;
-    struct il_name_range *reserved; /* sorted, disjoint */
-    size_t nreserved, capreserved;
-    GLuint next;                /* where glGenLists starts looking */
-};
+static void list_destroy(struct il_named *o) { list_free(IL_CONTAINER_OF(o, struct il_list, named)); }
 
-struct il_lists *lists_create(void)
-{
-    struct il_lists *t = calloc(1, sizeof *t);
-    if (t && pthread_mutex_init(&t->lock, NULL) != 0) {
-        free(t);
-        return NULL;
-    }
-    if (t) {
-        t->refs = 1;
-        t->next = 1;
-    }
-    return t;
-}
-
-void lists_retain(struct il_lists *t)
-{
-    pthread_mutex_lock(&t->lock);
-    t->refs++;
-    pthread_mutex_unlock(&t->lock);
-}
-
-void lists_release(struct il_lists *t)
-{
-    if (!t)
-        return;
-    pthread_mutex_lock(&t->lock);
-    int last = --t->refs == 0;
-    pthread_mutex_unlock(&t->lock);
-    if (!last)
-        return;
-    pthread_mutex_destroy(&t->lock);
-    for (size_t i = 0; i < t->cap; i++)
-        if (t->names[i])
-            list_free(t->lists[i]);
-    free(t->names);
-    free(t->lists);
-    free(t->reserved);
-    free(t);
-}
-
-static size_t slot(const struct il_lists *t, GLuint name)
-{
-    size_t mask = t->cap - 1, i = (name * 2654435761u) & mask;
-    while (t->names[i] && t->names[i] != name)
-        i = (i + 1) & mask;
-    return i;
-}
-
-static struct il_list *lookup(const struct il_lists *t, GLuint name)
-{
-    if (!t->cap || !name)
-        return NULL;
-    size_t i = slot(t, name);
-    return t->names[i] ? t->lists[i] : NULL;
-}
-
-static int grow_table(struct il_lists *t)
-{
-    size_t cap = t->cap ? t->cap * 2 : 64;
-    GLuint *names = calloc(cap, sizeof *names);
-    struct il_list **lists = calloc(cap, sizeof *lists);
-    if (!names || !lists) {
-        free(names);
-        free(lists);
-        return 0;
-    }
-    struct il_lists old = *t;
-    t->names = names;
-    t->lists = lists;
-    t->cap = cap;
-    for (size_t i = 0; i < old.cap; i++)
-        if (old.names[i]) {
-            size_t j = slot(t, old.names[i]);
-            t->names[j] = old.names[i];
-            t->lists[j] = old.lists[i];
-        }
-    free(old.names);
-    free(old.lists);
-    return 1;
-}
-
-/* A list that is running is freed when its last glCallList returns. */
-static void retire(struct il_list *l)
-{
-    if (!l)
-        return;
-    if (l->executing)
-        l->orphaned = 1;
-    else
-        list_free(l);
-}
-
-static void remove_name(struct il_lists *t, GLuint name)
-{
-    if (!t->cap)
-        return;
-    size_t i = slot(t, name), mask = t->cap - 1;
-    if (!t->names[i])
-        return;
-    retire(t->lists[i]);
-    t->names[i] = 0;
-    t->lists[i] = NULL;
-    t->count--;
-    /* re-seat the cluster after the hole */
-    for (size_t j = (i + 1) & mask; t->names[j]; j = (j + 1) & mask) {
-        GLuint n = t->names[j];
-        struct il_list *l = t->lists[j];
-        t->names[j] = 0;
-        t->lists[j] = NULL;
-        size_t k = slot(t, n);
-        t->names[k] = n;
-        t->lists[k] = l;
-    }
-}
-
-static int install(struct il_lists *t, GLuint name, struct il_list *l)
-{
-    if ((t->count + 1) * 2 > t->cap && !grow_table(t))
-        return 0;
-    size_t i = slot(t, name);
-    if (t->names[i]) {
-        retire(t->lists[i]);
-    } else {
-        t->names[i] = name;
-        t->count++;
-    }
-    t->lists[i] = l;
-    return 1;
-}
-
-static int reserved_has(const struct il_lists *t, uint64_t name)
-{
-    size_t lo = 0, hi = t->nreserved; /* the first range ending after name */
-    while (lo < hi) {
-        size_t mid = lo + (hi - lo) / 2;
-        if (t->reserved[mid].end <= name) lo = mid + 1;
-        else hi = mid;
-    }
-    return lo < t->nreserved && t->reserved[lo].first <= name;
-}
-
-static int reserve_room(struct il_lists *t, size_t more)
-{
-    if (t->nreserved + more <= t->capreserved)
-        return 1;
-    size_t cap = t->capreserved ? 2 * t->capreserved : 8;
-    while (cap < t->nreserved + more)
-        cap *= 2;
-    struct il_name_range *r = realloc(t->reserved, cap * sizeof *r);
-    if (!r)
-        return 0;
-    t->reserved = r;
-    t->capreserved = cap;
-    return 1;
-}
-
-/* [first, end) leaves the reserved ranges. A range holding it inside is
- * split in two (0 if there is no memory for the second); any other range
- * it meets loses its part in it. */
-static int unreserve(struct il_lists *t, uint64_t first, uint64_t end)
-{
-    struct il_name_range *r = t->reserved;
-    for (size_t i = 0; i < t->nreserved; i++)
-        if (r[i].first < first && r[i].end > end) {
-            if (!reserve_room(t, 1))
-                return 0;
-            r = t->reserved;
-            memmove(r + i + 2, r + i + 1, (t->nreserved - i - 1) * sizeof *r);
-            r[i + 1] = (struct il_name_range){ end, r[i].end };
-            r[i].end = first;
-            t->nreserved++;
-            return 1;
-        }
-    size_t out = 0;
-    for (size_t i = 0; i < t->nreserved; i++) {
-        struct il_name_range a = r[i];
-        if (a.first < first && a.end > first) a.end = first;      /* its tail is cut */
-        else if (a.first >= first && a.first < end) a.first = end; /* its head, or all of it */
-        if (a.first < a.end)
-            r[out++] = a;
-    }
-    t->nreserved = out;
-    return 1;
-}
-
-/* [first, end), unused, becomes reserved */
-static int reserve(struct il_lists *t, uint64_t first, uint64_t end)
-{
-    if (!reserve_room(t, 1))
-        return 0;
-    size_t i = 0;
-    while (i < t->nreserved && t->reserved[i].first < first)
-        i++;
-    memmove(t->reserved + i + 1, t->reserved + i, (t->nreserved - i) * sizeof *t->reserved);
-    t->reserved[i] = (struct il_name_range){ first, end };
-    t->nreserved++;
-    return 1;
-}
-
-static int range_order(const void *a, const void *b)
-{
-    const struct il_name_range *x = a, *y = b;
-    return x->first < y->first ? -1 : x->first > y->first;
-}
-
-/* The first name n >= from with [n, n + range) unused and below 2^32, or
- * 0; -1 when memory for the search is lacking. */
-static int64_t find_unused(const struct il_lists *t, uint64_t from, uint64_t range)
-{
-    size_t n = t->nreserved + t->count;
-    struct il_name_range *used = malloc((n ? n : 1) * sizeof *used);
-    if (!used)
-        return -1;
-    if (t->nreserved)
-        memcpy(used, t->reserved, t->nreserved * sizeof *used);
-    size_t k = t->nreserved;
-    for (size_t i = 0; i < t->cap; i++)
-        if (t->names[i])
-            used[k++] = (struct il_name_range){ t->names[i], (uint64_t)t->names[i] + 1 };
-    qsort(used, k, sizeof *used, range_order);
-    uint64_t start = from;
-    for (size_t i = 0; i < k && used[i].first < start + range; i++)
-        if (used[i].end > start)
-            start = used[i].end;
-    free(used);
-    return start + range - 1 <= 0xffffffffull ? (int64_t)start : 0;
-}
+const struct il_names_kind list_kind = { .free = list_destroy };
 
 /* ---- compiling ---- */
 
@@ -822,16 +580,17 @@ static void run_op(struct il_context *ctx, enum il_op_code code, const union il_
 
 void list_call(struct il_context *ctx, GLuint name)
 {
-    struct il_lists *t = ctx->lists;
+    struct il_names *ns = list_names(ctx);
     if (ctx->list_replaying >= MAX_NESTING) /* 5.4: deeper calls are ignored */
         return;
-    pthread_mutex_lock(&t->lock);
-    struct il_list *l = lookup(t, name);
-    if (l)
-        l->executing++;
-    pthread_mutex_unlock(&t->lock);
-    if (!l)
+    names_lock(ns);
+    struct il_named *o = names_lookup(ns, name);
+    if (o)
+        named_retain(o);
+    names_unlock(ns);
+    if (!o)
         return;
+    struct il_list *l = IL_CONTAINER_OF(o, struct il_list, named);
     ctx->list_replaying++;
     for (size_t i = 0; i < l->n;) {
         GLuint h = l->ops[i].u;
@@ -847,11 +606,7 @@ void list_call(struct il_context *ctx, GLuint name)
         i += (size_t)n + 1;
     }
     ctx->list_replaying--;
-    pthread_mutex_lock(&t->lock);
-    int done = --l->executing == 0 && l->orphaned;
-    pthread_mutex_unlock(&t->lock);
-    if (done)
-        list_free(l);
+    named_release(&list_kind, o);
 }
 
 /* ---- API ---- */
@@ -877,6 +632,7 @@ IL_EXPORT void GLAPIENTRY glNewList(GLuint list, GLenum mode)
         il_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
+    named_init(&l->named);
     ctx->list_new = l;
     ctx->list_new_name = list;
     ctx->list_mode = mode;
@@ -895,9 +651,10 @@ IL_EXPORT void GLAPIENTRY glEndList(void)
     ctx->list_compiling = GL_FALSE;
     ctx->list_new = NULL;
     close_geometry(l);
-    pthread_mutex_lock(&ctx->lists->lock);
-    int installed = !l->failed && install(ctx->lists, ctx->list_new_name, l);
-    pthread_mutex_unlock(&ctx->lists->lock);
+    struct il_names *ns = list_names(ctx);
+    names_lock(ns);
+    int installed = !l->failed && names_insert(ns, ctx->list_new_name, &l->named);
+    names_unlock(ns);
     if (!installed) {
         list_free(l);
         il_error(ctx, GL_OUT_OF_MEMORY);
@@ -966,23 +723,6 @@ IL_EXPORT void GLAPIENTRY glListBase(GLuint base)
     ctx->s.list.base = base;
 }
 
-/* The first run of range unused names from t->next on, then from 1, now
- * reserved: its first name; 0 if there is none (5.4: no error); -1 when
- * memory is lacking. */
-static int64_t gen_names(struct il_lists *t, GLsizei range)
-{
-    int64_t start = find_unused(t, t->next, (uint64_t)range);
-    if (start == 0 && t->next > 1)
-        start = find_unused(t, 1, (uint64_t)range);
-    if (start < 0 || (start > 0 && !reserve(t, (uint64_t)start, (uint64_t)start + (uint64_t)range)))
-        return -1;
-    if (start > 0)
-        t->next = (GLuint)(((uint64_t)start + (uint64_t)range) & 0xffffffffu);
-    if (t->next == 0)
-        t->next = 1;
-    return start;
-}
-
 IL_EXPORT GLuint GLAPIENTRY glGenLists(GLsizei range)
 {
     IL_GET_CONTEXT(0);
@@ -993,36 +733,15 @@ IL_EXPORT GLuint GLAPIENTRY glGenLists(GLsizei range)
     }
     if (range == 0)
         return 0;
-    pthread_mutex_lock(&ctx->lists->lock);
-    int64_t start = gen_names(ctx->lists, range);
-    pthread_mutex_unlock(&ctx->lists->lock);
+    struct il_names *ns = list_names(ctx);
+    names_lock(ns);
+    int64_t start = names_generate_range(ns, (uint64_t)range);
+    names_unlock(ns);
     if (start < 0) {
         il_error(ctx, GL_OUT_OF_MEMORY);
         return 0;
     }
     return (GLuint)start;
-}
-
-/* Names [first, end) are unused now; 0 if memory is lacking (nothing changed). */
-static int delete_names(struct il_lists *t, uint64_t first, uint64_t end)
-{
-    if (!unreserve(t, first, end))
-        return 0;
-    if (end - first <= t->cap) {
-        for (uint64_t n = first; n < end && t->count > 0; n++)
-            remove_name(t, (GLuint)n);
-        return 1;
-    }
-    /* more names than the table has slots: through the table instead (a
-     * removal only moves entries into the slot it emptied or later ones,
-     * so the emptied slot is looked at again) */
-    for (size_t i = 0; i < t->cap && t->count > 0;) {
-        if (t->names[i] && t->names[i] >= first && t->names[i] < end)
-            remove_name(t, t->names[i]);
-        else
-            i++;
-    }
-    return 1;
 }
 
 IL_EXPORT void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range)
@@ -1033,9 +752,10 @@ IL_EXPORT void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range)
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    pthread_mutex_lock(&ctx->lists->lock);
-    int done = delete_names(ctx->lists, list, (uint64_t)list + (uint64_t)range);
-    pthread_mutex_unlock(&ctx->lists->lock);
+    struct il_names *ns = list_names(ctx);
+    names_lock(ns);
+    int done = names_delete(ns, list, (uint64_t)list + (uint64_t)range);
+    names_unlock(ns);
     if (!done)
         il_error(ctx, GL_OUT_OF_MEMORY);
 }
@@ -1044,9 +764,10 @@ IL_EXPORT GLboolean GLAPIENTRY glIsList(GLuint list)
 {
     IL_GET_CONTEXT(GL_FALSE);
     IL_OUTSIDE_BEGIN_END(GL_FALSE);
-    pthread_mutex_lock(&ctx->lists->lock);
-    GLboolean is = list != 0 && (lookup(ctx->lists, list) != NULL || reserved_has(ctx->lists, list));
-    pthread_mutex_unlock(&ctx->lists->lock);
+    struct il_names *ns = list_names(ctx);
+    names_lock(ns);
+    GLboolean is = list != 0 && names_used(ns, list);
+    names_unlock(ns);
     return is;
 }
 

@@ -55,12 +55,8 @@ enum il_op_code {
     OP_GEOMETRY
 };
 
-struct il_lists;
-
-/* The list table, shared by contexts created with a sharelist. */
-struct il_lists *lists_create(void);
-void lists_retain(struct il_lists *t);
-void lists_release(struct il_lists *t);
+/* The kind of the lists' namespace (IL_NAMES_LISTS, state/names.h). */
+extern const struct il_names_kind list_kind;
 void lists_context_end(struct il_context *ctx); /* a context goes away mid-compile */
 
 /* Record an op (with n arguments; data, if any, is owned by the list from

@@ -23,33 +23,21 @@
 #include "core/math.h"
 #include "raster/framebuffer.h"
 
-#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
 /* ---- objects and the name table ---- */
 
-/* The name table is shared by the contexts that share objects, on any
- * thread: every use of it is under its lock, and an object's count of
- * references (the table's and each binding's) is atomic. What a program
- * does to one object from two threads at once (an image specified while
- * another thread draws with it) is its own race, as in any GL (GL 2.1
- * appendix D). */
-struct il_textures {
-    atomic_int refs;            /* contexts sharing it, on any thread */
-    pthread_mutex_t lock;       /* the name table below */
-    GLuint *names;              /* open addressing; 0 = empty */
-    struct il_texobj **objs;
-    size_t cap, count;
-    GLuint next;                /* where glGenTextures starts looking */
-};
+/* The objects are named in the share group's namespace (state/names.h);
+ * a binding holds a reference, on any thread. */
+static struct il_names *texture_names(const struct il_context *ctx) { return ctx->share->names[IL_NAMES_TEXTURES]; }
 
 static void texobj_init(struct il_texobj *t, GLuint name, int target)
 {
     memset(t, 0, sizeof *t);
     t->name = name;
     t->target = target;
-    t->refs = 1;
+    named_init(&t->named);
     texparams_defaults(&t->p);
     for (int f = 0; f < 6; f++)
         for (int l = 0; l < IL_MAX_TEXTURE_LEVELS; l++)
@@ -70,120 +58,50 @@ static void texobj_free_images(struct il_texobj *t)
             image_clear(&t->image[f][l]);
 }
 
-static void texobj_release(struct il_texobj *t)
+static void texobj_free(struct il_named *o)
 {
-    if (t && t->name != 0 && atomic_fetch_sub(&t->refs, 1) == 1) {
-        texobj_free_images(t);
-        free(t);
-    }
-}
-
-struct il_textures *textures_create(void)
-{
-    struct il_textures *t = calloc(1, sizeof *t);
-    if (t && pthread_mutex_init(&t->lock, NULL) != 0) {
-        free(t);
-        return NULL;
-    }
-    if (t) {
-        t->refs = 1;
-        t->next = 1;
-    }
-    return t;
-}
-
-void textures_retain(struct il_textures *t) { atomic_fetch_add(&t->refs, 1); }
-
-void textures_release(struct il_textures *t)
-{
-    if (!t || atomic_fetch_sub(&t->refs, 1) > 1)
-        return;
-    for (size_t i = 0; i < t->cap; i++)
-        if (t->names[i])
-            texobj_release(t->objs[i]);
-    free(t->names);
-    free(t->objs);
-    pthread_mutex_destroy(&t->lock);
+    struct il_texobj *t = IL_CONTAINER_OF(o, struct il_texobj, named);
+    texobj_free_images(t);
     free(t);
 }
 
-static size_t slot(const struct il_textures *t, GLuint name)
+/* A generated name's object: no target until first bound. */
+static struct il_named *texobj_create(GLuint name)
 {
-    size_t mask = t->cap - 1, i = (name * 2654435761u) & mask;
-    while (t->names[i] && t->names[i] != name)
-        i = (i + 1) & mask;
-    return i;
-}
-
-static struct il_texobj *lookup(const struct il_textures *t, GLuint name)
-{
-    if (!t->cap || !name)
-        return NULL;
-    size_t i = slot(t, name);
-    return t->names[i] ? t->objs[i] : NULL;
-}
-
-static int grow_table(struct il_textures *t)
-{
-    size_t cap = t->cap ? t->cap * 2 : 64;
-    GLuint *names = calloc(cap, sizeof *names);
-    struct il_texobj **objs = calloc(cap, sizeof *objs);
-    if (!names || !objs) {
-        free(names);
-        free(objs);
-        return 0;
-    }
-    struct il_textures old = *t;
-    t->names = names;
-    t->objs = objs;
-    t->cap = cap;
-    for (size_t i = 0; i < old.cap; i++)
-        if (old.names[i]) {
-            size_t j = slot(t, old.names[i]);
-            t->names[j] = old.names[i];
-            t->objs[j] = old.objs[i];
-        }
-    free(old.names);
-    free(old.objs);
-    return 1;
-}
-
-/* A new object under name (not in the table), or NULL. */
-static struct il_texobj *insert(struct il_textures *t, GLuint name, int target)
-{
-    if ((t->count + 1) * 2 > t->cap && !grow_table(t))
-        return NULL;
     struct il_texobj *o = malloc(sizeof *o);
     if (!o)
         return NULL;
-    texobj_init(o, name, target);
-    size_t i = slot(t, name);
-    t->names[i] = name;
-    t->objs[i] = o;
-    t->count++;
-    return o;
+    texobj_init(o, name, -1);
+    return &o->named;
 }
 
-static void remove_name(struct il_textures *t, GLuint name)
+const struct il_names_kind texture_kind = { .free = texobj_free, .create = texobj_create };
+
+static void texobj_release(struct il_texobj *t)
 {
-    if (!t->cap)
-        return;
-    size_t i = slot(t, name), mask = t->cap - 1;
-    if (!t->names[i])
-        return;
-    texobj_release(t->objs[i]);
-    t->names[i] = 0;
-    t->objs[i] = NULL;
-    t->count--;
-    for (size_t j = (i + 1) & mask; t->names[j]; j = (j + 1) & mask) {
-        GLuint n = t->names[j];
-        struct il_texobj *o = t->objs[j];
-        t->names[j] = 0;
-        t->objs[j] = NULL;
-        size_t k = slot(t, n);
-        t->names[k] = n;
-        t->objs[k] = o;
+    if (t && t->name != 0)
+        named_release(&texture_kind, &t->named);
+}
+
+static struct il_texobj *lookup(const struct il_names *ns, GLuint name)
+{
+    struct il_named *o = names_lookup(ns, name);
+    return o ? IL_CONTAINER_OF(o, struct il_texobj, named) : NULL;
+}
+
+/* A new object under name (not in the table), or NULL. */
+static struct il_texobj *insert(struct il_names *ns, GLuint name, int target)
+{
+    struct il_named *n = texobj_create(name);
+    if (!n)
+        return NULL;
+    if (!names_insert(ns, name, n)) {
+        texobj_free(n);
+        return NULL;
     }
+    struct il_texobj *o = IL_CONTAINER_OF(n, struct il_texobj, named);
+    o->target = target;
+    return o;
 }
 
 void texture_context_init(struct il_context *ctx)
@@ -212,7 +130,7 @@ static void bind(struct il_context *ctx, unsigned u, int target, struct il_texob
 {
     struct il_texobj *old = ctx->bound[u][target];
     if (o->name)
-        atomic_fetch_add(&o->refs, 1);
+        named_retain(&o->named);
     ctx->bound[u][target] = o;
     ctx->s.texture.unit[u].binding[target] = o->name;
     texobj_release(old);
@@ -945,22 +863,13 @@ IL_EXPORT void GLAPIENTRY glGenTextures(GLsizei n, GLuint *names)
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    struct il_textures *tab = ctx->textures;
-    pthread_mutex_lock(&tab->lock);
-    for (GLsizei i = 0; names && i < n; i++) {
-        GLuint name = tab->next;
-        while (name == 0 || lookup(tab, name))
-            name++;
-        /* a generated name is in use from now on (3.8.12), as an object
-         * with no target yet */
-        if (!insert(tab, name, -1)) {
-            il_error(ctx, GL_OUT_OF_MEMORY);
-            break;
-        }
-        tab->next = name + 1;
-        names[i] = name;
-    }
-    pthread_mutex_unlock(&tab->lock);
+    struct il_names *ns = texture_names(ctx);
+    names_lock(ns);
+    /* a generated name is in use from now on (3.8.12), as an object with
+     * no target yet */
+    if (names && names_generate(ns, n, names) < n)
+        il_error(ctx, GL_OUT_OF_MEMORY);
+    names_unlock(ns);
 }
 
 IL_EXPORT void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint *names)
@@ -971,9 +880,9 @@ IL_EXPORT void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint *names)
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    pthread_mutex_lock(&ctx->textures->lock);
+    names_lock(texture_names(ctx));
     for (GLsizei i = 0; names && i < n; i++) {
-        struct il_texobj *o = lookup(ctx->textures, names[i]);
+        struct il_texobj *o = lookup(texture_names(ctx), names[i]);
         if (!o)
             continue;
         /* 3.8.12: bindings to it in this context revert to the default;
@@ -982,19 +891,19 @@ IL_EXPORT void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint *names)
             for (int t = 0; t < IL_TEX_TARGETS; t++)
                 if (ctx->bound[u][t] == o)
                     bind(ctx, u, t, &ctx->default_texture[t]);
-        remove_name(ctx->textures, names[i]);
+        names_remove(texture_names(ctx), names[i]);
     }
-    pthread_mutex_unlock(&ctx->textures->lock);
+    names_unlock(texture_names(ctx));
 }
 
 IL_EXPORT GLboolean GLAPIENTRY glIsTexture(GLuint name)
 {
     IL_GET_CONTEXT(GL_FALSE);
     IL_OUTSIDE_BEGIN_END(GL_FALSE);
-    pthread_mutex_lock(&ctx->textures->lock);
-    const struct il_texobj *o = lookup(ctx->textures, name);
+    names_lock(texture_names(ctx));
+    const struct il_texobj *o = lookup(texture_names(ctx), name);
     GLboolean is = o && o->target >= 0; /* a name only generated is not yet a texture */
-    pthread_mutex_unlock(&ctx->textures->lock);
+    names_unlock(texture_names(ctx));
     return is;
 }
 
@@ -1005,11 +914,11 @@ void texture_bind(struct il_context *ctx, GLenum target, GLuint name)
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    pthread_mutex_lock(&ctx->textures->lock);
-    struct il_texobj *o = name ? lookup(ctx->textures, name) : &ctx->default_texture[t];
+    names_lock(texture_names(ctx));
+    struct il_texobj *o = name ? lookup(texture_names(ctx), name) : &ctx->default_texture[t];
     if (o && o->target >= 0 && o->target != t) /* 3.8.12 */
         il_error(ctx, GL_INVALID_OPERATION);
-    else if (!o && !(o = insert(ctx->textures, name, t)))
+    else if (!o && !(o = insert(texture_names(ctx), name, t)))
         il_error(ctx, GL_OUT_OF_MEMORY);
     else {
         if (o->target < 0) {
@@ -1018,7 +927,7 @@ void texture_bind(struct il_context *ctx, GLenum target, GLuint name)
         }
         bind(ctx, ctx->s.texture.active, t, o);
     }
-    pthread_mutex_unlock(&ctx->textures->lock);
+    names_unlock(texture_names(ctx));
 }
 
 IL_EXPORT void GLAPIENTRY glBindTexture(GLenum target, GLuint name)
@@ -1033,13 +942,13 @@ IL_EXPORT void GLAPIENTRY glBindTextureEXT(GLenum target, GLuint name) { glBindT
 
 void texture_prioritize(struct il_context *ctx, GLsizei n, const GLuint *names, const GLclampf *priorities)
 {
-    pthread_mutex_lock(&ctx->textures->lock);
+    names_lock(texture_names(ctx));
     for (GLsizei i = 0; i < n; i++) {
-        struct il_texobj *o = lookup(ctx->textures, names[i]);
+        struct il_texobj *o = lookup(texture_names(ctx), names[i]);
         if (o) /* names that are not textures are ignored (3.8.12) */
             o->p.priority = (float)il_clamp01(priorities[i]);
     }
-    pthread_mutex_unlock(&ctx->textures->lock);
+    names_unlock(texture_names(ctx));
 }
 
 IL_EXPORT void GLAPIENTRY glPrioritizeTextures(GLsizei n, const GLuint *names, const GLclampf *priorities)
@@ -1075,12 +984,12 @@ IL_EXPORT GLboolean GLAPIENTRY glAreTexturesResident(GLsizei n, const GLuint *na
         return GL_FALSE;
     }
     int all = 1;
-    pthread_mutex_lock(&ctx->textures->lock);
+    names_lock(texture_names(ctx));
     for (GLsizei i = 0; all && names && i < n; i++) {
-        const struct il_texobj *o = lookup(ctx->textures, names[i]);
+        const struct il_texobj *o = lookup(texture_names(ctx), names[i]);
         all = o && o->target >= 0; /* 3.8.12: zero or not a texture */
     }
-    pthread_mutex_unlock(&ctx->textures->lock);
+    names_unlock(texture_names(ctx));
     if (!all) {
         il_error(ctx, GL_INVALID_VALUE);
         return GL_FALSE;
@@ -1362,13 +1271,13 @@ void texture_attrib_save(struct il_context *ctx, struct il_state *saved)
 void texture_attrib_restore(struct il_context *ctx, const struct il_state *o)
 {
     GLuint active = o->texture.active;
-    pthread_mutex_lock(&ctx->textures->lock);
+    names_lock(texture_names(ctx));
     for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
         ctx->s.texture.unit[u] = o->texture.unit[u];
         for (int t = 0; t < IL_TEX_TARGETS; t++) {
             /* the binding by name: an object deleted since is the default */
             GLuint name = o->texture.unit[u].binding[t];
-            struct il_texobj *obj = name ? lookup(ctx->textures, name) : &ctx->default_texture[t];
+            struct il_texobj *obj = name ? lookup(texture_names(ctx), name) : &ctx->default_texture[t];
             if (!obj || (obj->target >= 0 && obj->target != t))
                 obj = &ctx->default_texture[t];
             if (obj->target < 0)
@@ -1377,7 +1286,7 @@ void texture_attrib_restore(struct il_context *ctx, const struct il_state *o)
             obj->p = o->texture.unit[u].saved[t];
         }
     }
-    pthread_mutex_unlock(&ctx->textures->lock);
+    names_unlock(texture_names(ctx));
     ctx->s.texture.active = active;
 }
 

@@ -1,14 +1,14 @@
 /* texture.h: what texture.c and texenv.c offer the rest of the library:
- * the shared name table, the context's texture setup, the parts display
- * lists replay, and completeness for the rasterizer. */
+ * the texture objects' kind (state/names.h), the context's texture setup,
+ * the parts display lists replay, and completeness for the rasterizer. */
 #ifndef IL_API_TEXTURE_H
 #define IL_API_TEXTURE_H
 
 #include "state/context.h"
 
-struct il_textures *textures_create(void);
-void textures_retain(struct il_textures *t);
-void textures_release(struct il_textures *t);
+/* The kind of the texture objects' namespace (IL_NAMES_TEXTURES,
+ * state/names.h). */
+extern const struct il_names_kind texture_kind;
 
 void texture_context_init(struct il_context *ctx); /* default textures bound */
 void texture_context_end(struct il_context *ctx);  /* bindings released */

@@ -9,26 +9,26 @@
 
 #include <stdlib.h>
 
+/* The kind of object each namespace of a share group names. */
+static const struct il_names_kind *const name_kinds[IL_NAMES_COUNT] = {
+    [IL_NAMES_LISTS] = &list_kind,
+    [IL_NAMES_TEXTURES] = &texture_kind,
+};
+
 int gl_context_setup(struct il_context *ctx, struct il_context *share)
 {
     ctx->batch = batch_create();
-    ctx->lists = share ? share->lists : lists_create();
-    ctx->textures = share ? share->textures : textures_create();
-    if (!ctx->batch || !ctx->lists || !ctx->textures) {
+    ctx->share = share ? share->share : share_group_create(name_kinds);
+    if (!ctx->batch || !ctx->share) {
         batch_destroy(ctx->batch);
         ctx->batch = NULL;
-        if (!share) {
-            lists_release(ctx->lists);
-            textures_release(ctx->textures);
-        }
-        ctx->lists = NULL;
-        ctx->textures = NULL;
+        if (!share)
+            share_group_release(ctx->share);
+        ctx->share = NULL;
         return 0;
     }
-    if (share) {
-        lists_retain(share->lists);
-        textures_retain(share->textures);
-    }
+    if (share)
+        share_group_retain(ctx->share);
     context_init(ctx);
     texture_context_init(ctx);
     explain_from_environment(ctx);
@@ -48,10 +48,8 @@ void gl_context_teardown(struct il_context *ctx)
     ctx->fb.accum = NULL;
     lists_context_end(ctx);
     eval_free_maps(ctx);
-    lists_release(ctx->lists);
     texture_context_end(ctx);
-    textures_release(ctx->textures);
+    share_group_release(ctx->share);
     ctx->batch = NULL;
-    ctx->lists = NULL;
-    ctx->textures = NULL;
+    ctx->share = NULL;
 }

@@ -7,8 +7,9 @@
 #include "state/context.h"
 
 /* Initialises ctx (zeroed by the caller) with the default state, its own
- * vertex batch and either a new display-list name space or share's
- * (5.4: contexts created sharing lists share all of them). 0 on no memory. */
+ * vertex batch and either a new share group (state/names.h: the
+ * namespaces of display lists and objects) or share's (5.4: contexts
+ * created sharing lists share all of them). 0 on no memory. */
 int gl_context_setup(struct il_context *ctx, struct il_context *share);
 
 /* Releases what gl_context_setup made; ctx must not be current. */

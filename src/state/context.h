@@ -13,6 +13,7 @@
 #define IL_STATE_CONTEXT_H
 
 #include "core/glheaders.h"
+#include "state/names.h"
 #include <stdatomic.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -421,12 +422,10 @@ struct il_teximage {
 struct il_texobj {
     GLuint name;
     int target;                  /* IL_TEX_*, or -1 until first bound */
-    atomic_int refs;             /* the name table and every binding, on any thread */
+    struct il_named named;       /* the namespace's and every binding's references */
     struct il_texparams p;
     struct il_teximage image[6][IL_MAX_TEXTURE_LEVELS]; /* [cube face or 0][level] */
 };
-
-struct il_textures;              /* the name table, shared like the display lists */
 
 /* What a unit samples at the next draw (derived in texture_prepare). */
 struct il_texactive {
@@ -444,7 +443,6 @@ struct il_attrib_entry {
 struct il_batch;
 struct il_tri_queue;
 struct il_explain;
-struct il_lists;
 struct il_list;
 struct il_context;
 
@@ -470,7 +468,7 @@ struct il_context {
     il_mat4 texture[IL_MAX_TEXTURE_UNITS][IL_MAX_TEXTURE_DEPTH];
     int texture_depth[IL_MAX_TEXTURE_UNITS];
 
-    struct il_textures *textures;            /* the texture objects (shared) */
+    struct il_share_group *share;            /* the namespaces of lists and objects (shared) */
     struct il_texobj *bound[IL_MAX_TEXTURE_UNITS][IL_TEX_TARGETS]; /* never NULL */
     struct il_texobj default_texture[IL_TEX_TARGETS];              /* the objects named 0 */
     struct il_texobj proxy[IL_TEX_TARGETS];                        /* PROXY_TEXTURE_* (no texels) */
@@ -499,7 +497,6 @@ struct il_context {
 
     struct il_map map1[IL_MAP_COUNT], map2[IL_MAP_COUNT]; /* evaluator maps (not attribute state) */
 
-    struct il_lists *lists;                  /* the display lists (shared) */
     struct il_list *list_new;                /* the list being compiled */
     GLuint list_new_name;
     GLboolean list_compiling;                /* between glNewList and glEndList */
