@@ -63,6 +63,14 @@ else()
   set(ILUMINA_OSMESA_INCLUDE ${CMAKE_SOURCE_DIR}/compat)
 endif()
 
+# The Khronos registry: every GL prototype, for the generated command table
+# (tools/gen_commands.py, src/entry/commands.txt).
+find_file(ILUMINA_GL_XML gl.xml PATHS /usr/share/khronos-api NO_DEFAULT_PATH)
+if(NOT ILUMINA_GL_XML)
+  message(FATAL_ERROR "gl.xml (the Khronos registry) not found: apt-get install khronos-api")
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
 # Xlib for GLX (libGL.so.1); without it only libOSMesa is built.
 find_package(X11)
 

@@ -1,6 +1,24 @@
+# The command table (docs/design.md): the entry points, the GetProcAddress
+# table and the display lists' ops, recorders and replay, generated from
+# gl.xml and commands.txt into the build tree.
+set(ILUMINA_GENERATED ${CMAKE_BINARY_DIR}/generated)
+set(ILUMINA_ENTRIES ${ILUMINA_GENERATED}/entry/entries.h PARENT_SCOPE)
+add_custom_command(
+  OUTPUT ${ILUMINA_GENERATED}/entry/commands.h ${ILUMINA_GENERATED}/entry/commands.c
+         ${ILUMINA_GENERATED}/entry/entries.h
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/gen_commands.py ${ILUMINA_GL_XML}
+          ${CMAKE_CURRENT_SOURCE_DIR}/entry/commands.txt ${ILUMINA_GENERATED}/entry
+  DEPENDS ${CMAKE_SOURCE_DIR}/tools/gen_commands.py ${CMAKE_CURRENT_SOURCE_DIR}/entry/commands.txt
+          ${ILUMINA_GL_XML}
+  COMMENT "Generating the GL command table"
+  VERBATIM)
+add_custom_target(ilumina_commands DEPENDS ${ILUMINA_GENERATED}/entry/commands.h
+                  ${ILUMINA_GENERATED}/entry/commands.c ${ILUMINA_GENERATED}/entry/entries.h)
+
 # The library is built once as an object library; every shared library and
 # the white-box tests take the same objects.
 add_library(ilumina_objs OBJECT
+  ${ILUMINA_GENERATED}/entry/commands.c
   core/math.c
   core/error.c
   core/threads.c
@@ -57,8 +75,9 @@ add_library(ilumina_objs OBJECT
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(vertex/light_avx2.c raster/span_avx2.c PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma")
 endif()
+add_dependencies(ilumina_objs ilumina_commands)
 target_include_directories(ilumina_objs PUBLIC
-  ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src ${ILUMINA_OSMESA_INCLUDE})
+  ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src ${ILUMINA_GENERATED} ${ILUMINA_OSMESA_INCLUDE})
 target_compile_definitions(ilumina_objs PUBLIC GL_GLEXT_PROTOTYPES)
 # Only the GL and OSMesa entry points (declared GLAPI, i.e. default
 # visibility, by the system headers) and ilumina_* leave the library.
@@ -86,7 +105,8 @@ add_custom_command(TARGET ilumina POST_BUILD
 if(X11_FOUND AND X11_Xext_FOUND)
   add_library(ilumina_gl SHARED $<TARGET_OBJECTS:ilumina_objs> platform/glx.c)
   target_include_directories(ilumina_gl PRIVATE
-    ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src ${ILUMINA_OSMESA_INCLUDE} ${X11_INCLUDE_DIR})
+    ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src ${ILUMINA_GENERATED} ${ILUMINA_OSMESA_INCLUDE}
+    ${X11_INCLUDE_DIR})
   target_compile_definitions(ilumina_gl PRIVATE GL_GLEXT_PROTOTYPES)
   set_target_properties(ilumina_gl PROPERTIES OUTPUT_NAME GL VERSION 1.7.0 SOVERSION 1
                         C_VISIBILITY_PRESET hidden)
@@ -122,7 +142,7 @@ endif()
 # A static archive of the same objects for white-box tests.
 add_library(ilumina_static STATIC $<TARGET_OBJECTS:ilumina_objs>)
 target_include_directories(ilumina_static PUBLIC
-  ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src ${ILUMINA_OSMESA_INCLUDE})
+  ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src ${ILUMINA_GENERATED} ${ILUMINA_OSMESA_INCLUDE})
 target_compile_definitions(ilumina_static PUBLIC GL_GLEXT_PROTOTYPES)
 target_link_libraries(ilumina_static PUBLIC Threads::Threads)
 

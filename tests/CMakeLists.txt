@@ -30,9 +30,9 @@ if(Python3_FOUND AND ILUMINA_GLEXT_H)
   set(fuzz_gen ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/gen_calls.py)
   set(gl_h ${ILUMINA_SYSTEM_GL_INCLUDE}/GL/gl.h)
   add_custom_command(OUTPUT calls_gen.inc
-                     COMMAND ${Python3_EXECUTABLE} ${fuzz_gen} ${CMAKE_SOURCE_DIR}/src/entry/entries.h ${gl_h}
+                     COMMAND ${Python3_EXECUTABLE} ${fuzz_gen} ${ILUMINA_ENTRIES} ${gl_h}
                              ${ILUMINA_GLEXT_H} > calls_gen.inc
-                     DEPENDS ${fuzz_gen} ${CMAKE_SOURCE_DIR}/src/entry/entries.h)
+                     DEPENDS ${fuzz_gen} ${ILUMINA_ENTRIES})
   add_custom_command(OUTPUT enums_gen.inc
                      COMMAND ${Python3_EXECUTABLE} ${fuzz_gen} --enums ${gl_h} ${ILUMINA_GLEXT_H} > enums_gen.inc
                      DEPENDS ${fuzz_gen})
@@ -40,6 +40,7 @@ if(Python3_FOUND AND ILUMINA_GLEXT_H)
                                 ${CMAKE_CURRENT_BINARY_DIR}/enums_gen.inc)
   target_include_directories(fuzz_calls PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${ILUMINA_OSMESA_INCLUDE})
   target_link_libraries(fuzz_calls PUBLIC ilumina m)
+  add_dependencies(fuzz_calls ilumina_commands) # calls_gen.inc reads entries.h
   add_executable(fuzz_replay fuzz/replay.c)
   target_link_libraries(fuzz_replay PRIVATE fuzz_calls)
   add_test(NAME fuzz_corpus COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
@@ -72,7 +73,7 @@ if(ILUMINA_AARCH64_CC AND ILUMINA_QEMU_AARCH64 AND NOT ILUMINA_SANITIZE
            ${ILUMINA_AARCH64_CC} ${ILUMINA_QEMU_AARCH64})
 endif()
 add_test(NAME exports COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_exports.sh
-         $<TARGET_FILE:ilumina> ${CMAKE_SOURCE_DIR}/src/entry/entries.h)
+         $<TARGET_FILE:ilumina> ${ILUMINA_ENTRIES})
 
 # Differential tests against Mesa's libOSMesa: the same probe source built
 # twice, outputs compared by compare.c with the documented differences.
@@ -186,7 +187,7 @@ if(TARGET ilumina_gl)
   add_executable(test_procs glx/test_procs.c)
   target_link_libraries(test_procs PRIVATE ${CMAKE_DL_LIBS})
   add_test(NAME exports_gl COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/test_exports_gl.sh
-           $<TARGET_FILE:ilumina_gl> ${CMAKE_SOURCE_DIR}/src/entry/entries.h $<TARGET_FILE:test_procs>)
+           $<TARGET_FILE:ilumina_gl> ${ILUMINA_ENTRIES} $<TARGET_FILE:test_procs>)
   find_program(ILUMINA_XVFB Xvfb)
   if(NOT ILUMINA_XVFB AND ILUMINA_REQUIRE_MESA)
     message(FATAL_ERROR "Xvfb not found: apt-get install xvfb")
@@ -277,6 +278,7 @@ if(TARGET fuzz_calls AND ILUMINA_MESA_OSMESA)
   add_executable(diff_calls_mesa fuzz/diff_calls.c fuzz/calls.c ${CMAKE_CURRENT_BINARY_DIR}/calls_gen.inc
                                  ${CMAKE_CURRENT_BINARY_DIR}/enums_gen.inc)
   target_compile_definitions(diff_calls_mesa PRIVATE FZ_MESA)
+  add_dependencies(diff_calls_mesa ilumina_commands)
   target_include_directories(diff_calls_mesa PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
   target_link_libraries(diff_calls_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
   # 1000 sessions; 300 in the sanitizer trees, where it is there for the

@@ -59,20 +59,18 @@ void accum_clear(struct il_context *ctx, const struct il_rect *r)
                 a[((size_t)y * (size_t)fb->width + (size_t)x) * 4 + (size_t)k] = v[k];
 }
 
-IL_EXPORT void GLAPIENTRY glClearAccum(GLfloat r, GLfloat g, GLfloat b, GLfloat al)
+void il_glClearAccum(GLfloat r, GLfloat g, GLfloat b, GLfloat al)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_CLEARACCUM, IL_A_F(r), IL_A_F(g), IL_A_F(b), IL_A_F(al));
     IL_OUTSIDE_BEGIN_END();
     const GLfloat v[4] = { r, g, b, al };
     for (int k = 0; k < 4; k++) /* clamped to [-1, 1]; NaN to 0 */
         ctx->s.clear.accum[k] = v[k] != v[k] ? 0.0f : v[k] < -1.0f ? -1.0f : v[k] > 1.0f ? 1.0f : v[k];
 }
 
-IL_EXPORT void GLAPIENTRY glAccum(GLenum op, GLfloat value)
+void il_glAccum(GLenum op, GLfloat value)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_ACCUM, IL_A_E(op), IL_A_F(value));
     IL_OUTSIDE_BEGIN_END();
     if (op != GL_ACCUM && op != GL_LOAD && op != GL_RETURN && op != GL_MULT && op != GL_ADD) {
         il_error(ctx, GL_INVALID_ENUM);

@@ -6,6 +6,18 @@
 #include "state/context.h"
 
 #include "api/lists.h"
+#include "entry/commands.h"
+
+/* How many values a vector command reads for its pname (commands.txt's
+ * vecN(count) rows; 0 for an unknown pname where the command says so) */
+int light_pname_count(GLenum pname);         /* light.c */
+int light_model_pname_count(GLenum pname);   /* light.c */
+int material_pname_count(GLenum pname);      /* light.c */
+int fog_pname_count(GLenum pname);           /* fog.c */
+int texenv_pname_count(GLenum pname);        /* texenv.c */
+int texgen_pname_count(GLenum pname);        /* texenv.c */
+int texparameter_pname_count(GLenum pname);  /* texture.c */
+int point_pname_count(GLenum pname);         /* rasterstate.c */
 
 /* enable.c: the flag behind a capability, NULL if the cap is unknown.
  * il_enable_caps lists every cap once (GL_LIGHTi expanded), for

@@ -111,14 +111,14 @@ static void array_element(struct il_context *ctx, GLint i)
         return;
     struct element e;
     fetch_element(a, (size_t)i, &e);
-    if (a[IL_ARRAY_EDGEFLAG].enabled) glEdgeFlag(e.edge);
+    if (a[IL_ARRAY_EDGEFLAG].enabled) call_glEdgeFlag(e.edge);
     for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
-        if (a[IL_ARRAY_TEXCOORD + u].enabled) glMultiTexCoord4fv(GL_TEXTURE0 + u, e.tex[u]);
-    if (a[IL_ARRAY_COLOR].enabled) glColor4fv(e.color);
-    if (a[IL_ARRAY_SECONDARY].enabled) glSecondaryColor3fv(e.secondary);
-    if (a[IL_ARRAY_NORMAL].enabled) glNormal3fv(e.normal);
-    if (a[IL_ARRAY_FOGCOORD].enabled) glFogCoordf(e.fog);
-    if (a[IL_ARRAY_VERTEX].enabled) glVertex4fv(e.vertex);
+        if (a[IL_ARRAY_TEXCOORD + u].enabled) call_glMultiTexCoord4fv(GL_TEXTURE0 + u, e.tex[u]);
+    if (a[IL_ARRAY_COLOR].enabled) call_glColor4fv(e.color);
+    if (a[IL_ARRAY_SECONDARY].enabled) call_glSecondaryColor3fv(e.secondary);
+    if (a[IL_ARRAY_NORMAL].enabled) call_glNormal3fv(e.normal);
+    if (a[IL_ARRAY_FOGCOORD].enabled) call_glFogCoordf(e.fog);
+    if (a[IL_ARRAY_VERTEX].enabled) call_glVertex4fv(e.vertex);
 }
 
 /* The same for a draw that goes straight to the batch: element i's
@@ -282,37 +282,37 @@ static int normal_type(GLenum t) { return t == GL_BYTE || vertex_type(t); }
 static int color_type(GLenum t) { return type_bytes(t) != 0; }
 static int index_type(GLenum t) { return t == GL_UNSIGNED_BYTE || vertex_type(t); }
 
-IL_EXPORT void GLAPIENTRY glVertexPointer(GLint size, GLenum type, GLsizei stride, const void *ptr)
+void il_glVertexPointer(GLint size, GLenum type, GLsizei stride, const void *ptr)
 { set_pointer(IL_ARRAY_VERTEX, size, type, stride, 0, ptr, size >= 2 && size <= 4, vertex_type(type)); }
-IL_EXPORT void GLAPIENTRY glNormalPointer(GLenum type, GLsizei stride, const void *ptr)
+void il_glNormalPointer(GLenum type, GLsizei stride, const void *ptr)
 { set_pointer(IL_ARRAY_NORMAL, 3, type, stride, 0, ptr, 1, normal_type(type)); }
-IL_EXPORT void GLAPIENTRY glColorPointer(GLint size, GLenum type, GLsizei stride, const void *ptr)
+void il_glColorPointer(GLint size, GLenum type, GLsizei stride, const void *ptr)
 { set_pointer(IL_ARRAY_COLOR, size, type, stride, 0, ptr, size == 3 || size == 4, color_type(type)); }
-IL_EXPORT void GLAPIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const void *ptr)
+void il_glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const void *ptr)
 { set_pointer(IL_ARRAY_SECONDARY, size, type, stride, 0, ptr, size == 3, color_type(type)); }
-IL_EXPORT void GLAPIENTRY glIndexPointer(GLenum type, GLsizei stride, const void *ptr)
+void il_glIndexPointer(GLenum type, GLsizei stride, const void *ptr)
 { set_pointer(IL_ARRAY_INDEX, 1, type, stride, 0, ptr, 1, index_type(type)); }
-IL_EXPORT void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void *ptr)
+void il_glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void *ptr)
 { set_pointer(CLIENT_TEXCOORD, size, type, stride, 0, ptr, size >= 1 && size <= 4, vertex_type(type)); }
-IL_EXPORT void GLAPIENTRY glFogCoordPointer(GLenum type, GLsizei stride, const void *ptr)
+void il_glFogCoordPointer(GLenum type, GLsizei stride, const void *ptr)
 { set_pointer(IL_ARRAY_FOGCOORD, 1, type, stride, 0, ptr, 1, type == GL_FLOAT || type == GL_DOUBLE); }
-IL_EXPORT void GLAPIENTRY glFogCoordPointerEXT(GLenum type, GLsizei stride, const void *ptr)
-{ glFogCoordPointer(type, stride, ptr); }
-IL_EXPORT void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const void *ptr)
+void il_glFogCoordPointerEXT(GLenum type, GLsizei stride, const void *ptr)
+{ call_glFogCoordPointer(type, stride, ptr); }
+void il_glEdgeFlagPointer(GLsizei stride, const void *ptr)
 { set_pointer(IL_ARRAY_EDGEFLAG, 1, GL_UNSIGNED_BYTE, stride, 0, ptr, 1, 1); }
 
 /* EXT_vertex_array: the same, with a count of elements */
-IL_EXPORT void GLAPIENTRY glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *ptr)
+void il_glVertexPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *ptr)
 { set_pointer(IL_ARRAY_VERTEX, size, type, stride, count, ptr, size >= 2 && size <= 4, vertex_type(type)); }
-IL_EXPORT void GLAPIENTRY glNormalPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void *ptr)
+void il_glNormalPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void *ptr)
 { set_pointer(IL_ARRAY_NORMAL, 3, type, stride, count, ptr, 1, normal_type(type)); }
-IL_EXPORT void GLAPIENTRY glColorPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *ptr)
+void il_glColorPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *ptr)
 { set_pointer(IL_ARRAY_COLOR, size, type, stride, count, ptr, size == 3 || size == 4, color_type(type)); }
-IL_EXPORT void GLAPIENTRY glIndexPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void *ptr)
+void il_glIndexPointerEXT(GLenum type, GLsizei stride, GLsizei count, const void *ptr)
 { set_pointer(IL_ARRAY_INDEX, 1, type, stride, count, ptr, 1, index_type(type)); }
-IL_EXPORT void GLAPIENTRY glTexCoordPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *ptr)
+void il_glTexCoordPointerEXT(GLint size, GLenum type, GLsizei stride, GLsizei count, const void *ptr)
 { set_pointer(CLIENT_TEXCOORD, size, type, stride, count, ptr, size >= 1 && size <= 4, vertex_type(type)); }
-IL_EXPORT void GLAPIENTRY glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const GLboolean *ptr)
+void il_glEdgeFlagPointerEXT(GLsizei stride, GLsizei count, const GLboolean *ptr)
 { set_pointer(IL_ARRAY_EDGEFLAG, 1, GL_UNSIGNED_BYTE, stride, count, ptr, 1, 1); }
 
 static int client_cap(const struct il_context *ctx, GLenum cap)
@@ -348,10 +348,10 @@ static void client_state(GLenum cap, GLboolean on)
     ctx->client.array[w].enabled = on;
 }
 
-IL_EXPORT void GLAPIENTRY glEnableClientState(GLenum cap) { client_state(cap, GL_TRUE); }
-IL_EXPORT void GLAPIENTRY glDisableClientState(GLenum cap) { client_state(cap, GL_FALSE); }
+void il_glEnableClientState(GLenum cap) { client_state(cap, GL_TRUE); }
+void il_glDisableClientState(GLenum cap) { client_state(cap, GL_FALSE); }
 
-IL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, void **params)
+void il_glGetPointerv(GLenum pname, void **params)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -376,18 +376,18 @@ IL_EXPORT void GLAPIENTRY glGetPointerv(GLenum pname, void **params)
         *params = p;
 }
 
-IL_EXPORT void GLAPIENTRY glGetPointervEXT(GLenum pname, void **params) { glGetPointerv(pname, params); }
+void il_glGetPointervEXT(GLenum pname, void **params) { call_glGetPointerv(pname, params); }
 
 /* ---- drawing ---- */
 
-IL_EXPORT void GLAPIENTRY glArrayElement(GLint i)
+void il_glArrayElement(GLint i)
 {
     IL_GET_CONTEXT();
     if (arrays_readable(ctx))
         array_element(ctx, i);
 }
 
-IL_EXPORT void GLAPIENTRY glArrayElementEXT(GLint i) { glArrayElement(i); }
+void il_glArrayElementEXT(GLint i) { call_glArrayElement(i); }
 
 static int draw_check(struct il_context *ctx, GLenum mode, GLsizei count)
 {
@@ -429,10 +429,10 @@ static int compile_in_begin(struct il_context *ctx, void (*draw)(struct il_conte
 static void draw_without_vertices(struct il_context *ctx, GLenum mode, int64_t last)
 {
     ctx->whole_primitive = GL_TRUE;
-    glBegin(mode);
+    call_glBegin(mode);
     if (last >= 0)
         array_element(ctx, (GLint)last);
-    glEnd();
+    call_glEnd();
     ctx->whole_primitive = GL_FALSE;
 }
 
@@ -452,10 +452,10 @@ static void draw_arrays(struct il_context *ctx, GLenum mode, GLint first, GLsize
         return;
     }
     ctx->whole_primitive = GL_TRUE;
-    glBegin(mode);
+    call_glBegin(mode);
     for (GLsizei i = 0; i < count; i++)
         array_element(ctx, first + i);
-    glEnd();
+    call_glEnd();
     ctx->whole_primitive = GL_FALSE;
 }
 
@@ -466,7 +466,7 @@ static void draw_arrays_args(struct il_context *ctx, const void *p)
     draw_arrays(ctx, a->mode, a->first, a->count);
 }
 
-IL_EXPORT void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count)
+void il_glDrawArrays(GLenum mode, GLint first, GLsizei count)
 {
     IL_GET_CONTEXT();
     struct arrays_args args = { mode, first, count };
@@ -477,7 +477,7 @@ IL_EXPORT void GLAPIENTRY glDrawArrays(GLenum mode, GLint first, GLsizei count)
     draw_arrays(ctx, mode, first, count);
 }
 
-IL_EXPORT void GLAPIENTRY glDrawArraysEXT(GLenum mode, GLint first, GLsizei count) { glDrawArrays(mode, first, count); }
+void il_glDrawArraysEXT(GLenum mode, GLint first, GLsizei count) { call_glDrawArrays(mode, first, count); }
 
 static int index_size(GLenum type)
 {
@@ -570,7 +570,7 @@ static void draw_elements(struct il_context *ctx, GLenum mode, GLsizei count, GL
     if (direct_ok(ctx) && draw_elements_direct(ctx, mode, count, type, indices))
         return;
     ctx->whole_primitive = GL_TRUE;
-    glBegin(mode);
+    call_glBegin(mode);
     for (GLsizei i = 0; i < count; i++) {
         GLuint e;
         if (type == GL_UNSIGNED_BYTE) e = ((const GLubyte *)indices)[i];
@@ -578,7 +578,7 @@ static void draw_elements(struct il_context *ctx, GLenum mode, GLsizei count, GL
         else e = ((const GLuint *)indices)[i];
         array_element(ctx, e > 0x7fffffffu ? -1 : (GLint)e);
     }
-    glEnd();
+    call_glEnd();
     ctx->whole_primitive = GL_FALSE;
 }
 
@@ -590,7 +590,7 @@ static void draw_elements_args(struct il_context *ctx, const void *p)
         draw_elements(ctx, a->mode, a->count, a->type, a->indices);
 }
 
-IL_EXPORT void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type, const void *indices)
+void il_glDrawElements(GLenum mode, GLsizei count, GLenum type, const void *indices)
 {
     IL_GET_CONTEXT();
     struct elements_args args = { mode, count, type, indices };
@@ -606,7 +606,7 @@ IL_EXPORT void GLAPIENTRY glDrawElements(GLenum mode, GLsizei count, GLenum type
         draw_elements(ctx, mode, count, type, indices);
 }
 
-IL_EXPORT void GLAPIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+void il_glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
                                               const void *indices)
 {
     IL_GET_CONTEXT();
@@ -624,7 +624,7 @@ IL_EXPORT void GLAPIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint 
         draw_elements(ctx, mode, count, type, indices);
 }
 
-IL_EXPORT void GLAPIENTRY glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount)
+void il_glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount)
 {
     IL_GET_CONTEXT();
     if (!draw_check(ctx, mode, primcount)) /* the mode's and glBegin's errors, whatever primcount is */
@@ -634,7 +634,7 @@ IL_EXPORT void GLAPIENTRY glMultiDrawArrays(GLenum mode, const GLint *first, con
             draw_arrays(ctx, mode, first[p], count[p]);
 }
 
-IL_EXPORT void GLAPIENTRY glMultiDrawElements(GLenum mode, const GLsizei *count, GLenum type,
+void il_glMultiDrawElements(GLenum mode, const GLsizei *count, GLenum type,
                                               const void *const *indices, GLsizei primcount)
 {
     IL_GET_CONTEXT();
@@ -651,7 +651,7 @@ IL_EXPORT void GLAPIENTRY glMultiDrawElements(GLenum mode, const GLsizei *count,
 
 /* ---- glInterleavedArrays (2.8, table 2.5) ---- */
 
-IL_EXPORT void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const void *pointer)
+void il_glInterleavedArrays(GLenum format, GLsizei stride, const void *pointer)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -702,7 +702,7 @@ IL_EXPORT void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, con
 
 /* ---- the client attribute stack ---- */
 
-IL_EXPORT void GLAPIENTRY glPushClientAttrib(GLbitfield mask)
+void il_glPushClientAttrib(GLbitfield mask)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -715,7 +715,7 @@ IL_EXPORT void GLAPIENTRY glPushClientAttrib(GLbitfield mask)
     ctx->client_attrib_depth++;
 }
 
-IL_EXPORT void GLAPIENTRY glPopClientAttrib(void)
+void il_glPopClientAttrib(void)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();

@@ -10,10 +10,9 @@
 
 #include <string.h>
 
-IL_EXPORT void GLAPIENTRY glPushAttrib(GLbitfield mask)
+void il_glPushAttrib(GLbitfield mask)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_PUSHATTRIB, IL_A_U(mask));
     IL_OUTSIDE_BEGIN_END();
     if (ctx->attrib_depth >= IL_MAX_ATTRIB_DEPTH) {
         il_error(ctx, GL_STACK_OVERFLOW);
@@ -25,10 +24,9 @@ IL_EXPORT void GLAPIENTRY glPushAttrib(GLbitfield mask)
     texture_attrib_save(ctx, &e->saved);
 }
 
-IL_EXPORT void GLAPIENTRY glPopAttrib(void)
+void il_glPopAttrib(void)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_POPATTRIB);
     IL_OUTSIDE_BEGIN_END();
     if (ctx->attrib_depth <= 0) {
         il_error(ctx, GL_STACK_UNDERFLOW);

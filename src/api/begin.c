@@ -35,10 +35,9 @@ void end_primitive(struct il_context *ctx)
     batch_reset(ctx->batch);
 }
 
-IL_EXPORT void GLAPIENTRY glBegin(GLenum mode)
+void il_glBegin(GLenum mode)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_BEGIN, IL_A_E(mode));
     if (ctx->in_begin) { /* queued triangles may wait: a primitive only adds to them */
         il_error(ctx, GL_INVALID_OPERATION);
         return;
@@ -46,10 +45,9 @@ IL_EXPORT void GLAPIENTRY glBegin(GLenum mode)
     begin_primitive(ctx, mode);
 }
 
-IL_EXPORT void GLAPIENTRY glEnd(void)
+void il_glEnd(void)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_END);
     if (!ctx->in_begin) {
         il_error(ctx, GL_INVALID_OPERATION);
         return;

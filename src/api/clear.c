@@ -17,28 +17,25 @@
 
 #include <string.h>
 
-IL_EXPORT void GLAPIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
+void il_glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_CLEARCOLOR, IL_A_F(r), IL_A_F(g), IL_A_F(b), IL_A_F(a));
     IL_OUTSIDE_BEGIN_END();
     float *c = ctx->s.clear.color;
     c[0] = (float)il_clamp01(r); c[1] = (float)il_clamp01(g);
     c[2] = (float)il_clamp01(b); c[3] = (float)il_clamp01(a);
 }
 
-IL_EXPORT void GLAPIENTRY glClearDepth(GLclampd depth)
+void il_glClearDepth(GLclampd depth)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_CLEARDEPTH, IL_A_D(depth));
     IL_OUTSIDE_BEGIN_END();
     ctx->s.clear.depth = il_clamp01(depth);
 }
 
-IL_EXPORT void GLAPIENTRY glClearStencil(GLint s)
+void il_glClearStencil(GLint s)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_CLEARSTENCIL, IL_A_I(s));
     IL_OUTSIDE_BEGIN_END();
     ctx->s.clear.stencil = s;
 }
@@ -102,10 +99,9 @@ static void clear_stencil(struct il_context *ctx, struct il_rect r)
     }
 }
 
-IL_EXPORT void GLAPIENTRY glClear(GLbitfield mask)
+void il_glClear(GLbitfield mask)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_CLEAR, IL_A_U(mask));
     IL_OUTSIDE_BEGIN_END();
     if (mask & ~(GLbitfield)(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT |
                              GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT)) {
@@ -122,7 +118,7 @@ IL_EXPORT void GLAPIENTRY glClear(GLbitfield mask)
     if (mask & GL_ACCUM_BUFFER_BIT) accum_clear(ctx, &r);
 }
 
-IL_EXPORT void GLAPIENTRY glFlush(void)
+void il_glFlush(void)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -132,7 +128,7 @@ IL_EXPORT void GLAPIENTRY glFlush(void)
         explain_emit(ctx, 0); /* a single-buffered frame may end here */
 }
 
-IL_EXPORT void GLAPIENTRY glFinish(void)
+void il_glFinish(void)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();

@@ -51,17 +51,17 @@ static void set_normal(float x, float y, float z)
 #define CONV_F(c) ((float)(c))
 
 #define COLOR_FUNCS(S, T, CONV)                                                              \
-    IL_EXPORT void GLAPIENTRY glColor3##S(T r, T g, T b)                                     \
+    void il_glColor3##S(T r, T g, T b)                                     \
     { set_color(CONV(r), CONV(g), CONV(b), 1.0f); }                                          \
-    IL_EXPORT void GLAPIENTRY glColor3##S##v(const T *v)                                     \
+    void il_glColor3##S##v(const T *v)                                     \
     { if (v) set_color(CONV(v[0]), CONV(v[1]), CONV(v[2]), 1.0f); }                          \
-    IL_EXPORT void GLAPIENTRY glColor4##S(T r, T g, T b, T a)                                \
+    void il_glColor4##S(T r, T g, T b, T a)                                \
     { set_color(CONV(r), CONV(g), CONV(b), CONV(a)); }                                       \
-    IL_EXPORT void GLAPIENTRY glColor4##S##v(const T *v)                                     \
+    void il_glColor4##S##v(const T *v)                                     \
     { if (v) set_color(CONV(v[0]), CONV(v[1]), CONV(v[2]), CONV(v[3])); }                    \
-    IL_EXPORT void GLAPIENTRY glSecondaryColor3##S(T r, T g, T b)                            \
+    void il_glSecondaryColor3##S(T r, T g, T b)                            \
     { set_secondary(CONV(r), CONV(g), CONV(b)); }                                            \
-    IL_EXPORT void GLAPIENTRY glSecondaryColor3##S##v(const T *v)                            \
+    void il_glSecondaryColor3##S##v(const T *v)                            \
     { if (v) set_secondary(CONV(v[0]), CONV(v[1]), CONV(v[2])); }
 
 COLOR_FUNCS(b, GLbyte, il_byte_to_float)
@@ -74,9 +74,9 @@ COLOR_FUNCS(f, GLfloat, CONV_F)
 COLOR_FUNCS(d, GLdouble, CONV_F)
 
 #define NORMAL_FUNCS(S, T, CONV)                                                             \
-    IL_EXPORT void GLAPIENTRY glNormal3##S(T x, T y, T z)                                    \
+    void il_glNormal3##S(T x, T y, T z)                                    \
     { set_normal(CONV(x), CONV(y), CONV(z)); }                                               \
-    IL_EXPORT void GLAPIENTRY glNormal3##S##v(const T *v)                                    \
+    void il_glNormal3##S##v(const T *v)                                    \
     { if (v) set_normal(CONV(v[0]), CONV(v[1]), CONV(v[2])); }
 
 NORMAL_FUNCS(b, GLbyte, il_byte_to_float)
@@ -113,49 +113,46 @@ static void set_fog_coord(float f)
     ctx->s.current.fog_coord = f;
 }
 
-IL_EXPORT void GLAPIENTRY glFogCoordf(GLfloat c) { set_fog_coord(c); }
-IL_EXPORT void GLAPIENTRY glFogCoordd(GLdouble c) { set_fog_coord((float)c); }
-IL_EXPORT void GLAPIENTRY glFogCoordfv(const GLfloat *c) { if (c) set_fog_coord(c[0]); }
-IL_EXPORT void GLAPIENTRY glFogCoorddv(const GLdouble *c) { if (c) set_fog_coord((float)c[0]); }
-IL_EXPORT void GLAPIENTRY glFogCoordfEXT(GLfloat c) { set_fog_coord(c); }
-IL_EXPORT void GLAPIENTRY glFogCoorddEXT(GLdouble c) { set_fog_coord((float)c); }
-IL_EXPORT void GLAPIENTRY glFogCoordfvEXT(const GLfloat *c) { if (c) set_fog_coord(c[0]); }
-IL_EXPORT void GLAPIENTRY glFogCoorddvEXT(const GLdouble *c) { if (c) set_fog_coord((float)c[0]); }
+void il_glFogCoordf(GLfloat c) { set_fog_coord(c); }
+void il_glFogCoordd(GLdouble c) { set_fog_coord((float)c); }
+void il_glFogCoordfv(const GLfloat *c) { if (c) set_fog_coord(c[0]); }
+void il_glFogCoorddv(const GLdouble *c) { if (c) set_fog_coord((float)c[0]); }
+void il_glFogCoordfEXT(GLfloat c) { set_fog_coord(c); }
+void il_glFogCoorddEXT(GLdouble c) { set_fog_coord((float)c); }
+void il_glFogCoordfvEXT(const GLfloat *c) { if (c) set_fog_coord(c[0]); }
+void il_glFogCoorddvEXT(const GLdouble *c) { if (c) set_fog_coord((float)c[0]); }
 
 /* ---- colour indices (2.7, 4.2.2, 4.2.3) ----
  * ilumina is RGBA only: the current index, the index writemask and the
  * index clear value are state that is set, saved and queried, and that
  * changes no pixel. */
 
-IL_EXPORT void GLAPIENTRY glIndexf(GLfloat c)
+void il_glIndexf(GLfloat c)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_INDEX, IL_A_F(c));
     ctx->s.current.index = c; /* allowed between glBegin and glEnd */
 }
 
-IL_EXPORT void GLAPIENTRY glIndexd(GLdouble c) { glIndexf((GLfloat)c); }
-IL_EXPORT void GLAPIENTRY glIndexi(GLint c) { glIndexf((GLfloat)c); }
-IL_EXPORT void GLAPIENTRY glIndexs(GLshort c) { glIndexf((GLfloat)c); }
-IL_EXPORT void GLAPIENTRY glIndexub(GLubyte c) { glIndexf((GLfloat)c); }
-IL_EXPORT void GLAPIENTRY glIndexfv(const GLfloat *c) { if (c) glIndexf(c[0]); }
-IL_EXPORT void GLAPIENTRY glIndexdv(const GLdouble *c) { if (c) glIndexf((GLfloat)c[0]); }
-IL_EXPORT void GLAPIENTRY glIndexiv(const GLint *c) { if (c) glIndexf((GLfloat)c[0]); }
-IL_EXPORT void GLAPIENTRY glIndexsv(const GLshort *c) { if (c) glIndexf((GLfloat)c[0]); }
-IL_EXPORT void GLAPIENTRY glIndexubv(const GLubyte *c) { if (c) glIndexf((GLfloat)c[0]); }
+void il_glIndexd(GLdouble c) { call_glIndexf((GLfloat)c); }
+void il_glIndexi(GLint c) { call_glIndexf((GLfloat)c); }
+void il_glIndexs(GLshort c) { call_glIndexf((GLfloat)c); }
+void il_glIndexub(GLubyte c) { call_glIndexf((GLfloat)c); }
+void il_glIndexfv(const GLfloat *c) { if (c) call_glIndexf(c[0]); }
+void il_glIndexdv(const GLdouble *c) { if (c) call_glIndexf((GLfloat)c[0]); }
+void il_glIndexiv(const GLint *c) { if (c) call_glIndexf((GLfloat)c[0]); }
+void il_glIndexsv(const GLshort *c) { if (c) call_glIndexf((GLfloat)c[0]); }
+void il_glIndexubv(const GLubyte *c) { if (c) call_glIndexf((GLfloat)c[0]); }
 
-IL_EXPORT void GLAPIENTRY glIndexMask(GLuint mask)
+void il_glIndexMask(GLuint mask)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_INDEXMASK, IL_A_U(mask));
     IL_OUTSIDE_BEGIN_END();
     ctx->s.color.index_mask = mask;
 }
 
-IL_EXPORT void GLAPIENTRY glClearIndex(GLfloat c)
+void il_glClearIndex(GLfloat c)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_CLEARINDEX, IL_A_F(c));
     IL_OUTSIDE_BEGIN_END();
     ctx->s.color.clear_index = c;
 }

@@ -52,10 +52,9 @@ void framebuffer_select(struct il_context *ctx)
     fb->read = buffer_of(fb, read > 0 ? read : BUF_FRONT);
 }
 
-IL_EXPORT void GLAPIENTRY glDrawBuffer(GLenum mode)
+void il_glDrawBuffer(GLenum mode)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_DRAWBUFFER, IL_A_E(mode));
     IL_OUTSIDE_BEGIN_END();
     int bufs = buffers_named(mode);
     if (bufs < 0) {
@@ -70,10 +69,9 @@ IL_EXPORT void GLAPIENTRY glDrawBuffer(GLenum mode)
     framebuffer_select(ctx);
 }
 
-IL_EXPORT void GLAPIENTRY glReadBuffer(GLenum mode)
+void il_glReadBuffer(GLenum mode)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_READBUFFER, IL_A_E(mode));
     IL_OUTSIDE_BEGIN_END();
     int bufs = buffers_named(mode);
     /* NONE and FRONT_AND_BACK are not sources (4.3.2) */

@@ -71,13 +71,12 @@ GLboolean *enable_flag(struct il_state *s, GLenum cap)
 static void set_cap(GLenum cap, GLboolean value)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, value ? OP_ENABLE : OP_DISABLE, IL_A_E(cap));
     IL_OUTSIDE_BEGIN_END();
     if (client_array_enabled(ctx, cap) >= 0) {
         /* not in the spec's list of Enable caps, but every compatibility
          * implementation takes a client array here as glEnableClientState
          * does, and programs (piglit's among them) rely on it: README */
-        if (value) glEnableClientState(cap); else glDisableClientState(cap);
+        if (value) call_glEnableClientState(cap); else call_glDisableClientState(cap);
         return;
     }
     GLboolean *flag = enable_flag(&ctx->s, cap);
@@ -93,10 +92,10 @@ static void set_cap(GLenum cap, GLboolean value)
         material_track_color(ctx);
 }
 
-IL_EXPORT void GLAPIENTRY glEnable(GLenum cap) { set_cap(cap, GL_TRUE); }
-IL_EXPORT void GLAPIENTRY glDisable(GLenum cap) { set_cap(cap, GL_FALSE); }
+void il_glEnable(GLenum cap) { set_cap(cap, GL_TRUE); }
+void il_glDisable(GLenum cap) { set_cap(cap, GL_FALSE); }
 
-IL_EXPORT GLboolean GLAPIENTRY glIsEnabled(GLenum cap)
+GLboolean il_glIsEnabled(GLenum cap)
 {
     IL_GET_CONTEXT(GL_FALSE);
     IL_OUTSIDE_BEGIN_END(GL_FALSE);

@@ -134,9 +134,9 @@ static void map1(GLenum target, double u1, double u2, GLint stride, GLint order,
     free(pts);
 }
 
-IL_EXPORT void GLAPIENTRY glMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat *points)
+void il_glMap1f(GLenum target, GLfloat u1, GLfloat u2, GLint stride, GLint order, const GLfloat *points)
 { map1(target, u1, u2, stride, order, points, NULL); }
-IL_EXPORT void GLAPIENTRY glMap1d(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order, const GLdouble *points)
+void il_glMap1d(GLenum target, GLdouble u1, GLdouble u2, GLint stride, GLint order, const GLdouble *points)
 { map1(target, u1, u2, stride, order, NULL, points); }
 
 static void map2(GLenum target, double u1, double u2, GLint ustride, GLint uorder, double v1, double v2,
@@ -178,10 +178,10 @@ static void map2(GLenum target, double u1, double u2, GLint ustride, GLint uorde
     free(pts);
 }
 
-IL_EXPORT void GLAPIENTRY glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1,
+void il_glMap2f(GLenum target, GLfloat u1, GLfloat u2, GLint ustride, GLint uorder, GLfloat v1,
                                   GLfloat v2, GLint vstride, GLint vorder, const GLfloat *points)
 { map2(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, points, NULL); }
-IL_EXPORT void GLAPIENTRY glMap2d(GLenum target, GLdouble u1, GLdouble u2, GLint ustride, GLint uorder, GLdouble v1,
+void il_glMap2d(GLenum target, GLdouble u1, GLdouble u2, GLint ustride, GLint uorder, GLdouble v1,
                                   GLdouble v2, GLint vstride, GLint vorder, const GLdouble *points)
 { map2(target, u1, u2, ustride, uorder, v1, v2, vstride, vorder, NULL, points); }
 
@@ -248,10 +248,10 @@ static void emit(struct il_context *ctx, const double *color, const double *norm
                  const double *vtx, int vk)
 {
     struct il_current_group saved = ctx->s.current;
-    if (color) glColor4d(color[0], color[1], color[2], color[3]);
-    if (normal) glNormal3d(normal[0], normal[1], normal[2]);
-    if (tex) glTexCoord4d(tex[0], texk > 1 ? tex[1] : 0, texk > 2 ? tex[2] : 0, texk > 3 ? tex[3] : 1);
-    if (vtx) glVertex4d(vtx[0], vtx[1], vtx[2], vk == 4 ? vtx[3] : 1.0);
+    if (color) call_glColor4d(color[0], color[1], color[2], color[3]);
+    if (normal) call_glNormal3d(normal[0], normal[1], normal[2]);
+    if (tex) call_glTexCoord4d(tex[0], texk > 1 ? tex[1] : 0, texk > 2 ? tex[2] : 0, texk > 3 ? tex[3] : 1);
+    if (vtx) call_glVertex4d(vtx[0], vtx[1], vtx[2], vk == 4 ? vtx[3] : 1.0);
     /* 5.1: the current values are not changed by evaluation */
     memcpy(ctx->s.current.color, saved.color, sizeof saved.color);
     memcpy(ctx->s.current.normal, saved.normal, sizeof saved.normal);
@@ -305,32 +305,29 @@ static void eval_coord2(struct il_context *ctx, double u, double w)
     emit(ctx, hc ? c : NULL, hn ? n : NULL, ht ? t : NULL, ht ? maps[tm].k : 0, hv ? v : NULL, hv ? maps[vm].k : 0);
 }
 
-IL_EXPORT void GLAPIENTRY glEvalCoord1d(GLdouble u)
+void il_glEvalCoord1d(GLdouble u)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_EVALCOORD1, IL_A_D(u));
     eval_coord1(ctx, u);
 }
-IL_EXPORT void GLAPIENTRY glEvalCoord1f(GLfloat u) { glEvalCoord1d(u); }
-IL_EXPORT void GLAPIENTRY glEvalCoord1dv(const GLdouble *u) { if (u) glEvalCoord1d(u[0]); }
-IL_EXPORT void GLAPIENTRY glEvalCoord1fv(const GLfloat *u) { if (u) glEvalCoord1d(u[0]); }
+void il_glEvalCoord1f(GLfloat u) { call_glEvalCoord1d(u); }
+void il_glEvalCoord1dv(const GLdouble *u) { if (u) call_glEvalCoord1d(u[0]); }
+void il_glEvalCoord1fv(const GLfloat *u) { if (u) call_glEvalCoord1d(u[0]); }
 
-IL_EXPORT void GLAPIENTRY glEvalCoord2d(GLdouble u, GLdouble v)
+void il_glEvalCoord2d(GLdouble u, GLdouble v)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_EVALCOORD2, IL_A_D(u), IL_A_D(v));
     eval_coord2(ctx, u, v);
 }
-IL_EXPORT void GLAPIENTRY glEvalCoord2f(GLfloat u, GLfloat v) { glEvalCoord2d(u, v); }
-IL_EXPORT void GLAPIENTRY glEvalCoord2dv(const GLdouble *u) { if (u) glEvalCoord2d(u[0], u[1]); }
-IL_EXPORT void GLAPIENTRY glEvalCoord2fv(const GLfloat *u) { if (u) glEvalCoord2d(u[0], u[1]); }
+void il_glEvalCoord2f(GLfloat u, GLfloat v) { call_glEvalCoord2d(u, v); }
+void il_glEvalCoord2dv(const GLdouble *u) { if (u) call_glEvalCoord2d(u[0], u[1]); }
+void il_glEvalCoord2fv(const GLfloat *u) { if (u) call_glEvalCoord2d(u[0], u[1]); }
 
 /* ---- grids and meshes ---- */
 
-IL_EXPORT void GLAPIENTRY glMapGrid1d(GLint un, GLdouble u1, GLdouble u2)
+void il_glMapGrid1d(GLint un, GLdouble u1, GLdouble u2)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_MAPGRID1, IL_A_I(un), IL_A_D(u1), IL_A_D(u2));
     IL_OUTSIDE_BEGIN_END();
     if (un <= 0) {
         il_error(ctx, GL_INVALID_VALUE);
@@ -340,12 +337,11 @@ IL_EXPORT void GLAPIENTRY glMapGrid1d(GLint un, GLdouble u1, GLdouble u2)
     ctx->s.eval.grid1_u1 = u1;
     ctx->s.eval.grid1_u2 = u2;
 }
-IL_EXPORT void GLAPIENTRY glMapGrid1f(GLint un, GLfloat u1, GLfloat u2) { glMapGrid1d(un, u1, u2); }
+void il_glMapGrid1f(GLint un, GLfloat u1, GLfloat u2) { call_glMapGrid1d(un, u1, u2); }
 
-IL_EXPORT void GLAPIENTRY glMapGrid2d(GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2)
+void il_glMapGrid2d(GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_MAPGRID2, IL_A_I(un), IL_A_D(u1), IL_A_D(u2), IL_A_I(vn), IL_A_D(v1), IL_A_D(v2));
     IL_OUTSIDE_BEGIN_END();
     if (un <= 0 || vn <= 0) {
         il_error(ctx, GL_INVALID_VALUE);
@@ -355,32 +351,29 @@ IL_EXPORT void GLAPIENTRY glMapGrid2d(GLint un, GLdouble u1, GLdouble u2, GLint 
     e->grid2_un = un; e->grid2_u1 = u1; e->grid2_u2 = u2;
     e->grid2_vn = vn; e->grid2_v1 = v1; e->grid2_v2 = v2;
 }
-IL_EXPORT void GLAPIENTRY glMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2)
-{ glMapGrid2d(un, u1, u2, vn, v1, v2); }
+void il_glMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2)
+{ call_glMapGrid2d(un, u1, u2, vn, v1, v2); }
 
 /* 5.1: grid point i; the last one lands exactly on u2 */
 static double grid(double a, double b, int n, GLint i) { return i == n ? b : a + i * ((b - a) / n); }
 
-IL_EXPORT void GLAPIENTRY glEvalPoint1(GLint i)
+void il_glEvalPoint1(GLint i)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_EVALPOINT1, IL_A_I(i));
     const struct il_eval_group *e = &ctx->s.eval;
     eval_coord1(ctx, grid(e->grid1_u1, e->grid1_u2, e->grid1_n, i));
 }
 
-IL_EXPORT void GLAPIENTRY glEvalPoint2(GLint i, GLint j)
+void il_glEvalPoint2(GLint i, GLint j)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_EVALPOINT2, IL_A_I(i), IL_A_I(j));
     const struct il_eval_group *e = &ctx->s.eval;
     eval_coord2(ctx, grid(e->grid2_u1, e->grid2_u2, e->grid2_un, i), grid(e->grid2_v1, e->grid2_v2, e->grid2_vn, j));
 }
 
-IL_EXPORT void GLAPIENTRY glEvalMesh1(GLenum mode, GLint i1, GLint i2)
+void il_glEvalMesh1(GLenum mode, GLint i1, GLint i2)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_EVALMESH1, IL_A_E(mode), IL_A_I(i1), IL_A_I(i2));
     IL_OUTSIDE_BEGIN_END();
     if (mode != GL_POINT && mode != GL_LINE) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -393,10 +386,9 @@ IL_EXPORT void GLAPIENTRY glEvalMesh1(GLenum mode, GLint i1, GLint i2)
     end_primitive(ctx);
 }
 
-IL_EXPORT void GLAPIENTRY glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
+void il_glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_EVALMESH2, IL_A_E(mode), IL_A_I(i1), IL_A_I(i2), IL_A_I(j1), IL_A_I(j2));
     IL_OUTSIDE_BEGIN_END();
     if (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -469,21 +461,21 @@ static int get_map(GLenum target, GLenum query, double *v, int max)
 
 #define GETMAP_MAX (IL_MAX_EVAL_ORDER * IL_MAX_EVAL_ORDER * 4)
 
-IL_EXPORT void GLAPIENTRY glGetMapdv(GLenum target, GLenum query, GLdouble *v)
+void il_glGetMapdv(GLenum target, GLenum query, GLdouble *v)
 {
     static _Thread_local double tmp[GETMAP_MAX];
     int n = get_map(target, query, tmp, GETMAP_MAX);
     for (int i = 0; v && i < n; i++) v[i] = tmp[i];
 }
 
-IL_EXPORT void GLAPIENTRY glGetMapfv(GLenum target, GLenum query, GLfloat *v)
+void il_glGetMapfv(GLenum target, GLenum query, GLfloat *v)
 {
     static _Thread_local double tmp[GETMAP_MAX];
     int n = get_map(target, query, tmp, GETMAP_MAX);
     for (int i = 0; v && i < n; i++) v[i] = (GLfloat)tmp[i];
 }
 
-IL_EXPORT void GLAPIENTRY glGetMapiv(GLenum target, GLenum query, GLint *v)
+void il_glGetMapiv(GLenum target, GLenum query, GLint *v)
 {
     static _Thread_local double tmp[GETMAP_MAX];
     int n = get_map(target, query, tmp, GETMAP_MAX);

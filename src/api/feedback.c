@@ -157,7 +157,7 @@ static void select_flush(struct il_context *ctx)
 
 /* ---- API ---- */
 
-IL_EXPORT GLint GLAPIENTRY glRenderMode(GLenum mode)
+GLint il_glRenderMode(GLenum mode)
 {
     IL_GET_CONTEXT(0);
     IL_OUTSIDE_BEGIN_END(0);
@@ -194,7 +194,7 @@ IL_EXPORT GLint GLAPIENTRY glRenderMode(GLenum mode)
     return result;
 }
 
-IL_EXPORT void GLAPIENTRY glFeedbackBuffer(GLsizei size, GLenum type, GLfloat *buffer)
+void il_glFeedbackBuffer(GLsizei size, GLenum type, GLfloat *buffer)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -217,10 +217,9 @@ IL_EXPORT void GLAPIENTRY glFeedbackBuffer(GLsizei size, GLenum type, GLfloat *b
     ctx->feedback.count = 0;
 }
 
-IL_EXPORT void GLAPIENTRY glPassThrough(GLfloat token)
+void il_glPassThrough(GLfloat token)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_PASSTHROUGH, IL_A_F(token));
     IL_OUTSIDE_BEGIN_END();
     if (ctx->render_mode == GL_FEEDBACK) {
         fb_put(ctx, (GLfloat)GL_PASS_THROUGH_TOKEN);
@@ -228,7 +227,7 @@ IL_EXPORT void GLAPIENTRY glPassThrough(GLfloat token)
     }
 }
 
-IL_EXPORT void GLAPIENTRY glSelectBuffer(GLsizei size, GLuint *buffer)
+void il_glSelectBuffer(GLsizei size, GLuint *buffer)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -245,10 +244,9 @@ IL_EXPORT void GLAPIENTRY glSelectBuffer(GLsizei size, GLuint *buffer)
 }
 
 /* The name-stack commands act only in SELECT mode (5.2). */
-IL_EXPORT void GLAPIENTRY glInitNames(void)
+void il_glInitNames(void)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_INITNAMES);
     IL_OUTSIDE_BEGIN_END();
     if (ctx->render_mode != GL_SELECT)
         return;
@@ -256,10 +254,9 @@ IL_EXPORT void GLAPIENTRY glInitNames(void)
     ctx->select.depth = 0;
 }
 
-IL_EXPORT void GLAPIENTRY glLoadName(GLuint name)
+void il_glLoadName(GLuint name)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_LOADNAME, IL_A_U(name));
     IL_OUTSIDE_BEGIN_END();
     if (ctx->render_mode != GL_SELECT)
         return;
@@ -271,10 +268,9 @@ IL_EXPORT void GLAPIENTRY glLoadName(GLuint name)
     ctx->select.names[ctx->select.depth - 1] = name;
 }
 
-IL_EXPORT void GLAPIENTRY glPushName(GLuint name)
+void il_glPushName(GLuint name)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_PUSHNAME, IL_A_U(name));
     IL_OUTSIDE_BEGIN_END();
     if (ctx->render_mode != GL_SELECT)
         return;
@@ -286,10 +282,9 @@ IL_EXPORT void GLAPIENTRY glPushName(GLuint name)
     ctx->select.names[ctx->select.depth++] = name;
 }
 
-IL_EXPORT void GLAPIENTRY glPopName(void)
+void il_glPopName(void)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_POPNAME);
     IL_OUTSIDE_BEGIN_END();
     if (ctx->render_mode != GL_SELECT)
         return;

@@ -17,6 +17,9 @@ static int float_enum(GLfloat v, GLenum *e)
     return 1;
 }
 
+/* How many values a glFog pname carries (commands.txt) */
+int fog_pname_count(GLenum pname) { return pname == GL_FOG_COLOR ? 4 : 1; }
+
 /* n values (1, or 4 for FOG_COLOR) already converted to float */
 static void fog_set(struct il_context *ctx, GLenum pname, const GLfloat *v, int vector)
 {
@@ -63,27 +66,24 @@ static void fog_set(struct il_context *ctx, GLenum pname, const GLfloat *v, int 
 static void fog(GLenum pname, const GLfloat *v, int vector)
 {
     IL_GET_CONTEXT();
-    const int four = pname == GL_FOG_COLOR && vector;
-    IL_LIST_RECORD(ctx, OP_FOGFV, IL_A_E(pname), IL_A_I(vector), IL_A_F(v[0]), IL_A_F(four ? v[1] : 0),
-                   IL_A_F(four ? v[2] : 0), IL_A_F(four ? v[3] : 0));
     IL_OUTSIDE_BEGIN_END();
     fog_set(ctx, pname, v, vector);
 }
 
-IL_EXPORT void GLAPIENTRY glFogf(GLenum pname, GLfloat param) { fog(pname, &param, 0); }
-IL_EXPORT void GLAPIENTRY glFogi(GLenum pname, GLint param)
+void il_glFogf(GLenum pname, GLfloat param) { fog(pname, &param, 0); }
+void il_glFogi(GLenum pname, GLint param)
 {
     const GLfloat v = (GLfloat)param;
     fog(pname, &v, 0);
 }
 
-IL_EXPORT void GLAPIENTRY glFogfv(GLenum pname, const GLfloat *params)
+void il_glFogfv(GLenum pname, const GLfloat *params)
 {
     if (params)
         fog(pname, params, 1);
 }
 
-IL_EXPORT void GLAPIENTRY glFogiv(GLenum pname, const GLint *params)
+void il_glFogiv(GLenum pname, const GLint *params)
 {
     if (!params)
         return;

@@ -9,10 +9,9 @@
 /* a clamped value in [0, 1]; NaN becomes 0 */
 static float clampf01(GLfloat v) { return v == v ? (float)il_clamp01(v) : 0.0f; }
 
-IL_EXPORT void GLAPIENTRY glAlphaFunc(GLenum func, GLclampf ref)
+void il_glAlphaFunc(GLenum func, GLclampf ref)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_ALPHAFUNC, IL_A_E(func), IL_A_F(ref));
     IL_OUTSIDE_BEGIN_END();
     if (!is_compare_func(func)) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -22,10 +21,9 @@ IL_EXPORT void GLAPIENTRY glAlphaFunc(GLenum func, GLclampf ref)
     ctx->s.color.alpha_ref = clampf01(ref);
 }
 
-IL_EXPORT void GLAPIENTRY glStencilFunc(GLenum func, GLint ref, GLuint mask)
+void il_glStencilFunc(GLenum func, GLint ref, GLuint mask)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_STENCILFUNC, IL_A_E(func), IL_A_I(ref), IL_A_U(mask));
     IL_OUTSIDE_BEGIN_END();
     if (!is_compare_func(func)) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -47,10 +45,9 @@ static int is_stencil_op(GLenum op)
     }
 }
 
-IL_EXPORT void GLAPIENTRY glStencilOp(GLenum fail, GLenum zfail, GLenum zpass)
+void il_glStencilOp(GLenum fail, GLenum zfail, GLenum zpass)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_STENCILOP, IL_A_E(fail), IL_A_E(zfail), IL_A_E(zpass));
     IL_OUTSIDE_BEGIN_END();
     if (!is_stencil_op(fail) || !is_stencil_op(zfail) || !is_stencil_op(zpass)) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -61,10 +58,9 @@ IL_EXPORT void GLAPIENTRY glStencilOp(GLenum fail, GLenum zfail, GLenum zpass)
     ctx->s.stencil.zpass = zpass;
 }
 
-IL_EXPORT void GLAPIENTRY glStencilMask(GLuint mask)
+void il_glStencilMask(GLuint mask)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_STENCILMASK, IL_A_U(mask));
     IL_OUTSIDE_BEGIN_END();
     ctx->s.stencil.writemask = mask;
 }
@@ -87,10 +83,9 @@ static int is_blend_factor(GLenum f, int source)
     }
 }
 
-IL_EXPORT void GLAPIENTRY glBlendFuncSeparate(GLenum srgb, GLenum drgb, GLenum salpha, GLenum dalpha)
+void il_glBlendFuncSeparate(GLenum srgb, GLenum drgb, GLenum salpha, GLenum dalpha)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_BLENDFUNCSEPARATE, IL_A_E(srgb), IL_A_E(drgb), IL_A_E(salpha), IL_A_E(dalpha));
     IL_OUTSIDE_BEGIN_END();
     if (!is_blend_factor(srgb, 1) || !is_blend_factor(drgb, 0) ||
         !is_blend_factor(salpha, 1) || !is_blend_factor(dalpha, 0)) {
@@ -104,9 +99,9 @@ IL_EXPORT void GLAPIENTRY glBlendFuncSeparate(GLenum srgb, GLenum drgb, GLenum s
     c->blend_dst_alpha = dalpha;
 }
 
-IL_EXPORT void GLAPIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor)
+void il_glBlendFunc(GLenum sfactor, GLenum dfactor)
 {
-    glBlendFuncSeparate(sfactor, dfactor, sfactor, dfactor);
+    call_glBlendFuncSeparate(sfactor, dfactor, sfactor, dfactor);
 }
 
 static int is_blend_equation(GLenum m)
@@ -115,10 +110,9 @@ static int is_blend_equation(GLenum m)
 }
 
 /* EXT_blend_equation_separate (GL 2.0's glBlendEquationSeparate) */
-IL_EXPORT void GLAPIENTRY glBlendEquationSeparateEXT(GLenum rgb, GLenum alpha)
+void il_glBlendEquationSeparateEXT(GLenum rgb, GLenum alpha)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_BLENDEQUATION, IL_A_E(rgb), IL_A_E(alpha));
     IL_OUTSIDE_BEGIN_END();
     if (!is_blend_equation(rgb) || !is_blend_equation(alpha)) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -128,12 +122,11 @@ IL_EXPORT void GLAPIENTRY glBlendEquationSeparateEXT(GLenum rgb, GLenum alpha)
     ctx->s.color.blend_equation_alpha = alpha;
 }
 
-IL_EXPORT void GLAPIENTRY glBlendEquation(GLenum mode) { glBlendEquationSeparateEXT(mode, mode); }
+void il_glBlendEquation(GLenum mode) { call_glBlendEquationSeparateEXT(mode, mode); }
 
-IL_EXPORT void GLAPIENTRY glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
+void il_glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_BLENDCOLOR, IL_A_F(r), IL_A_F(g), IL_A_F(b), IL_A_F(a));
     IL_OUTSIDE_BEGIN_END();
     const GLclampf v[4] = { r, g, b, a };
     for (int k = 0; k < 4; k++)
@@ -142,17 +135,16 @@ IL_EXPORT void GLAPIENTRY glBlendColor(GLclampf r, GLclampf g, GLclampf b, GLcla
 
 /* EXT_blend_color, EXT_blend_minmax/EXT_blend_subtract, EXT_blend_func_separate:
  * the same functions under their extension names */
-IL_EXPORT void GLAPIENTRY glBlendColorEXT(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { glBlendColor(r, g, b, a); }
-IL_EXPORT void GLAPIENTRY glBlendEquationEXT(GLenum mode) { glBlendEquation(mode); }
-IL_EXPORT void GLAPIENTRY glBlendFuncSeparateEXT(GLenum srgb, GLenum drgb, GLenum salpha, GLenum dalpha)
+void il_glBlendColorEXT(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { call_glBlendColor(r, g, b, a); }
+void il_glBlendEquationEXT(GLenum mode) { call_glBlendEquation(mode); }
+void il_glBlendFuncSeparateEXT(GLenum srgb, GLenum drgb, GLenum salpha, GLenum dalpha)
 {
-    glBlendFuncSeparate(srgb, drgb, salpha, dalpha);
+    call_glBlendFuncSeparate(srgb, drgb, salpha, dalpha);
 }
 
-IL_EXPORT void GLAPIENTRY glLogicOp(GLenum opcode)
+void il_glLogicOp(GLenum opcode)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_LOGICOP, IL_A_E(opcode));
     IL_OUTSIDE_BEGIN_END();
     if (opcode < GL_CLEAR || opcode > GL_SET) {
         il_error(ctx, GL_INVALID_ENUM);

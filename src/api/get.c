@@ -327,7 +327,7 @@ static int query(GLenum pname, void *params, double *v, enum kind *kind)
     return params ? n : 0;
 }
 
-IL_EXPORT void GLAPIENTRY glGetBooleanv(GLenum pname, GLboolean *params)
+void il_glGetBooleanv(GLenum pname, GLboolean *params)
 {
     double v[16]; enum kind k;
     int n = query(pname, params, v, &k);
@@ -335,7 +335,7 @@ IL_EXPORT void GLAPIENTRY glGetBooleanv(GLenum pname, GLboolean *params)
         params[i] = v[i] != 0.0 ? GL_TRUE : GL_FALSE;
 }
 
-IL_EXPORT void GLAPIENTRY glGetIntegerv(GLenum pname, GLint *params)
+void il_glGetIntegerv(GLenum pname, GLint *params)
 {
     double v[16]; enum kind k;
     int n = query(pname, params, v, &k);
@@ -343,7 +343,7 @@ IL_EXPORT void GLAPIENTRY glGetIntegerv(GLenum pname, GLint *params)
         params[i] = to_int(v[i], k);
 }
 
-IL_EXPORT void GLAPIENTRY glGetFloatv(GLenum pname, GLfloat *params)
+void il_glGetFloatv(GLenum pname, GLfloat *params)
 {
     double v[16]; enum kind k;
     int n = query(pname, params, v, &k);
@@ -351,7 +351,7 @@ IL_EXPORT void GLAPIENTRY glGetFloatv(GLenum pname, GLfloat *params)
         params[i] = (GLfloat)v[i];
 }
 
-IL_EXPORT void GLAPIENTRY glGetDoublev(GLenum pname, GLdouble *params)
+void il_glGetDoublev(GLenum pname, GLdouble *params)
 {
     double v[16]; enum kind k;
     int n = query(pname, params, v, &k);
@@ -373,28 +373,28 @@ static int param_query(param_getter get, GLenum target, GLenum pname, double v[4
     return n;
 }
 
-IL_EXPORT void GLAPIENTRY glGetLightfv(GLenum light, GLenum pname, GLfloat *params)
+void il_glGetLightfv(GLenum light, GLenum pname, GLfloat *params)
 {
     double v[4]; int c;
     int n = param_query(get_light_values, light, pname, v, &c);
     for (int i = 0; params && i < n; i++) params[i] = (GLfloat)v[i];
 }
 
-IL_EXPORT void GLAPIENTRY glGetLightiv(GLenum light, GLenum pname, GLint *params)
+void il_glGetLightiv(GLenum light, GLenum pname, GLint *params)
 {
     double v[4]; int c;
     int n = param_query(get_light_values, light, pname, v, &c);
     for (int i = 0; params && i < n; i++) params[i] = c ? norm_to_int(v[i]) : round_to_int(v[i]);
 }
 
-IL_EXPORT void GLAPIENTRY glGetMaterialfv(GLenum face, GLenum pname, GLfloat *params)
+void il_glGetMaterialfv(GLenum face, GLenum pname, GLfloat *params)
 {
     double v[4]; int c;
     int n = param_query(get_material_values, face, pname, v, &c);
     for (int i = 0; params && i < n; i++) params[i] = (GLfloat)v[i];
 }
 
-IL_EXPORT void GLAPIENTRY glGetMaterialiv(GLenum face, GLenum pname, GLint *params)
+void il_glGetMaterialiv(GLenum face, GLenum pname, GLint *params)
 {
     double v[4]; int c;
     int n = param_query(get_material_values, face, pname, v, &c);
@@ -403,7 +403,7 @@ IL_EXPORT void GLAPIENTRY glGetMaterialiv(GLenum face, GLenum pname, GLint *para
 
 /* ---- glGetString ---- */
 
-IL_EXPORT const GLubyte *GLAPIENTRY glGetString(GLenum name)
+const GLubyte *il_glGetString(GLenum name)
 {
     IL_GET_CONTEXT(NULL);
     IL_OUTSIDE_BEGIN_END(NULL);

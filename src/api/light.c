@@ -14,7 +14,7 @@
 #include <string.h>
 
 /* How many values a pname of glLight/glMaterial carries; 0 if unknown. */
-static int light_pname_count(GLenum pname)
+int light_pname_count(GLenum pname)
 {
     switch (pname) {
     case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_POSITION: return 4;
@@ -101,51 +101,43 @@ static void light_set(GLenum light, GLenum pname, const double *v, int scalar)
     light_store(ctx, &ctx->s.lighting.light[light - GL_LIGHT0], pname, v);
 }
 
-IL_EXPORT void GLAPIENTRY glLightf(GLenum light, GLenum pname, GLfloat param)
+void il_glLightf(GLenum light, GLenum pname, GLfloat param)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_LIGHTF, IL_A_E(light), IL_A_E(pname), IL_A_F(param));
     double v[4] = { param, 0, 0, 0 };
     light_set(light, pname, v, 1);
 }
 
-IL_EXPORT void GLAPIENTRY glLighti(GLenum light, GLenum pname, GLint param)
+void il_glLighti(GLenum light, GLenum pname, GLint param)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_LIGHTF, IL_A_E(light), IL_A_E(pname), IL_A_F(param));
     double v[4] = { (double)param, 0, 0, 0 };
     light_set(light, pname, v, 1);
 }
 
-/* A vector parameter recorded whole: count values of p, zeros after. */
-#define RECORD_V4(ctx, op, a0, a1, p, count, field)                                               \
-    IL_LIST_RECORD(ctx, op, IL_A_E(a0), IL_A_E(a1),                                                \
-                   (union il_arg){ .field = (count) > 0 ? (p)[0] : 0 }, (union il_arg){ .field = (count) > 1 ? (p)[1] : 0 }, \
-                   (union il_arg){ .field = (count) > 2 ? (p)[2] : 0 }, (union il_arg){ .field = (count) > 3 ? (p)[3] : 0 })
-
-IL_EXPORT void GLAPIENTRY glLightfv(GLenum light, GLenum pname, const GLfloat *params)
+void il_glLightfv(GLenum light, GLenum pname, const GLfloat *params)
 {
     double v[4];
     if (!params)
         return;
     IL_GET_CONTEXT();
-    RECORD_V4(ctx, OP_LIGHTFV, light, pname, params, light_pname_count(pname), f);
     gather_floats(v, params, light_pname_count(pname));
     light_set(light, pname, v, 0);
 }
 
-IL_EXPORT void GLAPIENTRY glLightiv(GLenum light, GLenum pname, const GLint *params)
+void il_glLightiv(GLenum light, GLenum pname, const GLint *params)
 {
     double v[4];
     if (!params)
         return;
     IL_GET_CONTEXT();
-    RECORD_V4(ctx, OP_LIGHTIV, light, pname, params, light_pname_count(pname), i);
     gather_ints(v, params, light_pname_count(pname), pname);
     light_set(light, pname, v, 0);
 }
 
 /* ---- light model ---- */
+
+int light_model_pname_count(GLenum pname) { return pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1; }
 
 static void light_model_set(GLenum pname, const double *v, int scalar)
 {
@@ -180,40 +172,36 @@ static void light_model_set(GLenum pname, const double *v, int scalar)
     il_error(ctx, GL_INVALID_ENUM);
 }
 
-IL_EXPORT void GLAPIENTRY glLightModelf(GLenum pname, GLfloat param)
+void il_glLightModelf(GLenum pname, GLfloat param)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_LIGHTMODELF, IL_A_E(pname), IL_A_F(param));
     double v[4] = { param, 0, 0, 0 };
     light_model_set(pname, v, 1);
 }
 
-IL_EXPORT void GLAPIENTRY glLightModeli(GLenum pname, GLint param)
+void il_glLightModeli(GLenum pname, GLint param)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_LIGHTMODELF, IL_A_E(pname), IL_A_F(param));
     double v[4] = { (double)param, 0, 0, 0 };
     light_model_set(pname, v, 1);
 }
 
-IL_EXPORT void GLAPIENTRY glLightModelfv(GLenum pname, const GLfloat *params)
+void il_glLightModelfv(GLenum pname, const GLfloat *params)
 {
     double v[4];
     if (!params)
         return;
     IL_GET_CONTEXT();
-    RECORD_V4(ctx, OP_LIGHTMODELFV, pname, 0, params, pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1, f);
-    gather_floats(v, params, pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1);
+    gather_floats(v, params, light_model_pname_count(pname));
     light_model_set(pname, v, 0);
 }
 
-IL_EXPORT void GLAPIENTRY glLightModeliv(GLenum pname, const GLint *params)
+void il_glLightModeliv(GLenum pname, const GLint *params)
 {
     double v[4];
     if (!params)
         return;
     IL_GET_CONTEXT();
-    RECORD_V4(ctx, OP_LIGHTMODELIV, pname, 0, params, pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1, i);
     /* the ambient colour maps by table 2.9; the other values are taken as is */
     gather_ints(v, params, pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1,
                 pname == GL_LIGHT_MODEL_AMBIENT ? GL_AMBIENT : pname);
@@ -222,7 +210,7 @@ IL_EXPORT void GLAPIENTRY glLightModeliv(GLenum pname, const GLint *params)
 
 /* ---- materials ---- */
 
-static int material_pname_count(GLenum pname)
+int material_pname_count(GLenum pname)
 {
     switch (pname) {
     case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_EMISSION:
@@ -313,48 +301,43 @@ static void material_set(GLenum face, GLenum pname, const double *v, int scalar)
     ctx->dirty |= IL_DIRTY_LIGHTS;
 }
 
-IL_EXPORT void GLAPIENTRY glMaterialf(GLenum face, GLenum pname, GLfloat param)
+void il_glMaterialf(GLenum face, GLenum pname, GLfloat param)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_MATERIALF, IL_A_E(face), IL_A_E(pname), IL_A_F(param));
     double v[4] = { param, 0, 0, 0 };
     material_set(face, pname, v, 1);
 }
 
-IL_EXPORT void GLAPIENTRY glMateriali(GLenum face, GLenum pname, GLint param)
+void il_glMateriali(GLenum face, GLenum pname, GLint param)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_MATERIALF, IL_A_E(face), IL_A_E(pname), IL_A_F(param));
     double v[4] = { (double)param, 0, 0, 0 };
     material_set(face, pname, v, 1);
 }
 
-IL_EXPORT void GLAPIENTRY glMaterialfv(GLenum face, GLenum pname, const GLfloat *params)
+void il_glMaterialfv(GLenum face, GLenum pname, const GLfloat *params)
 {
     double v[4];
     if (!params)
         return;
     IL_GET_CONTEXT();
-    RECORD_V4(ctx, OP_MATERIALFV, face, pname, params, material_pname_count(pname), f);
     gather_floats(v, params, material_pname_count(pname));
     material_set(face, pname, v, 0);
 }
 
-IL_EXPORT void GLAPIENTRY glMaterialiv(GLenum face, GLenum pname, const GLint *params)
+void il_glMaterialiv(GLenum face, GLenum pname, const GLint *params)
 {
     double v[4];
     if (!params)
         return;
     IL_GET_CONTEXT();
-    RECORD_V4(ctx, OP_MATERIALIV, face, pname, params, material_pname_count(pname), i);
     gather_ints(v, params, material_pname_count(pname), pname);
     material_set(face, pname, v, 0);
 }
 
-IL_EXPORT void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode)
+void il_glColorMaterial(GLenum face, GLenum mode)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_COLORMATERIAL, IL_A_E(face), IL_A_E(mode));
     IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     if (!face_mask(face) || !material_bits(mode)) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -366,10 +349,9 @@ IL_EXPORT void GLAPIENTRY glColorMaterial(GLenum face, GLenum mode)
         material_track_color(ctx);
 }
 
-IL_EXPORT void GLAPIENTRY glShadeModel(GLenum mode)
+void il_glShadeModel(GLenum mode)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_SHADEMODEL, IL_A_E(mode));
     IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     if (mode != GL_FLAT && mode != GL_SMOOTH) {
         il_error(ctx, GL_INVALID_ENUM);

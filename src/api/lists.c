@@ -432,12 +432,12 @@ int list_record_blob(struct il_context *ctx, enum il_op_code code, int n, union 
 void list_record(struct il_context *ctx, enum il_op_code code, int n, const union il_arg *args)
 {
     struct il_list *l = ctx->list_new;
-    if (code == OP_BEGIN) { /* vertices given before it are a run of their own */
+    if (code == OP_glBegin) { /* vertices given before it are a run of their own */
         close_geometry(l);
         open_geometry(ctx, args[0].e, 1);
         return;
     }
-    if (code == OP_END && l->open) {
+    if (code == OP_glEnd && l->open) {
         l->open->has_end = 1;
         close_geometry(l);
         return;
@@ -446,9 +446,7 @@ void list_record(struct il_context *ctx, enum il_op_code code, int n, const unio
      * between them when the list is executed */
     close_geometry(l);
     push_op(l, code, n, args);
-    if (code == OP_CALLLIST || code == OP_CALLLISTS || code == OP_POPATTRIB ||
-        code == OP_EVALCOORD1 || code == OP_EVALCOORD2 || code == OP_EVALPOINT1 ||
-        code == OP_EVALPOINT2 || code == OP_EVALMESH1 || code == OP_EVALMESH2)
+    if (il_op_changes_current[code])
         memset(l->known, 0, sizeof l->known); /* they may change the current values */
 }
 
@@ -467,14 +465,19 @@ void list_attr(struct il_context *ctx, enum il_attr a, const float *v)
             g->known_from[a] = g->n;
         return;
     }
-    static const enum il_op_code op[IL_ATTR_COUNT] = { OP_COLOR, OP_SECONDARYCOLOR, OP_NORMAL, OP_TEXCOORD,
-                                                       OP_MULTITEXCOORD, OP_FOGCOORD, OP_EDGEFLAG };
+    /* between runs, the attribute is its command's op (commands.txt's attr rows) */
+    static const enum il_op_code op[IL_ATTR_COUNT] = { OP_glColor4f, OP_glSecondaryColor3f, OP_glNormal3f,
+                                                       OP_glTexCoord4f, OP_glMultiTexCoord4f, OP_glFogCoordf,
+                                                       OP_glEdgeFlag };
     union il_arg args[5];
     int n = 0;
     if (a > IL_ATTR_TEXCOORD && a < IL_ATTR_FOG) /* glMultiTexCoord: the unit first */
         args[n++].e = GL_TEXTURE0 + (GLenum)(a - IL_ATTR_TEXCOORD);
-    for (int k = 0; k < attr_size[a]; k++)
-        args[n++].f = v[k];
+    if (a == IL_ATTR_EDGE) /* glEdgeFlag's argument is a GLboolean */
+        args[n++].u = v[0] != 0.0f;
+    else
+        for (int k = 0; k < attr_size[a]; k++)
+            args[n++].f = v[k];
     push_op(l, op[a], n, args);
 }
 
@@ -509,7 +512,7 @@ static void geometry_vertices(struct il_context *ctx, const struct il_geom *g)
             /* colour material tracks each colour: replay vertex by vertex */
             for (size_t i = 0; i < g->n; i++) {
                 if (i >= g->known_from[IL_ATTR_COLOR])
-                    glColor4f(g->attr[0][0][i], g->attr[0][1][i], g->attr[0][2][i], g->attr[0][3][i]);
+                    il_glColor4f(g->attr[0][0][i], g->attr[0][1][i], g->attr[0][2][i], g->attr[0][3][i]);
                 for (int a = 1; a < IL_ATTR_COUNT; a++)
                     if (i >= g->known_from[a]) {
                         float v[4];
@@ -613,211 +616,79 @@ static size_t run_joined(struct il_context *ctx, const struct il_list *l, size_t
     return i;
 }
 
-/* The commands a list may run between primitives without drawing the
- * triangles queued before them: those of a vertex, the primitives, and
- * those whose effect is all in the vertex stage (as their entry points'
- * IL_OUTSIDE_BEGIN_END_VERTEX_STAGE). */
-static int vertex_op(enum il_op_code code)
+/* The custom recorders' ops (commands.txt): the commands replayed beneath
+ * their entry points check Begin/End here. */
+void replay_teximage(struct il_context *ctx, const union il_arg *a)
 {
-    switch (code) {
-    case OP_GEOMETRY: case OP_BEGIN: case OP_END: case OP_COLOR: case OP_SECONDARYCOLOR: case OP_NORMAL:
-    case OP_TEXCOORD: case OP_MULTITEXCOORD: case OP_FOGCOORD: case OP_EDGEFLAG: case OP_MATERIALFV:
-    case OP_MATERIALIV: case OP_MATERIALF: case OP_CALLLIST: case OP_CALLLISTS: case OP_EVALCOORD1:
-    case OP_EVALCOORD2: case OP_EVALPOINT1: case OP_EVALPOINT2:
-    case OP_MATRIXMODE: case OP_LOADIDENTITY: case OP_LOADMATRIX: case OP_MULTMATRIX: case OP_TRANSLATE:
-    case OP_ROTATE: case OP_SCALE: case OP_FRUSTUM: case OP_ORTHO: case OP_PUSHMATRIX: case OP_POPMATRIX:
-    case OP_LIGHTFV: case OP_LIGHTIV: case OP_LIGHTF: case OP_COLORMATERIAL: case OP_SHADEMODEL:
-    case OP_CULLFACE: case OP_FRONTFACE: case OP_POLYGONMODE: case OP_POLYGONOFFSET: case OP_CLIPPLANE:
-        return 1;
-    default:
-        return 0;
-    }
+    IL_OUTSIDE_BEGIN_END();
+    texture_image_unpacked(ctx, a[8].i, a[0].e, a[1].i, a[2].i, a[3].i, a[4].i, a[5].i, a[6].i, a[7].p);
+}
+
+void replay_texsubimage(struct il_context *ctx, const union il_arg *a)
+{
+    IL_OUTSIDE_BEGIN_END();
+    texture_subimage_unpacked(ctx, a[9].i, a[0].e, a[1].i, a[2].i, a[3].i, a[4].i, a[5].i, a[6].i, a[7].i, a[8].p);
+}
+
+void replay_bitmap(struct il_context *ctx, const union il_arg *a)
+{
+    IL_OUTSIDE_BEGIN_END();
+    bitmap_draw(ctx, a[0].i, a[1].i, a[2].f, a[3].f, a[4].f, a[5].f, a[6].p);
+}
+
+void replay_drawpixels(struct il_context *ctx, const union il_arg *a)
+{
+    IL_OUTSIDE_BEGIN_END();
+    pixels_draw_unpacked(ctx, a[0].i, a[1].i, a[2].e, a[3].p);
+}
+
+void replay_polygonstipple(struct il_context *ctx, const union il_arg *a)
+{
+    IL_OUTSIDE_BEGIN_END();
+    memcpy(ctx->s.stipple.pattern, a[0].p, sizeof ctx->s.stipple.pattern);
+}
+
+void replay_map1(struct il_context *ctx, const union il_arg *a)
+{
+    IL_OUTSIDE_BEGIN_END();
+    eval_map1(ctx, a[0].e, a[1].d, a[2].d, a[3].i, a[4].p);
+}
+
+void replay_map2(struct il_context *ctx, const union il_arg *a)
+{
+    IL_OUTSIDE_BEGIN_END();
+    eval_map2(ctx, a[0].e, a[1].d, a[2].d, a[3].i, a[4].d, a[5].d, a[6].i, a[7].p);
+}
+
+void replay_pixelmap(struct il_context *ctx, const union il_arg *a)
+{
+    (void)ctx;
+    il_glPixelMapfv(a[0].e, a[1].i, a[2].p);
+}
+
+void replay_prioritizetextures(struct il_context *ctx, const union il_arg *a)
+{
+    (void)ctx;
+    il_glPrioritizeTextures(a[0].i, a[1].p, a[2].p);
+}
+
+void replay_calllists(struct il_context *ctx, const union il_arg *a)
+{
+    const GLuint *names = a[1].p; /* names as unsigned offsets; the base applies now */
+    for (GLint i = 0; i < a[0].i; i++)
+        list_call(ctx, ctx->s.list.base + names[i]);
 }
 
 static void run_op(struct il_context *ctx, enum il_op_code code, const union il_arg *a)
 {
-#define F4(n) ((const GLfloat[4]){ a[n].f, a[n + 1].f, a[n + 2].f, a[n + 3].f })
-#define I4(n) ((const GLint[4]){ a[n].i, a[n + 1].i, a[n + 2].i, a[n + 3].i })
-    /* as the entry points' IL_OUTSIDE_BEGIN_END would (some below run
-     * beneath their entry points) */
-    if (ctx->tris_pending && !ctx->in_begin && !vertex_op(code))
+    /* as the entry point's IL_OUTSIDE_BEGIN_END would: an op whose effect is
+     * not all in the vertex stage draws the triangles queued before it */
+    if (ctx->tris_pending && !ctx->in_begin && !il_op_vertex_stage[code])
         raster_flush(ctx);
-    switch (code) {
-    case OP_ENABLE: glEnable(a[0].e); break;
-    case OP_DISABLE: glDisable(a[0].e); break;
-    case OP_LIGHTFV: glLightfv(a[0].e, a[1].e, F4(2)); break;
-    case OP_LIGHTIV: glLightiv(a[0].e, a[1].e, I4(2)); break;
-    case OP_LIGHTMODELFV: glLightModelfv(a[0].e, F4(2)); break; /* a[1] is unused */
-    case OP_LIGHTMODELIV: glLightModeliv(a[0].e, I4(2)); break;
-    case OP_MATERIALFV: glMaterialfv(a[0].e, a[1].e, F4(2)); break;
-    case OP_MATERIALIV: glMaterialiv(a[0].e, a[1].e, I4(2)); break;
-    case OP_COLORMATERIAL: glColorMaterial(a[0].e, a[1].e); break;
-    case OP_SHADEMODEL: glShadeModel(a[0].e); break;
-    case OP_MATRIXMODE: glMatrixMode(a[0].e); break;
-    case OP_LOADIDENTITY: glLoadIdentity(); break;
-    case OP_LOADMATRIX: case OP_MULTMATRIX: {
-        GLdouble m[16];
-        for (int k = 0; k < 16; k++) m[k] = a[k].d;
-        if (code == OP_LOADMATRIX) glLoadMatrixd(m); else glMultMatrixd(m);
-        break;
-    }
-    case OP_TRANSLATE: glTranslated(a[0].d, a[1].d, a[2].d); break;
-    case OP_ROTATE: glRotated(a[0].d, a[1].d, a[2].d, a[3].d); break;
-    case OP_SCALE: glScaled(a[0].d, a[1].d, a[2].d); break;
-    case OP_FRUSTUM: glFrustum(a[0].d, a[1].d, a[2].d, a[3].d, a[4].d, a[5].d); break;
-    case OP_ORTHO: glOrtho(a[0].d, a[1].d, a[2].d, a[3].d, a[4].d, a[5].d); break;
-    case OP_PUSHMATRIX: glPushMatrix(); break;
-    case OP_POPMATRIX: glPopMatrix(); break;
-    case OP_VIEWPORT: glViewport(a[0].i, a[1].i, a[2].i, a[3].i); break;
-    case OP_DEPTHRANGE: glDepthRange(a[0].d, a[1].d); break;
-    case OP_SCISSOR: glScissor(a[0].i, a[1].i, a[2].i, a[3].i); break;
-    case OP_DRAWBUFFER: glDrawBuffer(a[0].e); break;
-    case OP_READBUFFER: glReadBuffer(a[0].e); break;
-    case OP_CLEAR: glClear(a[0].u); break;
-    case OP_CLEARCOLOR: glClearColor(a[0].f, a[1].f, a[2].f, a[3].f); break;
-    case OP_CLEARDEPTH: glClearDepth(a[0].d); break;
-    case OP_CLEARSTENCIL: glClearStencil(a[0].i); break;
-    case OP_ALPHAFUNC: glAlphaFunc(a[0].e, a[1].f); break;
-    case OP_STENCILFUNC: glStencilFunc(a[0].e, a[1].i, a[2].u); break;
-    case OP_STENCILOP: glStencilOp(a[0].e, a[1].e, a[2].e); break;
-    case OP_STENCILMASK: glStencilMask(a[0].u); break;
-    case OP_BLENDFUNCSEPARATE: glBlendFuncSeparate(a[0].e, a[1].e, a[2].e, a[3].e); break;
-    case OP_BLENDEQUATION: glBlendEquationSeparateEXT(a[0].e, a[1].e); break;
-    case OP_BLENDCOLOR: glBlendColor(a[0].f, a[1].f, a[2].f, a[3].f); break;
-    case OP_LOGICOP: glLogicOp(a[0].e); break;
-    case OP_INDEX: glIndexf(a[0].f); break;
-    case OP_INDEXMASK: glIndexMask(a[0].u); break;
-    case OP_CLEARINDEX: glClearIndex(a[0].f); break;
-    case OP_ACCUM: glAccum(a[0].e, a[1].f); break;
-    case OP_CLEARACCUM: glClearAccum(a[0].f, a[1].f, a[2].f, a[3].f); break;
-    case OP_PIXELMAP: glPixelMapfv(a[0].e, a[1].i, a[2].p); break;
-    case OP_FOGFV: { /* scalar calls replay as scalar calls, with their errors */
-        const GLfloat v[4] = { a[2].f, a[3].f, a[4].f, a[5].f };
-        if (a[1].i)
-            glFogfv(a[0].e, v);
-        else
-            glFogf(a[0].e, v[0]);
-        break;
-    }
-    case OP_POLYGONSTIPPLE:
-        if (ctx->in_begin) il_error(ctx, GL_INVALID_OPERATION);
-        else memcpy(ctx->s.stipple.pattern, a[0].p, sizeof ctx->s.stipple.pattern);
-        break;
-    case OP_CULLFACE: glCullFace(a[0].e); break;
-    case OP_FRONTFACE: glFrontFace(a[0].e); break;
-    case OP_POLYGONMODE: glPolygonMode(a[0].e, a[1].e); break;
-    case OP_POLYGONOFFSET: glPolygonOffset(a[0].f, a[1].f); break;
-    case OP_LINEWIDTH: glLineWidth(a[0].f); break;
-    case OP_LINESTIPPLE: glLineStipple(a[0].i, (GLushort)a[1].u); break;
-    case OP_POINTSIZE: glPointSize(a[0].f); break;
-    case OP_DEPTHFUNC: glDepthFunc(a[0].e); break;
-    case OP_DEPTHMASK: glDepthMask((GLboolean)a[0].u); break;
-    case OP_COLORMASK: glColorMask((GLboolean)a[0].u, (GLboolean)a[1].u, (GLboolean)a[2].u, (GLboolean)a[3].u); break;
-    case OP_CLIPPLANE: glClipPlane(a[0].e, (const GLdouble[4]){ a[1].d, a[2].d, a[3].d, a[4].d }); break;
-    case OP_PROVOKINGVERTEX: glProvokingVertex(a[0].e); break;
-    case OP_PUSHATTRIB: glPushAttrib(a[0].u); break;
-    case OP_POPATTRIB: glPopAttrib(); break;
-    case OP_PASSTHROUGH: glPassThrough(a[0].f); break;
-    case OP_INITNAMES: glInitNames(); break;
-    case OP_LOADNAME: glLoadName(a[0].u); break;
-    case OP_PUSHNAME: glPushName(a[0].u); break;
-    case OP_POPNAME: glPopName(); break;
-    case OP_CALLLIST: list_call(ctx, a[0].u); break;
-    case OP_CALLLISTS: { /* names as unsigned offsets; the base applies now */
-        const GLuint *names = a[1].p;
-        for (GLint i = 0; i < a[0].i; i++)
-            list_call(ctx, ctx->s.list.base + names[i]);
-        break;
-    }
-    case OP_LISTBASE: glListBase(a[0].u); break;
-    case OP_RASTERPOS: glRasterPos4f(a[0].f, a[1].f, a[2].f, a[3].f); break;
-    case OP_WINDOWPOS: glWindowPos3f(a[0].f, a[1].f, a[2].f); break;
-    case OP_COLOR: glColor4f(a[0].f, a[1].f, a[2].f, a[3].f); break;
-    case OP_SECONDARYCOLOR: glSecondaryColor3f(a[0].f, a[1].f, a[2].f); break;
-    case OP_NORMAL: glNormal3f(a[0].f, a[1].f, a[2].f); break;
-    case OP_TEXCOORD: glTexCoord4f(a[0].f, a[1].f, a[2].f, a[3].f); break;
-    case OP_MULTITEXCOORD: glMultiTexCoord4f(a[0].e, a[1].f, a[2].f, a[3].f, a[4].f); break;
-    case OP_ACTIVETEXTURE: glActiveTexture(a[0].e); break;
-    case OP_BINDTEXTURE: glBindTexture(a[0].e, a[1].u); break;
-    case OP_TEXPARAMETER: { /* scalar calls replay as scalar calls, with their errors */
-        const GLfloat v[4] = { a[3].f, a[4].f, a[5].f, a[6].f };
-        if (a[2].i) glTexParameterfv(a[0].e, a[1].e, v); else glTexParameterf(a[0].e, a[1].e, v[0]);
-        break;
-    }
-    case OP_TEXENV: {
-        const GLfloat v[4] = { a[3].f, a[4].f, a[5].f, a[6].f };
-        if (a[2].i) glTexEnvfv(a[0].e, a[1].e, v); else glTexEnvf(a[0].e, a[1].e, v[0]);
-        break;
-    }
-    case OP_TEXGEN: {
-        const GLdouble v[4] = { a[3].d, a[4].d, a[5].d, a[6].d };
-        if (a[2].i) glTexGendv(a[0].e, a[1].e, v); else glTexGend(a[0].e, a[1].e, v[0]);
-        break;
-    }
-    case OP_TEXIMAGE:
-        if (ctx->in_begin) il_error(ctx, GL_INVALID_OPERATION);
-        else texture_image_unpacked(ctx, a[8].i, a[0].e, a[1].i, a[2].i, a[3].i, a[4].i, a[5].i, a[6].i, a[7].p);
-        break;
-    case OP_TEXSUBIMAGE:
-        if (ctx->in_begin) il_error(ctx, GL_INVALID_OPERATION);
-        else texture_subimage_unpacked(ctx, a[9].i, a[0].e, a[1].i, a[2].i, a[3].i, a[4].i, a[5].i, a[6].i, a[7].i, a[8].p);
-        break;
-    case OP_COPYTEXIMAGE:
-        if (a[8].i == 1) glCopyTexImage1D(a[0].e, a[1].i, a[2].e, a[3].i, a[4].i, a[5].i, a[7].i);
-        else glCopyTexImage2D(a[0].e, a[1].i, a[2].e, a[3].i, a[4].i, a[5].i, a[6].i, a[7].i);
-        break;
-    case OP_COPYTEXSUBIMAGE:
-        if (a[0].i == 1) glCopyTexSubImage1D(a[1].e, a[2].i, a[3].i, a[6].i, a[7].i, a[8].i);
-        else if (a[0].i == 2) glCopyTexSubImage2D(a[1].e, a[2].i, a[3].i, a[4].i, a[6].i, a[7].i, a[8].i, a[9].i);
-        else glCopyTexSubImage3D(a[1].e, a[2].i, a[3].i, a[4].i, a[5].i, a[6].i, a[7].i, a[8].i, a[9].i);
-        break;
-    case OP_PRIORITIZETEXTURES: glPrioritizeTextures(a[0].i, a[1].p, a[2].p); break;
-    case OP_SAMPLECOVERAGE: glSampleCoverage(a[0].f, (GLboolean)a[1].u); break;
-    case OP_FOGCOORD: glFogCoordf(a[0].f); break;
-    case OP_POINTPARAMETER: {
-        const GLfloat v[3] = { a[2].f, a[3].f, a[4].f };
-        if (a[1].i) glPointParameterfv(a[0].e, v); else glPointParameterf(a[0].e, v[0]);
-        break;
-    }
-    case OP_EDGEFLAG: glEdgeFlag(a[0].f != 0.0f); break;
-    /* the commands replayed below their entry points check Begin/End here */
-    case OP_BITMAP:
-        if (ctx->in_begin) il_error(ctx, GL_INVALID_OPERATION);
-        else bitmap_draw(ctx, a[0].i, a[1].i, a[2].f, a[3].f, a[4].f, a[5].f, a[6].p);
-        break;
-    case OP_DRAWPIXELS:
-        if (ctx->in_begin) il_error(ctx, GL_INVALID_OPERATION);
-        else pixels_draw_unpacked(ctx, a[0].i, a[1].i, a[2].e, a[3].p);
-        break;
-    case OP_COPYPIXELS: glCopyPixels(a[0].i, a[1].i, a[2].i, a[3].i, a[4].e); break;
-    case OP_PIXELZOOM: glPixelZoom(a[0].f, a[1].f); break;
-    case OP_PIXELTRANSFER: glPixelTransferf(a[0].e, a[1].f); break;
-    case OP_HINT: glHint(a[0].e, a[1].e); break;
-    case OP_MAP1:
-        if (ctx->in_begin) il_error(ctx, GL_INVALID_OPERATION);
-        else eval_map1(ctx, a[0].e, a[1].d, a[2].d, a[3].i, a[4].p);
-        break;
-    case OP_MAP2:
-        if (ctx->in_begin) il_error(ctx, GL_INVALID_OPERATION);
-        else eval_map2(ctx, a[0].e, a[1].d, a[2].d, a[3].i, a[4].d, a[5].d, a[6].i, a[7].p);
-        break;
-    case OP_MAPGRID1: glMapGrid1d(a[0].i, a[1].d, a[2].d); break;
-    case OP_MAPGRID2: glMapGrid2d(a[0].i, a[1].d, a[2].d, a[3].i, a[4].d, a[5].d); break;
-    case OP_EVALCOORD1: glEvalCoord1d(a[0].d); break;
-    case OP_EVALCOORD2: glEvalCoord2d(a[0].d, a[1].d); break;
-    case OP_EVALPOINT1: glEvalPoint1(a[0].i); break;
-    case OP_EVALPOINT2: glEvalPoint2(a[0].i, a[1].i); break;
-    case OP_EVALMESH1: glEvalMesh1(a[0].e, a[1].i, a[2].i); break;
-    case OP_EVALMESH2: glEvalMesh2(a[0].e, a[1].i, a[2].i, a[3].i, a[4].i); break;
-    case OP_BEGIN: glBegin(a[0].e); break;
-    case OP_END: glEnd(); break;
-    case OP_LIGHTF: glLightf(a[0].e, a[1].e, a[2].f); break;
-    case OP_LIGHTMODELF: glLightModelf(a[0].e, a[1].f); break;
-    case OP_MATERIALF: glMaterialf(a[0].e, a[1].e, a[2].f); break;
-    case OP_GEOMETRY: run_geometry(ctx, a[0].p); break;
-    }
-#undef F4
-#undef I4
+    if (code == OP_GEOMETRY)
+        run_geometry(ctx, a[0].p);
+    else
+        commands_replay(ctx, code, a);
 }
 
 void list_call(struct il_context *ctx, GLuint name)
@@ -856,7 +727,7 @@ void list_call(struct il_context *ctx, GLuint name)
 
 /* ---- API ---- */
 
-IL_EXPORT void GLAPIENTRY glNewList(GLuint list, GLenum mode)
+void il_glNewList(GLuint list, GLenum mode)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -883,7 +754,7 @@ IL_EXPORT void GLAPIENTRY glNewList(GLuint list, GLenum mode)
     ctx->list_compiling = GL_TRUE;
 }
 
-IL_EXPORT void GLAPIENTRY glEndList(void)
+void il_glEndList(void)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -904,10 +775,9 @@ IL_EXPORT void GLAPIENTRY glEndList(void)
     }
 }
 
-IL_EXPORT void GLAPIENTRY glCallList(GLuint list)
+void il_glCallList(GLuint list)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_CALLLIST, IL_A_U(list));
     list_call(ctx, list);
 }
 
@@ -931,7 +801,7 @@ static int64_t list_name(GLenum type, const void *lists, GLsizei i)
     }
 }
 
-IL_EXPORT void GLAPIENTRY glCallLists(GLsizei n, GLenum type, const void *lists)
+void il_glCallLists(GLsizei n, GLenum type, const void *lists)
 {
     IL_GET_CONTEXT();
     if (n < 0) {
@@ -958,10 +828,9 @@ IL_EXPORT void GLAPIENTRY glCallLists(GLsizei n, GLenum type, const void *lists)
         list_call(ctx, ctx->s.list.base + (GLuint)list_name(type, lists, i));
 }
 
-IL_EXPORT void GLAPIENTRY glListBase(GLuint base)
+void il_glListBase(GLuint base)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_LISTBASE, IL_A_U(base));
     IL_OUTSIDE_BEGIN_END();
     ctx->s.list.base = base;
 }
@@ -983,7 +852,7 @@ static int64_t gen_names(struct il_lists *t, GLsizei range)
     return start;
 }
 
-IL_EXPORT GLuint GLAPIENTRY glGenLists(GLsizei range)
+GLuint il_glGenLists(GLsizei range)
 {
     IL_GET_CONTEXT(0);
     IL_OUTSIDE_BEGIN_END(0);
@@ -1025,7 +894,7 @@ static int delete_names(struct il_lists *t, uint64_t first, uint64_t end)
     return 1;
 }
 
-IL_EXPORT void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range)
+void il_glDeleteLists(GLuint list, GLsizei range)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -1040,7 +909,7 @@ IL_EXPORT void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range)
         il_error(ctx, GL_OUT_OF_MEMORY);
 }
 
-IL_EXPORT GLboolean GLAPIENTRY glIsList(GLuint list)
+GLboolean il_glIsList(GLuint list)
 {
     IL_GET_CONTEXT(GL_FALSE);
     IL_OUTSIDE_BEGIN_END(GL_FALSE);

@@ -1,8 +1,8 @@
 /* lists.h: display lists (5.4).
  *
  * A list is a stream of ops, each a code and its arguments, replayed by
- * calling the same entry points with recording suppressed (so errors arise
- * at execution, as 5.4 says). Geometry is different: everything between
+ * calling the commands' own functions (il_glX), beneath the recorders the
+ * exported entry points add (so errors arise at execution, as 5.4 says). Geometry is different: everything between
  * glBegin and glEnd in a list becomes one prebuilt vertex batch
  * (structure of arrays), appended to the context's batch in one go when the
  * list runs. Commands inside glBegin/glEnd other than vertex attributes
@@ -14,6 +14,8 @@
 
 #include "state/context.h"
 
+#include "entry/commands.h"
+
 union il_arg {
     GLfloat f;
     GLint i;
@@ -23,37 +25,8 @@ union il_arg {
     void *p;
 };
 
-#define IL_A_F(x) ((union il_arg){ .f = (GLfloat)(x) })
-#define IL_A_I(x) ((union il_arg){ .i = (GLint)(x) })
-#define IL_A_U(x) ((union il_arg){ .u = (GLuint)(x) })
-#define IL_A_E(x) ((union il_arg){ .e = (GLenum)(x) })
-#define IL_A_D(x) ((union il_arg){ .d = (GLdouble)(x) })
-
-/* Every command a list can hold that is replayed through its entry point. */
-#define IL_LIST_OPS(X)                                                                           \
-    X(ENABLE) X(DISABLE) X(LIGHTFV) X(LIGHTIV) X(LIGHTMODELFV) X(LIGHTMODELIV) X(MATERIALFV)     \
-    X(MATERIALIV) X(COLORMATERIAL) X(SHADEMODEL) X(MATRIXMODE) X(LOADIDENTITY) X(LOADMATRIX)     \
-    X(MULTMATRIX) X(TRANSLATE) X(ROTATE) X(SCALE) X(FRUSTUM) X(ORTHO) X(PUSHMATRIX) X(POPMATRIX) \
-    X(VIEWPORT) X(DEPTHRANGE) X(SCISSOR) X(DRAWBUFFER) X(READBUFFER) X(CLEAR) X(CLEARCOLOR) X(CLEARDEPTH) X(CLEARSTENCIL)    \
-    X(CULLFACE) X(FRONTFACE) X(POLYGONMODE) X(POLYGONOFFSET) X(LINEWIDTH) X(LINESTIPPLE)        \
-    X(POINTSIZE) X(DEPTHFUNC) X(DEPTHMASK) X(COLORMASK) X(CLIPPLANE) X(PROVOKINGVERTEX)         \
-    X(PUSHATTRIB) X(POPATTRIB) X(PASSTHROUGH) X(INITNAMES) X(LOADNAME) X(PUSHNAME) X(POPNAME)    \
-    X(CALLLIST) X(CALLLISTS) X(LISTBASE) X(RASTERPOS) X(WINDOWPOS) X(COLOR) X(SECONDARYCOLOR)    \
-    X(NORMAL) X(TEXCOORD) X(EDGEFLAG) X(BITMAP) X(DRAWPIXELS) X(COPYPIXELS) X(PIXELZOOM)         \
-    X(PIXELTRANSFER) X(HINT) X(MAP1) X(MAP2) X(MAPGRID1) X(MAPGRID2) X(EVALCOORD1) X(EVALCOORD2) \
-    X(EVALPOINT1) X(EVALPOINT2) X(EVALMESH1) X(EVALMESH2) X(BEGIN) X(END) X(LIGHTF) X(LIGHTMODELF)     \
-    X(MATERIALF) X(ALPHAFUNC) X(STENCILFUNC) X(STENCILOP) X(STENCILMASK) X(BLENDFUNCSEPARATE)     \
-    X(BLENDEQUATION) X(BLENDCOLOR) X(LOGICOP) X(POLYGONSTIPPLE) X(INDEX)   \
-    X(INDEXMASK) X(CLEARINDEX) X(ACCUM) X(CLEARACCUM) X(FOGFV) X(PIXELMAP) X(MULTITEXCOORD) X(ACTIVETEXTURE)     \
-    X(BINDTEXTURE) X(TEXPARAMETER) X(TEXENV) X(TEXGEN) X(TEXIMAGE) X(TEXSUBIMAGE) X(COPYTEXIMAGE)    \
-    X(COPYTEXSUBIMAGE) X(PRIORITIZETEXTURES) X(SAMPLECOVERAGE) X(FOGCOORD) X(POINTPARAMETER)
-
-enum il_op_code {
-#define IL_OP_ENUM(name) OP_##name,
-    IL_LIST_OPS(IL_OP_ENUM)
-#undef IL_OP_ENUM
-    OP_GEOMETRY
-};
+/* The ops (enum il_op_code) are the command table's: entry/commands.h,
+ * generated from src/entry/commands.txt. */
 
 struct il_lists;
 
@@ -89,16 +62,5 @@ static inline int il_recording(const struct il_context *ctx)
 {
     return ctx->list_compiling && ctx->list_replaying == 0;
 }
-
-/* Record, then return unless the list is also being executed. */
-#define IL_LIST_RECORD(ctx, op, ...)                                                             \
-    do {                                                                                         \
-        if (il_recording(ctx)) {                                                                 \
-            const union il_arg il_args_[] = { IL_A_U(0), __VA_ARGS__ };                          \
-            list_record((ctx), (op), (int)(sizeof il_args_ / sizeof il_args_[0]) - 1, il_args_ + 1); \
-            if ((ctx)->list_mode == GL_COMPILE)                                                  \
-                return;                                                                          \
-        }                                                                                        \
-    } while (0)
 
 #endif

@@ -44,10 +44,9 @@ static void matrix_multiply(const il_mat4 *m)
     matrix_changed(ctx);
 }
 
-IL_EXPORT void GLAPIENTRY glMatrixMode(GLenum mode)
+void il_glMatrixMode(GLenum mode)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_MATRIXMODE, IL_A_E(mode));
     IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     if (mode != GL_MODELVIEW && mode != GL_PROJECTION && mode != GL_TEXTURE) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -56,26 +55,19 @@ IL_EXPORT void GLAPIENTRY glMatrixMode(GLenum mode)
     ctx->s.transform.matrix_mode = mode;
 }
 
-IL_EXPORT void GLAPIENTRY glLoadIdentity(void)
+void il_glLoadIdentity(void)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_LOADIDENTITY);
     IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     mat4_identity(current_matrix(ctx));
     matrix_changed(ctx);
 }
 
-#define RECORD_M16(ctx, op, m)                                                                   \
-    IL_LIST_RECORD(ctx, op, IL_A_D(m[0]), IL_A_D(m[1]), IL_A_D(m[2]), IL_A_D(m[3]), IL_A_D(m[4]),   \
-                   IL_A_D(m[5]), IL_A_D(m[6]), IL_A_D(m[7]), IL_A_D(m[8]), IL_A_D(m[9]), IL_A_D(m[10]), \
-                   IL_A_D(m[11]), IL_A_D(m[12]), IL_A_D(m[13]), IL_A_D(m[14]), IL_A_D(m[15]))
-
-IL_EXPORT void GLAPIENTRY glLoadMatrixd(const GLdouble *m)
+void il_glLoadMatrixd(const GLdouble *m)
 {
     IL_GET_CONTEXT();
     if (!m)
         return;
-    RECORD_M16(ctx, OP_LOADMATRIX, m);
     IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     il_mat4 *c = current_matrix(ctx);
     for (int i = 0; i < 16; i++)
@@ -83,36 +75,35 @@ IL_EXPORT void GLAPIENTRY glLoadMatrixd(const GLdouble *m)
     matrix_changed(ctx);
 }
 
-IL_EXPORT void GLAPIENTRY glLoadMatrixf(const GLfloat *m)
+void il_glLoadMatrixf(const GLfloat *m)
 {
     if (!m)
         return;
     GLdouble d[16];
     for (int i = 0; i < 16; i++)
         d[i] = m[i];
-    glLoadMatrixd(d);
+    call_glLoadMatrixd(d);
 }
 
-IL_EXPORT void GLAPIENTRY glMultMatrixd(const GLdouble *m)
+void il_glMultMatrixd(const GLdouble *m)
 {
     if (!m)
         return;
     IL_GET_CONTEXT();
-    RECORD_M16(ctx, OP_MULTMATRIX, m);
     il_mat4 t;
     for (int i = 0; i < 16; i++)
         t.m[i] = m[i];
     matrix_multiply(&t);
 }
 
-IL_EXPORT void GLAPIENTRY glMultMatrixf(const GLfloat *m)
+void il_glMultMatrixf(const GLfloat *m)
 {
     if (!m)
         return;
     GLdouble d[16];
     for (int i = 0; i < 16; i++)
         d[i] = m[i];
-    glMultMatrixd(d);
+    call_glMultMatrixd(d);
 }
 
 /* GL 1.3: the same, given row by row */
@@ -123,75 +114,72 @@ static void transposed(const GLdouble *m, GLdouble t[16])
             t[c * 4 + r] = m[r * 4 + c];
 }
 
-IL_EXPORT void GLAPIENTRY glLoadTransposeMatrixd(const GLdouble m[16])
+void il_glLoadTransposeMatrixd(const GLdouble *m)
 {
     GLdouble t[16];
     if (!m) return;
     transposed(m, t);
-    glLoadMatrixd(t);
+    call_glLoadMatrixd(t);
 }
 
-IL_EXPORT void GLAPIENTRY glMultTransposeMatrixd(const GLdouble m[16])
+void il_glMultTransposeMatrixd(const GLdouble *m)
 {
     GLdouble t[16];
     if (!m) return;
     transposed(m, t);
-    glMultMatrixd(t);
+    call_glMultMatrixd(t);
 }
 
-IL_EXPORT void GLAPIENTRY glLoadTransposeMatrixf(const GLfloat m[16])
+void il_glLoadTransposeMatrixf(const GLfloat *m)
 {
     GLdouble d[16], t[16];
     if (!m) return;
     for (int i = 0; i < 16; i++) d[i] = m[i];
     transposed(d, t);
-    glLoadMatrixd(t);
+    call_glLoadMatrixd(t);
 }
 
-IL_EXPORT void GLAPIENTRY glMultTransposeMatrixf(const GLfloat m[16])
+void il_glMultTransposeMatrixf(const GLfloat *m)
 {
     GLdouble d[16], t[16];
     if (!m) return;
     for (int i = 0; i < 16; i++) d[i] = m[i];
     transposed(d, t);
-    glMultMatrixd(t);
+    call_glMultMatrixd(t);
 }
 
-IL_EXPORT void GLAPIENTRY glLoadTransposeMatrixdARB(const GLdouble *m) { glLoadTransposeMatrixd(m); }
-IL_EXPORT void GLAPIENTRY glLoadTransposeMatrixfARB(const GLfloat *m) { glLoadTransposeMatrixf(m); }
-IL_EXPORT void GLAPIENTRY glMultTransposeMatrixdARB(const GLdouble *m) { glMultTransposeMatrixd(m); }
-IL_EXPORT void GLAPIENTRY glMultTransposeMatrixfARB(const GLfloat *m) { glMultTransposeMatrixf(m); }
+void il_glLoadTransposeMatrixdARB(const GLdouble *m) { call_glLoadTransposeMatrixd(m); }
+void il_glLoadTransposeMatrixfARB(const GLfloat *m) { call_glLoadTransposeMatrixf(m); }
+void il_glMultTransposeMatrixdARB(const GLdouble *m) { call_glMultTransposeMatrixd(m); }
+void il_glMultTransposeMatrixfARB(const GLfloat *m) { call_glMultTransposeMatrixf(m); }
 
-IL_EXPORT void GLAPIENTRY glTranslated(GLdouble x, GLdouble y, GLdouble z)
+void il_glTranslated(GLdouble x, GLdouble y, GLdouble z)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_TRANSLATE, IL_A_D(x), IL_A_D(y), IL_A_D(z));
     il_mat4 t;
     mat4_identity(&t);
     t.m[12] = x; t.m[13] = y; t.m[14] = z;
     matrix_multiply(&t);
 }
 
-IL_EXPORT void GLAPIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z) { glTranslated(x, y, z); }
+void il_glTranslatef(GLfloat x, GLfloat y, GLfloat z) { call_glTranslated(x, y, z); }
 
-IL_EXPORT void GLAPIENTRY glScaled(GLdouble x, GLdouble y, GLdouble z)
+void il_glScaled(GLdouble x, GLdouble y, GLdouble z)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_SCALE, IL_A_D(x), IL_A_D(y), IL_A_D(z));
     il_mat4 t;
     mat4_identity(&t);
     t.m[0] = x; t.m[5] = y; t.m[10] = z;
     matrix_multiply(&t);
 }
 
-IL_EXPORT void GLAPIENTRY glScalef(GLfloat x, GLfloat y, GLfloat z) { glScaled(x, y, z); }
+void il_glScalef(GLfloat x, GLfloat y, GLfloat z) { call_glScaled(x, y, z); }
 
 /* 2.11.2: rotation by angle degrees about the unit vector of (x, y, z). A
  * zero axis leaves the matrix unchanged. */
-IL_EXPORT void GLAPIENTRY glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z)
+void il_glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdouble z)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_ROTATE, IL_A_D(angle), IL_A_D(x), IL_A_D(y), IL_A_D(z));
     double len = il_sqrt(x * x + y * y + z * z);
     il_mat4 r;
     mat4_identity(&r);
@@ -207,15 +195,14 @@ IL_EXPORT void GLAPIENTRY glRotated(GLdouble angle, GLdouble x, GLdouble y, GLdo
     matrix_multiply(&r);
 }
 
-IL_EXPORT void GLAPIENTRY glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z)
+void il_glRotatef(GLfloat angle, GLfloat x, GLfloat y, GLfloat z)
 {
-    glRotated(angle, x, y, z);
+    call_glRotated(angle, x, y, z);
 }
 
-IL_EXPORT void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
+void il_glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_FRUSTUM, IL_A_D(l), IL_A_D(r), IL_A_D(b), IL_A_D(t), IL_A_D(n), IL_A_D(f));
     IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     if (!(n > 0.0) || !(f > 0.0) || l == r || b == t || n == f) {
         il_error(ctx, GL_INVALID_VALUE);
@@ -232,10 +219,9 @@ IL_EXPORT void GLAPIENTRY glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble
     matrix_multiply(&m);
 }
 
-IL_EXPORT void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
+void il_glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_ORTHO, IL_A_D(l), IL_A_D(r), IL_A_D(b), IL_A_D(t), IL_A_D(n), IL_A_D(f));
     IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     if (l == r || b == t || n == f) {
         il_error(ctx, GL_INVALID_VALUE);
@@ -252,10 +238,9 @@ IL_EXPORT void GLAPIENTRY glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t
     matrix_multiply(&m);
 }
 
-IL_EXPORT void GLAPIENTRY glPushMatrix(void)
+void il_glPushMatrix(void)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_PUSHMATRIX);
     IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     int *depth, max;
     il_mat4 *stack = current_stack(ctx, &depth, &max);
@@ -267,10 +252,9 @@ IL_EXPORT void GLAPIENTRY glPushMatrix(void)
     (*depth)++;
 }
 
-IL_EXPORT void GLAPIENTRY glPopMatrix(void)
+void il_glPopMatrix(void)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_POPMATRIX);
     IL_OUTSIDE_BEGIN_END_VERTEX_STAGE();
     int *depth, max;
     current_stack(ctx, &depth, &max);

@@ -27,7 +27,6 @@ void select_raster_hit(struct il_context *ctx, double z);
 static void pixel_transfer(GLenum pname, double v)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_PIXELTRANSFER, IL_A_E(pname), IL_A_F(v));
     IL_OUTSIDE_BEGIN_END();
     struct il_pixel_group *p = &ctx->s.pixel;
     switch (pname) {
@@ -49,13 +48,12 @@ static void pixel_transfer(GLenum pname, double v)
     il_error(ctx, GL_INVALID_ENUM);
 }
 
-IL_EXPORT void GLAPIENTRY glPixelTransferf(GLenum pname, GLfloat param) { pixel_transfer(pname, param); }
-IL_EXPORT void GLAPIENTRY glPixelTransferi(GLenum pname, GLint param) { pixel_transfer(pname, param); }
+void il_glPixelTransferf(GLenum pname, GLfloat param) { pixel_transfer(pname, param); }
+void il_glPixelTransferi(GLenum pname, GLint param) { pixel_transfer(pname, param); }
 
-IL_EXPORT void GLAPIENTRY glPixelZoom(GLfloat x, GLfloat y)
+void il_glPixelZoom(GLfloat x, GLfloat y)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_PIXELZOOM, IL_A_F(x), IL_A_F(y));
     IL_OUTSIDE_BEGIN_END();
     ctx->s.pixel.zoom_x = x;
     ctx->s.pixel.zoom_y = y;
@@ -106,7 +104,7 @@ static void pixel_map(GLenum map, GLsizei size, const GLfloat *values)
     }
 }
 
-IL_EXPORT void GLAPIENTRY glPixelMapfv(GLenum map, GLsizei size, const GLfloat *values)
+void il_glPixelMapfv(GLenum map, GLsizei size, const GLfloat *values)
 {
     pixel_map(map, size, values);
 }
@@ -127,12 +125,12 @@ static void pixel_map_integers(GLenum map, GLsizei size, const GLuint *ui, const
     pixel_map(map, size, src ? v : NULL); /* an invalid size is refused before v is read */
 }
 
-IL_EXPORT void GLAPIENTRY glPixelMapuiv(GLenum map, GLsizei size, const GLuint *values)
+void il_glPixelMapuiv(GLenum map, GLsizei size, const GLuint *values)
 {
     pixel_map_integers(map, size, values, NULL);
 }
 
-IL_EXPORT void GLAPIENTRY glPixelMapusv(GLenum map, GLsizei size, const GLushort *values)
+void il_glPixelMapusv(GLenum map, GLsizei size, const GLushort *values)
 {
     pixel_map_integers(map, size, NULL, values);
 }
@@ -149,7 +147,7 @@ static const struct il_pixel_group *get_map(GLenum map, int *m)
     return &ctx->s.pixel;
 }
 
-IL_EXPORT void GLAPIENTRY glGetPixelMapfv(GLenum map, GLfloat *values)
+void il_glGetPixelMapfv(GLenum map, GLfloat *values)
 {
     int m;
     const struct il_pixel_group *p = get_map(map, &m);
@@ -166,7 +164,7 @@ static double map_entry_integer(const struct il_pixel_group *p, int m, int i, do
     return v > 0.0 ? (v < max ? il_floor(v) : max) : 0.0; /* NaN: 0 */
 }
 
-IL_EXPORT void GLAPIENTRY glGetPixelMapuiv(GLenum map, GLuint *values)
+void il_glGetPixelMapuiv(GLenum map, GLuint *values)
 {
     int m;
     const struct il_pixel_group *p = get_map(map, &m);
@@ -174,7 +172,7 @@ IL_EXPORT void GLAPIENTRY glGetPixelMapuiv(GLenum map, GLuint *values)
         values[i] = (GLuint)map_entry_integer(p, m, i, 4294967295.0);
 }
 
-IL_EXPORT void GLAPIENTRY glGetPixelMapusv(GLenum map, GLushort *values)
+void il_glGetPixelMapusv(GLenum map, GLushort *values)
 {
     int m;
     const struct il_pixel_group *p = get_map(map, &m);
@@ -397,7 +395,7 @@ void pixels_draw_unpacked(struct il_context *ctx, GLsizei w, GLsizei h, GLenum f
     draw_image(ctx, w, h, format, image, IL_WRITER_DRAW_PIXELS);
 }
 
-IL_EXPORT void GLAPIENTRY glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const void *pixels)
+void il_glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const void *pixels)
 {
     IL_GET_CONTEXT();
     if (w < 0 || h < 0) { /* these errors arise when compiling too (5.4) */
@@ -431,10 +429,9 @@ IL_EXPORT void GLAPIENTRY glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLen
     free(img);
 }
 
-IL_EXPORT void GLAPIENTRY glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
+void il_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_COPYPIXELS, IL_A_I(x), IL_A_I(y), IL_A_I(w), IL_A_I(h), IL_A_E(type));
     IL_OUTSIDE_BEGIN_END();
     if (w < 0 || h < 0) {
         il_error(ctx, GL_INVALID_VALUE);
@@ -569,7 +566,7 @@ void pack_bitmap(const struct il_pixel_store *p, GLsizei w, GLsizei h, const GLu
     }
 }
 
-IL_EXPORT void GLAPIENTRY glBitmap(GLsizei w, GLsizei h, GLfloat xorig, GLfloat yorig, GLfloat xmove,
+void il_glBitmap(GLsizei w, GLsizei h, GLfloat xorig, GLfloat yorig, GLfloat xmove,
                                    GLfloat ymove, const GLubyte *bitmap)
 {
     IL_GET_CONTEXT();
@@ -599,7 +596,6 @@ IL_EXPORT void GLAPIENTRY glBitmap(GLsizei w, GLsizei h, GLfloat xorig, GLfloat 
 static void window_pos(float x, float y, float z)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_WINDOWPOS, IL_A_F(x), IL_A_F(y), IL_A_F(z));
     IL_OUTSIDE_BEGIN_END();
     struct il_current_group *c = &ctx->s.current;
     const struct il_viewport_group *vp = &ctx->s.viewport;
@@ -618,21 +614,28 @@ static void window_pos(float x, float y, float z)
         select_raster_hit(ctx, c->raster_position[2]);
 }
 
+/* Every variant is glWindowPos3f, which a list compiles (commands.txt). */
+void il_glWindowPos3f(GLfloat x, GLfloat y, GLfloat z) { window_pos(x, y, z); }
+
 #define WINDOWPOS_FUNCS(S, T)                                                                    \
-    IL_EXPORT void GLAPIENTRY glWindowPos2##S(T x, T y) { window_pos((float)x, (float)y, 0.0f); }  \
-    IL_EXPORT void GLAPIENTRY glWindowPos3##S(T x, T y, T z) { window_pos((float)x, (float)y, (float)z); } \
-    IL_EXPORT void GLAPIENTRY glWindowPos2##S##v(const T *v) { if (v) window_pos((float)v[0], (float)v[1], 0.0f); } \
-    IL_EXPORT void GLAPIENTRY glWindowPos3##S##v(const T *v)                                     \
-    { if (v) window_pos((float)v[0], (float)v[1], (float)v[2]); }                                \
-    IL_EXPORT void GLAPIENTRY glWindowPos2##S##ARB(T x, T y) { glWindowPos2##S(x, y); }          \
-    IL_EXPORT void GLAPIENTRY glWindowPos3##S##ARB(T x, T y, T z) { glWindowPos3##S(x, y, z); }  \
-    IL_EXPORT void GLAPIENTRY glWindowPos2##S##vARB(const T *v) { glWindowPos2##S##v(v); }      \
-    IL_EXPORT void GLAPIENTRY glWindowPos3##S##vARB(const T *v) { glWindowPos3##S##v(v); }
+    void il_glWindowPos2##S(T x, T y) { call_glWindowPos3f((float)x, (float)y, 0.0f); }         \
+    void il_glWindowPos2##S##v(const T *v) { if (v) call_glWindowPos3f((float)v[0], (float)v[1], 0.0f); } \
+    void il_glWindowPos3##S##v(const T *v)                                                       \
+    { if (v) call_glWindowPos3f((float)v[0], (float)v[1], (float)v[2]); }                        \
+    void il_glWindowPos2##S##ARB(T x, T y) { call_glWindowPos2##S(x, y); }                      \
+    void il_glWindowPos3##S##ARB(T x, T y, T z) { call_glWindowPos3##S(x, y, z); }              \
+    void il_glWindowPos2##S##vARB(const T *v) { call_glWindowPos2##S##v(v); }                   \
+    void il_glWindowPos3##S##vARB(const T *v) { call_glWindowPos3##S##v(v); }
+#define WINDOWPOS_3(S, T)                                                                        \
+    void il_glWindowPos3##S(T x, T y, T z) { call_glWindowPos3f((float)x, (float)y, (float)z); }
 
 WINDOWPOS_FUNCS(s, GLshort)
 WINDOWPOS_FUNCS(i, GLint)
 WINDOWPOS_FUNCS(f, GLfloat)
 WINDOWPOS_FUNCS(d, GLdouble)
+WINDOWPOS_3(s, GLshort)
+WINDOWPOS_3(i, GLint)
+WINDOWPOS_3(d, GLdouble)
 
 /* ---- glRect (2.10): a polygon of four vertices at z = 0 ---- */
 
@@ -644,18 +647,18 @@ static void rect(float x1, float y1, float x2, float y2)
         return;
     }
     ctx->whole_primitive = GL_TRUE; /* one command in a display list (see arrays.c) */
-    glBegin(GL_POLYGON);
-    glVertex2f(x1, y1);
-    glVertex2f(x2, y1);
-    glVertex2f(x2, y2);
-    glVertex2f(x1, y2);
-    glEnd();
+    call_glBegin(GL_POLYGON);
+    call_glVertex2f(x1, y1);
+    call_glVertex2f(x2, y1);
+    call_glVertex2f(x2, y2);
+    call_glVertex2f(x1, y2);
+    call_glEnd();
     ctx->whole_primitive = GL_FALSE;
 }
 
 #define RECT_FUNCS(S, T)                                                                         \
-    IL_EXPORT void GLAPIENTRY glRect##S(T x1, T y1, T x2, T y2) { rect((float)x1, (float)y1, (float)x2, (float)y2); } \
-    IL_EXPORT void GLAPIENTRY glRect##S##v(const T *a, const T *b)                               \
+    void il_glRect##S(T x1, T y1, T x2, T y2) { rect((float)x1, (float)y1, (float)x2, (float)y2); } \
+    void il_glRect##S##v(const T *a, const T *b)                               \
     { if (a && b) rect((float)a[0], (float)a[1], (float)b[0], (float)b[1]); }
 
 RECT_FUNCS(s, GLshort)
@@ -665,10 +668,9 @@ RECT_FUNCS(d, GLdouble)
 
 /* ---- glHint (5.6): recorded; ilumina has one way of doing each ---- */
 
-IL_EXPORT void GLAPIENTRY glHint(GLenum target, GLenum mode)
+void il_glHint(GLenum target, GLenum mode)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_HINT, IL_A_E(target), IL_A_E(mode));
     IL_OUTSIDE_BEGIN_END();
     if (mode != GL_DONT_CARE && mode != GL_FASTEST && mode != GL_NICEST) {
         il_error(ctx, GL_INVALID_ENUM);

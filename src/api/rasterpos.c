@@ -15,7 +15,6 @@
 static void raster_pos(float x, float y, float z, float w)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_RASTERPOS, IL_A_F(x), IL_A_F(y), IL_A_F(z), IL_A_F(w));
     IL_OUTSIDE_BEGIN_END();
     if (ctx->dirty)
         derive_update(ctx);
@@ -75,20 +74,27 @@ static void raster_pos(float x, float y, float z, float w)
         select_raster_hit(ctx, cur->raster_position[2]);
 }
 
+/* Every variant is glRasterPos4f, which a list compiles (commands.txt). */
+void il_glRasterPos4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) { raster_pos(x, y, z, w); }
+
 #define RASTERPOS_FUNCS(S, T)                                                                   \
-    IL_EXPORT void GLAPIENTRY glRasterPos2##S(T x, T y) { raster_pos((float)x, (float)y, 0.0f, 1.0f); } \
-    IL_EXPORT void GLAPIENTRY glRasterPos3##S(T x, T y, T z)                                     \
-    { raster_pos((float)x, (float)y, (float)z, 1.0f); }                                          \
-    IL_EXPORT void GLAPIENTRY glRasterPos4##S(T x, T y, T z, T w)                                \
-    { raster_pos((float)x, (float)y, (float)z, (float)w); }                                      \
-    IL_EXPORT void GLAPIENTRY glRasterPos2##S##v(const T *v)                                     \
-    { if (v) raster_pos((float)v[0], (float)v[1], 0.0f, 1.0f); }                                 \
-    IL_EXPORT void GLAPIENTRY glRasterPos3##S##v(const T *v)                                     \
-    { if (v) raster_pos((float)v[0], (float)v[1], (float)v[2], 1.0f); }                          \
-    IL_EXPORT void GLAPIENTRY glRasterPos4##S##v(const T *v)                                     \
-    { if (v) raster_pos((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
+    void il_glRasterPos2##S(T x, T y) { call_glRasterPos4f((float)x, (float)y, 0.0f, 1.0f); }   \
+    void il_glRasterPos3##S(T x, T y, T z)                                                       \
+    { call_glRasterPos4f((float)x, (float)y, (float)z, 1.0f); }                                  \
+    void il_glRasterPos2##S##v(const T *v)                                                       \
+    { if (v) call_glRasterPos4f((float)v[0], (float)v[1], 0.0f, 1.0f); }                         \
+    void il_glRasterPos3##S##v(const T *v)                                                       \
+    { if (v) call_glRasterPos4f((float)v[0], (float)v[1], (float)v[2], 1.0f); }                  \
+    void il_glRasterPos4##S##v(const T *v)                                                       \
+    { if (v) call_glRasterPos4f((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
+#define RASTERPOS_4(S, T)                                                                       \
+    void il_glRasterPos4##S(T x, T y, T z, T w)                                                  \
+    { call_glRasterPos4f((float)x, (float)y, (float)z, (float)w); }
 
 RASTERPOS_FUNCS(s, GLshort)
 RASTERPOS_FUNCS(i, GLint)
 RASTERPOS_FUNCS(f, GLfloat)
 RASTERPOS_FUNCS(d, GLdouble)
+RASTERPOS_4(s, GLshort)
+RASTERPOS_4(i, GLint)
+RASTERPOS_4(d, GLdouble)

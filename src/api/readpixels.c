@@ -54,8 +54,8 @@ static void pixel_store(GLenum pname, double v)
     }
 }
 
-IL_EXPORT void GLAPIENTRY glPixelStoref(GLenum pname, GLfloat param) { pixel_store(pname, param); }
-IL_EXPORT void GLAPIENTRY glPixelStorei(GLenum pname, GLint param) { pixel_store(pname, (double)param); }
+void il_glPixelStoref(GLenum pname, GLfloat param) { pixel_store(pname, param); }
+void il_glPixelStorei(GLenum pname, GLint param) { pixel_store(pname, (double)param); }
 
 /* Components per pixel and which channel each is (0 R, 1 G, 2 B, 3 A,
  * 4 luminance = R + G + B, 5 depth, 6 stencil). */
@@ -149,7 +149,7 @@ static void read_color(struct il_context *ctx, GLint x, GLint y, GLsizei width, 
     }
 }
 
-IL_EXPORT void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
+void il_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
                                        GLenum type, void *pixels)
 {
     IL_GET_CONTEXT();

@@ -27,10 +27,9 @@ GLboolean *texture_enable_flag(struct il_state *s, GLenum cap)
 
 /* ---- units ---- */
 
-IL_EXPORT void GLAPIENTRY glActiveTexture(GLenum unit)
+void il_glActiveTexture(GLenum unit)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_ACTIVETEXTURE, IL_A_E(unit));
     IL_OUTSIDE_BEGIN_END();
     if (unit < GL_TEXTURE0 || unit >= GL_TEXTURE0 + IL_MAX_TEXTURE_UNITS) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -39,7 +38,7 @@ IL_EXPORT void GLAPIENTRY glActiveTexture(GLenum unit)
     ctx->s.texture.active = unit - GL_TEXTURE0;
 }
 
-IL_EXPORT void GLAPIENTRY glClientActiveTexture(GLenum unit)
+void il_glClientActiveTexture(GLenum unit)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -50,8 +49,8 @@ IL_EXPORT void GLAPIENTRY glClientActiveTexture(GLenum unit)
     ctx->client.active_texture = unit - GL_TEXTURE0;
 }
 
-IL_EXPORT void GLAPIENTRY glActiveTextureARB(GLenum unit) { glActiveTexture(unit); }
-IL_EXPORT void GLAPIENTRY glClientActiveTextureARB(GLenum unit) { glClientActiveTexture(unit); }
+void il_glActiveTextureARB(GLenum unit) { call_glActiveTexture(unit); }
+void il_glClientActiveTextureARB(GLenum unit) { call_glClientActiveTexture(unit); }
 
 /* ---- the environment (3.8.13) ---- */
 
@@ -73,19 +72,12 @@ static int is_combine(GLenum c, int rgb)
     }
 }
 
+/* How many values a glTexEnv pname carries (commands.txt) */
+int texenv_pname_count(GLenum pname) { return pname == GL_TEXTURE_ENV_COLOR ? 4 : 1; }
+
 static void tex_env(GLenum target, GLenum pname, const double *v, int vector)
 {
     IL_GET_CONTEXT();
-    if (il_recording(ctx)) {
-        union il_arg args[7] = { { .e = target }, { .e = pname }, { .i = vector } };
-        for (int k = 0; k < 4; k++)
-            args[3 + k].d = 0;
-        for (int k = 0; k < (pname == GL_TEXTURE_ENV_COLOR && vector ? 4 : 1); k++)
-            args[3 + k].f = (GLfloat)v[k];
-        list_record(ctx, OP_TEXENV, 7, args);
-        if (ctx->list_mode == GL_COMPILE)
-            return;
-    }
     IL_OUTSIDE_BEGIN_END();
     struct il_texunit *u = &ctx->s.texture.unit[ctx->s.texture.active];
     if (target == GL_TEXTURE_FILTER_CONTROL && pname == GL_TEXTURE_LOD_BIAS) { /* GL 1.4 */
@@ -147,12 +139,12 @@ static void tex_env(GLenum target, GLenum pname, const double *v, int vector)
     il_error(ctx, GL_INVALID_ENUM);
 }
 
-IL_EXPORT void GLAPIENTRY glTexEnvf(GLenum target, GLenum pname, GLfloat param)
+void il_glTexEnvf(GLenum target, GLenum pname, GLfloat param)
 { tex_env(target, pname, (const double[4]){ param, 0, 0, 0 }, 0); }
-IL_EXPORT void GLAPIENTRY glTexEnvi(GLenum target, GLenum pname, GLint param)
+void il_glTexEnvi(GLenum target, GLenum pname, GLint param)
 { tex_env(target, pname, (const double[4]){ param, 0, 0, 0 }, 0); }
 
-IL_EXPORT void GLAPIENTRY glTexEnvfv(GLenum target, GLenum pname, const GLfloat *params)
+void il_glTexEnvfv(GLenum target, GLenum pname, const GLfloat *params)
 {
     if (!params) return;
     double v[4] = { params[0], 0, 0, 0 };
@@ -161,7 +153,7 @@ IL_EXPORT void GLAPIENTRY glTexEnvfv(GLenum target, GLenum pname, const GLfloat 
     tex_env(target, pname, v, 1);
 }
 
-IL_EXPORT void GLAPIENTRY glTexEnviv(GLenum target, GLenum pname, const GLint *params)
+void il_glTexEnviv(GLenum target, GLenum pname, const GLint *params)
 {
     if (!params) return;
     double v[4] = { params[0], 0, 0, 0 };
@@ -208,14 +200,14 @@ static int get_env(GLenum target, GLenum pname, double v[4], int *is_color)
     return 0;
 }
 
-IL_EXPORT void GLAPIENTRY glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params)
+void il_glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params)
 {
     double v[4];
     int c, n = get_env(target, pname, v, &c);
     for (int k = 0; params && k < n; k++) params[k] = (GLfloat)v[k];
 }
 
-IL_EXPORT void GLAPIENTRY glGetTexEnviv(GLenum target, GLenum pname, GLint *params)
+void il_glGetTexEnviv(GLenum target, GLenum pname, GLint *params)
 {
     double v[4];
     int c, n = get_env(target, pname, v, &c);
@@ -225,17 +217,12 @@ IL_EXPORT void GLAPIENTRY glGetTexEnviv(GLenum target, GLenum pname, GLint *para
 
 /* ---- coordinate generation (2.11.4) ---- */
 
+/* How many values a glTexGen pname carries (commands.txt) */
+int texgen_pname_count(GLenum pname) { return pname == GL_OBJECT_PLANE || pname == GL_EYE_PLANE ? 4 : 1; }
+
 static void tex_gen(GLenum coord, GLenum pname, const double *v, int vector)
 {
     IL_GET_CONTEXT();
-    if (il_recording(ctx)) {
-        union il_arg args[7] = { { .e = coord }, { .e = pname }, { .i = vector } };
-        for (int k = 0; k < 4; k++)
-            args[3 + k].d = (pname == GL_TEXTURE_GEN_MODE || !vector) && k ? 0.0 : v[k];
-        list_record(ctx, OP_TEXGEN, 7, args);
-        if (ctx->list_mode == GL_COMPILE)
-            return;
-    }
     IL_OUTSIDE_BEGIN_END();
     if (coord < GL_S || coord > GL_Q) {
         il_error(ctx, GL_INVALID_ENUM);
@@ -277,15 +264,15 @@ static void tex_gen(GLenum coord, GLenum pname, const double *v, int vector)
     il_error(ctx, GL_INVALID_ENUM);
 }
 
-IL_EXPORT void GLAPIENTRY glTexGeni(GLenum coord, GLenum pname, GLint param)
+void il_glTexGeni(GLenum coord, GLenum pname, GLint param)
 { tex_gen(coord, pname, (const double[4]){ param, 0, 0, 0 }, 0); }
-IL_EXPORT void GLAPIENTRY glTexGenf(GLenum coord, GLenum pname, GLfloat param)
+void il_glTexGenf(GLenum coord, GLenum pname, GLfloat param)
 { tex_gen(coord, pname, (const double[4]){ param, 0, 0, 0 }, 0); }
-IL_EXPORT void GLAPIENTRY glTexGend(GLenum coord, GLenum pname, GLdouble param)
+void il_glTexGend(GLenum coord, GLenum pname, GLdouble param)
 { tex_gen(coord, pname, (const double[4]){ param, 0, 0, 0 }, 0); }
 
 #define TEXGEN_V(S, T)                                                                            \
-    IL_EXPORT void GLAPIENTRY glTexGen##S##v(GLenum coord, GLenum pname, const T *params)         \
+    void il_glTexGen##S##v(GLenum coord, GLenum pname, const T *params)         \
     {                                                                                             \
         if (!params) return;                                                                      \
         double v[4] = { params[0], 0, 0, 0 };                                                     \
@@ -314,21 +301,21 @@ static int get_gen(GLenum coord, GLenum pname, double v[4])
     return 0;
 }
 
-IL_EXPORT void GLAPIENTRY glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params)
+void il_glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params)
 {
     double v[4];
     int n = get_gen(coord, pname, v);
     for (int k = 0; params && k < n; k++) params[k] = v[k];
 }
 
-IL_EXPORT void GLAPIENTRY glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params)
+void il_glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params)
 {
     double v[4];
     int n = get_gen(coord, pname, v);
     for (int k = 0; params && k < n; k++) params[k] = (GLfloat)v[k];
 }
 
-IL_EXPORT void GLAPIENTRY glGetTexGeniv(GLenum coord, GLenum pname, GLint *params)
+void il_glGetTexGeniv(GLenum coord, GLenum pname, GLint *params)
 {
     double v[4];
     int n = get_gen(coord, pname, v);
@@ -339,13 +326,12 @@ IL_EXPORT void GLAPIENTRY glGetTexGeniv(GLenum coord, GLenum pname, GLint *param
 /* ---- multisample (3.2.1): there are no multisample buffers
  * (SAMPLE_BUFFERS 0), so this is state that changes no pixel ---- */
 
-IL_EXPORT void GLAPIENTRY glSampleCoverage(GLclampf value, GLboolean invert)
+void il_glSampleCoverage(GLclampf value, GLboolean invert)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_SAMPLECOVERAGE, IL_A_F(value), IL_A_U(invert));
     IL_OUTSIDE_BEGIN_END();
     ctx->s.multisample.coverage_value = (float)(value < 0 ? 0 : value > 1 ? 1 : value);
     ctx->s.multisample.coverage_invert = invert ? GL_TRUE : GL_FALSE;
 }
 
-IL_EXPORT void GLAPIENTRY glSampleCoverageARB(GLclampf value, GLboolean invert) { glSampleCoverage(value, invert); }
+void il_glSampleCoverageARB(GLclampf value, GLboolean invert) { call_glSampleCoverage(value, invert); }

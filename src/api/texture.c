@@ -608,19 +608,19 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internal, GLsi
     free(img);
 }
 
-IL_EXPORT void GLAPIENTRY glTexImage1D(GLenum target, GLint level, GLint internal, GLsizei w, GLint border,
+void il_glTexImage1D(GLenum target, GLint level, GLint internal, GLsizei w, GLint border,
                                        GLenum format, GLenum type, const void *pixels)
 { tex_image(1, target, level, internal, w, 1, 1, border, format, type, pixels); }
 
-IL_EXPORT void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internal, GLsizei w, GLsizei h,
+void il_glTexImage2D(GLenum target, GLint level, GLint internal, GLsizei w, GLsizei h,
                                        GLint border, GLenum format, GLenum type, const void *pixels)
 { tex_image(2, target, level, internal, w, h, 1, border, format, type, pixels); }
 
-IL_EXPORT void GLAPIENTRY glTexImage3D(GLenum target, GLint level, GLint internal, GLsizei w, GLsizei h,
+void il_glTexImage3D(GLenum target, GLint level, GLint internal, GLsizei w, GLsizei h,
                                        GLsizei d, GLint border, GLenum format, GLenum type, const void *pixels)
 { tex_image(3, target, level, internal, w, h, d, border, format, type, pixels); }
 
-IL_EXPORT void GLAPIENTRY glTexImage3DEXT(GLenum target, GLint level, GLenum internal, GLsizei w, GLsizei h,
+void il_glTexImage3DEXT(GLenum target, GLint level, GLenum internal, GLsizei w, GLsizei h,
                                           GLsizei d, GLint border, GLenum format, GLenum type, const void *pixels)
 { tex_image(3, target, level, (GLint)internal, w, h, d, border, format, type, pixels); }
 
@@ -722,19 +722,19 @@ static void tex_subimage(int dims, GLenum target, GLint level, GLint x, GLint y,
     free(img);
 }
 
-IL_EXPORT void GLAPIENTRY glTexSubImage1D(GLenum target, GLint level, GLint x, GLsizei w, GLenum format,
+void il_glTexSubImage1D(GLenum target, GLint level, GLint x, GLsizei w, GLenum format,
                                           GLenum type, const void *pixels)
 { tex_subimage(1, target, level, x, 0, 0, w, 1, 1, format, type, pixels); }
 
-IL_EXPORT void GLAPIENTRY glTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei w, GLsizei h,
+void il_glTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei w, GLsizei h,
                                           GLenum format, GLenum type, const void *pixels)
 { tex_subimage(2, target, level, x, y, 0, w, h, 1, format, type, pixels); }
 
-IL_EXPORT void GLAPIENTRY glTexSubImage3D(GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei w,
+void il_glTexSubImage3D(GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei w,
                                           GLsizei h, GLsizei d, GLenum format, GLenum type, const void *pixels)
 { tex_subimage(3, target, level, x, y, z, w, h, d, format, type, pixels); }
 
-IL_EXPORT void GLAPIENTRY glTexSubImage3DEXT(GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei w,
+void il_glTexSubImage3DEXT(GLenum target, GLint level, GLint x, GLint y, GLint z, GLsizei w,
                                              GLsizei h, GLsizei d, GLenum format, GLenum type, const void *pixels)
 { tex_subimage(3, target, level, x, y, z, w, h, d, format, type, pixels); }
 
@@ -823,8 +823,6 @@ static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal
                            GLsizei h, GLint border)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_COPYTEXIMAGE, IL_A_E(target), IL_A_I(level), IL_A_E(internal), IL_A_I(x), IL_A_I(y),
-                   IL_A_I(w), IL_A_I(h), IL_A_I(border), IL_A_I(dims));
     IL_OUTSIDE_BEGIN_END();
     int face, proxy, t = image_target(target, dims, &face, &proxy);
     if (t < 0 || proxy) {
@@ -834,11 +832,11 @@ static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal
     texture_copy_image(ctx, target, level, internal, x, y, w, h, border);
 }
 
-IL_EXPORT void GLAPIENTRY glCopyTexImage1D(GLenum target, GLint level, GLenum internal, GLint x, GLint y,
+void il_glCopyTexImage1D(GLenum target, GLint level, GLenum internal, GLint x, GLint y,
                                            GLsizei w, GLint border)
 { copy_tex_image(1, target, level, internal, x, y, w, 1, border); }
 
-IL_EXPORT void GLAPIENTRY glCopyTexImage2D(GLenum target, GLint level, GLenum internal, GLint x, GLint y,
+void il_glCopyTexImage2D(GLenum target, GLint level, GLenum internal, GLint x, GLint y,
                                            GLsizei w, GLsizei h, GLint border)
 { copy_tex_image(2, target, level, internal, x, y, w, h, border); }
 
@@ -846,20 +844,18 @@ static void copy_tex_subimage(int dims, GLenum target, GLint level, GLint xo, GL
                               GLint y, GLsizei w, GLsizei h)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_COPYTEXSUBIMAGE, IL_A_I(dims), IL_A_E(target), IL_A_I(level), IL_A_I(xo), IL_A_I(yo),
-                   IL_A_I(zo), IL_A_I(x), IL_A_I(y), IL_A_I(w), IL_A_I(h));
     IL_OUTSIDE_BEGIN_END();
     texture_copy_subimage(ctx, dims, target, level, xo, yo, zo, x, y, w, h);
 }
 
-IL_EXPORT void GLAPIENTRY glCopyTexSubImage1D(GLenum target, GLint level, GLint xo, GLint x, GLint y, GLsizei w)
+void il_glCopyTexSubImage1D(GLenum target, GLint level, GLint xo, GLint x, GLint y, GLsizei w)
 { copy_tex_subimage(1, target, level, xo, 0, 0, x, y, w, 1); }
 
-IL_EXPORT void GLAPIENTRY glCopyTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLint x, GLint y,
+void il_glCopyTexSubImage2D(GLenum target, GLint level, GLint xo, GLint yo, GLint x, GLint y,
                                               GLsizei w, GLsizei h)
 { copy_tex_subimage(2, target, level, xo, yo, 0, x, y, w, h); }
 
-IL_EXPORT void GLAPIENTRY glCopyTexSubImage3D(GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLint x,
+void il_glCopyTexSubImage3D(GLenum target, GLint level, GLint xo, GLint yo, GLint zo, GLint x,
                                               GLint y, GLsizei w, GLsizei h)
 { copy_tex_subimage(3, target, level, xo, yo, zo, x, y, w, h); }
 
@@ -874,15 +870,15 @@ static void compressed(void)
     il_error(ctx, GL_INVALID_ENUM);
 }
 
-IL_EXPORT void GLAPIENTRY glCompressedTexImage1D(GLenum target, GLint level, GLenum internal, GLsizei w,
+void il_glCompressedTexImage1D(GLenum target, GLint level, GLenum internal, GLsizei w,
                                                  GLint border, GLsizei size, const void *data)
 { (void)target; (void)level; (void)internal; (void)w; (void)border; (void)size; (void)data; compressed(); }
 
-IL_EXPORT void GLAPIENTRY glCompressedTexImage2D(GLenum target, GLint level, GLenum internal, GLsizei w,
+void il_glCompressedTexImage2D(GLenum target, GLint level, GLenum internal, GLsizei w,
                                                  GLsizei h, GLint border, GLsizei size, const void *data)
 { (void)target; (void)level; (void)internal; (void)w; (void)h; (void)border; (void)size; (void)data; compressed(); }
 
-IL_EXPORT void GLAPIENTRY glCompressedTexImage3D(GLenum target, GLint level, GLenum internal, GLsizei w,
+void il_glCompressedTexImage3D(GLenum target, GLint level, GLenum internal, GLsizei w,
                                                  GLsizei h, GLsizei d, GLint border, GLsizei size, const void *data)
 {
     (void)target; (void)level; (void)internal; (void)w; (void)h; (void)d; (void)border; (void)size; (void)data;
@@ -891,15 +887,15 @@ IL_EXPORT void GLAPIENTRY glCompressedTexImage3D(GLenum target, GLint level, GLe
 
 /* a sub-image of an uncompressed image: INVALID_OPERATION (3.8.3) once the
  * target is known; every format a program could name is refused first */
-IL_EXPORT void GLAPIENTRY glCompressedTexSubImage1D(GLenum target, GLint level, GLint x, GLsizei w,
+void il_glCompressedTexSubImage1D(GLenum target, GLint level, GLint x, GLsizei w,
                                                     GLenum format, GLsizei size, const void *data)
 { (void)target; (void)level; (void)x; (void)w; (void)format; (void)size; (void)data; compressed(); }
 
-IL_EXPORT void GLAPIENTRY glCompressedTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei w,
+void il_glCompressedTexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei w,
                                                     GLsizei h, GLenum format, GLsizei size, const void *data)
 { (void)target; (void)level; (void)x; (void)y; (void)w; (void)h; (void)format; (void)size; (void)data; compressed(); }
 
-IL_EXPORT void GLAPIENTRY glCompressedTexSubImage3D(GLenum target, GLint level, GLint x, GLint y, GLint z,
+void il_glCompressedTexSubImage3D(GLenum target, GLint level, GLint x, GLint y, GLint z,
                                                     GLsizei w, GLsizei h, GLsizei d, GLenum format, GLsizei size,
                                                     const void *data)
 {
@@ -925,7 +921,7 @@ static int query_target(struct il_context *ctx, GLenum target, GLint level, int 
     return 1;
 }
 
-IL_EXPORT void GLAPIENTRY glGetCompressedTexImage(GLenum target, GLint level, void *img)
+void il_glGetCompressedTexImage(GLenum target, GLint level, void *img)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -937,7 +933,7 @@ IL_EXPORT void GLAPIENTRY glGetCompressedTexImage(GLenum target, GLint level, vo
 
 /* ---- objects (3.8.12) ---- */
 
-IL_EXPORT void GLAPIENTRY glGenTextures(GLsizei n, GLuint *names)
+void il_glGenTextures(GLsizei n, GLuint *names)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -963,7 +959,7 @@ IL_EXPORT void GLAPIENTRY glGenTextures(GLsizei n, GLuint *names)
     pthread_mutex_unlock(&tab->lock);
 }
 
-IL_EXPORT void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint *names)
+void il_glDeleteTextures(GLsizei n, const GLuint *names)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -987,7 +983,7 @@ IL_EXPORT void GLAPIENTRY glDeleteTextures(GLsizei n, const GLuint *names)
     pthread_mutex_unlock(&ctx->textures->lock);
 }
 
-IL_EXPORT GLboolean GLAPIENTRY glIsTexture(GLuint name)
+GLboolean il_glIsTexture(GLuint name)
 {
     IL_GET_CONTEXT(GL_FALSE);
     IL_OUTSIDE_BEGIN_END(GL_FALSE);
@@ -1021,15 +1017,14 @@ void texture_bind(struct il_context *ctx, GLenum target, GLuint name)
     pthread_mutex_unlock(&ctx->textures->lock);
 }
 
-IL_EXPORT void GLAPIENTRY glBindTexture(GLenum target, GLuint name)
+void il_glBindTexture(GLenum target, GLuint name)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_BINDTEXTURE, IL_A_E(target), IL_A_U(name));
     IL_OUTSIDE_BEGIN_END();
     texture_bind(ctx, target, name);
 }
 
-IL_EXPORT void GLAPIENTRY glBindTextureEXT(GLenum target, GLuint name) { glBindTexture(target, name); }
+void il_glBindTextureEXT(GLenum target, GLuint name) { call_glBindTexture(target, name); }
 
 void texture_prioritize(struct il_context *ctx, GLsizei n, const GLuint *names, const GLclampf *priorities)
 {
@@ -1042,7 +1037,7 @@ void texture_prioritize(struct il_context *ctx, GLsizei n, const GLuint *names, 
     pthread_mutex_unlock(&ctx->textures->lock);
 }
 
-IL_EXPORT void GLAPIENTRY glPrioritizeTextures(GLsizei n, const GLuint *names, const GLclampf *priorities)
+void il_glPrioritizeTextures(GLsizei n, const GLuint *names, const GLclampf *priorities)
 {
     IL_GET_CONTEXT();
     if (n < 0) {
@@ -1066,7 +1061,7 @@ IL_EXPORT void GLAPIENTRY glPrioritizeTextures(GLsizei n, const GLuint *names, c
         texture_prioritize(ctx, n, names, priorities);
 }
 
-IL_EXPORT GLboolean GLAPIENTRY glAreTexturesResident(GLsizei n, const GLuint *names, GLboolean *residences)
+GLboolean il_glAreTexturesResident(GLsizei n, const GLuint *names, GLboolean *residences)
 {
     IL_GET_CONTEXT(GL_FALSE);
     IL_OUTSIDE_BEGIN_END(GL_FALSE);
@@ -1166,28 +1161,22 @@ void texture_parameter(struct il_context *ctx, GLenum target, GLenum pname, cons
     il_error(ctx, GL_INVALID_ENUM); /* a value the parameter does not take */
 }
 
+/* How many values a glTexParameter pname carries (commands.txt) */
+int texparameter_pname_count(GLenum pname) { return pname == GL_TEXTURE_BORDER_COLOR ? 4 : 1; }
+
 static void tex_parameter(GLenum target, GLenum pname, const double v[4], int vector)
 {
     IL_GET_CONTEXT();
-    if (il_recording(ctx)) {
-        int n = pname == GL_TEXTURE_BORDER_COLOR && vector ? 4 : 1;
-        union il_arg args[7] = { { .e = target }, { .e = pname }, { .i = vector } };
-        for (int k = 0; k < 4; k++)
-            args[3 + k].f = (GLfloat)(k < n ? v[k] : 0.0);
-        list_record(ctx, OP_TEXPARAMETER, 7, args);
-        if (ctx->list_mode == GL_COMPILE)
-            return;
-    }
     IL_OUTSIDE_BEGIN_END();
     texture_parameter(ctx, target, pname, v, vector);
 }
 
-IL_EXPORT void GLAPIENTRY glTexParameterf(GLenum target, GLenum pname, GLfloat param)
+void il_glTexParameterf(GLenum target, GLenum pname, GLfloat param)
 { tex_parameter(target, pname, (const double[4]){ param, 0, 0, 0 }, 0); }
-IL_EXPORT void GLAPIENTRY glTexParameteri(GLenum target, GLenum pname, GLint param)
+void il_glTexParameteri(GLenum target, GLenum pname, GLint param)
 { tex_parameter(target, pname, (const double[4]){ param, 0, 0, 0 }, 0); }
 
-IL_EXPORT void GLAPIENTRY glTexParameterfv(GLenum target, GLenum pname, const GLfloat *params)
+void il_glTexParameterfv(GLenum target, GLenum pname, const GLfloat *params)
 {
     if (!params) return;
     int n = pname == GL_TEXTURE_BORDER_COLOR ? 4 : 1;
@@ -1196,7 +1185,7 @@ IL_EXPORT void GLAPIENTRY glTexParameterfv(GLenum target, GLenum pname, const GL
     tex_parameter(target, pname, v, 1);
 }
 
-IL_EXPORT void GLAPIENTRY glTexParameteriv(GLenum target, GLenum pname, const GLint *params)
+void il_glTexParameteriv(GLenum target, GLenum pname, const GLint *params)
 {
     if (!params) return;
     double v[4] = { params[0], 0, 0, 0 };
@@ -1245,14 +1234,14 @@ static int get_tex_parameter(GLenum target, GLenum pname, double v[4], int *is_c
     return n;
 }
 
-IL_EXPORT void GLAPIENTRY glGetTexParameterfv(GLenum target, GLenum pname, GLfloat *params)
+void il_glGetTexParameterfv(GLenum target, GLenum pname, GLfloat *params)
 {
     double v[4];
     int c, n = get_tex_parameter(target, pname, v, &c);
     for (int k = 0; params && k < n; k++) params[k] = (GLfloat)v[k];
 }
 
-IL_EXPORT void GLAPIENTRY glGetTexParameteriv(GLenum target, GLenum pname, GLint *params)
+void il_glGetTexParameteriv(GLenum target, GLenum pname, GLint *params)
 {
     double v[4];
     int c, n = get_tex_parameter(target, pname, v, &c);
@@ -1300,21 +1289,21 @@ static int get_level_parameter(GLenum target, GLint level, GLenum pname, double 
     }
 }
 
-IL_EXPORT void GLAPIENTRY glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat *params)
+void il_glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat *params)
 {
     double v[1];
     if (get_level_parameter(target, level, pname, v) && params)
         params[0] = (GLfloat)v[0];
 }
 
-IL_EXPORT void GLAPIENTRY glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *params)
+void il_glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *params)
 {
     double v[1];
     if (get_level_parameter(target, level, pname, v) && params)
         params[0] = (GLint)v[0];
 }
 
-IL_EXPORT void GLAPIENTRY glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void *pixels)
+void il_glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void *pixels)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();

@@ -19,14 +19,14 @@ static void vertex(float x, float y, float z, float w)
 }
 
 #define VERTEX_FUNCS(S, T)                                                                        \
-    IL_EXPORT void GLAPIENTRY glVertex2##S(T x, T y) { vertex((float)x, (float)y, 0.0f, 1.0f); }   \
-    IL_EXPORT void GLAPIENTRY glVertex3##S(T x, T y, T z) { vertex((float)x, (float)y, (float)z, 1.0f); } \
-    IL_EXPORT void GLAPIENTRY glVertex4##S(T x, T y, T z, T w)                                     \
+    void il_glVertex2##S(T x, T y) { vertex((float)x, (float)y, 0.0f, 1.0f); }   \
+    void il_glVertex3##S(T x, T y, T z) { vertex((float)x, (float)y, (float)z, 1.0f); } \
+    void il_glVertex4##S(T x, T y, T z, T w)                                     \
     { vertex((float)x, (float)y, (float)z, (float)w); }                                            \
-    IL_EXPORT void GLAPIENTRY glVertex2##S##v(const T *v) { if (v) vertex((float)v[0], (float)v[1], 0.0f, 1.0f); } \
-    IL_EXPORT void GLAPIENTRY glVertex3##S##v(const T *v)                                          \
+    void il_glVertex2##S##v(const T *v) { if (v) vertex((float)v[0], (float)v[1], 0.0f, 1.0f); } \
+    void il_glVertex3##S##v(const T *v)                                          \
     { if (v) vertex((float)v[0], (float)v[1], (float)v[2], 1.0f); }                                \
-    IL_EXPORT void GLAPIENTRY glVertex4##S##v(const T *v)                                          \
+    void il_glVertex4##S##v(const T *v)                                          \
     { if (v) vertex((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
 
 VERTEX_FUNCS(s, GLshort)
@@ -63,17 +63,17 @@ static void multi_texcoord(GLenum target, float s, float t, float r, float q)
 }
 
 #define TEXCOORD_FUNCS(S, T)                                                                      \
-    IL_EXPORT void GLAPIENTRY glTexCoord1##S(T s) { texcoord((float)s, 0.0f, 0.0f, 1.0f); }       \
-    IL_EXPORT void GLAPIENTRY glTexCoord2##S(T s, T t) { texcoord((float)s, (float)t, 0.0f, 1.0f); } \
-    IL_EXPORT void GLAPIENTRY glTexCoord3##S(T s, T t, T r) { texcoord((float)s, (float)t, (float)r, 1.0f); } \
-    IL_EXPORT void GLAPIENTRY glTexCoord4##S(T s, T t, T r, T q)                                   \
+    void il_glTexCoord1##S(T s) { texcoord((float)s, 0.0f, 0.0f, 1.0f); }       \
+    void il_glTexCoord2##S(T s, T t) { texcoord((float)s, (float)t, 0.0f, 1.0f); } \
+    void il_glTexCoord3##S(T s, T t, T r) { texcoord((float)s, (float)t, (float)r, 1.0f); } \
+    void il_glTexCoord4##S(T s, T t, T r, T q)                                   \
     { texcoord((float)s, (float)t, (float)r, (float)q); }                                          \
-    IL_EXPORT void GLAPIENTRY glTexCoord1##S##v(const T *v) { if (v) texcoord((float)v[0], 0.0f, 0.0f, 1.0f); } \
-    IL_EXPORT void GLAPIENTRY glTexCoord2##S##v(const T *v)                                        \
+    void il_glTexCoord1##S##v(const T *v) { if (v) texcoord((float)v[0], 0.0f, 0.0f, 1.0f); } \
+    void il_glTexCoord2##S##v(const T *v)                                        \
     { if (v) texcoord((float)v[0], (float)v[1], 0.0f, 1.0f); }                                     \
-    IL_EXPORT void GLAPIENTRY glTexCoord3##S##v(const T *v)                                        \
+    void il_glTexCoord3##S##v(const T *v)                                        \
     { if (v) texcoord((float)v[0], (float)v[1], (float)v[2], 1.0f); }                              \
-    IL_EXPORT void GLAPIENTRY glTexCoord4##S##v(const T *v)                                        \
+    void il_glTexCoord4##S##v(const T *v)                                        \
     { if (v) texcoord((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
 
 TEXCOORD_FUNCS(s, GLshort)
@@ -82,36 +82,36 @@ TEXCOORD_FUNCS(f, GLfloat)
 TEXCOORD_FUNCS(d, GLdouble)
 
 #define MULTITEXCOORD_FUNCS(S, T)                                                                 \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord1##S(GLenum u, T s) { multi_texcoord(u, (float)s, 0.0f, 0.0f, 1.0f); } \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord2##S(GLenum u, T s, T t)                            \
+    void il_glMultiTexCoord1##S(GLenum u, T s) { multi_texcoord(u, (float)s, 0.0f, 0.0f, 1.0f); } \
+    void il_glMultiTexCoord2##S(GLenum u, T s, T t)                            \
     { multi_texcoord(u, (float)s, (float)t, 0.0f, 1.0f); }                                        \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord3##S(GLenum u, T s, T t, T r)                       \
+    void il_glMultiTexCoord3##S(GLenum u, T s, T t, T r)                       \
     { multi_texcoord(u, (float)s, (float)t, (float)r, 1.0f); }                                    \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord4##S(GLenum u, T s, T t, T r, T q)                  \
+    void il_glMultiTexCoord4##S(GLenum u, T s, T t, T r, T q)                  \
     { multi_texcoord(u, (float)s, (float)t, (float)r, (float)q); }                                \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord1##S##v(GLenum u, const T *v)                       \
+    void il_glMultiTexCoord1##S##v(GLenum u, const T *v)                       \
     { if (v) multi_texcoord(u, (float)v[0], 0.0f, 0.0f, 1.0f); }                                  \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord2##S##v(GLenum u, const T *v)                       \
+    void il_glMultiTexCoord2##S##v(GLenum u, const T *v)                       \
     { if (v) multi_texcoord(u, (float)v[0], (float)v[1], 0.0f, 1.0f); }                           \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord3##S##v(GLenum u, const T *v)                       \
+    void il_glMultiTexCoord3##S##v(GLenum u, const T *v)                       \
     { if (v) multi_texcoord(u, (float)v[0], (float)v[1], (float)v[2], 1.0f); }                    \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord4##S##v(GLenum u, const T *v)                       \
+    void il_glMultiTexCoord4##S##v(GLenum u, const T *v)                       \
     { if (v) multi_texcoord(u, (float)v[0], (float)v[1], (float)v[2], (float)v[3]); }             \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord1##S##ARB(GLenum u, T s) { glMultiTexCoord1##S(u, s); } \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord2##S##ARB(GLenum u, T s, T t) { glMultiTexCoord2##S(u, s, t); } \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord3##S##ARB(GLenum u, T s, T t, T r) { glMultiTexCoord3##S(u, s, t, r); } \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord4##S##ARB(GLenum u, T s, T t, T r, T q) { glMultiTexCoord4##S(u, s, t, r, q); } \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord1##S##vARB(GLenum u, const T *v) { glMultiTexCoord1##S##v(u, v); } \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord2##S##vARB(GLenum u, const T *v) { glMultiTexCoord2##S##v(u, v); } \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord3##S##vARB(GLenum u, const T *v) { glMultiTexCoord3##S##v(u, v); } \
-    IL_EXPORT void GLAPIENTRY glMultiTexCoord4##S##vARB(GLenum u, const T *v) { glMultiTexCoord4##S##v(u, v); }
+    void il_glMultiTexCoord1##S##ARB(GLenum u, T s) { call_glMultiTexCoord1##S(u, s); } \
+    void il_glMultiTexCoord2##S##ARB(GLenum u, T s, T t) { call_glMultiTexCoord2##S(u, s, t); } \
+    void il_glMultiTexCoord3##S##ARB(GLenum u, T s, T t, T r) { call_glMultiTexCoord3##S(u, s, t, r); } \
+    void il_glMultiTexCoord4##S##ARB(GLenum u, T s, T t, T r, T q) { call_glMultiTexCoord4##S(u, s, t, r, q); } \
+    void il_glMultiTexCoord1##S##vARB(GLenum u, const T *v) { call_glMultiTexCoord1##S##v(u, v); } \
+    void il_glMultiTexCoord2##S##vARB(GLenum u, const T *v) { call_glMultiTexCoord2##S##v(u, v); } \
+    void il_glMultiTexCoord3##S##vARB(GLenum u, const T *v) { call_glMultiTexCoord3##S##v(u, v); } \
+    void il_glMultiTexCoord4##S##vARB(GLenum u, const T *v) { call_glMultiTexCoord4##S##v(u, v); }
 
 MULTITEXCOORD_FUNCS(s, GLshort)
 MULTITEXCOORD_FUNCS(i, GLint)
 MULTITEXCOORD_FUNCS(f, GLfloat)
 MULTITEXCOORD_FUNCS(d, GLdouble)
 
-IL_EXPORT void GLAPIENTRY glEdgeFlag(GLboolean flag)
+void il_glEdgeFlag(GLboolean flag)
 {
     IL_GET_CONTEXT();
     if (il_recording(ctx)) {
@@ -122,8 +122,8 @@ IL_EXPORT void GLAPIENTRY glEdgeFlag(GLboolean flag)
     ctx->s.current.edge_flag = flag ? GL_TRUE : GL_FALSE;
 }
 
-IL_EXPORT void GLAPIENTRY glEdgeFlagv(const GLboolean *flag)
+void il_glEdgeFlagv(const GLboolean *flag)
 {
     if (flag)
-        glEdgeFlag(*flag);
+        call_glEdgeFlag(*flag);
 }

@@ -5,10 +5,9 @@
 
 static GLsizei clamp_dim(GLsizei v) { return v > IL_MAX_VIEWPORT_DIM ? IL_MAX_VIEWPORT_DIM : v; }
 
-IL_EXPORT void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei height)
+void il_glViewport(GLint x, GLint y, GLsizei width, GLsizei height)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_VIEWPORT, IL_A_I(x), IL_A_I(y), IL_A_I(width), IL_A_I(height));
     IL_OUTSIDE_BEGIN_END();
     if (width < 0 || height < 0) {
         il_error(ctx, GL_INVALID_VALUE);
@@ -25,19 +24,17 @@ IL_EXPORT void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei width, GLsizei he
 
 static double clamp01(GLclampd v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; }
 
-IL_EXPORT void GLAPIENTRY glDepthRange(GLclampd n, GLclampd f)
+void il_glDepthRange(GLclampd n, GLclampd f)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_DEPTHRANGE, IL_A_D(n), IL_A_D(f));
     IL_OUTSIDE_BEGIN_END();
     ctx->s.viewport.near_val = clamp01(n);
     ctx->s.viewport.far_val = clamp01(f);
 }
 
-IL_EXPORT void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei width, GLsizei height)
+void il_glScissor(GLint x, GLint y, GLsizei width, GLsizei height)
 {
     IL_GET_CONTEXT();
-    IL_LIST_RECORD(ctx, OP_SCISSOR, IL_A_I(x), IL_A_I(y), IL_A_I(width), IL_A_I(height));
     IL_OUTSIDE_BEGIN_END();
     if (width < 0 || height < 0) {
         il_error(ctx, GL_INVALID_VALUE);

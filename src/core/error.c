@@ -52,7 +52,7 @@ void il_error(struct il_context *ctx, GLenum error)
         ctx->error = error;
 }
 
-IL_EXPORT GLenum GLAPIENTRY glGetError(void)
+GLenum il_glGetError(void)
 {
     IL_GET_CONTEXT(GL_NO_ERROR);
     if (ctx->in_begin) { /* 2.6.3: not allowed between Begin and End */

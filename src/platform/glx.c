@@ -1168,18 +1168,18 @@ IL_EXPORT void glXUseXFont(Font font, int first, int count, int listBase)
 
     /* the glyphs are unpacked with the default modes, and the program's come back */
     GLint swap, lsb, row, skip_rows, skip_pixels, align;
-    glGetIntegerv(GL_UNPACK_SWAP_BYTES, &swap);
-    glGetIntegerv(GL_UNPACK_LSB_FIRST, &lsb);
-    glGetIntegerv(GL_UNPACK_ROW_LENGTH, &row);
-    glGetIntegerv(GL_UNPACK_SKIP_ROWS, &skip_rows);
-    glGetIntegerv(GL_UNPACK_SKIP_PIXELS, &skip_pixels);
-    glGetIntegerv(GL_UNPACK_ALIGNMENT, &align);
-    glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
-    glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
-    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
-    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    call_glGetIntegerv(GL_UNPACK_SWAP_BYTES, &swap);
+    call_glGetIntegerv(GL_UNPACK_LSB_FIRST, &lsb);
+    call_glGetIntegerv(GL_UNPACK_ROW_LENGTH, &row);
+    call_glGetIntegerv(GL_UNPACK_SKIP_ROWS, &skip_rows);
+    call_glGetIntegerv(GL_UNPACK_SKIP_PIXELS, &skip_pixels);
+    call_glGetIntegerv(GL_UNPACK_ALIGNMENT, &align);
+    call_glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
+    call_glPixelStorei(GL_UNPACK_LSB_FIRST, GL_FALSE);
+    call_glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    call_glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    call_glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    call_glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
 
     for (int i = 0; i < count && bits && gc; i++) {
         unsigned c = (unsigned)(first + i);
@@ -1197,9 +1197,9 @@ IL_EXPORT void glXUseXFont(Font font, int first, int count, int listBase)
             }
         }
         int w = ch->rbearing - ch->lbearing, h = ch->ascent + ch->descent;
-        glNewList((GLuint)(listBase + i), GL_COMPILE);
+        call_glNewList((GLuint)(listBase + i), GL_COMPILE);
         if (!have || w <= 0 || h <= 0 || w > wmax || h > hmax) {
-            glBitmap(0, 0, 0, 0, have ? ch->width : 0, 0, NULL);
+            call_glBitmap(0, 0, 0, 0, have ? ch->width : 0, 0, NULL);
         } else {
             XSetForeground(dpy, gc, 0);
             XFillRectangle(dpy, pm, gc, 0, 0, (unsigned)wmax, (unsigned)hmax);
@@ -1215,17 +1215,17 @@ IL_EXPORT void glXUseXFont(Font font, int first, int count, int listBase)
                         bits[(size_t)(h - 1 - y) * wstride + (size_t)x / 8] |= (GLubyte)(0x80 >> (x % 8));
             if (img)
                 XDestroyImage(img);
-            glBitmap(w, h, (GLfloat)-ch->lbearing, (GLfloat)ch->descent, ch->width, 0, bits);
+            call_glBitmap(w, h, (GLfloat)-ch->lbearing, (GLfloat)ch->descent, ch->width, 0, bits);
         }
-        glEndList();
+        call_glEndList();
     }
 
-    glPixelStorei(GL_UNPACK_SWAP_BYTES, swap);
-    glPixelStorei(GL_UNPACK_LSB_FIRST, lsb);
-    glPixelStorei(GL_UNPACK_ROW_LENGTH, row);
-    glPixelStorei(GL_UNPACK_SKIP_ROWS, skip_rows);
-    glPixelStorei(GL_UNPACK_SKIP_PIXELS, skip_pixels);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, align);
+    call_glPixelStorei(GL_UNPACK_SWAP_BYTES, swap);
+    call_glPixelStorei(GL_UNPACK_LSB_FIRST, lsb);
+    call_glPixelStorei(GL_UNPACK_ROW_LENGTH, row);
+    call_glPixelStorei(GL_UNPACK_SKIP_ROWS, skip_rows);
+    call_glPixelStorei(GL_UNPACK_SKIP_PIXELS, skip_pixels);
+    call_glPixelStorei(GL_UNPACK_ALIGNMENT, align);
     free(bits);
     if (gc)
         XFreeGC(dpy, gc);
