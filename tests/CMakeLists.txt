@@ -19,7 +19,8 @@ foreach(t defaults errors attrib osmesa lighting raster feedback lists paths pix
   add_test(NAME ${t} COMMAND test_${t})
 endforeach()
 # The fuzz interpreter (tests/fuzz/fuzz.h): bytes to calls of every entry
-# point, its table generated from src/entry/entries.h and the GL headers.
+# point, its table generated from the command table's entries.h (generated from
+# src/entry/commands.txt) and the GL headers.
 # fuzz_corpus replays the regression corpus and fuzz_random a fixed set of
 # random sessions in every tree; the libFuzzer target is built in the
 # clang tree (-DILUMINA_FUZZ=ON, tools/test.sh), whose fuzz test fuzzes
@@ -73,6 +74,10 @@ if(ILUMINA_AARCH64_CC AND ILUMINA_QEMU_AARCH64 AND NOT ILUMINA_SANITIZE
            ${ILUMINA_AARCH64_CC} ${ILUMINA_QEMU_AARCH64})
 endif()
 add_test(NAME exports COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_exports.sh
+         $<TARGET_FILE:ilumina> ${ILUMINA_ENTRIES})
+# No GL entry point is called through the PLT from inside the library (a
+# list's replay calls the commands' hidden functions).
+add_test(NAME no_plt COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_no_plt.sh
          $<TARGET_FILE:ilumina> ${ILUMINA_ENTRIES})
 
 # Differential tests against Mesa's libOSMesa: the same probe source built
@@ -188,6 +193,8 @@ if(TARGET ilumina_gl)
   target_link_libraries(test_procs PRIVATE ${CMAKE_DL_LIBS})
   add_test(NAME exports_gl COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/test_exports_gl.sh
            $<TARGET_FILE:ilumina_gl> ${ILUMINA_ENTRIES} $<TARGET_FILE:test_procs>)
+  add_test(NAME no_plt_gl COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_no_plt.sh
+           $<TARGET_FILE:ilumina_gl> ${ILUMINA_ENTRIES})
   find_program(ILUMINA_XVFB Xvfb)
   if(NOT ILUMINA_XVFB AND ILUMINA_REQUIRE_MESA)
     message(FATAL_ERROR "Xvfb not found: apt-get install xvfb")

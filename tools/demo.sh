@@ -6,7 +6,7 @@
 set -eu
 cd "$(dirname "$0")/.."
 . tools/packages.sh
-need_packages cmake gcc libc6-dev make pkg-config libgl-dev libpng-dev
+need_packages cmake gcc libc6-dev make pkg-config libgl-dev khronos-api python3 libpng-dev
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF > /dev/null
 cmake --build build -j "$(nproc)" --target lesson gallery > /dev/null
 ./build/bin/lesson

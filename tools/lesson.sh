@@ -6,7 +6,7 @@
 set -eu
 cd "$(dirname "$0")/.."
 . tools/packages.sh
-need_packages cmake gcc libc6-dev make pkg-config libgl-dev python3 python3-opengl
+need_packages cmake gcc libc6-dev make pkg-config libgl-dev khronos-api python3 python3-opengl
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release > /dev/null
 cmake --build build -j "$(nproc)" --target ilumina > /dev/null
 PYOPENGL_PLATFORM=osmesa LD_LIBRARY_PATH=$PWD/build/lib exec /usr/bin/python3 examples/lesson_web/server.py "$@"

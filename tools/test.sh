@@ -15,7 +15,7 @@
 set -eu
 cd "$(dirname "$0")/.."
 . tools/packages.sh
-need_packages cmake gcc libc6-dev make binutils pkg-config libgl-dev libpng-dev libosmesa6-dev python3 python3-opengl \
+need_packages cmake gcc libc6-dev make binutils pkg-config libgl-dev khronos-api libpng-dev libosmesa6-dev python3 python3-opengl \
     libx11-dev libxext-dev xvfb mesa-utils freeglut3-dev piglit gcc-aarch64-linux-gnu libc6-dev-arm64-cross qemu-user clang libclang-rt-14-dev \
     chromium python3-venv
 if ! .venv/bin/python -c 'import playwright' 2>/dev/null; then

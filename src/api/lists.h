@@ -1,8 +1,10 @@
 /* lists.h: display lists (5.4).
  *
- * A list is a stream of ops, each a code and its arguments, replayed by
- * calling the commands' own functions (il_glX), beneath the recorders the
- * exported entry points add (so errors arise at execution, as 5.4 says). Geometry is different: everything between
+ * A list is a stream of ops, each a code and its arguments. The command
+ * table (src/entry/commands.txt) says how each command is recorded; replay
+ * calls the command's own function, il_glX, beneath the recorder the
+ * exported entry point adds, so errors arise at execution, as 5.4 says.
+ * Geometry is different: everything between
  * glBegin and glEnd in a list becomes one prebuilt vertex batch
  * (structure of arrays), appended to the context's batch in one go when the
  * list runs. Commands inside glBegin/glEnd other than vertex attributes

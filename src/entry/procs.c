@@ -1,5 +1,6 @@
-/* procs.c: name -> function for every exported GL entry point, from the one
- * table in entries.h, and for the platform's own functions. */
+/* procs.c: name -> function for every exported GL entry point, from
+ * entries.h (generated from the command table, src/entry/commands.txt,
+ * into the build tree), and for the platform's own functions. */
 #include "entry/procs.h"
 
 #include <string.h>

@@ -1,4 +1,4 @@
-/* procs.h: look up GL entry points by name (entries.h is the list). */
+/* procs.h: look up GL entry points by name (the generated entries.h is the list). */
 #ifndef IL_ENTRY_PROCS_H
 #define IL_ENTRY_PROCS_H
 

@@ -599,7 +599,8 @@ void raster_flush(struct il_context *ctx);
 /* The same for a command whose effect is all in the vertex stage, before
  * triangles are queued (the matrices, the lights, the shading model,
  * facing, culling and polygon modes, clip planes): queued triangles need
- * not be drawn first. (raster_begin_draw still compares the state the
+ * not be drawn first. Such a command's row in src/entry/commands.txt has
+ * the vertex flag, which a display list's replay follows. (raster_begin_draw still compares the state the
  * rasterizer reads at each draw.) */
 #define IL_OUTSIDE_BEGIN_END_VERTEX_STAGE(ret) \
     do { if (ctx->in_begin) { il_error(ctx, GL_INVALID_OPERATION); return ret; } } while (0)
