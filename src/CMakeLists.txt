@@ -65,7 +65,9 @@ add_library(ilumina_objs OBJECT
   api/pixels.c
   api/eval.c
   api/pixelformat.c
-  api/texture.c
+  api/texture_object.c
+  api/texture_image.c
+  api/texture_param.c
   api/texenv.c
   entry/procs.c
   platform/glcontext.c

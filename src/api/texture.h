@@ -1,9 +1,12 @@
-/* texture.h: what texture.c and texenv.c offer the rest of the library:
- * the texture objects' kind (state/names.h), the context's texture setup,
- * and the parts display lists replay. */
+/* texture.h: what the texture files offer the rest of the library and one
+ * another: texture_object.c (the objects' kind in the share group's
+ * namespaces, bindings, the context's texture setup), texture_image.c
+ * (images), texture_param.c (parameters) and texenv.c (environments,
+ * enables), and the parts display lists replay. */
 #ifndef IL_API_TEXTURE_H
 #define IL_API_TEXTURE_H
 
+#include "raster/texture.h" /* texture_max_levels */
 #include "state/context.h"
 
 /* The kind of the texture objects' namespace (IL_NAMES_TEXTURES,
@@ -26,6 +29,16 @@ void texture_prioritize(struct il_context *ctx, GLsizei n, const GLuint *names, 
 /* glPushAttrib / glPopAttrib of TEXTURE_BIT */
 void texture_attrib_save(struct il_context *ctx, struct il_state *saved);
 void texture_attrib_restore(struct il_context *ctx, const struct il_state *o);
+
+/* ---- between the texture files ---- */
+
+/* texture_image.c: the IL_TEX_* of an image target of glTexImage*D (dims
+ * 1, 2, 3) or of glGetTexLevelParameter (dims 0: any), with its cube face
+ * and whether it is a proxy; -1 if not accepted */
+int texture_image_target(GLenum target, int dims, int *face, int *proxy);
+/* the image (face, level) of the active unit's bound object, or of the proxy */
+struct il_teximage *texture_image_of(struct il_context *ctx, int t, int face, int proxy, int level);
+void texture_image_clear(struct il_teximage *im); /* texels freed: no image, the default format */
 
 /* texenv.c: the enable flags of TEXTURE_xD and TEXTURE_GEN_x for the
  * active unit, or NULL */

@@ -1,10 +1,5 @@
-/* texture.c: texture objects and images (3.8.1-3.8.12, 6.1.4).
- *
- * Objects live in a name table that contexts created with a share list
- * share, as they share display lists. A binding holds a reference, so an
- * object deleted while another context still uses it lives until that
- * context lets go. The objects named 0 (the default textures) are each
- * context's own.
+/* texture_image.c: texture images (3.8.1-3.8.3; GENERATE_MIPMAP, 3.8.8;
+ * glGetTexImage, 6.1.4).
  *
  * Images are kept as RGBA8 after table 3.15's expansion, whatever the
  * internal format asked for: the GL chooses the resolution (3.8.1), and
@@ -26,134 +21,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* ---- objects and the name table ---- */
-
-/* The objects are named in the share group's namespace (state/names.h);
- * a binding holds a reference, on any thread. */
-static struct il_names *texture_names(const struct il_context *ctx) { return ctx->share->names[IL_NAMES_TEXTURES]; }
-
-static void texobj_init(struct il_texobj *t, GLuint name, int target)
-{
-    memset(t, 0, sizeof *t);
-    t->name = name;
-    t->target = target;
-    named_init(&t->named);
-    texparams_defaults(&t->p);
-    for (int f = 0; f < 6; f++)
-        for (int l = 0; l < IL_MAX_TEXTURE_LEVELS; l++)
-            t->image[f][l].internal_format = 1; /* table 6.20 */
-}
-
-static void image_clear(struct il_teximage *im)
-{
-    free(im->texels);
-    memset(im, 0, sizeof *im);
-    im->internal_format = 1;
-}
-
-static void texobj_free_images(struct il_texobj *t)
-{
-    for (int f = 0; f < 6; f++)
-        for (int l = 0; l < IL_MAX_TEXTURE_LEVELS; l++)
-            image_clear(&t->image[f][l]);
-}
-
-static void texobj_free(struct il_named *o)
-{
-    struct il_texobj *t = IL_CONTAINER_OF(o, struct il_texobj, named);
-    texobj_free_images(t);
-    free(t);
-}
-
-/* A generated name's object: no target until first bound. */
-static struct il_named *texobj_create(GLuint name)
-{
-    struct il_texobj *o = malloc(sizeof *o);
-    if (!o)
-        return NULL;
-    texobj_init(o, name, -1);
-    return &o->named;
-}
-
-const struct il_names_kind texture_kind = { .free = texobj_free, .create = texobj_create };
-
-static void texobj_release(struct il_texobj *t)
-{
-    if (t && t->name != 0)
-        named_release(&texture_kind, &t->named);
-}
-
-static struct il_texobj *lookup(const struct il_names *ns, GLuint name)
-{
-    struct il_named *o = names_lookup(ns, name);
-    return o ? IL_CONTAINER_OF(o, struct il_texobj, named) : NULL;
-}
-
-/* A new object under name (not in the table), or NULL. */
-static struct il_texobj *insert(struct il_names *ns, GLuint name, int target)
-{
-    struct il_named *n = texobj_create(name);
-    if (!n)
-        return NULL;
-    if (!names_insert(ns, name, n)) {
-        texobj_free(n);
-        return NULL;
-    }
-    struct il_texobj *o = IL_CONTAINER_OF(n, struct il_texobj, named);
-    o->target = target;
-    return o;
-}
-
-void texture_context_init(struct il_context *ctx)
-{
-    for (int t = 0; t < IL_TEX_TARGETS; t++) {
-        texobj_init(&ctx->default_texture[t], 0, t);
-        texobj_init(&ctx->proxy[t], 0, t);
-        for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
-            ctx->bound[u][t] = &ctx->default_texture[t];
-    }
-}
-
-void texture_context_end(struct il_context *ctx)
-{
-    for (int t = 0; t < IL_TEX_TARGETS; t++) {
-        for (int u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
-            texobj_release(ctx->bound[u][t]);
-            ctx->bound[u][t] = &ctx->default_texture[t];
-        }
-        texobj_free_images(&ctx->default_texture[t]);
-    }
-}
-
-/* Bind o (a reference is taken) to unit u's target. */
-static void bind(struct il_context *ctx, unsigned u, int target, struct il_texobj *o)
-{
-    struct il_texobj *old = ctx->bound[u][target];
-    if (o->name)
-        named_retain(&o->named);
-    ctx->bound[u][target] = o;
-    ctx->s.texture.unit[u].binding[target] = o->name;
-    texobj_release(old);
-}
-
-/* ---- targets ---- */
-
-/* The IL_TEX_* a glBindTexture/glTexParameter target names, or -1. */
-int texture_target_index(GLenum target)
-{
-    switch (target) {
-    case GL_TEXTURE_1D: return IL_TEX_1D;
-    case GL_TEXTURE_2D: return IL_TEX_2D;
-    case GL_TEXTURE_3D: return IL_TEX_3D;
-    case GL_TEXTURE_CUBE_MAP: return IL_TEX_CUBE;
-    default: return -1;
-    }
-}
+/* ---- image targets ---- */
 
 /* An image target of glTexImage*D (dims 1, 2, 3) and glGetTexLevelParameter
  * (dims 0: any): the target's IL_TEX_*, the cube face and whether it is a
  * proxy; -1 if not accepted. */
-static int image_target(GLenum target, int dims, int *face, int *proxy)
+int texture_image_target(GLenum target, int dims, int *face, int *proxy)
 {
     *face = 0;
     *proxy = 0;
@@ -178,12 +51,7 @@ static int image_target(GLenum target, int dims, int *face, int *proxy)
     return t;
 }
 
-static int max_levels(int t)
-{
-    return t == IL_TEX_3D ? IL_MAX_3D_TEXTURE_LEVELS : t == IL_TEX_CUBE ? IL_MAX_CUBE_LEVELS : IL_MAX_TEXTURE_LEVELS;
-}
-
-static struct il_teximage *image_of(struct il_context *ctx, int t, int face, int proxy, int level)
+struct il_teximage *texture_image_of(struct il_context *ctx, int t, int face, int proxy, int level)
 {
     struct il_texobj *o = proxy ? &ctx->proxy[t] : ctx->bound[ctx->s.texture.active][t];
     return &o->image[face][level];
@@ -265,6 +133,13 @@ static void texel_load(GLenum base, const uint8_t *t, float c[4])
 
 /* ---- image specification ---- */
 
+void texture_image_clear(struct il_teximage *im)
+{
+    free(im->texels);
+    memset(im, 0, sizeof *im);
+    im->internal_format = 1;
+}
+
 static int is_pow2(long long v) { return v > 0 && (v & (v - 1)) == 0; }
 
 /* 3.8.1: the size of each dimension, border included: 2^k + 2 border with
@@ -284,7 +159,7 @@ static int max_size(int t)
 static GLenum check_image(int t, GLint level, GLint internal, GLsizei w, GLsizei h, GLsizei d, GLint border,
                           int dims, int copy)
 {
-    if (level < 0 || level >= max_levels(t))
+    if (level < 0 || level >= texture_max_levels(t))
         return GL_INVALID_VALUE;
     if (!texture_base_format((GLenum)internal) || (copy && internal >= 1 && internal <= 4))
         return GL_INVALID_VALUE;
@@ -315,9 +190,9 @@ static int image_fits(int t, GLint level, GLsizei w, GLsizei h, GLsizei d, GLint
 static void define_image(struct il_context *ctx, int t, int face, int proxy, GLint level, GLint internal,
                          GLsizei w, GLsizei h, GLsizei d, GLint border, const float *rgba)
 {
-    struct il_teximage *im = image_of(ctx, t, face, proxy, level);
+    struct il_teximage *im = texture_image_of(ctx, t, face, proxy, level);
     if (proxy) {
-        image_clear(im);
+        texture_image_clear(im);
         if (image_fits(t, level, w, h, d, border)) {
             im->width = w; im->height = h; im->depth = d;
             im->border = border;
@@ -335,7 +210,7 @@ static void define_image(struct il_context *ctx, int t, int face, int proxy, GLi
             return;
         }
     }
-    image_clear(im);
+    texture_image_clear(im);
     im->width = n ? w : 0; im->height = n ? h : 0; im->depth = n ? d : 0;
     im->border = border;
     im->internal_format = (GLenum)internal;
@@ -371,7 +246,7 @@ static int parents(int i, int b, int n, int half, int out[2])
  * 2x2 (2x2x2) box filter of the one above, with its format and border. */
 static void generate_mipmaps(struct il_context *ctx, struct il_texobj *o, int t, int face)
 {
-    int base = o->p.base_level, nlev = max_levels(t);
+    int base = o->p.base_level, nlev = texture_max_levels(t);
     for (int level = base; level + 1 < nlev; level++) {
         const struct il_teximage *src = &o->image[face][level];
         int b = src->border;
@@ -408,7 +283,7 @@ static void generate_mipmaps(struct il_context *ctx, struct il_texobj *o, int t,
                 }
         struct il_teximage *dst = &o->image[face][level + 1];
         GLenum internal = src->internal_format, basefmt = src->base;
-        image_clear(dst);
+        texture_image_clear(dst);
         dst->width = W; dst->height = H; dst->depth = D;
         dst->border = b;
         dst->internal_format = internal;
@@ -425,6 +300,8 @@ static void image_changed(struct il_context *ctx, int t, int face, GLint level)
     if (o->p.generate_mipmap && level == o->p.base_level)
         generate_mipmaps(ctx, o, t, face);
 }
+
+/* ---- glTexImage (3.8.1) ---- */
 
 /* Unpack the client's image and apply the pixel transfer operations;
  * NULL with *oom set if memory ran out, NULL if pixels is NULL. */
@@ -483,7 +360,7 @@ static int unpack_checked(struct il_context *ctx, GLsizei w, GLsizei h, GLsizei 
 void texture_image_unpacked(struct il_context *ctx, int dims, GLenum target, GLint level, GLint internal,
                             GLsizei w, GLsizei h, GLsizei d, GLint border, const float *rgba)
 {
-    int face, proxy, t = image_target(target, dims, &face, &proxy);
+    int face, proxy, t = texture_image_target(target, dims, &face, &proxy);
     if (t < 0) {
         il_error(ctx, GL_INVALID_ENUM);
         return;
@@ -506,7 +383,7 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internal, GLsi
 {
     IL_GET_CONTEXT();
     int face, proxy;
-    int compile = il_recording(ctx) && image_target(target, dims, &face, &proxy) >= 0 && !proxy;
+    int compile = il_recording(ctx) && texture_image_target(target, dims, &face, &proxy) >= 0 && !proxy;
     if (!compile)
         IL_OUTSIDE_BEGIN_END();
     /* GL 1.4: depth images for depth formats only, and the other way round */
@@ -583,12 +460,12 @@ static GLenum sub_target(struct il_context *ctx, int dims, GLenum target, GLint 
                          struct il_teximage **im)
 {
     int proxy;
-    *t = image_target(target, dims, face, &proxy);
+    *t = texture_image_target(target, dims, face, &proxy);
     if (*t < 0 || proxy)
         return GL_INVALID_ENUM;
-    if (level < 0 || level >= max_levels(*t))
+    if (level < 0 || level >= texture_max_levels(*t))
         return GL_INVALID_VALUE;
-    *im = image_of(ctx, *t, *face, 0, level);
+    *im = texture_image_of(ctx, *t, *face, 0, level);
     if (!(*im)->width && !(*im)->base) /* never specified */
         return GL_INVALID_OPERATION;
     return 0;
@@ -700,7 +577,7 @@ static float *read_for_copy(struct il_context *ctx, GLint x, GLint y, GLsizei w,
 void texture_copy_image(struct il_context *ctx, GLenum target, GLint level, GLenum internal, GLint x, GLint y,
                         GLsizei w, GLsizei h, GLint border)
 {
-    int face, proxy, t = image_target(target, 0, &face, &proxy);
+    int face, proxy, t = texture_image_target(target, 0, &face, &proxy);
     int dims = t == IL_TEX_1D ? 1 : 2;
     GLenum e = check_image(t, level, (GLint)internal, w, dims == 2 ? h : 1, 1, border, dims, 1);
     if (e) {
@@ -742,7 +619,7 @@ static void copy_tex_image(int dims, GLenum target, GLint level, GLenum internal
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
-    int face, proxy, t = image_target(target, dims, &face, &proxy);
+    int face, proxy, t = texture_image_target(target, dims, &face, &proxy);
     if (t < 0 || proxy) {
         il_error(ctx, GL_INVALID_ENUM);
         return;
@@ -827,12 +704,12 @@ void il_glCompressedTexSubImage3D(GLenum target, GLint level, GLint x, GLint y, 
 static int query_target(struct il_context *ctx, GLenum target, GLint level, int *t, int *face)
 {
     int proxy;
-    *t = image_target(target, 0, face, &proxy);
+    *t = texture_image_target(target, 0, face, &proxy);
     if (*t < 0 || proxy) {
         il_error(ctx, GL_INVALID_ENUM);
         return 0;
     }
-    if (level < 0 || level >= max_levels(*t)) {
+    if (level < 0 || level >= texture_max_levels(*t)) {
         il_error(ctx, GL_INVALID_VALUE);
         return 0;
     }
@@ -849,368 +726,7 @@ void il_glGetCompressedTexImage(GLenum target, GLint level, void *img)
         il_error(ctx, GL_INVALID_OPERATION); /* 6.1.4: the image is not compressed */
 }
 
-/* ---- objects (3.8.12) ---- */
-
-void il_glGenTextures(GLsizei n, GLuint *names)
-{
-    IL_GET_CONTEXT();
-    IL_OUTSIDE_BEGIN_END();
-    if (n < 0) {
-        il_error(ctx, GL_INVALID_VALUE);
-        return;
-    }
-    struct il_names *ns = texture_names(ctx);
-    names_lock(ns);
-    /* a generated name is in use from now on (3.8.12), as an object with
-     * no target yet */
-    if (names && names_generate(ns, n, names) < n)
-        il_error(ctx, GL_OUT_OF_MEMORY);
-    names_unlock(ns);
-}
-
-void il_glDeleteTextures(GLsizei n, const GLuint *names)
-{
-    IL_GET_CONTEXT();
-    IL_OUTSIDE_BEGIN_END();
-    if (n < 0) {
-        il_error(ctx, GL_INVALID_VALUE);
-        return;
-    }
-    names_lock(texture_names(ctx));
-    for (GLsizei i = 0; names && i < n; i++) {
-        struct il_texobj *o = lookup(texture_names(ctx), names[i]);
-        if (!o)
-            continue;
-        /* 3.8.12: bindings to it in this context revert to the default;
-         * other contexts' keep it until they bind another */
-        for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
-            for (int t = 0; t < IL_TEX_TARGETS; t++)
-                if (ctx->bound[u][t] == o)
-                    bind(ctx, u, t, &ctx->default_texture[t]);
-        names_remove(texture_names(ctx), names[i]);
-    }
-    names_unlock(texture_names(ctx));
-}
-
-GLboolean il_glIsTexture(GLuint name)
-{
-    IL_GET_CONTEXT(GL_FALSE);
-    IL_OUTSIDE_BEGIN_END(GL_FALSE);
-    names_lock(texture_names(ctx));
-    const struct il_texobj *o = lookup(texture_names(ctx), name);
-    GLboolean is = o && o->target >= 0; /* a name only generated is not yet a texture */
-    names_unlock(texture_names(ctx));
-    return is;
-}
-
-void texture_bind(struct il_context *ctx, GLenum target, GLuint name)
-{
-    int t = texture_target_index(target);
-    if (t < 0) {
-        il_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    names_lock(texture_names(ctx));
-    struct il_texobj *o = name ? lookup(texture_names(ctx), name) : &ctx->default_texture[t];
-    if (o && o->target >= 0 && o->target != t) /* 3.8.12 */
-        il_error(ctx, GL_INVALID_OPERATION);
-    else if (!o && !(o = insert(texture_names(ctx), name, t)))
-        il_error(ctx, GL_OUT_OF_MEMORY);
-    else {
-        if (o->target < 0) {
-            o->target = t;
-            texparams_defaults(&o->p);
-        }
-        bind(ctx, ctx->s.texture.active, t, o);
-    }
-    names_unlock(texture_names(ctx));
-}
-
-void il_glBindTexture(GLenum target, GLuint name)
-{
-    IL_GET_CONTEXT();
-    IL_OUTSIDE_BEGIN_END();
-    texture_bind(ctx, target, name);
-}
-
-void il_glBindTextureEXT(GLenum target, GLuint name) { call_glBindTexture(target, name); }
-
-void texture_prioritize(struct il_context *ctx, GLsizei n, const GLuint *names, const GLclampf *priorities)
-{
-    names_lock(texture_names(ctx));
-    for (GLsizei i = 0; i < n; i++) {
-        struct il_texobj *o = lookup(texture_names(ctx), names[i]);
-        if (o) /* names that are not textures are ignored (3.8.12) */
-            o->p.priority = (float)il_clamp01(priorities[i]);
-    }
-    names_unlock(texture_names(ctx));
-}
-
-void il_glPrioritizeTextures(GLsizei n, const GLuint *names, const GLclampf *priorities)
-{
-    IL_GET_CONTEXT();
-    if (n < 0) {
-        il_error(ctx, GL_INVALID_VALUE);
-        return;
-    }
-    if (il_recording(ctx)) {
-        GLuint *nc = list_alloc(ctx, (size_t)n * sizeof *nc + 1);
-        GLclampf *pc = list_alloc(ctx, (size_t)n * sizeof *pc + 1);
-        if (nc && pc && names && priorities) {
-            memcpy(nc, names, (size_t)n * sizeof *nc);
-            memcpy(pc, priorities, (size_t)n * sizeof *pc);
-            union il_arg args[3] = { { .i = names && priorities ? n : 0 }, { .p = nc }, { .p = pc } };
-            list_record(ctx, OP_PRIORITIZETEXTURES, 3, args);
-        }
-        if (ctx->list_mode == GL_COMPILE)
-            return;
-    }
-    IL_OUTSIDE_BEGIN_END();
-    if (names && priorities)
-        texture_prioritize(ctx, n, names, priorities);
-}
-
-GLboolean il_glAreTexturesResident(GLsizei n, const GLuint *names, GLboolean *residences)
-{
-    IL_GET_CONTEXT(GL_FALSE);
-    IL_OUTSIDE_BEGIN_END(GL_FALSE);
-    if (n < 0) {
-        il_error(ctx, GL_INVALID_VALUE);
-        return GL_FALSE;
-    }
-    int all = 1;
-    names_lock(texture_names(ctx));
-    for (GLsizei i = 0; all && names && i < n; i++) {
-        const struct il_texobj *o = lookup(texture_names(ctx), names[i]);
-        all = o && o->target >= 0; /* 3.8.12: zero or not a texture */
-    }
-    names_unlock(texture_names(ctx));
-    if (!all) {
-        il_error(ctx, GL_INVALID_VALUE);
-        return GL_FALSE;
-    }
-    (void)residences; /* all resident: the array is left alone (3.8.12) */
-    return GL_TRUE;
-}
-
-/* ---- parameters (3.8.4) ---- */
-
-static int is_min_filter(GLenum f)
-{
-    return f == GL_NEAREST || f == GL_LINEAR || f == GL_NEAREST_MIPMAP_NEAREST || f == GL_LINEAR_MIPMAP_NEAREST ||
-           f == GL_NEAREST_MIPMAP_LINEAR || f == GL_LINEAR_MIPMAP_LINEAR;
-}
-
-static int is_wrap(GLenum w)
-{
-    return w == GL_REPEAT || w == GL_CLAMP || w == GL_CLAMP_TO_EDGE || w == GL_CLAMP_TO_BORDER ||
-           w == GL_MIRRORED_REPEAT;
-}
-
-/* v: the values as given (1, or 4 for the border colour) */
-void texture_parameter(struct il_context *ctx, GLenum target, GLenum pname, const double *v, int vector)
-{
-    int t = texture_target_index(target);
-    if (t < 0) {
-        il_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    struct il_texparams *p = &ctx->bound[ctx->s.texture.active][t]->p;
-    GLenum e = (GLenum)(v[0] >= 0 && v[0] < 4294967296.0 ? (GLuint)v[0] : 0);
-    switch (pname) {
-    case GL_TEXTURE_MIN_FILTER:
-        if (!is_min_filter(e)) break;
-        p->min_filter = e;
-        return;
-    case GL_TEXTURE_MAG_FILTER:
-        if (e != GL_NEAREST && e != GL_LINEAR) break;
-        p->mag_filter = e;
-        return;
-    case GL_TEXTURE_WRAP_S: case GL_TEXTURE_WRAP_T: case GL_TEXTURE_WRAP_R:
-        if (!is_wrap(e)) break;
-        p->wrap[pname == GL_TEXTURE_WRAP_S ? 0 : pname == GL_TEXTURE_WRAP_T ? 1 : 2] = e;
-        return;
-    case GL_TEXTURE_BORDER_COLOR:
-        if (!vector) break;
-        for (int k = 0; k < 4; k++)
-            p->border_color[k] = (float)il_clamp01(v[k]);
-        return;
-    case GL_TEXTURE_PRIORITY:
-        p->priority = (float)il_clamp01(v[0]);
-        return;
-    case GL_TEXTURE_LOD_BIAS: p->lod_bias = (float)v[0]; return;
-    case GL_GENERATE_MIPMAP: p->generate_mipmap = v[0] != 0.0; return;
-    case GL_DEPTH_TEXTURE_MODE:
-        if (e != GL_LUMINANCE && e != GL_INTENSITY && e != GL_ALPHA) break;
-        p->depth_mode = e;
-        return;
-    case GL_TEXTURE_COMPARE_MODE:
-        if (e != GL_NONE && e != GL_COMPARE_R_TO_TEXTURE) break;
-        p->compare_mode = e;
-        return;
-    case GL_TEXTURE_COMPARE_FUNC: /* EXT_shadow_funcs: all eight */
-        if (!is_compare_func(e)) break;
-        p->compare_func = e;
-        return;
-    case GL_TEXTURE_MIN_LOD: p->min_lod = (float)v[0]; return;
-    case GL_TEXTURE_MAX_LOD: p->max_lod = (float)v[0]; return;
-    case GL_TEXTURE_BASE_LEVEL: case GL_TEXTURE_MAX_LEVEL: {
-        if (!(v[0] >= 0.0)) { /* 3.8.4: negative levels are INVALID_VALUE */
-            il_error(ctx, GL_INVALID_VALUE);
-            return;
-        }
-        GLint l = v[0] > 2147483647.0 ? 2147483647 : (GLint)v[0];
-        if (pname == GL_TEXTURE_BASE_LEVEL) p->base_level = l; else p->max_level = l;
-        return;
-    }
-    default:
-        il_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    il_error(ctx, GL_INVALID_ENUM); /* a value the parameter does not take */
-}
-
-/* How many values a glTexParameter pname carries (commands.txt) */
-int texparameter_pname_count(GLenum pname) { return pname == GL_TEXTURE_BORDER_COLOR ? 4 : 1; }
-
-static void tex_parameter(GLenum target, GLenum pname, const double v[4], int vector)
-{
-    IL_GET_CONTEXT();
-    IL_OUTSIDE_BEGIN_END();
-    texture_parameter(ctx, target, pname, v, vector);
-}
-
-void il_glTexParameterf(GLenum target, GLenum pname, GLfloat param)
-{ tex_parameter(target, pname, (const double[4]){ param, 0, 0, 0 }, 0); }
-void il_glTexParameteri(GLenum target, GLenum pname, GLint param)
-{ tex_parameter(target, pname, (const double[4]){ param, 0, 0, 0 }, 0); }
-
-void il_glTexParameterfv(GLenum target, GLenum pname, const GLfloat *params)
-{
-    if (!params) return;
-    int n = pname == GL_TEXTURE_BORDER_COLOR ? 4 : 1;
-    double v[4] = { 0, 0, 0, 0 };
-    for (int k = 0; k < n; k++) v[k] = params[k];
-    tex_parameter(target, pname, v, 1);
-}
-
-void il_glTexParameteriv(GLenum target, GLenum pname, const GLint *params)
-{
-    if (!params) return;
-    double v[4] = { params[0], 0, 0, 0 };
-    if (pname == GL_TEXTURE_BORDER_COLOR) /* 2.14.9-style: integers map to [-1, 1] */
-        for (int k = 0; k < 4; k++) v[k] = il_int_to_float(params[k]);
-    tex_parameter(target, pname, v, 1);
-}
-
-/* The values of a texture parameter; 0 if pname is unknown. */
-static int get_parameter(const struct il_texparams *p, GLenum pname, double v[4], int *is_color)
-{
-    *is_color = 0;
-    switch (pname) {
-    case GL_TEXTURE_MIN_FILTER: v[0] = p->min_filter; return 1;
-    case GL_TEXTURE_MAG_FILTER: v[0] = p->mag_filter; return 1;
-    case GL_TEXTURE_WRAP_S: v[0] = p->wrap[0]; return 1;
-    case GL_TEXTURE_WRAP_T: v[0] = p->wrap[1]; return 1;
-    case GL_TEXTURE_WRAP_R: v[0] = p->wrap[2]; return 1;
-    case GL_TEXTURE_BORDER_COLOR:
-        *is_color = 1;
-        for (int k = 0; k < 4; k++) v[k] = p->border_color[k];
-        return 4;
-    case GL_TEXTURE_PRIORITY: v[0] = p->priority; return 1;
-    case GL_TEXTURE_RESIDENT: v[0] = GL_TRUE; return 1;
-    case GL_TEXTURE_LOD_BIAS: v[0] = p->lod_bias; return 1;
-    case GL_GENERATE_MIPMAP: v[0] = p->generate_mipmap; return 1;
-    case GL_DEPTH_TEXTURE_MODE: v[0] = p->depth_mode; return 1;
-    case GL_TEXTURE_COMPARE_MODE: v[0] = p->compare_mode; return 1;
-    case GL_TEXTURE_COMPARE_FUNC: v[0] = p->compare_func; return 1;
-    case GL_TEXTURE_MIN_LOD: v[0] = p->min_lod; return 1;
-    case GL_TEXTURE_MAX_LOD: v[0] = p->max_lod; return 1;
-    case GL_TEXTURE_BASE_LEVEL: v[0] = p->base_level; return 1;
-    case GL_TEXTURE_MAX_LEVEL: v[0] = p->max_level; return 1;
-    default: return 0;
-    }
-}
-
-static int get_tex_parameter(GLenum target, GLenum pname, double v[4], int *is_color)
-{
-    IL_GET_CONTEXT(0);
-    IL_OUTSIDE_BEGIN_END(0);
-    int t = texture_target_index(target);
-    int n = t < 0 ? 0 : get_parameter(&ctx->bound[ctx->s.texture.active][t]->p, pname, v, is_color);
-    if (!n)
-        il_error(ctx, GL_INVALID_ENUM);
-    return n;
-}
-
-void il_glGetTexParameterfv(GLenum target, GLenum pname, GLfloat *params)
-{
-    double v[4];
-    int c, n = get_tex_parameter(target, pname, v, &c);
-    for (int k = 0; params && k < n; k++) params[k] = (GLfloat)v[k];
-}
-
-void il_glGetTexParameteriv(GLenum target, GLenum pname, GLint *params)
-{
-    double v[4];
-    int c, n = get_tex_parameter(target, pname, v, &c);
-    for (int k = 0; params && k < n; k++) /* 6.1.2: colours map linearly onto the integers */
-        params[k] = c ? il_norm_to_int(v[k]) : il_round_to_int(v[k]);
-}
-
-/* ---- level parameters and images (6.1.4) ---- */
-
-static int get_level_parameter(GLenum target, GLint level, GLenum pname, double *v)
-{
-    IL_GET_CONTEXT(0);
-    IL_OUTSIDE_BEGIN_END(0);
-    int face, proxy, t = image_target(target, 0, &face, &proxy);
-    if (t < 0 || target == GL_TEXTURE_CUBE_MAP) {
-        il_error(ctx, GL_INVALID_ENUM);
-        return 0;
-    }
-    if (level < 0 || level >= max_levels(t)) {
-        il_error(ctx, GL_INVALID_VALUE);
-        return 0;
-    }
-    const struct il_teximage *im = image_of(ctx, t, face, proxy, level);
-    GLenum b = im->base;
-    int has_rgb = b == GL_RGB || b == GL_RGBA, has_a = b == GL_ALPHA || b == GL_LUMINANCE_ALPHA || b == GL_RGBA;
-    int has_l = b == GL_LUMINANCE || b == GL_LUMINANCE_ALPHA, has_i = b == GL_INTENSITY;
-    switch (pname) {
-    case GL_TEXTURE_WIDTH: v[0] = im->width; return 1;
-    case GL_TEXTURE_HEIGHT: v[0] = im->height; return 1;
-    case GL_TEXTURE_DEPTH: v[0] = im->depth; return 1;
-    case GL_TEXTURE_BORDER: v[0] = im->border; return 1;
-    case GL_TEXTURE_INTERNAL_FORMAT: v[0] = im->internal_format; return 1;
-    case GL_TEXTURE_RED_SIZE: case GL_TEXTURE_GREEN_SIZE: case GL_TEXTURE_BLUE_SIZE: v[0] = has_rgb ? 8 : 0; return 1;
-    case GL_TEXTURE_ALPHA_SIZE: v[0] = has_a ? 8 : 0; return 1;
-    case GL_TEXTURE_LUMINANCE_SIZE: v[0] = has_l ? 8 : 0; return 1;
-    case GL_TEXTURE_INTENSITY_SIZE: v[0] = has_i ? 8 : 0; return 1;
-    case GL_TEXTURE_DEPTH_SIZE: v[0] = b == GL_DEPTH_COMPONENT ? 32 : 0; return 1;
-    case GL_TEXTURE_COMPRESSED: v[0] = GL_FALSE; return 1;
-    case GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
-        il_error(ctx, GL_INVALID_OPERATION); /* 6.1.4: not a compressed image */
-        return 0;
-    default:
-        il_error(ctx, GL_INVALID_ENUM);
-        return 0;
-    }
-}
-
-void il_glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat *params)
-{
-    double v[1];
-    if (get_level_parameter(target, level, pname, v) && params)
-        params[0] = (GLfloat)v[0];
-}
-
-void il_glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *params)
-{
-    double v[1];
-    if (get_level_parameter(target, level, pname, v) && params)
-        params[0] = (GLint)v[0];
-}
+/* ---- glGetTexImage (6.1.4) ---- */
 
 void il_glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, void *pixels)
 {
@@ -1225,7 +741,7 @@ void il_glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, vo
         il_error(ctx, e);
         return;
     }
-    const struct il_teximage *im = image_of(ctx, t, face, 0, level);
+    const struct il_teximage *im = texture_image_of(ctx, t, face, 0, level);
     if (im->base && (im->base == GL_DEPTH_COMPONENT) != (format == GL_DEPTH_COMPONENT)) {
         il_error(ctx, GL_INVALID_OPERATION); /* 6.1.4, GL 1.4 */
         return;
@@ -1246,35 +762,4 @@ void il_glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, vo
     pixel_pack_rgba(&ctx->client.pack, im->width, im->height, im->depth, format == GL_DEPTH_COMPONENT ? GL_RED : format,
                     type, img, pixels, 0);
     free(img);
-}
-
-/* ---- glPushAttrib(TEXTURE_BIT) and glPopAttrib ---- */
-
-void texture_attrib_save(struct il_context *ctx, struct il_state *saved)
-{
-    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
-        for (int t = 0; t < IL_TEX_TARGETS; t++)
-            saved->texture.unit[u].saved[t] = ctx->bound[u][t]->p;
-}
-
-void texture_attrib_restore(struct il_context *ctx, const struct il_state *o)
-{
-    GLuint active = o->texture.active;
-    names_lock(texture_names(ctx));
-    for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
-        ctx->s.texture.unit[u] = o->texture.unit[u];
-        for (int t = 0; t < IL_TEX_TARGETS; t++) {
-            /* the binding by name: an object deleted since is the default */
-            GLuint name = o->texture.unit[u].binding[t];
-            struct il_texobj *obj = name ? lookup(texture_names(ctx), name) : &ctx->default_texture[t];
-            if (!obj || (obj->target >= 0 && obj->target != t))
-                obj = &ctx->default_texture[t];
-            if (obj->target < 0)
-                obj->target = t;
-            bind(ctx, u, t, obj);
-            obj->p = o->texture.unit[u].saved[t];
-        }
-    }
-    names_unlock(texture_names(ctx));
-    ctx->s.texture.active = active;
 }
