@@ -64,6 +64,9 @@ add_test(NAME simd COMMAND test_simd)
 add_executable(test_sampler unit/test_sampler.c)
 target_link_libraries(test_sampler PRIVATE ilumina_static m)
 add_test(NAME sampler COMMAND test_sampler)
+add_executable(test_names unit/test_names.c)
+target_link_libraries(test_names PRIVATE ilumina_static m)
+add_test(NAME names COMMAND test_names)
 # The NEON kernel, cross-compiled and run under qemu where both are present
 # (tools/test.sh installs them); once, in the unsanitized tree.
 find_program(ILUMINA_AARCH64_CC aarch64-linux-gnu-gcc)
