@@ -3,9 +3,10 @@
  * Walks through the lesson this project starts from (shared/seed): each
  * concept is set up with the GL calls a student would write, printed as
  * they are made, and the vertex is lit through glRasterPos, which OpenGL
- * lights exactly like any vertex. Next to the colour GL returns, the
+ * lights exactly like any vertex. Under the colour GL returns, the
  * program prints the lesson's formula with the numbers filled in, computed
- * here by hand, so the two can be compared.
+ * here by hand for all four channels (red, green, blue and alpha), and
+ * compares the two channel by channel: the lesson fails if any differs.
  *
  * Build and run: see README.md ("quick start"). Runs on any OSMesa:
  * ilumina, or Mesa's libOSMesa. */
@@ -31,24 +32,40 @@ static void heading(int n, const char *es, const char *en)
 
 static void explain(const char *text) { printf("    %s\n", text); }
 
-static int mismatches;
+static int mismatches, compared;
 
 /* Light the current vertex state at (x, y, z), print the colour GL gives
- * and the red channel worked out by hand (clamped to [0, 1] as GL does). */
-static void show(const char *label, float x, float y, float z, double by_hand)
+ * and the colour worked out by hand (each channel clamped to [0, 1] as GL
+ * does), and compare all four channels. */
+static void show(const char *label, float x, float y, float z, double r, double g, double b, double a)
 {
+    static const char *names[4] = { "red", "green", "blue", "alpha" };
+    const double by_hand[4] = { r, g, b, a };
+    double want[4];
+    int clamped = 0;
+    for (int i = 0; i < 4; i++) {
+        want[i] = by_hand[i] < 0 ? 0 : by_hand[i] > 1 ? 1 : by_hand[i];
+        clamped |= want[i] != by_hand[i];
+    }
     GLfloat c[4];
     glRasterPos3f(x, y, z);
     glGetFloatv(GL_CURRENT_RASTER_COLOR, c);
-    double clamped = by_hand < 0 ? 0 : by_hand > 1 ? 1 : by_hand;
-    printf("    %-36s -> GL: (%.4f, %.4f, %.4f, %.4f)   by hand: %.4f", label, c[0], c[1], c[2], c[3], by_hand);
-    if (clamped != by_hand)
-        printf(", clamped to %.0f", clamped);
-    if (fabs(c[0] - clamped) > 1e-5) {
-        printf("   MISMATCH");
-        mismatches++;
-    }
-    printf("\n");
+    printf("    %-36s -> GL:      (%.4f, %.4f, %.4f, %.4f)\n", label, c[0], c[1], c[2], c[3]);
+    printf("    %-36s    by hand: (%.4f, %.4f, %.4f, %.4f)%s\n", "", r, g, b, a, clamped ? ", clamped to [0, 1]" : "");
+    int differ = 0;
+    for (int i = 0; i < 4; i++)
+        if (fabs(c[i] - want[i]) > 1e-5) {
+            printf("    MISMATCH in %s: GL gives %.6f, the formula %.6f\n", names[i], c[i], want[i]);
+            differ = 1;
+        }
+    mismatches += differ;
+    compared++;
+}
+
+/* the same value in red, green and blue, with the material's alpha */
+static void show_grey(const char *label, float x, float y, float z, double v, double alpha)
+{
+    show(label, x, y, z, v, v, v, alpha);
 }
 
 /* Start each step from the same baseline: lighting on, no light enabled,
@@ -85,14 +102,15 @@ int main(void)
     baseline();
     GLfloat emission[4] = { 0.3f, 0.2f, 0.1f, 1 };
     GL(glMaterialfv(GL_FRONT, GL_EMISSION, emission));
-    show("emission only", 0, 0, 0, 0.3);
+    explain("alpha is the diffuse alpha, 1 by default (see step 10)");
+    show("emission only", 0, 0, 0, 0.3, 0.2, 0.1, 1);
 
     heading(2, "Ambiente global", "global ambient x material ambient");
     baseline();
     GLfloat global[4] = { 0.5f, 0.5f, 0.5f, 1 };
     GL(glLightModelfv(GL_LIGHT_MODEL_AMBIENT, global));
     explain("material ambient is 0.2 by default: 0.5 x 0.2");
-    show("global ambient", 0, 0, 0, 0.5 * 0.2);
+    show_grey("global ambient", 0, 0, 0, 0.5 * 0.2, 1);
 
     heading(3, "Componente ambiente de una luz", "a light's ambient term");
     baseline();
@@ -101,7 +119,7 @@ int main(void)
     GL(glLightfv(GL_LIGHT0, GL_AMBIENT, amb));
     GL(glNormal3f(0, 0, -1));
     explain("the normal faces away from the light: only ambient, 0.6 x 0.2");
-    show("light ambient", 0, 0, 0, 0.6 * 0.2);
+    show_grey("light ambient", 0, 0, 0, 0.6 * 0.2, 1);
 
     heading(4, "Componente difusa", "diffuse: light x material x (n . L)");
     baseline();
@@ -112,7 +130,7 @@ int main(void)
         glNormal3f((float)sin(r), 0, (float)cos(r));
         char label[64];
         snprintf(label, sizeof label, "glNormal3f(sin %d, 0, cos %d)", deg, deg);
-        show(label, 0, 0, 0, 0.8 * cos(r) < 1e-12 ? 0 : 0.8 * cos(r));
+        show_grey(label, 0, 0, 0, 0.8 * cos(r) < 1e-12 ? 0 : 0.8 * cos(r), 1);
     }
 
     heading(5, "Componente especular y brillo", "specular and shininess");
@@ -130,7 +148,7 @@ int main(void)
         glMaterialf(GL_FRONT, GL_SHININESS, shininess[i]);
         char label[64];
         snprintf(label, sizeof label, "glMaterialf(GL_SHININESS, %g)", shininess[i]);
-        show(label, 0, 0, 0, pow(cos(M_PI / 8), shininess[i]));
+        show_grey(label, 0, 0, 0, pow(cos(M_PI / 8), shininess[i]), 1);
     }
 
     heading(6, "Atenuación", "attenuation 1/(kc + kl d + kq d^2), positional lights");
@@ -146,7 +164,7 @@ int main(void)
         double d = 4.0 - z, att = 1.0 / (1 + 0.25 * d + 0.05 * d * d);
         char label[64];
         snprintf(label, sizeof label, "vertex at distance %.0f", d);
-        show(label, 0, 0, (float)z, att * (0.6 * 0.2 + 0.8));
+        show_grey(label, 0, 0, (float)z, att * (0.6 * 0.2 + 0.8), 1);
     }
 
     heading(7, "Foco", "spotlight: cutoff and exponent");
@@ -164,7 +182,7 @@ int main(void)
         double want = cs >= cos(M_PI / 6) ? pow(cs, 8) * (0.6 * 0.2 + cs * 0.8) : 0;
         char label[64];
         snprintf(label, sizeof label, "vertex at x = %d, %4.1f deg off axis", x, acos(cs) * 180 / M_PI);
-        show(label, (float)x, 0, 0, want);
+        show_grey(label, (float)x, 0, 0, want, 1);
     }
 
     heading(8, "Luz direccional y luz posicional", "w = 0 and w = 1");
@@ -172,9 +190,9 @@ int main(void)
     GLfloat directional[4] = { 0, 0, 1, 0 }, positional[4] = { 0, 0, 1, 1 };
     GL(glEnable(GL_LIGHT0));
     GL(glLightfv(GL_LIGHT0, GL_POSITION, directional));
-    show("directional, vertex at x = 3", 3, 0, 0, 0.8);
+    show_grey("directional, vertex at x = 3", 3, 0, 0, 0.8, 1);
     GL(glLightfv(GL_LIGHT0, GL_POSITION, positional));
-    show("positional at (0,0,1), vertex at x = 3", 3, 0, 0, 0.8 / sqrt(10.0));
+    show_grey("positional at (0,0,1), vertex at x = 3", 3, 0, 0, 0.8 / sqrt(10.0), 1);
 
     heading(9, "GL_NORMALIZE", "normals are not normalized unless asked");
     baseline();
@@ -182,16 +200,16 @@ int main(void)
     GL(glEnable(GL_LIGHT0));
     GL(glMaterialfv(GL_FRONT, GL_DIFFUSE, dim));
     GL(glNormal3f(0, 0, 2));
-    show("normal of length 2", 0, 0, 0, 0.6);
+    show_grey("normal of length 2", 0, 0, 0, 0.6, 1);
     GL(glEnable(GL_NORMALIZE));
-    show("with GL_NORMALIZE", 0, 0, 0, 0.3);
+    show_grey("with GL_NORMALIZE", 0, 0, 0, 0.3, 1);
 
     heading(10, "Alfa", "alpha is the material's diffuse alpha");
     baseline();
     GLfloat translucent[4] = { 0.8f, 0.8f, 0.8f, 0.4f };
     GL(glEnable(GL_LIGHT0));
     GL(glMaterialfv(GL_FRONT, GL_DIFFUSE, translucent));
-    show("diffuse alpha 0.4", 0, 0, 0, 0.8);
+    show_grey("diffuse alpha 0.4", 0, 0, 0, 0.8, 0.4);
 
     heading(11, "Suma de todo", "everything at once, two lights");
     baseline();
@@ -207,14 +225,16 @@ int main(void)
     double c45 = cos(M_PI / 4);
     explain("red: emission 0.3 + global 0.5 x 0.2 + two lights 0.8 cos 45 each;");
     explain("green and blue: 0.2 or 0.1 + 0.1 + 0.8 cos 45 (the red light adds to red only)");
-    show("both lights", 0, 0, 0, 0.3 + 0.1 + 0.8 * c45 + 0.8 * c45);
+    show("both lights", 0, 0, 0, 0.3 + 0.1 + 0.8 * c45 + 0.8 * c45, 0.2 + 0.1 + 0.8 * c45,
+         0.1 + 0.1 + 0.8 * c45, 1);
 
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(ctx);
     if (mismatches) {
-        printf("\n%d values differ from the hand formulas\n", mismatches);
+        printf("\n%d of the %d colours differ from the hand formulas in at least one channel\n", mismatches, compared);
         return 1;
     }
-    printf("\nEvery colour GL gave equals the lesson's formula, worked by hand.\n");
+    printf("\nAll %d colours GL gave equal the lesson's formula, worked by hand, in all four channels\n"
+           "(red, green, blue and alpha, each to within 0.00001).\n", compared);
     return 0;
 }
