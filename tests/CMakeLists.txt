@@ -18,6 +18,15 @@ foreach(t defaults errors attrib osmesa lighting raster feedback lists paths pix
   target_link_libraries(test_${t} PRIVATE ilumina m)
   add_test(NAME ${t} COMMAND test_${t})
 endforeach()
+# The shadow model (tests/common/shadow.h) sees the setters it models
+# through the linker: each is wrapped in the random tests' programs.
+set(shadow_wrapped glClearColor glDepthFunc glDepthMask glCullFace glFrontFace glShadeModel glLineWidth glPointSize
+    glMatrixMode glAlphaFunc glStencilFunc glEnable glDisable glLightf glLighti glLightfv glLightiv glMaterialf
+    glMateriali glMaterialfv glMaterialiv glPushAttrib glPopAttrib glBegin glEnd glNewList glEndList glCallList
+    glCallLists OSMesaCreateContext OSMesaCreateContextExt OSMesaCreateContextAttribs OSMesaDestroyContext)
+list(TRANSFORM shadow_wrapped PREPEND "LINKER:--wrap=" OUTPUT_VARIABLE shadow_wraps)
+target_sources(test_stress PRIVATE common/shadow.c)
+target_link_options(test_stress PRIVATE ${shadow_wraps})
 # The fuzz interpreter (tests/fuzz/fuzz.h): bytes to calls of every entry
 # point, its table generated from src/entry/entries.h and the GL headers.
 # fuzz_corpus replays the regression corpus and fuzz_random a fixed set of
@@ -40,14 +49,15 @@ if(Python3_FOUND AND ILUMINA_GLEXT_H)
                                 ${CMAKE_CURRENT_BINARY_DIR}/enums_gen.inc)
   target_include_directories(fuzz_calls PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${ILUMINA_OSMESA_INCLUDE})
   target_link_libraries(fuzz_calls PUBLIC ilumina m)
-  add_executable(fuzz_replay fuzz/replay.c)
+  add_executable(fuzz_replay fuzz/replay.c common/shadow.c)
   target_link_libraries(fuzz_replay PRIVATE fuzz_calls)
+  target_link_options(fuzz_replay PRIVATE ${shadow_wraps})
   add_test(NAME fuzz_corpus COMMAND fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
   add_test(NAME fuzz_random COMMAND fuzz_replay --random 2000 1)
   if(ILUMINA_FUZZ)
-    add_executable(fuzz_gl fuzz/fuzz_gl.c)
+    add_executable(fuzz_gl fuzz/fuzz_gl.c common/shadow.c)
     target_link_libraries(fuzz_gl PRIVATE fuzz_calls)
-    target_link_options(fuzz_gl PRIVATE -fsanitize=fuzzer)
+    target_link_options(fuzz_gl PRIVATE -fsanitize=fuzzer ${shadow_wraps})
     set(ILUMINA_FUZZ_SECONDS 60 CACHE STRING "How long the fuzz test fuzzes")
     add_test(NAME fuzz COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.sh $<TARGET_FILE:fuzz_gl>
                                ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus ${ILUMINA_FUZZ_SECONDS})

@@ -7,9 +7,13 @@
  *
  * With FUZZ_TRACE set, each call's name and result go to stderr.
  *
- * Prints how many inputs and calls ran; a crash, a sanitizer report or a
- * leak fails it. */
+ * After every call the shadow model (tests/common/shadow.h) checks the
+ * error flag and the state it models, and aborts on a broken invariant.
+ *
+ * Prints how many inputs and calls ran; a crash, a broken invariant, a
+ * sanitizer report or a leak fails it. */
 #include "fuzz.h"
+#include "../common/shadow.h"
 
 #include <dirent.h>
 #include <stdio.h>
@@ -32,12 +36,20 @@ static void trace(void *data, const char *name, long long result)
         fclose(fp);
     }
     (void)data;
+    shadow_after_call(name);
     fprintf(stderr, "%s -> %lld", name, result);
     if (resident * 4096 > peak + (64 << 20)) {
         peak = resident * 4096;
         fprintf(stderr, "  [resident %ld MB]", peak >> 20);
     }
     fprintf(stderr, "\n");
+}
+
+static void check(void *data, const char *name, long long result)
+{
+    (void)data;
+    (void)result;
+    shadow_after_call(name);
 }
 
 static int run_file(const char *path)
@@ -107,8 +119,7 @@ static int run_path(const char *path)
 int main(int argc, char **argv)
 {
     int status = 0;
-    if (getenv("FUZZ_TRACE"))
-        options.after = trace;
+    options.after = getenv("FUZZ_TRACE") ? trace : check;
     if (argc == 2 && strcmp(argv[1], "--entries") == 0) {
         for (int i = 0; i < fz_entry_count(); i++) printf("%s\n", fz_entry_name(i));
         return 0;
@@ -129,7 +140,7 @@ int main(int argc, char **argv)
     } else {
         for (int i = 1; i < argc; i++) status |= run_path(argv[i]);
     }
-    printf("fuzz_replay: %ld inputs, %ld calls of %d entry points: %s\n", inputs, calls, fz_entry_count(),
-           status ? "FAILED" : "1 passed, 0 failed");
+    printf("fuzz_replay: %ld inputs, %ld calls of %d entry points, %ld checked against the shadow model: %s\n", inputs,
+           calls, fz_entry_count(), shadow_checked(), status ? "FAILED" : "1 passed, 0 failed");
     return status;
 }

@@ -9,7 +9,13 @@
  * crash or trip the sanitizers (the ASan+UBSan tree runs it too). The
  * client buffers are large enough for every size drawn here, so every read
  * the library makes is of the caller's memory. Seeded: the same calls every
- * run. A first step toward issue 8's fuzzer. */
+ * run. A first step toward issue 8's fuzzer.
+ *
+ * After every call the shadow model (tests/common/shadow.h, linked with
+ * the setters it models wrapped) checks that the error flag holds a GL
+ * error and that the modelled state is what the last valid setter set,
+ * and aborts if not: so the test fails on a wrong answer, not only on a
+ * crash. */
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -17,6 +23,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <stdint.h>
+#include "../common/shadow.h"
 static uint64_t s = 88172645463325252ull;
 static uint32_t rnd(void) { s ^= s << 13; s ^= s >> 7; s ^= s << 17; return (uint32_t)s; }
 static const GLenum enums[] = { GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_PROXY_TEXTURE_2D, GL_PROXY_TEXTURE_1D, GL_PROXY_TEXTURE_3D,
@@ -28,7 +35,11 @@ static const GLenum enums[] = { GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_
  GL_TEXTURE_LOD_BIAS, GL_DEPTH_TEXTURE_MODE, GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE, GL_MODULATE, GL_DECAL, GL_BLEND, GL_REPLACE, GL_ADD,
  GL_COMBINE_RGB, GL_DOT3_RGBA, GL_SRC0_RGB, GL_TEXTURE1, GL_TEXTURE0, GL_TEXTURE5, GL_S, GL_T, GL_R, GL_Q, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP, GL_REFLECTION_MAP, GL_OBJECT_PLANE,
  GL_EYE_PLANE, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_R, GL_TEXTURE_FILTER_CONTROL, 0, 12345, GL_TEXTURE_WIDTH, GL_TEXTURE_INTERNAL_FORMAT, GL_TEXTURE_DEPTH_SIZE,
- GL_POINTS, GL_TRIANGLES, GL_QUADS, GL_POLYGON, GL_LINES, GL_FOG_COORD_SRC, GL_FOG_COORD, GL_POINT_DISTANCE_ATTENUATION, GL_POINT_SIZE_MIN };
+ GL_POINTS, GL_TRIANGLES, GL_QUADS, GL_POLYGON, GL_LINES, GL_FOG_COORD_SRC, GL_FOG_COORD, GL_POINT_DISTANCE_ATTENUATION, GL_POINT_SIZE_MIN,
+ GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_SHININESS, GL_AMBIENT_AND_DIFFUSE, GL_SPOT_CUTOFF, GL_SPOT_EXPONENT, GL_LINEAR_ATTENUATION,
+ GL_POSITION, GL_FRONT, GL_BACK, GL_FRONT_AND_BACK, GL_CW, GL_CCW, GL_FLAT, GL_SMOOTH, GL_LESS, GL_EQUAL, GL_ALWAYS, GL_GEQUAL, GL_MODELVIEW,
+ GL_PROJECTION, GL_TEXTURE, GL_LIGHTING, GL_LIGHT1, GL_CULL_FACE, GL_DEPTH_TEST, GL_COLOR_MATERIAL, GL_NORMALIZE, GL_ALPHA_TEST, GL_DITHER,
+ GL_STENCIL_TEST, GL_CLIP_PLANE2 };
 static GLenum E(void) { return enums[rnd() % (sizeof enums / sizeof enums[0])]; }
 static int I(void) { static const int v[] = { 0, 1, 2, 3, 4, 5, 8, 16, 33, 64, -1, -5, 100000, 0x7fffffff, 6, 7 }; return v[rnd() % 16]; }
 static int S(void) { static const int v[] = { 0, 1, 2, 4, 8, 16, 32, 3, 5, -1, 6, 10, 18, 34, 64, 66 }; return v[rnd() % 16]; }
@@ -48,7 +59,7 @@ int main(int argc, char **argv) {
     glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, rnd() % 4 ? 0 : (int)(rnd() % 70)); glPixelStorei(GL_UNPACK_SKIP_IMAGES, (int)(rnd() % 2));
     glPixelStorei(GL_PACK_ROW_LENGTH, rnd() % 4 ? 0 : (int)(rnd() % 70));
     float fv[4] = { F(), F(), F(), F() }; int iv[4] = { I(), I(), I(), I() };
-    switch (rnd() % 42) {
+    switch (rnd() % 43) {
     case 0: glTexImage2D(E(), S() % 8, (GLint)E(), S(), S(), rnd() % 3, E(), E(), P()); break;
     case 1: glTexImage1D(E(), S() % 8, (GLint)E(), S(), rnd() % 3, E(), E(), P()); break;
     case 2: glTexImage3D(E(), S() % 8, (GLint)E(), S() % 18, S() % 18, S() % 18, rnd() % 3, E(), E(), P()); break;
@@ -103,10 +114,13 @@ int main(int argc, char **argv) {
              glViewport(I() % 100, I() % 100, I(), I()); glDepthRange(F(), F()); glScissor(I(), I(), I(), I()); break;
     case 41: { GLfloat out[16]; glGetFloatv(E(), out); glGetLightfv(E(), E(), out); glGetMaterialfv(E(), E(), out);
                glGetTexEnvfv(E(), E(), out); glGetTexGenfv(E(), E(), out); glIsEnabled(E()); glGetString(E()); break; }
+    case 42: glDepthFunc(E()); glCullFace(E()); glFrontFace(E()); glShadeModel(E()); glMatrixMode(E()); glDepthMask((GLboolean)(rnd() % 3));
+             glClearColor(F(), F(), F(), F()); glLightf(GL_LIGHT0 + rnd() % 9, E(), F()); glMaterialf(E(), E(), F()); glLineWidth(F());
+             glPointSize(F()); glAlphaFunc(E(), F()); glStencilFunc(E(), I(), (GLuint)rnd()); glEnable(E()); break;
     }
-    glGetError();
+    shadow_after_call("the iteration's last call");
   }
   OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
   OSMesaDestroyContext(c); free(big);
-  printf("test_stress: %ld random calls, no crash\n", iters); return 0;
+  printf("test_stress: %ld random iterations, no crash, %ld calls checked against the shadow model\n", iters, shadow_checked()); return 0;
 }
