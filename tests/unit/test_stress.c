@@ -83,7 +83,10 @@ int main(int argc, char **argv) {
     case 20: glReadPixels(I() % 70 - 4, I() % 70 - 4, S(), S(), E(), E(), P()); break;
     case 21: glPointParameterfv(E(), fv); glPointSize(F()); break;
     case 22: { GLuint l = glGenLists(1); glNewList(l, rnd() % 2 ? GL_COMPILE : GL_COMPILE_AND_EXECUTE); glTexImage2D(E(), S() % 8, (GLint)E(), S(), S(), 0, E(), E(), P()); glBindTexture(E(), names[rnd() % 4]); glTexSubImage2D(E(), 0, 0, 0, S(), S(), E(), E(), P()); glEndList(); glCallList(l); glDeleteLists(l, 1); break; }
-    case 23: glPushAttrib(GL_ALL_ATTRIB_BITS); glPopAttrib(); break;
+    case 23: { static const GLbitfield bits[] = { GL_ALL_ATTRIB_BITS, GL_LIGHTING_BIT, GL_ENABLE_BIT, GL_POLYGON_BIT, GL_LINE_BIT, GL_COLOR_BUFFER_BIT };
+               for (int k = (int)(rnd() % 20); k > 0; k--) { glPushAttrib(bits[rnd() % 6]); glLineWidth(F()); glCullFace(E()); glEnable(E()); }
+               for (int k = (int)(rnd() % 20); k > 0; k--) glPopAttrib();
+               break; }
     case 24: { static float v[300]; for (int k = 0; k < 300; k++) v[k] = F() * 0.01f; static GLuint ix[64]; for (int k = 0; k < 64; k++) ix[k] = rnd() % 100;
                glVertexPointer(3, GL_FLOAT, 0, v); glTexCoordPointer(2, GL_FLOAT, 0, v); glEnableClientState(GL_VERTEX_ARRAY); glEnableClientState(GL_TEXTURE_COORD_ARRAY);
                glDrawElements(E(), (int)(rnd() % 64), GL_UNSIGNED_INT, ix); glDrawArrays(E(), 0, (int)(rnd() % 100)); break; }
@@ -103,7 +106,7 @@ int main(int argc, char **argv) {
                glMap2f(E(), F(), F(), 4, (GLint)(rnd() % 5), F(), F(), 16, (GLint)(rnd() % 5), pts); glMapGrid2f((GLint)(rnd() % 9), 0, 1, (GLint)(rnd() % 9), 0, 1);
                glEnable(GL_MAP2_VERTEX_3); glEnable(GL_AUTO_NORMAL); glEvalMesh2(E(), 0, I() % 9, 0, I() % 9); break; }
     case 36: { static const GLuint ln[16] = { 1, 2, 3, 200, 4, 5, 6, 7, 0, 9, 1, 2, 3, 4, 5, 6 }; /* 64 bytes: 16 names of any type */
-               GLuint l = glGenLists(3); glNewList(l + rnd() % 3, GL_COMPILE); glCallList(l); glColor3f(F(), F(), F()); glEndList();
+               GLuint l = glGenLists(3); glNewList(l + rnd() % 3, GL_COMPILE); glCallList(l); glColor3f(F(), F(), F()); glLineWidth(F()); glEnable(E()); glEndList();
                glListBase((GLuint)(rnd() % 4)); glCallLists((GLsizei)(rnd() % 16), E(), ln); glDeleteLists(l, 3); break; }
     case 37: for (int k = 0; k < (int)(rnd() % 40); k++) glPushMatrix(); for (int k = 0; k < (int)(rnd() % 40); k++) glPopMatrix();
              glPushAttrib(GL_ALL_ATTRIB_BITS); glPushClientAttrib(GL_CLIENT_ALL_ATTRIB_BITS); glPopClientAttrib(); glPopAttrib(); break;
@@ -115,7 +118,7 @@ int main(int argc, char **argv) {
     case 41: { GLfloat out[16]; glGetFloatv(E(), out); glGetLightfv(E(), E(), out); glGetMaterialfv(E(), E(), out);
                glGetTexEnvfv(E(), E(), out); glGetTexGenfv(E(), E(), out); glIsEnabled(E()); glGetString(E()); break; }
     case 42: glDepthFunc(E()); glCullFace(E()); glFrontFace(E()); glShadeModel(E()); glMatrixMode(E()); glDepthMask((GLboolean)(rnd() % 3));
-             glClearColor(F(), F(), F(), F()); glLightf(GL_LIGHT0 + rnd() % 9, E(), F()); glMaterialf(E(), E(), F()); glLineWidth(F());
+             glClearColor(F(), F(), F(), F()); glLightf(GL_LIGHT0 + rnd() % 9, rnd() % 2 ? E() : GL_SPOT_CUTOFF + rnd() % 5, F()); glMaterialf(E(), E(), F()); glLineWidth(F());
              glPointSize(F()); glAlphaFunc(E(), F()); glStencilFunc(E(), I(), (GLuint)rnd()); glEnable(E()); break;
     }
     shadow_after_call("the iteration's last call");
