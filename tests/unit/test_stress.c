@@ -75,7 +75,7 @@ int main(int argc, char **argv) {
     case 12: glTexEnvi(E(), E(), rnd() % 2 ? (GLint)E() : I()); break;
     case 13: glTexGenfv(E(), E(), fv); break;
     case 14: glActiveTexture(E()); break;
-    case 15: { glBegin(E()); for (int k = 0; k < (int)(rnd() % 12); k++) { glMultiTexCoord4fv(E(), fv); glTexCoord4f(F(), F(), F(), F()); glFogCoordf(F()); glVertex3f(F() * 0.01f, F() * 0.01f, F() * 0.01f); } glEnd(); break; }
+    case 15: { glBegin(E()); for (int k = 0; k < (int)(rnd() % 12); k++) { glMultiTexCoord4fv(E(), fv); glTexCoord4f(F(), F(), F(), F()); glFogCoordf(F()); glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, F()); glVertex3f(F() * 0.01f, F() * 0.01f, F() * 0.01f); } glEnd(); break; }
     case 16: glGetTexImage(E(), S() % 8, E(), E(), P()); break;
     case 17: { GLint v[4]; glGetTexLevelParameteriv(E(), S() % 14, E(), v); glGetTexParameteriv(E(), E(), v); break; }
     case 18: glDeleteTextures(1, &names[rnd() % 4]); glGenTextures(1, &names[rnd() % 4]); break;
