@@ -18,6 +18,7 @@
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -63,6 +64,16 @@ static const struct { GLenum cap; GLbitfield group; int on; } caps[] = {
     { GL_POINT_SMOOTH, GL_POINT_BIT, 0 }, { GL_AUTO_NORMAL, GL_EVAL_BIT, 0 },
 };
 #define NCAPS (int)(sizeof caps / sizeof caps[0])
+/* GL 1.4's other capabilities (table 6.x), which glEnable must take but
+ * the model does not follow (per texture unit, or evaluator state) */
+static const GLenum other_caps[] = {
+    GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T,
+    GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q, GL_MAP1_COLOR_4, GL_MAP1_INDEX, GL_MAP1_NORMAL, GL_MAP1_TEXTURE_COORD_1,
+    GL_MAP1_TEXTURE_COORD_2, GL_MAP1_TEXTURE_COORD_3, GL_MAP1_TEXTURE_COORD_4, GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4,
+    GL_MAP2_COLOR_4, GL_MAP2_INDEX, GL_MAP2_NORMAL, GL_MAP2_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_2,
+    GL_MAP2_TEXTURE_COORD_3, GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_COLOR_SUM,
+    GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_ALPHA_TO_ONE, GL_SAMPLE_COVERAGE, GL_INDEX_LOGIC_OP,
+};
 #define NLIGHTS 8  /* GL_MAX_LIGHTS is at least 8; the model knows these */
 #define NPLANES 6  /* GL_MAX_CLIP_PLANES is at least 6 */
 
@@ -240,7 +251,6 @@ static struct model *model_current(void)
 #define E_ANY 127u
 
 static void fail(const char *fmt, ...) __attribute__((format(printf, 1, 2), noreturn));
-#include <stdarg.h>
 static void fail(const char *fmt, ...)
 {
     va_list ap;
@@ -621,9 +631,12 @@ static void set_cap(GLenum cap, int on, const char *name, void (*real)(GLenum))
     double v[4] = { on };
     int slot = slot_find(K_ENABLE, 0, cap);
     change(&c, slot, v, 0);
-    int light = cap >= GL_LIGHT0 && cap < GL_LIGHT0 + NLIGHTS, plane = cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + NPLANES;
+    int known = slot >= 0;
+    for (size_t i = 0; i < sizeof other_caps / sizeof other_caps[0]; i++)
+        known |= cap == other_caps[i];
     int was = enabled(m, GL_COLOR_MATERIAL);
-    after_setter(m, slot >= 0 || light || plane ? E_NONE : E_NONE | E_ENUM, 0, &c);
+    /* any other: an extension's, or not a capability */
+    after_setter(m, known ? E_NONE : E_NONE | E_ENUM, 0, &c);
     if (cap == GL_COLOR_MATERIAL && (was || on)) /* 2.14.3: the material follows the colour */
         forget_materials(m);
 }
@@ -634,15 +647,17 @@ void __wrap_glDisable(GLenum cap) { set_cap(cap, 0, "glDisable", __real_glDisabl
 static int light_param(GLenum p, int vector)
 {
     switch (p) {
-    case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_POSITION: return vector ? (p == GL_POSITION ? 4 : 4) : 0;
+    case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_POSITION: return vector ? 4 : 0;
     case GL_SPOT_DIRECTION: return vector ? 3 : 0;
     case GL_SPOT_EXPONENT: case GL_SPOT_CUTOFF: case GL_CONSTANT_ATTENUATION: case GL_LINEAR_ATTENUATION:
     case GL_QUADRATIC_ATTENUATION: return 1;
     default: return 0;
     }
 }
-/* v: the values as given; colour: they were integers, mapped (table 2.6) */
-static void set_light(const char *name, GLenum light, GLenum p, const double *v, int vector, int from_int)
+/* v: the values as given; from_int: they were integers, and colours are
+ * mapped (table 2.6). GL_POSITION and GL_SPOT_DIRECTION are checked for
+ * their errors only: the modelview matrix transforms them. */
+static void set_light(GLenum light, GLenum p, const double *v, int vector, int from_int)
 {
     struct model *m = model_current();
     if (!m) return;
@@ -670,7 +685,6 @@ static void set_light(const char *name, GLenum light, GLenum p, const double *v,
             for (int k = 0; k < 4; k++) w[k] = (2 * w[k] + 1) / 4294967295.0;
         change(&c, slot_find(K_LIGHT, light, p), w, nan ? 2 : from_int && colour ? 1 : 0);
     }
-    (void)name;
     after_setter(m, allowed, 0, &c);
 }
 void __wrap_glLightf(GLenum l, GLenum p, GLfloat x)
@@ -678,14 +692,14 @@ void __wrap_glLightf(GLenum l, GLenum p, GLfloat x)
     before("glLightf");
     __real_glLightf(l, p, x);
     double v[4] = { x };
-    set_light("glLightf", l, p, v, 0, 0);
+    set_light(l, p, v, 0, 0);
 }
 void __wrap_glLighti(GLenum l, GLenum p, GLint x)
 {
     before("glLighti");
     __real_glLighti(l, p, x);
     double v[4] = { (GLfloat)x };
-    set_light("glLighti", l, p, v, 0, 0);
+    set_light(l, p, v, 0, 0);
 }
 void __wrap_glLightfv(GLenum l, GLenum p, const GLfloat *x)
 {
@@ -694,7 +708,7 @@ void __wrap_glLightfv(GLenum l, GLenum p, const GLfloat *x)
     double v[4] = { 0 };
     for (int k = 0; x && k < n; k++) v[k] = x[k];
     __real_glLightfv(l, p, x);
-    set_light("glLightfv", l, p, x ? v : NULL, 1, 0);
+    set_light(l, p, x ? v : NULL, 1, 0);
 }
 void __wrap_glLightiv(GLenum l, GLenum p, const GLint *x)
 {
@@ -704,7 +718,7 @@ void __wrap_glLightiv(GLenum l, GLenum p, const GLint *x)
     int colour = p == GL_AMBIENT || p == GL_DIFFUSE || p == GL_SPECULAR;
     for (int k = 0; x && k < n; k++) v[k] = colour ? (double)x[k] : (double)(GLfloat)x[k];
     __real_glLightiv(l, p, x);
-    set_light("glLightiv", l, p, x ? v : NULL, 1, 1);
+    set_light(l, p, x ? v : NULL, 1, 1);
 }
 
 /* materials: 2.14.2; allowed between Begin and End */
