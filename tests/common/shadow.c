@@ -810,6 +810,8 @@ void __wrap_glPushAttrib(GLbitfield mask)
     unsigned allowed = m->depth == m->max_depth ? E_OVERFLOW : E_NONE | E_MEMORY;
     if (!(e & allowed))
         fail("it raised error bit 0x%x at depth %d of %d, the specification allows 0x%x", e, m->depth, m->max_depth, allowed);
+    if (getenv("SHADOW_TRACE"))
+        fprintf(stderr, "shadow: %ld glPushAttrib(0x%x): error bit 0x%x at depth %d\n", calls_checked, mask, e, m->depth);
     if (e == E_NONE) {
         struct frame *fr = &m->stack[m->depth++];
         fr->mask = mask;
@@ -827,6 +829,9 @@ void __wrap_glPopAttrib(void)
     unsigned allowed = m->depth == 0 ? E_UNDERFLOW : E_NONE;
     if (!(e & allowed))
         fail("it raised error bit 0x%x at depth %d, the specification allows 0x%x", e, m->depth, allowed);
+    if (getenv("SHADOW_TRACE"))
+        fprintf(stderr, "shadow: %ld glPopAttrib: error bit 0x%x at depth %d, mask 0x%x\n", calls_checked, e, m->depth,
+                m->depth ? m->stack[m->depth - 1].mask : 0);
     if (e != E_NONE) return;
     int was = enabled(m, GL_COLOR_MATERIAL);
     struct frame *fr = &m->stack[--m->depth];

@@ -21,7 +21,10 @@
  * glPushAttrib/glPopAttrib (a stack of its own) and the OSMesa contexts
  * (one model each). What it cannot follow exactly (a list's replay,
  * colour material, a NaN) it learns from the library's getters at the
- * next check, after checking the value is in its valid range. */
+ * next check, after checking the value is in its valid range.
+ *
+ * With SHADOW_TRACE set, each modelled setter's error and the attribute
+ * stack's pushes and pops go to stderr. */
 #ifndef IL_TEST_SHADOW_H
 #define IL_TEST_SHADOW_H
 
