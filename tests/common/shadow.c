@@ -469,7 +469,8 @@ static void after_setter(struct model *m, unsigned allowed, int in_begin, struct
         fprintf(stderr, "shadow: %ld %s%s: error bit 0x%x, allowed 0x%x, compiling 0x%x\n", calls_checked, current_call,
                 current_args, e, allowed, m->compiling);
     if (m->compiling == GL_COMPILE) {
-        /* 5.4: recorded, not executed; the errors are the replay's */
+        /* 5.4: recorded, not executed: the state is unchanged (the errors are the replay's) */
+        for (int i = 0; i < c->n; i++) check_slot(m, c->slot[i]);
         return;
     }
     if (!(e & allowed))
