@@ -148,6 +148,22 @@ int main(void)
     glEdgeFlagPointerEXT(0, -1, edges);
     CHECK_ERROR(GL_INVALID_VALUE);
 
+    /* 6.1.20: glPopAttrib restores the groups its glPushAttrib saved,
+     * whatever was pushed after them and popped since (stress's shadow
+     * model found Mesa keeping the capability enabled here) */
+    glDisable(GL_ALPHA_TEST);
+    glDisable(GL_DEPTH_TEST);
+    glPushAttrib(GL_ENABLE_BIT);
+    glPushAttrib(GL_LIGHTING_BIT);
+    glEnable(GL_ALPHA_TEST);
+    glEnable(GL_DEPTH_TEST);
+    glPopAttrib();
+    CHECK(glIsEnabled(GL_ALPHA_TEST) && glIsEnabled(GL_DEPTH_TEST), "LIGHTING_BIT's pop changed the enables");
+    glPopAttrib();
+    CHECK(!glIsEnabled(GL_ALPHA_TEST) && !glIsEnabled(GL_DEPTH_TEST), "ENABLE_BIT's pop under a nested push kept: alpha %d depth %d",
+          glIsEnabled(GL_ALPHA_TEST), glIsEnabled(GL_DEPTH_TEST));
+    CHECK_ERROR(GL_NO_ERROR);
+
     fixture_end(c);
     return check_finish("departures");
 }
