@@ -36,6 +36,7 @@ add_library(ilumina_objs OBJECT
   vertex/batch.c
   vertex/pipeline.c
   vertex/texgen.c
+  vertex/validate.c
   raster/framebuffer.c
   raster/fragment.c
   raster/triangle.c

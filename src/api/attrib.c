@@ -86,5 +86,5 @@ void attrib_restore(struct il_context *ctx, const struct il_state *o, GLbitfield
     if (s->lighting.color_material)
         material_track_color(ctx);
     framebuffer_select(ctx); /* DRAW_BUFFER, READ_BUFFER */
-    ctx->dirty = IL_DIRTY_ALL;
+    ctx->new_state = IL_NEW_ALL;
 }

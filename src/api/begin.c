@@ -1,7 +1,8 @@
 /* begin.c: glBegin and glEnd (2.6.1, 2.6.3).
  *
- * glBegin starts a batch; glVertex fills it; glEnd lights what is still
- * unlit and sends the batch through the pipeline. Vertex arrays and
+ * glBegin brings the derived state up to date (validate_draw) and starts a
+ * batch; glVertex fills it; glEnd lights what is still unlit and sends the
+ * batch through the pipeline. Vertex arrays and
  * display lists draw through begin_primitive/end_primitive. */
 #include "api/api.h"
 
@@ -9,6 +10,7 @@
 
 #include "vertex/batch.h"
 #include "vertex/pipeline.h"
+#include "vertex/validate.h"
 
 int begin_primitive(struct il_context *ctx, GLenum mode)
 {
@@ -16,10 +18,11 @@ int begin_primitive(struct il_context *ctx, GLenum mode)
         il_error(ctx, GL_INVALID_ENUM);
         return 0;
     }
+    validate_draw(ctx);
     ctx->in_begin = GL_TRUE;
     ctx->begin_mode = mode;
     batch_reset(ctx->batch);
-    ctx->batch->reads = batch_reads(ctx);
+    ctx->batch->reads = ctx->draw_reads;
     return 1;
 }
 

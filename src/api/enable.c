@@ -1,7 +1,9 @@
 /* enable.c: glEnable, glDisable, glIsEnabled (2.x, table 6.x "Enable" rows).
  *
- * One table maps each capability to the flag it switches and the dirty bit
- * it touches; glPushAttrib(GL_ENABLE_BIT) walks the same list. */
+ * One table maps each capability to the flag it switches
+ * (enable_flag) and, for those that derived state reads, the new-state bit
+ * it sets (cap_new_state); glPushAttrib(GL_ENABLE_BIT) walks the same
+ * list. */
 #include "api/api.h"
 
 #include "api/lists.h"
@@ -68,6 +70,22 @@ GLboolean *enable_flag(struct il_state *s, GLenum cap)
     }
 }
 
+/* The IL_NEW_* bits (state/context.h) of what derived state reads of cap;
+ * 0 for the caps only the rasterizer reads, which draw the triangles
+ * queued before they change (IL_OUTSIDE_BEGIN_END). */
+static unsigned cap_new_state(GLenum cap)
+{
+    switch (cap) {
+    case GL_LIGHTING: return IL_NEW_LIGHTING_MODE;
+    case GL_COLOR_MATERIAL: return IL_NEW_LIGHTING;
+    case GL_TEXTURE_1D:
+    case GL_TEXTURE_2D:
+    case GL_TEXTURE_3D:
+    case GL_TEXTURE_CUBE_MAP: return IL_NEW_TEXTURE;
+    default: return cap >= GL_LIGHT0 && cap < GL_LIGHT0 + IL_MAX_LIGHTS ? IL_NEW_LIGHTING : 0;
+    }
+}
+
 static void set_cap(GLenum cap, GLboolean value)
 {
     IL_GET_CONTEXT();
@@ -87,7 +105,7 @@ static void set_cap(GLenum cap, GLboolean value)
     if (*flag == value)
         return;
     *flag = value;
-    ctx->dirty |= IL_DIRTY_LIGHTS;
+    ctx->new_state |= cap_new_state(cap);
     if (cap == GL_COLOR_MATERIAL && value) /* 2.14.3: tracking starts now */
         material_track_color(ctx);
 }

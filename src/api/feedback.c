@@ -191,6 +191,7 @@ GLint il_glRenderMode(GLenum mode)
     }
     ctx->render_mode = mode;
     ctx->sink = mode == GL_FEEDBACK ? &feedback_sink : mode == GL_SELECT ? &select_sink : NULL;
+    ctx->new_state |= IL_NEW_RENDER_MODE;
     if (mode == GL_SELECT) {
         ctx->select.count = 0;
         ctx->select.hits = 0;

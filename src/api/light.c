@@ -72,7 +72,7 @@ static void light_store(struct il_context *ctx, struct il_light *l, GLenum pname
     case GL_LINEAR_ATTENUATION: l->attenuation[1] = (float)v[0]; break;
     case GL_QUADRATIC_ATTENUATION: l->attenuation[2] = (float)v[0]; break;
     }
-    ctx->dirty |= IL_DIRTY_LIGHTS;
+    ctx->new_state |= IL_NEW_LIGHTING;
 }
 
 /* scalar: called through glLightf/glLighti, which take single values only. */
@@ -151,21 +151,21 @@ static void light_model_set(GLenum pname, const double *v, int scalar)
     case GL_LIGHT_MODEL_AMBIENT:
         if (scalar) break;
         for (int k = 0; k < 4; k++) lg->model_ambient[k] = (float)v[k];
-        ctx->dirty |= IL_DIRTY_LIGHTS;
+        ctx->new_state |= IL_NEW_LIGHTING;
         return;
     case GL_LIGHT_MODEL_LOCAL_VIEWER:
         lg->local_viewer = (float)v[0] != 0.0f;
-        ctx->dirty |= IL_DIRTY_LIGHTS;
+        ctx->new_state |= IL_NEW_LIGHTING;
         return;
     case GL_LIGHT_MODEL_TWO_SIDE:
         lg->two_side = (float)v[0] != 0.0f;
-        ctx->dirty |= IL_DIRTY_LIGHTS;
+        ctx->new_state |= IL_NEW_LIGHTING;
         return;
     case GL_LIGHT_MODEL_COLOR_CONTROL: {
         if (v[0] != (double)GL_SINGLE_COLOR && v[0] != (double)GL_SEPARATE_SPECULAR_COLOR) break;
         GLenum e = (GLenum)v[0];
         lg->color_control = e;
-        ctx->dirty |= IL_DIRTY_LIGHTS;
+        ctx->new_state |= IL_NEW_LIGHTING | IL_NEW_LIGHTING_MODE;
         return;
     }
     }
@@ -256,7 +256,7 @@ void material_track_color(struct il_context *ctx)
     for (int f = 0; f < 2; f++)
         if (faces & (1u << f))
             material_store(&lg->material[f], bits, ctx->s.current.color);
-    ctx->dirty |= IL_DIRTY_LIGHTS;
+    ctx->new_state |= IL_NEW_LIGHTING;
 }
 
 /* glMaterial is allowed between glBegin and glEnd (2.6.3). */
@@ -298,7 +298,7 @@ static void material_set(GLenum face, GLenum pname, const double *v, int scalar)
             material_store(&lg->material[f], b, c);
         }
     }
-    ctx->dirty |= IL_DIRTY_LIGHTS;
+    ctx->new_state |= IL_NEW_LIGHTING;
 }
 
 void il_glMaterialf(GLenum face, GLenum pname, GLfloat param)

@@ -31,7 +31,7 @@ static il_mat4 *current_stack(struct il_context *ctx, int **depth, int *max)
 static void matrix_changed(struct il_context *ctx)
 {
     if (ctx->s.transform.matrix_mode == GL_MODELVIEW)
-        ctx->dirty |= IL_DIRTY_MODELVIEW;
+        ctx->new_state |= IL_NEW_MODELVIEW;
 }
 
 /* C = C M */

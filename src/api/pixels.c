@@ -16,6 +16,7 @@
 #include "explain/explain.h"
 #include "raster/framebuffer.h"
 #include "raster/raster.h"
+#include "vertex/validate.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -343,7 +344,7 @@ static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum form
     memcpy(colors[1], cur->raster_secondary, sizeof colors[1]);
     /* 3.6.5: the fragments take the raster texture coordinates */
     struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
-    texture_prepare(ctx);
+    validate_draw(ctx);
     if (ctx->texturing)
         raster_constant_texcoords(ctx, (const float (*)[4])cur->raster_texcoord, tc);
     for (GLsizei j = 0; j < h; j++) {
@@ -498,7 +499,7 @@ void bitmap_draw(struct il_context *ctx, GLsizei w, GLsizei h, GLfloat xorig, GL
         float colors[2][4];
         memcpy(colors[0], cur->raster_color, sizeof colors[0]);
         memcpy(colors[1], cur->raster_secondary, sizeof colors[1]);
-        texture_prepare(ctx); /* 3.7: bitmap fragments are textured with the raster texture coordinates */
+        validate_draw(ctx); /* 3.7: bitmap fragments are textured with the raster texture coordinates */
         struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
         if (ctx->texturing)
             raster_constant_texcoords(ctx, (const float (*)[4])cur->raster_texcoord, tc);

@@ -11,13 +11,14 @@
 #include "vertex/light.h"
 #include "vertex/texgen.h"
 #include "vertex/transform.h"
+#include "vertex/validate.h"
 
 static void raster_pos(float x, float y, float z, float w)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
-    if (ctx->dirty)
-        derive_update(ctx);
+    if (ctx->new_state) /* the lighting and the normal matrix */
+        validate_draw(ctx);
     struct il_current_group *cur = &ctx->s.current;
 
     double ex, ey, ez, ew;

@@ -70,6 +70,7 @@ int explain_start(struct il_context *ctx, int x, int y)
     e->next_tag = 1;
     e->hooks = &hooks;
     ctx->explain = e;
+    ctx->new_state |= IL_NEW_RENDER_MODE; /* the draws read every attribute */
     if (ctx->in_begin) { /* begun inside glBegin/glEnd: the vertices so far may lack their colours */
         if (!(ctx->batch->reads & BATCH_READS_COLORS))
             ctx->batch->stored_from = ctx->batch->n;
@@ -92,6 +93,7 @@ void explain_free(struct il_context *ctx)
     free(e);
     ctx->explain = NULL;
     ctx->explain_tag = 0;
+    ctx->new_state |= IL_NEW_RENDER_MODE;
 }
 
 /* ---- the vertex stage ---- */

@@ -3,7 +3,8 @@
  * Texels are RGBA8 (api/texture.c); they are filtered in double, in a
  * fixed order, and the result is one double colour per unit. Nothing here
  * depends on the CPU or the libc. Completeness (3.8.10) is decided here
- * too, at each draw (texture_prepare). */
+ * too, at each draw while a target is enabled (texture_prepare, called by
+ * validate_draw). */
 #include "raster/texture.h"
 
 #include "core/math.h"
@@ -69,6 +70,7 @@ int texture_complete(const struct il_texobj *o, int t)
 void texture_prepare(struct il_context *ctx)
 {
     ctx->texturing = 0;
+    ctx->texture_enabled = 0;
     for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
         struct il_texactive *a = &ctx->texactive[u];
         const struct il_texunit *tu = &ctx->s.texture.unit[u];
@@ -78,6 +80,7 @@ void texture_prepare(struct il_context *ctx)
         for (int t = IL_TEX_TARGETS - 1; t >= 0; t--)
             if (tu->enabled[t]) {
                 const struct il_texobj *o = ctx->bound[u][t];
+                ctx->texture_enabled = 1;
                 int levels = texture_complete(o, t);
                 if (levels) {
                     a->tex = o;

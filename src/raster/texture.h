@@ -19,8 +19,9 @@ static inline int texture_max_levels(int t)
 /* levels a unit samples from base_level, 0 if incomplete (3.8.10) */
 int texture_complete(const struct il_texobj *o, int target);
 
-/* Decide which units texture at the next draw: ctx->texactive and
- * ctx->texturing. Cheap; call before each primitive batch or rectangle. */
+/* Decide which units texture at the next draw: ctx->texactive,
+ * ctx->texturing and ctx->texture_enabled. validate_draw
+ * (vertex/validate.h) calls it. */
 void texture_prepare(struct il_context *ctx);
 
 struct il_texcoord {

@@ -7,7 +7,8 @@
  * flags. Defaults are in defaults.c, and nowhere else.
  *
  * Below the state: matrix stacks, the attribute stack, the error flag,
- * Begin/End bookkeeping, derived state (derive.c) and the bound
+ * Begin/End bookkeeping, derived state (the IL_NEW_* bits, derive.c,
+ * vertex/validate.h) and the bound
  * framebuffers (framebuffer.h). */
 #ifndef IL_STATE_CONTEXT_H
 #define IL_STATE_CONTEXT_H
@@ -342,11 +343,29 @@ struct il_client_state {
 
 #define IL_MAX_CLIENT_ATTRIB_DEPTH 16
 
-/* Dirty bits: setters mark, derive.c rebuilds just before a vertex is lit. */
+/* New-state bits (ctx->new_state). A setter's store function sets the bits
+ * of what it changed; validate_draw (vertex/validate.h), at the start of
+ * every draw, rebuilds the derived state they name and clears them. Each
+ * bit names the state it covers and, after "->", what is derived from it. */
 enum {
-    IL_DIRTY_LIGHTS = 1u << 0,    /* lights, materials, light model */
-    IL_DIRTY_MODELVIEW = 1u << 1, /* the normal matrix */
-    IL_DIRTY_ALL = 0xffffffffu
+    /* LIGHTING_BIT: the lights, the materials, the light model, the
+     * LIGHTi and COLOR_MATERIAL enables -> ctx->derived's lights and faces
+     * (derive.c). The one bit set inside glBegin/glEnd (glMaterial, glColor
+     * under COLOR_MATERIAL): the vertices given before are lit first */
+    IL_NEW_LIGHTING = 1u << 0,
+    /* the top of the modelview stack -> ctx->derived's normal matrix */
+    IL_NEW_MODELVIEW = 1u << 1,
+    /* the texture targets' enables (TEXTURE_BIT, ENABLE_BIT) -> which
+     * units texture (texactive, texturing; raster/texture.c) and
+     * draw_reads. Bindings and the objects themselves set no bit: see
+     * validate_draw */
+    IL_NEW_TEXTURE = 1u << 2,
+    /* glRenderMode's mode and sink, the inspector on or off -> draw_reads */
+    IL_NEW_RENDER_MODE = 1u << 5,
+    /* the LIGHTING enable and LIGHT_MODEL_COLOR_CONTROL (LIGHTING_BIT):
+     * whether vertices are lit, and with a secondary colour -> draw_reads */
+    IL_NEW_LIGHTING_MODE = 1u << 7,
+    IL_NEW_ALL = 0xffffffffu
 };
 
 /* Lighting state precomputed for one face (2.14.1): everything that is
@@ -448,6 +467,7 @@ struct il_context {
     struct il_texobj proxy[IL_TEX_TARGETS];                        /* PROXY_TEXTURE_* (no texels) */
     struct il_texactive texactive[IL_MAX_TEXTURE_UNITS];
     int texturing;                           /* some unit is on (texture_prepare) */
+    int texture_enabled;                     /* some unit has a target enabled (texture_prepare) */
 
     struct il_client_state client;
     struct { GLbitfield mask; struct il_client_state saved; } client_attrib[IL_MAX_CLIENT_ATTRIB_DEPTH];
@@ -497,8 +517,11 @@ struct il_context {
         int depth;
     } select;
 
-    unsigned dirty;
-    struct il_derived derived;
+    /* Derived state (validate_draw, vertex/validate.h): the bits of what
+     * changed since the last draw, and what is derived from the state */
+    unsigned new_state;                      /* IL_NEW_* */
+    struct il_derived derived;               /* lighting (derive.c) */
+    unsigned draw_reads;                     /* what a draw stores of a vertex (batch_reads, vertex/batch.h) */
 
     /* Framebuffers (state/framebuffer.h): framebuffer 0, whose planes the
      * platform layer provides; the bound draw and read framebuffers; and
@@ -546,7 +569,8 @@ void state_init_defaults(struct il_state *s);
 void texparams_defaults(struct il_texparams *p); /* a new texture object's (table 6.23) */
 void context_init(struct il_context *ctx);
 
-/* derive.c */
+/* derive.c: rebuilds what IL_NEW_LIGHTING and IL_NEW_MODELVIEW name (of
+ * those set) and clears them; validate_draw calls it. */
 void derive_update(struct il_context *ctx);
 /* One face's terms for material m under the lights of d (derive_update's own). */
 void derive_face_terms(const struct il_lighting_group *lg, const struct il_derived *d,

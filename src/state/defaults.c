@@ -219,6 +219,6 @@ void context_init(struct il_context *ctx)
     ctx->attrib_depth = 0;
     ctx->error = GL_NO_ERROR;
     ctx->in_begin = GL_FALSE;
-    ctx->dirty = IL_DIRTY_ALL;
+    ctx->new_state = IL_NEW_ALL;
     ctx->draw_fb = ctx->read_fb = &ctx->winsys_fb; /* framebuffer 0 bound (DRAW_ and READ_FRAMEBUFFER_BINDING 0) */
 }

@@ -1,6 +1,8 @@
-/* derive.c: state precomputed for the vertex stage, rebuilt lazily.
- * Setters mark ctx->dirty; derive_update runs just before vertices are lit
- * and rebuilds only what changed. */
+/* derive.c: the lighting state precomputed for the vertex stage (2.11.3,
+ * 2.14.1): the enabled lights' terms, each face's products of material and
+ * light, the normal matrix. Setters set IL_NEW_LIGHTING or
+ * IL_NEW_MODELVIEW; derive_update, called by validate_draw
+ * (vertex/validate.h), rebuilds only what those name. */
 #include "state/context.h"
 
 #include "core/math.h"
@@ -64,13 +66,13 @@ void derive_face_terms(const struct il_lighting_group *lg, const struct il_deriv
 void derive_update(struct il_context *ctx)
 {
     struct il_derived *d = &ctx->derived;
-    if (ctx->dirty & IL_DIRTY_MODELVIEW) {
+    if (ctx->new_state & IL_NEW_MODELVIEW) {
         mat3_inverse_of_upper(il_top_modelview(ctx)->m, d->normal_matrix);
         const double *q = d->normal_matrix; /* 2.11.3: third row of M^-1 */
         double len = il_sqrt(q[6] * q[6] + q[7] * q[7] + q[8] * q[8]);
         d->rescale = len > 0.0 ? 1.0 / len : 0.0;
     }
-    if (ctx->dirty & IL_DIRTY_LIGHTS) {
+    if (ctx->new_state & IL_NEW_LIGHTING) {
         const struct il_lighting_group *lg = &ctx->s.lighting;
         d->nlights = 0;
         for (int i = 0; i < IL_MAX_LIGHTS; i++)
@@ -84,5 +86,5 @@ void derive_update(struct il_context *ctx)
         derive_face_terms(lg, d, &lg->material[IL_FRONT], &d->face[IL_FRONT]);
         derive_face_terms(lg, d, &lg->material[IL_BACK], &d->face[IL_BACK]);
     }
-    ctx->dirty = 0;
+    ctx->new_state &= ~(unsigned)(IL_NEW_LIGHTING | IL_NEW_MODELVIEW);
 }

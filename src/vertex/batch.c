@@ -8,6 +8,7 @@
 #include "state/inspector.h"
 #include "vertex/light.h"
 #include "vertex/transform.h"
+#include "vertex/validate.h"
 
 #include <stdint.h>
 #include <stdlib.h>
@@ -232,8 +233,8 @@ void batch_light_pending(struct il_context *ctx)
     struct il_batch *b = ctx->batch;
     if (b->failed || b->lit >= b->n)
         return;
-    if (ctx->dirty)
-        derive_update(ctx);
+    if (ctx->new_state & IL_NEW_LIGHTING) /* glMaterial, or glColor under COLOR_MATERIAL, inside glBegin/glEnd */
+        validate_draw(ctx);
     size_t s = b->lit, n = b->n - s;
     if (ctx->explain)
         explain_note_lighting(ctx, s, b->n);

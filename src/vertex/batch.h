@@ -44,7 +44,8 @@ struct il_batch {
      * first from 0. With no runs the batch is one primitive. */
     size_t *run_end, nruns, runs_cap;
     /* The attributes besides position, normal, fog coordinate and edge
-     * flag that the draw reads (batch_reads, at begin_primitive): the
+     * flag that the draw reads (ctx->draw_reads, which validate_draw keeps
+     * from batch_reads, copied at begin_primitive): the
      * others need not be stored, and those who fill the batch may skip
      * them. stored_from: the first vertex from which every attribute is
      * stored (the inspector, begun inside glBegin/glEnd, reads colours). */
@@ -57,7 +58,9 @@ enum {
     BATCH_READS_TEX0 = 2,        /* unit u's texture coordinates: BATCH_READS_TEX0 << u */
     BATCH_READS_ALL = ~0u,
 };
-/* Which of those attributes a draw made under the context's state reads:
+/* Which of those attributes a draw made under the context's state reads
+ * (validate_draw keeps it in ctx->draw_reads, on IL_NEW_LIGHTING_MODE,
+ * IL_NEW_TEXTURE and IL_NEW_RENDER_MODE):
  * the colours unless lighting is on, a unit's texture coordinates when a
  * target of it is enabled; all of them in feedback and select modes and
  * while the inspector is on. None of it can change inside glBegin/glEnd. */

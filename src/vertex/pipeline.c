@@ -8,6 +8,7 @@
 #include "vertex/batch.h"
 #include "vertex/texgen.h"
 #include "vertex/transform.h"
+#include "vertex/validate.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -694,7 +695,8 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
 {
     struct il_batch *b = ctx->batch;
     struct stage st = { .ctx = ctx, .b = b, .src = { .mode = mode, .index = -1 } };
-    texture_prepare(ctx);
+    if (ctx->new_state) /* set inside glBegin/glEnd (the inspector begun there) */
+        validate_draw(ctx);
     const struct il_sink *sink = ctx->sink ? ctx->sink : &raster_sink;
     st.sink = sink;
     st.explaining = ctx->explain && sink->explained;
