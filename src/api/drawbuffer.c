@@ -69,6 +69,7 @@ void framebuffer_select(struct il_context *ctx)
     planes_take(&ctx->draw_planes, dfb, first, draw > 0 ? first->data : NULL, also);
     const struct il_plane *source = plane_of(rfb, read > 0 ? read : BUF_FRONT);
     planes_take(&ctx->read_planes, rfb, source, source->data, NULL);
+    ctx->new_state |= IL_NEW_RASTER; /* the window systems call it too, with triangles queued */
 }
 
 void il_glDrawBuffer(GLenum mode)

@@ -198,7 +198,6 @@ const struct il_sink raster_sink = {
     .point = raster_point, .line = raster_line, .polygon = raster_polygon,
     .reads = raster_reads,
     .explained = 1,
-    .begin_draw = raster_begin_draw,
     .end_draw = raster_end_draw,
     .bounds = raster_bounds,
     .polygon_slot = raster_fan_slot,

@@ -20,7 +20,8 @@
  * each draw, keeps a few untextured triangles for the next draw's, or
  * hands the queue to the pool's other threads and returns at once (the
  * next draw's vertices are then processed while it is drawn);
- * raster_begin_draw, at the start of a draw, draws the queue first if the
+ * raster_check_queue, called by validate_draw at the start of a draw when
+ * IL_NEW_RASTER is set (state/context.h), draws the queue first if the
  * state it was made under has changed. Everything else that draws, reads
  * the buffers or changes the state flushes first: IL_OUTSIDE_BEGIN_END,
  * lines and points, list replay, and the window systems (platform/). raster_discard forgets the queue (a context being
@@ -38,7 +39,7 @@ void raster_fan(struct il_context *ctx, const struct il_wvert *const *v, int n, 
 struct il_wvert *raster_fan_slot(struct il_context *ctx);
 void raster_fan_commit(struct il_context *ctx, int n, const int32_t *sx, const int32_t *sy, double zoffset, int fan);
 void raster_flush(struct il_context *ctx);
-void raster_begin_draw(struct il_context *ctx);
+void raster_check_queue(struct il_context *ctx);
 void raster_end_draw(struct il_context *ctx);
 void raster_discard(struct il_context *ctx);
 /* The region fragments may land in: the framebuffer, cut by the scissor. */

@@ -86,7 +86,7 @@ unsigned raster_reads(const struct il_context *ctx)
 
 void raster_state_init(struct il_context *ctx, struct il_raster_state *rs)
 {
-    memset(rs, 0, sizeof *rs); /* padding too: raster_begin_draw compares them whole */
+    memset(rs, 0, sizeof *rs); /* padding too: raster_check_queue compares them whole */
     const struct il_planes *fb = &ctx->draw_planes;
     const struct il_depth_group *dg = &ctx->s.depth;
     const struct il_lighting_group *lg = &ctx->s.lighting;
@@ -839,7 +839,7 @@ static void raster_handoff(struct il_context *ctx)
     pending_update(ctx);
 }
 
-void raster_begin_draw(struct il_context *ctx)
+void raster_check_queue(struct il_context *ctx)
 {
     struct il_tri_queue *q = ctx->tris;
     if (!q || q->n == 0)

@@ -362,6 +362,14 @@ enum {
     IL_NEW_TEXTURE = 1u << 2,
     /* glRenderMode's mode and sink, the inspector on or off -> draw_reads */
     IL_NEW_RENDER_MODE = 1u << 5,
+    /* what the rasterizer reads (raster_state_init) may have changed while
+     * triangles are queued: a command that changes it draws the queue
+     * first (IL_OUTSIDE_BEGIN_END), except the vertex-stage ones
+     * (IL_OUTSIDE_BEGIN_END_VERTEX_STAGE), a change of the draw planes
+     * (framebuffer_select, also called by the window systems) and of the
+     * units that texture (validate_draw) -> the queue is compared with the
+     * state now, and drawn first if it was made under another */
+    IL_NEW_RASTER = 1u << 6,
     /* the LIGHTING enable and LIGHT_MODEL_COLOR_CONTROL (LIGHTING_BIT):
      * whether vertices are lit, and with a secondary colour -> draw_reads */
     IL_NEW_LIGHTING_MODE = 1u << 7,
@@ -605,9 +613,14 @@ void raster_flush(struct il_context *ctx);
  * triangles are queued (the matrices, the lights, the shading model,
  * facing, culling and polygon modes, clip planes): queued triangles need
  * not be drawn first. Such a command's row in src/entry/commands.txt has
- * the vertex flag, which a display list's replay follows. (raster_begin_draw still compares the state the
- * rasterizer reads at each draw.) */
+ * the vertex flag, which a display list's replay follows. It sets
+ * IL_NEW_RASTER, so that the next draw compares the queue's state with the
+ * state now (none of these commands changes what the rasterizer reads
+ * today; one that did would still leave no queue drawn with stale state). */
 #define IL_OUTSIDE_BEGIN_END_VERTEX_STAGE(ret) \
-    do { if (ctx->in_begin) { il_error(ctx, GL_INVALID_OPERATION); return ret; } } while (0)
+    do { \
+        if (ctx->in_begin) { il_error(ctx, GL_INVALID_OPERATION); return ret; } \
+        ctx->new_state |= IL_NEW_RASTER; \
+    } while (0)
 
 #endif

@@ -724,8 +724,6 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
         il_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
-    if (sink->begin_draw)
-        sink->begin_draw(ctx);
     if (!parallel_walk(&st, mode, el, n))
         walk_draw(&st, mode, el, n);
     if (sink->end_draw) /* (the recorders: nothing is queued, glRenderMode drew the queue) */

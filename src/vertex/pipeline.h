@@ -53,8 +53,7 @@ struct il_sink {
     /* The inspector (state/inspector.h) explains what this sink draws:
      * its primitives are candidates. */
     int explained;
-    /* A draw begins and ends (the rasterizer's queue, raster.h). */
-    void (*begin_draw)(struct il_context *ctx);
+    /* A draw ends (the rasterizer's queue, raster.h). */
     void (*end_draw)(struct il_context *ctx);
     /* The box test: the region fragments may land in. The pipeline drops
      * a filled polygon of inside vertices that covers no pixel centre

@@ -1,7 +1,7 @@
 /* validate.c: see validate.h. */
 #include "vertex/validate.h"
 
-#include "raster/texture.h"
+#include "raster/raster.h"
 #include "vertex/batch.h"
 
 void validate_draw(struct il_context *ctx)
@@ -18,9 +18,19 @@ void validate_draw(struct il_context *ctx)
      * hold, and only an enable (IL_NEW_TEXTURE) can change that. Inside
      * glBegin/glEnd (glMaterial, glColor under COLOR_MATERIAL: lighting
      * only) the units stay as glBegin decided. */
-    if ((ns & IL_NEW_TEXTURE) || (ctx->texture_enabled && !ctx->in_begin))
+    if ((ns & IL_NEW_TEXTURE) || (ctx->texture_enabled && !ctx->in_begin)) {
+        int was = ctx->texturing;
         texture_prepare(ctx);
+        if (ctx->texturing != was)
+            ns |= IL_NEW_RASTER;
+    }
     if (ns & (IL_NEW_LIGHTING_MODE | IL_NEW_TEXTURE | IL_NEW_RENDER_MODE))
         ctx->draw_reads = batch_reads(ctx);
+    /* The queued triangles are drawn with the state the rasterizer read
+     * when the first came. A command that changes that state draws them
+     * first, except those named under IL_NEW_RASTER: then the state now is
+     * read again and compared with the queue's (raster.h). */
+    if (ns & IL_NEW_RASTER)
+        raster_check_queue(ctx);
     ctx->new_state = 0;
 }
