@@ -78,6 +78,8 @@ static unsigned cap_new_state(GLenum cap)
     switch (cap) {
     case GL_LIGHTING: return IL_NEW_LIGHTING_MODE;
     case GL_COLOR_MATERIAL: return IL_NEW_LIGHTING;
+    case GL_FOG:
+    case GL_COLOR_SUM: return IL_NEW_FOG;
     case GL_TEXTURE_1D:
     case GL_TEXTURE_2D:
     case GL_TEXTURE_3D:

@@ -45,6 +45,7 @@ void il_glPolygonMode(GLenum face, GLenum mode)
     }
     if (face != GL_BACK) ctx->s.polygon.mode[0] = mode;
     if (face != GL_FRONT) ctx->s.polygon.mode[1] = mode;
+    ctx->new_state |= IL_NEW_POLYGON;
 }
 
 void il_glPolygonOffset(GLfloat factor, GLfloat units)

@@ -360,7 +360,12 @@ enum {
      * draw_reads. Bindings and the objects themselves set no bit: see
      * validate_draw */
     IL_NEW_TEXTURE = 1u << 2,
-    /* glRenderMode's mode and sink, the inspector on or off -> draw_reads */
+    /* FOG and COLOR_SUM (FOG_BIT, ENABLE_BIT) -> sink_reads */
+    IL_NEW_FOG = 1u << 3,
+    /* POLYGON_MODE (POLYGON_BIT) -> sink_reads */
+    IL_NEW_POLYGON = 1u << 4,
+    /* glRenderMode's mode and sink, the inspector on or off -> draw_reads,
+     * sink_reads */
     IL_NEW_RENDER_MODE = 1u << 5,
     /* what the rasterizer reads (raster_state_init) may have changed while
      * triangles are queued: a command that changes it draws the queue
@@ -371,7 +376,8 @@ enum {
      * state now, and drawn first if it was made under another */
     IL_NEW_RASTER = 1u << 6,
     /* the LIGHTING enable and LIGHT_MODEL_COLOR_CONTROL (LIGHTING_BIT):
-     * whether vertices are lit, and with a secondary colour -> draw_reads */
+     * whether vertices are lit, and with a secondary colour ->
+     * draw_reads, sink_reads */
     IL_NEW_LIGHTING_MODE = 1u << 7,
     IL_NEW_ALL = 0xffffffffu
 };
@@ -530,6 +536,7 @@ struct il_context {
     unsigned new_state;                      /* IL_NEW_* */
     struct il_derived derived;               /* lighting (derive.c) */
     unsigned draw_reads;                     /* what a draw stores of a vertex (batch_reads, vertex/batch.h) */
+    unsigned sink_reads;                     /* what the sink reads of one (il_sink.reads, vertex/pipeline.h) */
 
     /* Framebuffers (state/framebuffer.h): framebuffer 0, whose planes the
      * platform layer provides; the bound draw and read framebuffers; and

@@ -48,8 +48,9 @@ struct stage {
      * storage (the rasterizer's queue), not copied there from the stack */
     int direct, in_slot;         /* in_slot: this polygon's window vertices are the queue's */
     /* what the sink reads of an inside polygon's vertices besides
-     * position, depth, w and the primary colour (il_sink.reads; the
-     * others are set to 0, not copied): everything for the inspector */
+     * position, depth, w and the primary colour (ctx->sink_reads, which
+     * validate_draw keeps from il_sink.reads; the others are set to 0, not
+     * copied): everything for the inspector */
     int need_secondary, need_fog, need_edges;
     /* the inspector watches this draw (ctx->explain, and a sink it
      * explains), and what it is told of each primitive (inspector.h) */
@@ -705,9 +706,7 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
     st.flat = st.src.flat = ctx->s.lighting.shade_model == GL_FLAT;
     st.first_convention = ctx->s.lighting.provoking_vertex == GL_FIRST_VERTEX_CONVENTION;
     setup_planes(&st);
-    unsigned reads = sink->reads ? sink->reads(ctx) : IL_SINK_READS_ALL;
-    if (ctx->explain) /* the inspector reads every vertex whole */
-        reads |= IL_SINK_READS_ALL;
+    unsigned reads = ctx->sink_reads; /* validate_draw's */
     for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
         st.need[u] = ctx->texactive[u].tex || (u == 0 && (reads & IL_SINK_READS_TEX0));
     st.need_secondary = (reads & IL_SINK_READS_SECONDARY) != 0;

@@ -48,7 +48,9 @@ struct il_sink {
     /* What the sink reads of a vertex besides window x, y, z, w, the
      * primary colour and the texture coordinates of the units that
      * texture (IL_SINK_READS_*; the others are 0, not computed). NULL:
-     * IL_SINK_READS_ALL. */
+     * IL_SINK_READS_ALL. validate_draw keeps it in ctx->sink_reads: it may
+     * read only state whose setters set IL_NEW_LIGHTING_MODE, IL_NEW_FOG or
+     * IL_NEW_POLYGON (state/context.h). */
     unsigned (*reads)(const struct il_context *ctx);
     /* The inspector (state/inspector.h) explains what this sink draws:
      * its primitives are candidates. */

@@ -26,6 +26,13 @@ void validate_draw(struct il_context *ctx)
     }
     if (ns & (IL_NEW_LIGHTING_MODE | IL_NEW_TEXTURE | IL_NEW_RENDER_MODE))
         ctx->draw_reads = batch_reads(ctx);
+    if (ns & (IL_NEW_LIGHTING_MODE | IL_NEW_FOG | IL_NEW_POLYGON | IL_NEW_RENDER_MODE)) {
+        const struct il_sink *sink = ctx->sink ? ctx->sink : &raster_sink;
+        unsigned r = sink->reads ? sink->reads(ctx) : IL_SINK_READS_ALL;
+        if (ctx->explain) /* the inspector reads every vertex whole */
+            r |= IL_SINK_READS_ALL;
+        ctx->sink_reads = r;
+    }
     /* The queued triangles are drawn with the state the rasterizer read
      * when the first came. A command that changes that state draws them
      * first, except those named under IL_NEW_RASTER: then the state now is
