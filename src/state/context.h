@@ -7,7 +7,8 @@
  * flags. Defaults are in defaults.c, and nowhere else.
  *
  * Below the state: matrix stacks, the attribute stack, the error flag,
- * Begin/End bookkeeping, derived state (derive.c) and the bound
+ * Begin/End bookkeeping, derived state (the IL_NEW_* bits, derive.c,
+ * vertex/validate.h) and the bound
  * framebuffers (framebuffer.h). */
 #ifndef IL_STATE_CONTEXT_H
 #define IL_STATE_CONTEXT_H
@@ -342,11 +343,43 @@ struct il_client_state {
 
 #define IL_MAX_CLIENT_ATTRIB_DEPTH 16
 
-/* Dirty bits: setters mark, derive.c rebuilds just before a vertex is lit. */
+/* New-state bits (ctx->new_state). A setter's store function sets the bits
+ * of what it changed; validate_draw (vertex/validate.h), at the start of
+ * every draw, rebuilds the derived state they name and clears them. Each
+ * bit names the state it covers and, after "->", what is derived from it. */
 enum {
-    IL_DIRTY_LIGHTS = 1u << 0,    /* lights, materials, light model */
-    IL_DIRTY_MODELVIEW = 1u << 1, /* the normal matrix */
-    IL_DIRTY_ALL = 0xffffffffu
+    /* LIGHTING_BIT: the lights, the materials, the light model, the
+     * LIGHTi and COLOR_MATERIAL enables -> ctx->derived's lights and faces
+     * (derive.c). The one bit set inside glBegin/glEnd (glMaterial, glColor
+     * under COLOR_MATERIAL): the vertices given before are lit first */
+    IL_NEW_LIGHTING = 1u << 0,
+    /* the top of the modelview stack -> ctx->derived's normal matrix */
+    IL_NEW_MODELVIEW = 1u << 1,
+    /* the texture targets' enables (TEXTURE_BIT, ENABLE_BIT) -> which
+     * units texture (texactive, texturing; raster/texture.c) and
+     * draw_reads. Bindings and the objects themselves set no bit: see
+     * validate_draw */
+    IL_NEW_TEXTURE = 1u << 2,
+    /* FOG and COLOR_SUM (FOG_BIT, ENABLE_BIT) -> sink_reads */
+    IL_NEW_FOG = 1u << 3,
+    /* POLYGON_MODE (POLYGON_BIT) -> sink_reads */
+    IL_NEW_POLYGON = 1u << 4,
+    /* glRenderMode's mode and sink, the inspector on or off -> draw_reads,
+     * sink_reads */
+    IL_NEW_RENDER_MODE = 1u << 5,
+    /* what the rasterizer reads (raster_state_init) may have changed while
+     * triangles are queued: a command that changes it draws the queue
+     * first (IL_OUTSIDE_BEGIN_END), except the vertex-stage ones
+     * (IL_OUTSIDE_BEGIN_END_VERTEX_STAGE), a change of the draw planes
+     * (framebuffer_select, also called by the window systems) and of the
+     * units that texture (validate_draw) -> the queue is compared with the
+     * state now, and drawn first if it was made under another */
+    IL_NEW_RASTER = 1u << 6,
+    /* the LIGHTING enable and LIGHT_MODEL_COLOR_CONTROL (LIGHTING_BIT):
+     * whether vertices are lit, and with a secondary colour ->
+     * draw_reads, sink_reads */
+    IL_NEW_LIGHTING_MODE = 1u << 7,
+    IL_NEW_ALL = 0xffffffffu
 };
 
 /* Lighting state precomputed for one face (2.14.1): everything that is
@@ -448,6 +481,7 @@ struct il_context {
     struct il_texobj proxy[IL_TEX_TARGETS];                        /* PROXY_TEXTURE_* (no texels) */
     struct il_texactive texactive[IL_MAX_TEXTURE_UNITS];
     int texturing;                           /* some unit is on (texture_prepare) */
+    int texture_enabled;                     /* some unit has a target enabled (texture_prepare) */
 
     struct il_client_state client;
     struct { GLbitfield mask; struct il_client_state saved; } client_attrib[IL_MAX_CLIENT_ATTRIB_DEPTH];
@@ -497,8 +531,12 @@ struct il_context {
         int depth;
     } select;
 
-    unsigned dirty;
-    struct il_derived derived;
+    /* Derived state (validate_draw, vertex/validate.h): the bits of what
+     * changed since the last draw, and what is derived from the state */
+    unsigned new_state;                      /* IL_NEW_* */
+    struct il_derived derived;               /* lighting (derive.c) */
+    unsigned draw_reads;                     /* what a draw stores of a vertex (batch_reads, vertex/batch.h) */
+    unsigned sink_reads;                     /* what the sink reads of one (il_sink.reads, vertex/pipeline.h) */
 
     /* Framebuffers (state/framebuffer.h): framebuffer 0, whose planes the
      * platform layer provides; the bound draw and read framebuffers; and
@@ -546,7 +584,8 @@ void state_init_defaults(struct il_state *s);
 void texparams_defaults(struct il_texparams *p); /* a new texture object's (table 6.23) */
 void context_init(struct il_context *ctx);
 
-/* derive.c */
+/* derive.c: rebuilds what IL_NEW_LIGHTING and IL_NEW_MODELVIEW name (of
+ * those set) and clears them; validate_draw calls it. */
 void derive_update(struct il_context *ctx);
 /* One face's terms for material m under the lights of d (derive_update's own). */
 void derive_face_terms(const struct il_lighting_group *lg, const struct il_derived *d,
@@ -581,9 +620,14 @@ void raster_flush(struct il_context *ctx);
  * triangles are queued (the matrices, the lights, the shading model,
  * facing, culling and polygon modes, clip planes): queued triangles need
  * not be drawn first. Such a command's row in src/entry/commands.txt has
- * the vertex flag, which a display list's replay follows. (raster_begin_draw still compares the state the
- * rasterizer reads at each draw.) */
+ * the vertex flag, which a display list's replay follows. It sets
+ * IL_NEW_RASTER, so that the next draw compares the queue's state with the
+ * state now (none of these commands changes what the rasterizer reads
+ * today; one that did would still leave no queue drawn with stale state). */
 #define IL_OUTSIDE_BEGIN_END_VERTEX_STAGE(ret) \
-    do { if (ctx->in_begin) { il_error(ctx, GL_INVALID_OPERATION); return ret; } } while (0)
+    do { \
+        if (ctx->in_begin) { il_error(ctx, GL_INVALID_OPERATION); return ret; } \
+        ctx->new_state |= IL_NEW_RASTER; \
+    } while (0)
 
 #endif
