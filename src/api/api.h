@@ -16,7 +16,7 @@ int material_pname_count(GLenum pname);      /* light.c */
 int fog_pname_count(GLenum pname);           /* fog.c */
 int texenv_pname_count(GLenum pname);        /* texenv.c */
 int texgen_pname_count(GLenum pname);        /* texenv.c */
-int texparameter_pname_count(GLenum pname);  /* texture.c */
+int texparameter_pname_count(GLenum pname);  /* texture_param.c */
 int point_pname_count(GLenum pname);         /* rasterstate.c */
 
 /* enable.c: the flag behind a capability, NULL if the cap is unknown.

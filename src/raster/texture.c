@@ -1,6 +1,6 @@
 /* texture.c: see texture.h.
  *
- * Texels are RGBA8 (api/texture.c); they are filtered in double, in a
+ * Texels are RGBA8 (api/texture_image.c); they are filtered in double, in a
  * fixed order, and the result is one double colour per unit. Nothing here
  * depends on the CPU or the libc. Completeness (3.8.10) is decided here
  * too, at each draw while a target is enabled (texture_prepare, called by
