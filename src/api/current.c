@@ -50,18 +50,18 @@ static void set_normal(float x, float y, float z)
 
 #define CONV_F(c) ((float)(c))
 
-#define COLOR_FUNCS(S, T, CONV)                                                              \
-    void il_glColor3##S(T r, T g, T b)                                     \
-    { set_color(CONV(r), CONV(g), CONV(b), 1.0f); }                                          \
-    void il_glColor3##S##v(const T *v)                                     \
-    { if (v) set_color(CONV(v[0]), CONV(v[1]), CONV(v[2]), 1.0f); }                          \
-    void il_glColor4##S(T r, T g, T b, T a)                                \
-    { set_color(CONV(r), CONV(g), CONV(b), CONV(a)); }                                       \
-    void il_glColor4##S##v(const T *v)                                     \
-    { if (v) set_color(CONV(v[0]), CONV(v[1]), CONV(v[2]), CONV(v[3])); }                    \
-    void il_glSecondaryColor3##S(T r, T g, T b)                            \
-    { set_secondary(CONV(r), CONV(g), CONV(b)); }                                            \
-    void il_glSecondaryColor3##S##v(const T *v)                            \
+#define COLOR_FUNCS(S, T, CONV)                                           \
+    void il_glColor3##S(T r, T g, T b)                                    \
+    { set_color(CONV(r), CONV(g), CONV(b), 1.0f); }                       \
+    void il_glColor3##S##v(const T *v)                                    \
+    { if (v) set_color(CONV(v[0]), CONV(v[1]), CONV(v[2]), 1.0f); }       \
+    void il_glColor4##S(T r, T g, T b, T a)                               \
+    { set_color(CONV(r), CONV(g), CONV(b), CONV(a)); }                    \
+    void il_glColor4##S##v(const T *v)                                    \
+    { if (v) set_color(CONV(v[0]), CONV(v[1]), CONV(v[2]), CONV(v[3])); } \
+    void il_glSecondaryColor3##S(T r, T g, T b)                           \
+    { set_secondary(CONV(r), CONV(g), CONV(b)); }                         \
+    void il_glSecondaryColor3##S##v(const T *v)                           \
     { if (v) set_secondary(CONV(v[0]), CONV(v[1]), CONV(v[2])); }
 
 COLOR_FUNCS(b, GLbyte, il_byte_to_float)
@@ -73,10 +73,10 @@ COLOR_FUNCS(ui, GLuint, il_uint_to_float)
 COLOR_FUNCS(f, GLfloat, CONV_F)
 COLOR_FUNCS(d, GLdouble, CONV_F)
 
-#define NORMAL_FUNCS(S, T, CONV)                                                             \
-    void il_glNormal3##S(T x, T y, T z)                                    \
-    { set_normal(CONV(x), CONV(y), CONV(z)); }                                               \
-    void il_glNormal3##S##v(const T *v)                                    \
+#define NORMAL_FUNCS(S, T, CONV)               \
+    void il_glNormal3##S(T x, T y, T z)        \
+    { set_normal(CONV(x), CONV(y), CONV(z)); } \
+    void il_glNormal3##S##v(const T *v)        \
     { if (v) set_normal(CONV(v[0]), CONV(v[1]), CONV(v[2])); }
 
 NORMAL_FUNCS(b, GLbyte, il_byte_to_float)

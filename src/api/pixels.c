@@ -618,14 +618,14 @@ static void window_pos(float x, float y, float z)
 /* Every variant is glWindowPos3f, which a list compiles (commands.txt). */
 void il_glWindowPos3f(GLfloat x, GLfloat y, GLfloat z) { window_pos(x, y, z); }
 
-#define WINDOWPOS_FUNCS(S, T)                                                                    \
-    void il_glWindowPos2##S(T x, T y) { call_glWindowPos3f((float)x, (float)y, 0.0f); }         \
+#define WINDOWPOS_FUNCS(S, T)                                                                             \
+    void il_glWindowPos2##S(T x, T y) { call_glWindowPos3f((float)x, (float)y, 0.0f); }                   \
     void il_glWindowPos2##S##v(const T *v) { if (v) call_glWindowPos3f((float)v[0], (float)v[1], 0.0f); } \
-    void il_glWindowPos3##S##v(const T *v)                                                       \
-    { if (v) call_glWindowPos3f((float)v[0], (float)v[1], (float)v[2]); }                        \
-    void il_glWindowPos2##S##ARB(T x, T y) { call_glWindowPos2##S(x, y); }                      \
-    void il_glWindowPos3##S##ARB(T x, T y, T z) { call_glWindowPos3##S(x, y, z); }              \
-    void il_glWindowPos2##S##vARB(const T *v) { call_glWindowPos2##S##v(v); }                   \
+    void il_glWindowPos3##S##v(const T *v)                                                                \
+    { if (v) call_glWindowPos3f((float)v[0], (float)v[1], (float)v[2]); }                                 \
+    void il_glWindowPos2##S##ARB(T x, T y) { call_glWindowPos2##S(x, y); }                                \
+    void il_glWindowPos3##S##ARB(T x, T y, T z) { call_glWindowPos3##S(x, y, z); }                        \
+    void il_glWindowPos2##S##vARB(const T *v) { call_glWindowPos2##S##v(v); }                             \
     void il_glWindowPos3##S##vARB(const T *v) { call_glWindowPos3##S##v(v); }
 #define WINDOWPOS_3(S, T)                                                                        \
     void il_glWindowPos3##S(T x, T y, T z) { call_glWindowPos3f((float)x, (float)y, (float)z); }
@@ -657,9 +657,9 @@ static void rect(float x1, float y1, float x2, float y2)
     ctx->whole_primitive = GL_FALSE;
 }
 
-#define RECT_FUNCS(S, T)                                                                         \
+#define RECT_FUNCS(S, T)                                                                            \
     void il_glRect##S(T x1, T y1, T x2, T y2) { rect((float)x1, (float)y1, (float)x2, (float)y2); } \
-    void il_glRect##S##v(const T *a, const T *b)                               \
+    void il_glRect##S##v(const T *a, const T *b)                                                    \
     { if (a && b) rect((float)a[0], (float)a[1], (float)b[0], (float)b[1]); }
 
 RECT_FUNCS(s, GLshort)

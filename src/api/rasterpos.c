@@ -78,18 +78,18 @@ static void raster_pos(float x, float y, float z, float w)
 /* Every variant is glRasterPos4f, which a list compiles (commands.txt). */
 void il_glRasterPos4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) { raster_pos(x, y, z, w); }
 
-#define RASTERPOS_FUNCS(S, T)                                                                   \
-    void il_glRasterPos2##S(T x, T y) { call_glRasterPos4f((float)x, (float)y, 0.0f, 1.0f); }   \
-    void il_glRasterPos3##S(T x, T y, T z)                                                       \
-    { call_glRasterPos4f((float)x, (float)y, (float)z, 1.0f); }                                  \
-    void il_glRasterPos2##S##v(const T *v)                                                       \
-    { if (v) call_glRasterPos4f((float)v[0], (float)v[1], 0.0f, 1.0f); }                         \
-    void il_glRasterPos3##S##v(const T *v)                                                       \
-    { if (v) call_glRasterPos4f((float)v[0], (float)v[1], (float)v[2], 1.0f); }                  \
-    void il_glRasterPos4##S##v(const T *v)                                                       \
+#define RASTERPOS_FUNCS(S, T)                                                                 \
+    void il_glRasterPos2##S(T x, T y) { call_glRasterPos4f((float)x, (float)y, 0.0f, 1.0f); } \
+    void il_glRasterPos3##S(T x, T y, T z)                                                    \
+    { call_glRasterPos4f((float)x, (float)y, (float)z, 1.0f); }                               \
+    void il_glRasterPos2##S##v(const T *v)                                                    \
+    { if (v) call_glRasterPos4f((float)v[0], (float)v[1], 0.0f, 1.0f); }                      \
+    void il_glRasterPos3##S##v(const T *v)                                                    \
+    { if (v) call_glRasterPos4f((float)v[0], (float)v[1], (float)v[2], 1.0f); }               \
+    void il_glRasterPos4##S##v(const T *v)                                                    \
     { if (v) call_glRasterPos4f((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
-#define RASTERPOS_4(S, T)                                                                       \
-    void il_glRasterPos4##S(T x, T y, T z, T w)                                                  \
+#define RASTERPOS_4(S, T)                       \
+    void il_glRasterPos4##S(T x, T y, T z, T w) \
     { call_glRasterPos4f((float)x, (float)y, (float)z, (float)w); }
 
 RASTERPOS_FUNCS(s, GLshort)

@@ -271,14 +271,14 @@ void il_glTexGenf(GLenum coord, GLenum pname, GLfloat param)
 void il_glTexGend(GLenum coord, GLenum pname, GLdouble param)
 { tex_gen(coord, pname, (const double[4]){ param, 0, 0, 0 }, 0); }
 
-#define TEXGEN_V(S, T)                                                                            \
-    void il_glTexGen##S##v(GLenum coord, GLenum pname, const T *params)         \
-    {                                                                                             \
-        if (!params) return;                                                                      \
-        double v[4] = { params[0], 0, 0, 0 };                                                     \
-        if (pname == GL_OBJECT_PLANE || pname == GL_EYE_PLANE) /* only planes have four */        \
-            for (int k = 1; k < 4; k++) v[k] = params[k];                                         \
-        tex_gen(coord, pname, v, 1);                                                              \
+#define TEXGEN_V(S, T)                                                                     \
+    void il_glTexGen##S##v(GLenum coord, GLenum pname, const T *params)                    \
+    {                                                                                      \
+        if (!params) return;                                                               \
+        double v[4] = { params[0], 0, 0, 0 };                                              \
+        if (pname == GL_OBJECT_PLANE || pname == GL_EYE_PLANE) /* only planes have four */ \
+            for (int k = 1; k < 4; k++) v[k] = params[k];                                  \
+        tex_gen(coord, pname, v, 1);                                                       \
     }
 TEXGEN_V(i, GLint)
 TEXGEN_V(f, GLfloat)

@@ -18,15 +18,15 @@ static void vertex(float x, float y, float z, float w)
         batch_add(ctx, x, y, z, w);
 }
 
-#define VERTEX_FUNCS(S, T)                                                                        \
-    void il_glVertex2##S(T x, T y) { vertex((float)x, (float)y, 0.0f, 1.0f); }   \
-    void il_glVertex3##S(T x, T y, T z) { vertex((float)x, (float)y, (float)z, 1.0f); } \
-    void il_glVertex4##S(T x, T y, T z, T w)                                     \
-    { vertex((float)x, (float)y, (float)z, (float)w); }                                            \
+#define VERTEX_FUNCS(S, T)                                                                       \
+    void il_glVertex2##S(T x, T y) { vertex((float)x, (float)y, 0.0f, 1.0f); }                   \
+    void il_glVertex3##S(T x, T y, T z) { vertex((float)x, (float)y, (float)z, 1.0f); }          \
+    void il_glVertex4##S(T x, T y, T z, T w)                                                     \
+    { vertex((float)x, (float)y, (float)z, (float)w); }                                          \
     void il_glVertex2##S##v(const T *v) { if (v) vertex((float)v[0], (float)v[1], 0.0f, 1.0f); } \
-    void il_glVertex3##S##v(const T *v)                                          \
-    { if (v) vertex((float)v[0], (float)v[1], (float)v[2], 1.0f); }                                \
-    void il_glVertex4##S##v(const T *v)                                          \
+    void il_glVertex3##S##v(const T *v)                                                          \
+    { if (v) vertex((float)v[0], (float)v[1], (float)v[2], 1.0f); }                              \
+    void il_glVertex4##S##v(const T *v)                                                          \
     { if (v) vertex((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
 
 VERTEX_FUNCS(s, GLshort)
@@ -62,18 +62,18 @@ static void multi_texcoord(GLenum target, float s, float t, float r, float q)
     unit_texcoord(ctx, target - GL_TEXTURE0, s, t, r, q);
 }
 
-#define TEXCOORD_FUNCS(S, T)                                                                      \
-    void il_glTexCoord1##S(T s) { texcoord((float)s, 0.0f, 0.0f, 1.0f); }       \
-    void il_glTexCoord2##S(T s, T t) { texcoord((float)s, (float)t, 0.0f, 1.0f); } \
-    void il_glTexCoord3##S(T s, T t, T r) { texcoord((float)s, (float)t, (float)r, 1.0f); } \
-    void il_glTexCoord4##S(T s, T t, T r, T q)                                   \
-    { texcoord((float)s, (float)t, (float)r, (float)q); }                                          \
+#define TEXCOORD_FUNCS(S, T)                                                                  \
+    void il_glTexCoord1##S(T s) { texcoord((float)s, 0.0f, 0.0f, 1.0f); }                     \
+    void il_glTexCoord2##S(T s, T t) { texcoord((float)s, (float)t, 0.0f, 1.0f); }            \
+    void il_glTexCoord3##S(T s, T t, T r) { texcoord((float)s, (float)t, (float)r, 1.0f); }   \
+    void il_glTexCoord4##S(T s, T t, T r, T q)                                                \
+    { texcoord((float)s, (float)t, (float)r, (float)q); }                                     \
     void il_glTexCoord1##S##v(const T *v) { if (v) texcoord((float)v[0], 0.0f, 0.0f, 1.0f); } \
-    void il_glTexCoord2##S##v(const T *v)                                        \
-    { if (v) texcoord((float)v[0], (float)v[1], 0.0f, 1.0f); }                                     \
-    void il_glTexCoord3##S##v(const T *v)                                        \
-    { if (v) texcoord((float)v[0], (float)v[1], (float)v[2], 1.0f); }                              \
-    void il_glTexCoord4##S##v(const T *v)                                        \
+    void il_glTexCoord2##S##v(const T *v)                                                     \
+    { if (v) texcoord((float)v[0], (float)v[1], 0.0f, 1.0f); }                                \
+    void il_glTexCoord3##S##v(const T *v)                                                     \
+    { if (v) texcoord((float)v[0], (float)v[1], (float)v[2], 1.0f); }                         \
+    void il_glTexCoord4##S##v(const T *v)                                                     \
     { if (v) texcoord((float)v[0], (float)v[1], (float)v[2], (float)v[3]); }
 
 TEXCOORD_FUNCS(s, GLshort)
@@ -81,29 +81,29 @@ TEXCOORD_FUNCS(i, GLint)
 TEXCOORD_FUNCS(f, GLfloat)
 TEXCOORD_FUNCS(d, GLdouble)
 
-#define MULTITEXCOORD_FUNCS(S, T)                                                                 \
-    void il_glMultiTexCoord1##S(GLenum u, T s) { multi_texcoord(u, (float)s, 0.0f, 0.0f, 1.0f); } \
-    void il_glMultiTexCoord2##S(GLenum u, T s, T t)                            \
-    { multi_texcoord(u, (float)s, (float)t, 0.0f, 1.0f); }                                        \
-    void il_glMultiTexCoord3##S(GLenum u, T s, T t, T r)                       \
-    { multi_texcoord(u, (float)s, (float)t, (float)r, 1.0f); }                                    \
-    void il_glMultiTexCoord4##S(GLenum u, T s, T t, T r, T q)                  \
-    { multi_texcoord(u, (float)s, (float)t, (float)r, (float)q); }                                \
-    void il_glMultiTexCoord1##S##v(GLenum u, const T *v)                       \
-    { if (v) multi_texcoord(u, (float)v[0], 0.0f, 0.0f, 1.0f); }                                  \
-    void il_glMultiTexCoord2##S##v(GLenum u, const T *v)                       \
-    { if (v) multi_texcoord(u, (float)v[0], (float)v[1], 0.0f, 1.0f); }                           \
-    void il_glMultiTexCoord3##S##v(GLenum u, const T *v)                       \
-    { if (v) multi_texcoord(u, (float)v[0], (float)v[1], (float)v[2], 1.0f); }                    \
-    void il_glMultiTexCoord4##S##v(GLenum u, const T *v)                       \
-    { if (v) multi_texcoord(u, (float)v[0], (float)v[1], (float)v[2], (float)v[3]); }             \
-    void il_glMultiTexCoord1##S##ARB(GLenum u, T s) { call_glMultiTexCoord1##S(u, s); } \
-    void il_glMultiTexCoord2##S##ARB(GLenum u, T s, T t) { call_glMultiTexCoord2##S(u, s, t); } \
-    void il_glMultiTexCoord3##S##ARB(GLenum u, T s, T t, T r) { call_glMultiTexCoord3##S(u, s, t, r); } \
+#define MULTITEXCOORD_FUNCS(S, T)                                                                               \
+    void il_glMultiTexCoord1##S(GLenum u, T s) { multi_texcoord(u, (float)s, 0.0f, 0.0f, 1.0f); }               \
+    void il_glMultiTexCoord2##S(GLenum u, T s, T t)                                                             \
+    { multi_texcoord(u, (float)s, (float)t, 0.0f, 1.0f); }                                                      \
+    void il_glMultiTexCoord3##S(GLenum u, T s, T t, T r)                                                        \
+    { multi_texcoord(u, (float)s, (float)t, (float)r, 1.0f); }                                                  \
+    void il_glMultiTexCoord4##S(GLenum u, T s, T t, T r, T q)                                                   \
+    { multi_texcoord(u, (float)s, (float)t, (float)r, (float)q); }                                              \
+    void il_glMultiTexCoord1##S##v(GLenum u, const T *v)                                                        \
+    { if (v) multi_texcoord(u, (float)v[0], 0.0f, 0.0f, 1.0f); }                                                \
+    void il_glMultiTexCoord2##S##v(GLenum u, const T *v)                                                        \
+    { if (v) multi_texcoord(u, (float)v[0], (float)v[1], 0.0f, 1.0f); }                                         \
+    void il_glMultiTexCoord3##S##v(GLenum u, const T *v)                                                        \
+    { if (v) multi_texcoord(u, (float)v[0], (float)v[1], (float)v[2], 1.0f); }                                  \
+    void il_glMultiTexCoord4##S##v(GLenum u, const T *v)                                                        \
+    { if (v) multi_texcoord(u, (float)v[0], (float)v[1], (float)v[2], (float)v[3]); }                           \
+    void il_glMultiTexCoord1##S##ARB(GLenum u, T s) { call_glMultiTexCoord1##S(u, s); }                         \
+    void il_glMultiTexCoord2##S##ARB(GLenum u, T s, T t) { call_glMultiTexCoord2##S(u, s, t); }                 \
+    void il_glMultiTexCoord3##S##ARB(GLenum u, T s, T t, T r) { call_glMultiTexCoord3##S(u, s, t, r); }         \
     void il_glMultiTexCoord4##S##ARB(GLenum u, T s, T t, T r, T q) { call_glMultiTexCoord4##S(u, s, t, r, q); } \
-    void il_glMultiTexCoord1##S##vARB(GLenum u, const T *v) { call_glMultiTexCoord1##S##v(u, v); } \
-    void il_glMultiTexCoord2##S##vARB(GLenum u, const T *v) { call_glMultiTexCoord2##S##v(u, v); } \
-    void il_glMultiTexCoord3##S##vARB(GLenum u, const T *v) { call_glMultiTexCoord3##S##v(u, v); } \
+    void il_glMultiTexCoord1##S##vARB(GLenum u, const T *v) { call_glMultiTexCoord1##S##v(u, v); }              \
+    void il_glMultiTexCoord2##S##vARB(GLenum u, const T *v) { call_glMultiTexCoord2##S##v(u, v); }              \
+    void il_glMultiTexCoord3##S##vARB(GLenum u, const T *v) { call_glMultiTexCoord3##S##v(u, v); }              \
     void il_glMultiTexCoord4##S##vARB(GLenum u, const T *v) { call_glMultiTexCoord4##S##v(u, v); }
 
 MULTITEXCOORD_FUNCS(s, GLshort)
