@@ -63,11 +63,12 @@ else()
   set(ILUMINA_OSMESA_INCLUDE ${CMAKE_SOURCE_DIR}/compat)
 endif()
 
-# The Khronos registry: every GL prototype, for the generated command table
-# (tools/gen_commands.py, src/entry/commands.txt).
+# The Khronos registry: every GL and GLX prototype, for the generated
+# command table (tools/gen_commands.py, src/entry/).
 find_file(ILUMINA_GL_XML gl.xml PATHS /usr/share/khronos-api NO_DEFAULT_PATH)
-if(NOT ILUMINA_GL_XML)
-  message(FATAL_ERROR "gl.xml (the Khronos registry) not found: apt-get install khronos-api")
+find_file(ILUMINA_GLX_XML glx.xml PATHS /usr/share/khronos-api NO_DEFAULT_PATH)
+if(NOT ILUMINA_GL_XML OR NOT ILUMINA_GLX_XML)
+  message(FATAL_ERROR "gl.xml or glx.xml (the Khronos registry) not found: apt-get install khronos-api")
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 

@@ -1,24 +1,30 @@
 # The command table (docs/design.md): the entry points, the GetProcAddress
-# table and the display lists' ops, recorders and replay, generated from
-# gl.xml and commands.txt into the build tree.
+# tables, the display lists' ops, recorders and replay, and a stub for
+# every registry function ilumina does not implement, generated from
+# gl.xml, glx.xml and the tables in entry/ into the build tree.
 set(ILUMINA_GENERATED ${CMAKE_BINARY_DIR}/generated)
-set(ILUMINA_ENTRIES ${ILUMINA_GENERATED}/entry/entries.h PARENT_SCOPE)
+set(gen ${ILUMINA_GENERATED}/entry)
+set(ILUMINA_ENTRIES ${gen}/entries.h PARENT_SCOPE)
+set(ILUMINA_UNIMPLEMENTED ${gen}/unimplemented.txt PARENT_SCOPE)
+set(tables ${CMAKE_CURRENT_SOURCE_DIR}/entry/commands.txt ${CMAKE_CURRENT_SOURCE_DIR}/entry/platform.txt
+           ${CMAKE_CURRENT_SOURCE_DIR}/entry/abi.txt)
+set(outputs ${gen}/commands.h ${gen}/commands.c ${gen}/entries.h ${gen}/glx_entries.h
+            ${gen}/osmesa_entries.h ${gen}/stubs_gl.c ${gen}/stubs_glx.c ${gen}/unimplemented.txt)
 add_custom_command(
-  OUTPUT ${ILUMINA_GENERATED}/entry/commands.h ${ILUMINA_GENERATED}/entry/commands.c
-         ${ILUMINA_GENERATED}/entry/entries.h
+  OUTPUT ${outputs}
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/gen_commands.py ${ILUMINA_GL_XML}
-          ${CMAKE_CURRENT_SOURCE_DIR}/entry/commands.txt ${ILUMINA_GENERATED}/entry
-  DEPENDS ${CMAKE_SOURCE_DIR}/tools/gen_commands.py ${CMAKE_CURRENT_SOURCE_DIR}/entry/commands.txt
-          ${ILUMINA_GL_XML}
+          ${ILUMINA_GLX_XML} ${tables} ${gen}
+  DEPENDS ${CMAKE_SOURCE_DIR}/tools/gen_commands.py ${tables} ${ILUMINA_GL_XML} ${ILUMINA_GLX_XML}
   COMMENT "Generating the GL command table"
   VERBATIM)
-add_custom_target(ilumina_commands DEPENDS ${ILUMINA_GENERATED}/entry/commands.h
-                  ${ILUMINA_GENERATED}/entry/commands.c ${ILUMINA_GENERATED}/entry/entries.h)
+add_custom_target(ilumina_commands DEPENDS ${outputs})
 
 # The library is built once as an object library; every shared library and
 # the white-box tests take the same objects.
 add_library(ilumina_objs OBJECT
-  ${ILUMINA_GENERATED}/entry/commands.c
+  ${gen}/commands.c
+  ${gen}/stubs_gl.c
+  entry/unimplemented.c
   core/math.c
   state/error.c
   core/threads.c
@@ -88,42 +94,59 @@ target_compile_definitions(ilumina_objs PUBLIC GL_GLEXT_PROTOTYPES)
 set_target_properties(ilumina_objs PROPERTIES C_VISIBILITY_PRESET hidden)
 find_package(Threads REQUIRED)
 
+# One library, under every name a program or loader opens: libOSMesa.so.8
+# and, with Xlib, libGL.so.1, libGLX.so.0 and libOpenGL.so.0 (the names
+# glvnd-linked programs, freeglut, GLU and PyOpenGL load), each also
+# unversioned. They are all symlinks to one file, which glibc's loader
+# maps once, however many of the names a process opens: one set of
+# contexts and one current context per thread.
+if(X11_FOUND AND X11_Xext_FOUND)
+  set(ILUMINA_HAVE_GLX ON)
+  set(ILUMINA_HAVE_GLX ON PARENT_SCOPE)
+  set(names libOSMesa.so.8 libOSMesa.so libGL.so.1 libGL.so libGLX.so.0 libGLX.so libOpenGL.so.0 libOpenGL.so)
+else()
+  message(STATUS "libX11/libXext not found: no GLX, and only the libOSMesa names (apt-get install libx11-dev libxext-dev)")
+  set(names libOSMesa.so.8 libOSMesa.so)
+endif()
+set(ILUMINA_LIBRARY_NAMES ${names} PARENT_SCOPE)
+
 add_library(ilumina SHARED $<TARGET_OBJECTS:ilumina_objs>)
 target_include_directories(ilumina PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${ILUMINA_OSMESA_INCLUDE}>)
 target_compile_definitions(ilumina INTERFACE GL_GLEXT_PROTOTYPES)
 target_link_libraries(ilumina PRIVATE Threads::Threads)
-set_target_properties(ilumina PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+set_target_properties(ilumina PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 C_VISIBILITY_PRESET hidden)
+if(ILUMINA_HAVE_GLX)
+  # GLX over Xlib (platform/glx.c) and the GLX functions' stubs
+  target_sources(ilumina PRIVATE platform/glx.c ${gen}/stubs_glx.c)
+  target_include_directories(ilumina PRIVATE
+    ${CMAKE_SOURCE_DIR}/src ${ILUMINA_GENERATED} ${X11_INCLUDE_DIR})
+  target_compile_definitions(ilumina PRIVATE GL_GLEXT_PROTOTYPES)
+  target_link_libraries(ilumina PRIVATE ${X11_LIBRARIES} ${X11_Xext_LIB})
+endif()
+set(links "")
+foreach(name ${names})
+  list(APPEND links COMMAND ${CMAKE_COMMAND} -E create_symlink libilumina.so.0
+       ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/${name})
+endforeach()
+add_custom_command(TARGET ilumina POST_BUILD ${links} VERBATIM)
 
-# Drop-in names: an unmodified OSMesa program (NEEDED libOSMesa.so.8) or
-# PyOpenGL's osmesa platform finds ilumina through LD_LIBRARY_PATH=<build>/lib.
-add_custom_command(TARGET ilumina POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E create_symlink libilumina.so.0 ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/libOSMesa.so.8
-  COMMAND ${CMAKE_COMMAND} -E create_symlink libOSMesa.so.8 ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/libOSMesa.so
-  VERBATIM)
+# Installed, the library and the libOSMesa names go into LIBDIR (they
+# replace no system library); every name, libOSMesa's too, into
+# LIBDIR/ilumina, which ilumina-run puts first on the library path, so that
+# the system's libGL stays what other programs load.
+install(TARGETS ilumina LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(CODE "
+  set(dir \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}\")
+  file(MAKE_DIRECTORY \${dir}/ilumina)
+  foreach(name ${names})
+    execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink ../libilumina.so.0 \${dir}/ilumina/\${name})
+  endforeach()
+  execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink libilumina.so.0 \${dir}/libOSMesa.so.8)
+  execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink libOSMesa.so.8 \${dir}/libOSMesa.so)")
 
-# libGL.so.1: the same objects plus GLX over Xlib (platform/glx.c). It is
-# also every name a glvnd-linked program or library may load (libGLX.so.0,
-# libOpenGL.so.0), so that freeglut, GLU and PyOpenGL bind to ilumina too.
-if(X11_FOUND AND X11_Xext_FOUND)
-  add_library(ilumina_gl SHARED $<TARGET_OBJECTS:ilumina_objs> platform/glx.c)
-  target_include_directories(ilumina_gl PRIVATE
-    ${CMAKE_SOURCE_DIR}/include ${CMAKE_SOURCE_DIR}/src ${ILUMINA_GENERATED} ${ILUMINA_OSMESA_INCLUDE}
-    ${X11_INCLUDE_DIR})
-  target_compile_definitions(ilumina_gl PRIVATE GL_GLEXT_PROTOTYPES)
-  set_target_properties(ilumina_gl PROPERTIES OUTPUT_NAME GL VERSION 1.7.0 SOVERSION 1
-                        C_VISIBILITY_PRESET hidden)
-  target_link_libraries(ilumina_gl PRIVATE ${X11_LIBRARIES} ${X11_Xext_LIB} Threads::Threads)
-  add_custom_command(TARGET ilumina_gl POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -E create_symlink libGL.so.1 ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/libGLX.so.0
-    COMMAND ${CMAKE_COMMAND} -E create_symlink libGL.so.1 ${CMAKE_LIBRARY_OUTPUT_DIRECTORY}/libOpenGL.so.0
-    VERBATIM)
-  install(TARGETS ilumina_gl LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/ilumina)
-  install(CODE "
-    set(dir \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}/ilumina\")
-    execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink libGL.so.1 \${dir}/libGLX.so.0)
-    execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink libGL.so.1 \${dir}/libOpenGL.so.0)")
+if(ILUMINA_HAVE_GLX)
   # ilumina-run, relative to where it lies: bin/ -> lib/ in the build tree,
   # bin/ -> lib/ilumina/ when installed
   file(RELATIVE_PATH ILUMINA_RUN_LIBDIR ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_LIBRARY_OUTPUT_DIRECTORY})
@@ -138,9 +161,6 @@ if(X11_FOUND AND X11_Xext_FOUND)
   install(PROGRAMS ${CMAKE_BINARY_DIR}/install/ilumina-run DESTINATION ${CMAKE_INSTALL_BINDIR})
   configure_file(ilumina-explain.in ${CMAKE_BINARY_DIR}/install/ilumina-explain @ONLY)
   install(PROGRAMS ${CMAKE_BINARY_DIR}/install/ilumina-explain DESTINATION ${CMAKE_INSTALL_BINDIR})
-  set(ILUMINA_HAVE_GLX ON PARENT_SCOPE)
-else()
-  message(STATUS "libX11/libXext not found: no libGL.so.1 (apt-get install libx11-dev libxext-dev)")
 endif()
 
 # A static archive of the same objects for white-box tests.
@@ -150,12 +170,6 @@ target_include_directories(ilumina_static PUBLIC
 target_compile_definitions(ilumina_static PUBLIC GL_GLEXT_PROTOTYPES)
 target_link_libraries(ilumina_static PUBLIC Threads::Threads)
 
-install(TARGETS ilumina LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# The drop-in names, made at install time so that --prefix and DESTDIR apply.
-install(CODE "
-  set(dir \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}\")
-  execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink libilumina.so.0 \${dir}/libOSMesa.so.8)
-  execute_process(COMMAND \${CMAKE_COMMAND} -E create_symlink libOSMesa.so.8 \${dir}/libOSMesa.so)")
 install(FILES ${CMAKE_SOURCE_DIR}/include/ilumina/ilumina.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ilumina)
 install(FILES ${CMAKE_SOURCE_DIR}/compat/GL/osmesa.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ilumina/compat/GL)
 # The .pc file finds its prefix from where it is installed, so --prefix works.

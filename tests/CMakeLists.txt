@@ -90,8 +90,13 @@ endif()
 # reference between the library's objects, reaches up.
 add_test(NAME layers COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_layers.sh ${CMAKE_SOURCE_DIR}/src
          "$<TARGET_OBJECTS:ilumina_objs>")
+set(gen ${CMAKE_BINARY_DIR}/generated/entry)
+# every name of the library is one instance (src/CMakeLists.txt)
+add_executable(test_one_library unit/test_one_library.c)
+target_link_libraries(test_one_library PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME one_library COMMAND test_one_library ${CMAKE_BINARY_DIR}/lib ${ILUMINA_LIBRARY_NAMES})
 add_test(NAME exports COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_exports.sh
-         $<TARGET_FILE:ilumina> ${ILUMINA_ENTRIES})
+         $<TARGET_FILE:ilumina> ${gen} $<$<BOOL:${ILUMINA_HAVE_GLX}>:glx>)
 # No GL entry point is called through the PLT from inside the library (a
 # list's replay calls the commands' hidden functions).
 add_test(NAME no_plt COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_no_plt.sh
@@ -205,26 +210,27 @@ if(TARGET gallery)
 endif()
 
 # GLX (libGL.so.1) under a private Xvfb: tests/glx/xvfb.sh starts one.
-if(TARGET ilumina_gl)
+if(ILUMINA_HAVE_GLX)
   add_executable(test_procs glx/test_procs.c)
   target_link_libraries(test_procs PRIVATE ${CMAKE_DL_LIBS})
   add_test(NAME exports_gl COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/test_exports_gl.sh
-           $<TARGET_FILE:ilumina_gl> ${ILUMINA_ENTRIES} $<TARGET_FILE:test_procs>)
-  add_test(NAME no_plt_gl COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_no_plt.sh
-           $<TARGET_FILE:ilumina_gl> ${ILUMINA_ENTRIES})
+           $<TARGET_FILE:ilumina> ${gen} $<TARGET_FILE:test_procs>)
+  # every symbol of the libraries ilumina stands in for (issue 19)
+  add_test(NAME abi COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_abi.sh
+           $<TARGET_FILE:ilumina> $<$<BOOL:${ILUMINA_REQUIRE_MESA}>:require>)
   find_program(ILUMINA_XVFB Xvfb)
   if(NOT ILUMINA_XVFB AND ILUMINA_REQUIRE_MESA)
     message(FATAL_ERROR "Xvfb not found: apt-get install xvfb")
   endif()
   if(ILUMINA_XVFB)
     add_executable(test_glx glx/test_glx.c)
-    target_link_libraries(test_glx PRIVATE ilumina_gl ${X11_LIBRARIES} m)
+    target_link_libraries(test_glx PRIVATE ilumina ${X11_LIBRARIES} m)
     target_include_directories(test_glx PRIVATE ${CMAKE_SOURCE_DIR}/include)
     add_test(NAME glx COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh $<TARGET_FILE:test_glx>)
     # the same without MIT-SHM: XPutImage, as over a network
     add_test(NAME glx_xputimage COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh $<TARGET_FILE:test_glx>)
     add_executable(test_glx_threads glx/test_glx_threads.c)
-    target_link_libraries(test_glx_threads PRIVATE ilumina_gl ${X11_LIBRARIES} m)
+    target_link_libraries(test_glx_threads PRIVATE ilumina ${X11_LIBRARIES} m)
     add_test(NAME glx_threads COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh $<TARGET_FILE:test_glx_threads>)
     set_tests_properties(glx_xputimage PROPERTIES ENVIRONMENT "ILUMINA_NO_SHM=1")
 

@@ -1,20 +1,34 @@
 #!/usr/bin/env python3
 """gen_commands.py: the GL command table, generated at build time.
 
-Reads the Khronos registry (gl.xml, for every prototype) and the hand-kept
-src/entry/commands.txt (one row per command ilumina implements: how a
-display list compiles it, and whether its effect is all in the vertex
-stage), and writes into the build tree:
+Reads the Khronos registry (gl.xml, for every prototype, and glx.xml),
+the hand-kept src/entry/commands.txt (one row per command ilumina
+implements: how a display list compiles it, and whether its effect is all
+in the vertex stage), src/entry/platform.txt (the GLX and OSMesa functions
+ilumina implements) and src/entry/abi.txt (what Debian's libraries export
+beyond the registry), and writes into the build tree:
 
   entry/commands.h   the opcodes, the internal functions' declarations
                      (il_glX, from the registry's prototypes), call_glX
                      (the command as a client calls it: compiled or run)
   entry/commands.c   the exported entry points, the recorders, the replay
                      switch (commands_replay), the opcodes' properties
-  entry/entries.h    IL_ENTRY(name) for every export, sorted (the
-                     GetProcAddress table, procs.c, and the tests)
+  entry/entries.h    IL_ENTRY(name) for every implemented GL command,
+                     sorted (the GetProcAddress table, procs.c, and the
+                     tests)
+  entry/glx_entries.h, entry/osmesa_entries.h
+                     IL_ENTRY(name) for every implemented GLX and OSMesa
+                     function, sorted (their GetProcAddress tables)
+  entry/stubs_gl.c, entry/stubs_glx.c
+                     every other function of the registry and of abi.txt,
+                     exported so that programs link: it records
+                     GL_INVALID_OPERATION and touches no argument
+                     (entry/unimplemented.c)
+  entry/unimplemented.txt
+                     the stubs: name, result type (void, word, float) and
+                     value, for the tests
 
-Usage: gen_commands.py gl.xml commands.txt outdir
+Usage: gen_commands.py gl.xml glx.xml commands.txt platform.txt abi.txt outdir
 """
 import os
 import re
@@ -62,6 +76,7 @@ class Command:
 
 
 def read_registry(path):
+    """name -> Command, for every command of gl.xml or glx.xml"""
     root = ET.parse(path).getroot()
     cmds = {}
     for block in root.findall('commands'):
@@ -308,6 +323,90 @@ def write_entries(out, rows):
     write(out, 'entries.h', o)
 
 
+def read_rows(path, width):
+    """The rows of a whitespace-separated table, comments and blank lines out."""
+    rows = []
+    with open(path) as f:
+        for n, line in enumerate(f, 1):
+            line = line.split('#', 1)[0].strip()
+            if line:
+                f_ = line.split()
+                if len(f_) != width:
+                    fail('%s:%d: want %d columns' % (path, n, width))
+                rows.append(('%s:%d' % (path, n), f_))
+    return rows
+
+
+def read_platform(path, glx):
+    """platform.txt: name -> platform (glx or osmesa)"""
+    out = {}
+    for where, (name, platform) in read_rows(path, 2):
+        if platform not in ('glx', 'osmesa'):
+            fail('%s: unknown platform %s' % (where, platform))
+        if platform == 'glx' and name not in glx:
+            fail('%s: %s is not in glx.xml' % (where, name))
+        if name in out:
+            fail('%s: %s twice' % (where, name))
+        out[name] = platform
+    return out
+
+
+def read_abi(path, registry):
+    names = []
+    for where, (name, _lib) in read_rows(path, 2):
+        if name in registry:
+            fail('%s: %s is in the registry now: the row can go' % (where, name))
+        names.append(name)
+    return names
+
+
+# What a stub returns: the value the GL or GLX gives on failure where the
+# type has one, else zero (False, 0, NULL). Every integer or pointer result
+# travels as one machine word, so a stub needs only three C types.
+GLX_BAD_CONTEXT = 5
+
+
+def stub_result(name, ret):
+    if ret == 'void':
+        return 'void', None
+    if ret in ('GLfloat', 'float'):
+        return 'float', '0.0f'
+    if ret == 'GLint':  # the location queries: -1 is "no such" and the error result
+        return 'intptr_t', '-1'
+    if ret == 'int' and name.startswith('glX'):  # a GLX status: 0 would be Success
+        return 'intptr_t', '%d /* GLX_BAD_CONTEXT */' % GLX_BAD_CONTEXT
+    return 'intptr_t', '0'
+
+
+def write_stubs(out, name, what, stubs):
+    o = [HEADER,
+         '/* %s: every %s function of the registry (and of src/entry/abi.txt)' % (name, what),
+         ' * that ilumina does not implement, exported so that a program linked',
+         ' * against another libGL starts. Each records GL_INVALID_OPERATION and',
+         ' * returns the type\'s failure value; it is declared without parameters,',
+         ' * so it touches none of the caller\'s arguments. GetProcAddress knows',
+         ' * none of them (entry/unimplemented.c). */',
+         '#include "entry/unimplemented.h"', '',
+         '#include <stdint.h>', '',
+         '#define IL_STUB __attribute__((visibility("default")))', '']
+    for n, ret in stubs:
+        ctype, value = stub_result(n, ret)
+        body = 'static atomic_flag warned; entry_unimplemented("%s", &warned);' % n
+        if value is not None:
+            body += ' return %s;' % value
+        o.append('IL_STUB %s %s(void) { %s }' % (ctype, n, body))
+    o.append('')
+    write(out, name, o)
+
+
+def write_names(out, name, what, names):
+    o = [HEADER, '/* %s: IL_ENTRY(name) for every %s function ilumina implements, sorted. */' % (name, what)]
+    for n in sorted(names, key=lambda s: s.encode()):
+        o.append('IL_ENTRY(%s)' % n)
+    o.append('')
+    write(out, name, o)
+
+
 def write(out, name, lines):
     path = os.path.join(out, name)
     text = '\n'.join(lines)
@@ -322,15 +421,36 @@ def write(out, name, lines):
 
 
 def main():
-    if len(sys.argv) != 4:
-        fail('usage: gen_commands.py gl.xml commands.txt outdir')
-    cmds = read_registry(sys.argv[1])
-    rows = read_table(sys.argv[2])
+    if len(sys.argv) != 7:
+        fail('usage: gen_commands.py gl.xml glx.xml commands.txt platform.txt abi.txt outdir')
+    gl_xml, glx_xml, table, platform_txt, abi_txt, out = sys.argv[1:]
+    cmds = read_registry(gl_xml)
+    glx = read_registry(glx_xml)
+    rows = read_table(table)
     check(rows, cmds)
-    os.makedirs(sys.argv[3], exist_ok=True)
-    write_header(sys.argv[3], rows, cmds)
-    write_source(sys.argv[3], rows, cmds)
-    write_entries(sys.argv[3], rows)
+    platform = read_platform(platform_txt, glx)
+    abi = read_abi(abi_txt, set(cmds) | set(glx))
+    implemented = {r.name for r in rows} | set(platform)
+    # the ABI: every registry function and every abi.txt name; an unknown
+    # prototype (abi.txt) returns a word
+    every = {n: c.ret for n, c in list(cmds.items()) + list(glx.items())}
+    every.update({n: None for n in abi})
+    stubs = sorted(((n, r) for n, r in every.items() if n not in implemented),
+                   key=lambda nr: nr[0].encode())
+    os.makedirs(out, exist_ok=True)
+    write_header(out, rows, cmds)
+    write_source(out, rows, cmds)
+    write_entries(out, rows)
+    write_names(out, 'glx_entries.h', 'GLX', [n for n, p in platform.items() if p == 'glx'])
+    write_names(out, 'osmesa_entries.h', 'OSMesa', [n for n, p in platform.items() if p == 'osmesa'])
+    write_stubs(out, 'stubs_gl.c', 'GL', [s for s in stubs if not s[0].startswith('glX')])
+    write_stubs(out, 'stubs_glx.c', 'GLX', [s for s in stubs if s[0].startswith('glX')])
+    lines = []
+    for n, r in stubs:
+        ctype, value = stub_result(n, r)
+        kind = {'void': 'void', 'float': 'float'}.get(ctype, 'word')
+        lines.append('%s %s %s' % (n, kind, (value or '-').split()[0].rstrip('f')))
+    write(out, 'unimplemented.txt', lines + [''])
 
 
 if __name__ == '__main__':

@@ -69,6 +69,8 @@ GLAPI GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint *width, G
                                                 GLint *format, void **buffer);
 GLAPI OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char *funcName);
 GLAPI void GLAPIENTRY OSMesaColorClamp(GLboolean enable);
+/* post-processing filters: ilumina has none, and ignores every name */
+GLAPI void GLAPIENTRY OSMesaPostprocess(OSMesaContext osmesa, const char *filter, unsigned enable_value);
 
 #ifdef __cplusplus
 }

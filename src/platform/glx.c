@@ -1519,51 +1519,11 @@ IL_EXPORT int glXGetSwapIntervalMESA(void)
 
 typedef void (*glx_proc)(void);
 
-static const struct il_proc_entry glx_procs[] = { /* sorted */
-    { "glXChooseFBConfig", (glx_proc)glXChooseFBConfig },
-    { "glXChooseVisual", (glx_proc)glXChooseVisual },
-    { "glXCopyContext", (glx_proc)glXCopyContext },
-    { "glXCreateContext", (glx_proc)glXCreateContext },
-    { "glXCreateContextAttribsARB", (glx_proc)glXCreateContextAttribsARB },
-    { "glXCreateGLXPixmap", (glx_proc)glXCreateGLXPixmap },
-    { "glXCreateNewContext", (glx_proc)glXCreateNewContext },
-    { "glXCreatePbuffer", (glx_proc)glXCreatePbuffer },
-    { "glXCreatePixmap", (glx_proc)glXCreatePixmap },
-    { "glXCreateWindow", (glx_proc)glXCreateWindow },
-    { "glXDestroyContext", (glx_proc)glXDestroyContext },
-    { "glXDestroyGLXPixmap", (glx_proc)glXDestroyGLXPixmap },
-    { "glXDestroyPbuffer", (glx_proc)glXDestroyPbuffer },
-    { "glXDestroyPixmap", (glx_proc)glXDestroyPixmap },
-    { "glXDestroyWindow", (glx_proc)glXDestroyWindow },
-    { "glXGetClientString", (glx_proc)glXGetClientString },
-    { "glXGetConfig", (glx_proc)glXGetConfig },
-    { "glXGetCurrentContext", (glx_proc)glXGetCurrentContext },
-    { "glXGetCurrentDisplay", (glx_proc)glXGetCurrentDisplay },
-    { "glXGetCurrentDrawable", (glx_proc)glXGetCurrentDrawable },
-    { "glXGetCurrentReadDrawable", (glx_proc)glXGetCurrentReadDrawable },
-    { "glXGetFBConfigAttrib", (glx_proc)glXGetFBConfigAttrib },
-    { "glXGetFBConfigs", (glx_proc)glXGetFBConfigs },
-    { "glXGetProcAddress", (glx_proc)glXGetProcAddress },
-    { "glXGetProcAddressARB", (glx_proc)glXGetProcAddressARB },
-    { "glXGetSelectedEvent", (glx_proc)glXGetSelectedEvent },
-    { "glXGetSwapIntervalMESA", (glx_proc)glXGetSwapIntervalMESA },
-    { "glXGetVisualFromFBConfig", (glx_proc)glXGetVisualFromFBConfig },
-    { "glXIsDirect", (glx_proc)glXIsDirect },
-    { "glXMakeContextCurrent", (glx_proc)glXMakeContextCurrent },
-    { "glXMakeCurrent", (glx_proc)glXMakeCurrent },
-    { "glXQueryContext", (glx_proc)glXQueryContext },
-    { "glXQueryDrawable", (glx_proc)glXQueryDrawable },
-    { "glXQueryExtension", (glx_proc)glXQueryExtension },
-    { "glXQueryExtensionsString", (glx_proc)glXQueryExtensionsString },
-    { "glXQueryServerString", (glx_proc)glXQueryServerString },
-    { "glXQueryVersion", (glx_proc)glXQueryVersion },
-    { "glXSelectEvent", (glx_proc)glXSelectEvent },
-    { "glXSwapBuffers", (glx_proc)glXSwapBuffers },
-    { "glXSwapIntervalEXT", (glx_proc)glXSwapIntervalEXT },
-    { "glXSwapIntervalMESA", (glx_proc)glXSwapIntervalMESA },
-    { "glXUseXFont", (glx_proc)glXUseXFont },
-    { "glXWaitGL", (glx_proc)glXWaitGL },
-    { "glXWaitX", (glx_proc)glXWaitX },
+/* The GLX functions ilumina implements (src/entry/platform.txt). */
+static const struct il_proc_entry glx_procs[] = {
+#define IL_ENTRY(name) { #name, (glx_proc)name },
+#include "entry/glx_entries.h"
+#undef IL_ENTRY
 };
 
 IL_EXPORT __GLXextFuncPtr glXGetProcAddressARB(const GLubyte *name)

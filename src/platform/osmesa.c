@@ -302,22 +302,20 @@ IL_EXPORT void GLAPIENTRY OSMesaColorClamp(GLboolean enable)
         c->clamp = enable;
 }
 
-/* void (*)(void) is the generic function pointer GCC lets every type pass through. */
-#define AS_PROC(f) ((OSMESAproc)(void (*)(void))(f))
+/* Mesa's post-processing filters (its gallium postprocessor: colour
+ * inversion, anti-aliasing and the like) run after a frame; a program names
+ * one and switches it on. ilumina has none, so every name is unknown, and
+ * Mesa ignores an unknown name: so does this. */
+IL_EXPORT void GLAPIENTRY OSMesaPostprocess(OSMesaContext osmesa, const char *filter, unsigned enable_value)
+{
+    (void)osmesa, (void)filter, (void)enable_value;
+}
 
-static const struct { const char *name; OSMESAproc fn; } osmesa_procs[] = {
-    { "OSMesaColorClamp", AS_PROC(OSMesaColorClamp) },
-    { "OSMesaCreateContext", AS_PROC(OSMesaCreateContext) },
-    { "OSMesaCreateContextAttribs", AS_PROC(OSMesaCreateContextAttribs) },
-    { "OSMesaCreateContextExt", AS_PROC(OSMesaCreateContextExt) },
-    { "OSMesaDestroyContext", AS_PROC(OSMesaDestroyContext) },
-    { "OSMesaGetColorBuffer", AS_PROC(OSMesaGetColorBuffer) },
-    { "OSMesaGetCurrentContext", AS_PROC(OSMesaGetCurrentContext) },
-    { "OSMesaGetDepthBuffer", AS_PROC(OSMesaGetDepthBuffer) },
-    { "OSMesaGetIntegerv", AS_PROC(OSMesaGetIntegerv) },
-    { "OSMesaGetProcAddress", AS_PROC(OSMesaGetProcAddress) },
-    { "OSMesaMakeCurrent", AS_PROC(OSMesaMakeCurrent) },
-    { "OSMesaPixelStore", AS_PROC(OSMesaPixelStore) },
+/* The OSMesa functions (src/entry/platform.txt). */
+static const struct il_proc_entry osmesa_procs[] = {
+#define IL_ENTRY(name) { #name, (void (*)(void))(name) },
+#include "entry/osmesa_entries.h"
+#undef IL_ENTRY
 };
 
 IL_EXPORT OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char *name)
@@ -327,8 +325,5 @@ IL_EXPORT OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char *name)
     OSMESAproc gl = (OSMESAproc)proc_lookup_gl(name); /* already void (*)(void) */
     if (gl)
         return gl;
-    for (size_t i = 0; i < sizeof osmesa_procs / sizeof osmesa_procs[0]; i++)
-        if (strcmp(name, osmesa_procs[i].name) == 0)
-            return osmesa_procs[i].fn;
-    return NULL;
+    return (OSMESAproc)proc_lookup(osmesa_procs, sizeof osmesa_procs / sizeof osmesa_procs[0], name);
 }
