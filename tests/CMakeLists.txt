@@ -233,6 +233,11 @@ if(ILUMINA_HAVE_GLX)
     target_link_libraries(test_glx_threads PRIVATE ilumina ${X11_LIBRARIES} m)
     add_test(NAME glx_threads COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh $<TARGET_FILE:test_glx_threads>)
     set_tests_properties(glx_xputimage PROPERTIES ENVIRONMENT "ILUMINA_NO_SHM=1")
+    # GL_VERSION, GL_EXTENSIONS and GLX's extension strings promise only
+    # implemented commands, read from the registry itself
+    add_test(NAME advertised COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh ${Python3_EXECUTABLE}
+             ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_advertised.py $<TARGET_FILE:ilumina> ${ILUMINA_GL_XML}
+             ${ILUMINA_GLX_XML})
 
     # Unmodified programs linked against Debian's libGL, run with ilumina-run.
     find_program(ILUMINA_GLXGEARS glxgears PATHS /usr/bin NO_DEFAULT_PATH)
