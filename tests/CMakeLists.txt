@@ -238,6 +238,10 @@ if(ILUMINA_HAVE_GLX)
     add_test(NAME advertised COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh ${Python3_EXECUTABLE}
              ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_advertised.py $<TARGET_FILE:ilumina> ${ILUMINA_GL_XML}
              ${ILUMINA_GLX_XML})
+    if(ILUMINA_SANITIZE)
+      set_tests_properties(advertised PROPERTIES ENVIRONMENT
+        "LD_PRELOAD=${ILUMINA_SANITIZER_PRELOAD};ASAN_OPTIONS=detect_leaks=0")
+    endif()
 
     # Unmodified programs linked against Debian's libGL, run with ilumina-run.
     find_program(ILUMINA_GLXGEARS glxgears PATHS /usr/bin NO_DEFAULT_PATH)
