@@ -171,7 +171,7 @@ add_test(NAME lesson COMMAND lesson)
 find_program(ILUMINA_PKG_CONFIG pkg-config)
 if(ILUMINA_PKG_CONFIG)
   add_test(NAME install COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_install.sh
-           ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+           ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${ILUMINA_LIBRARY_NAMES})
   set(extra "")
   if(ILUMINA_SANITIZE)
     set(extra "-fsanitize=address,undefined")

@@ -1,9 +1,12 @@
 #!/bin/sh
-# test_install.sh BUILD_DIR SOURCE_DIR: cmake --install into a scratch
-# prefix, then build a program against the installed headers through
-# pkg-config and run it on the installed library.
+# test_install.sh BUILD_DIR SOURCE_DIR NAME...: cmake --install into a
+# scratch prefix; check that every NAME of the library is installed as the
+# one library file; then build a program against the installed headers
+# through pkg-config and run it on the installed library.
 set -eu
 build=$1 src=$2
+shift 2
+NAMES="$*"
 prefix=$(mktemp -d)
 trap 'rm -rf "$prefix"' EXIT
 cmake --install "$build" --prefix "$prefix" > /dev/null
@@ -11,6 +14,14 @@ libdir=$(ls -d "$prefix"/lib* | head -n 1)
 for f in "$libdir/libilumina.so.0" "$libdir/libOSMesa.so.8" "$prefix/include/ilumina/ilumina.h" \
          "$prefix/include/ilumina/compat/GL/osmesa.h" "$libdir/pkgconfig/ilumina.pc"; do
     [ -e "$f" ] || { echo "FAIL: $f not installed"; exit 1; }
+done
+# every name of the library, in <libdir>/ilumina (ilumina-run's directory),
+# and libOSMesa's in <libdir> too, is the one installed file
+lib=$(readlink -f "$libdir/libilumina.so.0")
+for name in $NAMES; do
+    for f in "$libdir/ilumina/$name" $(case $name in libOSMesa*) echo "$libdir/$name";; esac); do
+        [ "$(readlink -f "$f")" = "$lib" ] || { echo "FAIL: $f is not $lib"; exit 1; }
+    done
 done
 export PKG_CONFIG_PATH="$libdir/pkgconfig"
 cflags=$(pkg-config --cflags ilumina) libs=$(pkg-config --libs ilumina)
