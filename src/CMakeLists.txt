@@ -34,6 +34,7 @@ add_library(ilumina_objs OBJECT
   state/defaults.c
   state/derive.c
   state/names.c
+  state/debug.c
   vertex/transform.c
   vertex/light.c
   vertex/light_sse2.c
@@ -76,6 +77,7 @@ add_library(ilumina_objs OBJECT
   api/texture_image.c
   api/texture_param.c
   api/texenv.c
+  api/debug.c
   entry/procs.c
   platform/glcontext.c
   platform/osmesa.c

@@ -368,6 +368,10 @@ void il_glGetPointerv(GLenum pname, void **params)
     case GL_FOG_COORD_ARRAY_POINTER: p = (void *)a[IL_ARRAY_FOGCOORD].pointer; break;
     case GL_FEEDBACK_BUFFER_POINTER: p = ctx->feedback.buffer; break;
     case GL_SELECTION_BUFFER_POINTER: p = ctx->select.buffer; break;
+    /* GL_KHR_debug (20.2); a function pointer travels as a data pointer on
+     * every platform ilumina builds for (POSIX requires it of dlsym) */
+    case GL_DEBUG_CALLBACK_FUNCTION: p = (void *)(uintptr_t)ctx->debug.callback; break;
+    case GL_DEBUG_CALLBACK_USER_PARAM: p = (void *)ctx->debug.user_param; break;
     default:
         il_error(ctx, GL_INVALID_ENUM);
         return;

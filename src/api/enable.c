@@ -3,7 +3,8 @@
  * One table maps each capability to the flag it switches
  * (enable_flag) and, for those that derived state reads, the new-state bit
  * it sets (cap_new_state); glPushAttrib(GL_ENABLE_BIT) walks the same
- * list. */
+ * list. DEBUG_OUTPUT and DEBUG_OUTPUT_SYNCHRONOUS (GL_KHR_debug) are in no
+ * attribute group, so they are not in that list: debug_flag has them. */
 #include "api/api.h"
 
 #include "api/lists.h"
@@ -88,10 +89,25 @@ static unsigned cap_new_state(GLenum cap)
     }
 }
 
+/* The debug output enables (KHR_debug table 6.55), or NULL. */
+static GLboolean *debug_flag(struct il_context *ctx, GLenum cap)
+{
+    switch (cap) {
+    case GL_DEBUG_OUTPUT: return &ctx->debug.output;
+    case GL_DEBUG_OUTPUT_SYNCHRONOUS: return &ctx->debug.synchronous;
+    default: return NULL;
+    }
+}
+
 static void set_cap(GLenum cap, GLboolean value)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
+    GLboolean *debug = debug_flag(ctx, cap);
+    if (debug) {
+        *debug = value;
+        return;
+    }
     if (client_array_enabled(ctx, cap) >= 0) {
         /* not in the spec's list of Enable caps, but every compatibility
          * implementation takes a client array here as glEnableClientState
@@ -119,6 +135,9 @@ GLboolean il_glIsEnabled(GLenum cap)
 {
     IL_GET_CONTEXT(GL_FALSE);
     IL_OUTSIDE_BEGIN_END(GL_FALSE);
+    GLboolean *debug = debug_flag(ctx, cap);
+    if (debug)
+        return *debug;
     GLboolean *flag = enable_flag(&ctx->s, cap);
     int client = client_array_enabled(ctx, cap); /* client arrays answer glIsEnabled too */
     if (!flag && client < 0) {

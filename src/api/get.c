@@ -176,6 +176,9 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_RGBA_MODE: v[0] = 1; return 1;
     case GL_INDEX_MODE: case GL_STEREO: v[0] = 0; return 1;
     case GL_DOUBLEBUFFER: v[0] = ctx->doublebuffer; return 1;
+    /* GL_KHR_debug's enables, which glGet answers as for every other cap */
+    case GL_DEBUG_OUTPUT: v[0] = ctx->debug.output; return 1;
+    case GL_DEBUG_OUTPUT_SYNCHRONOUS: v[0] = ctx->debug.synchronous; return 1;
     }
     *kind = K_ENUM;
     switch (pname) {
@@ -273,6 +276,16 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_LIST_BASE: v[0] = s->list.base; return 1;
     case GL_LIST_INDEX: v[0] = ctx->list_compiling ? ctx->list_new_name : 0; return 1;
     case GL_MAX_LIST_NESTING: v[0] = 64; return 1;
+    /* GL_KHR_debug, its table 6.55 and the limits of 6.56 */
+    case GL_DEBUG_LOGGED_MESSAGES: v[0] = ctx->debug.log_count; return 1;
+    case GL_DEBUG_NEXT_LOGGED_MESSAGE_LENGTH:
+        v[0] = ctx->debug.log_count ? ctx->debug.log[ctx->debug.log_first].length : 0;
+        return 1;
+    case GL_DEBUG_GROUP_STACK_DEPTH: v[0] = ctx->debug.depth; return 1;
+    case GL_MAX_DEBUG_MESSAGE_LENGTH: v[0] = IL_MAX_DEBUG_MESSAGE_LENGTH; return 1;
+    case GL_MAX_DEBUG_LOGGED_MESSAGES: v[0] = IL_MAX_DEBUG_LOGGED_MESSAGES; return 1;
+    case GL_MAX_DEBUG_GROUP_STACK_DEPTH: v[0] = IL_MAX_DEBUG_GROUP_STACK_DEPTH; return 1;
+    case GL_MAX_LABEL_LENGTH: v[0] = IL_MAX_LABEL_LENGTH; return 1;
     case GL_MAX_PIXEL_MAP_TABLE: v[0] = IL_MAX_PIXEL_MAP; return 1;
     case GL_INDEX_SHIFT: v[0] = s->pixel.index_shift; return 1;
     case GL_INDEX_OFFSET: v[0] = s->pixel.index_offset; return 1;
@@ -425,7 +438,7 @@ const GLubyte *il_glGetString(GLenum name)
                                 "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_shadow_funcs "
                                 "GL_EXT_stencil_wrap GL_EXT_texture3D GL_EXT_texture_edge_clamp "
                                 "GL_EXT_texture_env_add GL_EXT_texture_lod_bias GL_EXT_vertex_array "
-                                "GL_NV_blend_square GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
+                                "GL_KHR_debug GL_NV_blend_square GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
                                 "GL_SGIS_texture_lod";
     }
     il_error(ctx, GL_INVALID_ENUM);

@@ -118,6 +118,15 @@ static void list_destroy(struct il_named *o) { list_free(IL_CONTAINER_OF(o, stru
 
 const struct il_names_kind list_kind = { .free = list_destroy };
 
+struct il_named *list_create_empty(void)
+{
+    struct il_list *l = calloc(1, sizeof *l);
+    if (!l)
+        return NULL;
+    named_init(&l->named);
+    return &l->named;
+}
+
 /* ---- compiling ---- */
 
 static void close_geometry(struct il_list *l)

@@ -33,6 +33,10 @@ union il_arg {
 /* The kind of the lists' namespace (IL_NAMES_LISTS, state/names.h). */
 extern const struct il_names_kind list_kind;
 void lists_context_end(struct il_context *ctx); /* a context goes away mid-compile */
+/* An empty list, one reference (NULL if memory is lacking): what a name
+ * glGenLists reserved holds once it needs an object of its own (a debug
+ * label, api/debug.c). Called like glCallList, it does nothing. */
+struct il_named *list_create_empty(void);
 
 /* Record an op (with n arguments; data, if any, is owned by the list from
  * now on: the recorder copies it first). */

@@ -5,6 +5,7 @@
 #include "api/texture.h"
 #include "explain/explain.h"
 #include "raster/raster.h"
+#include "state/debug.h"
 #include "vertex/batch.h"
 
 #include <stdlib.h>
@@ -50,6 +51,7 @@ void gl_context_teardown(struct il_context *ctx)
     lists_context_end(ctx);
     eval_free_maps(ctx);
     texture_context_end(ctx);
+    debug_free(&ctx->debug);
     share_group_release(ctx->share);
     ctx->batch = NULL;
     ctx->share = NULL;

@@ -441,6 +441,71 @@ struct il_texactive {
     float unit_bias;             /* the unit's TEXTURE_LOD_BIAS */
 };
 
+/* Debug output (GL_KHR_debug; GL 4.6 compatibility, chapter 20). None of it
+ * is in an attribute group (the "-" of KHR_debug's state table 6.55), so
+ * it lives beside struct il_state, not in it: glPushAttrib, glXCopyContext
+ * and sharing leave it alone. state/debug.c generates the messages,
+ * api/debug.c has the commands. The limits are Mesa's, except the log,
+ * which is 16 long where Mesa keeps 10. */
+#define IL_MAX_DEBUG_MESSAGE_LENGTH 4096    /* MAX_DEBUG_MESSAGE_LENGTH, NUL included */
+#define IL_MAX_DEBUG_LOGGED_MESSAGES 16     /* MAX_DEBUG_LOGGED_MESSAGES */
+#define IL_MAX_DEBUG_GROUP_STACK_DEPTH 64   /* MAX_DEBUG_GROUP_STACK_DEPTH, the default group included */
+#define IL_MAX_LABEL_LENGTH 256             /* MAX_LABEL_LENGTH, NUL included */
+/* The message namespaces (20.1): 6 sources x 9 types, each indexed from 0
+ * in the order of tables 20.1 and 20.2; 4 severities (table 20.3), one bit
+ * each in a namespace's mask. */
+enum { IL_DEBUG_SOURCES = 6, IL_DEBUG_TYPES = 9, IL_DEBUG_SEVERITIES = 4,
+       IL_DEBUG_ALL_SEVERITIES = (1 << IL_DEBUG_SEVERITIES) - 1 };
+
+/* A message whose enabled state DebugMessageControl set by its id: the
+ * severities it is enabled at (all or none), whatever its namespace's
+ * mask says. */
+struct il_debug_id {
+    uint16_t ns;                 /* source * IL_DEBUG_TYPES + type */
+    uint8_t mask;
+    GLuint id;
+};
+
+/* One debug group's volume control (20.4). Each message's enabled state is
+ * kept per message, as 20.4 says, but compactly: a message is enabled at
+ * its severity when its (namespace, id) has an entry in ids and that
+ * entry's mask has the severity's bit, or, with no entry, when its
+ * namespace's mask has it. */
+struct il_debug_control {
+    uint8_t mask[IL_DEBUG_SOURCES * IL_DEBUG_TYPES];
+    struct il_debug_id *ids;     /* sorted by (ns, id); owned */
+    size_t n, cap;
+};
+
+struct il_debug_group {          /* a debug group (20.6) */
+    GLenum source;               /* of its PushDebugGroup, for the pop's message */
+    GLuint id;
+    char *message;               /* owned, NUL-terminated; NULL in the default group */
+    GLsizei length;              /* without the NUL */
+    struct il_debug_control control;
+};
+
+struct il_debug_message {        /* a message in the log (20.3) */
+    GLenum source, type, severity;
+    GLuint id;
+    GLsizei length;              /* with the NUL, as GetDebugMessageLog reports it */
+    char *text;                  /* owned */
+};
+
+struct il_debug {                /* KHR_debug table 6.55, Debug Output */
+    GLboolean output;            /* DEBUG_OUTPUT: FALSE, ilumina makes no debug contexts */
+    GLboolean synchronous;       /* DEBUG_OUTPUT_SYNCHRONOUS: stored; output is always
+                                  * synchronous (20.8), on the calling thread */
+    GLDEBUGPROC callback;        /* DEBUG_CALLBACK_FUNCTION */
+    const void *user_param;      /* DEBUG_CALLBACK_USER_PARAM */
+    struct il_debug_message log[IL_MAX_DEBUG_LOGGED_MESSAGES]; /* a ring, from log_first */
+    int log_first, log_count;    /* DEBUG_LOGGED_MESSAGES; DEBUG_NEXT_LOGGED_MESSAGE_LENGTH is
+                                  * log[log_first].length */
+    struct il_debug_group group[IL_MAX_DEBUG_GROUP_STACK_DEPTH]; /* [0]: the default group */
+    int depth;                   /* DEBUG_GROUP_STACK_DEPTH, 1 .. max; group[depth - 1] is active */
+    int delivering;              /* a callback is running: messages it causes are dropped */
+};
+
 struct il_attrib_entry {
     GLbitfield mask;
     struct il_state saved;
@@ -488,6 +553,7 @@ struct il_context {
     int client_attrib_depth;
 
     GLenum error;                            /* the first error since glGetError */
+    struct il_debug debug;                   /* debug output (above; state/debug.h) */
     GLboolean in_begin;                      /* between glBegin and glEnd */
     GLenum begin_mode;
     struct il_batch *batch;                  /* the vertices of this glBegin/glEnd */

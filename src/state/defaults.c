@@ -2,6 +2,8 @@
  * Tests check these against the tables, not against this file. */
 #include "state/context.h"
 
+#include "state/debug.h"
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -218,6 +220,7 @@ void context_init(struct il_context *ctx)
     ctx->sink = NULL;                             /* the rasterizer */
     ctx->attrib_depth = 0;
     ctx->error = GL_NO_ERROR;
+    debug_init(&ctx->debug);
     ctx->in_begin = GL_FALSE;
     ctx->new_state = IL_NEW_ALL;
     ctx->draw_fb = ctx->read_fb = &ctx->winsys_fb; /* framebuffer 0 bound (DRAW_ and READ_FRAMEBUFFER_BINDING 0) */

@@ -1,6 +1,8 @@
 /* error.c: the error flag (2.5) and the per-thread current context. */
 #include "state/context.h"
 
+#include "state/debug.h"
+
 static _Thread_local struct il_context *current_context;
 
 struct il_context *il_current(void) { return current_context; }
@@ -50,6 +52,10 @@ void il_error(struct il_context *ctx, GLenum error)
 {
     if (ctx->error == GL_NO_ERROR)
         ctx->error = error;
+    /* every error generated, recorded or not, is also a debug message
+     * (GL_KHR_debug, 2.3.1) */
+    if (ctx->debug.output)
+        debug_error(ctx, error);
 }
 
 GLenum il_glGetError(void)

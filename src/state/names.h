@@ -36,12 +36,16 @@
 #include <stdatomic.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdlib.h>
 
 /* ---- objects ---- */
 
-/* What every named object holds: its references (above). */
+/* What every named object holds: its references (above), and its debug
+ * label (GL_KHR_debug, 20.7: part of the object's state, shared with it;
+ * read and written with its namespace's lock held, freed with it). */
 struct il_named {
     atomic_int refs;
+    char *label;                 /* NUL-terminated, owned; NULL: the empty label */
 };
 
 /* The object that holds a struct il_named at member. */
@@ -59,15 +63,22 @@ struct il_names_kind {
 };
 
 /* A new object's one reference: the namespace's, once installed. */
-static inline void named_init(struct il_named *o) { atomic_init(&o->refs, 1); }
+static inline void named_init(struct il_named *o)
+{
+    atomic_init(&o->refs, 1);
+    o->label = NULL;
+}
 
 static inline void named_retain(struct il_named *o) { atomic_fetch_add(&o->refs, 1); }
 
 /* Let go of a reference; the last frees o through its kind. */
 static inline void named_release(const struct il_names_kind *kind, struct il_named *o)
 {
-    if (atomic_fetch_sub(&o->refs, 1) == 1)
+    if (atomic_fetch_sub(&o->refs, 1) == 1) {
+        free(o->label);
+        o->label = NULL;
         kind->free(o);
+    }
 }
 
 /* ---- a namespace ---- */

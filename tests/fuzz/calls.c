@@ -686,6 +686,93 @@ static void call_glGetString(struct fz *f)
     fz_result(f, s ? (long long)strlen((const char *)s) : -1);
 }
 
+/* GL_KHR_debug. Strings are the session's blocks, never NULL where a
+ * driver would read one (Mesa reads the message of glDebugMessageInsert
+ * before it checks anything), NUL-terminated, and the length passed is
+ * -1 or no more than the block holds; up to 4200 characters, past
+ * MAX_DEBUG_MESSAGE_LENGTH. The callback is the harness's own, which
+ * reads the message as a program would. */
+static char *fz_string(struct fz *f, GLsizei *length, long max)
+{
+    long n = fz_bound(labs((long)fz_int(f)), max);
+    char *b = fz_block(f, (size_t)n + 1, 0);
+    fz_fill(f, b, n, FZ_UBYTE);
+    b[n] = '\0';
+    *length = fz_bool(f) ? -1 : (GLsizei)fz_bound(labs((long)fz_int(f)), n);
+    return b;
+}
+static volatile size_t fz_debug_seen;
+static void GLAPIENTRY fz_debug_callback(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
+                                         const GLchar *message, const void *user)
+{
+    (void)source; (void)type; (void)id; (void)severity; (void)user;
+    fz_debug_seen += strlen(message) + (size_t)length;
+}
+static void call_glDebugMessageCallback(struct fz *f)
+{
+    glDebugMessageCallback(fz_bool(f) ? fz_debug_callback : NULL, fz_bool(f) ? (const void *)f : NULL);
+}
+static void call_glDebugMessageControl(struct fz *f)
+{
+    GLenum s = fz_enum(f), t = fz_enum(f), v = fz_enum(f);
+    GLsizei n = (GLsizei)fz_bound(fz_int(f), 32);
+    const GLuint *ids = fz_in(f, n > 0 ? n : 1, FZ_UINT);
+    glDebugMessageControl(s, t, v, n, ids, fz_bool(f));
+}
+static void call_glDebugMessageInsert(struct fz *f)
+{
+    GLenum s = fz_enum(f), t = fz_enum(f), v = fz_enum(f);
+    GLuint id = (GLuint)fz_int(f);
+    GLsizei len;
+    const char *b = fz_string(f, &len, 4200);
+    glDebugMessageInsert(s, t, id, v, len, b);
+}
+static void call_glPushDebugGroup(struct fz *f)
+{
+    GLenum s = fz_enum(f);
+    GLuint id = (GLuint)fz_int(f);
+    GLsizei len;
+    const char *b = fz_string(f, &len, 4200);
+    glPushDebugGroup(s, id, len, b);
+}
+static void call_glGetDebugMessageLog(struct fz *f)
+{
+    GLuint n = (GLuint)fz_bound(labs((long)fz_int(f)), 20);
+    GLsizei size = (GLsizei)fz_bound(fz_int(f), 8192);
+    GLenum *sources = fz_out(f, n + 1, FZ_UINT), *types = fz_out(f, n + 1, FZ_UINT);
+    GLuint *ids = fz_out(f, n + 1, FZ_UINT);
+    GLenum *severities = fz_out(f, n + 1, FZ_UINT);
+    GLsizei *lengths = fz_out(f, n + 1, FZ_INT);
+    GLchar *log = fz_out(f, size > 0 ? size : 1, FZ_UBYTE);
+    fz_result(f, glGetDebugMessageLog(n, size, sources, types, ids, severities, lengths, log));
+}
+static void call_glObjectLabel(struct fz *f)
+{
+    GLenum id = fz_bool(f) ? (fz_bool(f) ? GL_TEXTURE : GL_DISPLAY_LIST) : fz_enum(f);
+    GLuint name = (GLuint)fz_int(f);
+    GLsizei len;
+    const char *b = fz_string(f, &len, 300);
+    glObjectLabel(id, name, len, fz_bool(f) ? NULL : b);
+}
+static void call_glGetObjectLabel(struct fz *f)
+{
+    GLenum id = fz_bool(f) ? (fz_bool(f) ? GL_TEXTURE : GL_DISPLAY_LIST) : fz_enum(f);
+    GLuint name = (GLuint)fz_int(f);
+    GLsizei size = (GLsizei)fz_bound(fz_int(f), 400);
+    glGetObjectLabel(id, name, size, fz_out(f, 1, FZ_INT), fz_out(f, size > 0 ? size : 1, FZ_UBYTE));
+}
+static void call_glObjectPtrLabel(struct fz *f)
+{
+    GLsizei len;
+    const char *b = fz_string(f, &len, 300);
+    glObjectPtrLabel(fz_bool(f) ? (void *)f : NULL, len, b);
+}
+static void call_glGetObjectPtrLabel(struct fz *f)
+{
+    GLsizei size = (GLsizei)fz_bound(fz_int(f), 400);
+    glGetObjectPtrLabel(fz_bool(f) ? (void *)f : NULL, size, fz_out(f, 1, FZ_INT), fz_out(f, size > 0 ? size : 1, FZ_UBYTE));
+}
+
 /* Client arrays: every pointer is into one of the session's blocks, which
  * hold FZ_MAXV elements at any stride passed; draws use no index past it. */
 /* The careful run passes no negative stride: Mesa keeps a rejected one

@@ -32,6 +32,8 @@ glPixelStorei glPolygonStipple glPrioritizeTextures glReadPixels glSecondaryColo
 glSelectBuffer glTexCoordPointer glTexCoordPointerEXT glTexImage1D glTexImage2D glTexImage3D
 glTexImage3DEXT glTexSubImage1D glTexSubImage2D glTexSubImage3D glTexSubImage3DEXT glVertexPointer
 glVertexPointerEXT glArrayElement glArrayElementEXT glGenLists glDeleteLists
+glDebugMessageCallback glDebugMessageControl glDebugMessageInsert glPushDebugGroup glGetDebugMessageLog
+glObjectLabel glGetObjectLabel glObjectPtrLabel glGetObjectPtrLabel
 """.split())
 
 SCALAR = {
