@@ -16,6 +16,7 @@
  * triangles first. */
 #include "api/api.h"
 
+#include "api/texture.h"
 #include "state/debug.h"
 
 #include <stdlib.h>
@@ -59,16 +60,17 @@ void il_glDebugMessageControl(GLenum source, GLenum type, GLenum severity, GLsiz
 {
     IL_GET_CONTEXT();
     DEBUG_OUTSIDE_BEGIN_END();
+    /* the spec orders no errors; Mesa's order: the count, then the enums */
+    if (count < 0) {
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
     int s = source == GL_DONT_CARE ? -1 : debug_source_index(source);
     int t = type == GL_DONT_CARE ? -1 : debug_type_index(type);
     int v = severity == GL_DONT_CARE ? -1 : debug_severity_index(severity);
     if ((source != GL_DONT_CARE && s < 0) || (type != GL_DONT_CARE && t < 0) ||
         (severity != GL_DONT_CARE && v < 0)) {
         il_error(ctx, GL_INVALID_ENUM);
-        return;
-    }
-    if (count < 0) {
-        il_error(ctx, GL_INVALID_VALUE);
         return;
     }
     /* ids name messages of one (source, type), at any severity */
@@ -219,6 +221,15 @@ void il_glPopDebugGroup(void)
 
 /* ---- 20.7: labels ---- */
 
+/* The object name names in ns (lock held), or NULL: a generated texture
+ * name is no object until first bound (3.8.12, as glAreTexturesResident
+ * and Mesa have it). */
+static struct il_named *label_object(struct il_names *ns, GLenum identifier, GLuint name)
+{
+    struct il_named *o = name ? names_lookup(ns, name) : NULL;
+    return o && identifier == GL_TEXTURE && !texture_is_object(o) ? NULL : o;
+}
+
 /* The namespace of the objects identifier names; NULL with *error set
  * when it names none: INVALID_ENUM for a token outside table 20.4 (and
  * PROGRAM_PIPELINE, which KHR_debug removes from it where program pipelines
@@ -265,7 +276,7 @@ void il_glObjectLabel(GLenum identifier, GLuint name, GLsizei length, const GLch
         copy[n] = '\0';
     }
     names_lock(ns);
-    struct il_named *o = name ? names_lookup(ns, name) : NULL;
+    struct il_named *o = label_object(ns, identifier, name);
     error = o || (identifier == GL_DISPLAY_LIST && name && names_used(ns, name)) ? GL_NO_ERROR : GL_INVALID_VALUE;
     if (!o && !error && copy) {
         /* a name glGenLists reserved is an empty list (5.4), which now
@@ -312,18 +323,18 @@ void il_glGetObjectLabel(GLenum identifier, GLuint name, GLsizei bufSize, GLsize
 {
     IL_GET_CONTEXT();
     DEBUG_OUTSIDE_BEGIN_END();
+    if (bufSize < 0) { /* GL 4.6, 20.9; before the identifier, as in Mesa */
+        il_error(ctx, GL_INVALID_VALUE);
+        return;
+    }
     GLenum error = GL_NO_ERROR;
     struct il_names *ns = label_names(ctx, identifier, &error);
     if (!ns) {
         il_error(ctx, error);
         return;
     }
-    if (bufSize < 0) { /* GL 4.6, 20.9 */
-        il_error(ctx, GL_INVALID_VALUE);
-        return;
-    }
     names_lock(ns);
-    struct il_named *o = name ? names_lookup(ns, name) : NULL;
+    struct il_named *o = label_object(ns, identifier, name);
     int exists = o || (identifier == GL_DISPLAY_LIST && name && names_used(ns, name));
     if (exists)
         copy_label(o ? o->label : NULL, bufSize, length, label);

@@ -17,6 +17,9 @@ void texture_context_init(struct il_context *ctx); /* default textures bound */
 void texture_context_end(struct il_context *ctx);  /* bindings released */
 
 int texture_target_index(GLenum target);           /* IL_TEX_*, or -1 */
+/* Whether a texture namespace's object is a texture object: a generated
+ * name becomes one when first bound (3.8.12) */
+int texture_is_object(const struct il_named *o);
 GLenum texture_base_format(GLenum internal);       /* table 3.16; 0 if not a format */
 
 /* display-list replay */

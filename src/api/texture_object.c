@@ -254,6 +254,11 @@ void il_glPrioritizeTextures(GLsizei n, const GLuint *names, const GLclampf *pri
         texture_prioritize(ctx, n, names, priorities);
 }
 
+int texture_is_object(const struct il_named *o)
+{
+    return IL_CONTAINER_OF(o, const struct il_texobj, named)->target >= 0;
+}
+
 GLboolean il_glAreTexturesResident(GLsizei n, const GLuint *names, GLboolean *residences)
 {
     IL_GET_CONTEXT(GL_FALSE);

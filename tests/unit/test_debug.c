@@ -451,6 +451,14 @@ static void test_labels(void)
     glGenTextures(1, &tex);
     char buf[300];
     GLsizei len = -7;
+    /* a generated name is no texture object until bound (3.8.12) */
+    glObjectLabel(GL_TEXTURE, tex, -1, "early");
+    CHECK_ERROR(GL_INVALID_VALUE);
+    glGetObjectLabel(GL_TEXTURE, tex, sizeof buf, &len, buf);
+    CHECK_ERROR(GL_INVALID_VALUE);
+    CHECK_EQ_INT(len, -7);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glBindTexture(GL_TEXTURE_2D, 0);
     /* a new object's label is empty */
     memset(buf, 'x', sizeof buf);
     glGetObjectLabel(GL_TEXTURE, tex, sizeof buf, &len, buf);
@@ -557,6 +565,7 @@ static void test_labels(void)
     glGetObjectLabel(0x1234, 1, sizeof buf, &len, buf);
     CHECK_ERROR(GL_INVALID_ENUM);
     glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_1D, tex);
     len = -7;
     glGetObjectLabel(GL_TEXTURE, tex, -1, &len, buf);
     CHECK_ERROR(GL_INVALID_VALUE);
@@ -578,6 +587,7 @@ static void test_sharing(OSMesaContext first)
 {
     GLuint tex;
     glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
     glObjectLabel(GL_TEXTURE, tex, -1, "shared");
     glEnable(GL_DEBUG_OUTPUT);
     static unsigned char buf2[16 * 16 * 4];
