@@ -227,6 +227,10 @@ if(TARGET ilumina_gl)
     target_link_libraries(test_glx_threads PRIVATE ilumina_gl ${X11_LIBRARIES} m)
     add_test(NAME glx_threads COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh $<TARGET_FILE:test_glx_threads>)
     set_tests_properties(glx_xputimage PROPERTIES ENVIRONMENT "ILUMINA_NO_SHM=1")
+    # a server without GLX: glXCreateContextAttribsARB's X errors then carry
+    # ilumina's own codes (src/platform/glx.c, glx_error)
+    add_test(NAME glx_no_server_glx COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh $<TARGET_FILE:test_glx>)
+    set_tests_properties(glx_no_server_glx PROPERTIES ENVIRONMENT "XVFB_ARGS=-extension GLX")
 
     # Unmodified programs linked against Debian's libGL, run with ilumina-run.
     find_program(ILUMINA_GLXGEARS glxgears PATHS /usr/bin NO_DEFAULT_PATH)

@@ -5,6 +5,7 @@
  * doubles and says what kind they are. The four glGet*v entry points only
  * convert, by the rules of 6.1.2. */
 #include "api/api.h"
+#include "api/version.h"
 
 #include "ilumina/ilumina.h"
 
@@ -410,9 +411,8 @@ const GLubyte *il_glGetString(GLenum name)
     switch (name) {
     case GL_VENDOR: return (const GLubyte *)"ilumina";
     case GL_RENDERER: return (const GLubyte *)"ilumina software renderer";
-    /* 1.4: every 1.1 - 1.4 feature is here; 1.5 would need buffer objects
-     * and occlusion queries (the README lists what is missing) */
-    case GL_VERSION: return (const GLubyte *)("1.4 ilumina " ILUMINA_VERSION_STRING);
+    case GL_VERSION: /* api/version.h says which and why */
+        return (const GLubyte *)(IL_GL_VERSION_STRING " ilumina " ILUMINA_VERSION_STRING);
     case GL_EXTENSIONS: /* exactly what is implemented, entry points included */
         return (const GLubyte *)"GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_point_parameters "
                                 "GL_ARB_provoking_vertex GL_ARB_shadow GL_ARB_texture_border_clamp "

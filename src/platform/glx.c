@@ -18,13 +18,16 @@
  *
  * Presentation: glXSwapBuffers shows a double-buffered window's back
  * buffer; glFlush, glFinish and glXWaitGL show a single-buffered window,
- * pixmap's front. GLX errors are protocol errors of an extension the server
- * does not have, so failures are reported the GLX 1.0 way, by return value
- * (NULL, False or a GLX_BAD_* code), and never by an X error event. */
+ * pixmap's front. GLX errors are protocol errors, and ilumina sends the
+ * server no GLX request, so failures are reported the GLX 1.0 way, by
+ * return value (NULL, False or a GLX_BAD_* code). The one exception is
+ * glXCreateContextAttribsARB, whose callers probe versions and read the
+ * X error it raises: see glx_error below. */
 #include "state/context.h"
 
 #include "api/api.h"
 #include "api/texture.h"
+#include "api/version.h"
 #include "entry/procs.h"
 #include "explain/explain.h"
 #include "platform/glcontext.h"
@@ -36,6 +39,7 @@
 #define GLX_GLXEXT_PROTOTYPES 1
 #include <GL/glx.h>
 #include <GL/glxext.h>
+#include <GL/glxproto.h> /* the GLX error numbers and minor opcodes */
 
 #include <pthread.h>
 #include <stdint.h>
@@ -101,6 +105,9 @@ struct glx_display {
     int nchosen;
     struct glx_surface *surfaces;
     int shm;                /* MIT-SHM works on this connection */
+    /* what glXQueryExtension reports and the X errors of glx_error carry:
+     * the server's GLX extension's codes where it has one */
+    int glx_opcode, glx_event_base, glx_error_base;
 };
 
 struct __GLXcontextRec {
@@ -236,6 +243,15 @@ static struct glx_display *display_of(Display *dpy)
             }
             d->shm = XShmQueryExtension(dpy) && ImageByteOrder(dpy) == LSBFirst &&
                      !getenv("ILUMINA_NO_SHM");
+            /* A server without GLX assigned GLX no codes: its errors then
+             * take the top 14 of the 8-bit error codes, which servers
+             * (numbering extensions' errors upwards from 128) reach last,
+             * and no request (major opcode 0, which names none). */
+            if (!XQueryExtension(dpy, GLX_EXTENSION_NAME, &d->glx_opcode, &d->glx_event_base,
+                                 &d->glx_error_base)) {
+                d->glx_opcode = d->glx_event_base = 0;
+                d->glx_error_base = 256 - __GLX_NUMBER_ERRORS;
+            }
             d->next = displays;
             displays = d;
         }
@@ -849,10 +865,11 @@ static Bool make_current(Display *dpy, GLXDrawable draw, GLXDrawable read, GLXCo
 
 IL_EXPORT Bool glXQueryExtension(Display *dpy, int *errorBase, int *eventBase)
 {
-    if (!display_of(dpy))
+    struct glx_display *d = display_of(dpy);
+    if (!d)
         return False;
-    if (errorBase) *errorBase = 0;
-    if (eventBase) *eventBase = 0;
+    if (errorBase) *errorBase = d->glx_error_base;
+    if (eventBase) *eventBase = d->glx_event_base;
     return True;
 }
 
@@ -1458,37 +1475,103 @@ IL_EXPORT void glXGetSelectedEvent(Display *dpy, GLXDrawable draw, unsigned long
 /* ------------------------------------------------------------------ */
 /* Extensions                                                           */
 
+/* GLX_ARB_create_context: "On failure glXCreateContextAttribsARB returns
+ * NULL and generates an X error". Programs that probe versions (GLFW, SDL,
+ * Qt, piglit's waffle) install an error handler around the call and read
+ * the error code from it; the server, which never sees the request, cannot
+ * send one. So the error is made here and handed to the program's handler
+ * as Xlib would hand it: an XErrorEvent with the error code (a core one,
+ * or the GLX error base plus the GLX error), the GLX major opcode and
+ * X_GLXCreateContextAttribsARB. With Xlib's default handler installed the
+ * error is not delivered at all: that handler prints and exits, which is
+ * right for an error the program does not expect, but context creation's
+ * failure is reported to the caller (NULL) already, and a program that
+ * asks for a version it may not get would otherwise die of asking.
+ * (Mesa passes its errors to _XError, default handler included.) The
+ * handler is read under Xlib's global lock, as XSetErrorHandler writes it:
+ * reading it by setting another and back would leave a moment in which an
+ * error of another thread met the default handler. */
+static GLXContext glx_error(struct glx_display *d, int code, XID resource)
+{
+    int (*handler)(Display *, XErrorEvent *);
+    _XLockMutex(_Xglobal_lock);
+    handler = _XErrorFunction;
+    _XUnlockMutex(_Xglobal_lock);
+    if (handler && handler != _XDefaultError) {
+        XErrorEvent ev = { 0 };
+        ev.type = X_Error;
+        ev.display = d->dpy;
+        ev.resourceid = resource;
+        ev.serial = NextRequest(d->dpy) - 1; /* the last request sent, as for an error the server sends */
+        ev.error_code = (unsigned char)code;
+        ev.request_code = (unsigned char)d->glx_opcode;
+        ev.minor_code = X_GLXCreateContextAttribsARB;
+        handler(d->dpy, &ev);
+    }
+    return NULL;
+}
+
+/* Every request for a compatibility context up to ilumina's version
+ * (api/version.h) succeeds. The checks and errors, in the order of
+ * GLX_ARB_create_context's list:
+ *  - an unknown attribute, unknown flag bits or a render type other than
+ *    RGBA (ilumina has no colour index rendering): BadValue;
+ *  - a profile mask with no bit, another bit or both: GLXBadProfileARB,
+ *    at every version (the mask is then ignored below 3.2, as the
+ *    extension says, so the core bit with 1.x gets a 1.x context);
+ *  - a version OpenGL does not define, or the forward-compatible flag
+ *    below 3.0 (where it is not defined): BadMatch;
+ *  - the core profile at 3.2 or later, which ilumina does not implement:
+ *    GLXBadProfileARB;
+ *  - any other version beyond ilumina's: GLXBadFBConfig ("config does not
+ *    support compatible OpenGL contexts providing the requested API major
+ *    and minor version").
+ * Mesa 22.3 (llvmpipe, under Xvfb's GLX) accepts every version up to its
+ * 4.5 and refuses the rest as above (BadMatch for 1.6, 0.0 and 1.4
+ * forward-compatible, GLXBadProfileARB for masks 0 and 3 with 1.4,
+ * BadValue for the rest), except that a major version past 4 is
+ * GLXBadFBConfig there. */
 IL_EXPORT GLXContext glXCreateContextAttribsARB(Display *dpy, GLXFBConfig config, GLXContext share,
                                                  Bool direct, const int *attribs)
 {
-    (void)direct;
+    (void)direct; /* every ilumina context is direct */
     struct glx_display *d = display_of(dpy);
-    if (!d || !config || !is_config(d, config))
-        return NULL;
-    int major = 1, minor = 0, render = GLX_RGBA_TYPE;
+    if (!d)
+        return NULL; /* no display: nobody to tell */
+    if (!config || !is_config(d, config))
+        return glx_error(d, d->glx_error_base + GLXBadFBConfig, 0);
+    int major = 1, minor = 0, flags = 0, render = GLX_RGBA_TYPE;
+    int profile = GLX_CONTEXT_CORE_PROFILE_BIT_ARB; /* the default, which matters from 3.2 */
     for (int i = 0; attribs && attribs[i] != None; i += 2) {
         int v = attribs[i + 1];
         switch (attribs[i]) {
         case GLX_CONTEXT_MAJOR_VERSION_ARB: major = v; break;
         case GLX_CONTEXT_MINOR_VERSION_ARB: minor = v; break;
-        case GLX_CONTEXT_FLAGS_ARB:
-            /* debug is a hint; forward-compatible means nothing below 3.0 */
-            if (v & ~(GLX_CONTEXT_DEBUG_BIT_ARB | GLX_CONTEXT_FORWARD_COMPATIBLE_BIT_ARB))
-                return NULL;
-            break;
-        case GLX_CONTEXT_PROFILE_MASK_ARB: /* ignored below 3.2, checked below */
-            if (v != GLX_CONTEXT_CORE_PROFILE_BIT_ARB && v != GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB)
-                return NULL;
-            break;
+        case GLX_CONTEXT_FLAGS_ARB: flags = v; break;
+        case GLX_CONTEXT_PROFILE_MASK_ARB: profile = v; break;
         case GLX_RENDER_TYPE: render = v; break;
         default:
-            return NULL; /* BadValue */
+            return glx_error(d, BadValue, (XID)(unsigned)attribs[i]);
         }
     }
-    /* ilumina is GL 1.0 (see GL_VERSION): a request for a later version fails */
-    if (major != 1 || minor != 0 || render != GLX_RGBA_TYPE)
-        return NULL;
-    return create_context(d, config, share);
+    if (flags & ~(GLX_CONTEXT_DEBUG_BIT_ARB | GLX_CONTEXT_FORWARD_COMPATIBLE_BIT_ARB))
+        return glx_error(d, BadValue, (XID)(unsigned)flags); /* debug is a hint, and taken */
+    if (render != GLX_RGBA_TYPE)
+        return glx_error(d, BadValue, (XID)(unsigned)render);
+    if (profile != GLX_CONTEXT_CORE_PROFILE_BIT_ARB && profile != GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB)
+        return glx_error(d, d->glx_error_base + GLXBadProfileARB, (XID)(unsigned)profile);
+    if (!il_gl_version_defined(major, minor) || ((flags & GLX_CONTEXT_FORWARD_COMPATIBLE_BIT_ARB) && major < 3))
+        return glx_error(d, BadMatch, 0);
+    if ((major > 3 || (major == 3 && minor >= 2)) && profile == GLX_CONTEXT_CORE_PROFILE_BIT_ARB)
+        return glx_error(d, d->glx_error_base + GLXBadProfileARB, (XID)(unsigned)profile);
+    if (!il_gl_version_supported(major, minor))
+        return glx_error(d, d->glx_error_base + GLXBadFBConfig, (XID)config->id);
+    if (share && share->destroyed)
+        return glx_error(d, d->glx_error_base + GLXBadContext, 0);
+    if (share && share->display != d)
+        return glx_error(d, BadMatch, 0); /* another connection: not shareable */
+    GLXContext c = create_context(d, config, share);
+    return c ? c : glx_error(d, BadAlloc, 0);
 }
 
 IL_EXPORT void glXSwapIntervalEXT(Display *dpy, GLXDrawable drawable, int interval)

@@ -8,6 +8,7 @@
 
 #include "entry/procs.h"
 #include "api/api.h"
+#include "api/version.h"
 #include "platform/glcontext.h"
 #include "ilumina/ilumina.h"
 #include "core/simd.h"
@@ -80,6 +81,11 @@ IL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaCont
     return OSMesaCreateContextExt(format, 16, 8, 16, sharelist);
 }
 
+/* osmesa.h: "null is returned if the version/profile is not supported".
+ * Supported: the compatibility profile of any GL version up to ilumina's
+ * (api/version.h), which is backward compatible with each. The core
+ * profile is GL 3.2's and later; ilumina has none, so a request for it
+ * fails whatever the version (Mesa returns a core 3.2+ context there). */
 IL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribList,
                                                               OSMesaContext sharelist)
 {
@@ -93,7 +99,7 @@ IL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribL
         case OSMESA_STENCIL_BITS: stencil = v; break;
         case OSMESA_ACCUM_BITS: accum = v; break;
         case OSMESA_PROFILE:
-            if (v != OSMESA_COMPAT_PROFILE) /* a core profile is GL 3.2+ */
+            if (v != OSMESA_COMPAT_PROFILE)
                 return NULL;
             break;
         case OSMESA_CONTEXT_MAJOR_VERSION: major = v; break;
@@ -102,8 +108,7 @@ IL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribL
             return NULL;
         }
     }
-    /* ilumina says GL 1.0 (see GL_VERSION): requests for a later version fail */
-    if (major != 1 || minor != 0)
+    if (!il_gl_version_supported(major, minor))
         return NULL;
     return OSMesaCreateContextExt(format, depth, stencil, accum, sharelist);
 }

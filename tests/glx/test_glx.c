@@ -11,6 +11,7 @@
 #include <ilumina/ilumina.h>
 #include <GL/glxext.h>
 #include <X11/Xlib.h>
+#include <X11/Xproto.h> /* X_Error */
 #include <X11/Xutil.h>
 #include <string.h>
 
@@ -425,15 +426,130 @@ static void test_contexts(void)
                   GLX_CONTEXT_PROFILE_MASK_ARB, GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB, None };
     GLXContext d = glXCreateContextAttribsARB(dpy, cfg, NULL, True, v10);
     CHECK(d != NULL, "a 1.0 compatibility context");
-    int v21[] = { GLX_CONTEXT_MAJOR_VERSION_ARB, 2, GLX_CONTEXT_MINOR_VERSION_ARB, 1, None };
-    CHECK(glXCreateContextAttribsARB(dpy, cfg, NULL, True, v21) == NULL, "no 2.1");
-    int bad[] = { 0x7777, 0, None };
-    CHECK(glXCreateContextAttribsARB(dpy, cfg, NULL, True, bad) == NULL, "unknown attribute");
     glXMakeContextCurrent(dpy, None, None, NULL);
     glXDestroyContext(dpy, a);
     glXDestroyContext(dpy, b);
     glXDestroyContext(dpy, c);
     glXDestroyContext(dpy, d);
+    glXDestroyPbuffer(dpy, pb);
+}
+
+/* What the installed X error handler was given (test_context_versions) */
+static int x_errors;
+static XErrorEvent x_error;
+
+static int record_error(Display *d, XErrorEvent *e)
+{
+    (void)d;
+    x_errors++;
+    x_error = *e;
+    return 0;
+}
+
+/* 1 if a context made from attribs becomes current on pb; *version gets its GL_VERSION */
+static int version_context(GLXFBConfig cfg, GLXPbuffer pb, const int *attribs, char *version, size_t n)
+{
+    GLXContext c = glXCreateContextAttribsARB(dpy, cfg, NULL, True, attribs);
+    int ok = c && glXMakeContextCurrent(dpy, pb, pb, c);
+    const char *v = ok ? (const char *)glGetString(GL_VERSION) : NULL;
+    snprintf(version, n, "%s", v ? v : "(none)");
+    glXMakeContextCurrent(dpy, None, None, NULL);
+    if (c)
+        glXDestroyContext(dpy, c);
+    return ok && v;
+}
+
+/* GLX_ARB_create_context: every compatibility version up to GL_VERSION's,
+ * the profile ignored below 3.2; a refusal returns NULL and hands the
+ * installed error handler the extension's X error (src/platform/glx.c,
+ * glx_error), and with Xlib's default handler installed the program lives. */
+static void test_context_versions(void)
+{
+    GLXFBConfig cfg = config_with(True, 0);
+    int pa[] = { GLX_PBUFFER_WIDTH, 4, GLX_PBUFFER_HEIGHT, 4, None };
+    GLXPbuffer pb = glXCreatePbuffer(dpy, cfg, pa);
+    char want[128], got[128];
+    int major = 0, minor = 0;
+    int empty[] = { None };
+    CHECK(version_context(cfg, pb, NULL, want, sizeof want) && sscanf(want, "%d.%d ", &major, &minor) == 2,
+          "no attributes: %s", want);
+    CHECK(major == 1 && minor >= 4, "GL_VERSION %s", want); /* test_queries holds the exact value */
+    CHECK(version_context(cfg, pb, empty, got, sizeof got) && strcmp(got, want) == 0, "empty list: %s", got);
+    for (int m = 0; m <= minor; m++) {
+        int compat[] = { GLX_CONTEXT_MAJOR_VERSION_ARB, 1, GLX_CONTEXT_MINOR_VERSION_ARB, m,
+                         GLX_CONTEXT_PROFILE_MASK_ARB, GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB, None };
+        CHECK(version_context(cfg, pb, compat, got, sizeof got) && strcmp(got, want) == 0, "1.%d: %s", m, got);
+        int plain[] = { GLX_CONTEXT_MAJOR_VERSION_ARB, 1, GLX_CONTEXT_MINOR_VERSION_ARB, m, None };
+        CHECK(version_context(cfg, pb, plain, got, sizeof got) && strcmp(got, want) == 0, "1.%d, no profile: %s", m, got);
+        /* "If the requested OpenGL version is less than 3.2,
+         * GLX_CONTEXT_PROFILE_MASK_ARB is ignored" (Mesa 22.3 too) */
+        int core[] = { GLX_CONTEXT_MAJOR_VERSION_ARB, 1, GLX_CONTEXT_MINOR_VERSION_ARB, m,
+                       GLX_CONTEXT_PROFILE_MASK_ARB, GLX_CONTEXT_CORE_PROFILE_BIT_ARB,
+                       GLX_CONTEXT_FLAGS_ARB, GLX_CONTEXT_DEBUG_BIT_ARB, GLX_RENDER_TYPE, GLX_RGBA_TYPE, None };
+        CHECK(version_context(cfg, pb, core, got, sizeof got) && strcmp(got, want) == 0,
+              "1.%d with the core bit and the debug flag: %s", m, got);
+    }
+
+    /* the codes the errors must carry */
+    int eb = -1, evb = -1, opcode = 0, first_event = 0, first_error = 0;
+    glXQueryExtension(dpy, &eb, &evb);
+    if (XQueryExtension(dpy, "GLX", &opcode, &first_event, &first_error)) {
+        CHECK(eb == first_error && evb == first_event, "glXQueryExtension gives the server's bases: %d %d", eb, evb);
+    } else {
+        CHECK(eb == 256 - 14 && evb == 0, "no GLX on the server: error base %d, event base %d", eb, evb);
+        opcode = 0;
+    }
+    printf("test_glx: the server %s GLX: error base %d, major opcode %d\n", opcode ? "has" : "has no", eb, opcode);
+    enum { FBCONFIG = 9, PROFILE = 13 }; /* GLXBadFBConfig, GLXBadProfileARB (glxproto.h) */
+    static const struct { const char *what; int attribs[9]; int code; int glx; } refused[] = {
+        { "1.5, beyond 1.4", { GLX_CONTEXT_MAJOR_VERSION_ARB, 1, GLX_CONTEXT_MINOR_VERSION_ARB, 5, None }, FBCONFIG, 1 },
+        { "2.0", { GLX_CONTEXT_MAJOR_VERSION_ARB, 2, GLX_CONTEXT_MINOR_VERSION_ARB, 0, None }, FBCONFIG, 1 },
+        { "2.1 compatibility", { GLX_CONTEXT_MAJOR_VERSION_ARB, 2, GLX_CONTEXT_MINOR_VERSION_ARB, 1,
+                                 GLX_CONTEXT_PROFILE_MASK_ARB, GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB, None }, FBCONFIG, 1 },
+        { "3.2 compatibility", { GLX_CONTEXT_MAJOR_VERSION_ARB, 3, GLX_CONTEXT_MINOR_VERSION_ARB, 2,
+                                 GLX_CONTEXT_PROFILE_MASK_ARB, GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB, None }, FBCONFIG, 1 },
+        { "3.2 core", { GLX_CONTEXT_MAJOR_VERSION_ARB, 3, GLX_CONTEXT_MINOR_VERSION_ARB, 2,
+                        GLX_CONTEXT_PROFILE_MASK_ARB, GLX_CONTEXT_CORE_PROFILE_BIT_ARB, None }, PROFILE, 1 },
+        { "4.6, core by default", { GLX_CONTEXT_MAJOR_VERSION_ARB, 4, GLX_CONTEXT_MINOR_VERSION_ARB, 6, None }, PROFILE, 1 },
+        { "1.6: no such version", { GLX_CONTEXT_MAJOR_VERSION_ARB, 1, GLX_CONTEXT_MINOR_VERSION_ARB, 6, None }, BadMatch, 0 },
+        { "0.0", { GLX_CONTEXT_MAJOR_VERSION_ARB, 0, GLX_CONTEXT_MINOR_VERSION_ARB, 0, None }, BadMatch, 0 },
+        { "1.4 forward-compatible", { GLX_CONTEXT_MAJOR_VERSION_ARB, 1, GLX_CONTEXT_MINOR_VERSION_ARB, 4,
+                                      GLX_CONTEXT_FLAGS_ARB, GLX_CONTEXT_FORWARD_COMPATIBLE_BIT_ARB, None }, BadMatch, 0 },
+        { "profile mask 0", { GLX_CONTEXT_PROFILE_MASK_ARB, 0, None }, PROFILE, 1 },
+        { "both profile bits", { GLX_CONTEXT_PROFILE_MASK_ARB, 3, None }, PROFILE, 1 },
+        { "unknown attribute", { 0x7777, 0, None }, BadValue, 0 },
+        { "unknown flag bit", { GLX_CONTEXT_FLAGS_ARB, 0x100, None }, BadValue, 0 },
+        { "colour index", { GLX_RENDER_TYPE, GLX_COLOR_INDEX_TYPE, None }, BadValue, 0 },
+    };
+    int (*old)(Display *, XErrorEvent *) = XSetErrorHandler(record_error);
+    for (unsigned i = 0; i < sizeof refused / sizeof refused[0]; i++) {
+        x_errors = 0;
+        memset(&x_error, 0, sizeof x_error);
+        GLXContext c = glXCreateContextAttribsARB(dpy, cfg, NULL, True, refused[i].attribs);
+        int code = refused[i].glx ? eb + refused[i].code : refused[i].code;
+        CHECK(c == NULL, "%s: a context", refused[i].what);
+        CHECK(x_errors == 1 && x_error.type == X_Error && x_error.display == dpy && x_error.error_code == code &&
+              x_error.request_code == opcode && x_error.minor_code == 34,
+              "%s: %d errors, the last code %d (want %d), request %d.%d (want %d.34)", refused[i].what, x_errors,
+              x_error.error_code, code, x_error.request_code, x_error.minor_code, opcode);
+        if (c)
+            glXDestroyContext(dpy, c);
+    }
+    x_errors = 0;
+    CHECK(glXCreateContextAttribsARB(dpy, cfg, NULL, True, refused[11].attribs) == NULL && x_errors == 1 &&
+          x_error.resourceid == 0x7777, "BadValue names the attribute: 0x%lx", x_error.resourceid);
+    x_errors = 0;
+    CHECK(glXCreateContextAttribsARB(dpy, NULL, NULL, True, NULL) == NULL && x_errors == 1 &&
+          x_error.error_code == eb + FBCONFIG, "no config: GLXBadFBConfig (%d errors, code %d)", x_errors, x_error.error_code);
+    x_errors = 0;
+    CHECK(version_context(cfg, pb, NULL, got, sizeof got) && x_errors == 0, "a success raises no error (%d)", x_errors);
+
+    /* Xlib's default handler exits on any error: a refusal must not reach it */
+    XSetErrorHandler(NULL);
+    CHECK(glXCreateContextAttribsARB(dpy, cfg, NULL, True, refused[0].attribs) == NULL, "1.5 under the default handler");
+    CHECK(glXCreateContextAttribsARB(dpy, cfg, NULL, True, refused[11].attribs) == NULL, "BadValue under the default handler");
+    XSync(dpy, False);
+    XSetErrorHandler(old);
     glXDestroyPbuffer(dpy, pb);
 }
 
@@ -531,6 +647,7 @@ int main(void)
     test_single_buffered();
     test_pixmap_and_pbuffer();
     test_contexts();
+    test_context_versions();
     test_procs();
     test_xfont();
     test_depth32();

@@ -1,6 +1,6 @@
 /* test_osmesa.c: the OSMesa API. Every colour format, Y_UP, ROW_LENGTH,
  * rebinding to another buffer and size, depth and stencil buffers,
- * OSMesaCreateContextAttribs, OSMesaGetProcAddress, and two threads each
+ * OSMesaCreateContextAttribs (and the GL versions it takes), OSMesaGetProcAddress, and two threads each
  * with its own current context. Pixels are written by glClear, with the
  * scissor test to address single rows. */
 #include "../common/check.h"
@@ -185,12 +185,63 @@ static void test_attribs(void)
     OSMesaDestroyContext(c);
     int core[] = { OSMESA_PROFILE, OSMESA_CORE_PROFILE, 0 };
     CHECK(OSMesaCreateContextAttribs(core, NULL) == NULL, "core profile refused");
-    int v11[] = { OSMESA_CONTEXT_MAJOR_VERSION, 1, OSMESA_CONTEXT_MINOR_VERSION, 1, 0 };
-    CHECK(OSMesaCreateContextAttribs(v11, NULL) == NULL, "GL 1.1 refused while GL_VERSION is 1.0");
-    int v3[] = { OSMESA_CONTEXT_MAJOR_VERSION, 3, 0 };
-    CHECK(OSMesaCreateContextAttribs(v3, NULL) == NULL, "GL 3 refused");
     int unknown[] = { 0x4242, 1, 0 };
     CHECK(OSMesaCreateContextAttribs(unknown, NULL) == NULL, "unknown attribute refused");
+}
+
+/* 1 if a context made from attribs becomes current and says GL_VERSION
+ * "major.minor ..."; *out gets the whole string */
+static int version_context(const int *attribs, int *major, int *minor, char *out, size_t n)
+{
+    OSMesaContext c = OSMesaCreateContextAttribs(attribs, NULL);
+    uint8_t buf[4];
+    int ok = c && OSMesaMakeCurrent(c, buf, GL_UNSIGNED_BYTE, 1, 1);
+    const char *v = ok ? (const char *)glGetString(GL_VERSION) : NULL;
+    ok = v && sscanf(v, "%d.%d ", major, minor) == 2;
+    snprintf(out, n, "%s", v ? v : "(none)");
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(c);
+    return ok;
+}
+
+/* osmesa.h: a context of at least the version asked for, in the profile
+ * asked for, or NULL. ilumina's version (GL_VERSION's) takes every
+ * compatibility request from 1.0 up to it; nothing later, no core profile. */
+static void test_versions(void)
+{
+    char want[128], got[128];
+    int major = 0, minor = 0;
+    CHECK(version_context(NULL, &major, &minor, want, sizeof want), "default context: %s", want);
+    CHECK(major == 1 && minor >= 4, "GL_VERSION %s", want); /* test_queries holds the exact value */
+    for (int m = 0; m <= minor; m++) {
+        int a[] = { OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 1,
+                    OSMESA_CONTEXT_MINOR_VERSION, m, 0 };
+        int gm = 0, gn = 0;
+        CHECK(version_context(a, &gm, &gn, got, sizeof got) && strcmp(got, want) == 0,
+              "GL 1.%d asked: %s (GL_VERSION %s)", m, got, want);
+        int b[] = { OSMESA_CONTEXT_MINOR_VERSION, m, 0 }; /* the major's default is 1 */
+        CHECK(version_context(b, &gm, &gn, got, sizeof got) && strcmp(got, want) == 0,
+              "minor %d alone: %s", m, got);
+    }
+    static const struct { int major, minor, profile; const char *what; } refused[] = {
+        { 1, 5, OSMESA_COMPAT_PROFILE, "1.5 beyond 1.4" }, { 2, 0, OSMESA_COMPAT_PROFILE, "2.0" },
+        { 2, 1, OSMESA_COMPAT_PROFILE, "2.1" }, { 3, 2, OSMESA_COMPAT_PROFILE, "3.2 compatibility" },
+        { 3, 2, OSMESA_CORE_PROFILE, "3.2 core" }, { 1, 0, OSMESA_CORE_PROFILE, "1.0 core" },
+        { 0, 0, OSMESA_COMPAT_PROFILE, "0.0" }, { 1, -1, OSMESA_COMPAT_PROFILE, "1.-1" },
+        { 1, 9, OSMESA_COMPAT_PROFILE, "1.9" },
+    };
+    for (unsigned i = 0; i < sizeof refused / sizeof refused[0]; i++) {
+        int a[] = { OSMESA_PROFILE, refused[i].profile, OSMESA_CONTEXT_MAJOR_VERSION, refused[i].major,
+                    OSMESA_CONTEXT_MINOR_VERSION, refused[i].minor, 0 };
+        OSMesaContext c = OSMesaCreateContextAttribs(a, NULL);
+        CHECK(c == NULL, "%s refused", refused[i].what);
+        OSMesaDestroyContext(c);
+    }
+    /* the next version up from GL_VERSION's, whatever it is */
+    int next[] = { OSMESA_CONTEXT_MAJOR_VERSION, major, OSMESA_CONTEXT_MINOR_VERSION, minor + 1, 0 };
+    CHECK(OSMesaCreateContextAttribs(next, NULL) == NULL, "%d.%d refused", major, minor + 1);
+    int bad_profile[] = { OSMESA_PROFILE, 0x1234, 0 };
+    CHECK(OSMesaCreateContextAttribs(bad_profile, NULL) == NULL, "unknown profile refused");
 }
 
 static void test_proc_address(void)
@@ -241,6 +292,7 @@ int main(void)
     test_y_up_and_row_length();
     test_depth_stencil();
     test_attribs();
+    test_versions();
     test_proc_address();
     test_threads();
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
