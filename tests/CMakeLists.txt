@@ -189,6 +189,18 @@ if(TARGET probe_mesa)
                    $<TARGET_FILE:scenes_mesa> $<TARGET_FILE:scenecmp>
                    ${CMAKE_CURRENT_SOURCE_DIR}/diff/known-differences.txt)
   set_tests_properties(mesa_images PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
+  # linear fog on a floor the near plane clips (docs/mesa-differences.md):
+  # each build checks its own side, the spec's for ilumina, the measured
+  # departure for Mesa
+  add_executable(fog_clip_ilumina diff/fog_clip.c)
+  target_link_libraries(fog_clip_ilumina PRIVATE ilumina m)
+  add_executable(fog_clip_mesa diff/fog_clip.c)
+  target_compile_definitions(fog_clip_mesa PRIVATE FOG_CLIP_MESA)
+  target_include_directories(fog_clip_mesa PRIVATE ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
+  target_link_libraries(fog_clip_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
+  add_test(NAME fog_clip COMMAND fog_clip_ilumina)
+  add_test(NAME fog_clip_mesa COMMAND fog_clip_mesa)
+  set_tests_properties(fog_clip_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
   # the same scenes, byte for byte, at every thread count and SIMD level
   add_executable(simd_level unit/simd_level.c)
   target_link_libraries(simd_level PRIVATE ilumina)
