@@ -1476,8 +1476,8 @@ IL_EXPORT void glXGetSelectedEvent(Display *dpy, GLXDrawable draw, unsigned long
 /* Extensions                                                           */
 
 /* GLX_ARB_create_context: "On failure glXCreateContextAttribsARB returns
- * NULL and generates an X error". Programs that probe versions (GLFW, SDL,
- * Qt, piglit's waffle) install an error handler around the call and read
+ * NULL and generates an X error". Programs that probe versions (GLFW and
+ * SDL among them) install an error handler around the call and read
  * the error code from it; the server, which never sees the request, cannot
  * send one. So the error is made here and handed to the program's handler
  * as Xlib would hand it: an XErrorEvent with the error code (a core one,
