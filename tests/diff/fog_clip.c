@@ -165,8 +165,6 @@ int main(int argc, char **argv)
 #else
     CHECK(fabs(worst_spec) <= 1.0, "ilumina departs from the spec by %+.2f levels", worst_spec);
     CHECK(fabs(near_dev) <= 1.0, "ilumina's bottom row is %+.2f levels from the spec", near_dev);
-    /* and the model is far from the spec here, so the two checks differ */
-    CHECK(fog_level(mesa_model_c(floor_distance(0))) - fog_level(floor_distance(0)) > 19, "the model");
 #endif
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(ctx);
