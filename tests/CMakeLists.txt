@@ -133,17 +133,40 @@ if(TARGET probe_mesa)
                    $<TARGET_FILE:probe_ilumina> $<TARGET_FILE:probe_mesa>)
 endif()
 
-# PyOpenGL (Debian's python3-opengl) with PYOPENGL_PLATFORM=osmesa.
+# PyOpenGL with PYOPENGL_PLATFORM=osmesa, in two versions: Debian's
+# python3-opengl with the system's python3, and PyPI's, pinned in
+# python/requirements-pyopengl4.txt, from .venv-pyopengl4, a virtual
+# environment that does not see Debian's (tools/test.sh makes it). Each test
+# is told the version it must import. A flavour is NAME|PYTHON|VERSION.
 find_program(ILUMINA_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+set(ILUMINA_DEBIAN_PYOPENGL_VERSION 3.1.6 CACHE STRING "The PyOpenGL version of Debian's python3-opengl")
+set(pyopengl4_requirements ${CMAKE_CURRENT_SOURCE_DIR}/python/requirements-pyopengl4.txt)
+file(STRINGS ${pyopengl4_requirements} pyopengl4_pin REGEX "^PyOpenGL==")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${pyopengl4_requirements})
+string(REPLACE "PyOpenGL==" "" ILUMINA_PYOPENGL4_VERSION "${pyopengl4_pin}")
+set(pyopengl_flavours
+    "pyopengl|${ILUMINA_SYSTEM_PYTHON}|${ILUMINA_DEBIAN_PYOPENGL_VERSION}"
+    "pyopengl4|${CMAKE_SOURCE_DIR}/.venv-pyopengl4/bin/python|${ILUMINA_PYOPENGL4_VERSION}")
 if(ILUMINA_SYSTEM_PYTHON)
-  add_test(NAME pyopengl_osmesa
-           COMMAND ${ILUMINA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pyopengl_osmesa.py)
   set(pyenv "PYOPENGL_PLATFORM=osmesa;LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib")
   if(ILUMINA_SANITIZE)
     # python's own allocations are not ours to leak-check
     list(APPEND pyenv "LD_PRELOAD=${ILUMINA_SANITIZER_PRELOAD}" "ASAN_OPTIONS=detect_leaks=0")
   endif()
-  set_tests_properties(pyopengl_osmesa PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "${pyenv}")
+  foreach(flavour ${pyopengl_flavours})
+    string(REPLACE "|" ";" flavour "${flavour}")
+    list(GET flavour 0 name)
+    list(GET flavour 1 python)
+    list(GET flavour 2 version)
+    add_test(NAME ${name}_osmesa
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/need.sh ${python} ${python}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pyopengl_osmesa.py
+                     --pyopengl ${version} --libdir ${CMAKE_BINARY_DIR}/lib)
+    set_tests_properties(${name}_osmesa PROPERTIES ENVIRONMENT "${pyenv}")
+    if(NOT ILUMINA_REQUIRE_MESA)
+      set_tests_properties(${name}_osmesa PROPERTIES SKIP_RETURN_CODE 77)
+    endif()
+  endforeach()
 endif()
 
 # The interactive lesson, end to end: Playwright drives Debian's chromium
@@ -259,12 +282,24 @@ if(TARGET ilumina_gl)
       message(FATAL_ERROR "piglit not found: apt-get install piglit")
     endif()
 
-    # PyOpenGL's default (GLX) platform, with a freeglut window
+    # PyOpenGL's default (GLX) platform, with a freeglut window, through
+    # ilumina-run, in both versions
     if(ILUMINA_SYSTEM_PYTHON)
-      add_test(NAME pyopengl_glx COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh
-               env LD_PRELOAD=${ILUMINA_SANITIZER_PRELOAD} ${CMAKE_BINARY_DIR}/bin/ilumina-run
-               ${ILUMINA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pyopengl_glx.py)
-      set_tests_properties(pyopengl_glx PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+      foreach(flavour ${pyopengl_flavours})
+        string(REPLACE "|" ";" flavour "${flavour}")
+        list(GET flavour 0 name)
+        list(GET flavour 1 python)
+        list(GET flavour 2 version)
+        add_test(NAME ${name}_glx COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/need.sh ${python}
+                 sh ${CMAKE_CURRENT_SOURCE_DIR}/glx/xvfb.sh
+                 env LD_PRELOAD=${ILUMINA_SANITIZER_PRELOAD} ${CMAKE_BINARY_DIR}/bin/ilumina-run
+                 ${python} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pyopengl_glx.py
+                 --pyopengl ${version} --libdir ${CMAKE_BINARY_DIR}/lib)
+        set_tests_properties(${name}_glx PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+        if(NOT ILUMINA_REQUIRE_MESA)
+          set_tests_properties(${name}_glx PROPERTIES SKIP_RETURN_CODE 77)
+        endif()
+      endforeach()
       # ilumina-explain's JSON, on the gallery, the lesson and glxgears
       if(TARGET gallery)
         add_test(NAME explain_cli COMMAND ${ILUMINA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_explain_cli.py

@@ -11,7 +11,11 @@
 # holds clang's sanitizer and libFuzzer runtimes, only recommended by clang,
 # and need_packages installs no recommendations). The lesson page's test
 # drives Debian's chromium with Playwright, which comes from PyPI into
-# .venv (a virtual environment that also sees Debian's PyOpenGL).
+# .venv (a virtual environment that also sees Debian's PyOpenGL). PyOpenGL
+# as users install it from PyPI (the version pinned in
+# tests/python/requirements-pyopengl4.txt) goes into .venv-pyopengl4, which
+# does not see Debian's, so that the pyopengl4_* tests run it and the
+# pyopengl_* tests Debian's 3.1.6.
 set -eu
 cd "$(dirname "$0")/.."
 . tools/packages.sh
@@ -21,6 +25,11 @@ need_packages cmake gcc libc6-dev make binutils pkg-config libgl-dev khronos-api
 if ! .venv/bin/python -c 'import playwright' 2>/dev/null; then
     { /usr/bin/python3 -m venv --system-site-packages .venv && .venv/bin/pip install -q playwright==1.66.0; } ||
         echo "Playwright could not be installed into .venv: the lesson_page test will fail"
+fi
+pyopengl4=$(sed -n 's/^PyOpenGL==//p' tests/python/requirements-pyopengl4.txt)
+if ! .venv-pyopengl4/bin/python -c "import OpenGL, sys; sys.exit(OpenGL.__version__ != '$pyopengl4')" 2>/dev/null; then
+    { /usr/bin/python3 -m venv .venv-pyopengl4 && .venv-pyopengl4/bin/pip install -q -r tests/python/requirements-pyopengl4.txt; } ||
+        echo "PyOpenGL $pyopengl4 could not be installed into .venv-pyopengl4: the pyopengl4_* tests will fail"
 fi
 jobs=$(nproc)
 status=0

@@ -1,13 +1,20 @@
 """PyOpenGL's osmesa platform on ilumina, unmodified.
 
 Run as: PYOPENGL_PLATFORM=osmesa LD_LIBRARY_PATH=<build>/lib python3 this.py
-PyOpenGL loads libOSMesa by name and takes every gl* symbol from it; it
-calls glGetError after each call. Exits 77 (skipped) without PyOpenGL.
+--pyopengl VERSION --libdir <build>/lib, with Debian's python3 (PyOpenGL
+3.1.6) or .venv-pyopengl4's (PyPI's 4.x). PyOpenGL loads libOSMesa by name
+(libOSMesa.so first) and takes every gl* symbol from it; 4.x falls back to
+OSMesaGetProcAddress for a name the library does not export. Both call
+glGetError after each call. Exits 77 (skipped) without PyOpenGL.
 """
 import sys
 
+import pyopengl_check
+
+args = pyopengl_check.parse()
 try:
     from OpenGL import GL, arrays, osmesa
+    from OpenGL.platform import PLATFORM
 except ImportError:
     print("PyOpenGL is not installed: skipped")
     sys.exit(77)
@@ -27,8 +34,9 @@ check(bool(ctx), "context")
 buf = arrays.GLubyteArray.zeros((4, 4, 4))
 check(osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, 4, 4), "make current")
 check(bool(osmesa.OSMesaGetCurrentContext()), "a current context is reported")
-version = GL.glGetString(GL.GL_VERSION)
-check(b"ilumina" in version, "running on ilumina: %r" % version)
+pyopengl_check.ilumina_loaded(check, args, "osmesa", {
+    "glGetString": PLATFORM.GL.glGetString,
+    "OSMesaGetCurrentContext": PLATFORM.GL.OSMesaGetCurrentContext})
 
 # the default light and material, normal facing the light:
 # 0.2 * 0.2 (scene ambient) + 0.8 (diffuse) = 0.84
@@ -51,5 +59,5 @@ except GL.GLError as e:
     check(e.err == GL.GL_INVALID_VALUE, "error %r" % e.err)
 
 osmesa.OSMesaDestroyContext(ctx)
-print("test_pyopengl_osmesa: %d passed, %d failed" % (6 - failures, failures))
+print("test_pyopengl_osmesa: %d failed" % failures)
 sys.exit(1 if failures else 0)
