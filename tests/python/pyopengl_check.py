@@ -73,3 +73,18 @@ def ilumina_loaded(check, args, platform, functions, allowed=()):
         ok = any(os.path.basename(path).startswith(a + ".so") for a in allowed)
         print("also mapped: %s%s" % (path, " (allowed)" if ok else ""))
         check(ok, "%s is mapped beside ilumina" % path)
+
+
+def unimplemented(check):
+    """glCreateShader (GL 2.0) is not ilumina's: PyOpenGL finds no such
+    function, or it is exported as a stub that records GL_INVALID_OPERATION,
+    which PyOpenGL raises; either way the context goes on working."""
+    from OpenGL import GL, error
+    try:
+        GL.glCreateShader(GL.GL_VERTEX_SHADER)
+        check(False, "glCreateShader raised nothing")
+    except error.NullFunctionError:
+        check(not GL.glCreateShader, "NullFunctionError from a function PyOpenGL reports present")
+    except GL.GLError as e:
+        check(e.err == GL.GL_INVALID_OPERATION, "glCreateShader's error is %r, expected GL_INVALID_OPERATION" % e.err)
+    check(GL.glGetError() == GL.GL_NO_ERROR, "the error was reported once")

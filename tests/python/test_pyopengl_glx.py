@@ -91,6 +91,7 @@ pyopengl_check.ilumina_loaded(check, args, "glx", {
     "glXGetCurrentContext": PLATFORM.GLX.glXGetCurrentContext,
     "glXGetProcAddressARB": PLATFORM.glXGetProcAddressARB,
 }, allowed=("libEGL", "libGLdispatch") if four else ())
+pyopengl_check.unimplemented(check)
 check(GL.glGetBooleanv(GL.GL_DOUBLEBUFFER), "GLUT_DOUBLE gives a double-buffered context")
 
 # the upper half keeps the clear colour; on the lower half, a directional

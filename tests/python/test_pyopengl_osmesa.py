@@ -38,6 +38,8 @@ pyopengl_check.ilumina_loaded(check, args, "osmesa", {
     "glGetString": PLATFORM.GL.glGetString,
     "OSMesaGetCurrentContext": PLATFORM.GL.OSMesaGetCurrentContext})
 
+pyopengl_check.unimplemented(check)
+
 # the default light and material, normal facing the light:
 # 0.2 * 0.2 (scene ambient) + 0.8 (diffuse) = 0.84
 GL.glEnable(GL.GL_LIGHTING)
