@@ -142,7 +142,9 @@ endif()
 # python3-opengl with the system's python3, and PyPI's, pinned in
 # python/requirements-pyopengl4.txt, from .venv-pyopengl4, a virtual
 # environment that does not see Debian's (tools/test.sh makes it). Each test
-# is told the version it must import. A flavour is NAME|PYTHON|VERSION.
+# is told the version it must import. A flavour is NAME|PYTHON|VERSION. They
+# run through ilumina-run, which PyOpenGL 4 needs (src/ilumina-run.in says
+# why); the lesson_page test runs Debian's with LD_LIBRARY_PATH alone.
 find_program(ILUMINA_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(ILUMINA_DEBIAN_PYOPENGL_VERSION 3.1.6 CACHE STRING "The PyOpenGL version of Debian's python3-opengl")
 set(pyopengl4_requirements ${CMAKE_CURRENT_SOURCE_DIR}/python/requirements-pyopengl4.txt)
@@ -153,7 +155,7 @@ set(pyopengl_flavours
     "pyopengl|${ILUMINA_SYSTEM_PYTHON}|${ILUMINA_DEBIAN_PYOPENGL_VERSION}"
     "pyopengl4|${CMAKE_SOURCE_DIR}/.venv-pyopengl4/bin/python|${ILUMINA_PYOPENGL4_VERSION}")
 if(ILUMINA_SYSTEM_PYTHON)
-  set(pyenv "PYOPENGL_PLATFORM=osmesa;LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib")
+  set(pyenv "PYOPENGL_PLATFORM=osmesa")
   if(ILUMINA_SANITIZE)
     # python's own allocations are not ours to leak-check
     list(APPEND pyenv "LD_PRELOAD=${ILUMINA_SANITIZER_PRELOAD}" "ASAN_OPTIONS=detect_leaks=0")
@@ -164,7 +166,8 @@ if(ILUMINA_SYSTEM_PYTHON)
     list(GET flavour 1 python)
     list(GET flavour 2 version)
     add_test(NAME ${name}_osmesa
-             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/need.sh ${python} ${python}
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/need.sh ${python}
+                     ${CMAKE_BINARY_DIR}/bin/ilumina-run ${python}
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pyopengl_osmesa.py
                      --pyopengl ${version} --libdir ${CMAKE_BINARY_DIR}/lib)
     set_tests_properties(${name}_osmesa PROPERTIES ENVIRONMENT "${pyenv}")

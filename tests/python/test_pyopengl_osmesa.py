@@ -1,8 +1,8 @@
 """PyOpenGL's osmesa platform on ilumina, unmodified.
 
-Run as: PYOPENGL_PLATFORM=osmesa LD_LIBRARY_PATH=<build>/lib python3 this.py
---pyopengl VERSION --libdir <build>/lib, with Debian's python3 (PyOpenGL
-3.1.6) or .venv-pyopengl4's (PyPI's 4.x). PyOpenGL loads libOSMesa by name
+Run as: PYOPENGL_PLATFORM=osmesa ilumina-run python3 this.py --pyopengl
+VERSION --libdir <build>/lib, with Debian's python3 (PyOpenGL 3.1.6) or
+.venv-pyopengl4's (PyPI's 4.x). PyOpenGL loads libOSMesa by name
 (libOSMesa.so first) and takes every gl* symbol from it; 4.x falls back to
 OSMesaGetProcAddress for a name the library does not export. Both call
 glGetError after each call. Exits 77 (skipped) without PyOpenGL.
