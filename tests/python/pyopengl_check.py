@@ -63,11 +63,10 @@ def ilumina_loaded(check, args, platform, functions, allowed=()):
     for name, fn in functions.items():
         where = file_of(ctypes.cast(fn, ctypes.c_void_p).value)
         check(where == own, "%s is %s's, expected %s" % (name, where, own))
-    libdir = os.path.realpath(args.libdir)
+    ours = set(os.path.realpath(os.path.join(args.libdir, name)) for name in ("libGL.so.1", "libOSMesa.so.8"))
     foreign = set()
     for _, _, path in mappings():
-        base = os.path.basename(path)
-        if GL_FAMILY.search(base) and os.path.dirname(os.path.realpath(path)) != libdir:
+        if GL_FAMILY.search(os.path.basename(path)) and os.path.realpath(path) not in ours:
             foreign.add(path)
     for path in sorted(foreign):
         ok = any(os.path.basename(path).startswith(a + ".so") for a in allowed)
