@@ -156,6 +156,11 @@ set(pyopengl_flavours
     "pyopengl4|${CMAKE_SOURCE_DIR}/.venv-pyopengl4/bin/python|${ILUMINA_PYOPENGL4_VERSION}")
 if(ILUMINA_SYSTEM_PYTHON)
   set(pyenv "PYOPENGL_PLATFORM=osmesa")
+  if(ILUMINA_HAVE_GLX)
+    set(pylaunch ${CMAKE_BINARY_DIR}/bin/ilumina-run)
+  else() # built without GLX there is no ilumina-run: what it would set
+    set(pylaunch env LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib PYOPENGL_ERROR_DEBUG_OUTPUT=0)
+  endif()
   if(ILUMINA_SANITIZE)
     # python's own allocations are not ours to leak-check
     list(APPEND pyenv "LD_PRELOAD=${ILUMINA_SANITIZER_PRELOAD}" "ASAN_OPTIONS=detect_leaks=0")
@@ -167,8 +172,7 @@ if(ILUMINA_SYSTEM_PYTHON)
     list(GET flavour 2 version)
     add_test(NAME ${name}_osmesa
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/python/need.sh ${python}
-                     ${CMAKE_BINARY_DIR}/bin/ilumina-run ${python}
-                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pyopengl_osmesa.py
+                     ${pylaunch} ${python} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_pyopengl_osmesa.py
                      --pyopengl ${version} --libdir ${CMAKE_BINARY_DIR}/lib)
     set_tests_properties(${name}_osmesa PROPERTIES ENVIRONMENT "${pyenv}")
     if(NOT ILUMINA_REQUIRE_MESA)
