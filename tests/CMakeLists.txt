@@ -159,7 +159,7 @@ if(ILUMINA_SYSTEM_PYTHON)
   if(ILUMINA_HAVE_GLX)
     set(pylaunch ${CMAKE_BINARY_DIR}/bin/ilumina-run)
   else() # built without GLX there is no ilumina-run: what it would set
-    set(pylaunch env LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib PYOPENGL_ERROR_DEBUG_OUTPUT=0)
+    set(pylaunch env LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib)
   endif()
   if(ILUMINA_SANITIZE)
     # python's own allocations are not ours to leak-check

@@ -87,3 +87,26 @@ def unimplemented(check):
     except GL.GLError as e:
         check(e.err == GL.GL_INVALID_OPERATION, "glCreateShader's error is %r, expected GL_INVALID_OPERATION" % e.err)
     check(GL.glGetError() == GL.GL_NO_ERROR, "the error was reported once")
+
+
+def errors_raised(check):
+    """An invalid call raises GLError from that call, with the spec's
+    error, and leaves nothing behind. PyOpenGL 4 finds glDebugMessageCallback
+    and checks errors through GL_KHR_debug's callback instead of glGetError;
+    ilumina implements it, so 4.x must be in its debug-output mode and the
+    error must arrive through the callback at once."""
+    import OpenGL
+    from OpenGL import GL
+    if int(OpenGL.__version__.split(".")[0]) >= 4:
+        from OpenGL import dispatch
+        mode = dispatch.error_checking_mode()
+        check(mode == "debug-output", "PyOpenGL 4 checks errors by %r, expected debug-output" % mode)
+        check(GL.glIsEnabled(GL.GL_DEBUG_OUTPUT), "GL_DEBUG_OUTPUT is on")
+    try:
+        GL.glLightf(GL.GL_LIGHT0, GL.GL_SPOT_CUTOFF, 100.0)
+        check(False, "GL_INVALID_VALUE not raised")
+    except GL.GLError as e:
+        check(e.err == GL.GL_INVALID_VALUE, "error %r" % e.err)
+        name = getattr(e.baseOperation, "__name__", repr(e.baseOperation))
+        check(name == "glLightf", "raised from %s" % name)
+    check(GL.glGetError() == GL.GL_NO_ERROR, "the error was reported once")

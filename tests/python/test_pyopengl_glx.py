@@ -92,6 +92,7 @@ pyopengl_check.ilumina_loaded(check, args, "glx", {
     "glXGetProcAddressARB": PLATFORM.glXGetProcAddressARB,
 }, allowed=("libEGL", "libGLdispatch") if four else ())
 pyopengl_check.unimplemented(check)
+pyopengl_check.errors_raised(check)
 check(GL.glGetBooleanv(GL.GL_DOUBLEBUFFER), "GLUT_DOUBLE gives a double-buffered context")
 
 # the upper half keeps the clear colour; on the lower half, a directional

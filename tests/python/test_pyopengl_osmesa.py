@@ -4,8 +4,8 @@ Run as: PYOPENGL_PLATFORM=osmesa ilumina-run python3 this.py --pyopengl
 VERSION --libdir <build>/lib, with Debian's python3 (PyOpenGL 3.1.6) or
 .venv-pyopengl4's (PyPI's 4.x). PyOpenGL loads libOSMesa by name
 (libOSMesa.so first) and takes every gl* symbol from it; 4.x falls back to
-OSMesaGetProcAddress for a name the library does not export. Both call
-glGetError after each call. Exits 77 (skipped) without PyOpenGL.
+OSMesaGetProcAddress for a name the library does not export. 3.1.6
+calls glGetError after each call; 4.x uses GL_KHR_debug's callback. Exits 77 (skipped) without PyOpenGL.
 """
 import sys
 
@@ -53,12 +53,9 @@ GL.glClearColor(1, 0.5, 0, 1)
 GL.glClear(GL.GL_COLOR_BUFFER_BIT)
 check(list(buf[3][3]) == [255, 128, 0, 255], "cleared pixel %r" % list(buf[3][3]))
 
-# errors surface as PyOpenGL exceptions, raised from glGetError
-try:
-    GL.glLightf(GL.GL_LIGHT0, GL.GL_SPOT_CUTOFF, 100.0)
-    check(False, "GL_INVALID_VALUE not raised")
-except GL.GLError as e:
-    check(e.err == GL.GL_INVALID_VALUE, "error %r" % e.err)
+# errors surface as PyOpenGL exceptions, raised from the call: 3.1.6
+# reads glGetError, 4.x GL_KHR_debug's callback
+pyopengl_check.errors_raised(check)
 
 osmesa.OSMesaDestroyContext(ctx)
 print("test_pyopengl_osmesa: %d failed" % failures)
