@@ -317,3 +317,21 @@ if(TARGET fuzz_calls AND ILUMINA_MESA_OSMESA)
   # llvmpipe's own allocations are not ilumina's to answer for
   set_tests_properties(mesa_calls PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
 endif()
+
+# Unmodified GLX programs from Debian's archive (issue 19), each run on
+# ilumina and on Mesa under its own Xvfb by tests/programs/run.py; one test
+# a row of tests/programs/programs.txt. A known failure on ilumina exits 77
+# and shows as skipped. Not in the sanitizer trees: those programs are not
+# built with the runtimes a sanitized libGL needs.
+if(ILUMINA_HAVE_GLX AND ILUMINA_XVFB AND NOT ILUMINA_SANITIZE)
+  set(programs_list ${CMAKE_CURRENT_SOURCE_DIR}/programs/programs.txt)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${programs_list})
+  file(STRINGS ${programs_list} program_rows REGEX "^[A-Za-z0-9]")
+  foreach(row IN LISTS program_rows)
+    string(REGEX REPLACE " *\\|.*" "" program ${row})
+    add_test(NAME program_${program}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/programs/run.py
+                     --lib ${CMAKE_BINARY_DIR}/lib --out ${CMAKE_BINARY_DIR}/programs ${program})
+    set_tests_properties(program_${program} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+  endforeach()
+endif()
