@@ -6,7 +6,7 @@ Mesa (issue 19, item 5).
 
 For each program of the list (programs.txt beside this file; all of them
 when no NAME is given) it runs the program twice, each time under a fresh
-private Xvfb (1024x768x24, as tests/glx/xvfb.sh starts one):
+private Xvfb (1024x768x24):
   * on ilumina: LD_LIBRARY_PATH=BUILD/lib, where libGL.so.1, libGLX.so.0 and
     libOpenGL.so.0 are ilumina;
   * on Mesa: the system's libGL (libglvnd) with LIBGL_ALWAYS_SOFTWARE=1,
@@ -76,15 +76,41 @@ def read_list(path):
 
 
 class Xvfb:
+    """A private Xvfb on a display of its own. Xvfb -displayfd, as
+    tests/glx/xvfb.sh uses it, races when several servers start at once
+    (ctest -j): two of them may take one display number, and a program then
+    fails with "Couldn't open X11 display". Here the number is chosen under
+    an exclusive lock, from 100 up (away from the low numbers -displayfd
+    takes), and the lock is held until the server listens. -noreset: an X
+    server resets when its last client disconnects, and SDL 1.2 opens a
+    display, closes it and opens it again, which then fails at random
+    ("Couldn't open X11 display") when it falls into the reset."""
     def __enter__(self):
-        r, w = os.pipe()
-        self.proc = subprocess.Popen(["Xvfb", "-displayfd", str(w), "-screen", "0", SCREEN,
-                                      "-nolisten", "tcp"], pass_fds=(w,),
-                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        os.close(w)
-        with os.fdopen(r) as f:
-            self.display = ":" + f.readline().strip()
+        import fcntl
+        with open(os.path.join(tempfile.gettempdir(), "ilumina-programs-xvfb.lock"), "w") as lk:
+            fcntl.flock(lk, fcntl.LOCK_EX)
+            n = 100
+            while os.path.exists("/tmp/.X%d-lock" % n) or os.path.exists("/tmp/.X11-unix/X%d" % n):
+                n += 1
+            self.display = ":%d" % n
+            self.proc = subprocess.Popen(["Xvfb", self.display, "-screen", "0", SCREEN, "-nolisten", "tcp", "-noreset"],
+                                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            deadline = time.time() + 20
+            while not self.listening(n):
+                if self.proc.poll() is not None or time.time() > deadline:
+                    sys.exit("Xvfb %s did not start" % self.display)
+                time.sleep(0.05)
         return self
+
+    @staticmethod
+    def listening(n):
+        import socket
+        with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as c:
+            try:
+                c.connect("/tmp/.X11-unix/X%d" % n)
+                return True
+            except OSError:
+                return False
 
     def __exit__(self, *exc):
         self.proc.terminate()
