@@ -160,13 +160,14 @@ def compare(a, b, tolerance):
     if (wa, ha) != (wb, hb):
         return False, "sizes differ: %dx%d vs %dx%d" % (wa, ha, wb, hb)
     bad = 0
+    exact = sum(1 for i in range(0, len(pa), 3) if pa[i:i + 3] == pb[i:i + 3])
     for i in range(0, len(pa), 3):
         if (abs(pa[i] - pb[i]) > COMPARE_LEVEL or abs(pa[i + 1] - pb[i + 1]) > COMPARE_LEVEL
                 or abs(pa[i + 2] - pb[i + 2]) > COMPARE_LEVEL):
             bad += 1
     frac = bad / (wa * ha)
-    return frac <= tolerance, "%d pixels (%.2f%%) differ by more than %d/255 (tolerance %.1f%%)" % (
-        bad, 100 * frac, COMPARE_LEVEL, 100 * tolerance)
+    return frac <= tolerance, "%d pixels (%.2f%%) differ by more than %d/255 (tolerance %.1f%%); %d of %d identical" % (
+        bad, 100 * frac, COMPARE_LEVEL, 100 * tolerance, exact, wa * ha)
 
 
 def loaded_libraries(lddir):
