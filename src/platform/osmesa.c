@@ -8,6 +8,7 @@
 
 #include "entry/procs.h"
 #include "api/api.h"
+#include "api/version.h"
 #include "platform/glcontext.h"
 #include "ilumina/ilumina.h"
 #include "core/simd.h"
@@ -80,6 +81,11 @@ IL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaCont
     return OSMesaCreateContextExt(format, 16, 8, 16, sharelist);
 }
 
+/* osmesa.h: "null is returned if the version/profile is not supported".
+ * Supported: the compatibility profile of any GL version up to ilumina's
+ * (api/version.h), which is backward compatible with each. The core
+ * profile is GL 3.2's and later; ilumina has none, so a request for it
+ * fails whatever the version (Mesa returns a core 3.2+ context there). */
 IL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribList,
                                                               OSMesaContext sharelist)
 {
@@ -93,7 +99,7 @@ IL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribL
         case OSMESA_STENCIL_BITS: stencil = v; break;
         case OSMESA_ACCUM_BITS: accum = v; break;
         case OSMESA_PROFILE:
-            if (v != OSMESA_COMPAT_PROFILE) /* a core profile is GL 3.2+ */
+            if (v != OSMESA_COMPAT_PROFILE)
                 return NULL;
             break;
         case OSMESA_CONTEXT_MAJOR_VERSION: major = v; break;
@@ -102,8 +108,7 @@ IL_EXPORT OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int *attribL
             return NULL;
         }
     }
-    /* ilumina says GL 1.0 (see GL_VERSION): requests for a later version fail */
-    if (major != 1 || minor != 0)
+    if (!il_gl_version_supported(major, minor))
         return NULL;
     return OSMesaCreateContextExt(format, depth, stencil, accum, sharelist);
 }
@@ -302,22 +307,20 @@ IL_EXPORT void GLAPIENTRY OSMesaColorClamp(GLboolean enable)
         c->clamp = enable;
 }
 
-/* void (*)(void) is the generic function pointer GCC lets every type pass through. */
-#define AS_PROC(f) ((OSMESAproc)(void (*)(void))(f))
+/* Mesa's post-processing filters (its gallium postprocessor: colour
+ * inversion, anti-aliasing and the like) run after a frame; a program names
+ * one and switches it on. ilumina has none, so every name is unknown, and
+ * Mesa ignores an unknown name: so does this. */
+IL_EXPORT void GLAPIENTRY OSMesaPostprocess(OSMesaContext osmesa, const char *filter, unsigned enable_value)
+{
+    (void)osmesa, (void)filter, (void)enable_value;
+}
 
-static const struct { const char *name; OSMESAproc fn; } osmesa_procs[] = {
-    { "OSMesaColorClamp", AS_PROC(OSMesaColorClamp) },
-    { "OSMesaCreateContext", AS_PROC(OSMesaCreateContext) },
-    { "OSMesaCreateContextAttribs", AS_PROC(OSMesaCreateContextAttribs) },
-    { "OSMesaCreateContextExt", AS_PROC(OSMesaCreateContextExt) },
-    { "OSMesaDestroyContext", AS_PROC(OSMesaDestroyContext) },
-    { "OSMesaGetColorBuffer", AS_PROC(OSMesaGetColorBuffer) },
-    { "OSMesaGetCurrentContext", AS_PROC(OSMesaGetCurrentContext) },
-    { "OSMesaGetDepthBuffer", AS_PROC(OSMesaGetDepthBuffer) },
-    { "OSMesaGetIntegerv", AS_PROC(OSMesaGetIntegerv) },
-    { "OSMesaGetProcAddress", AS_PROC(OSMesaGetProcAddress) },
-    { "OSMesaMakeCurrent", AS_PROC(OSMesaMakeCurrent) },
-    { "OSMesaPixelStore", AS_PROC(OSMesaPixelStore) },
+/* The OSMesa functions (src/entry/platform.txt). */
+static const struct il_proc_entry osmesa_procs[] = {
+#define IL_ENTRY(name) { #name, (void (*)(void))(name) },
+#include "entry/osmesa_entries.h"
+#undef IL_ENTRY
 };
 
 IL_EXPORT OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char *name)
@@ -327,8 +330,5 @@ IL_EXPORT OSMESAproc GLAPIENTRY OSMesaGetProcAddress(const char *name)
     OSMESAproc gl = (OSMESAproc)proc_lookup_gl(name); /* already void (*)(void) */
     if (gl)
         return gl;
-    for (size_t i = 0; i < sizeof osmesa_procs / sizeof osmesa_procs[0]; i++)
-        if (strcmp(name, osmesa_procs[i].name) == 0)
-            return osmesa_procs[i].fn;
-    return NULL;
+    return (OSMESAproc)proc_lookup(osmesa_procs, sizeof osmesa_procs / sizeof osmesa_procs[0], name);
 }
