@@ -349,6 +349,11 @@ if(TARGET fuzz_calls AND ILUMINA_MESA_OSMESA)
   set_tests_properties(mesa_calls PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
 endif()
 
+# What the programs of tests/programs found, asserted on ilumina alone
+add_executable(test_clear_round unit/test_clear_round.c)
+target_link_libraries(test_clear_round PRIVATE ilumina m)
+add_test(NAME clear_round COMMAND test_clear_round)
+
 # Unmodified GLX programs from Debian's archive (issue 19), each run on
 # ilumina and on Mesa under its own Xvfb by tests/programs/run.py; one test
 # a row of tests/programs/programs.txt. A known failure on ilumina exits 77
