@@ -56,6 +56,9 @@ SCREEN = "1024x768x24"
 BLANK_FRACTION = 0.005
 COMPARE_LEVEL = 24
 SYSTEM_LIBGL = "/usr/lib/x86_64-linux-gnu/libGL.so.1"
+# ImageMagick's own convert (Debian's imagemagick), not whatever else is
+# first in PATH
+CONVERT = shutil.which("convert", path="/usr/bin:/bin") or "convert"
 
 
 def read_list(path):
@@ -137,7 +140,7 @@ def top_window(display):
 
 def load_rgb(png):
     """(width, height, bytes) of a PNG, through ImageMagick's binary PPM."""
-    ppm = subprocess.run(["convert", png, "-strip", "-depth", "8", "ppm:-"], capture_output=True, check=True).stdout
+    ppm = subprocess.run([CONVERT, png, "-strip", "-depth", "8", "ppm:-"], capture_output=True, check=True).stdout
     m = re.match(rb"P6\s+(\d+)\s+(\d+)\s+(\d+)\s", ppm)
     w, h = int(m.group(1)), int(m.group(2))
     return w, h, ppm[m.end():m.end() + w * h * 3]
@@ -229,7 +232,7 @@ def run_once(row, side, lib, out):
                 with open(xwd, "wb") as f:
                     subprocess.run(["xwd", "-silent", "-id", win[0]], env=dict(os.environ, DISPLAY=x.display),
                                    stdout=f, check=False)
-                subprocess.run(["convert", "xwd:" + xwd, png], check=False)
+                subprocess.run([CONVERT, "xwd:" + xwd, png], check=False)
             status = proc.poll()
         if status is None:
             try:
