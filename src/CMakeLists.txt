@@ -119,6 +119,14 @@ target_include_directories(ilumina PUBLIC
 target_compile_definitions(ilumina INTERFACE GL_GLEXT_PROTOTYPES)
 target_link_libraries(ilumina PRIVATE Threads::Threads)
 set_target_properties(ilumina PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0 C_VISIBILITY_PRESET hidden)
+# Every reference inside the library to one of its own functions binds to
+# the library's definition, not to whatever definition of the name the
+# process's lookup finds first. GetProcAddress's tables take the entry
+# points' addresses, and a tracer such as apitrace, preloaded, defines
+# every GL and GLX name itself and forwards to what the real library's
+# GetProcAddress returns: that must be ilumina's function, or the tracer
+# calls itself (tests/unit/test_own_procs.c).
+target_link_options(ilumina PRIVATE -Wl,-Bsymbolic-functions)
 if(ILUMINA_HAVE_GLX)
   # GLX over Xlib (platform/glx.c) and the GLX functions' stubs
   target_sources(ilumina PRIVATE platform/glx.c ${gen}/stubs_glx.c)

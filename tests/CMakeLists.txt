@@ -97,6 +97,15 @@ target_link_libraries(test_one_library PRIVATE ${CMAKE_DL_LIBS})
 add_test(NAME one_library COMMAND test_one_library ${CMAKE_BINARY_DIR}/lib ${ILUMINA_LIBRARY_NAMES})
 add_test(NAME exports COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_exports.sh
          $<TARGET_FILE:ilumina> ${gen} $<$<BOOL:${ILUMINA_HAVE_GLX}>:glx>)
+# GetProcAddress returns the library's own functions even where another
+# object (a tracer) defines the same names
+add_executable(test_own_procs unit/test_own_procs.c)
+target_include_directories(test_own_procs PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(test_own_procs PRIVATE $<$<BOOL:${ILUMINA_HAVE_GLX}>:HAVE_GLX>)
+set_target_properties(test_own_procs PROPERTIES ENABLE_EXPORTS ON)
+add_dependencies(test_own_procs ilumina)
+target_link_libraries(test_own_procs PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME own_procs COMMAND test_own_procs $<TARGET_FILE:ilumina>)
 # No GL entry point is called through the PLT from inside the library (a
 # list's replay calls the commands' hidden functions).
 add_test(NAME no_plt COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_no_plt.sh
