@@ -172,7 +172,29 @@ static int bpp_of_depth(Display *dpy, int depth)
 }
 
 /* The configs of one screen: every TrueColor visual ilumina can write
- * directly (8 bits a channel in a 32-bit pixel, red high), four ways. */
+ * directly (8 bits a channel in a 32-bit pixel, red high).
+ *
+ * A config is one of four kinds: double- or single-buffered, with depth 24,
+ * stencil 8 and accumulation 16, or with none. As on a server's own GLX,
+ * each visual is one config: the visual's GLX 1.0 attributes
+ * (glXGetConfig) and the config glXGetVisualFromFBConfig names it for are
+ * the same, so a program that picks a visual by its attributes and then
+ * looks for "the" config of that visual (SFML does: the first config of
+ * glXChooseFBConfig's list with that visual, and single-buffered configs
+ * sort first) gets the one it asked for. A server with the GLX extension
+ * made a visual for each of its own configs, so there are plenty: the
+ * visuals of each depth take the four kinds in turn, the first (the
+ * default visual, at depth 24) double-buffered with depth. A server
+ * without GLX may have fewer than four visuals of a depth; each of those
+ * is then all four configs, and the GLX 1.0 calls mean the double-buffered
+ * one with depth unless glXChooseVisual or glXCreateWindow chose another
+ * (config_of_visual). */
+static int usable_visual(const XVisualInfo *v, int depth, int bpp24, int bpp32)
+{
+    return v->depth == depth && (depth == 24 ? bpp24 : bpp32) == 32 && v->red_mask == 0xff0000 &&
+           v->green_mask == 0xff00 && v->blue_mask == 0xff && v->bits_per_rgb >= 8;
+}
+
 static void make_configs(struct glx_display *d, int screen)
 {
     XVisualInfo tmpl = { .screen = screen, .class = TrueColor };
@@ -185,14 +207,17 @@ static void make_configs(struct glx_display *d, int screen)
         return;
     }
     int bpp24 = bpp_of_depth(d->dpy, 24), bpp32 = bpp_of_depth(d->dpy, 32);
-    for (int pass = 0; pass < 2; pass++) /* depth-24 visuals first */
-        for (int i = 0; i < n; i++) {
-            int depth = v[i].depth;
-            if (depth != (pass ? 32 : 24) || (depth == 24 ? bpp24 : bpp32) != 32 ||
-                v[i].red_mask != 0xff0000 || v[i].green_mask != 0xff00 || v[i].blue_mask != 0xff ||
-                v[i].bits_per_rgb < 8)
+    for (int pass = 0; pass < 2; pass++) { /* depth-24 visuals first */
+        int depth = pass ? 32 : 24, usable = 0;
+        for (int i = 0; i < n; i++)
+            usable += usable_visual(&v[i], depth, bpp24, bpp32);
+        for (int i = 0, j = 0; i < n; i++) {
+            if (!usable_visual(&v[i], depth, bpp24, bpp32))
                 continue;
-            for (int k = 0; k < 4; k++) {
+            /* kind k: bit 0 single-buffered, bit 1 no depth, stencil or accumulation */
+            int first = usable >= 4 ? j % 4 : 0, last = usable >= 4 ? first : 3;
+            j++;
+            for (int k = first; k <= last; k++) {
                 struct __GLXFBConfigRec *c = &d->configs[screen][d->nconfigs[screen]++];
                 c->screen = screen;
                 c->visualid = v[i].visualid;
@@ -203,6 +228,7 @@ static void make_configs(struct glx_display *d, int screen)
                 c->accum_bits = k & 2 ? 0 : 16; /* per channel */
             }
         }
+    }
     XFree(v);
 }
 

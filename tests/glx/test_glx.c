@@ -159,6 +159,74 @@ static void test_fbconfigs(void)
     CHECK(glXGetFBConfigs(dpy, 99, &n) == NULL && n == 0, "no such screen");
 }
 
+/* A visual is one config, as on a server's own GLX: what glXGetConfig says
+ * of a visual is what every config glXGetVisualFromFBConfig names it for
+ * says. SFML picks a visual by glXGetConfig and then takes the first
+ * config of glXChooseFBConfig(NULL) with that visual; when a visual was
+ * four configs and single-buffered ones sort first, that was a
+ * single-buffered one, and extremetuxracer's window never showed what it
+ * drew after its last glFlush (tests/programs). Xvfb with its GLX has
+ * plenty of visuals, so every kind of config is still there. */
+static void test_visual_is_one_config(void)
+{
+    int opcode, first_event, first_error;
+    if (!XQueryExtension(dpy, "GLX", &opcode, &first_event, &first_error)) {
+        /* a server without GLX has a visual or two of each depth: each is
+         * then every kind of config (src/platform/glx.c, make_configs) */
+        printf("test_glx: the server has no GLX extension: its visuals are several configs each\n");
+        return;
+    }
+    int n = 0, nv = 0;
+    GLXFBConfig *all = glXChooseFBConfig(dpy, screen, NULL, &n);
+    XVisualInfo tmpl = { .screen = screen };
+    XVisualInfo *vis = XGetVisualInfo(dpy, VisualScreenMask, &tmpl, &nv);
+    CHECK(all && n > 0 && vis && nv > 0, "%d configs, %d visuals", n, nv);
+    int kinds[2][2] = { { 0, 0 }, { 0, 0 } }, with_config = 0;
+    for (int v = 0; v < nv; v++) {
+        int use_gl = 0;
+        if (glXGetConfig(dpy, &vis[v], GLX_USE_GL, &use_gl) != Success || !use_gl)
+            continue;
+        int vdb, vdepth, vstencil, vaccum;
+        glXGetConfig(dpy, &vis[v], GLX_DOUBLEBUFFER, &vdb);
+        glXGetConfig(dpy, &vis[v], GLX_DEPTH_SIZE, &vdepth);
+        glXGetConfig(dpy, &vis[v], GLX_STENCIL_SIZE, &vstencil);
+        glXGetConfig(dpy, &vis[v], GLX_ACCUM_RED_SIZE, &vaccum);
+        int configs = 0;
+        for (int i = 0; i < n; i++) {
+            int vid, db, depth, stencil, accum;
+            glXGetFBConfigAttrib(dpy, all[i], GLX_VISUAL_ID, &vid);
+            if ((VisualID)vid != vis[v].visualid)
+                continue;
+            glXGetFBConfigAttrib(dpy, all[i], GLX_DOUBLEBUFFER, &db);
+            glXGetFBConfigAttrib(dpy, all[i], GLX_DEPTH_SIZE, &depth);
+            glXGetFBConfigAttrib(dpy, all[i], GLX_STENCIL_SIZE, &stencil);
+            glXGetFBConfigAttrib(dpy, all[i], GLX_ACCUM_RED_SIZE, &accum);
+            CHECK(db == vdb && depth == vdepth && stencil == vstencil && accum == vaccum,
+                  "visual 0x%lx: glXGetConfig says double-buffered %d, depth %d, stencil %d, accum %d; "
+                  "its config %d of glXChooseFBConfig(NULL) says %d, %d, %d, %d",
+                  vis[v].visualid, vdb, vdepth, vstencil, vaccum, i, db, depth, stencil, accum);
+            configs++;
+        }
+        CHECK(configs == 1, "visual 0x%lx is %d configs", vis[v].visualid, configs);
+        kinds[vdb != 0][vdepth != 0]++;
+        with_config++;
+    }
+    CHECK(with_config >= 4 && kinds[0][0] && kinds[0][1] && kinds[1][0] && kinds[1][1],
+          "%d visuals with a config; single-buffered %d + %d with depth, double-buffered %d + %d with depth",
+          with_config, kinds[0][0], kinds[0][1], kinds[1][0], kinds[1][1]);
+    /* the default visual is double-buffered with depth */
+    XVisualInfo *def = NULL;
+    for (int v = 0; v < nv; v++)
+        if (vis[v].visual == DefaultVisual(dpy, screen))
+            def = &vis[v];
+    int db = 0, depth = 0;
+    CHECK(def && glXGetConfig(dpy, def, GLX_DOUBLEBUFFER, &db) == Success &&
+          glXGetConfig(dpy, def, GLX_DEPTH_SIZE, &depth) == Success && db && depth == 24,
+          "the default visual: double-buffered %d, depth %d", db, depth);
+    XFree(vis);
+    XFree(all);
+}
+
 static GLXFBConfig config_with(int doublebuffer, int buffer_size)
 {
     int want[] = { GLX_DOUBLEBUFFER, doublebuffer, GLX_DEPTH_SIZE, 24, GLX_BUFFER_SIZE, buffer_size, None };
@@ -643,6 +711,7 @@ int main(void)
     test_queries();
     test_visuals();
     test_fbconfigs();
+    test_visual_is_one_config();
     test_double_buffered();
     test_single_buffered();
     test_pixmap_and_pbuffer();
