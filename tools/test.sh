@@ -24,7 +24,7 @@ need_packages cmake gcc libc6-dev make binutils pkg-config libgl-dev khronos-api
     chromium python3-venv
 # tests/programs: X tools that read a window back, and the programs from
 # Debian's archive that programs.txt lists
-need_packages x11-utils x11-apps imagemagick rss-glx billard-gl chromium-bsu gltron gl-117 armagetronad crack-attack \
+need_packages x11-utils x11-apps imagemagick apitrace rss-glx billard-gl chromium-bsu gltron gl-117 armagetronad crack-attack \
     blockout2 extremetuxracer openuniverse g3dviewer geomview dreamchess openscad
 if ! .venv/bin/python -c 'import playwright' 2>/dev/null; then
     { /usr/bin/python3 -m venv --system-site-packages .venv && .venv/bin/pip install -q playwright==1.66.0; } ||
