@@ -183,8 +183,8 @@ static int bpp_of_depth(Display *dpy, int depth)
  * glXChooseFBConfig's list with that visual, and single-buffered configs
  * sort first) gets the one it asked for. A server with the GLX extension
  * made a visual for each of its own configs, so there are plenty: the
- * visuals of each depth take the four kinds in turn, the first (the
- * default visual, at depth 24) double-buffered with depth. A server
+ * visuals of each depth take the four kinds in turn, the default visual
+ * first, double-buffered with depth. A server
  * without GLX may have fewer than four visuals of a depth; each of those
  * is then all four configs, and the GLX 1.0 calls mean the double-buffered
  * one with depth unless glXChooseVisual or glXCreateWindow chose another
@@ -207,16 +207,19 @@ static void make_configs(struct glx_display *d, int screen)
         return;
     }
     int bpp24 = bpp_of_depth(d->dpy, 24), bpp32 = bpp_of_depth(d->dpy, 32);
+    Visual *def = DefaultVisual(d->dpy, screen);
     for (int pass = 0; pass < 2; pass++) { /* depth-24 visuals first */
-        int depth = pass ? 32 : 24, usable = 0;
+        int depth = pass ? 32 : 24, usable = 0, j = 0;
         for (int i = 0; i < n; i++)
-            usable += usable_visual(&v[i], depth, bpp24, bpp32);
-        for (int i = 0, j = 0; i < n; i++) {
+            if (usable_visual(&v[i], depth, bpp24, bpp32)) {
+                usable++;
+                j += v[i].visual == def; /* the default visual takes kind 0, the others 1, 2, 3, 0, ... */
+            }
+        for (int i = 0; i < n; i++) {
             if (!usable_visual(&v[i], depth, bpp24, bpp32))
                 continue;
             /* kind k: bit 0 single-buffered, bit 1 no depth, stencil or accumulation */
-            int first = usable >= 4 ? j % 4 : 0, last = usable >= 4 ? first : 3;
-            j++;
+            int first = usable < 4 ? 0 : v[i].visual == def ? 0 : j++ % 4, last = usable < 4 ? 3 : first;
             for (int k = first; k <= last; k++) {
                 struct __GLXFBConfigRec *c = &d->configs[screen][d->nconfigs[screen]++];
                 c->screen = screen;
