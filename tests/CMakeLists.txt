@@ -245,6 +245,12 @@ if(TARGET probe_mesa)
   add_test(NAME fog_clip COMMAND fog_clip_ilumina)
   add_test(NAME fog_clip_mesa COMMAND fog_clip_mesa)
   set_tests_properties(fog_clip_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
+  # sRGB textures: the same checks on Mesa, within its float table's 1/255
+  add_executable(srgb_mesa unit/test_srgb.c)
+  target_include_directories(srgb_mesa PRIVATE ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
+  target_link_libraries(srgb_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
+  add_test(NAME srgb_mesa COMMAND srgb_mesa 1)
+  set_tests_properties(srgb_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
   # the same scenes, byte for byte, at every thread count and SIMD level
   add_executable(simd_level unit/simd_level.c)
   target_link_libraries(simd_level PRIVATE ilumina)
@@ -401,6 +407,9 @@ if(TARGET fuzz_calls AND ILUMINA_MESA_OSMESA)
 endif()
 
 # What the programs of tests/programs found, asserted on ilumina alone
+add_executable(test_srgb unit/test_srgb.c)
+target_link_libraries(test_srgb PRIVATE ilumina m)
+add_test(NAME srgb COMMAND test_srgb)
 add_executable(test_clear_round unit/test_clear_round.c)
 target_link_libraries(test_clear_round PRIVATE ilumina m)
 add_test(NAME clear_round COMMAND test_clear_round)

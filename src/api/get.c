@@ -437,7 +437,7 @@ const GLubyte *il_glGetString(GLenum name)
                                 "GL_EXT_point_parameters GL_EXT_provoking_vertex "
                                 "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_shadow_funcs "
                                 "GL_EXT_stencil_wrap GL_EXT_texture3D GL_EXT_texture_edge_clamp "
-                                "GL_EXT_texture_env_add GL_EXT_texture_lod_bias GL_EXT_vertex_array "
+                                "GL_EXT_texture_env_add GL_EXT_texture_lod_bias GL_EXT_texture_sRGB GL_EXT_vertex_array "
                                 "GL_KHR_debug GL_NV_blend_square GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp "
                                 "GL_SGIS_texture_lod";
     }

@@ -1,14 +1,20 @@
 /* texture.c: see texture.h.
  *
  * Texels are RGBA8 (api/texture_image.c); they are filtered in double, in a
- * fixed order, and the result is one double colour per unit. Nothing here
- * depends on the CPU or the libc. Completeness (3.8.10) is decided here
+ * fixed order, and the result is one double colour per unit. An sRGB
+ * texel's red, green and blue (a luminance texel's L, which fills all
+ * three) are decoded to linear before filtering, as GL 2.1 3.8.15 prefers
+ * (EXT_texture_sRGB), by a table of the 256 values made once with the
+ * project's own pow; alpha stays linear, and so does the border colour,
+ * which the program gives as a linear colour. Nothing here depends on the
+ * CPU or the libc. Completeness (3.8.10) is decided here
  * too, at each draw while a target is enabled (texture_prepare, called by
  * validate_draw). */
 #include "raster/texture.h"
 
 #include "core/math.h"
 
+#include <pthread.h>
 #include <string.h>
 #if defined(__x86_64__)
 #include <emmintrin.h>
@@ -98,6 +104,19 @@ void texture_prepare(struct il_context *ctx)
 
 static const double inv255 = 1.0 / 255.0;
 
+/* GL 2.1 3.8.15: c_l = c_s / 12.92 for c_s <= 0.04045, else
+ * ((c_s + 0.055) / 1.055)^2.4, for each 8-bit c_s */
+static double srgb_to_linear[256];
+static pthread_once_t srgb_once = PTHREAD_ONCE_INIT;
+
+static void srgb_table(void)
+{
+    for (int i = 0; i < 256; i++) {
+        double cs = i * inv255;
+        srgb_to_linear[i] = cs <= 0.04045 ? cs / 12.92 : il_pow((cs + 0.055) / 1.055, 2.4);
+    }
+}
+
 /* 3.8.14 (ARB_shadow): a depth texel compared with the coordinate r */
 static int compare(GLenum func, double r, double d)
 {
@@ -122,6 +141,7 @@ static int compare(GLenum func, double r, double d)
 struct level {
     const struct il_teximage *im;
     long b, w, h, d, bj, bk;
+    int srgb;
 };
 
 static struct level level_of(const struct il_teximage *im, int target)
@@ -134,6 +154,9 @@ static struct level level_of(const struct il_teximage *im, int target)
     l.d = target == IL_TEX_3D ? im->depth - 2 * l.b : 1;
     l.bj = target >= IL_TEX_2D ? l.b : 0;
     l.bk = target == IL_TEX_3D ? l.b : 0;
+    l.srgb = texture_srgb(im->internal_format);
+    if (l.srgb)
+        pthread_once(&srgb_once, srgb_table);
     return l;
 }
 
@@ -160,6 +183,11 @@ static void texel(const struct level *l, const struct il_texparams *p, long i, l
     }
     if (!t) {
         for (int c = 0; c < 4; c++) out[c] = p->border_color[c];
+        return;
+    }
+    if (l->srgb) {
+        for (int c = 0; c < 3; c++) out[c] = srgb_to_linear[t[c]];
+        out[3] = t[3] * inv255;
         return;
     }
     for (int c = 0; c < 4; c++) out[c] = t[c] * inv255;
@@ -266,7 +294,8 @@ static void sample_level_path(const struct il_teximage *im, int target, const st
                               double s, double t, double r, double out[4], int general)
 {
     if (!general && filter == GL_LINEAR && target == IL_TEX_2D && im->border == 0 && p->wrap[0] == GL_REPEAT &&
-        p->wrap[1] == GL_REPEAT && im->base != GL_DEPTH_COMPONENT) {
+        p->wrap[1] == GL_REPEAT && im->base != GL_DEPTH_COMPONENT &&
+        !texture_srgb(im->internal_format)) {
         sample_linear_2d_repeat(im, s, t, out);
         return;
     }

@@ -16,6 +16,21 @@ static inline int texture_max_levels(int t)
 {
     return t == IL_TEX_3D ? IL_MAX_3D_TEXTURE_LEVELS : t == IL_TEX_CUBE ? IL_MAX_CUBE_LEVELS : IL_MAX_TEXTURE_LEVELS;
 }
+/* Whether an internal format's texels are sRGB encoded (EXT_texture_sRGB;
+ * GL 2.1 3.8.15): stored as given, decoded to linear when sampled. */
+static inline int texture_srgb(GLenum internal)
+{
+    switch (internal) {
+    case GL_SRGB: case GL_SRGB8: case GL_COMPRESSED_SRGB:
+    case GL_SRGB_ALPHA: case GL_SRGB8_ALPHA8: case GL_COMPRESSED_SRGB_ALPHA:
+    case GL_SLUMINANCE: case GL_SLUMINANCE8: case GL_COMPRESSED_SLUMINANCE:
+    case GL_SLUMINANCE_ALPHA: case GL_SLUMINANCE8_ALPHA8: case GL_COMPRESSED_SLUMINANCE_ALPHA:
+        return 1;
+    default:
+        return 0;
+    }
+}
+
 /* levels a unit samples from base_level, 0 if incomplete (3.8.10) */
 int texture_complete(const struct il_texobj *o, int target);
 
