@@ -20,15 +20,9 @@ static inline int texture_max_levels(int t)
  * GL 2.1 3.8.15): stored as given, decoded to linear when sampled. */
 static inline int texture_srgb(GLenum internal)
 {
-    switch (internal) {
-    case GL_SRGB: case GL_SRGB8: case GL_COMPRESSED_SRGB:
-    case GL_SRGB_ALPHA: case GL_SRGB8_ALPHA8: case GL_COMPRESSED_SRGB_ALPHA:
-    case GL_SLUMINANCE: case GL_SLUMINANCE8: case GL_COMPRESSED_SLUMINANCE:
-    case GL_SLUMINANCE_ALPHA: case GL_SLUMINANCE8_ALPHA8: case GL_COMPRESSED_SLUMINANCE_ALPHA:
-        return 1;
-    default:
-        return 0;
-    }
+    /* GL_SRGB (0x8C40) ... GL_COMPRESSED_SLUMINANCE_ALPHA (0x8C4B): the
+     * twelve are consecutive */
+    return internal - GL_SRGB <= GL_COMPRESSED_SLUMINANCE_ALPHA - GL_SRGB;
 }
 
 /* levels a unit samples from base_level, 0 if incomplete (3.8.10) */
