@@ -34,9 +34,10 @@ static int to8(double c) { return (int)floor(c * 255.0 + 0.5); }
 #define CHECK_NEAR8(got, want, what, i) \
     CHECK(abs((int)(got) - (int)(want)) <= tolerance, "%s at %d: %d, expected %d", what, i, (int)(got), (int)(want))
 
-/* a w-texel-wide, 1-high texture across a w x 1 quad on row 0, NEAREST,
- * REPLACE: pixel i shows texel i */
-static void draw_row(int w)
+/* Clear, then draw the quad x in [0, w), y in [0, 1) with texture
+ * coordinates s from s0 to s1 across it and t = t0 (pixel-exact: the
+ * projection maps a unit to a pixel). */
+static void draw_quad(int w, float s0, float s1, float t0)
 {
     glViewport(0, 0, W, H);
     glMatrixMode(GL_PROJECTION);
@@ -47,13 +48,17 @@ static void draw_row(int w)
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
     glBegin(GL_QUADS);
-    glTexCoord2f(0, 0); glVertex2f(0, 0);
-    glTexCoord2f(1, 0); glVertex2f((float)w, 0);
-    glTexCoord2f(1, 1); glVertex2f((float)w, 1);
-    glTexCoord2f(0, 1); glVertex2f(0, 1);
+    glTexCoord2f(s0, t0); glVertex2f(0, 0);
+    glTexCoord2f(s1, t0); glVertex2f((float)w, 0);
+    glTexCoord2f(s1, t0); glVertex2f((float)w, 1);
+    glTexCoord2f(s0, t0); glVertex2f(0, 1);
     glEnd();
     glFinish();
 }
+
+/* a w-texel-wide, 1-high texture across a w x 1 quad on row 0 (NEAREST,
+ * REPLACE): pixel i shows texel i */
+static void draw_row(int w) { draw_quad(w, 0.0f, 1.0f, 0.5f); }
 
 struct format { GLenum internal; GLenum base; const char *name; };
 
@@ -155,21 +160,8 @@ static void test_linear_and_border(void)
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
     glEnable(GL_TEXTURE_2D);
-    glViewport(0, 0, W, H);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, W, 0, H, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glClear(GL_COLOR_BUFFER_BIT);
     /* pixel (0, 0) at s = 0.5: u = 1, halfway between the two texels */
-    glBegin(GL_QUADS);
-    glTexCoord2f(0.5f, 0.5f); glVertex2f(0, 0);
-    glTexCoord2f(0.5f, 0.5f); glVertex2f(1, 0);
-    glTexCoord2f(0.5f, 0.5f); glVertex2f(1, 1);
-    glTexCoord2f(0.5f, 0.5f); glVertex2f(0, 1);
-    glEnd();
-    glFinish();
+    draw_quad(1, 0.5f, 0.5f, 0.5f);
     for (int c = 0; c < 3; c++) {
         int want = to8(0.5 * decode(two[c]) + 0.5 * decode(two[4 + c]));
         int after = to8(decode((int)floor(0.5 * two[c] + 0.5 * two[4 + c] + 0.5)));
@@ -185,14 +177,7 @@ static void test_linear_and_border(void)
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glBegin(GL_QUADS);
-    glTexCoord2f(3, 3); glVertex2f(0, 0);
-    glTexCoord2f(3, 3); glVertex2f(1, 0);
-    glTexCoord2f(3, 3); glVertex2f(1, 1);
-    glTexCoord2f(3, 3); glVertex2f(0, 1);
-    glEnd();
-    glFinish();
+    draw_quad(1, 3.0f, 3.0f, 3.0f);
     for (int c = 0; c < 4; c++)
         CHECK_NEAR8(fb[c], to8((double)border[c]), "the border colour, not decoded", c);
     glDeleteTextures(1, &tex);
