@@ -18,6 +18,11 @@ foreach(t defaults errors attrib osmesa lighting raster feedback lists paths pix
   target_link_libraries(test_${t} PRIVATE ilumina m)
   add_test(NAME ${t} COMMAND test_${t})
 endforeach()
+# OSMesa's GL_UNSIGNED_SHORT and GL_FLOAT buffers (MuJoCo's); built against
+# Mesa too below (osmesa_types_mesa), each checking the same exact values
+add_executable(test_osmesa_types diff/osmesa_types.c)
+target_link_libraries(test_osmesa_types PRIVATE ilumina m)
+add_test(NAME osmesa_types COMMAND test_osmesa_types)
 # The shadow model (tests/common/shadow.h) sees the setters it models
 # through the linker: each is wrapped in the random tests' programs.
 set(shadow_wrapped glClearColor glDepthFunc glDepthMask glCullFace glFrontFace glShadeModel glLineWidth glPointSize
@@ -242,6 +247,12 @@ if(TARGET probe_mesa)
   target_compile_definitions(fog_clip_mesa PRIVATE FOG_CLIP_MESA)
   target_include_directories(fog_clip_mesa PRIVATE ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
   target_link_libraries(fog_clip_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
+  add_executable(osmesa_types_mesa diff/osmesa_types.c)
+  target_compile_definitions(osmesa_types_mesa PRIVATE TYPES_MESA)
+  target_include_directories(osmesa_types_mesa PRIVATE ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
+  target_link_libraries(osmesa_types_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
+  add_test(NAME osmesa_types_mesa COMMAND osmesa_types_mesa)
+  set_tests_properties(osmesa_types_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
   add_test(NAME fog_clip COMMAND fog_clip_ilumina)
   add_test(NAME fog_clip_mesa COMMAND fog_clip_mesa)
   set_tests_properties(fog_clip_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")

@@ -116,7 +116,7 @@ void il_glAccum(GLenum op, GLfloat value)
                 break;
             default: { /* GL_RETURN: to the draw buffers, through the colour mask only */
                 double out[4];
-                uint8_t px[4];
+                uint8_t px[IL_PIXEL_BYTES_MAX];
                 for (int k = 0; k < 4; k++) out[k] = il_clamp01(p[k] / 32767.0 * v);
                 fb_pack_double(fb->format, out, px);
                 fb_write(fb, x, y, px, ctx->s.color.mask);

@@ -45,7 +45,7 @@ static void clear_color(struct il_context *ctx, struct il_rect r)
 {
     const struct il_planes *fb = &ctx->draw_planes;
     const GLboolean *m = ctx->s.color.mask;
-    uint8_t px[4];
+    uint8_t px[IL_PIXEL_BYTES_MAX];
     fb_pack(fb->format, ctx->s.clear.color, px);
     for (int y = r.y0; y < r.y1; y++) {
         if (m[0] && m[1] && m[2] && m[3])

@@ -8,6 +8,7 @@
 #include "api/version.h"
 
 #include "ilumina/ilumina.h"
+#include "raster/framebuffer.h"
 
 #include <string.h>
 
@@ -33,10 +34,7 @@ static int put_matrix(double *v, const il_mat4 *m, int transpose)
 
 static void channel_bits(const struct il_planes *fb, int bits[4])
 {
-    static const int rgba[4] = { 8, 8, 8, 8 }, rgb[4] = { 8, 8, 8, 0 }, r565[4] = { 5, 6, 5, 0 };
-    const int *b = fb->format == IL_FMT_RGB565 ? r565
-                 : (fb->format == IL_FMT_RGB8 || fb->format == IL_FMT_BGR8) ? rgb : rgba;
-    memcpy(bits, b, sizeof rgba);
+    fb_channel_bits(fb->format, bits); /* 8, 5/6/5, 16, or 32 for a float component */
 }
 
 /* The values of pname (up to 16) and their kind; 0 if pname is unknown. */

@@ -2,7 +2,9 @@
  *
  * An OSMesaContext owns a GL context plus its depth and stencil buffers;
  * the colour buffer is the client's memory, written in the client's
- * format. The current context is per thread. OSMesaPostprocess and
+ * format and type (GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT, GL_FLOAT, or
+ * 5/6/5), and read back from it at that precision (blending, glReadPixels).
+ * The current context is per thread. OSMesaPostprocess and
  * OSMesaCreateLDContext are not provided. */
 #include "state/context.h"
 
@@ -29,23 +31,48 @@ struct osmesa_context {
 IL_EXPORT const char *ilumina_version(void) { return ILUMINA_VERSION_STRING; }
 IL_EXPORT const char *ilumina_simd(void) { return simd_name(simd_level()); }
 
-static int format_of(GLenum format, enum il_pixel_format *out)
+/* The OSMESA_* formats a context is made with (OSMESA_COLOR_INDEX: ilumina
+ * is RGBA only). */
+static int format_known(GLenum format)
 {
     switch (format) {
-    case OSMESA_RGBA: *out = IL_FMT_RGBA8; return 1;
-    case OSMESA_BGRA: *out = IL_FMT_BGRA8; return 1;
-    case OSMESA_ARGB: *out = IL_FMT_ARGB8; return 1;
-    case OSMESA_RGB: *out = IL_FMT_RGB8; return 1;
-    case OSMESA_BGR: *out = IL_FMT_BGR8; return 1;
-    case OSMESA_RGB_565: *out = IL_FMT_RGB565; return 1;
-    default: return 0; /* OSMESA_COLOR_INDEX: ilumina is RGBA only */
+    case OSMESA_RGBA: case OSMESA_BGRA: case OSMESA_ARGB: case OSMESA_RGB: case OSMESA_BGR:
+    case OSMESA_RGB_565:
+        return 1;
+    default:
+        return 0;
     }
+}
+
+/* The buffer layout of a context's format with the type OSMesaMakeCurrent
+ * is given: GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_FLOAT components in
+ * the format's order for the four- and three-channel formats (Mesa takes
+ * the same types; docs/mesa-differences.md for the orders it writes),
+ * GL_UNSIGNED_SHORT_5_6_5 for OSMESA_RGB_565. 0: the pair is refused. */
+static int format_of(GLenum format, GLenum type, enum il_pixel_format *out)
+{
+    static const GLenum formats[5] = { OSMESA_RGBA, OSMESA_BGRA, OSMESA_ARGB, OSMESA_RGB, OSMESA_BGR };
+    static const enum il_pixel_format by_type[3][5] = {
+        { IL_FMT_RGBA8, IL_FMT_BGRA8, IL_FMT_ARGB8, IL_FMT_RGB8, IL_FMT_BGR8 },
+        { IL_FMT_RGBA16, IL_FMT_BGRA16, IL_FMT_ARGB16, IL_FMT_RGB16, IL_FMT_BGR16 },
+        { IL_FMT_RGBA32F, IL_FMT_BGRA32F, IL_FMT_ARGB32F, IL_FMT_RGB32F, IL_FMT_BGR32F },
+    };
+    if (format == OSMESA_RGB_565) {
+        *out = IL_FMT_RGB565;
+        return type == GL_UNSIGNED_SHORT_5_6_5;
+    }
+    int t = type == GL_UNSIGNED_BYTE ? 0 : type == GL_UNSIGNED_SHORT ? 1 : type == GL_FLOAT ? 2 : -1;
+    for (int i = 0; i < 5 && t >= 0; i++)
+        if (formats[i] == format) {
+            *out = by_type[t][i];
+            return 1;
+        }
+    return 0;
 }
 
 static OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint accum, OSMesaContext share)
 {
-    enum il_pixel_format f;
-    if (!format_of(format, &f))
+    if (!format_known(format))
         return NULL;
     /* depth: 0, 16, 24 or 32; other requests get the next size up */
     if (depth < 0 || depth > 32 || stencil < 0 || stencil > 8 || accum < 0 || accum > 16)
@@ -61,7 +88,7 @@ static OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint acc
     c->format = format;
     c->clamp = GL_TRUE;
     struct il_framebuffer *fb = &c->gl.winsys_fb; /* its planes, made at make-current */
-    fb->color[IL_FB_FRONT].format = f;
+    fb->color[IL_FB_FRONT].format = IL_FMT_RGBA8; /* the type's, at make-current */
     fb->color[IL_FB_FRONT].y_up = 1;
     fb->depth.bits = depth_bits;
     fb->stencil.bits = stencil > 0 ? 8 : 0;
@@ -132,7 +159,7 @@ IL_EXPORT void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
         context_free(&c->gl);
 }
 
-static int bind_buffers(OSMesaContext c, void *buffer, GLsizei w, GLsizei h)
+static int bind_buffers(OSMesaContext c, void *buffer, enum il_pixel_format format, GLsizei w, GLsizei h)
 {
     struct il_framebuffer *fb = &c->gl.winsys_fb;
     struct il_plane *front = &fb->color[IL_FB_FRONT];
@@ -161,6 +188,7 @@ static int bind_buffers(OSMesaContext c, void *buffer, GLsizei w, GLsizei h)
         }
     }
     front->data = buffer; /* the application's */
+    front->format = format;
     front->width = fb->width = w;
     front->height = fb->height = h;
     front->row_length = c->user_row_length > 0 ? c->user_row_length : w;
@@ -180,10 +208,10 @@ IL_EXPORT GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, 
     if (!c || !buffer || width < 1 || height < 1 ||
         width > IL_MAX_VIEWPORT_DIM || height > IL_MAX_VIEWPORT_DIM)
         return GL_FALSE;
-    GLenum want = c->format == OSMESA_RGB_565 ? GL_UNSIGNED_SHORT_5_6_5 : GL_UNSIGNED_BYTE;
-    if (type != want || !il_claim(&c->gl)) /* current on another thread: left alone */
+    enum il_pixel_format format;
+    if (!format_of(c->format, type, &format) || !il_claim(&c->gl)) /* current on another thread: left alone */
         return GL_FALSE;
-    if (!bind_buffers(c, buffer, width, height)) {
+    if (!bind_buffers(c, buffer, format, width, height)) {
         il_unclaim(&c->gl);
         return GL_FALSE;
     }
@@ -298,8 +326,10 @@ IL_EXPORT GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint *widt
     return GL_TRUE;
 }
 
-/* Colours written to 8-bit and 5/6/5 buffers are always clamped, so the
- * setting is kept for OSMesaGetIntegerv-style introspection only. */
+/* Colours written to every buffer are clamped to [0,1], the float ones
+ * included: GL 1.5 has no unclamped colours (2.14.6, 4.1.8, 4.2.3), so
+ * the setting changes nothing that is drawn (Mesa's float buffers take
+ * unclamped clears and blends whatever it says: docs/mesa-differences.md). */
 IL_EXPORT void GLAPIENTRY OSMesaColorClamp(GLboolean enable)
 {
     OSMesaContext c = OSMesaGetCurrentContext();

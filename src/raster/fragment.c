@@ -126,13 +126,16 @@ static void write_buffer(const struct il_context *ctx, void *buffer, int x, int 
 {
     const struct il_planes *fb = &ctx->draw_planes;
     const struct il_color_buffer_group *cg = &ctx->s.color;
-    uint8_t px[4];
+    uint8_t px[IL_PIXEL_BYTES_MAX];
     double out[4] = { c[0], c[1], c[2], c[3] };
     if (cg->logic_op) { /* 4.1.10: it replaces blending */
-        uint8_t d[4];
+        uint8_t d[IL_PIXEL_BYTES_MAX];
         fb_pack_double(fb->format, c, px);
         fb_load_buffer(fb, buffer, x, y, d);
-        for (int k = 0; k < 4; k++)
+        /* on the stored bits, every byte of the pixel; a float buffer (GL
+         * 3.0 4.1.11: the logic op has no effect on a floating-point
+         * destination) takes the colour as it is, still unblended */
+        for (int k = 0; k < IL_PIXEL_BYTES_MAX && !fb_is_float(fb->format); k++)
             px[k] = logic(cg->logic_opcode, px[k], d[k]);
     } else if (cg->blend) {
         double d[4];
@@ -161,7 +164,7 @@ static void write_buffer(const struct il_context *ctx, void *buffer, int x, int 
     for (int k = 0; k < 4; k++)
         rec->written[k] = cg->mask[k] && !cg->logic_op ? (uint8_t)unorm8(out[k]) : (uint8_t)unorm8(now[k]);
     if (cg->logic_op) { /* the bytes themselves, in RGBA8 and BGRA8 order */
-        uint8_t d[4];
+        uint8_t d[IL_PIXEL_BYTES_MAX];
         fb_load_buffer(fb, buffer, x, y, d);
         for (int k = 0; k < 4 && (fb->format == IL_FMT_RGBA8 || fb->format == IL_FMT_BGRA8); k++) {
             int byte = fb->format == IL_FMT_BGRA8 && k < 3 ? 2 - k : k;

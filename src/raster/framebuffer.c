@@ -1,17 +1,65 @@
-/* framebuffer.c: see framebuffer.h. */
+/* framebuffer.c: see framebuffer.h. The conversions of GL 2.1 2.14.9
+ * (table 2.9's inverse for the normalized formats) and 4.1.8. */
 #include "raster/framebuffer.h"
 
 #include "core/math.h"
 
 #include <string.h>
 
+/* A format's layout: bytes per component (1, 2, 4; 0 for 5/6/5) and the
+ * component slot each of R, G, B, A takes in a pixel (-1: not stored). */
+struct layout {
+    int size;
+    int where[4];
+};
+
+static struct layout layout_of(enum il_pixel_format f)
+{
+    static const int rgba[4] = { 0, 1, 2, 3 }, bgra[4] = { 2, 1, 0, 3 }, argb[4] = { 1, 2, 3, 0 };
+    static const int rgb[4] = { 0, 1, 2, -1 }, bgr[4] = { 2, 1, 0, -1 };
+    struct layout l = { 1, { 0, 1, 2, 3 } };
+    const int *w = rgba;
+    switch (f) {
+    case IL_FMT_RGB565: l.size = 0; w = rgb; break;
+    case IL_FMT_RGBA8: break;
+    case IL_FMT_BGRA8: w = bgra; break;
+    case IL_FMT_ARGB8: w = argb; break;
+    case IL_FMT_RGB8: w = rgb; break;
+    case IL_FMT_BGR8: w = bgr; break;
+    case IL_FMT_RGBA16: l.size = 2; break;
+    case IL_FMT_BGRA16: l.size = 2; w = bgra; break;
+    case IL_FMT_ARGB16: l.size = 2; w = argb; break;
+    case IL_FMT_RGB16: l.size = 2; w = rgb; break;
+    case IL_FMT_BGR16: l.size = 2; w = bgr; break;
+    case IL_FMT_RGBA32F: l.size = 4; break;
+    case IL_FMT_BGRA32F: l.size = 4; w = bgra; break;
+    case IL_FMT_ARGB32F: l.size = 4; w = argb; break;
+    case IL_FMT_RGB32F: l.size = 4; w = rgb; break;
+    case IL_FMT_BGR32F: l.size = 4; w = bgr; break;
+    }
+    memcpy(l.where, w, sizeof l.where);
+    return l;
+}
+
 int fb_bytes_per_pixel(enum il_pixel_format f)
 {
-    switch (f) {
-    case IL_FMT_RGB8: case IL_FMT_BGR8: return 3;
-    case IL_FMT_RGB565: return 2;
-    default: return 4;
-    }
+    struct layout l = layout_of(f);
+    if (l.size == 0)
+        return 2;
+    return l.size * (l.where[3] >= 0 ? 4 : 3);
+}
+
+int fb_is_float(enum il_pixel_format f)
+{
+    return layout_of(f).size == 4;
+}
+
+void fb_channel_bits(enum il_pixel_format f, int bits[4])
+{
+    struct layout l = layout_of(f);
+    static const int r565[4] = { 5, 6, 5, 0 };
+    for (int k = 0; k < 4; k++)
+        bits[k] = l.size == 0 ? r565[k] : l.where[k] < 0 ? 0 : 8 * l.size;
 }
 
 static uint32_t to_unorm(double c, int bits)
@@ -21,28 +69,34 @@ static uint32_t to_unorm(double c, int bits)
     return (uint32_t)x;
 }
 
-void fb_pack(enum il_pixel_format f, const float c[4], uint8_t out[4])
+void fb_pack(enum il_pixel_format f, const float c[4], uint8_t out[IL_PIXEL_BYTES_MAX])
 {
     const double d[4] = { c[0], c[1], c[2], c[3] };
     fb_pack_double(f, d, out);
 }
 
-void fb_pack_double(enum il_pixel_format f, const double c[4], uint8_t out[4])
+void fb_pack_double(enum il_pixel_format f, const double c[4], uint8_t out[IL_PIXEL_BYTES_MAX])
 {
-    uint8_t r = (uint8_t)to_unorm(c[0], 8), g = (uint8_t)to_unorm(c[1], 8);
-    uint8_t b = (uint8_t)to_unorm(c[2], 8), a = (uint8_t)to_unorm(c[3], 8);
-    switch (f) {
-    case IL_FMT_RGBA8: out[0] = r; out[1] = g; out[2] = b; out[3] = a; break;
-    case IL_FMT_BGRA8: out[0] = b; out[1] = g; out[2] = r; out[3] = a; break;
-    case IL_FMT_ARGB8: out[0] = a; out[1] = r; out[2] = g; out[3] = b; break;
-    case IL_FMT_RGB8: out[0] = r; out[1] = g; out[2] = b; out[3] = 0; break;
-    case IL_FMT_BGR8: out[0] = b; out[1] = g; out[2] = r; out[3] = 0; break;
-    case IL_FMT_RGB565: {
+    memset(out, 0, IL_PIXEL_BYTES_MAX);
+    struct layout l = layout_of(f);
+    if (l.size == 0) { /* 5/6/5: each component rounded to its own bits */
         uint16_t v = (uint16_t)(to_unorm(c[0], 5) << 11 | to_unorm(c[1], 6) << 5 | to_unorm(c[2], 5));
         memcpy(out, &v, 2);
-        out[2] = out[3] = 0;
-        break;
+        return;
     }
+    for (int k = 0; k < 4; k++) {
+        if (l.where[k] < 0)
+            continue;
+        uint8_t *p = out + l.where[k] * l.size;
+        if (l.size == 1) {
+            *p = (uint8_t)to_unorm(c[k], 8);
+        } else if (l.size == 2) {
+            uint16_t v = (uint16_t)to_unorm(c[k], 16);
+            memcpy(p, &v, 2);
+        } else { /* the clamped colour itself, as the nearest float */
+            float v = (float)il_clamp01(c[k]);
+            memcpy(p, &v, 4);
+        }
     }
 }
 
@@ -55,7 +109,7 @@ static uint8_t *address(const struct il_planes *fb, const void *buffer, int x, i
 
 /* Writes go to the draw buffer and, for FRONT_AND_BACK, the other one too;
  * with DRAW_BUFFER NONE to neither. */
-void fb_write_span(const struct il_planes *fb, int x0, int x1, int y, const uint8_t px[4])
+void fb_write_span(const struct il_planes *fb, int x0, int x1, int y, const uint8_t px[IL_PIXEL_BYTES_MAX])
 {
     int bpp = fb_bytes_per_pixel(fb->format);
     void *bufs[2] = { fb->color, fb->color_also };
@@ -74,17 +128,8 @@ void fb_write_span(const struct il_planes *fb, int x0, int x1, int y, const uint
     }
 }
 
-/* Which bytes of a pixel each of R, G, B, A lands in (-1: not stored). */
-static void channel_bytes(enum il_pixel_format f, int where[4])
-{
-    static const int rgba[4] = { 0, 1, 2, 3 }, bgra[4] = { 2, 1, 0, 3 }, argb[4] = { 1, 2, 3, 0 };
-    static const int rgb[4] = { 0, 1, 2, -1 }, bgr[4] = { 2, 1, 0, -1 };
-    const int *w = f == IL_FMT_RGBA8 ? rgba : f == IL_FMT_BGRA8 ? bgra : f == IL_FMT_ARGB8 ? argb
-                 : f == IL_FMT_RGB8 ? rgb : bgr;
-    memcpy(where, w, sizeof rgba);
-}
-
-static void write_one(const struct il_planes *fb, uint8_t *p, const uint8_t px[4], const GLboolean mask[4])
+static void write_one(const struct il_planes *fb, uint8_t *p, const uint8_t px[IL_PIXEL_BYTES_MAX],
+                      const GLboolean mask[4])
 {
     int bpp = fb_bytes_per_pixel(fb->format);
     if (mask[0] && mask[1] && mask[2] && mask[3]) {
@@ -100,15 +145,14 @@ static void write_one(const struct il_planes *fb, uint8_t *p, const uint8_t px[4
         memcpy(p, &v, 2);
         return;
     }
-    int where[4];
-    channel_bytes(fb->format, where);
-    /* px is already in the format's byte order: byte where[c] holds channel c */
+    struct layout l = layout_of(fb->format);
+    /* px is already in the format's order: slot where[c] holds channel c */
     for (int c = 0; c < 4; c++)
-        if (mask[c] && where[c] >= 0)
-            p[where[c]] = px[where[c]];
+        if (mask[c] && l.where[c] >= 0)
+            memcpy(p + l.where[c] * l.size, px + l.where[c] * l.size, (size_t)l.size);
 }
 
-void fb_write(const struct il_planes *fb, int x, int y, const uint8_t px[4], const GLboolean mask[4])
+void fb_write(const struct il_planes *fb, int x, int y, const uint8_t px[IL_PIXEL_BYTES_MAX], const GLboolean mask[4])
 {
     if (fb->color)
         write_one(fb, address(fb, fb->color, x, y), px, mask);
@@ -116,15 +160,15 @@ void fb_write(const struct il_planes *fb, int x, int y, const uint8_t px[4], con
         write_one(fb, address(fb, fb->color_also, x, y), px, mask);
 }
 
-void fb_write_buffer(const struct il_planes *fb, void *buffer, int x, int y, const uint8_t px[4],
+void fb_write_buffer(const struct il_planes *fb, void *buffer, int x, int y, const uint8_t px[IL_PIXEL_BYTES_MAX],
                      const GLboolean mask[4])
 {
     write_one(fb, address(fb, buffer, x, y), px, mask);
 }
 
-void fb_load_buffer(const struct il_planes *fb, const void *buffer, int x, int y, uint8_t px[4])
+void fb_load_buffer(const struct il_planes *fb, const void *buffer, int x, int y, uint8_t px[IL_PIXEL_BYTES_MAX])
 {
-    px[0] = px[1] = px[2] = px[3] = 0;
+    memset(px, 0, IL_PIXEL_BYTES_MAX);
     memcpy(px, address(fb, buffer, x, y), (size_t)fb_bytes_per_pixel(fb->format));
 }
 
@@ -153,9 +197,23 @@ void fb_read_buffer_double(const struct il_planes *fb, const void *buffer, int x
         c[3] = 1.0;
         return;
     }
-    int where[4];
-    channel_bytes(fb->format, where);
-    for (int k = 0; k < 4; k++)
-        c[k] = where[k] < 0 ? 1.0 : p[where[k]] / 255.0;
+    struct layout l = layout_of(fb->format);
+    for (int k = 0; k < 4; k++) {
+        if (l.where[k] < 0) {
+            c[k] = 1.0;
+            continue;
+        }
+        const uint8_t *q = p + l.where[k] * l.size;
+        if (l.size == 1) {
+            c[k] = *q / 255.0;
+        } else if (l.size == 2) {
+            uint16_t v;
+            memcpy(&v, q, 2);
+            c[k] = v / 65535.0;
+        } else {
+            float v;
+            memcpy(&v, q, 4);
+            c[k] = v;
+        }
+    }
 }
-

@@ -10,21 +10,33 @@
 #include "state/context.h"
 
 int fb_bytes_per_pixel(enum il_pixel_format f);
-/* c in [0,1]: 8 bits per channel with round to nearest (2.14.9), or 5/6/5 */
-void fb_pack(enum il_pixel_format f, const float c[4], uint8_t out[4]);
-void fb_pack_double(enum il_pixel_format f, const double c[4], uint8_t out[4]);
-void fb_write(const struct il_planes *fb, int x, int y, const uint8_t px[4], const GLboolean mask[4]);
-void fb_write_span(const struct il_planes *fb, int x0, int x1, int y, const uint8_t px[4]);
+/* The bits of R, G, B and A each pixel stores (0: not stored); a float
+ * component counts its 32. */
+void fb_channel_bits(enum il_pixel_format f, int bits[4]);
+/* A colour as the buffer stores it (GL 2.1 2.14.9, 4.1.8): each component
+ * clamped to [0,1], then for the unsigned normalized formats round(c * (2^m
+ * - 1)) in m bits (8, 16, or 5/6/5), for the float formats the clamped
+ * value itself as the nearest float. out holds fb_bytes_per_pixel bytes
+ * in the format's order (the rest zero). */
+void fb_pack(enum il_pixel_format f, const float c[4], uint8_t out[IL_PIXEL_BYTES_MAX]);
+void fb_pack_double(enum il_pixel_format f, const double c[4], uint8_t out[IL_PIXEL_BYTES_MAX]);
+void fb_write(const struct il_planes *fb, int x, int y, const uint8_t px[IL_PIXEL_BYTES_MAX], const GLboolean mask[4]);
+void fb_write_span(const struct il_planes *fb, int x0, int x1, int y, const uint8_t px[IL_PIXEL_BYTES_MAX]);
 /* The stored colour as [0,1] values (alpha 1 where the format has none),
  * from the planes' colour buffer (the read buffer, in read_planes) or from
- * a given one. */
+ * a given one: v / (2^m - 1) for the normalized formats, the float itself
+ * for the float ones, so a 16-bit or float destination is read back at its
+ * own precision. */
 void fb_read(const struct il_planes *fb, int x, int y, float c[4]);
 void fb_read_buffer(const struct il_planes *fb, const void *buffer, int x, int y, float c[4]);
 void fb_read_buffer_double(const struct il_planes *fb, const void *buffer, int x, int y, double c[4]);
 /* One buffer's pixel: written (masked) or loaded, as fb_pack's bytes. */
-void fb_write_buffer(const struct il_planes *fb, void *buffer, int x, int y, const uint8_t px[4],
+void fb_write_buffer(const struct il_planes *fb, void *buffer, int x, int y, const uint8_t px[IL_PIXEL_BYTES_MAX],
                      const GLboolean mask[4]);
-void fb_load_buffer(const struct il_planes *fb, const void *buffer, int x, int y, uint8_t px[4]);
+void fb_load_buffer(const struct il_planes *fb, const void *buffer, int x, int y, uint8_t px[IL_PIXEL_BYTES_MAX]);
+/* Whether the format's components are floats (the logic op leaves those
+ * alone: fragment.c). */
+int fb_is_float(enum il_pixel_format f);
 
 /* The depth buffer, inline: every fragment tested asks them. */
 static inline uint32_t fb_depth_max(const struct il_planes *fb) /* 2^bits - 1 */

@@ -54,10 +54,19 @@
 #include <stddef.h>
 #include <stdint.h>
 
-/* The colour buffer format, as bound by the platform layer. */
+/* The colour buffer format, as bound by the platform layer: the channel
+ * order, then the component type, 8-bit unsigned normalized (the GLX
+ * surfaces and OSMesa's GL_UNSIGNED_BYTE buffers), 5/6/5 packed in a
+ * 16-bit word, 16-bit unsigned normalized (OSMesa's GL_UNSIGNED_SHORT)
+ * or 32-bit float (OSMesa's GL_FLOAT). The components lie in memory in the
+ * order the name gives, each in the machine's byte order. */
 enum il_pixel_format {
-    IL_FMT_RGBA8, IL_FMT_BGRA8, IL_FMT_ARGB8, IL_FMT_RGB8, IL_FMT_BGR8, IL_FMT_RGB565
+    IL_FMT_RGBA8, IL_FMT_BGRA8, IL_FMT_ARGB8, IL_FMT_RGB8, IL_FMT_BGR8, IL_FMT_RGB565,
+    IL_FMT_RGBA16, IL_FMT_BGRA16, IL_FMT_ARGB16, IL_FMT_RGB16, IL_FMT_BGR16,
+    IL_FMT_RGBA32F, IL_FMT_BGRA32F, IL_FMT_ARGB32F, IL_FMT_RGB32F, IL_FMT_BGR32F
 };
+/* The most bytes one pixel of any format takes (RGBA as four floats). */
+#define IL_PIXEL_BYTES_MAX 16
 
 /* One buffer of a framebuffer. Colour planes are in format, with rows
  * row_length pixels apart, window y = 0 the first row in memory with y_up

@@ -60,8 +60,10 @@ static void test_formats(void)
         OSMesaGetIntegerv(OSMESA_TYPE, &v); CHECK_EQ_INT(v, GL_UNSIGNED_BYTE);
         OSMesaGetIntegerv(OSMESA_WIDTH, &v); CHECK_EQ_INT(v, 8);
         OSMesaGetIntegerv(OSMESA_HEIGHT, &v); CHECK_EQ_INT(v, 4);
-        /* a ubyte context refuses other buffer types */
-        CHECK(!OSMesaMakeCurrent(c, buf, GL_FLOAT, 8, 4), "GL_FLOAT refused");
+        /* types no buffer of the format takes (osmesa_types has the
+         * GL_UNSIGNED_SHORT and GL_FLOAT ones) */
+        CHECK(!OSMesaMakeCurrent(c, buf, GL_UNSIGNED_SHORT_5_6_5, 8, 4), "5/6/5 refused");
+        CHECK(!OSMesaMakeCurrent(c, buf, GL_UNSIGNED_INT, 8, 4), "GL_UNSIGNED_INT refused");
         OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
         OSMesaDestroyContext(c);
     }
