@@ -58,5 +58,20 @@ check(list(buf[3][3]) == [255, 128, 0, 255], "cleared pixel %r" % list(buf[3][3]
 pyopengl_check.errors_raised(check)
 
 osmesa.OSMesaDestroyContext(ctx)
+
+# MuJoCo's and dm_control's context (python/mujoco/osmesa/__init__.py): a
+# zeroed height x width x 4 float array made current with GL_FLOAT, then
+# released with OSMesaMakeCurrent(None, None, GL_FLOAT, 0, 0)
+ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+check(bool(ctx), "MuJoCo's context")
+fbuf = arrays.GLfloatArray.zeros((4, 8, 4))
+check(osmesa.OSMesaMakeCurrent(ctx, fbuf, GL.GL_FLOAT, 8, 4), "a GL_FLOAT buffer made current")
+GL.glClearColor(0.5, 0.25, 0.125, 1)
+GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+GL.glFinish()
+check([float(x) for x in fbuf[3][7]] == [0.5, 0.25, 0.125, 1.0], "float pixel %r" % list(fbuf[3][7]))
+check(osmesa.OSMesaMakeCurrent(None, None, GL.GL_FLOAT, 0, 0), "released")
+check(not osmesa.OSMesaGetCurrentContext(), "no context current after the release")
+osmesa.OSMesaDestroyContext(ctx)
 print("test_pyopengl_osmesa: %d failed" % failures)
 sys.exit(1 if failures else 0)
