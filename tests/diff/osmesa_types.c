@@ -248,6 +248,41 @@ static void test_rgb_float(void)
     OSMesaDestroyContext(c);
 }
 
+/* The logic op works on the stored bits of a 16-bit buffer (0.5 XOR
+ * 0.25: 32768 ^ 16384) and has no effect on a float one (GL 3.0 4.1.11),
+ * whose colour is then written unblended. */
+static void test_logic_op(void)
+{
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+    static uint16_t s[4 * 4 * 4];
+    static float f[4 * 4 * 4];
+    CHECK(OSMesaMakeCurrent(c, s, GL_UNSIGNED_SHORT, 4, 4), "ushort");
+    glShadeModel(GL_FLAT);
+    glClearColor(0.5f, 0.5f, 0.5f, 0.5f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_COLOR_LOGIC_OP);
+    glLogicOp(GL_XOR);
+    quad(-1, 1, 0.25f, 0.25f, 0.25f, 0.25f);
+    glFinish();
+    CHECK(s[0] == 49152 && s[3] == 49152, "XOR at 16 bits %u %u", s[0], s[3]);
+    CHECK(OSMesaMakeCurrent(c, f, GL_FLOAT, 4, 4), "float");
+    glDisable(GL_COLOR_LOGIC_OP);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glEnable(GL_COLOR_LOGIC_OP);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE); /* the logic op enabled still disables blending */
+    quad(-1, 1, 0.25f, 0.25f, 0.25f, 0.25f);
+    glLogicOp(GL_SET);
+    quad(-1, 0, 0.125f, 0.125f, 0.125f, 0.125f);
+    glFinish();
+    CHECK(pixel_is_f(f + 12, 0.25f, 0.25f, 0.25f, 0.25f), "float XOR %.9g %.9g", f[12], f[15]);
+    CHECK(pixel_is_f(f, 0.125f, 0.125f, 0.125f, 0.125f), "float SET %.9g %.9g", f[0], f[3]);
+    glDisable(GL_BLEND);
+    glDisable(GL_COLOR_LOGIC_OP);
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(c);
+}
+
 /* Where ilumina and Mesa differ (docs/mesa-differences.md): each side. */
 static void test_differences(void)
 {
@@ -477,6 +512,7 @@ int main(void)
     test_types_taken();
     test_errors();
     test_rgb_float();
+    test_logic_op();
     test_differences();
 #ifndef TYPES_MESA
     test_inspector();
