@@ -23,6 +23,7 @@ endforeach()
 add_executable(test_osmesa_types diff/osmesa_types.c)
 target_link_libraries(test_osmesa_types PRIVATE ilumina m)
 add_test(NAME osmesa_types COMMAND test_osmesa_types)
+add_test(NAME osmesa_types_threads COMMAND sh -c "p=$<TARGET_FILE:test_osmesa_types> && a=$(ILUMINA_THREADS=1 ILUMINA_SIMD=scalar $p --hash) && b=$(ILUMINA_THREADS=3 ILUMINA_PARALLEL_PIXELS=0 $p --hash) && c=$(ILUMINA_THREADS=5 ILUMINA_PARALLEL_PIXELS=0 ILUMINA_SIMD=avx2 $p --hash) && echo $a $b $c && [ $a = $b ] && [ $a = $c ]")
 # The shadow model (tests/common/shadow.h) sees the setters it models
 # through the linker: each is wrapped in the random tests' programs.
 set(shadow_wrapped glClearColor glDepthFunc glDepthMask glCullFace glFrontFace glShadeModel glLineWidth glPointSize

@@ -505,8 +505,74 @@ static void test_precision(void)
 }
 #endif
 
-int main(void)
+#ifndef TYPES_MESA
+/* --hash: a scene of smooth-shaded, depth-tested and blended triangles
+ * in a float and a 16-bit buffer, hashed (FNV-1a), for the same bytes at
+ * every thread count and SIMD level (ctest osmesa_types_threads). */
+static uint64_t fnv(uint64_t h, const void *p, size_t n)
 {
+    for (size_t i = 0; i < n; i++)
+        h = (h ^ ((const uint8_t *)p)[i]) * 1099511628211ull;
+    return h;
+}
+
+static uint64_t scene_hash(void *buf, GLenum type)
+{
+    OSMesaContext c = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    if (!OSMesaMakeCurrent(c, buf, type, 301, 203))
+        return 0;
+    glClearColor(0.1f, 0.2f, 0.3f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    for (int i = 0; i < 40; i++) {
+        if (i == 20) {
+            glEnable(GL_BLEND);
+            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        }
+        float a = (float)i * 0.37f;
+        glBegin(GL_TRIANGLES);
+        glColor4f(0.9f, 0.1f * (float)(i % 7), 0.3f, 0.6f);
+        glVertex3f(-1.1f + 0.05f * (float)i, -0.9f, 0.5f - 0.02f * (float)i);
+        glColor4f(0.2f, 0.8f, 0.05f * (float)(i % 11), 0.4f);
+        glVertex3f(1.0f - 0.03f * a, -0.7f + 0.04f * (float)i, -0.3f);
+        glColor4f(0.4f, 0.3f, 0.9f, 0.8f);
+        glVertex3f(0.1f * a - 0.8f, 1.05f, 0.2f);
+        glEnd();
+    }
+    glFinish();
+    OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
+    OSMesaDestroyContext(c);
+    return 1;
+}
+
+static int print_hash(void)
+{
+    static float f[203][301][4];
+    static uint16_t s[203][301][4];
+    if (!scene_hash(f, GL_FLOAT) || !scene_hash(s, GL_UNSIGNED_SHORT))
+        return 1;
+    /* the scene has more than a few colours, or the hash proves little */
+    int varied = 0;
+    for (int x = 1; x < 301; x++)
+        varied += f[100][x][1] != f[100][x - 1][1];
+    if (varied < 50) {
+        printf("the scene is flat (%d changes along a row)\n", varied);
+        return 1;
+    }
+    uint64_t h = fnv(14695981039346656037ull, f, sizeof f);
+    printf("%016llx\n", (unsigned long long)fnv(h, s, sizeof s));
+    return 0;
+}
+#endif
+
+int main(int argc, char **argv)
+{
+#ifndef TYPES_MESA
+    if (argc > 1 && strcmp(argv[1], "--hash") == 0)
+        return print_hash();
+#else
+    (void)argc, (void)argv;
+#endif
     test_mujoco_float();
     test_unsigned_short();
     test_types_taken();
