@@ -69,6 +69,7 @@ add_library(ilumina_objs OBJECT
   api/readpixels.c
   api/feedback.c
   api/arrays.c
+  api/buffer.c
   api/lists.c
   api/pixels.c
   api/eval.c

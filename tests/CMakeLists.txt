@@ -13,7 +13,7 @@ target_link_libraries(test_oracle PRIVATE ilumina_static m)
 add_test(NAME oracle COMMAND test_oracle 20000)
 add_executable(test_compiler_rounding unit/test_compiler_rounding.c)
 add_test(NAME compiler_rounding COMMAND test_compiler_rounding)
-foreach(t defaults errors attrib osmesa lighting raster feedback lists paths pixels eval queries drawbuffer fragops texture stress fork threads limits departures explain debug)
+foreach(t defaults errors attrib osmesa lighting raster feedback lists paths pixels eval queries drawbuffer fragops texture stress fork threads limits departures explain debug buffers)
   add_executable(test_${t} unit/test_${t}.c)
   target_link_libraries(test_${t} PRIVATE ilumina m)
   add_test(NAME ${t} COMMAND test_${t})
@@ -25,6 +25,8 @@ set(shadow_wrapped glClearColor glDepthFunc glDepthMask glCullFace glFrontFace g
     glMateriali glMaterialfv glMaterialiv glPushAttrib glPopAttrib glBegin glEnd glNewList glEndList glCallList
     glCallLists OSMesaCreateContext OSMesaCreateContextExt OSMesaCreateContextAttribs OSMesaDestroyContext)
 list(TRANSFORM shadow_wrapped PREPEND "LINKER:--wrap=" OUTPUT_VARIABLE shadow_wraps)
+# test_buffers asks for a store no allocator gives (GL_OUT_OF_MEMORY)
+set_tests_properties(buffers PROPERTIES ENVIRONMENT "ASAN_OPTIONS=allocator_may_return_null=1")
 target_sources(test_stress PRIVATE common/shadow.c)
 target_link_options(test_stress PRIVATE ${shadow_wraps})
 # The fuzz interpreter (tests/fuzz/fuzz.h): bytes to calls of every entry

@@ -1,14 +1,19 @@
 /* arrays.c: client vertex arrays (2.8), GL 1.1 with 1.2's
  * glDrawRangeElements, 1.4's glMultiDraw* and glSecondaryColorPointer, and
- * EXT_vertex_array; glPushClientAttrib/glPopClientAttrib (6.1.14).
+ * EXT_vertex_array; GL 1.5's arrays in buffer objects (2.9.1) and indices
+ * in them (2.9.2); glPushClientAttrib/glPopClientAttrib (6.1.14).
  *
  * glArrayElement(i) is, as 2.8 defines it, the sequence glEdgeFlag,
  * glTexCoord, glColor, glSecondaryColor, glNormal, glVertex with the i-th
  * elements: it goes through those same entry points, so display lists
  * dereference arrays when they compile them and colour material tracks a
- * colour array. Array contents are the caller's memory; ilumina reads what
- * the pointers, strides and counts describe. */
+ * colour array. Array contents are the caller's memory, or a buffer
+ * object's when the array's pointer command was made with a buffer bound
+ * to ARRAY_BUFFER (its pointer is then an offset in the buffer); each draw
+ * first checks that every element it reads lies inside its buffer
+ * (arrays_prepare) and finds where each array starts (il_array.addr). */
 #include "api/api.h"
+#include "api/buffer.h"
 
 #include "core/threads.h"
 #include "vertex/batch.h"
@@ -33,7 +38,7 @@ static float fetch(const struct il_array *a, size_t i, int k, int normalized)
 {
     int tb = type_bytes(a->type);
     size_t stride = a->stride ? (size_t)a->stride : (size_t)(a->size * tb);
-    const unsigned char *p = (const unsigned char *)a->pointer + i * stride + (size_t)k * (size_t)tb;
+    const unsigned char *p = (const unsigned char *)a->addr + i * stride + (size_t)k * (size_t)tb;
     switch (a->type) {
     case GL_BYTE: { GLbyte v; memcpy(&v, p, 1); return normalized ? il_byte_to_float(v) : v; }
     case GL_UNSIGNED_BYTE: return normalized ? il_ubyte_to_float(*p) : *p;
@@ -63,7 +68,7 @@ static void fetch_element(const struct il_array *a, size_t i, struct element *e)
     static const float unset[4] = { 0, 0, 0, 1 };
     if (a[IL_ARRAY_EDGEFLAG].enabled) {
         size_t stride = a[IL_ARRAY_EDGEFLAG].stride ? (size_t)a[IL_ARRAY_EDGEFLAG].stride : 1;
-        e->edge = ((const GLboolean *)a[IL_ARRAY_EDGEFLAG].pointer)[i * stride];
+        e->edge = ((const GLboolean *)a[IL_ARRAY_EDGEFLAG].addr)[i * stride];
     }
     for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++)
         if (a[IL_ARRAY_TEXCOORD + u].enabled) {
@@ -87,20 +92,57 @@ static void fetch_element(const struct il_array *a, size_t i, struct element *e)
     }
 }
 
-/* An enabled array that a draw reads whose pointer lies in the first page
- * (NULL, or an offset meant for a buffer object, which GL 1.x has not) can
- * only crash the program: ilumina draws nothing and answers
- * GL_INVALID_OPERATION (the specification leaves such pointers undefined;
- * docs/mesa-differences.md). Colour indices are not read in RGBA. */
-static int arrays_readable(struct il_context *ctx)
+/* The bytes one element of a takes: its last component's end. */
+static uint64_t element_bytes(const struct il_array *a)
 {
-    const struct il_array *a = ctx->client.array;
-    for (int k = 0; k < IL_ARRAY_COUNT; k++)
-        if (k != IL_ARRAY_INDEX && a[k].enabled && (uintptr_t)a[k].pointer < 4096) {
+    return a->type == GL_UNSIGNED_BYTE && a->size == 1 ? 1 : (uint64_t)a->size * (uint64_t)type_bytes(a->type);
+}
+
+/* Whether a draw that reads elements 0 .. hi (hi < 0: none) may read the
+ * enabled arrays, each of whose addr it sets; else GL_INVALID_OPERATION,
+ * and it draws nothing. Colour indices are not read in RGBA.
+ * - An array in a buffer object: the buffer must not be mapped (2.9: the
+ *   results would be undefined), and element hi must end inside it (an
+ *   offset or range past the end, which the specification leaves
+ *   undefined, is this error, never a read outside: README,
+ *   docs/mesa-differences.md).
+ * - A client array whose pointer lies in the first page (NULL, or an
+ *   offset meant for a buffer that is not bound) can only crash the
+ *   program (the specification leaves it undefined too). */
+static int arrays_prepare(struct il_context *ctx, int64_t hi)
+{
+    struct il_array *a = ctx->client.array;
+    for (int k = 0; k < IL_ARRAY_COUNT; k++) {
+        if (k == IL_ARRAY_INDEX || !a[k].enabled)
+            continue;
+        const struct il_buffer *b = a[k].buffer;
+        if (!b) {
+            if ((uintptr_t)a[k].pointer < 4096) {
+                il_error(ctx, GL_INVALID_OPERATION);
+                return 0;
+            }
+            a[k].addr = a[k].pointer;
+            continue;
+        }
+        uint64_t offset = (uintptr_t)a[k].pointer, bytes = element_bytes(&a[k]);
+        uint64_t stride = a[k].stride ? (uint64_t)a[k].stride : bytes;
+        /* hi < 2^32 and stride < 2^31: no overflow */
+        if (b->mapped || (hi >= 0 && (offset > b->size || (uint64_t)hi * stride + bytes > b->size - offset))) {
             il_error(ctx, GL_INVALID_OPERATION);
             return 0;
         }
+        a[k].addr = b->data + offset;
+    }
     return 1;
+}
+
+/* Whether some enabled array a draw reads is in a buffer object. */
+static int arrays_in_buffers(const struct il_context *ctx)
+{
+    for (int k = 0; k < IL_ARRAY_COUNT; k++)
+        if (k != IL_ARRAY_INDEX && ctx->client.array[k].enabled && ctx->client.array[k].buffer)
+            return 1;
+    return 0;
 }
 
 /* 2.8: the entry points, in the order glArrayElement calls them */
@@ -155,7 +197,7 @@ static void fill_column(const struct il_array *a, size_t first, size_t count, in
         for (size_t i = 0; i < count; i++) dst[i] = dflt;
     } else if (a->type == GL_FLOAT) {
         size_t stride = a->stride ? (size_t)a->stride : (size_t)a->size * sizeof(GLfloat);
-        const unsigned char *p = (const unsigned char *)a->pointer + first * stride + (size_t)k * sizeof(GLfloat);
+        const unsigned char *p = (const unsigned char *)a->addr + first * stride + (size_t)k * sizeof(GLfloat);
         for (size_t i = 0; i < count; i++, p += stride) memcpy(&dst[i], p, sizeof(GLfloat));
     } else {
         for (size_t i = 0; i < count; i++) dst[i] = fetch(a, first + i, k, normalized);
@@ -209,7 +251,7 @@ static void fill_columns(const struct il_context *ctx, size_t first, size_t s, s
     fill_attr(&a[IL_ARRAY_FOGCOORD], first, count, 0, 0, 0.0f, cur->fog_coord, b->fogc + s);
     if (a[IL_ARRAY_EDGEFLAG].enabled) {
         size_t stride = a[IL_ARRAY_EDGEFLAG].stride ? (size_t)a[IL_ARRAY_EDGEFLAG].stride : 1;
-        const GLboolean *p = a[IL_ARRAY_EDGEFLAG].pointer;
+        const GLboolean *p = a[IL_ARRAY_EDGEFLAG].addr;
         for (size_t i = 0; i < count; i++) b->edge[s + i] = p[(first + i) * stride] != 0;
     } else {
         memset(b->edge + s, cur->edge_flag, count);
@@ -253,6 +295,17 @@ static int direct_ok(const struct il_context *ctx)
 #define TEXCOORD_ARRAY (IL_ARRAY_TEXCOORD + (int)ctx->client.active_texture)
 #define CLIENT_TEXCOORD (-2)
 
+/* 2.9.1: a pointer command makes the array's buffer binding the
+ * ARRAY_BUFFER binding of that moment (a reference of its own). */
+static void array_take_buffer(struct il_context *ctx, struct il_array *a)
+{
+    struct il_buffer *old = a->buffer;
+    buffer_retain(ctx->client.array_buffer);
+    a->buffer = ctx->client.array_buffer;
+    buffer_release(old);
+    a->addr = a->pointer;
+}
+
 static void set_pointer(int which, GLint size, GLenum type, GLsizei stride, GLsizei count, const void *ptr,
                         int size_ok, int type_ok)
 {
@@ -274,6 +327,7 @@ static void set_pointer(int which, GLint size, GLenum type, GLsizei stride, GLsi
     a->stride = stride;
     a->count = count;
     a->pointer = ptr;
+    array_take_buffer(ctx, a);
 }
 
 #define ONE_OF2(t, a, b) ((t) == (a) || (t) == (b))
@@ -387,7 +441,7 @@ void il_glGetPointervEXT(GLenum pname, void **params) { call_glGetPointerv(pname
 void il_glArrayElement(GLint i)
 {
     IL_GET_CONTEXT();
-    if (arrays_readable(ctx))
+    if (arrays_prepare(ctx, i))
         array_element(ctx, i);
 }
 
@@ -442,7 +496,7 @@ static void draw_without_vertices(struct il_context *ctx, GLenum mode, int64_t l
 
 static void draw_arrays(struct il_context *ctx, GLenum mode, GLint first, GLsizei count)
 {
-    if (!arrays_readable(ctx))
+    if (!arrays_prepare(ctx, count > 0 ? (int64_t)first + count - 1 : -1))
         return;
     if (!ctx->client.array[IL_ARRAY_VERTEX].enabled) {
         draw_without_vertices(ctx, mode, count > 0 ? (int64_t)first + count - 1 : -1);
@@ -563,9 +617,35 @@ static int draw_elements_direct(struct il_context *ctx, GLenum mode, GLsizei cou
     return 1;
 }
 
+/* 2.9.2: with a buffer bound to ELEMENT_ARRAY_BUFFER, indices is an
+ * offset in it: where the count indices are, or NULL after
+ * GL_INVALID_OPERATION when the buffer is mapped or they do not all lie
+ * inside it (README: never a read outside). Without, the caller's
+ * pointer (NULL: nothing is drawn). */
+static const void *resolve_indices(struct il_context *ctx, GLsizei count, GLenum type, const void *indices)
+{
+    const struct il_buffer *b = ctx->client.element_buffer;
+    if (!b)
+        return indices;
+    uint64_t offset = (uintptr_t)indices, bytes = (uint64_t)count * (uint64_t)index_size(type);
+    if (b->mapped || offset > b->size || bytes > b->size - offset) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return NULL;
+    }
+    return b->data + offset;
+}
+
 static void draw_elements(struct il_context *ctx, GLenum mode, GLsizei count, GLenum type, const void *indices)
 {
-    if (!arrays_readable(ctx))
+    if (!(indices = resolve_indices(ctx, count, type, indices)))
+        return;
+    int64_t hi = -1; /* the highest index, when arrays in buffers must hold it */
+    if (count > 0 && arrays_in_buffers(ctx)) {
+        GLuint lo, h;
+        index_range(type, indices, count, &lo, &h);
+        hi = h;
+    }
+    if (!arrays_prepare(ctx, hi))
         return;
     if (!ctx->client.array[IL_ARRAY_VERTEX].enabled) {
         draw_without_vertices(ctx, mode, count > 0 ? (int64_t)element(type, indices, count - 1) : -1);
@@ -590,8 +670,7 @@ struct elements_args { GLenum mode; GLsizei count; GLenum type; const void *indi
 static void draw_elements_args(struct il_context *ctx, const void *p)
 {
     const struct elements_args *a = p;
-    if (a->indices)
-        draw_elements(ctx, a->mode, a->count, a->type, a->indices);
+    draw_elements(ctx, a->mode, a->count, a->type, a->indices);
 }
 
 void il_glDrawElements(GLenum mode, GLsizei count, GLenum type, const void *indices)
@@ -606,8 +685,7 @@ void il_glDrawElements(GLenum mode, GLsizei count, GLenum type, const void *indi
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    if (indices)
-        draw_elements(ctx, mode, count, type, indices);
+    draw_elements(ctx, mode, count, type, indices);
 }
 
 void il_glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
@@ -624,8 +702,8 @@ void il_glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    if (indices) /* indices outside [start, end] are drawn all the same */
-        draw_elements(ctx, mode, count, type, indices);
+    /* indices outside [start, end] are drawn all the same */
+    draw_elements(ctx, mode, count, type, indices);
 }
 
 void il_glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount)
@@ -649,7 +727,7 @@ void il_glMultiDrawElements(GLenum mode, const GLsizei *count, GLenum type,
         return;
     }
     for (GLsizei p = 0; count && indices && p < primcount; p++)
-        if (draw_check(ctx, mode, count[p]) && indices[p])
+        if (draw_check(ctx, mode, count[p]))
             draw_elements(ctx, mode, count[p], type, indices[p]);
 }
 
@@ -688,20 +766,22 @@ void il_glInterleavedArrays(GLenum format, GLsizei stride, const void *pointer)
         return;
     }
     GLsizei s = stride ? stride : t[k].s;
-    const unsigned char *p = pointer;
+    /* with a buffer bound, pointer is an offset: integer arithmetic */
+    uintptr_t p = (uintptr_t)pointer;
     struct il_array *a = ctx->client.array;
     a[IL_ARRAY_EDGEFLAG].enabled = a[IL_ARRAY_INDEX].enabled = a[IL_ARRAY_SECONDARY].enabled = GL_FALSE;
     a[IL_ARRAY_FOGCOORD].enabled = GL_FALSE;
     struct il_array *tc = &a[TEXCOORD_ARRAY];
     tc->enabled = (GLboolean)t[k].et;
-    if (t[k].et) { tc->size = t[k].st; tc->type = GL_FLOAT; tc->stride = s; tc->pointer = p; }
+    if (t[k].et) { tc->size = t[k].st; tc->type = GL_FLOAT; tc->stride = s; tc->pointer = (const void *)p; array_take_buffer(ctx, tc); }
     a[IL_ARRAY_COLOR].enabled = (GLboolean)t[k].ec;
-    if (t[k].ec) { a[IL_ARRAY_COLOR].size = t[k].sc; a[IL_ARRAY_COLOR].type = t[k].tc; a[IL_ARRAY_COLOR].stride = s; a[IL_ARRAY_COLOR].pointer = p + t[k].pc; }
+    if (t[k].ec) { a[IL_ARRAY_COLOR].size = t[k].sc; a[IL_ARRAY_COLOR].type = t[k].tc; a[IL_ARRAY_COLOR].stride = s; a[IL_ARRAY_COLOR].pointer = (const void *)(p + (uintptr_t)t[k].pc); array_take_buffer(ctx, &a[IL_ARRAY_COLOR]); }
     a[IL_ARRAY_NORMAL].enabled = (GLboolean)t[k].en;
-    if (t[k].en) { a[IL_ARRAY_NORMAL].size = 3; a[IL_ARRAY_NORMAL].type = GL_FLOAT; a[IL_ARRAY_NORMAL].stride = s; a[IL_ARRAY_NORMAL].pointer = p + t[k].pn; }
+    if (t[k].en) { a[IL_ARRAY_NORMAL].size = 3; a[IL_ARRAY_NORMAL].type = GL_FLOAT; a[IL_ARRAY_NORMAL].stride = s; a[IL_ARRAY_NORMAL].pointer = (const void *)(p + (uintptr_t)t[k].pn); array_take_buffer(ctx, &a[IL_ARRAY_NORMAL]); }
     a[IL_ARRAY_VERTEX].enabled = GL_TRUE;
     a[IL_ARRAY_VERTEX].size = t[k].sv; a[IL_ARRAY_VERTEX].type = GL_FLOAT; a[IL_ARRAY_VERTEX].stride = s;
-    a[IL_ARRAY_VERTEX].pointer = p + t[k].pv;
+    a[IL_ARRAY_VERTEX].pointer = (const void *)(p + (uintptr_t)t[k].pv);
+    array_take_buffer(ctx, &a[IL_ARRAY_VERTEX]);
 }
 
 /* ---- the client attribute stack ---- */
@@ -716,6 +796,7 @@ void il_glPushClientAttrib(GLbitfield mask)
     }
     ctx->client_attrib[ctx->client_attrib_depth].mask = mask;
     ctx->client_attrib[ctx->client_attrib_depth].saved = ctx->client;
+    buffer_client_pushed(&ctx->client_attrib[ctx->client_attrib_depth].saved); /* its own references */
     ctx->client_attrib_depth++;
 }
 
@@ -729,11 +810,18 @@ void il_glPopClientAttrib(void)
     }
     ctx->client_attrib_depth--;
     GLbitfield m = ctx->client_attrib[ctx->client_attrib_depth].mask;
-    const struct il_client_state *o = &ctx->client_attrib[ctx->client_attrib_depth].saved;
+    struct il_client_state *o = &ctx->client_attrib[ctx->client_attrib_depth].saved;
     if (m & GL_CLIENT_PIXEL_STORE_BIT) {
         ctx->client.pack = o->pack;
         ctx->client.unpack = o->unpack;
     }
     if (m & GL_CLIENT_VERTEX_ARRAY_BIT)
-        memcpy(ctx->client.array, o->array, sizeof o->array);
+        for (int k = 0; k < IL_ARRAY_COUNT; k++) { /* the buffer bindings below, with their references */
+            struct il_buffer *b = ctx->client.array[k].buffer;
+            ctx->client.array[k] = o->array[k];
+            ctx->client.array[k].buffer = b;
+        }
+    /* the bindings of the vertex array group (GL 1.5 table 6.8): the
+     * arrays', ARRAY_BUFFER and ELEMENT_ARRAY_BUFFER */
+    buffer_client_popped(ctx, o, (m & GL_CLIENT_VERTEX_ARRAY_BIT) != 0);
 }

@@ -15,6 +15,7 @@
  * glEnd; none reads what the rasterizer reads, so none draws the queued
  * triangles first. */
 #include "api/api.h"
+#include "api/buffer.h"
 
 #include "api/texture.h"
 #include "state/debug.h"
@@ -227,6 +228,8 @@ void il_glPopDebugGroup(void)
 static struct il_named *label_object(struct il_names *ns, GLenum identifier, GLuint name)
 {
     struct il_named *o = name ? names_lookup(ns, name) : NULL;
+    if (o && identifier == GL_BUFFER && !IL_CONTAINER_OF(o, struct il_buffer, named)->is_object)
+        return NULL; /* the same for a buffer (GL 1.5 2.9) */
     return o && identifier == GL_TEXTURE && !texture_is_object(o) ? NULL : o;
 }
 
@@ -240,7 +243,8 @@ static struct il_names *label_names(struct il_context *ctx, GLenum identifier, G
     switch (identifier) {
     case GL_TEXTURE: return ctx->share->names[IL_NAMES_TEXTURES];
     case GL_DISPLAY_LIST: return ctx->share->names[IL_NAMES_LISTS];
-    case GL_BUFFER: case GL_SHADER: case GL_PROGRAM: case GL_VERTEX_ARRAY: case GL_QUERY:
+    case GL_BUFFER: return ctx->share->names[IL_NAMES_BUFFERS];
+    case GL_SHADER: case GL_PROGRAM: case GL_VERTEX_ARRAY: case GL_QUERY:
     case GL_TRANSFORM_FEEDBACK: case GL_SAMPLER: case GL_RENDERBUFFER: case GL_FRAMEBUFFER:
         *error = GL_INVALID_VALUE;
         return NULL;

@@ -5,6 +5,7 @@
  * doubles and says what kind they are. The four glGet*v entry points only
  * convert, by the rules of 6.1.2. */
 #include "api/api.h"
+#include "api/buffer.h"
 #include "api/version.h"
 
 #include "ilumina/ilumina.h"
@@ -40,19 +41,19 @@ static void channel_bits(const struct il_planes *fb, int bits[4])
 }
 
 /* The values of pname (up to 16) and their kind; 0 if pname is unknown. */
-/* Table 6.6: the state of client array `which` for a *_SIZE, *_TYPE, ...
- * query, or 0. */
+/* Table 6.6 (and GL 1.5's 6.8): the state of client array `which` for a
+ * *_SIZE, *_TYPE, ..., *_BUFFER_BINDING query, or 0. */
 static int array_values(const struct il_context *ctx, GLenum pname, double *v, enum kind *kind)
 {
-    static const struct { GLenum size, type, stride, count; int which; } q[] = {
-        { GL_VERTEX_ARRAY_SIZE, GL_VERTEX_ARRAY_TYPE, GL_VERTEX_ARRAY_STRIDE, GL_VERTEX_ARRAY_COUNT_EXT, IL_ARRAY_VERTEX },
-        { 0, GL_NORMAL_ARRAY_TYPE, GL_NORMAL_ARRAY_STRIDE, GL_NORMAL_ARRAY_COUNT_EXT, IL_ARRAY_NORMAL },
-        { GL_COLOR_ARRAY_SIZE, GL_COLOR_ARRAY_TYPE, GL_COLOR_ARRAY_STRIDE, GL_COLOR_ARRAY_COUNT_EXT, IL_ARRAY_COLOR },
-        { GL_SECONDARY_COLOR_ARRAY_SIZE, GL_SECONDARY_COLOR_ARRAY_TYPE, GL_SECONDARY_COLOR_ARRAY_STRIDE, 0, IL_ARRAY_SECONDARY },
-        { 0, GL_INDEX_ARRAY_TYPE, GL_INDEX_ARRAY_STRIDE, GL_INDEX_ARRAY_COUNT_EXT, IL_ARRAY_INDEX },
-        { GL_TEXTURE_COORD_ARRAY_SIZE, GL_TEXTURE_COORD_ARRAY_TYPE, GL_TEXTURE_COORD_ARRAY_STRIDE, GL_TEXTURE_COORD_ARRAY_COUNT_EXT, -1 },
-        { 0, 0, GL_EDGE_FLAG_ARRAY_STRIDE, GL_EDGE_FLAG_ARRAY_COUNT_EXT, IL_ARRAY_EDGEFLAG },
-        { 0, GL_FOG_COORD_ARRAY_TYPE, GL_FOG_COORD_ARRAY_STRIDE, 0, IL_ARRAY_FOGCOORD },
+    static const struct { GLenum size, type, stride, count, binding; int which; } q[] = {
+        { GL_VERTEX_ARRAY_SIZE, GL_VERTEX_ARRAY_TYPE, GL_VERTEX_ARRAY_STRIDE, GL_VERTEX_ARRAY_COUNT_EXT, GL_VERTEX_ARRAY_BUFFER_BINDING, IL_ARRAY_VERTEX },
+        { 0, GL_NORMAL_ARRAY_TYPE, GL_NORMAL_ARRAY_STRIDE, GL_NORMAL_ARRAY_COUNT_EXT, GL_NORMAL_ARRAY_BUFFER_BINDING, IL_ARRAY_NORMAL },
+        { GL_COLOR_ARRAY_SIZE, GL_COLOR_ARRAY_TYPE, GL_COLOR_ARRAY_STRIDE, GL_COLOR_ARRAY_COUNT_EXT, GL_COLOR_ARRAY_BUFFER_BINDING, IL_ARRAY_COLOR },
+        { GL_SECONDARY_COLOR_ARRAY_SIZE, GL_SECONDARY_COLOR_ARRAY_TYPE, GL_SECONDARY_COLOR_ARRAY_STRIDE, 0, GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING, IL_ARRAY_SECONDARY },
+        { 0, GL_INDEX_ARRAY_TYPE, GL_INDEX_ARRAY_STRIDE, GL_INDEX_ARRAY_COUNT_EXT, GL_INDEX_ARRAY_BUFFER_BINDING, IL_ARRAY_INDEX },
+        { GL_TEXTURE_COORD_ARRAY_SIZE, GL_TEXTURE_COORD_ARRAY_TYPE, GL_TEXTURE_COORD_ARRAY_STRIDE, GL_TEXTURE_COORD_ARRAY_COUNT_EXT, GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING, -1 },
+        { 0, 0, GL_EDGE_FLAG_ARRAY_STRIDE, GL_EDGE_FLAG_ARRAY_COUNT_EXT, GL_EDGE_FLAG_ARRAY_BUFFER_BINDING, IL_ARRAY_EDGEFLAG },
+        { 0, GL_FOG_COORD_ARRAY_TYPE, GL_FOG_COORD_ARRAY_STRIDE, 0, GL_FOG_COORD_ARRAY_BUFFER_BINDING, IL_ARRAY_FOGCOORD },
     };
     for (unsigned i = 0; i < sizeof q / sizeof q[0]; i++) {
         int w = q[i].which < 0 ? IL_ARRAY_TEXCOORD + (int)ctx->client.active_texture : q[i].which;
@@ -63,6 +64,13 @@ static int array_values(const struct il_context *ctx, GLenum pname, double *v, e
         if (pname == q[i].type) { *kind = K_ENUM; v[0] = a->type; return 1; }
         if (pname == q[i].stride) { *kind = K_INT; v[0] = a->stride; return 1; }
         if (pname == q[i].count) { *kind = K_INT; v[0] = a->count; return 1; }
+        if (pname == q[i].binding) { *kind = K_INT; v[0] = buffer_name(a->buffer); return 1; }
+    }
+    /* GL 1.5 table 6.8 */
+    if (pname == GL_ARRAY_BUFFER_BINDING || pname == GL_ELEMENT_ARRAY_BUFFER_BINDING) {
+        *kind = K_INT;
+        v[0] = buffer_name(pname == GL_ARRAY_BUFFER_BINDING ? ctx->client.array_buffer : ctx->client.element_buffer);
+        return 1;
     }
     int enabled = client_array_enabled(ctx, pname);
     if (enabled >= 0) {
@@ -431,7 +439,7 @@ const GLubyte *il_glGetString(GLenum name)
                                 "GL_ARB_provoking_vertex GL_ARB_shadow GL_ARB_texture_border_clamp "
                                 "GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine "
                                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
-                                "GL_ARB_texture_mirrored_repeat GL_ARB_transpose_matrix GL_ARB_window_pos "
+                                "GL_ARB_texture_mirrored_repeat GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos "
                                 "GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax "
                                 "GL_EXT_blend_subtract GL_EXT_fog_coord GL_EXT_packed_pixels "
                                 "GL_EXT_point_parameters GL_EXT_provoking_vertex "

@@ -2,6 +2,7 @@
 #include "platform/glcontext.h"
 
 #include "api/api.h"
+#include "api/buffer.h"
 #include "api/texture.h"
 #include "explain/explain.h"
 #include "raster/raster.h"
@@ -14,6 +15,7 @@
 static const struct il_names_kind *const name_kinds[IL_NAMES_COUNT] = {
     [IL_NAMES_LISTS] = &list_kind,
     [IL_NAMES_TEXTURES] = &texture_kind,
+    [IL_NAMES_BUFFERS] = &buffer_kind,
 };
 
 int gl_context_setup(struct il_context *ctx, struct il_context *share)
@@ -51,6 +53,7 @@ void gl_context_teardown(struct il_context *ctx)
     lists_context_end(ctx);
     eval_free_maps(ctx);
     texture_context_end(ctx);
+    buffer_context_end(ctx);
     debug_free(&ctx->debug);
     share_group_release(ctx->share);
     ctx->batch = NULL;

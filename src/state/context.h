@@ -320,6 +320,8 @@ struct il_pixel_store {
     GLint row_length, image_height, skip_rows, skip_pixels, skip_images, alignment;
 };
 
+struct il_buffer; /* a buffer object (api/buffer.h) */
+
 /* A client vertex array (2.8, table 6.6). */
 struct il_array {
     GLboolean enabled;           /* *_ARRAY */
@@ -327,7 +329,9 @@ struct il_array {
     GLenum type;                 /* *_ARRAY_TYPE */
     GLsizei stride;              /* *_ARRAY_STRIDE, as given (0: packed) */
     GLsizei count;               /* *_ARRAY_COUNT_EXT */
-    const void *pointer;         /* *_ARRAY_POINTER */
+    const void *pointer;         /* *_ARRAY_POINTER: with a buffer, an offset into it */
+    struct il_buffer *buffer;    /* *_ARRAY_BUFFER_BINDING (GL 1.5 table 6.8), a reference; NULL: 0 */
+    const void *addr;            /* where a draw reads it: pointer, or in the buffer (api/arrays.c) */
 };
 
 enum { IL_ARRAY_VERTEX, IL_ARRAY_NORMAL, IL_ARRAY_COLOR, IL_ARRAY_SECONDARY, IL_ARRAY_INDEX,
@@ -339,6 +343,8 @@ struct il_client_state {
     struct il_pixel_store pack, unpack;         /* CLIENT_PIXEL_STORE_BIT */
     struct il_array array[IL_ARRAY_COUNT];      /* CLIENT_VERTEX_ARRAY_BIT */
     GLuint active_texture;                      /* CLIENT_ACTIVE_TEXTURE - TEXTURE0 */
+    struct il_buffer *array_buffer;             /* ARRAY_BUFFER_BINDING (GL 1.5 table 6.8), a reference */
+    struct il_buffer *element_buffer;           /* ELEMENT_ARRAY_BUFFER_BINDING, a reference; NULL: 0 */
 };
 
 #define IL_MAX_CLIENT_ATTRIB_DEPTH 16

@@ -1,5 +1,6 @@
 /* names.h: object names and the namespaces contexts share (5.4 display
- * lists, 3.8.12 texture objects; every later object kind the same way).
+ * lists, 3.8.12 texture objects, GL 1.5's 2.9 buffer objects; every later
+ * object kind the same way).
  *
  * A namespace maps names (GLuint; 0 never names an object) to the objects
  * of one kind. A name is used when it names an object, or when it lies in
@@ -131,6 +132,7 @@ GLsizei names_generate(struct il_names *ns, GLsizei n, GLuint *names);
 enum il_names_id {
     IL_NAMES_LISTS,     /* display lists (api/lists.c) */
     IL_NAMES_TEXTURES,  /* texture objects (api/texture_object.c) */
+    IL_NAMES_BUFFERS,   /* buffer objects (api/buffer.c) */
     IL_NAMES_COUNT
 };
 

@@ -784,11 +784,17 @@ static GLsizei fz_stride(struct fz *f)
         v = v == -2147483647 - 1 ? 0 : -v;
     return (GLsizei)fz_bound(v, FZ_STRIDE);
 }
+/* A pointer into the array's block; in the free run now and then a small
+ * offset instead, which is what a pointer command passes with a buffer
+ * bound to ARRAY_BUFFER (and, with none, a pointer no draw may read). */
 static const void *fz_array(struct fz *f, enum fz_array a)
 {
     if (fz_null(f))
         return NULL;
-    return f->array[a] + fz_byte(f) % 16;
+    unsigned b = fz_byte(f);
+    if (!f->opt->safe && b >= 224)
+        return (const void *)(uintptr_t)((b - 224) * 12);
+    return f->array[a] + b % 16;
 }
 /* The array calls: their arguments drawn in order (size, type, stride,
  * the EXT forms' count, the pointer), so that an input means one thing. */
@@ -874,6 +880,12 @@ static const void *fz_indices(struct fz *f, GLsizei count, GLenum type)
 {
     if (fz_null(f))
         return NULL;
+    if (!f->opt->safe) { /* with a buffer bound to ELEMENT_ARRAY_BUFFER: an offset in it, in range or past it */
+        GLint bound = 0;
+        glGetIntegerv(GL_ELEMENT_ARRAY_BUFFER_BINDING, &bound);
+        if (bound && fz_byte(f) < 160)
+            return (const void *)(uintptr_t)(fz_byte(f) * 4);
+    }
     long size = fz_index_size(type), n = count > 0 && size ? count : 0;
     uint8_t *p = fz_block(f, n ? (size_t)(n * size) : 4, 0);
     for (long i = 0; i < n; i++) {
@@ -922,6 +934,111 @@ static void call_glMultiDrawElements(struct fz *f)
         indices[i] = fz_indices(f, count[i], type);
     }
     glMultiDrawElements(mode, fz_null(f) ? NULL : count, type, fz_null(f) ? NULL : (const void *const *)indices, n);
+}
+
+/* ---- buffer objects (GL 1.5, 2.9) ---- */
+
+/* In the free run mostly the two targets, else any enum (the careful run
+ * passes GL 1.4's enums only, so Mesa and ilumina both refuse them). */
+static GLenum fz_buffer_target(struct fz *f)
+{
+    unsigned b = f->opt->safe ? 255 : fz_byte(f);
+    return b < 96 ? GL_ARRAY_BUFFER : b < 160 ? GL_ELEMENT_ARRAY_BUFFER : fz_enum(f);
+}
+static GLenum fz_usage(struct fz *f)
+{
+    static const GLenum usage[] = { GL_STREAM_DRAW, GL_STREAM_READ, GL_STREAM_COPY, GL_STATIC_DRAW, GL_STATIC_READ,
+                                    GL_STATIC_COPY, GL_DYNAMIC_DRAW, GL_DYNAMIC_READ, GL_DYNAMIC_COPY };
+    unsigned b = f->opt->safe ? 255 : fz_byte(f);
+    return b < 216 ? usage[b % 9] : fz_enum(f);
+}
+/* sizes and offsets up to 4096 bytes, negative ones kept */
+static GLsizeiptr fz_bytes(struct fz *f) { return (GLsizeiptr)fz_bound(fz_int(f), 4096); }
+static void call_glGenBuffers(struct fz *f) { GLsizei n = fz_count(f); glGenBuffers(n, fz_out(f, fz_n(n), FZ_UINT)); }
+static void call_glGenBuffersARB(struct fz *f) { GLsizei n = fz_count(f); glGenBuffersARB(n, fz_out(f, fz_n(n), FZ_UINT)); }
+static void call_glDeleteBuffers(struct fz *f) { GLsizei n = fz_count(f); glDeleteBuffers(n, fz_names(f, n)); }
+static void call_glDeleteBuffersARB(struct fz *f) { GLsizei n = fz_count(f); glDeleteBuffersARB(n, fz_names(f, n)); }
+static void call_glBindBuffer(struct fz *f) { GLenum t = fz_buffer_target(f); glBindBuffer(t, fz_byte(f) % 8); }
+static void call_glBindBufferARB(struct fz *f) { GLenum t = fz_buffer_target(f); glBindBufferARB(t, fz_byte(f) % 8); }
+static void call_glBufferData(struct fz *f)
+{
+    GLenum t = fz_buffer_target(f);
+    GLsizeiptr size = fz_bytes(f);
+    const void *data = fz_in(f, size > 0 ? (long)size : 1, FZ_UBYTE);
+    glBufferData(t, size, data, fz_usage(f));
+}
+static void call_glBufferDataARB(struct fz *f)
+{
+    GLenum t = fz_buffer_target(f);
+    GLsizeiptr size = fz_bytes(f);
+    const void *data = fz_in(f, size > 0 ? (long)size : 1, FZ_UBYTE);
+    glBufferDataARB(t, size, data, fz_usage(f));
+}
+static void call_glBufferSubData(struct fz *f)
+{
+    GLenum t = fz_buffer_target(f);
+    GLintptr offset = fz_bytes(f);
+    GLsizeiptr size = fz_bytes(f);
+    glBufferSubData(t, offset, size, fz_in(f, size > 0 ? (long)size : 1, FZ_UBYTE));
+}
+static void call_glBufferSubDataARB(struct fz *f)
+{
+    GLenum t = fz_buffer_target(f);
+    GLintptr offset = fz_bytes(f);
+    GLsizeiptr size = fz_bytes(f);
+    glBufferSubDataARB(t, offset, size, fz_in(f, size > 0 ? (long)size : 1, FZ_UBYTE));
+}
+static void call_glGetBufferSubData(struct fz *f)
+{
+    GLenum t = fz_buffer_target(f);
+    GLintptr offset = fz_bytes(f);
+    GLsizeiptr size = fz_bytes(f);
+    glGetBufferSubData(t, offset, size, fz_out(f, size > 0 ? (long)size : 1, FZ_UBYTE));
+}
+static void call_glGetBufferSubDataARB(struct fz *f)
+{
+    GLenum t = fz_buffer_target(f);
+    GLintptr offset = fz_bytes(f);
+    GLsizeiptr size = fz_bytes(f);
+    glGetBufferSubDataARB(t, offset, size, fz_out(f, size > 0 ? (long)size : 1, FZ_UBYTE));
+}
+/* the mapped store is written end to end (and read), as a program may */
+static void fz_use_mapping(struct fz *f, GLenum target, unsigned char *p)
+{
+    if (!p)
+        return;
+    GLint size = 0;
+    glGetBufferParameteriv(target, GL_BUFFER_SIZE, &size);
+    unsigned sum = 0;
+    for (GLint i = 0; i < size; i++) {
+        sum += p[i];
+        p[i] = (unsigned char)(i * 7 + 1);
+    }
+    fz_result(f, sum);
+}
+static void call_glMapBuffer(struct fz *f)
+{
+    GLenum t = fz_buffer_target(f), access = fz_byte(f) < 192 ? GL_READ_ONLY + fz_byte(f) % 3 : fz_enum(f);
+    unsigned char *p = glMapBuffer(t, access);
+    if (!f->opt->safe)
+        fz_use_mapping(f, t, p);
+}
+static void call_glMapBufferARB(struct fz *f)
+{
+    GLenum t = fz_buffer_target(f), access = fz_byte(f) < 192 ? GL_READ_ONLY + fz_byte(f) % 3 : fz_enum(f);
+    unsigned char *p = glMapBufferARB(t, access);
+    if (!f->opt->safe)
+        fz_use_mapping(f, t, p);
+}
+static void call_glGetBufferPointerv(struct fz *f)
+{
+    GLenum t = fz_buffer_target(f), p = fz_byte(f) < 128 ? GL_BUFFER_MAP_POINTER : fz_enum(f);
+    glGetBufferPointerv(t, p, fz_null(f) ? NULL : fz_block(f, sizeof(void *), 0));
+}
+static void call_glGetBufferPointervARB(struct fz *f)
+{
+    GLenum t = fz_buffer_target(f), p = fz_byte(f) < 128 ? GL_BUFFER_MAP_POINTER : fz_enum(f);
+    glGetBufferPointervARB(t, p, fz_null(f) ? NULL : fz_block(f, sizeof(void *), 0));
 }
 
 /* ---- OSMesa ---- */

@@ -34,6 +34,9 @@ glTexImage3DEXT glTexSubImage1D glTexSubImage2D glTexSubImage3D glTexSubImage3DE
 glVertexPointerEXT glArrayElement glArrayElementEXT glGenLists glDeleteLists
 glDebugMessageCallback glDebugMessageControl glDebugMessageInsert glPushDebugGroup glGetDebugMessageLog
 glObjectLabel glGetObjectLabel glObjectPtrLabel glGetObjectPtrLabel
+glGenBuffers glGenBuffersARB glDeleteBuffers glDeleteBuffersARB glBindBuffer glBindBufferARB
+glBufferData glBufferDataARB glBufferSubData glBufferSubDataARB glGetBufferSubData glGetBufferSubDataARB
+glMapBuffer glMapBufferARB glGetBufferPointerv glGetBufferPointervARB
 """.split())
 
 SCALAR = {

@@ -549,7 +549,8 @@ static void test_labels(void)
     glDeleteLists(l, 2);
     glGetObjectLabel(GL_DISPLAY_LIST, l, sizeof buf, &len, buf);
     CHECK_ERROR(GL_INVALID_VALUE);
-    /* the identifiers of objects ilumina does not have: no name names one */
+    /* the identifiers of objects ilumina does not have (and GL_BUFFER,
+     * with no buffer 1 here): no name names one */
     static const GLenum none[] = { GL_BUFFER, GL_SHADER, GL_PROGRAM, GL_VERTEX_ARRAY, GL_QUERY, GL_TRANSFORM_FEEDBACK,
                                    GL_SAMPLER, GL_RENDERBUFFER, GL_FRAMEBUFFER };
     for (unsigned i = 0; i < sizeof none / sizeof none[0]; i++) {

@@ -24,7 +24,11 @@ static const struct q table[] = {
     { GL_CURRENT_NORMAL, 3, 1 }, { GL_CURRENT_RASTER_POSITION, 4, 0 }, { GL_CURRENT_RASTER_DISTANCE, 1, 0 }, { GL_CURRENT_RASTER_INDEX, 1, 0 },
     { GL_CURRENT_RASTER_COLOR, 4, 1 }, { GL_CURRENT_RASTER_SECONDARY_COLOR, 4, 1 },
     { GL_CURRENT_RASTER_TEXTURE_COORDS, 4, 0 }, { GL_CURRENT_RASTER_POSITION_VALID, 1, 0 }, { GL_EDGE_FLAG, 1, 0 },
-    /* 6.6 vertex arrays */
+    /* 6.6 vertex arrays, GL 1.5's 6.8 buffer bindings */
+    { GL_ARRAY_BUFFER_BINDING, 1, 0 }, { GL_ELEMENT_ARRAY_BUFFER_BINDING, 1, 0 }, { GL_VERTEX_ARRAY_BUFFER_BINDING, 1, 0 },
+    { GL_NORMAL_ARRAY_BUFFER_BINDING, 1, 0 }, { GL_COLOR_ARRAY_BUFFER_BINDING, 1, 0 }, { GL_INDEX_ARRAY_BUFFER_BINDING, 1, 0 },
+    { GL_TEXTURE_COORD_ARRAY_BUFFER_BINDING, 1, 0 }, { GL_EDGE_FLAG_ARRAY_BUFFER_BINDING, 1, 0 },
+    { GL_SECONDARY_COLOR_ARRAY_BUFFER_BINDING, 1, 0 }, { GL_FOG_COORD_ARRAY_BUFFER_BINDING, 1, 0 },
     { GL_VERTEX_ARRAY, 1, 0 }, { GL_VERTEX_ARRAY_SIZE, 1, 0 }, { GL_VERTEX_ARRAY_TYPE, 1, 0 }, { GL_VERTEX_ARRAY_STRIDE, 1, 0 },
     { GL_NORMAL_ARRAY, 1, 0 }, { GL_NORMAL_ARRAY_TYPE, 1, 0 }, { GL_NORMAL_ARRAY_STRIDE, 1, 0 },
     { GL_COLOR_ARRAY, 1, 0 }, { GL_COLOR_ARRAY_SIZE, 1, 0 }, { GL_COLOR_ARRAY_TYPE, 1, 0 }, { GL_COLOR_ARRAY_STRIDE, 1, 0 },
@@ -113,8 +117,7 @@ static const struct q table[] = {
 
 /* GL 1.5 and 2.0 state of features not present: every form must say so */
 static const GLenum absent[] = {
-    GL_ARRAY_BUFFER_BINDING, GL_ELEMENT_ARRAY_BUFFER_BINDING, GL_VERTEX_ARRAY_BUFFER_BINDING, GL_POINT_SPRITE,
-    GL_MAX_DRAW_BUFFERS, GL_CURRENT_PROGRAM,
+    GL_POINT_SPRITE, GL_MAX_DRAW_BUFFERS, GL_CURRENT_PROGRAM,
 };
 
 static void move_state(void)
@@ -231,7 +234,8 @@ int main(void)
           strstr(ext, "GL_EXT_blend_minmax") && strstr(ext, "GL_EXT_stencil_wrap") &&
           strstr(ext, "GL_ARB_multitexture") && strstr(ext, "GL_ARB_texture_env_combine") &&
           strstr(ext, "GL_ARB_depth_texture") && strstr(ext, "GL_EXT_fog_coord") &&
-          !strstr(ext, "compression") && !strstr(ext, "multisample") && !strstr(ext, "buffer_object") &&
+          strstr(ext, "GL_ARB_vertex_buffer_object") && !strstr(ext, "pixel_buffer_object") &&
+          !strstr(ext, "compression") && !strstr(ext, "multisample") &&
           !strstr(ext, "occlusion"), "extensions: %s", ext ? ext : "");
     /* each claimed extension's entry points resolve */
     static const struct { const char *ext, *fn; } needs[] = {
@@ -242,6 +246,8 @@ int main(void)
         { "GL_EXT_vertex_array", "glColorPointerEXT" }, { "GL_EXT_fog_coord", "glFogCoordfEXT" },
         { "GL_EXT_fog_coord", "glFogCoordPointerEXT" }, { "GL_ARB_point_parameters", "glPointParameterfvARB" },
         { "GL_EXT_point_parameters", "glPointParameterfEXT" }, { "GL_EXT_blend_equation_separate", "glBlendEquationSeparateEXT" },
+        { "GL_ARB_vertex_buffer_object", "glBindBufferARB" }, { "GL_ARB_vertex_buffer_object", "glMapBufferARB" },
+        { "GL_ARB_vertex_buffer_object", "glGetBufferPointervARB" }, { "GL_ARB_vertex_buffer_object", "glGetBufferSubDataARB" },
     };
     for (unsigned i = 0; i < sizeof needs / sizeof needs[0]; i++)
         CHECK(!ext || !strstr(ext, needs[i].ext) || OSMesaGetProcAddress(needs[i].fn), "%s without %s", needs[i].ext, needs[i].fn);
