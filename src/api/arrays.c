@@ -628,7 +628,7 @@ static const void *resolve_indices(struct il_context *ctx, GLsizei count, GLenum
     if (!b)
         return indices;
     uint64_t offset = (uintptr_t)indices, bytes = (uint64_t)count * (uint64_t)index_size(type);
-    if (b->mapped || offset > b->size || bytes > b->size - offset) {
+    if (b->mapped || (bytes && (offset > b->size || bytes > b->size - offset))) { /* no index: none read */
         il_error(ctx, GL_INVALID_OPERATION);
         return NULL;
     }

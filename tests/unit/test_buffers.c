@@ -566,6 +566,7 @@ static void bounds(void)
     EXPECT_DRAWN(glDrawElements(GL_QUADS, 12, GL_UNSIGNED_BYTE, NULL), GL_INVALID_OPERATION, 0);
     EXPECT_DRAWN(glDrawElements(GL_QUADS, 4, GL_UNSIGNED_BYTE, (const void *)(uintptr_t)-1), GL_INVALID_OPERATION, 0);
     EXPECT_DRAWN(glDrawRangeElements(GL_QUADS, 0, 4, 4, GL_UNSIGNED_BYTE, (const void *)(uintptr_t)4), GL_INVALID_OPERATION, 0);
+    EXPECT_DRAWN(glDrawElements(GL_QUADS, 0, GL_UNSIGNED_BYTE, (const void *)(uintptr_t)100), GL_NO_ERROR, 0); /* reads nothing */
     {
         GLsizei count[2] = { 4, 4 };
         const void *off[2] = { NULL, (const void *)(uintptr_t)4 };
