@@ -72,6 +72,7 @@ add_library(ilumina_objs OBJECT
   api/lists.c
   api/pixels.c
   api/eval.c
+  api/query.c
   api/pixelformat.c
   api/texture_object.c
   api/texture_image.c

@@ -65,6 +65,13 @@ if(Python3_FOUND AND ILUMINA_GLEXT_H)
                                ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus ${ILUMINA_FUZZ_SECONDS})
   endif()
 endif()
+# Occlusion queries: exact counts at every thread count and SIMD level
+add_executable(test_occlusion unit/test_occlusion.c)
+target_link_libraries(test_occlusion PRIVATE ilumina m)
+add_executable(simd_level unit/simd_level.c)
+target_link_libraries(simd_level PRIVATE ilumina)
+add_test(NAME occlusion COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_occlusion.sh
+         $<TARGET_FILE:test_occlusion> $<TARGET_FILE:simd_level>)
 add_executable(test_math unit/test_math.c)
 target_link_libraries(test_math PRIVATE ilumina_static m)
 add_test(NAME math COMMAND test_math)
@@ -246,8 +253,6 @@ if(TARGET probe_mesa)
   add_test(NAME fog_clip_mesa COMMAND fog_clip_mesa)
   set_tests_properties(fog_clip_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
   # the same scenes, byte for byte, at every thread count and SIMD level
-  add_executable(simd_level unit/simd_level.c)
-  target_link_libraries(simd_level PRIVATE ilumina)
   add_test(NAME determinism COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/diff/determinism.sh
            $<TARGET_FILE:scenes_ilumina> $<TARGET_FILE:simd_level>)
 endif()

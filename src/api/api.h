@@ -76,6 +76,15 @@ void feedback_raster_token(struct il_context *ctx, GLenum token);
 /* arrays.c: -1 if cap is not a client array */
 int client_array_enabled(const struct il_context *ctx, GLenum cap);
 
+/* query.c: the kind of the query objects, the context's namespace of
+ * them (query_context_init: 0 if memory is lacking) and its end; whether
+ * an object of that namespace is a query object yet (glBeginQuery has
+ * used its name) */
+extern const struct il_names_kind query_kind;
+int query_context_init(struct il_context *ctx);
+void query_context_end(struct il_context *ctx);
+int query_is_object(const struct il_named *o);
+
 /* eval.c: the flags of MAPn_* and AUTO_NORMAL (for enable.c) */
 GLboolean *eval_enable_flag(struct il_state *s, GLenum cap);
 void eval_free_maps(struct il_context *ctx);

@@ -223,10 +223,13 @@ void il_glPopDebugGroup(void)
 
 /* The object name names in ns (lock held), or NULL: a generated texture
  * name is no object until first bound (3.8.12, as glAreTexturesResident
- * and Mesa have it). */
+ * and Mesa have it), a generated query name none until its first
+ * glBeginQuery (4.1.7). */
 static struct il_named *label_object(struct il_names *ns, GLenum identifier, GLuint name)
 {
     struct il_named *o = name ? names_lookup(ns, name) : NULL;
+    if (o && identifier == GL_QUERY && !query_is_object(o)) /* a name only generated (4.1.7) */
+        return NULL;
     return o && identifier == GL_TEXTURE && !texture_is_object(o) ? NULL : o;
 }
 
@@ -240,7 +243,8 @@ static struct il_names *label_names(struct il_context *ctx, GLenum identifier, G
     switch (identifier) {
     case GL_TEXTURE: return ctx->share->names[IL_NAMES_TEXTURES];
     case GL_DISPLAY_LIST: return ctx->share->names[IL_NAMES_LISTS];
-    case GL_BUFFER: case GL_SHADER: case GL_PROGRAM: case GL_VERTEX_ARRAY: case GL_QUERY:
+    case GL_QUERY: return ctx->queries; /* the context's own */
+    case GL_BUFFER: case GL_SHADER: case GL_PROGRAM: case GL_VERTEX_ARRAY:
     case GL_TRANSFORM_FEEDBACK: case GL_SAMPLER: case GL_RENDERBUFFER: case GL_FRAMEBUFFER:
         *error = GL_INVALID_VALUE;
         return NULL;

@@ -20,9 +20,11 @@ int gl_context_setup(struct il_context *ctx, struct il_context *share)
 {
     ctx->batch = batch_create();
     ctx->share = share ? share->share : share_group_create(name_kinds);
-    if (!ctx->batch || !ctx->share) {
+    int queries = query_context_init(ctx); /* the context's own: query objects are not shared */
+    if (!ctx->batch || !ctx->share || !queries) {
         batch_destroy(ctx->batch);
         ctx->batch = NULL;
+        query_context_end(ctx);
         if (!share)
             share_group_release(ctx->share);
         ctx->share = NULL;
@@ -51,6 +53,7 @@ void gl_context_teardown(struct il_context *ctx)
     lists_context_end(ctx);
     eval_free_maps(ctx);
     texture_context_end(ctx);
+    query_context_end(ctx);
     debug_free(&ctx->debug);
     share_group_release(ctx->share);
     ctx->batch = NULL;

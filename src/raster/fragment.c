@@ -195,6 +195,11 @@ static double fog_factor(const struct il_fog_group *fg, double c)
     return il_clamp01(f);
 }
 
+/* What fragment_run did with a fragment: it passed the depth test (and
+ * so the alpha and stencil tests before it; 4.1.7: an occlusion query
+ * counts it), and it was (or would be) written to a colour buffer. */
+enum { FRAGMENT_PASSED = 1, FRAGMENT_WRITTEN = 2 };
+
 /* fragment_apply's body; with rec NULL (a constant) it inlines to the plain writes */
 static inline int fragment_run(struct il_context *ctx, int x, int y, double z, double fogc, const float colors[2][4],
                                struct ilumina_fragment *rec)
@@ -274,32 +279,35 @@ static inline int fragment_run(struct il_context *ctx, int x, int y, double z, d
     if (sp && !rec)
         stencil_apply(ctx, sp, st->zpass);
 
+    /* 4.1.7: the fragment passed the depth test (whatever is written of it) */
     const GLboolean *m = cg->mask;
     if (!m[0] && !m[1] && !m[2] && !m[3])
-        return 0;
+        return FRAGMENT_PASSED;
     if (fb->color)
         write_buffer(ctx, fb->color, x, y, c, rec);
     if (fb->color_also && !(rec && fb->color)) /* a record describes the first buffer, and writes neither */
         write_buffer(ctx, fb->color_also, x, y, c, rec);
-    return fb->color || fb->color_also;
+    return FRAGMENT_PASSED | (fb->color || fb->color_also ? FRAGMENT_WRITTEN : 0);
 }
 
 int fragment_apply(struct il_context *ctx, int x, int y, double z, double fogc, const float colors[2][4],
                    struct ilumina_fragment *rec)
 {
-    return fragment_run(ctx, x, y, z, fogc, colors, rec);
+    return (fragment_run(ctx, x, y, z, fogc, colors, rec) & FRAGMENT_WRITTEN) != 0;
 }
 
-void fragment_write_unexplained(struct il_context *ctx, int x, int y, double z, double fogc, const float colors[2][4])
+int fragment_write_unexplained(struct il_context *ctx, int x, int y, double z, double fogc, const float colors[2][4])
 {
-    fragment_run(ctx, x, y, z, fogc, colors, NULL);
+    return fragment_run(ctx, x, y, z, fogc, colors, NULL) & FRAGMENT_PASSED;
 }
 
 void fragment_write(struct il_context *ctx, int x, int y, double z, double fogc, const float colors[2][4])
 {
     if (explain_at(ctx, x, y))
         explain_fragment(ctx, x, y, z, fogc, colors);
-    fragment_run(ctx, x, y, z, fogc, colors, NULL);
+    int r = fragment_run(ctx, x, y, z, fogc, colors, NULL);
+    if ((r & FRAGMENT_PASSED) && ctx->occlusion) /* on the calling thread alone: its counter is 0 */
+        ctx->samples[0].n++;
 }
 
 int fragment_plain(const struct il_context *ctx)
@@ -362,7 +370,7 @@ int fragment_plain_apply(const struct il_context *ctx, int x, int y, double z, c
     return fragment_plain_run(ctx, x, y, z, px, rec);
 }
 
-void fragment_write_plain(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4])
+int fragment_write_plain(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4])
 {
-    fragment_plain_run(ctx, x, y, z, px, NULL);
+    return fragment_plain_run(ctx, x, y, z, px, NULL);
 }

@@ -62,6 +62,9 @@ struct il_raster_state {
     size_t row_length;
     int height, y_up;
     enum il_pixel_format format;
+    /* an occlusion query is active: each draw adds the fragments that
+     * pass the depth test to its thread's counter (ctx->samples) */
+    int samples;
     /* the general path (not plain, which tests depth first anyway) may
      * test depth before texturing and colouring a fragment: the depth
      * test is on and the stencil test off, so a fragment it rejects
@@ -96,7 +99,9 @@ void raster_constant_texcoords(const struct il_context *ctx, const float tex[IL_
 
 /* One fragment at window (x, y), inside raster_bounds: colour sum, fog,
  * the per-fragment operations, the writes. colors: primary and secondary,
- * in [0,1]; fog: the fog coordinate (3.10). */
+ * in [0,1]; fog: the fog coordinate (3.10). A fragment that passes the
+ * depth test is counted while an occlusion query is active (4.1.7), in
+ * the calling thread's counter: only a draw on one thread calls this. */
 void fragment_write(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4]);
 /* fragment_write without the inspector's hook (triangles explain
  * themselves): with rec, nothing is written, and rec gets every step. 1
@@ -104,7 +109,10 @@ void fragment_write(struct il_context *ctx, int x, int y, double z, double fog, 
 struct ilumina_fragment;
 int fragment_apply(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4],
                    struct ilumina_fragment *rec);
-void fragment_write_unexplained(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4]);
+/* fragment_write_unexplained and fragment_write_plain count nothing: they
+ * return 1 if the fragment passed the depth test (4.1.7), for their
+ * caller to count. */
+int fragment_write_unexplained(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4]);
 
 /* The common case in one step: 1 if the state leaves a fragment only the
  * depth test and a write of its primary colour to one RGBA8 or BGRA8
@@ -142,7 +150,7 @@ static inline void fragment_pack_plain(const struct il_context *ctx, const float
     if (ctx->draw_planes.format == IL_FMT_RGBA8) { px[0] = r; px[1] = g; px[2] = b; px[3] = a; }
     else { px[0] = b; px[1] = g; px[2] = r; px[3] = a; }
 }
-void fragment_write_plain(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4]);
+int fragment_write_plain(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4]);
 /* The same, recording into rec (and writing nothing) when rec is set. */
 int fragment_plain_apply(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4],
                          struct ilumina_fragment *rec);

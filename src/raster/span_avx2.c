@@ -26,6 +26,12 @@ static int fits(int64_t w, int64_t step, int64_t n)
 
 static int finite(double x) { return x - x == 0.0; }
 
+/* how many of the four 32-bit lanes are set */
+static inline uint64_t lanes_set(__m128i m)
+{
+    return (uint64_t)__builtin_popcount((unsigned)_mm_movemask_ps(_mm_castsi128_ps(m)));
+}
+
 /* il_clamp01 on each lane: x in (0, 1) stays, 1 and above is 1, and the
  * rest (0 and below, NaN) is 0 */
 static inline __m256d clamp01(__m256d x)
@@ -63,7 +69,7 @@ static inline void store_group(void *p, __m128i pass, __m128i v, int64_t k)
 }
 
 int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w1,
-                                 int64_t w2, int le)
+                                 int64_t w2, int le, uint64_t *passed)
 {
     int64_t n4 = (n + 3) & ~(int64_t)3; /* the last group's lanes past n are computed, not stored */
     if (n < 1 || !fits(w1, p->step1, n4) || !fits(w2, p->step2, n4) || !finite(p->z0) || !finite(p->dz1) ||
@@ -81,6 +87,7 @@ int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_
     __m256i b = _mm256_setr_epi64x(w2, w2 + p->step2, w2 + 2 * p->step2, w2 + 3 * p->step2);
     const __m256i sa = _mm256_set1_epi64x(4 * p->step1), sb = _mm256_set1_epi64x(4 * p->step2);
     int64_t j = 0;
+    uint64_t count = 0;
     for (; j < n; j += 4, a = _mm256_add_epi64(a, sa), b = _mm256_add_epi64(b, sb)) {
         __m128i in = lanes_before(n - j);
         __m256d l1 = _mm256_mul_pd(exact_pd(a), inv), l2 = _mm256_mul_pd(exact_pd(b), inv);
@@ -96,16 +103,18 @@ int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_
         pass = _mm_and_si128(pass, in);
         if (_mm_testz_si128(pass, pass))
             continue;
+        count += lanes_set(pass);
         store_group(d + j, pass, zi, n - j);
         store_group(out + 4 * j, pass, color, n - j);
     }
+    *passed += count;
     return n;
 }
 #endif
 
 #if defined(__x86_64__)
 int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w0,
-                               int64_t w1, int64_t w2, int le, int bgra)
+                               int64_t w1, int64_t w2, int le, int bgra, uint64_t *passed)
 {
     int64_t n4 = (n + 3) & ~(int64_t)3; /* the last group's lanes past n are computed, not stored */
     if (n < 1 || !fits(w0, p->step0, n4) || !fits(w1, p->step1, n4) || !fits(w2, p->step2, n4) ||
@@ -131,6 +140,7 @@ int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t 
     const __m256i s0 = _mm256_set1_epi64x(4 * p->step0), s1 = _mm256_set1_epi64x(4 * p->step1);
     const __m256i s2 = _mm256_set1_epi64x(4 * p->step2);
     int64_t j = 0;
+    uint64_t count = 0;
     for (; j < n; j += 4, a0 = _mm256_add_epi64(a0, s0), a1 = _mm256_add_epi64(a1, s1),
                  a2 = _mm256_add_epi64(a2, s2)) {
         __m128i in = lanes_before(n - j);
@@ -164,10 +174,12 @@ int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t 
             __m128i b = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(c, c255), half));
             px = _mm_or_si128(px, _mm_slli_epi32(_mm_and_si128(b, _mm_set1_epi32(0xff)), shift[k]));
         }
+        count += lanes_set(pass);
         if (d)
             store_group(d + j, pass, zi, n - j);
         store_group(out + 4 * j, pass, px, n - j);
     }
+    *passed += count;
     return n;
 }
 #endif

@@ -111,11 +111,14 @@ void raster_state_init(struct il_context *ctx, struct il_raster_state *rs)
     rs->y_up = fb->y_up;
     rs->format = fb->format;
     rs->early_depth = !rs->plain && rs->depth_bits && !(ctx->s.stencil.test && fb->stencil);
+    rs->samples = ctx->occlusion != NULL;
 }
 
-static void plain_span(struct il_context *ctx, const struct plain_span *p, int64_t py, int64_t s0, int64_t s1,
-                       int64_t w0, int64_t w1, int64_t w2)
+/* Returns how many of the span's fragments passed the depth test. */
+static uint64_t plain_span(struct il_context *ctx, const struct plain_span *p, int64_t py, int64_t s0, int64_t s1,
+                           int64_t w0, int64_t w1, int64_t w2)
 {
+    uint64_t passed = 0;
     int row = p->rs->y_up ? (int)py : p->rs->height - 1 - (int)py;
     uint8_t *out = p->rs->color + ((size_t)row * p->rs->row_length + (size_t)s0) * 4;
     size_t zi0 = (size_t)py * p->rs->width + (size_t)s0;
@@ -126,7 +129,7 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
         int64_t j = 0, n = s1 - s0;
 #if defined(__x86_64__)
         if (p->rs->avx2 && p->rs->depth_bits == 24 && n >= 4) { /* four at a time, the same operations */
-            j = plain_span_constant_avx2(p, d, out, n, w1, w2, le);
+            j = plain_span_constant_avx2(p, d, out, n, w1, w2, le, &passed);
             w1 += j * p->step1;
             w2 += j * p->step2;
         }
@@ -139,9 +142,10 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
             if (zi < d[j] || (le && zi == d[j])) {
                 d[j] = zi;
                 memcpy(out + 4 * j, p->packed, 4); /* the client's buffer: any alignment */
+                passed++;
             }
         }
-        return;
+        return passed;
     }
     int64_t from = s0;
 #if defined(__x86_64__)
@@ -150,7 +154,8 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
          (p->rs->depth_bits == 24 && p->rs->mask && (p->rs->func == GL_LESS || p->rs->func == GL_LEQUAL)))) {
         /* four at a time, the same operations */
         int64_t j = plain_span_smooth_avx2(p, p->rs->depth_bits ? (uint32_t *)p->rs->depth + zi0 : NULL, out, s1 - s0,
-                                           w0, w1, w2, p->rs->func == GL_LEQUAL, p->rs->format == IL_FMT_BGRA8);
+                                           w0, w1, w2, p->rs->func == GL_LEQUAL, p->rs->format == IL_FMT_BGRA8,
+                                           &passed);
         from += j;
         w0 += j * p->step0;
         w1 += j * p->step1;
@@ -179,6 +184,7 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
                     *d = zi;
             }
         }
+        passed++;
         if (p->constant) {
             memcpy(out, p->packed, 4);
             continue;
@@ -206,6 +212,7 @@ static void plain_span(struct il_context *ctx, const struct plain_span *p, int64
         fragment_pack_plain(ctx, color, packed);
         memcpy(out, packed, 4);
     }
+    return passed;
 }
 
 /* A triangle's vertices snapped (sub-pixel units), and twice its signed area. */
@@ -472,6 +479,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
         narrow = 1;
     }
 #endif
+    uint64_t passed = 0; /* fragments that pass the depth test (4.1.7) */
     for (int64_t py = by0; py < by1; py++) {
         if (rows.count > 1 && raster_block_mod(py >> ROW_BLOCK_SHIFT, rows.count) != rows.index) {
             /* on to the first row of this thread's next block */
@@ -512,7 +520,7 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
         w1 += (s0 - bx0) * e1.a * ONE;
         w2 += (s0 - bx0) * e2.a * ONE;
         if (fast) {
-            plain_span(ctx, &ps, py, s0, s1, w0, w1, w2);
+            passed += plain_span(ctx, &ps, py, s0, s1, w0, w1, w2);
             continue;
         }
         for (int64_t px = s0; px < s1; px++, w0 += e0.a * ONE, w1 += e1.a * ONE, w2 += e2.a * ONE) {
@@ -534,12 +542,15 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
             if (plain) {
                 if (!constant)
                     fragment_pack_plain(ctx, colors[0], packed);
-                fragment_write_plain(ctx, (int)px, (int)py, il_clamp01(wt.z), packed);
+                passed += (uint64_t)fragment_write_plain(ctx, (int)px, (int)py, il_clamp01(wt.z), packed);
                 continue;
             }
-            fragment_write_unexplained(ctx, (int)px, (int)py, il_clamp01(wt.z), interp_fog(&ti, &wt, fogged), colors);
+            passed += (uint64_t)fragment_write_unexplained(ctx, (int)px, (int)py, il_clamp01(wt.z),
+                                                           interp_fog(&ti, &wt, fogged), colors);
         }
     }
+    if (rs->samples) /* this thread's own counter: no other thread writes it during this draw */
+        ctx->samples[rows.index].n += passed;
 }
 
 void raster_polygon_rows(struct il_context *ctx, const struct il_raster_state *rs, const struct il_wvert *v, int n,

@@ -14,6 +14,7 @@
 #define IL_STATE_CONTEXT_H
 
 #include "core/glheaders.h"
+#include "core/threads.h"
 #include "state/framebuffer.h"
 #include "state/names.h"
 #include <stdatomic.h>
@@ -516,6 +517,7 @@ struct il_sink;
 struct il_tri_queue;
 struct il_explain;
 struct il_list;
+struct il_query;
 struct il_context;
 
 /* What the window system (platform/) does when GL asks: OSMesa has nothing
@@ -563,6 +565,16 @@ struct il_context {
     struct il_tri_queue *tris_spare;         /* the other queue, drawn by the pool when tris_async */
     int tris_async;
     int tris_pending;                        /* triangles queued or being drawn: raster_flush first */
+    /* Occlusion queries (4.1.7, api/query.c): the context's own query
+     * objects (ARB_occlusion_query: they are not shared), the active
+     * SAMPLES_PASSED query (NULL: none), and while one is active the
+     * samples-passed count: each thread that rasterizes adds to its own
+     * counter (the rows' thread index; 0 for a draw on one thread), 64
+     * bytes from the next, and glEndQuery sums them once the queued
+     * triangles are drawn. */
+    struct il_names *queries;
+    struct il_query *occlusion;
+    struct { uint64_t n, pad[7]; } samples[IL_MAX_THREADS];
     struct il_explain *explain;              /* the inspector's pixel, or NULL (explain/) */
     uint32_t explain_tag;                    /* the primitive going to the sink, when a candidate */
     GLboolean whole_primitive;               /* inside glRect, glDrawArrays, glDrawElements */

@@ -28,7 +28,9 @@
  * il_names_kind (how an object is freed, what a generated name holds); an
  * IL_NAMES_* below; and its line in the table of kinds in
  * platform/glcontext.c. Its gen, delete, is and bind commands then lock
- * the namespace and call the functions below. */
+ * the namespace and call the functions below. A kind contexts do not share
+ * (query objects) is a namespace of the context's own instead
+ * (names_create, names_destroy), outside the share group. */
 #ifndef IL_STATE_NAMES_H
 #define IL_STATE_NAMES_H
 

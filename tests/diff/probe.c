@@ -433,6 +433,113 @@ static void lit(void)
     err("error.after_lit");
 }
 
+/* Occlusion queries (GL 1.5, 4.1.7): the samples-passed counts of small
+ * scenes in every raster path, and the errors. Through
+ * OSMesaGetProcAddress: GL 1.5 entry points. */
+static PFNGLGENQUERIESPROC gen_queries;
+static PFNGLDELETEQUERIESPROC delete_queries;
+static PFNGLBEGINQUERYPROC begin_query;
+static PFNGLENDQUERYPROC end_query;
+static PFNGLGETQUERYIVPROC get_queryiv;
+static PFNGLGETQUERYOBJECTUIVPROC get_query_objectuiv;
+static GLuint occlusion_query;
+
+static void quad(float x0, float y0, float x1, float y1, float z)
+{
+    glBegin(GL_QUADS);
+    glVertex3f(x0, y0, z); glVertex3f(x1, y0, z); glVertex3f(x1, y1, z); glVertex3f(x0, y1, z);
+    glEnd();
+}
+
+static void count_begin(void) { begin_query(GL_SAMPLES_PASSED, occlusion_query); }
+static void count_end(const char *key)
+{
+    end_query(GL_SAMPLES_PASSED);
+    GLuint n = 0;
+    get_query_objectuiv(occlusion_query, GL_QUERY_RESULT, &n);
+    float v = (float)n;
+    put(key, 1, &v);
+}
+
+static void occlusion(void)
+{
+    gen_queries = (PFNGLGENQUERIESPROC)OSMesaGetProcAddress("glGenQueries");
+    delete_queries = (PFNGLDELETEQUERIESPROC)OSMesaGetProcAddress("glDeleteQueries");
+    begin_query = (PFNGLBEGINQUERYPROC)OSMesaGetProcAddress("glBeginQuery");
+    end_query = (PFNGLENDQUERYPROC)OSMesaGetProcAddress("glEndQuery");
+    get_queryiv = (PFNGLGETQUERYIVPROC)OSMesaGetProcAddress("glGetQueryiv");
+    get_query_objectuiv = (PFNGLGETQUERYOBJECTUIVPROC)OSMesaGetProcAddress("glGetQueryObjectuiv");
+    if (!gen_queries || !delete_queries || !begin_query || !end_query || !get_queryiv || !get_query_objectuiv) {
+        printf("occlusion.entry_points missing\n");
+        return;
+    }
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, 32, 0, 32, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glDisable(GL_LIGHTING);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    gen_queries(1, &occlusion_query);
+    GLint bits = 0;
+    get_queryiv(GL_SAMPLES_PASSED, GL_QUERY_COUNTER_BITS, &bits);
+    float b = (float)bits;
+    put("occlusion.counter_bits", 1, &b);
+    count_begin(); quad(2, 3, 12, 9, 0); count_end("occlusion.quad");
+    glEnable(GL_DEPTH_TEST);
+    quad(8, 0, 32, 6, 0.5f);
+    count_begin(); quad(2, 3, 12, 9, 0); count_end("occlusion.half_occluded");
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glDepthMask(GL_FALSE);
+    count_begin(); quad(0, 0, 32, 32, -0.5f); count_end("occlusion.masked");
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_DEPTH_TEST);
+    count_begin(); glBegin(GL_LINES); glVertex2f(1, 20.5f); glVertex2f(30, 20.5f); glEnd(); count_end("occlusion.line");
+    glPointSize(3);
+    count_begin(); glBegin(GL_POINTS); glVertex2f(5.5f, 25.5f); glVertex2f(0.5f, 0.5f); glEnd(); count_end("occlusion.points");
+    glPointSize(1);
+    static const GLubyte bits8[8] = { 0xf0, 0x0f, 0xf0, 0x0f, 0xf0, 0x0f, 0xf0, 0x0f };
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glRasterPos2i(20, 20);
+    count_begin(); glBitmap(8, 8, 0, 0, 0, 0, bits8); count_end("occlusion.bitmap");
+    static GLubyte image[6 * 4 * 4];
+    memset(image, 0x80, sizeof image);
+    glRasterPos2i(3, 25);
+    count_begin(); glDrawPixels(6, 4, GL_RGBA, GL_UNSIGNED_BYTE, image); count_end("occlusion.draw_pixels");
+    count_begin(); glCopyPixels(0, 0, 5, 5, GL_COLOR); count_end("occlusion.copy_pixels");
+    count_begin(); glClear(GL_COLOR_BUFFER_BIT); count_end("occlusion.clear");
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    quad(0, 0, 16, 32, 0);
+    glStencilFunc(GL_EQUAL, 1, 0xff);
+    count_begin(); quad(10, 10, 20, 20, 0); count_end("occlusion.stencil");
+    glDisable(GL_STENCIL_TEST);
+    glEnable(GL_ALPHA_TEST);
+    glAlphaFunc(GL_GREATER, 0.5f);
+    glColor4f(1, 1, 1, 0.25f);
+    count_begin(); quad(10, 10, 20, 20, 0); count_end("occlusion.alpha");
+    glDisable(GL_ALPHA_TEST);
+    glColor4f(1, 1, 1, 1);
+    /* errors */
+    end_query(GL_SAMPLES_PASSED); err("error.query_end_inactive");
+    begin_query(GL_SAMPLES_PASSED, 0); err("error.query_begin_zero");
+    begin_query(GL_SAMPLES_PASSED + 1, occlusion_query); err("error.query_begin_bad_target");
+    count_begin(); err("error.query_begin");
+    count_begin(); err("error.query_begin_active");
+    GLuint other = 0;
+    gen_queries(1, &other); err("error.query_gen_active");
+    delete_queries(1, &other); err("error.query_delete_active");
+    get_query_objectuiv(occlusion_query, GL_QUERY_RESULT, &other); err("error.query_result_active");
+    end_query(GL_SAMPLES_PASSED); err("error.query_end");
+    get_query_objectuiv(occlusion_query, GL_QUERY_RESULT + 2, &other); err("error.query_result_bad_pname");
+    get_queryiv(GL_SAMPLES_PASSED, GL_QUERY_RESULT, &bits); err("error.query_iv_bad_pname");
+    delete_queries(1, &occlusion_query);
+    get_query_objectuiv(occlusion_query, GL_QUERY_RESULT, &other); err("error.query_result_deleted");
+    glDisable(GL_DEPTH_TEST);
+}
+
 int main(void)
 {
     static unsigned char buf[32 * 32 * 4];
@@ -445,6 +552,7 @@ int main(void)
     state_setters();
     errors();
     lit();
+    occlusion();
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
     return 0;

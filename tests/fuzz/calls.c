@@ -662,6 +662,70 @@ static void call_glPrioritizeTextures(struct fz *f)
     glPrioritizeTextures(n, names, fz_in(f, fz_n(n), FZ_FLOAT));
 }
 
+/* Occlusion queries: mostly the one target, small names (so that a
+ * session begins, ends, reads and deletes the same queries) and the
+ * names' own pnames. Not in the careful run, whose enums are GL 1.4's. */
+static GLenum fz_query_target(struct fz *f)
+{
+    unsigned b = fz_byte(f);
+    return b < 192 && !f->opt->safe ? GL_SAMPLES_PASSED : fz_enum(f);
+}
+static GLuint fz_query_name(struct fz *f)
+{
+    unsigned b = fz_byte(f);
+    return b < 224 ? b % 8 : (GLuint)fz_int(f);
+}
+static GLenum fz_query_pname(struct fz *f, GLenum a, GLenum b)
+{
+    unsigned c = fz_byte(f);
+    return c < 96 && !f->opt->safe ? a : c < 192 && !f->opt->safe ? b : fz_enum(f);
+}
+static GLuint *fz_query_names(struct fz *f, GLsizei n)
+{
+    if (fz_null(f))
+        return NULL;
+    GLuint *v = fz_block(f, (size_t)fz_n(n) * sizeof *v, 0);
+    for (long i = 0; i < fz_n(n); i++) v[i] = fz_query_name(f);
+    return v;
+}
+#define FZ_QUERY_CALLS(S)                                                                                           \
+    static void call_glGenQueries##S(struct fz *f)                                                                  \
+    {                                                                                                               \
+        GLsizei n = fz_count(f);                                                                                    \
+        glGenQueries##S(n, fz_out(f, fz_n(n), FZ_UINT));                                                            \
+    }                                                                                                               \
+    static void call_glDeleteQueries##S(struct fz *f)                                                               \
+    {                                                                                                               \
+        GLsizei n = fz_count(f);                                                                                    \
+        glDeleteQueries##S(n, fz_query_names(f, n));                                                                \
+    }                                                                                                               \
+    static void call_glIsQuery##S(struct fz *f) { fz_result(f, glIsQuery##S(fz_query_name(f))); }                   \
+    static void call_glBeginQuery##S(struct fz *f)                                                                  \
+    {                                                                                                               \
+        GLenum target = fz_query_target(f);                                                                         \
+        glBeginQuery##S(target, fz_query_name(f));                                                                  \
+    }                                                                                                               \
+    static void call_glEndQuery##S(struct fz *f) { glEndQuery##S(fz_query_target(f)); }                             \
+    static void call_glGetQueryiv##S(struct fz *f)                                                                  \
+    {                                                                                                               \
+        GLenum target = fz_query_target(f), pname = fz_query_pname(f, GL_CURRENT_QUERY, GL_QUERY_COUNTER_BITS);     \
+        glGetQueryiv##S(target, pname, fz_out(f, 1, FZ_INT));                                                       \
+    }                                                                                                               \
+    static void call_glGetQueryObjectiv##S(struct fz *f)                                                            \
+    {                                                                                                               \
+        GLuint id = fz_query_name(f);                                                                               \
+        GLenum pname = fz_query_pname(f, GL_QUERY_RESULT, GL_QUERY_RESULT_AVAILABLE);                               \
+        glGetQueryObjectiv##S(id, pname, fz_out(f, 1, FZ_INT));                                                     \
+    }                                                                                                               \
+    static void call_glGetQueryObjectuiv##S(struct fz *f)                                                           \
+    {                                                                                                               \
+        GLuint id = fz_query_name(f);                                                                               \
+        GLenum pname = fz_query_pname(f, GL_QUERY_RESULT, GL_QUERY_RESULT_AVAILABLE);                               \
+        glGetQueryObjectuiv##S(id, pname, fz_out(f, 1, FZ_UINT));                                                   \
+    }
+FZ_QUERY_CALLS()
+FZ_QUERY_CALLS(ARB)
+
 /* Feedback and selection: the buffer stays the library's until the mode
  * ends, so it lives as long as the session. */
 static void call_glFeedbackBuffer(struct fz *f)

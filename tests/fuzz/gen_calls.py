@@ -34,6 +34,9 @@ glTexImage3DEXT glTexSubImage1D glTexSubImage2D glTexSubImage3D glTexSubImage3DE
 glVertexPointerEXT glArrayElement glArrayElementEXT glGenLists glDeleteLists
 glDebugMessageCallback glDebugMessageControl glDebugMessageInsert glPushDebugGroup glGetDebugMessageLog
 glObjectLabel glGetObjectLabel glObjectPtrLabel glGetObjectPtrLabel
+glGenQueries glGenQueriesARB glDeleteQueries glDeleteQueriesARB glBeginQuery glBeginQueryARB glEndQuery
+glEndQueryARB glGetQueryiv glGetQueryivARB glGetQueryObjectiv glGetQueryObjectivARB glGetQueryObjectuiv
+glGetQueryObjectuivARB glIsQuery glIsQueryARB
 """.split())
 
 SCALAR = {

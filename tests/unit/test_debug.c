@@ -549,8 +549,24 @@ static void test_labels(void)
     glDeleteLists(l, 2);
     glGetObjectLabel(GL_DISPLAY_LIST, l, sizeof buf, &len, buf);
     CHECK_ERROR(GL_INVALID_VALUE);
+    /* a query: a generated name is no query object until its first
+     * glBeginQuery (4.1.7), and a deleted one none again */
+    GLuint query;
+    glGenQueries(1, &query);
+    glObjectLabel(GL_QUERY, query, -1, "early");
+    CHECK_ERROR(GL_INVALID_VALUE);
+    glBeginQuery(GL_SAMPLES_PASSED, query);
+    glEndQuery(GL_SAMPLES_PASSED);
+    glObjectLabel(GL_QUERY, query, -1, "occluded");
+    CHECK_ERROR(GL_NO_ERROR);
+    len = -1;
+    glGetObjectLabel(GL_QUERY, query, sizeof buf, &len, buf);
+    CHECK(strcmp(buf, "occluded") == 0 && len == 8, "query labelled: %s (%d)", buf, (int)len);
+    glDeleteQueries(1, &query);
+    glGetObjectLabel(GL_QUERY, query, sizeof buf, &len, buf);
+    CHECK_ERROR(GL_INVALID_VALUE);
     /* the identifiers of objects ilumina does not have: no name names one */
-    static const GLenum none[] = { GL_BUFFER, GL_SHADER, GL_PROGRAM, GL_VERTEX_ARRAY, GL_QUERY, GL_TRANSFORM_FEEDBACK,
+    static const GLenum none[] = { GL_BUFFER, GL_SHADER, GL_PROGRAM, GL_VERTEX_ARRAY, GL_TRANSFORM_FEEDBACK,
                                    GL_SAMPLER, GL_RENDERBUFFER, GL_FRAMEBUFFER };
     for (unsigned i = 0; i < sizeof none / sizeof none[0]; i++) {
         glObjectLabel(none[i], 1, -1, "x");

@@ -232,7 +232,7 @@ int main(void)
           strstr(ext, "GL_ARB_multitexture") && strstr(ext, "GL_ARB_texture_env_combine") &&
           strstr(ext, "GL_ARB_depth_texture") && strstr(ext, "GL_EXT_fog_coord") &&
           !strstr(ext, "compression") && !strstr(ext, "multisample") && !strstr(ext, "buffer_object") &&
-          !strstr(ext, "occlusion"), "extensions: %s", ext ? ext : "");
+          strstr(ext, "GL_ARB_occlusion_query"), "extensions: %s", ext ? ext : "");
     /* each claimed extension's entry points resolve */
     static const struct { const char *ext, *fn; } needs[] = {
         { "GL_ARB_multitexture", "glActiveTextureARB" }, { "GL_ARB_multitexture", "glClientActiveTextureARB" },
@@ -242,6 +242,10 @@ int main(void)
         { "GL_EXT_vertex_array", "glColorPointerEXT" }, { "GL_EXT_fog_coord", "glFogCoordfEXT" },
         { "GL_EXT_fog_coord", "glFogCoordPointerEXT" }, { "GL_ARB_point_parameters", "glPointParameterfvARB" },
         { "GL_EXT_point_parameters", "glPointParameterfEXT" }, { "GL_EXT_blend_equation_separate", "glBlendEquationSeparateEXT" },
+        { "GL_ARB_occlusion_query", "glGenQueriesARB" }, { "GL_ARB_occlusion_query", "glDeleteQueriesARB" },
+        { "GL_ARB_occlusion_query", "glIsQueryARB" }, { "GL_ARB_occlusion_query", "glBeginQueryARB" },
+        { "GL_ARB_occlusion_query", "glEndQueryARB" }, { "GL_ARB_occlusion_query", "glGetQueryivARB" },
+        { "GL_ARB_occlusion_query", "glGetQueryObjectivARB" }, { "GL_ARB_occlusion_query", "glGetQueryObjectuivARB" },
     };
     for (unsigned i = 0; i < sizeof needs / sizeof needs[0]; i++)
         CHECK(!ext || !strstr(ext, needs[i].ext) || OSMesaGetProcAddress(needs[i].fn), "%s without %s", needs[i].ext, needs[i].fn);

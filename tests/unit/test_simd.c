@@ -257,15 +257,18 @@ int main(void)
             static uint32_t dref[SPAN], dgot[SPAN];
             static uint8_t cref[SPAN * 4], cgot[SPAN * 4];
             span_buffers(n, dref, dgot, cref, cgot);
-            written += scalar_constant_span(&p, dref, cref, 0, n, w1, w2, le);
-            int64_t done = plain_span_constant_avx2(&p, dgot, cgot, n, w1, w2, le);
+            long want = scalar_constant_span(&p, dref, cref, 0, n, w1, w2, le);
+            written += want;
+            uint64_t passed = 7; /* added to: the span's passes come on top */
+            int64_t done = plain_span_constant_avx2(&p, dgot, cgot, n, w1, w2, le, &passed);
             CHECK(done == n, "span of %lld: %lld done", (long long)n, (long long)done);
-            scalar_constant_span(&p, dgot, cgot, done, n, w1, w2, le); /* the rest, as the caller does it */
+            /* the rest, as the caller does it */
+            passed += (uint64_t)scalar_constant_span(&p, dgot, cgot, done, n, w1, w2, le);
             spans++;
-            if (memcmp(dref, dgot, (size_t)n * 4) || memcmp(cref, cgot, (size_t)n * 4))
+            if (memcmp(dref, dgot, (size_t)n * 4) || memcmp(cref, cgot, (size_t)n * 4) || passed != 7 + (uint64_t)want)
                 bad++;
         }
-        CHECK(bad == 0, "avx2 depth span: %ld of %ld spans differ", bad, spans);
+        CHECK(bad == 0, "avx2 depth span: %ld of %ld spans differ (pixels or fragments passed)", bad, spans);
         printf("avx2 depth span: %ld spans (%ld fragments written), %ld differ from scalar\n", spans, written, bad);
         bad = spans = written = 0;
         for (int trial = 0; trial < 3000; trial++) { /* interpolated colours, with and without the depth test */
@@ -297,7 +300,8 @@ int main(void)
             static uint32_t dref[SPAN], dgot[SPAN];
             static uint8_t cref[SPAN * 4], cgot[SPAN * 4];
             span_buffers(n, dref, dgot, cref, cgot);
-            int64_t done = plain_span_smooth_avx2(&p, depth ? dgot : NULL, cgot, n, w0, w1, w2, le, bgra);
+            uint64_t passed = 0, want = 0;
+            int64_t done = plain_span_smooth_avx2(&p, depth ? dgot : NULL, cgot, n, w0, w1, w2, le, bgra, &passed);
             for (int64_t j = 0; j < n; j++) { /* the scalar steps (for the rest, as the caller does them) */
                 uint32_t *dd = j < done ? dref : dgot;
                 uint8_t *cc = j < done ? cref : cgot;
@@ -318,8 +322,10 @@ int main(void)
                 }
                 uint8_t o[4] = { bgra ? px[2] : px[0], px[1], bgra ? px[0] : px[2], px[3] };
                 memcpy(cc + 4 * j, o, 4);
-                if (j < done)
+                if (j < done) {
                     written++;
+                    want++; /* the fragments that passed (all of them without the depth test) */
+                }
             }
             /* the reference did the vector part's pixels in dref/cref, the rest in dgot/cgot: merge */
             for (int64_t j = done; j < n; j++) {
@@ -328,10 +334,10 @@ int main(void)
             }
             spans++;
             CHECK(done == n, "smooth span of %lld: %lld done", (long long)n, (long long)done);
-            if (memcmp(dref, dgot, (size_t)n * 4) || memcmp(cref, cgot, (size_t)n * 4))
+            if (memcmp(dref, dgot, (size_t)n * 4) || memcmp(cref, cgot, (size_t)n * 4) || passed != want)
                 bad++;
         }
-        CHECK(bad == 0, "avx2 smooth span: %ld of %ld spans differ", bad, spans);
+        CHECK(bad == 0, "avx2 smooth span: %ld of %ld spans differ (pixels or fragments passed)", bad, spans);
         printf("avx2 smooth span: %ld spans (%ld fragments written), %ld differ from scalar\n", spans, written, bad);
         /* the narrow spans: random edges through a box of at most 8
          * columns, many of them through pixel centres (vertices on the
