@@ -499,17 +499,18 @@ static void draw_squares(void)
     glEnd();
 }
 
-/* A grid of 128 x 100 cells of 2 x 2 pixels, two triangles each, over
- * the whole window: 76800 vertices from arrays, walked by every thread at
- * once. Every pixel is covered exactly once (the top-left rule). */
-enum { GX = 128, GY = 100 };
+/* A grid of 64 x 50 cells of 4 x 4 pixels, two triangles each, over the
+ * whole window: 19200 vertices from arrays (8192 and more are walked by
+ * every thread at once). Every pixel is covered exactly once (the top-left
+ * rule). */
+enum { GX = 64, GY = 50 };
 static GLfloat grid[GX * GY * 6 * 3];
 static void make_grid(float z)
 {
     long k = 0;
     for (int j = 0; j < GY; j++)
         for (int i = 0; i < GX; i++) {
-            float x0 = 2.0f * (float)i, y0 = 2.0f * (float)j, x1 = x0 + 2, y1 = y0 + 2;
+            float x0 = 4.0f * (float)i, y0 = 4.0f * (float)j, x1 = x0 + 4, y1 = y0 + 4;
             const float v[6][2] = { { x0, y0 }, { x1, y0 }, { x1, y1 }, { x0, y0 }, { x1, y1 }, { x0, y1 } };
             for (int n = 0; n < 6; n++) {
                 grid[k++] = v[n][0];
