@@ -37,6 +37,9 @@ glObjectLabel glGetObjectLabel glObjectPtrLabel glGetObjectPtrLabel
 glGenBuffers glGenBuffersARB glDeleteBuffers glDeleteBuffersARB glBindBuffer glBindBufferARB
 glBufferData glBufferDataARB glBufferSubData glBufferSubDataARB glGetBufferSubData glGetBufferSubDataARB
 glMapBuffer glMapBufferARB glGetBufferPointerv glGetBufferPointervARB
+glGenQueries glGenQueriesARB glDeleteQueries glDeleteQueriesARB glBeginQuery glBeginQueryARB glEndQuery
+glEndQueryARB glGetQueryiv glGetQueryivARB glGetQueryObjectiv glGetQueryObjectivARB glGetQueryObjectuiv
+glGetQueryObjectuivARB glIsQuery glIsQueryARB
 """.split())
 
 SCALAR = {
