@@ -61,6 +61,7 @@ add_library(ilumina_objs OBJECT
   api/attrib.c
   api/clear.c
   api/drawbuffer.c
+  api/fbo.c
   api/fragops.c
   api/accum.c
   api/fog.c

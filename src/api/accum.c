@@ -9,6 +9,8 @@
  * writing draw_planes. */
 #include "api/api.h"
 
+#include "api/fbo.h"
+
 #include "api/lists.h"
 #include "core/math.h"
 #include "explain/explain.h"
@@ -80,8 +82,10 @@ void il_glAccum(GLenum op, GLfloat value)
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
+    if (fbo_draw_error(ctx) || fbo_read_error(ctx))
+        return;
     const struct il_plane *accum = &ctx->draw_fb->accum;
-    if (!accum->bits) {
+    if (!accum->bits) { /* framebuffer objects have none */
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }

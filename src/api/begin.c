@@ -6,6 +6,8 @@
  * display lists draw through begin_primitive/end_primitive. */
 #include "api/api.h"
 
+#include "api/fbo.h"
+
 #include "api/lists.h"
 
 #include "vertex/batch.h"
@@ -18,6 +20,8 @@ int begin_primitive(struct il_context *ctx, GLenum mode)
         il_error(ctx, GL_INVALID_ENUM);
         return 0;
     }
+    if (fbo_draw_error(ctx)) /* an incomplete framebuffer object */
+        return 0;
     validate_draw(ctx);
     ctx->in_begin = GL_TRUE;
     ctx->begin_mode = mode;

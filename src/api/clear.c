@@ -8,6 +8,8 @@
  * presentation of a single-buffered window (platform/glx.c). */
 #include "api/api.h"
 
+#include "api/fbo.h"
+
 #include "api/lists.h"
 
 #include "core/math.h"
@@ -108,6 +110,8 @@ void il_glClear(GLbitfield mask)
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
+    if (fbo_draw_error(ctx))
+        return;
     struct il_rect r = raster_bounds(ctx);
     if (!framebuffer_ready(ctx->draw_fb) || r.x0 >= r.x1 || r.y0 >= r.y1)
         return;

@@ -7,9 +7,16 @@
  * buffered, a back one; no right buffers (no stereo) and no aux buffers.
  * Naming only buffers that do not exist is INVALID_OPERATION. A context
  * made for a double-buffered config may later draw to a single-buffered
- * drawable; then BACK means the front buffer, the only one there is. */
+ * drawable; then BACK means the front buffer, the only one there is.
+ *
+ * A framebuffer object (api/fbo.h) has colour attachments instead:
+ * COLOR_ATTACHMENTi is its color[i] plane, and DRAW_BUFFER and READ_BUFFER
+ * name one of them or NONE (EXT_framebuffer_object 4.2.1, 4.3.2); the
+ * window system's buffers are INVALID_OPERATION there, as the attachments
+ * are on framebuffer 0. */
 #include "api/api.h"
 
+#include "api/fbo.h"
 #include "api/lists.h"
 
 enum { BUF_FRONT = 1, BUF_BACK = 2 };
@@ -59,17 +66,56 @@ static void planes_take(struct il_planes *p, const struct il_framebuffer *fb, co
     p->stencil = fb->stencil.data;
 }
 
+/* An object's colour plane a DRAW_BUFFER or READ_BUFFER names, or NULL. */
+static const struct il_plane *attachment_plane(const struct il_framebuffer *fb, GLenum mode)
+{
+    int i = fbo_color_index(mode);
+    return i >= 0 && i < IL_MAX_COLOR_ATTACHMENTS ? &fb->color[i] : NULL;
+}
+
 void framebuffer_select(struct il_context *ctx)
 {
-    const struct il_framebuffer *dfb = ctx->draw_fb, *rfb = ctx->read_fb;
+    struct il_framebuffer *dfb = ctx->draw_fb, *rfb = ctx->read_fb;
+    if (dfb->name)
+        fbo_refresh(ctx, dfb);
+    if (rfb->name && rfb != dfb)
+        fbo_refresh(ctx, rfb);
+    if (dfb->name || rfb->name) {
+        const struct il_plane *d = dfb->name ? attachment_plane(dfb, ctx->s.color.draw_buffer) : NULL;
+        const struct il_plane *r = rfb->name ? attachment_plane(rfb, ctx->s.pixel.read_buffer) : NULL;
+        if (dfb->name)
+            planes_take(&ctx->draw_planes, dfb, d ? d : &dfb->color[0], d ? d->data : NULL, NULL);
+        if (rfb->name)
+            planes_take(&ctx->read_planes, rfb, r ? r : &rfb->color[0], r ? r->data : NULL, NULL);
+        if (dfb->name && rfb->name) {
+            ctx->new_state |= IL_NEW_RASTER;
+            return;
+        }
+    }
     int draw = buffers_named(ctx->s.color.draw_buffer);
     int read = buffers_named(ctx->s.pixel.read_buffer);
-    const struct il_plane *first = plane_of(dfb, draw > 0 && !(draw & BUF_FRONT) ? BUF_BACK : BUF_FRONT);
-    void *also = draw == (BUF_FRONT | BUF_BACK) ? dfb->color[IL_FB_BACK].data : NULL;
-    planes_take(&ctx->draw_planes, dfb, first, draw > 0 ? first->data : NULL, also);
-    const struct il_plane *source = plane_of(rfb, read > 0 ? read : BUF_FRONT);
-    planes_take(&ctx->read_planes, rfb, source, source->data, NULL);
+    if (!dfb->name) {
+        const struct il_plane *first = plane_of(dfb, draw > 0 && !(draw & BUF_FRONT) ? BUF_BACK : BUF_FRONT);
+        void *also = draw == (BUF_FRONT | BUF_BACK) ? dfb->color[IL_FB_BACK].data : NULL;
+        planes_take(&ctx->draw_planes, dfb, first, draw > 0 ? first->data : NULL, also);
+    }
+    if (!rfb->name) {
+        const struct il_plane *source = plane_of(rfb, read > 0 ? read : BUF_FRONT);
+        planes_take(&ctx->read_planes, rfb, source, source->data, NULL);
+    }
     ctx->new_state |= IL_NEW_RASTER; /* the window systems call it too, with triangles queued */
+}
+
+/* A buffer of a framebuffer object (or NONE, none_ok): 0 if accepted,
+ * else the error. */
+static GLenum object_buffer_error(GLenum mode, int none_ok)
+{
+    int i = fbo_color_index(mode);
+    if (i >= 0)
+        return i < IL_MAX_COLOR_ATTACHMENTS ? 0 : GL_INVALID_OPERATION;
+    if (mode == GL_NONE)
+        return none_ok ? 0 : GL_INVALID_ENUM;
+    return buffers_named(mode) < 0 ? GL_INVALID_ENUM : GL_INVALID_OPERATION;
 }
 
 void il_glDrawBuffer(GLenum mode)
@@ -77,6 +123,20 @@ void il_glDrawBuffer(GLenum mode)
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
     int bufs = buffers_named(mode);
+    if (ctx->draw_fb->name) {
+        GLenum e = object_buffer_error(mode, 1);
+        if (e)
+            il_error(ctx, e);
+        else {
+            ctx->s.color.draw_buffer = mode;
+            framebuffer_select(ctx);
+        }
+        return;
+    }
+    if (bufs < 0 && fbo_color_index(mode) >= 0) {
+        il_error(ctx, GL_INVALID_OPERATION); /* an attachment of framebuffer 0 */
+        return;
+    }
     if (bufs < 0) {
         il_error(ctx, GL_INVALID_ENUM);
         return;
@@ -94,6 +154,20 @@ void il_glReadBuffer(GLenum mode)
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
     int bufs = buffers_named(mode);
+    if (ctx->read_fb->name) {
+        GLenum e = mode == GL_FRONT_AND_BACK ? GL_INVALID_ENUM : object_buffer_error(mode, 1);
+        if (e)
+            il_error(ctx, e);
+        else {
+            ctx->s.pixel.read_buffer = mode;
+            framebuffer_select(ctx);
+        }
+        return;
+    }
+    if (bufs < 0 && fbo_color_index(mode) >= 0) {
+        il_error(ctx, GL_INVALID_OPERATION); /* an attachment of framebuffer 0 */
+        return;
+    }
     /* NONE and FRONT_AND_BACK are not sources (4.3.2) */
     if (bufs < 0 || mode == GL_NONE || mode == GL_FRONT_AND_BACK) {
         il_error(ctx, GL_INVALID_ENUM);

@@ -5,6 +5,7 @@
  * doubles and says what kind they are. The four glGet*v entry points only
  * convert, by the rules of 6.1.2. */
 #include "api/api.h"
+#include "api/fbo.h"
 #include "api/version.h"
 
 #include "ilumina/ilumina.h"
@@ -263,6 +264,12 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_MAX_TEXTURE_SIZE: v[0] = IL_MAX_TEXTURE_SIZE; return 1;
     case GL_MAX_3D_TEXTURE_SIZE: v[0] = IL_MAX_3D_TEXTURE_SIZE; return 1;
     case GL_MAX_CUBE_MAP_TEXTURE_SIZE: v[0] = IL_MAX_CUBE_MAP_SIZE; return 1;
+    /* EXT_framebuffer_object, EXT_framebuffer_blit's two bindings (api/fbo.c) */
+    case GL_FRAMEBUFFER_BINDING: v[0] = ctx->draw_fb->name; return 1; /* = DRAW_FRAMEBUFFER_BINDING */
+    case GL_READ_FRAMEBUFFER_BINDING: v[0] = ctx->read_fb->name; return 1;
+    case GL_RENDERBUFFER_BINDING: v[0] = ctx->renderbuffer ? ctx->renderbuffer->name : 0; return 1;
+    case GL_MAX_RENDERBUFFER_SIZE: v[0] = IL_MAX_RENDERBUFFER_SIZE; return 1;
+    case GL_MAX_COLOR_ATTACHMENTS: v[0] = IL_MAX_COLOR_ATTACHMENTS; return 1;
     case GL_NUM_COMPRESSED_TEXTURE_FORMATS: v[0] = 0; return 1;
     case GL_SAMPLE_BUFFERS: case GL_SAMPLES: v[0] = 0; return 1;
     case GL_MAX_ELEMENTS_VERTICES: case GL_MAX_ELEMENTS_INDICES: v[0] = 1 << 20; return 1; /* a hint (2.8) */

@@ -10,6 +10,8 @@
  * included) become RGBA through INDEX_SHIFT, INDEX_OFFSET and the I_TO_*
  * maps, as an RGBA context converts them (3.6.5). */
 #include "api/api.h"
+
+#include "api/fbo.h"
 #include "api/pixelformat.h"
 
 #include "core/math.h"
@@ -411,6 +413,8 @@ void il_glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const voi
     }
     if (!il_recording(ctx))
         IL_OUTSIDE_BEGIN_END();
+    if (!il_recording(ctx) && fbo_draw_error(ctx))
+        return;
     if (!pixels || w == 0 || h == 0)
         return;
     float *img = unpack_image(ctx, w, h, format, type, pixels);
@@ -442,6 +446,8 @@ void il_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
+    if (fbo_draw_error(ctx) || fbo_read_error(ctx))
+        return;
     const struct il_planes *fb = &ctx->read_planes;
     if ((type == GL_DEPTH && !fb->depth) || (type == GL_STENCIL && !fb->stencil)) {
         il_error(ctx, GL_INVALID_OPERATION);
@@ -577,6 +583,8 @@ void il_glBitmap(GLsizei w, GLsizei h, GLfloat xorig, GLfloat yorig, GLfloat xmo
     }
     if (!il_recording(ctx))
         IL_OUTSIDE_BEGIN_END();
+    if (!il_recording(ctx) && fbo_draw_error(ctx))
+        return;
     GLubyte *bits = NULL;
     if (bitmap && w > 0 && h > 0) {
         bits = unpack_bitmap(&ctx->client.unpack, w, h, bitmap);

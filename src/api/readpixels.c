@@ -5,6 +5,8 @@
  * packed with the PACK_* modes. Pixels outside the framebuffer are left
  * untouched in the client's memory (4.3.2: their values are undefined). */
 #include "api/api.h"
+
+#include "api/fbo.h"
 #include "api/pixelformat.h"
 
 #include "core/math.h"
@@ -168,6 +170,8 @@ void il_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum for
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
+    if (fbo_read_error(ctx))
+        return;
     const struct il_planes *fb = &ctx->read_planes;
     if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil)) {
         il_error(ctx, GL_INVALID_OPERATION);

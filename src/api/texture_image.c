@@ -12,6 +12,7 @@
  * maps). */
 #include "api/api.h"
 
+#include "api/fbo.h"
 #include "api/lists.h"
 #include "api/pixelformat.h"
 #include "api/texture.h"
@@ -223,6 +224,7 @@ static void define_image(struct il_context *ctx, int t, int face, int proxy, GLi
     if (rgba)
         for (size_t i = 0; i < n; i++)
             texel_store(im->base, rgba + 4 * i, texels + 4 * i);
+    fbo_texture_changed(ctx); /* the image may be attached to a bound framebuffer */
 }
 
 /* ---- GENERATE_MIPMAP (GL 1.4, 3.8.8) ---- */
@@ -293,6 +295,7 @@ static void generate_mipmaps(struct il_context *ctx, struct il_texobj *o, int t,
         dst->internal_format = internal;
         dst->base = basefmt;
         dst->texels = texels;
+        fbo_texture_changed(ctx);
     }
 }
 
@@ -303,6 +306,37 @@ static void image_changed(struct il_context *ctx, int t, int face, GLint level)
     struct il_texobj *o = ctx->bound[ctx->s.texture.active][t];
     if (o->p.generate_mipmap && level == o->p.base_level)
         generate_mipmaps(ctx, o, t, face);
+}
+
+/* glGenerateMipmap (EXT_framebuffer_object; GL 3.0 3.8.8): the levels
+ * below the base of the bound object's every face, as GENERATE_MIPMAP
+ * makes them; a cube map's six base images must agree (cube complete). */
+void il_glGenerateMipmap(GLenum target)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    int t = texture_target_index(target);
+    if (t < 0) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    struct il_texobj *o = ctx->bound[ctx->s.texture.active][t];
+    int faces = t == IL_TEX_CUBE ? 6 : 1, base = o->p.base_level;
+    if (t == IL_TEX_CUBE && base < IL_MAX_CUBE_LEVELS) {
+        const struct il_teximage *a = &o->image[0][base];
+        for (int f = 0; f < 6; f++) {
+            const struct il_teximage *b = &o->image[f][base];
+            if (!b->texels || b->width != a->width || b->height != a->height || b->width != b->height ||
+                b->internal_format != a->internal_format || b->border != a->border) {
+                il_error(ctx, GL_INVALID_OPERATION);
+                return;
+            }
+        }
+    }
+    if (base >= texture_max_levels(t))
+        return;
+    for (int f = 0; f < faces; f++)
+        generate_mipmaps(ctx, o, t, f);
 }
 
 /* ---- glTexImage (3.8.1) ---- */
@@ -568,6 +602,8 @@ static float *read_rect(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLs
  * buffer (INVALID_OPERATION); NULL with the error recorded. */
 static float *read_for_copy(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLsizei h, int depth)
 {
+    if (fbo_read_error(ctx)) /* an incomplete framebuffer object */
+        return NULL;
     if (depth && !ctx->read_planes.depth) {
         il_error(ctx, GL_INVALID_OPERATION);
         return NULL;

@@ -9,6 +9,7 @@
  * the rasterizer's, which asks it before each draw (raster/texture.c). */
 #include "api/api.h"
 
+#include "api/fbo.h"
 #include "api/lists.h"
 #include "api/texture.h"
 #include "core/math.h"
@@ -171,6 +172,7 @@ void il_glDeleteTextures(GLsizei n, const GLuint *names)
             for (int t = 0; t < IL_TEX_TARGETS; t++)
                 if (ctx->bound[u][t] == o)
                     bind(ctx, u, t, &ctx->default_texture[t]);
+        fbo_texture_deleted(ctx, o); /* and it is detached from the bound framebuffers */
         names_remove(texture_names(ctx), names[i]);
     }
     names_unlock(texture_names(ctx));

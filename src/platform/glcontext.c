@@ -2,6 +2,7 @@
 #include "platform/glcontext.h"
 
 #include "api/api.h"
+#include "api/fbo.h"
 #include "api/texture.h"
 #include "explain/explain.h"
 #include "raster/raster.h"
@@ -14,6 +15,8 @@
 static const struct il_names_kind *const name_kinds[IL_NAMES_COUNT] = {
     [IL_NAMES_LISTS] = &list_kind,
     [IL_NAMES_TEXTURES] = &texture_kind,
+    [IL_NAMES_RENDERBUFFERS] = &renderbuffer_kind,
+    [IL_NAMES_FRAMEBUFFERS] = &framebuffer_kind,
 };
 
 int gl_context_setup(struct il_context *ctx, struct il_context *share)
@@ -49,6 +52,7 @@ void gl_context_teardown(struct il_context *ctx)
     free(ctx->winsys_fb.accum.data); /* the context's (state/framebuffer.h) */
     ctx->winsys_fb.accum.data = NULL;
     lists_context_end(ctx);
+    fbo_context_end(ctx);
     eval_free_maps(ctx);
     texture_context_end(ctx);
     debug_free(&ctx->debug);

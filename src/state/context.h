@@ -516,6 +516,7 @@ struct il_sink;
 struct il_tri_queue;
 struct il_explain;
 struct il_list;
+struct il_renderbuffer;
 struct il_context;
 
 /* What the window system (platform/) does when GL asks: OSMesa has nothing
@@ -609,7 +610,8 @@ struct il_context {
      * the planes selected from them, which everything that touches pixels
      * reads (framebuffer_select keeps them). */
     struct il_framebuffer winsys_fb;
-    struct il_framebuffer *draw_fb, *read_fb;
+    struct il_framebuffer *draw_fb, *read_fb; /* an object's binding holds a reference (api/fbo.c) */
+    struct il_renderbuffer *renderbuffer;    /* RENDERBUFFER_BINDING's object, or NULL (a reference) */
     struct il_planes draw_planes, read_planes;
     GLboolean ever_current;                  /* viewport/scissor set on first bind */
     GLboolean doublebuffer;                  /* GL_DOUBLEBUFFER */

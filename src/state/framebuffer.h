@@ -6,7 +6,7 @@
  * the accumulation buffer. The context holds two pointers, draw_fb and
  * read_fb (GL 3.0's DRAW_FRAMEBUFFER and READ_FRAMEBUFFER). Both point at
  * framebuffer 0, the window system's (il_context.winsys_fb), whose planes
- * the platform layer provides; a framebuffer object (issue 12) will be
+ * the platform layer provides, or at a framebuffer object (api/fbo.h):
  * one more struct il_framebuffer whose planes are its attachments.
  *
  * glDrawBuffer and glReadBuffer name planes of the bound framebuffers;
@@ -45,8 +45,9 @@
  * Nothing below platform/ frees a plane's memory except the accumulation
  * buffer's. A GLX context let go keeps pointers into its last surface,
  * which may then be freed: framebuffer 0's planes are read only while the
- * context is current, and binding it again replaces them. A framebuffer object's attachments will belong to their
- * renderbuffers and textures (names module), not to the framebuffer. */
+ * context is current, and binding it again replaces them. A framebuffer object's planes belong to its attached
+ * renderbuffers and textures (names module), not to the framebuffer: each
+ * attachment holds a reference to its object (api/fbo.c). */
 #ifndef IL_STATE_FRAMEBUFFER_H
 #define IL_STATE_FRAMEBUFFER_H
 
@@ -77,8 +78,8 @@ struct il_plane {
 
 /* The colour planes. Framebuffer 0 has FRONT_LEFT always and BACK_LEFT
  * when double-buffered (no stereo, no aux buffers); an object's colour
- * attachments (COLOR_ATTACHMENT0...) will follow them in the array. */
-enum il_color_plane { IL_FB_FRONT, IL_FB_BACK, IL_FB_COLOR_PLANES };
+ * attachment COLOR_ATTACHMENTi is color[i] (api/fbo.h: four of them). */
+enum il_color_plane { IL_FB_FRONT, IL_FB_BACK, IL_FB_COLOR_PLANES = 4 };
 
 struct il_framebuffer {
     GLuint name;                   /* 0: the window system's */
@@ -86,6 +87,12 @@ struct il_framebuffer {
                                     * completeness asks the same of objects) */
     struct il_plane color[IL_FB_COLOR_PLANES];
     struct il_plane depth, stencil, accum;
+    int complete;                  /* an object's completeness (api/fbo.c's fbo_refresh) */
+    /* DRAW_BUFFER and READ_BUFFER are each framebuffer's own (EXT_framebuffer_object):
+     * the bound draw framebuffer's is ctx->s.color.draw_buffer, the bound read
+     * framebuffer's ctx->s.pixel.read_buffer; these hold the values of one not
+     * bound, given back when it is bound again (api/fbo.c) */
+    GLenum draw_buffer, read_buffer;
 };
 
 /* The planes a draw writes or a read reads, copied by framebuffer_select
@@ -107,11 +114,11 @@ struct il_planes {
 };
 
 /* Whether a framebuffer has pixels: framebuffer 0 once the platform has
- * bound a buffer. Draws, clears and reads of one without do nothing; an
- * object will ask its completeness here (EXT_framebuffer_object 4.4.4). */
+ * bound a buffer, an object when it is complete (EXT_framebuffer_object
+ * 4.4.4). Draws, clears and reads of one without do nothing. */
 static inline int framebuffer_ready(const struct il_framebuffer *fb)
 {
-    return fb->color[IL_FB_FRONT].data != NULL;
+    return fb->name ? fb->complete : fb->color[IL_FB_FRONT].data != NULL;
 }
 
 #endif

@@ -131,6 +131,8 @@ GLsizei names_generate(struct il_names *ns, GLsizei n, GLuint *names);
 enum il_names_id {
     IL_NAMES_LISTS,     /* display lists (api/lists.c) */
     IL_NAMES_TEXTURES,  /* texture objects (api/texture_object.c) */
+    IL_NAMES_RENDERBUFFERS, /* renderbuffers (api/fbo.c) */
+    IL_NAMES_FRAMEBUFFERS,  /* framebuffer objects (api/fbo.c): attach the two above */
     IL_NAMES_COUNT
 };
 

@@ -248,7 +248,8 @@ static struct model *model_current(void)
 #define E_OVERFLOW 16u
 #define E_UNDERFLOW 32u
 #define E_MEMORY 64u
-#define E_ANY 127u
+#define E_FRAMEBUFFER 128u /* INVALID_FRAMEBUFFER_OPERATION (EXT_framebuffer_object) */
+#define E_ANY 255u
 
 static void fail(const char *fmt, ...) __attribute__((format(printf, 1, 2), noreturn));
 static void fail(const char *fmt, ...)
@@ -277,6 +278,7 @@ static unsigned error_bit(GLenum e)
     case GL_STACK_OVERFLOW: return E_OVERFLOW;
     case GL_STACK_UNDERFLOW: return E_UNDERFLOW;
     case GL_OUT_OF_MEMORY: return E_MEMORY;
+    case GL_INVALID_FRAMEBUFFER_OPERATION: return E_FRAMEBUFFER;
     default: fail("glGetError returned 0x%x, which is not a GL error", e);
     }
 }
@@ -856,6 +858,11 @@ void __wrap_glBegin(GLenum mode)
     unsigned e = read_error();
     if (m->compiling == GL_COMPILE) return;
     unsigned allowed = mode <= GL_POLYGON ? E_NONE : E_ENUM;
+    /* EXT_framebuffer_object: drawing to an incomplete framebuffer object
+     * (the model learns completeness from the library's own answer) */
+    if (allowed == E_NONE && e == E_FRAMEBUFFER &&
+        glCheckFramebufferStatus(GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        allowed = E_FRAMEBUFFER;
     if (!(e & allowed))
         fail("glBegin(0x%x) raised error bit 0x%x, the specification allows 0x%x", mode, e, allowed);
     if (e == E_NONE) m->inside = 1;

@@ -486,6 +486,11 @@ static void call_pixelmap(struct fz *f, enum fz_type t)
     GLenum map = fz_enum(f);
     GLsizei size = fz_int(f);
     long n = size > 0 && size <= 2 * f->max_pixel_map ? size : 1;
+    /* the careful run passes no size past its values, nor a negative one:
+     * Mesa's display lists copy that many values before checking the
+     * size (a crash) */
+    if (f->opt->safe && (size < 0 || size > n))
+        size = (GLsizei)n;
     const void *v = fz_in(f, n, t);
     if (t == FZ_FLOAT) glPixelMapfv(map, size, v);
     else if (t == FZ_UINT) glPixelMapuiv(map, size, v);
@@ -649,6 +654,15 @@ static GLuint *fz_names(struct fz *f, GLsizei n)
 }
 static void call_glGenTextures(struct fz *f) { GLsizei n = fz_count(f); glGenTextures(n, fz_out(f, fz_n(n), FZ_UINT)); }
 static void call_glDeleteTextures(struct fz *f) { GLsizei n = fz_count(f); glDeleteTextures(n, fz_names(f, n)); }
+/* framebuffer objects and renderbuffers: names as for textures, so that
+ * the fuzzer binds, attaches and deletes (also while bound) the same ones */
+#define FZ_GEN_DELETE(Kind) \
+    static void call_glGen##Kind(struct fz *f) { GLsizei n = fz_count(f); glGen##Kind(n, fz_out(f, fz_n(n), FZ_UINT)); } \
+    static void call_glDelete##Kind(struct fz *f) { GLsizei n = fz_count(f); glDelete##Kind(n, fz_names(f, n)); }
+FZ_GEN_DELETE(Renderbuffers)
+FZ_GEN_DELETE(RenderbuffersEXT)
+FZ_GEN_DELETE(Framebuffers)
+FZ_GEN_DELETE(FramebuffersEXT)
 static void call_glAreTexturesResident(struct fz *f)
 {
     GLsizei n = fz_count(f);

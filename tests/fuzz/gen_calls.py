@@ -34,6 +34,8 @@ glTexImage3DEXT glTexSubImage1D glTexSubImage2D glTexSubImage3D glTexSubImage3DE
 glVertexPointerEXT glArrayElement glArrayElementEXT glGenLists glDeleteLists
 glDebugMessageCallback glDebugMessageControl glDebugMessageInsert glPushDebugGroup glGetDebugMessageLog
 glObjectLabel glGetObjectLabel glObjectPtrLabel glGetObjectPtrLabel
+glGenRenderbuffers glGenRenderbuffersEXT glDeleteRenderbuffers glDeleteRenderbuffersEXT
+glGenFramebuffers glGenFramebuffersEXT glDeleteFramebuffers glDeleteFramebuffersEXT
 """.split())
 
 SCALAR = {
