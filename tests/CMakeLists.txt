@@ -254,6 +254,7 @@ if(TARGET probe_mesa)
   add_executable(fbo_mesa unit/test_fbo.c)
   target_include_directories(fbo_mesa PRIVATE ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
   target_link_libraries(fbo_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
+  target_compile_definitions(fbo_mesa PRIVATE FBO_MESA)
   add_test(NAME fbo_mesa COMMAND fbo_mesa mesa)
   set_tests_properties(fbo_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
   # the same scenes, byte for byte, at every thread count and SIMD level

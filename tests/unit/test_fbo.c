@@ -23,6 +23,9 @@
 #include <GL/osmesa.h>
 #include <stdint.h>
 #include <string.h>
+#ifndef FBO_MESA
+#include "ilumina/ilumina.h"
+#endif
 
 #define W 128
 #define H 64
@@ -1023,6 +1026,119 @@ static void test_viewport_kept(void)
     CHECK_ERROR(GL_NO_ERROR);
 }
 
+/* ---- the lighting inspector on an object's pixels ---- */
+
+#ifndef FBO_MESA
+static void test_explain(void)
+{
+    GLuint fb, c = renderbuffer(GL_RGBA8, W, H), d = renderbuffer(GL_DEPTH_COMPONENT24, W, H);
+    glGenFramebuffers(1, &fb);
+    glBindFramebuffer(GL_FRAMEBUFFER, fb);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, d);
+    static const int at[3][2] = { { 64, 30 }, { 20, 50 }, { 100, 10 } };
+    for (int k = 0; k < 3; k++) {
+        int x = at[k][0], y = at[k][1];
+        CHECK(ilumina_explain_pixel(x, y), "ilumina_explain_pixel");
+        draw_scene(0);
+        struct ilumina_explanation e;
+        CHECK(ilumina_explain_get(&e), "ilumina_explain_get");
+        unsigned char px[4];
+        glReadPixels(x, y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        CHECK(e.written && (k > 0 || e.fragments > 0), "pixel (%d, %d) of the object: written %d, %ld fragments", x, y, e.written,
+              e.fragments);
+        CHECK(!memcmp(e.color, px, 4), "pixel (%d, %d): the inspector saw %d %d %d %d, the object holds %d %d %d %d", x,
+              y, e.color[0], e.color[1], e.color[2], e.color[3], px[0], px[1], px[2], px[3]);
+        ilumina_explain_off();
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &fb);
+    GLuint rbs[2] = { c, d };
+    glDeleteRenderbuffers(2, rbs);
+    CHECK_ERROR(GL_NO_ERROR);
+}
+#endif
+
+/* ---- a texture attached and sampled at once: undefined values (4.4.3),
+ * but the draw ends, inside its memory ---- */
+
+static void test_feedback_loop(void)
+{
+    GLuint fb, t = texture2d(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 64, 64);
+    glGenFramebuffers(1, &fb);
+    glBindFramebuffer(GL_FRAMEBUFFER, fb);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
+    CHECK_EQ_INT(status(), GL_FRAMEBUFFER_COMPLETE);
+    glViewport(0, 0, 64, 64);
+    clear_to(0.5f, 0.25f, 1, 1);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glEnable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    for (int i = 0; i < 3; i++) {
+        glBegin(GL_QUADS);
+        glTexCoord2f(-0.3f, -0.2f); glVertex2f(-1, -1);
+        glTexCoord2f(1.4f, 0.1f); glVertex2f(1, -1);
+        glTexCoord2f(1.2f, 1.3f); glVertex2f(1, 1);
+        glTexCoord2f(0.1f, 1.1f); glVertex2f(-1, 1);
+        glEnd();
+    }
+    glDisable(GL_TEXTURE_2D);
+    glFinish();
+    CHECK_ERROR(GL_NO_ERROR);
+    /* deleting the texture while it is attached and bound */
+    glDeleteTextures(1, &t);
+    CHECK_EQ_INT(status(), GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &fb);
+    glViewport(0, 0, W, H);
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
+/* ---- a share group: one context's objects in the other ---- */
+
+static void test_shared(OSMesaContext ctx)
+{
+    OSMesaContext other = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, ctx);
+    CHECK(other != NULL, "a sharing context");
+    if (!other)
+        return;
+    GLuint rb = renderbuffer(GL_RGBA8, 8, 8), fb;
+    glGenFramebuffers(1, &fb);
+    glBindFramebuffer(GL_FRAMEBUFFER, fb);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+    clear_to(0, 1, 0, 1);
+    glFinish();
+    static unsigned char buf2[W * H * 4];
+    CHECK(OSMesaMakeCurrent(other, buf2, GL_UNSIGNED_BYTE, W, H), "OSMesaMakeCurrent");
+    CHECK(glIsRenderbuffer(rb), "the renderbuffer is not shared");
+    CHECK(glIsFramebuffer(fb), "the framebuffer object is not shared (EXT_framebuffer_object shares them)");
+    glBindFramebuffer(GL_FRAMEBUFFER, fb);
+    unsigned char px[4] = { 0 };
+    glReadPixels(3, 3, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK(px[0] == 0 && px[1] == 255 && px[2] == 0, "shared object's pixel %d %d %d", px[0], px[1], px[2]);
+    /* storage remade and the object deleted here, while the first context has it bound */
+    glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 4, 4);
+    glDeleteFramebuffers(1, &fb);
+    glDeleteRenderbuffers(1, &rb);
+    CHECK_ERROR(GL_NO_ERROR);
+    CHECK(OSMesaMakeCurrent(ctx, winbuf, GL_UNSIGNED_BYTE, W, H), "OSMesaMakeCurrent back");
+    /* still bound here, as 4.4.1 says; a draw into its new storage */
+    CHECK_EQ_INT(get_int(GL_FRAMEBUFFER_BINDING), fb);
+    clear_to(1, 0, 0, 1);
+    glReadPixels(3, 3, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK(px[0] == 255 && px[1] == 0, "pixel %d %d after the other context's changes", px[0], px[1]);
+    glReadPixels(5, 5, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px); /* outside the 4 x 4 storage: nothing read */
+    CHECK_ERROR(GL_NO_ERROR);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    OSMesaDestroyContext(other);
+}
+
 int main(int argc, char **argv)
 {
     mesa = argc > 1 && !strcmp(argv[1], "mesa");
@@ -1041,6 +1157,11 @@ int main(int argc, char **argv)
     test_rendering();
     test_texture_targets();
     test_viewport_kept();
+    test_feedback_loop();
+    test_shared(ctx);
+#ifndef FBO_MESA
+    test_explain();
+#endif
     test_depth_texture(ctx32);
     OSMesaDestroyContext(ctx32);
     OSMesaDestroyContext(ctx);

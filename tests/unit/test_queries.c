@@ -231,7 +231,7 @@ int main(void)
           strstr(ext, "GL_EXT_blend_minmax") && strstr(ext, "GL_EXT_stencil_wrap") &&
           strstr(ext, "GL_ARB_multitexture") && strstr(ext, "GL_ARB_texture_env_combine") &&
           strstr(ext, "GL_ARB_depth_texture") && strstr(ext, "GL_EXT_fog_coord") &&
-          !strstr(ext, "compression") && !strstr(ext, "multisample") && !strstr(ext, "buffer_object") &&
+          !strstr(ext, "compression") && !strstr(ext, "multisample") && !strstr(ext, "vertex_buffer_object") &&
           !strstr(ext, "occlusion"), "extensions: %s", ext ? ext : "");
     /* each claimed extension's entry points resolve */
     static const struct { const char *ext, *fn; } needs[] = {
@@ -242,6 +242,8 @@ int main(void)
         { "GL_EXT_vertex_array", "glColorPointerEXT" }, { "GL_EXT_fog_coord", "glFogCoordfEXT" },
         { "GL_EXT_fog_coord", "glFogCoordPointerEXT" }, { "GL_ARB_point_parameters", "glPointParameterfvARB" },
         { "GL_EXT_point_parameters", "glPointParameterfEXT" }, { "GL_EXT_blend_equation_separate", "glBlendEquationSeparateEXT" },
+        { "GL_EXT_framebuffer_object", "glGenFramebuffersEXT" }, { "GL_EXT_framebuffer_object", "glRenderbufferStorageEXT" },
+        { "GL_EXT_framebuffer_object", "glFramebufferTexture3DEXT" }, { "GL_EXT_framebuffer_object", "glGenerateMipmapEXT" },
     };
     for (unsigned i = 0; i < sizeof needs / sizeof needs[0]; i++)
         CHECK(!ext || !strstr(ext, needs[i].ext) || OSMesaGetProcAddress(needs[i].fn), "%s without %s", needs[i].ext, needs[i].fn);
