@@ -663,6 +663,160 @@ FZ_GEN_DELETE(Renderbuffers)
 FZ_GEN_DELETE(RenderbuffersEXT)
 FZ_GEN_DELETE(Framebuffers)
 FZ_GEN_DELETE(FramebuffersEXT)
+/* The other framebuffer calls draw their enums mostly from the values
+ * these commands take, so that objects are really made, attached, drawn
+ * to, read and deleted while bound; the careful run (the comparison with
+ * Mesa) keeps to GL 1.4's enums, as everywhere. Sizes past 300 but within
+ * MAX_RENDERBUFFER_SIZE are cut down, to keep sessions fast. */
+static GLenum fz_pick(struct fz *f, const GLenum *t, unsigned n)
+{
+    if (f->opt->safe)
+        return fz_enum(f);
+    unsigned b = fz_byte(f);
+    return b < 200 ? t[b % n] : fz_enum(f);
+}
+#define FZ_PICK(f, t) fz_pick(f, t, sizeof t / sizeof t[0])
+static const GLenum fz_fb_targets[] = { GL_FRAMEBUFFER, GL_READ_FRAMEBUFFER, GL_DRAW_FRAMEBUFFER, GL_RENDERBUFFER };
+static const GLenum fz_attachments[] = {
+    GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT3, GL_COLOR_ATTACHMENT4,
+    GL_COLOR_ATTACHMENT15, GL_DEPTH_ATTACHMENT, GL_STENCIL_ATTACHMENT, GL_DEPTH_STENCIL_ATTACHMENT, GL_FRONT,
+};
+static const GLenum fz_rb_formats[] = {
+    GL_RGBA8, GL_RGB8, GL_RGBA, GL_RGB5_A1, GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32,
+    GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_STENCIL_INDEX8, GL_STENCIL_INDEX1, GL_ALPHA8, GL_LUMINANCE,
+};
+static const GLenum fz_textargets[] = {
+    GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X,
+    GL_TEXTURE_CUBE_MAP_NEGATIVE_Y, GL_TEXTURE_CUBE_MAP_NEGATIVE_Z,
+};
+static const GLenum fz_attachment_pnames[] = {
+    GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME,
+    GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL, GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE,
+    GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_3D_ZOFFSET_EXT,
+};
+static const GLenum fz_rb_pnames[] = {
+    GL_RENDERBUFFER_WIDTH, GL_RENDERBUFFER_HEIGHT, GL_RENDERBUFFER_INTERNAL_FORMAT, GL_RENDERBUFFER_RED_SIZE,
+    GL_RENDERBUFFER_ALPHA_SIZE, GL_RENDERBUFFER_DEPTH_SIZE, GL_RENDERBUFFER_STENCIL_SIZE,
+};
+static GLsizei fz_rb_size(struct fz *f)
+{
+    GLint v = fz_int(f);
+    return v > 300 && v <= 4096 ? v % 300 : v;
+}
+#define FZ_FB_ALIASES(Name, Args, Call) \
+    static void call_gl##Name(struct fz *f) { Args; gl##Name Call; } \
+    static void call_gl##Name##EXT(struct fz *f) { Args; gl##Name##EXT Call; }
+FZ_FB_ALIASES(BindRenderbuffer, GLenum t = FZ_PICK(f, fz_fb_targets); GLuint n = (GLuint)fz_int(f), (t, n))
+FZ_FB_ALIASES(RenderbufferStorage,
+              GLenum t = FZ_PICK(f, fz_fb_targets); GLenum i = FZ_PICK(f, fz_rb_formats); GLsizei w = fz_rb_size(f);
+              GLsizei h = fz_rb_size(f), (t, i, w, h))
+FZ_FB_ALIASES(GetRenderbufferParameteriv,
+              GLenum t = FZ_PICK(f, fz_fb_targets); GLenum q = FZ_PICK(f, fz_rb_pnames), (t, q, fz_out(f, 1, FZ_INT)))
+/* A whole attachment now and then (the fuzzer's random calls seldom line
+ * up into one): bind a framebuffer and a renderbuffer of small names, give
+ * the renderbuffer storage and attach it, so that later calls draw into,
+ * read from, resize and delete complete framebuffer objects. The same
+ * with a texture image. Never in the careful run. */
+static int fz_fb_scenario(struct fz *f)
+{
+    if (f->opt->safe || fz_byte(f) >= 96)
+        return 0;
+    GLuint fb = 1 + fz_byte(f) % 4;
+    glBindFramebuffer(GL_FRAMEBUFFER, fb);
+    return 1;
+}
+static void fz_attach_renderbuffer(struct fz *f)
+{
+    GLuint rb = 1 + fz_byte(f) % 6;
+    GLenum a = FZ_PICK(f, fz_attachments), i = FZ_PICK(f, fz_rb_formats);
+    GLsizei w = 1 + (GLsizei)(fz_byte(f) % 64), h = 1 + (GLsizei)(fz_byte(f) % 64);
+    glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, i, w, h);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, a, GL_RENDERBUFFER, rb);
+}
+static void fz_attach_texture(struct fz *f)
+{
+    GLuint t = 1 + fz_byte(f) % 6;
+    GLenum a = FZ_PICK(f, fz_attachments);
+    GLsizei w = 1 << (fz_byte(f) % 7), h = 1 << (fz_byte(f) % 7);
+    GLint level = (GLint)(fz_byte(f) % 3);
+    int depth = a == GL_DEPTH_ATTACHMENT || a == GL_DEPTH_STENCIL_ATTACHMENT;
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexImage2D(GL_TEXTURE_2D, level, depth ? GL_DEPTH_COMPONENT24 : GL_RGBA8, w, h, 0,
+                 depth ? GL_DEPTH_COMPONENT : GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, a, GL_TEXTURE_2D, t, level);
+}
+static void call_glBindFramebuffer(struct fz *f)
+{
+    if (fz_fb_scenario(f)) { /* a colour and a depth-stencil renderbuffer of one size */
+        GLuint c = 7 + fz_byte(f) % 2, d = 9;
+        GLsizei w = 1 + (GLsizei)(fz_byte(f) % 96), h = 1 + (GLsizei)(fz_byte(f) % 96);
+        glBindRenderbuffer(GL_RENDERBUFFER, c);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c);
+        glBindRenderbuffer(GL_RENDERBUFFER, d);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, d);
+        return;
+    }
+    GLenum t = FZ_PICK(f, fz_fb_targets);
+    glBindFramebuffer(t, (GLuint)fz_int(f));
+}
+static void call_glBindFramebufferEXT(struct fz *f)
+{
+    GLenum t = FZ_PICK(f, fz_fb_targets);
+    glBindFramebufferEXT(t, (GLuint)fz_int(f));
+}
+static void call_glFramebufferRenderbuffer(struct fz *f)
+{
+    if (fz_fb_scenario(f)) {
+        fz_attach_renderbuffer(f);
+        return;
+    }
+    GLenum t = FZ_PICK(f, fz_fb_targets), a = FZ_PICK(f, fz_attachments), r = FZ_PICK(f, fz_fb_targets);
+    glFramebufferRenderbuffer(t, a, r, (GLuint)fz_int(f));
+}
+static void call_glFramebufferRenderbufferEXT(struct fz *f)
+{
+    GLenum t = FZ_PICK(f, fz_fb_targets), a = FZ_PICK(f, fz_attachments), r = FZ_PICK(f, fz_fb_targets);
+    glFramebufferRenderbufferEXT(t, a, r, (GLuint)fz_int(f));
+}
+FZ_FB_ALIASES(FramebufferTexture1D,
+              GLenum t = FZ_PICK(f, fz_fb_targets); GLenum a = FZ_PICK(f, fz_attachments);
+              GLenum tt = FZ_PICK(f, fz_textargets); GLuint n = (GLuint)fz_int(f); GLint l = fz_int(f), (t, a, tt, n, l))
+static void call_glFramebufferTexture2D(struct fz *f)
+{
+    if (fz_fb_scenario(f)) {
+        fz_attach_texture(f);
+        return;
+    }
+    GLenum t = FZ_PICK(f, fz_fb_targets), a = FZ_PICK(f, fz_attachments), tt = FZ_PICK(f, fz_textargets);
+    GLuint n = (GLuint)fz_int(f);
+    glFramebufferTexture2D(t, a, tt, n, fz_int(f));
+}
+static void call_glFramebufferTexture2DEXT(struct fz *f)
+{
+    GLenum t = FZ_PICK(f, fz_fb_targets), a = FZ_PICK(f, fz_attachments), tt = FZ_PICK(f, fz_textargets);
+    GLuint n = (GLuint)fz_int(f);
+    glFramebufferTexture2DEXT(t, a, tt, n, fz_int(f));
+}
+FZ_FB_ALIASES(FramebufferTexture3D,
+              GLenum t = FZ_PICK(f, fz_fb_targets); GLenum a = FZ_PICK(f, fz_attachments);
+              GLenum tt = FZ_PICK(f, fz_textargets); GLuint n = (GLuint)fz_int(f); GLint l = fz_int(f);
+              GLint z = fz_int(f), (t, a, tt, n, l, z))
+FZ_FB_ALIASES(GetFramebufferAttachmentParameteriv,
+              GLenum t = FZ_PICK(f, fz_fb_targets); GLenum a = FZ_PICK(f, fz_attachments);
+              GLenum q = FZ_PICK(f, fz_attachment_pnames), (t, a, q, fz_out(f, 1, FZ_INT)))
+FZ_FB_ALIASES(GenerateMipmap, GLenum t = FZ_PICK(f, fz_textargets), (t))
+static void call_glCheckFramebufferStatus(struct fz *f) { fz_result(f, glCheckFramebufferStatus(FZ_PICK(f, fz_fb_targets))); }
+static void call_glCheckFramebufferStatusEXT(struct fz *f) { fz_result(f, glCheckFramebufferStatusEXT(FZ_PICK(f, fz_fb_targets))); }
+static void call_glFramebufferTextureLayer(struct fz *f)
+{
+    GLenum t = FZ_PICK(f, fz_fb_targets), a = FZ_PICK(f, fz_attachments);
+    GLuint n = (GLuint)fz_int(f);
+    GLint l = fz_int(f), z = fz_int(f);
+    glFramebufferTextureLayer(t, a, n, l, z);
+}
 static void call_glAreTexturesResident(struct fz *f)
 {
     GLsizei n = fz_count(f);
