@@ -103,7 +103,9 @@ void il_glAccum(GLenum op, GLfloat value)
         for (int x = r.x0; x < r.x1; x++) {
             int16_t *p = &a[((size_t)y * (size_t)accum->row_length + (size_t)x) * 4];
             double c[4] = { 0, 0, 0, 0 };
-            if (op == GL_ACCUM || op == GL_LOAD) /* from the read buffer */
+            /* from the read buffer; a framebuffer object bound for reading
+             * may be smaller, or read NONE: 0 where it has no pixel */
+            if ((op == GL_ACCUM || op == GL_LOAD) && src->color && x < src->width && y < src->height)
                 fb_read_buffer_double(src, src->color, x, y, c);
             switch (op) {
             case GL_ACCUM:

@@ -449,7 +449,8 @@ void il_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
     if (fbo_draw_error(ctx) || fbo_read_error(ctx))
         return;
     const struct il_planes *fb = &ctx->read_planes;
-    if ((type == GL_DEPTH && !fb->depth) || (type == GL_STENCIL && !fb->stencil)) {
+    if ((type == GL_DEPTH && !fb->depth) || (type == GL_STENCIL && !fb->stencil) ||
+        (type == GL_COLOR && ctx->read_fb->name && !fb->color)) { /* an object's READ_BUFFER NONE */
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }

@@ -989,6 +989,39 @@ static void test_texture_targets(void)
     glDeleteTextures(1, &c2);
 }
 
+/* ---- a depth-only framebuffer (a shadow map's): colour reads are
+ * errors, depth reads work ---- */
+
+static void test_depth_only(void)
+{
+    GLuint fb, d = renderbuffer(GL_DEPTH_COMPONENT24, 16, 16);
+    glGenFramebuffers(1, &fb);
+    glBindFramebuffer(GL_FRAMEBUFFER, fb);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, d);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    CHECK_EQ_INT(status(), GL_FRAMEBUFFER_COMPLETE);
+    glDisable(GL_SCISSOR_TEST);
+    glClearDepth(0.25);
+    glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+    CHECK_ERROR(GL_NO_ERROR);
+    unsigned char px[16 * 16 * 4];
+    glReadPixels(0, 0, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    glCopyPixels(0, 0, 4, 4, GL_COLOR);
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    GLfloat z[4] = { 0 };
+    glReadPixels(2, 3, 2, 2, GL_DEPTH_COMPONENT, GL_FLOAT, z);
+    CHECK_ERROR(GL_NO_ERROR);
+    for (int i = 0; i < 4; i++) /* 0.25 in 24 bits */
+        CHECK(fabs(z[i] - 0.25) < 1e-7, "depth read %.9g, expected 0.25", z[i]);
+    glClearDepth(1.0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &fb);
+    glDeleteRenderbuffers(1, &d);
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
 /* ---- viewport and scissor stay as they are across bindings ---- */
 
 static void test_viewport_kept(void)
@@ -1157,6 +1190,7 @@ int main(int argc, char **argv)
     test_rendering();
     test_texture_targets();
     test_viewport_kept();
+    test_depth_only();
     test_feedback_loop();
     test_shared(ctx);
 #ifndef FBO_MESA
