@@ -272,6 +272,12 @@ if(TARGET probe_mesa)
   target_link_libraries(srgb_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
   add_test(NAME srgb_mesa COMMAND srgb_mesa 1)
   set_tests_properties(srgb_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
+  add_executable(fbo_mesa unit/test_fbo.c)
+  target_include_directories(fbo_mesa PRIVATE ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
+  target_link_libraries(fbo_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
+  target_compile_definitions(fbo_mesa PRIVATE FBO_MESA)
+  add_test(NAME fbo_mesa COMMAND fbo_mesa mesa)
+  set_tests_properties(fbo_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
   # the same scenes, byte for byte, at every thread count and SIMD level
   add_test(NAME determinism COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/diff/determinism.sh
            $<TARGET_FILE:scenes_ilumina> $<TARGET_FILE:simd_level>)
@@ -426,6 +432,13 @@ if(TARGET fuzz_calls AND ILUMINA_MESA_OSMESA)
 endif()
 
 # What the programs of tests/programs found, asserted on ilumina alone
+# Framebuffer objects (issue 20): the window's bytes, at several thread counts
+add_executable(test_fbo unit/test_fbo.c)
+target_link_libraries(test_fbo PRIVATE ilumina m)
+foreach(n 1 2 3 5)
+  add_test(NAME fbo_threads${n} COMMAND test_fbo)
+  set_tests_properties(fbo_threads${n} PROPERTIES ENVIRONMENT "ILUMINA_THREADS=${n}")
+endforeach()
 add_executable(test_srgb unit/test_srgb.c)
 target_link_libraries(test_srgb PRIVATE ilumina m)
 add_test(NAME srgb COMMAND test_srgb)

@@ -9,6 +9,8 @@
  * writing draw_planes. */
 #include "api/api.h"
 
+#include "api/fbo.h"
+
 #include "api/lists.h"
 #include "core/math.h"
 #include "explain/explain.h"
@@ -80,8 +82,10 @@ void il_glAccum(GLenum op, GLfloat value)
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
+    if (fbo_draw_error(ctx) || fbo_read_error(ctx))
+        return;
     const struct il_plane *accum = &ctx->draw_fb->accum;
-    if (!accum->bits) {
+    if (!accum->bits) { /* framebuffer objects have none */
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
@@ -99,7 +103,9 @@ void il_glAccum(GLenum op, GLfloat value)
         for (int x = r.x0; x < r.x1; x++) {
             int16_t *p = &a[((size_t)y * (size_t)accum->row_length + (size_t)x) * 4];
             double c[4] = { 0, 0, 0, 0 };
-            if (op == GL_ACCUM || op == GL_LOAD) /* from the read buffer */
+            /* from the read buffer; a framebuffer object bound for reading
+             * may be smaller, or read NONE: 0 where it has no pixel */
+            if ((op == GL_ACCUM || op == GL_LOAD) && src->color && x < src->width && y < src->height)
                 fb_read_buffer_double(src, src->color, x, y, c);
             switch (op) {
             case GL_ACCUM:

@@ -6,6 +6,7 @@
  * convert, by the rules of 6.1.2. */
 #include "api/api.h"
 #include "api/buffer.h"
+#include "api/fbo.h"
 #include "api/version.h"
 
 #include "ilumina/ilumina.h"
@@ -269,6 +270,12 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_MAX_TEXTURE_SIZE: v[0] = IL_MAX_TEXTURE_SIZE; return 1;
     case GL_MAX_3D_TEXTURE_SIZE: v[0] = IL_MAX_3D_TEXTURE_SIZE; return 1;
     case GL_MAX_CUBE_MAP_TEXTURE_SIZE: v[0] = IL_MAX_CUBE_MAP_SIZE; return 1;
+    /* EXT_framebuffer_object, EXT_framebuffer_blit's two bindings (api/fbo.c) */
+    case GL_FRAMEBUFFER_BINDING: v[0] = ctx->draw_fb->name; return 1; /* = DRAW_FRAMEBUFFER_BINDING */
+    case GL_READ_FRAMEBUFFER_BINDING: v[0] = ctx->read_fb->name; return 1;
+    case GL_RENDERBUFFER_BINDING: v[0] = ctx->renderbuffer ? ctx->renderbuffer->name : 0; return 1;
+    case GL_MAX_RENDERBUFFER_SIZE: v[0] = IL_MAX_RENDERBUFFER_SIZE; return 1;
+    case GL_MAX_COLOR_ATTACHMENTS: v[0] = IL_MAX_COLOR_ATTACHMENTS; return 1;
     case GL_NUM_COMPRESSED_TEXTURE_FORMATS: v[0] = 0; return 1;
     case GL_SAMPLE_BUFFERS: case GL_SAMPLES: v[0] = 0; return 1;
     case GL_MAX_ELEMENTS_VERTICES: case GL_MAX_ELEMENTS_INDICES: v[0] = 1 << 20; return 1; /* a hint (2.8) */
@@ -439,7 +446,7 @@ const GLubyte *il_glGetString(GLenum name)
                                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
                                 "GL_ARB_texture_mirrored_repeat GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos "
                                 "GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax "
-                                "GL_EXT_blend_subtract GL_EXT_fog_coord GL_EXT_packed_pixels "
+                                "GL_EXT_blend_subtract GL_EXT_fog_coord GL_EXT_framebuffer_object GL_EXT_packed_pixels "
                                 "GL_EXT_point_parameters GL_EXT_provoking_vertex "
                                 "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_shadow_funcs "
                                 "GL_EXT_stencil_wrap GL_EXT_texture3D GL_EXT_texture_edge_clamp "

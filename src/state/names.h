@@ -135,6 +135,8 @@ enum il_names_id {
     IL_NAMES_LISTS,     /* display lists (api/lists.c) */
     IL_NAMES_TEXTURES,  /* texture objects (api/texture_object.c) */
     IL_NAMES_BUFFERS,   /* buffer objects (api/buffer.c) */
+    IL_NAMES_RENDERBUFFERS, /* renderbuffers (api/fbo.c) */
+    IL_NAMES_FRAMEBUFFERS,  /* framebuffer objects (api/fbo.c): attach textures and renderbuffers */
     IL_NAMES_COUNT
 };
 

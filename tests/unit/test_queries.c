@@ -236,7 +236,7 @@ int main(void)
           strstr(ext, "GL_ARB_depth_texture") && strstr(ext, "GL_EXT_fog_coord") &&
           strstr(ext, "GL_ARB_vertex_buffer_object") && !strstr(ext, "pixel_buffer_object") &&
           !strstr(ext, "compression") && !strstr(ext, "multisample") &&
-          strstr(ext, "GL_ARB_occlusion_query"), "extensions: %s", ext ? ext : "");
+          strstr(ext, "GL_ARB_occlusion_query") && strstr(ext, "GL_EXT_framebuffer_object"), "extensions: %s", ext ? ext : "");
     /* each claimed extension's entry points resolve */
     static const struct { const char *ext, *fn; } needs[] = {
         { "GL_ARB_multitexture", "glActiveTextureARB" }, { "GL_ARB_multitexture", "glClientActiveTextureARB" },
@@ -252,6 +252,8 @@ int main(void)
         { "GL_ARB_occlusion_query", "glIsQueryARB" }, { "GL_ARB_occlusion_query", "glBeginQueryARB" },
         { "GL_ARB_occlusion_query", "glEndQueryARB" }, { "GL_ARB_occlusion_query", "glGetQueryivARB" },
         { "GL_ARB_occlusion_query", "glGetQueryObjectivARB" }, { "GL_ARB_occlusion_query", "glGetQueryObjectuivARB" },
+        { "GL_EXT_framebuffer_object", "glGenFramebuffersEXT" }, { "GL_EXT_framebuffer_object", "glRenderbufferStorageEXT" },
+        { "GL_EXT_framebuffer_object", "glFramebufferTexture3DEXT" }, { "GL_EXT_framebuffer_object", "glGenerateMipmapEXT" },
     };
     for (unsigned i = 0; i < sizeof needs / sizeof needs[0]; i++)
         CHECK(!ext || !strstr(ext, needs[i].ext) || OSMesaGetProcAddress(needs[i].fn), "%s without %s", needs[i].ext, needs[i].fn);
