@@ -310,7 +310,10 @@ static void image_changed(struct il_context *ctx, int t, int face, GLint level)
 
 /* glGenerateMipmap (EXT_framebuffer_object; GL 3.0 3.8.8): the levels
  * below the base of the bound object's every face, as GENERATE_MIPMAP
- * makes them; a cube map's six base images must agree (cube complete). */
+ * makes them; a cube map's six base images must agree (cube complete).
+ * A base level with no image was "not specified with" a colour format
+ * (GL 3.0 3.8.8, ARB_framebuffer_object): GL_INVALID_OPERATION, as Mesa
+ * gives; EXT_framebuffer_object names no error for it. */
 void il_glGenerateMipmap(GLenum target)
 {
     IL_GET_CONTEXT();
@@ -322,7 +325,11 @@ void il_glGenerateMipmap(GLenum target)
     }
     struct il_texobj *o = ctx->bound[ctx->s.texture.active][t];
     int faces = t == IL_TEX_CUBE ? 6 : 1, base = o->p.base_level;
-    if (t == IL_TEX_CUBE && base < IL_MAX_CUBE_LEVELS) {
+    if (base >= texture_max_levels(t) || !o->image[0][base].texels) {
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
+    if (t == IL_TEX_CUBE) {
         const struct il_teximage *a = &o->image[0][base];
         for (int f = 0; f < 6; f++) {
             const struct il_teximage *b = &o->image[f][base];
@@ -333,8 +340,6 @@ void il_glGenerateMipmap(GLenum target)
             }
         }
     }
-    if (base >= texture_max_levels(t))
-        return;
     for (int f = 0; f < faces; f++)
         generate_mipmaps(ctx, o, t, f);
 }
