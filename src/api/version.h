@@ -3,18 +3,18 @@
  * asked for by OSMesaCreateContextAttribs (platform/osmesa.c) and
  * glXCreateContextAttribsARB (platform/glx.c, GLX_ARB_create_context).
  *
- * 1.4: every 1.1 - 1.4 feature is here; 1.5 needs buffer objects and
- * occlusion queries (the README lists what is missing). Raising the
- * version is the one line IL_GL_MINOR below. */
+ * 1.5: every 1.1 - 1.5 feature is here (1.5's buffer objects, api/buffer.c,
+ * and occlusion queries, api/query.c, with 1.4's shadow functions); 2.0
+ * would need GLSL. Raising the version is the one line IL_GL_MINOR below. */
 #ifndef IL_API_VERSION_H
 #define IL_API_VERSION_H
 
 #define IL_GL_MAJOR 1
-#define IL_GL_MINOR 4
+#define IL_GL_MINOR 5
 
 #define IL_GL_STR_(x) #x
 #define IL_GL_STR(x) IL_GL_STR_(x)
-/* "1.4": the start of GL_VERSION (6.1.5: "major.minor", then anything) */
+/* "1.5": the start of GL_VERSION (6.1.5: "major.minor", then anything) */
 #define IL_GL_VERSION_STRING IL_GL_STR(IL_GL_MAJOR) "." IL_GL_STR(IL_GL_MINOR)
 
 /* 1 if OpenGL major.minor exists at all: 1.0 - 1.5, 2.0 - 2.1, 3.0 - 3.3,

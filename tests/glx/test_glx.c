@@ -570,8 +570,7 @@ static void test_context_versions(void)
     printf("test_glx: the server %s GLX: error base %d, major opcode %d\n", opcode ? "has" : "has no", eb, opcode);
     enum { FBCONFIG = 9, PROFILE = 13 }; /* GLXBadFBConfig, GLXBadProfileARB (glxproto.h) */
     static const struct { const char *what; int attribs[9]; int code; int glx; } refused[] = {
-        { "1.5, beyond 1.4", { GLX_CONTEXT_MAJOR_VERSION_ARB, 1, GLX_CONTEXT_MINOR_VERSION_ARB, 5, None }, FBCONFIG, 1 },
-        { "2.0", { GLX_CONTEXT_MAJOR_VERSION_ARB, 2, GLX_CONTEXT_MINOR_VERSION_ARB, 0, None }, FBCONFIG, 1 },
+        { "2.0, beyond 1.5", { GLX_CONTEXT_MAJOR_VERSION_ARB, 2, GLX_CONTEXT_MINOR_VERSION_ARB, 0, None }, FBCONFIG, 1 },
         { "2.1 compatibility", { GLX_CONTEXT_MAJOR_VERSION_ARB, 2, GLX_CONTEXT_MINOR_VERSION_ARB, 1,
                                  GLX_CONTEXT_PROFILE_MASK_ARB, GLX_CONTEXT_COMPATIBILITY_PROFILE_BIT_ARB, None }, FBCONFIG, 1 },
         { "3.2 compatibility", { GLX_CONTEXT_MAJOR_VERSION_ARB, 3, GLX_CONTEXT_MINOR_VERSION_ARB, 2,
@@ -604,7 +603,7 @@ static void test_context_versions(void)
             glXDestroyContext(dpy, c);
     }
     x_errors = 0;
-    CHECK(glXCreateContextAttribsARB(dpy, cfg, NULL, True, refused[11].attribs) == NULL && x_errors == 1 &&
+    CHECK(glXCreateContextAttribsARB(dpy, cfg, NULL, True, refused[10].attribs) == NULL && x_errors == 1 &&
           x_error.resourceid == 0x7777, "BadValue names the attribute: 0x%lx", x_error.resourceid);
     x_errors = 0;
     CHECK(glXCreateContextAttribsARB(dpy, NULL, NULL, True, NULL) == NULL && x_errors == 1 &&
@@ -614,8 +613,8 @@ static void test_context_versions(void)
 
     /* Xlib's default handler exits on any error: a refusal must not reach it */
     XSetErrorHandler(NULL);
-    CHECK(glXCreateContextAttribsARB(dpy, cfg, NULL, True, refused[0].attribs) == NULL, "1.5 under the default handler");
-    CHECK(glXCreateContextAttribsARB(dpy, cfg, NULL, True, refused[11].attribs) == NULL, "BadValue under the default handler");
+    CHECK(glXCreateContextAttribsARB(dpy, cfg, NULL, True, refused[0].attribs) == NULL, "2.0 under the default handler");
+    CHECK(glXCreateContextAttribsARB(dpy, cfg, NULL, True, refused[10].attribs) == NULL, "BadValue under the default handler");
     XSync(dpy, False);
     XSetErrorHandler(old);
     glXDestroyPbuffer(dpy, pb);

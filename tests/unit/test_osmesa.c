@@ -226,7 +226,7 @@ static void test_versions(void)
               "minor %d alone: %s", m, got);
     }
     static const struct { int major, minor, profile; const char *what; } refused[] = {
-        { 1, 5, OSMESA_COMPAT_PROFILE, "1.5 beyond 1.4" }, { 2, 0, OSMESA_COMPAT_PROFILE, "2.0" },
+        { 2, 0, OSMESA_COMPAT_PROFILE, "2.0 beyond 1.5" },
         { 2, 1, OSMESA_COMPAT_PROFILE, "2.1" }, { 3, 2, OSMESA_COMPAT_PROFILE, "3.2 compatibility" },
         { 3, 2, OSMESA_CORE_PROFILE, "3.2 core" }, { 1, 0, OSMESA_CORE_PROFILE, "1.0 core" },
         { 0, 0, OSMESA_COMPAT_PROFILE, "0.0" }, { 1, -1, OSMESA_COMPAT_PROFILE, "1.-1" },

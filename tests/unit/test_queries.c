@@ -276,7 +276,7 @@ int main(void)
         CHECK(e == GL_MIN && da == GL_ONE && bc[0] == 0.5f, "through the EXT names");
     }
     const char *ver = (const char *)glGetString(GL_VERSION);
-    CHECK(ver && strncmp(ver, "1.4 ", 4) == 0, "GL_VERSION %s: 1.5 needs buffer objects", ver ? ver : "");
+    CHECK(ver && strncmp(ver, "1.5 ", 4) == 0, "GL_VERSION %s: 1.5, buffer objects and occlusion queries", ver ? ver : "");
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     OSMesaDestroyContext(c);
     return check_finish("test_queries");
