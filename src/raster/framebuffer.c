@@ -6,60 +6,53 @@
 
 #include <string.h>
 
-/* A format's layout: bytes per component (1, 2, 4; 0 for 5/6/5) and the
- * component slot each of R, G, B, A takes in a pixel (-1: not stored). */
+/* A format's layout: bytes per component (1, 2, 4; 0 for 5/6/5), the
+ * component slot each of R, G, B, A takes in a pixel (-1: not stored),
+ * and the bytes of a pixel. A table by format, since every fragment
+ * written asks it. */
 struct layout {
     int size;
     int where[4];
+    int bpp;
 };
 
-static struct layout layout_of(enum il_pixel_format f)
-{
-    static const int rgba[4] = { 0, 1, 2, 3 }, bgra[4] = { 2, 1, 0, 3 }, argb[4] = { 1, 2, 3, 0 };
-    static const int rgb[4] = { 0, 1, 2, -1 }, bgr[4] = { 2, 1, 0, -1 };
-    struct layout l = { 1, { 0, 1, 2, 3 } };
-    const int *w = rgba;
-    switch (f) {
-    case IL_FMT_RGB565: l.size = 0; w = rgb; break;
-    case IL_FMT_RGBA8: break;
-    case IL_FMT_BGRA8: w = bgra; break;
-    case IL_FMT_ARGB8: w = argb; break;
-    case IL_FMT_RGB8: w = rgb; break;
-    case IL_FMT_BGR8: w = bgr; break;
-    case IL_FMT_RGBA16: l.size = 2; break;
-    case IL_FMT_BGRA16: l.size = 2; w = bgra; break;
-    case IL_FMT_ARGB16: l.size = 2; w = argb; break;
-    case IL_FMT_RGB16: l.size = 2; w = rgb; break;
-    case IL_FMT_BGR16: l.size = 2; w = bgr; break;
-    case IL_FMT_RGBA32F: l.size = 4; break;
-    case IL_FMT_BGRA32F: l.size = 4; w = bgra; break;
-    case IL_FMT_ARGB32F: l.size = 4; w = argb; break;
-    case IL_FMT_RGB32F: l.size = 4; w = rgb; break;
-    case IL_FMT_BGR32F: l.size = 4; w = bgr; break;
-    }
-    memcpy(l.where, w, sizeof l.where);
-    return l;
-}
+#define RGBA_ { 0, 1, 2, 3 }
+#define BGRA_ { 2, 1, 0, 3 }
+#define ARGB_ { 1, 2, 3, 0 }
+#define RGB_ { 0, 1, 2, -1 }
+#define BGR_ { 2, 1, 0, -1 }
+static const struct layout layouts[] = {
+    [IL_FMT_RGBA8] = { 1, RGBA_, 4 },    [IL_FMT_BGRA8] = { 1, BGRA_, 4 },    [IL_FMT_ARGB8] = { 1, ARGB_, 4 },
+    [IL_FMT_RGB8] = { 1, RGB_, 3 },      [IL_FMT_BGR8] = { 1, BGR_, 3 },      [IL_FMT_RGB565] = { 0, RGB_, 2 },
+    [IL_FMT_RGBA16] = { 2, RGBA_, 8 },   [IL_FMT_BGRA16] = { 2, BGRA_, 8 },   [IL_FMT_ARGB16] = { 2, ARGB_, 8 },
+    [IL_FMT_RGB16] = { 2, RGB_, 6 },     [IL_FMT_BGR16] = { 2, BGR_, 6 },
+    [IL_FMT_RGBA32F] = { 4, RGBA_, 16 }, [IL_FMT_BGRA32F] = { 4, BGRA_, 16 }, [IL_FMT_ARGB32F] = { 4, ARGB_, 16 },
+    [IL_FMT_RGB32F] = { 4, RGB_, 12 },   [IL_FMT_BGR32F] = { 4, BGR_, 12 },
+};
+#undef RGBA_
+#undef BGRA_
+#undef ARGB_
+#undef RGB_
+#undef BGR_
+
+static const struct layout *layout_of(enum il_pixel_format f) { return &layouts[f]; }
 
 int fb_bytes_per_pixel(enum il_pixel_format f)
 {
-    struct layout l = layout_of(f);
-    if (l.size == 0)
-        return 2;
-    return l.size * (l.where[3] >= 0 ? 4 : 3);
+    return layout_of(f)->bpp;
 }
 
 int fb_is_float(enum il_pixel_format f)
 {
-    return layout_of(f).size == 4;
+    return layout_of(f)->size == 4;
 }
 
 void fb_channel_bits(enum il_pixel_format f, int bits[4])
 {
-    struct layout l = layout_of(f);
+    const struct layout *l = layout_of(f);
     static const int r565[4] = { 5, 6, 5, 0 };
     for (int k = 0; k < 4; k++)
-        bits[k] = l.size == 0 ? r565[k] : l.where[k] < 0 ? 0 : 8 * l.size;
+        bits[k] = l->size == 0 ? r565[k] : l->where[k] < 0 ? 0 : 8 * l->size;
 }
 
 static uint32_t to_unorm(double c, int bits)
@@ -78,7 +71,7 @@ void fb_pack(enum il_pixel_format f, const float c[4], uint8_t out[IL_PIXEL_BYTE
 void fb_pack_double(enum il_pixel_format f, const double c[4], uint8_t out[IL_PIXEL_BYTES_MAX])
 {
     memset(out, 0, IL_PIXEL_BYTES_MAX);
-    struct layout l = layout_of(f);
+    const struct layout l = *layout_of(f);
     if (l.size == 0) { /* 5/6/5: each component rounded to its own bits */
         uint16_t v = (uint16_t)(to_unorm(c[0], 5) << 11 | to_unorm(c[1], 6) << 5 | to_unorm(c[2], 5));
         memcpy(out, &v, 2);
@@ -145,7 +138,7 @@ static void write_one(const struct il_planes *fb, uint8_t *p, const uint8_t px[I
         memcpy(p, &v, 2);
         return;
     }
-    struct layout l = layout_of(fb->format);
+    const struct layout l = *layout_of(fb->format);
     /* px is already in the format's order: slot where[c] holds channel c */
     for (int c = 0; c < 4; c++)
         if (mask[c] && l.where[c] >= 0)
@@ -197,7 +190,7 @@ void fb_read_buffer_double(const struct il_planes *fb, const void *buffer, int x
         c[3] = 1.0;
         return;
     }
-    struct layout l = layout_of(fb->format);
+    const struct layout l = *layout_of(fb->format);
     for (int k = 0; k < 4; k++) {
         if (l.where[k] < 0) {
             c[k] = 1.0;

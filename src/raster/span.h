@@ -28,7 +28,8 @@ int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_
 /* The interpolated-colour span, the same way: with that depth test and
  * writes (d), or no depth test (d NULL); bgra: the buffer's byte order
  * (RGBA8 else). Both add to *passed the number of the pixels they did
- * that passed the depth test (4.1.7's samples). */
+ * that passed the depth test (4.1.7's samples); passed NULL, while no
+ * occlusion query counts, leaves the count out of their loops. */
 int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w0,
                                int64_t w1, int64_t w2, int le, int bgra, uint64_t *passed);
 /* The rows of a triangle whose pixel-centre box is at most 8 columns wide,

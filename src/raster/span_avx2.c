@@ -26,10 +26,16 @@ static int fits(int64_t w, int64_t step, int64_t n)
 
 static int finite(double x) { return x - x == 0.0; }
 
-/* how many of the four 32-bit lanes are set */
-static inline uint64_t lanes_set(__m128i m)
+/* The occlusion count (ARB_occlusion_query) of a span: each group's pass
+ * mask, whose set lanes are -1, subtracted from four lane counters (one
+ * instruction a group; the file is built for AVX2 without POPCNT, where
+ * a popcount of the mask is a dozen), summed once at the end. A span has
+ * fewer than 2^31 pixels, so a lane cannot overflow. */
+static inline uint64_t lanes_total(__m128i counts)
 {
-    return (uint64_t)__builtin_popcount((unsigned)_mm_movemask_ps(_mm_castsi128_ps(m)));
+    uint32_t c[4];
+    _mm_storeu_si128((__m128i *)c, counts);
+    return (uint64_t)c[0] + c[1] + c[2] + c[3];
 }
 
 /* il_clamp01 on each lane: x in (0, 1) stays, 1 and above is 1, and the
@@ -68,8 +74,9 @@ static inline void store_group(void *p, __m128i pass, __m128i v, int64_t k)
         _mm_storeu_si128((__m128i *)p, _mm_blendv_epi8(_mm_loadu_si128((const __m128i *)p), v, pass));
 }
 
-int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w1,
-                                 int64_t w2, int le, uint64_t *passed)
+static inline __attribute__((always_inline)) int64_t
+constant_span(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w1, int64_t w2, int le,
+              uint64_t *passed, int counting)
 {
     int64_t n4 = (n + 3) & ~(int64_t)3; /* the last group's lanes past n are computed, not stored */
     if (n < 1 || !fits(w1, p->step1, n4) || !fits(w2, p->step2, n4) || !finite(p->z0) || !finite(p->dz1) ||
@@ -87,7 +94,7 @@ int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_
     __m256i b = _mm256_setr_epi64x(w2, w2 + p->step2, w2 + 2 * p->step2, w2 + 3 * p->step2);
     const __m256i sa = _mm256_set1_epi64x(4 * p->step1), sb = _mm256_set1_epi64x(4 * p->step2);
     int64_t j = 0;
-    uint64_t count = 0;
+    __m128i count = _mm_setzero_si128();
     for (; j < n; j += 4, a = _mm256_add_epi64(a, sa), b = _mm256_add_epi64(b, sb)) {
         __m128i in = lanes_before(n - j);
         __m256d l1 = _mm256_mul_pd(exact_pd(a), inv), l2 = _mm256_mul_pd(exact_pd(b), inv);
@@ -103,18 +110,28 @@ int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_
         pass = _mm_and_si128(pass, in);
         if (_mm_testz_si128(pass, pass))
             continue;
-        count += lanes_set(pass);
+        if (counting)
+            count = _mm_sub_epi32(count, pass);
         store_group(d + j, pass, zi, n - j);
         store_group(out + 4 * j, pass, color, n - j);
     }
-    *passed += count;
+    if (counting)
+        *passed += lanes_total(count);
     return n;
+}
+
+/* passed NULL: no occlusion query is counting, and the loop has no count */
+int64_t plain_span_constant_avx2(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w1,
+                                 int64_t w2, int le, uint64_t *passed)
+{
+    return passed ? constant_span(p, d, out, n, w1, w2, le, passed, 1) : constant_span(p, d, out, n, w1, w2, le, NULL, 0);
 }
 #endif
 
 #if defined(__x86_64__)
-int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w0,
-                               int64_t w1, int64_t w2, int le, int bgra, uint64_t *passed)
+static inline __attribute__((always_inline)) int64_t
+smooth_span(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w0, int64_t w1, int64_t w2,
+            int le, int bgra, uint64_t *passed, int counting)
 {
     int64_t n4 = (n + 3) & ~(int64_t)3; /* the last group's lanes past n are computed, not stored */
     if (n < 1 || !fits(w0, p->step0, n4) || !fits(w1, p->step1, n4) || !fits(w2, p->step2, n4) ||
@@ -140,7 +157,7 @@ int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t 
     const __m256i s0 = _mm256_set1_epi64x(4 * p->step0), s1 = _mm256_set1_epi64x(4 * p->step1);
     const __m256i s2 = _mm256_set1_epi64x(4 * p->step2);
     int64_t j = 0;
-    uint64_t count = 0;
+    __m128i count = _mm_setzero_si128();
     for (; j < n; j += 4, a0 = _mm256_add_epi64(a0, s0), a1 = _mm256_add_epi64(a1, s1),
                  a2 = _mm256_add_epi64(a2, s2)) {
         __m128i in = lanes_before(n - j);
@@ -174,13 +191,22 @@ int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t 
             __m128i b = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(c, c255), half));
             px = _mm_or_si128(px, _mm_slli_epi32(_mm_and_si128(b, _mm_set1_epi32(0xff)), shift[k]));
         }
-        count += lanes_set(pass);
+        if (counting)
+            count = _mm_sub_epi32(count, pass);
         if (d)
             store_group(d + j, pass, zi, n - j);
         store_group(out + 4 * j, pass, px, n - j);
     }
-    *passed += count;
+    if (counting)
+        *passed += lanes_total(count);
     return n;
+}
+
+int64_t plain_span_smooth_avx2(const struct plain_span *p, uint32_t *d, uint8_t *out, int64_t n, int64_t w0,
+                               int64_t w1, int64_t w2, int le, int bgra, uint64_t *passed)
+{
+    return passed ? smooth_span(p, d, out, n, w0, w1, w2, le, bgra, passed, 1)
+                  : smooth_span(p, d, out, n, w0, w1, w2, le, bgra, NULL, 0);
 }
 #endif
 

@@ -129,7 +129,7 @@ static uint64_t plain_span(struct il_context *ctx, const struct plain_span *p, i
         int64_t j = 0, n = s1 - s0;
 #if defined(__x86_64__)
         if (p->rs->avx2 && p->rs->depth_bits == 24 && n >= 4) { /* four at a time, the same operations */
-            j = plain_span_constant_avx2(p, d, out, n, w1, w2, le, &passed);
+            j = plain_span_constant_avx2(p, d, out, n, w1, w2, le, p->rs->samples ? &passed : NULL);
             w1 += j * p->step1;
             w2 += j * p->step2;
         }
@@ -155,7 +155,7 @@ static uint64_t plain_span(struct il_context *ctx, const struct plain_span *p, i
         /* four at a time, the same operations */
         int64_t j = plain_span_smooth_avx2(p, p->rs->depth_bits ? (uint32_t *)p->rs->depth + zi0 : NULL, out, s1 - s0,
                                            w0, w1, w2, p->rs->func == GL_LEQUAL, p->rs->format == IL_FMT_BGRA8,
-                                           &passed);
+                                           p->rs->samples ? &passed : NULL);
         from += j;
         w0 += j * p->step0;
         w1 += j * p->step1;
