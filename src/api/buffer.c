@@ -235,15 +235,8 @@ void il_glBindBuffer(GLenum target, GLuint name)
     }
     struct il_names *ns = buffer_names(ctx);
     names_lock(ns);
-    struct il_buffer *b = lookup(ns, name);
-    if (!b) { /* 2.9: binding an unused name creates its buffer */
-        struct il_named *o = buffer_create(name);
-        if (o && !names_insert(ns, name, o)) {
-            buffer_free(o);
-            o = NULL;
-        }
-        b = o ? IL_CONTAINER_OF(o, struct il_buffer, named) : NULL;
-    }
+    struct il_named *o = names_obtain(ns, name); /* 2.9: binding an unused name creates its buffer */
+    struct il_buffer *b = o ? IL_CONTAINER_OF(o, struct il_buffer, named) : NULL;
     if (b) {
         b->is_object = GL_TRUE;
         rebind(slot, b);

@@ -303,29 +303,24 @@ GLenum fbo_status(struct il_context *ctx, struct il_framebuffer *fb)
     return fbo_of(fb)->status;
 }
 
-int fbo_draw_error(struct il_context *ctx)
+/* GL_INVALID_FRAMEBUFFER_OPERATION when the draw (or read) framebuffer is
+ * an object that is not complete */
+static int incomplete_error(struct il_context *ctx, int read)
 {
     if (!ctx->draw_fb->name && !ctx->read_fb->name)
         return 0;
     framebuffer_select(ctx);
-    if (ctx->draw_fb->name && !ctx->draw_fb->complete) {
+    const struct il_framebuffer *fb = read ? ctx->read_fb : ctx->draw_fb;
+    if (fb->name && !fb->complete) {
         il_error(ctx, GL_INVALID_FRAMEBUFFER_OPERATION);
         return 1;
     }
     return 0;
 }
 
-int fbo_read_error(struct il_context *ctx)
-{
-    if (!ctx->draw_fb->name && !ctx->read_fb->name)
-        return 0;
-    framebuffer_select(ctx);
-    if (ctx->read_fb->name && !ctx->read_fb->complete) {
-        il_error(ctx, GL_INVALID_FRAMEBUFFER_OPERATION);
-        return 1;
-    }
-    return 0;
-}
+int fbo_draw_error(struct il_context *ctx) { return incomplete_error(ctx, 0); }
+
+int fbo_read_error(struct il_context *ctx) { return incomplete_error(ctx, 1); }
 
 void fbo_texture_changed(struct il_context *ctx)
 {
@@ -446,20 +441,14 @@ void il_glBindRenderbuffer(GLenum target, GLuint name)
     }
     struct il_names *ns = rb_names(ctx);
     names_lock(ns);
-    struct il_renderbuffer *rb = name ? rb_lookup(ns, name) : NULL;
-    if (name && !rb) { /* a name never generated becomes one (EXT_framebuffer_object) */
-        struct il_named *o = rb_create(name);
-        if (o && !names_insert(ns, name, o)) {
-            rb_free(o);
-            o = NULL;
-        }
-        if (!o) {
-            names_unlock(ns);
-            il_error(ctx, GL_OUT_OF_MEMORY);
-            return;
-        }
-        rb = IL_CONTAINER_OF(o, struct il_renderbuffer, named);
+    /* a name never generated becomes one (EXT_framebuffer_object) */
+    struct il_named *o = names_obtain(ns, name);
+    if (name && !o) {
+        names_unlock(ns);
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
     }
+    struct il_renderbuffer *rb = o ? IL_CONTAINER_OF(o, struct il_renderbuffer, named) : NULL;
     if (rb)
         rb->used = 1;
     bind_renderbuffer(ctx, rb);
@@ -655,20 +644,14 @@ void il_glBindFramebuffer(GLenum target, GLuint name)
     }
     struct il_names *ns = fb_names(ctx);
     names_lock(ns);
-    struct il_fbo *f = name ? fbo_lookup(ns, name) : NULL;
-    if (name && !f) { /* a name never generated becomes one (EXT_framebuffer_object) */
-        struct il_named *o = fbo_create(name);
-        if (o && !names_insert(ns, name, o)) {
-            fbo_free(o);
-            o = NULL;
-        }
-        if (!o) {
-            names_unlock(ns);
-            il_error(ctx, GL_OUT_OF_MEMORY);
-            return;
-        }
-        f = IL_CONTAINER_OF(o, struct il_fbo, named);
+    /* a name never generated becomes one (EXT_framebuffer_object) */
+    struct il_named *o = names_obtain(ns, name);
+    if (name && !o) {
+        names_unlock(ns);
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
     }
+    struct il_fbo *f = o ? IL_CONTAINER_OF(o, struct il_fbo, named) : NULL;
     struct il_framebuffer *fb = f ? &f->fb : &ctx->winsys_fb;
     if (f)
         f->used = 1;

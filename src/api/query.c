@@ -153,20 +153,13 @@ void il_glBeginQuery(GLenum target, GLuint id)
         return;
     }
     names_lock(ctx->queries);
-    struct il_query *q = lookup(ctx, id);
-    if (!q) { /* an unused name becomes used, with a new object */
-        struct il_named *o = query_create(id);
-        if (o && !names_insert(ctx->queries, id, o)) {
-            query_free(o);
-            o = NULL;
-        }
-        if (!o) {
-            names_unlock(ctx->queries);
-            il_error(ctx, GL_OUT_OF_MEMORY);
-            return;
-        }
-        q = IL_CONTAINER_OF(o, struct il_query, named);
+    struct il_named *o = names_obtain(ctx->queries, id); /* an unused name becomes used, with a new object */
+    if (!o) {
+        names_unlock(ctx->queries);
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return;
     }
+    struct il_query *q = IL_CONTAINER_OF(o, struct il_query, named);
     q->begun = 1;
     names_unlock(ctx->queries);
     for (int t = 0; t < IL_MAX_THREADS; t++) /* the samples-passed count starts at 0 */

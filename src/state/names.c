@@ -71,6 +71,19 @@ struct il_named *names_lookup(const struct il_names *t, GLuint name)
     return t->names[i] ? t->objs[i] : NULL;
 }
 
+struct il_named *names_obtain(struct il_names *t, GLuint name)
+{
+    struct il_named *o = names_lookup(t, name);
+    if (o || !name || !t->kind->create)
+        return o;
+    o = t->kind->create(name);
+    if (o && !names_insert(t, name, o)) {
+        named_release(t->kind, o);
+        o = NULL;
+    }
+    return o;
+}
+
 static int grow_table(struct il_names *t)
 {
     size_t cap = t->cap ? t->cap * 2 : 64;

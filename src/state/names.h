@@ -98,6 +98,11 @@ void names_unlock(struct il_names *ns);
 
 /* The object name names, or NULL (0, unused, or only reserved). */
 struct il_named *names_lookup(const struct il_names *ns, GLuint name);
+/* The object name names; when it names none yet, a new one made by the
+ * kind's create and installed: binding an unused name creates its object
+ * (2.9's buffers, 4.1.7's queries, EXT_framebuffer_object's renderbuffers
+ * and framebuffers). NULL for name 0, or when memory is lacking. */
+struct il_named *names_obtain(struct il_names *ns, GLuint name);
 
 /* Whether name (not 0) is used: it names an object, or is reserved. */
 int names_used(const struct il_names *ns, GLuint name);
