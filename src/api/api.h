@@ -81,6 +81,10 @@ int client_array_enabled(const struct il_context *ctx, GLenum cap);
  * an object of that namespace is a query object yet (glBeginQuery has
  * used its name) */
 extern const struct il_names_kind query_kind;
+/* glGen* of a kind whose names hold placeholder objects (names_generate):
+ * GL_INVALID_VALUE for n < 0, GL_OUT_OF_MEMORY if they could not all be
+ * made (texture_object.c; textures, buffers, renderbuffers, framebuffers) */
+void generate_names(struct il_context *ctx, struct il_names *ns, GLsizei n, GLuint *names);
 int query_context_init(struct il_context *ctx);
 void query_context_end(struct il_context *ctx);
 int query_is_object(const struct il_named *o);

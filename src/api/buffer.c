@@ -170,15 +170,7 @@ void il_glGenBuffers(GLsizei n, GLuint *names)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
-    if (n < 0) {
-        il_error(ctx, GL_INVALID_VALUE);
-        return;
-    }
-    struct il_names *ns = buffer_names(ctx);
-    names_lock(ns);
-    if (names && names_generate(ns, n, names) < n)
-        il_error(ctx, GL_OUT_OF_MEMORY);
-    names_unlock(ns);
+    generate_names(ctx, buffer_names(ctx), n, names);
 }
 
 void il_glDeleteBuffers(GLsizei n, const GLuint *names)

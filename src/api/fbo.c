@@ -421,14 +421,7 @@ void il_glGenRenderbuffers(GLsizei n, GLuint *names)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
-    if (n < 0) {
-        il_error(ctx, GL_INVALID_VALUE);
-        return;
-    }
-    names_lock(rb_names(ctx));
-    if (names && names_generate(rb_names(ctx), n, names) < n)
-        il_error(ctx, GL_OUT_OF_MEMORY);
-    names_unlock(rb_names(ctx));
+    generate_names(ctx, rb_names(ctx), n, names);
 }
 
 void il_glBindRenderbuffer(GLenum target, GLuint name)
@@ -612,14 +605,7 @@ void il_glGenFramebuffers(GLsizei n, GLuint *names)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
-    if (n < 0) {
-        il_error(ctx, GL_INVALID_VALUE);
-        return;
-    }
-    names_lock(fb_names(ctx));
-    if (names && names_generate(fb_names(ctx), n, names) < n)
-        il_error(ctx, GL_OUT_OF_MEMORY);
-    names_unlock(fb_names(ctx));
+    generate_names(ctx, fb_names(ctx), n, names);
 }
 
 /* Which bindings a target names: 1 draw, 2 read, 0 not a target. */

@@ -136,21 +136,25 @@ int texture_target_index(GLenum target)
 
 /* ---- objects (3.8.12) ---- */
 
-void il_glGenTextures(GLsizei n, GLuint *names)
+void generate_names(struct il_context *ctx, struct il_names *ns, GLsizei n, GLuint *names)
 {
-    IL_GET_CONTEXT();
-    IL_OUTSIDE_BEGIN_END();
     if (n < 0) {
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    struct il_names *ns = texture_names(ctx);
     names_lock(ns);
-    /* a generated name is in use from now on (3.8.12), as an object with
-     * no target yet */
     if (names && names_generate(ns, n, names) < n)
         il_error(ctx, GL_OUT_OF_MEMORY);
     names_unlock(ns);
+}
+
+void il_glGenTextures(GLsizei n, GLuint *names)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    /* a generated name is in use from now on (3.8.12), as an object with
+     * no target yet */
+    generate_names(ctx, texture_names(ctx), n, names);
 }
 
 void il_glDeleteTextures(GLsizei n, const GLuint *names)
