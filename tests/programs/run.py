@@ -32,7 +32,8 @@ they must have the same size, and at most that fraction of the pixels may
 differ by more than COMPARE_LEVEL (of 255) in some channel.
 
 A row whose expectation is "fail: REASON" is a known failure on ilumina:
-the Mesa run must still pass; if the ilumina run fails the script prints
+the Mesa run must still pass; if the ilumina run fails (or its image,
+where the row compares, differs from Mesa's) the script prints
 "KNOWN FAILURE" and exits 77 (ctest shows the test as skipped); if it
 passes it exits 1, so that the list is corrected.
 
@@ -327,19 +328,21 @@ def main():
         if not res["mesa"][0]:
             print("FAIL: %s does not run on Mesa either: the row is not a test of ilumina" % row["name"])
             status = 1
-        elif known:
-            if res["ilumina"][0]:
+        else:
+            # the ilumina run passes when it ran and, for a row that compares,
+            # its image agrees with Mesa's: a known failure may be either
+            good = res["ilumina"][0]
+            if good and row["compare"] is not None:
+                good, m = compare(res["ilumina"][1], res["mesa"][1], row["compare"])
+                print("%s ilumina vs Mesa: %s: %s" % (row["name"], "pass" if good else "FAIL", m))
+            if known and good:
                 print("FAIL: %s passes on ilumina but is listed as a known failure (%s)" % (row["name"], row["expect"]))
                 status = 1
-            else:
+            elif known:
                 print("KNOWN FAILURE on ilumina: %s: %s" % (row["name"], row["expect"][5:].strip()))
                 status = 77
-        elif not res["ilumina"][0]:
-            status = 1
-        elif row["compare"] is not None:
-            good, m = compare(res["ilumina"][1], res["mesa"][1], row["compare"])
-            print("%s ilumina vs Mesa: %s: %s" % (row["name"], "pass" if good else "FAIL", m))
-            status = 0 if good else 1
+            else:
+                status = 0 if good else 1
         print("%s: %s" % (row["name"], {0: "pass", 1: "FAIL", 77: "known failure"}[status]))
         if status == 1 or worst == 0:
             worst = status
