@@ -62,6 +62,7 @@ add_library(ilumina_objs OBJECT
   api/clear.c
   api/drawbuffer.c
   api/fbo.c
+  api/blit.c
   api/fragops.c
   api/accum.c
   api/fog.c

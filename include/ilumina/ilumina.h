@@ -151,7 +151,7 @@ struct ilumina_explanation {
     int written;                 /* 0: nothing has written it since explaining began */
     unsigned char color[4];      /* R G B A now in the colour buffer drawn to (8 bits) */
     /* what wrote it last: "triangle", "line", "point", "clear", "bitmap",
-     * "draw_pixels", "copy_pixels" or "accum" */
+     * "draw_pixels", "copy_pixels", "accum" or "blit" */
     char writer[16];
     long fragments;              /* fragments that reached the pixel since explaining began */
     long writes;                 /* and were written */

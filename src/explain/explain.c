@@ -22,7 +22,7 @@
 #define MAX_CANDIDATES 4096
 
 static const char *const writer_names[] = {
-    "triangle", "line", "point", "clear", "bitmap", "draw_pixels", "copy_pixels", "accum"
+    "triangle", "line", "point", "clear", "bitmap", "draw_pixels", "copy_pixels", "accum", "blit"
 };
 
 /* Polygons with more vertices keep only some (explain_candidate). */
@@ -353,7 +353,7 @@ static void hook_hit(struct il_context *ctx, uint32_t tag, enum il_explain_write
 {
     struct il_explain *e = ctx->explain;
     e->have_hit = 1;
-    if (writer != IL_WRITER_CLEAR && writer != IL_WRITER_ACCUM) /* fragments, not those */
+    if (writer != IL_WRITER_CLEAR && writer != IL_WRITER_ACCUM && writer != IL_WRITER_BLIT) /* fragments, not those */
         e->writes++;
     struct il_explain_hit *h = &e->hit;
     h->tag = tag;
@@ -413,7 +413,7 @@ void explain_note_write(struct il_context *ctx, enum il_explain_writer writer, c
         rec.after_sum[k] = rec.after_fog[k] = color[k];
         rec.interpolated[0][k] = (float)color[k];
         rec.written[k] = (uint8_t)(uint32_t)il_floor(il_clamp01(color[k]) * 255.0 + 0.5);
-        rec.color_mask[k] = ctx->s.color.mask[k] != GL_FALSE;
+        rec.color_mask[k] = writer == IL_WRITER_BLIT || ctx->s.color.mask[k] != GL_FALSE; /* a blit has no mask */
     }
     hook_hit(ctx, 0, writer, 0, NULL, NULL, &rec);
 }

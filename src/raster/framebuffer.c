@@ -93,7 +93,7 @@ void fb_pack_double(enum il_pixel_format f, const double c[4], uint8_t out[IL_PI
     }
 }
 
-static uint8_t *address(const struct il_planes *fb, const void *buffer, int x, int y)
+uint8_t *fb_address(const struct il_planes *fb, const void *buffer, int x, int y)
 {
     int row = fb->y_up ? y : fb->height - 1 - y;
     return (uint8_t *)buffer +
@@ -107,7 +107,7 @@ void fb_write_span(const struct il_planes *fb, int x0, int x1, int y, const uint
     int bpp = fb_bytes_per_pixel(fb->format);
     void *bufs[2] = { fb->color, fb->color_also };
     for (int b = 0; b < 2 && bufs[b]; b++) {
-        uint8_t *p = address(fb, bufs[b], x0, y);
+        uint8_t *p = fb_address(fb, bufs[b], x0, y);
         if (x1 <= x0)
             continue;
         /* the first pixel, then doubling copies of what is written */
@@ -148,21 +148,21 @@ static void write_one(const struct il_planes *fb, uint8_t *p, const uint8_t px[I
 void fb_write(const struct il_planes *fb, int x, int y, const uint8_t px[IL_PIXEL_BYTES_MAX], const GLboolean mask[4])
 {
     if (fb->color)
-        write_one(fb, address(fb, fb->color, x, y), px, mask);
+        write_one(fb, fb_address(fb, fb->color, x, y), px, mask);
     if (fb->color_also)
-        write_one(fb, address(fb, fb->color_also, x, y), px, mask);
+        write_one(fb, fb_address(fb, fb->color_also, x, y), px, mask);
 }
 
 void fb_write_buffer(const struct il_planes *fb, void *buffer, int x, int y, const uint8_t px[IL_PIXEL_BYTES_MAX],
                      const GLboolean mask[4])
 {
-    write_one(fb, address(fb, buffer, x, y), px, mask);
+    write_one(fb, fb_address(fb, buffer, x, y), px, mask);
 }
 
 void fb_load_buffer(const struct il_planes *fb, const void *buffer, int x, int y, uint8_t px[IL_PIXEL_BYTES_MAX])
 {
     memset(px, 0, IL_PIXEL_BYTES_MAX);
-    memcpy(px, address(fb, buffer, x, y), (size_t)fb_bytes_per_pixel(fb->format));
+    memcpy(px, fb_address(fb, buffer, x, y), (size_t)fb_bytes_per_pixel(fb->format));
 }
 
 void fb_read(const struct il_planes *fb, int x, int y, float c[4])
@@ -180,7 +180,7 @@ void fb_read_buffer(const struct il_planes *fb, const void *buffer, int x, int y
 
 void fb_read_buffer_double(const struct il_planes *fb, const void *buffer, int x, int y, double c[4])
 {
-    const uint8_t *p = address(fb, buffer, x, y);
+    const uint8_t *p = fb_address(fb, buffer, x, y);
     if (fb->format == IL_FMT_RGB565) {
         uint16_t v;
         memcpy(&v, p, 2);

@@ -30,6 +30,8 @@ void fb_write_span(const struct il_planes *fb, int x0, int x1, int y, const uint
 void fb_read(const struct il_planes *fb, int x, int y, float c[4]);
 void fb_read_buffer(const struct il_planes *fb, const void *buffer, int x, int y, float c[4]);
 void fb_read_buffer_double(const struct il_planes *fb, const void *buffer, int x, int y, double c[4]);
+/* Where pixel (x, y) of a colour buffer laid out as fb says lies. */
+uint8_t *fb_address(const struct il_planes *fb, const void *buffer, int x, int y);
 /* One buffer's pixel: written (masked) or loaded, as fb_pack's bytes. */
 void fb_write_buffer(const struct il_planes *fb, void *buffer, int x, int y, const uint8_t px[IL_PIXEL_BYTES_MAX],
                      const GLboolean mask[4]);

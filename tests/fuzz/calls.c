@@ -817,6 +817,43 @@ static void call_glFramebufferTextureLayer(struct fz *f)
     GLint l = fz_int(f), z = fz_int(f);
     glFramebufferTextureLayer(t, a, n, l, z);
 }
+/* glBlitFramebuffer: mostly bounds near the buffers (mirrored, scaled,
+ * partly outside), the three buffer bits and NEAREST or LINEAR, now and
+ * then any value; the careful run keeps the bounds within +-1024, where
+ * Mesa's own clipping arithmetic (in int and float) is defined. */
+static GLint fz_blit_coord(struct fz *f)
+{
+    GLint v = fz_int(f);
+    if (f->opt->safe)
+        return v % 1024;
+    return fz_byte(f) < 32 ? v : v % 160;
+}
+static GLbitfield fz_blit_mask(struct fz *f)
+{
+    unsigned b = fz_byte(f);
+    if (b >= 224)
+        return fz_bits(f);
+    return (b & 1 ? GL_COLOR_BUFFER_BIT : 0) | (b & 2 ? GL_DEPTH_BUFFER_BIT : 0) | (b & 4 ? GL_STENCIL_BUFFER_BIT : 0);
+}
+static GLenum fz_blit_filter(struct fz *f) /* GL 1.4's enums, so the careful run too */
+{
+    unsigned b = fz_byte(f);
+    return b < 200 ? (b & 1 ? GL_LINEAR : GL_NEAREST) : fz_enum(f);
+}
+#define FZ_BLIT(Name) \
+    static void call_##Name(struct fz *f) \
+    { \
+        GLint c[8]; \
+        for (int i = 0; i < 8; i++) c[i] = fz_blit_coord(f); \
+        GLbitfield m = fz_blit_mask(f); \
+        GLenum t = fz_blit_filter(f); \
+        Name(c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], m, t); \
+    }
+#ifdef FZ_MESA /* Mesa's libOSMesa exports only the GL 3.0 name */
+#define glBlitFramebufferEXT glBlitFramebuffer
+#endif
+FZ_BLIT(glBlitFramebuffer)
+FZ_BLIT(glBlitFramebufferEXT)
 static void call_glAreTexturesResident(struct fz *f)
 {
     GLsizei n = fz_count(f);

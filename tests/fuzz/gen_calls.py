@@ -48,6 +48,7 @@ glCheckFramebufferStatus glCheckFramebufferStatusEXT glFramebufferRenderbuffer g
 glFramebufferTexture1D glFramebufferTexture1DEXT glFramebufferTexture2D glFramebufferTexture2DEXT
 glFramebufferTexture3D glFramebufferTexture3DEXT glFramebufferTextureLayer
 glGetFramebufferAttachmentParameteriv glGetFramebufferAttachmentParameterivEXT glGenerateMipmap glGenerateMipmapEXT
+glBlitFramebuffer glBlitFramebufferEXT
 """.split())
 
 SCALAR = {
