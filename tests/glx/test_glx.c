@@ -699,6 +699,73 @@ static void test_depth32(void)
     XFree(vi);
 }
 
+/* glBlitFramebuffer into DRAW_BUFFER FRONT_AND_BACK writes both of a
+ * double-buffered drawable's buffers; BACK and FRONT as sources. */
+static void test_blit_front_and_back(void)
+{
+    PFNGLBLITFRAMEBUFFERPROC blit = (PFNGLBLITFRAMEBUFFERPROC)glXGetProcAddress((const GLubyte *)"glBlitFramebuffer");
+    PFNGLGENFRAMEBUFFERSPROC gen_fb = (PFNGLGENFRAMEBUFFERSPROC)glXGetProcAddress((const GLubyte *)"glGenFramebuffers");
+    PFNGLBINDFRAMEBUFFERPROC bind_fb = (PFNGLBINDFRAMEBUFFERPROC)glXGetProcAddress((const GLubyte *)"glBindFramebuffer");
+    PFNGLGENRENDERBUFFERSPROC gen_rb = (PFNGLGENRENDERBUFFERSPROC)glXGetProcAddress((const GLubyte *)"glGenRenderbuffers");
+    PFNGLBINDRENDERBUFFERPROC bind_rb = (PFNGLBINDRENDERBUFFERPROC)glXGetProcAddress((const GLubyte *)"glBindRenderbuffer");
+    PFNGLRENDERBUFFERSTORAGEPROC storage =
+        (PFNGLRENDERBUFFERSTORAGEPROC)glXGetProcAddress((const GLubyte *)"glRenderbufferStorage");
+    PFNGLFRAMEBUFFERRENDERBUFFERPROC attach =
+        (PFNGLFRAMEBUFFERRENDERBUFFERPROC)glXGetProcAddress((const GLubyte *)"glFramebufferRenderbuffer");
+    CHECK(blit && gen_fb && bind_fb && gen_rb && bind_rb && storage && attach, "framebuffer entry points");
+    if (!blit || !gen_fb || !bind_fb || !gen_rb || !bind_rb || !storage || !attach)
+        return;
+    enum { BW = 32, BH = 24 };
+    GLXFBConfig cfg = config_with(True, 0);
+    int pa[] = { GLX_PBUFFER_WIDTH, BW, GLX_PBUFFER_HEIGHT, BH, None };
+    GLXPbuffer pb = glXCreatePbuffer(dpy, cfg, pa);
+    GLXContext ctx = glXCreateNewContext(dpy, cfg, GLX_RGBA_TYPE, NULL, True);
+    CHECK(pb && ctx && glXMakeContextCurrent(dpy, pb, pb, ctx), "a double-buffered pbuffer");
+    GLuint fb, rb;
+    gen_fb(1, &fb);
+    bind_fb(GL_FRAMEBUFFER, fb);
+    gen_rb(1, &rb);
+    bind_rb(GL_RENDERBUFFER, rb);
+    storage(GL_RENDERBUFFER, GL_RGBA8, BW, BH);
+    attach(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb);
+    static unsigned char img[BW * BH * 4], front[BW * BH * 4], back[BW * BH * 4], obj[BW * BH * 4];
+    for (int i = 0; i < BW * BH * 4; i++) img[i] = (unsigned char)(i * 7 + i / 4);
+    glWindowPos2i(0, 0);
+    glDrawPixels(BW, BH, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    bind_fb(GL_DRAW_FRAMEBUFFER, 0);
+    glDrawBuffer(GL_FRONT_AND_BACK);
+    blit(0, 0, BW, BH, BW, 0, 0, BH, GL_COLOR_BUFFER_BIT, GL_NEAREST); /* mirrored in x */
+    CHECK_ERROR(GL_NO_ERROR);
+    bind_fb(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_FRONT);
+    glReadPixels(0, 0, BW, BH, GL_RGBA, GL_UNSIGNED_BYTE, front);
+    glReadBuffer(GL_BACK);
+    glReadPixels(0, 0, BW, BH, GL_RGBA, GL_UNSIGNED_BYTE, back);
+    int fbad = 0, bbad = 0;
+    for (int y = 0; y < BH; y++)
+        for (int x = 0; x < BW; x++) {
+            const unsigned char *want = img + 4 * (y * BW + (BW - 1 - x));
+            fbad += memcmp(front + 4 * (y * BW + x), want, 4) != 0;
+            bbad += memcmp(back + 4 * (y * BW + x), want, 4) != 0;
+        }
+    CHECK(fbad == 0 && bbad == 0, "FRONT_AND_BACK: %d front and %d back pixels differ", fbad, bbad);
+    /* the back buffer as source, into the object, mirrored back */
+    glDrawBuffer(GL_BACK);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT); /* the back buffer now 0; the front keeps the image */
+    glReadBuffer(GL_FRONT);
+    bind_fb(GL_DRAW_FRAMEBUFFER, fb);
+    blit(0, 0, BW, BH, BW, 0, 0, BH, GL_COLOR_BUFFER_BIT, GL_LINEAR); /* same size: no filtering */
+    CHECK_ERROR(GL_NO_ERROR);
+    bind_fb(GL_READ_FRAMEBUFFER, fb);
+    glReadPixels(0, 0, BW, BH, GL_RGBA, GL_UNSIGNED_BYTE, obj);
+    CHECK(!memcmp(obj, img, sizeof img), "FRONT to an object: the image back");
+    bind_fb(GL_FRAMEBUFFER, 0);
+    glXMakeContextCurrent(dpy, None, None, NULL);
+    glXDestroyContext(dpy, ctx);
+    glXDestroyPbuffer(dpy, pb);
+}
+
 int main(void)
 {
     dpy = XOpenDisplay(NULL);
@@ -719,6 +786,7 @@ int main(void)
     test_procs();
     test_xfont();
     test_depth32();
+    test_blit_front_and_back();
     /* closing the display with a context current: the context lets go */
     GLXFBConfig cfg = config_with(True, 0);
     int pa[] = { GLX_PBUFFER_WIDTH, 4, GLX_PBUFFER_HEIGHT, 4, None };
