@@ -64,7 +64,10 @@ void il_glPixelZoom(GLfloat x, GLfloat y)
 
 /* ---- glPixelMap (3.6.3) ---- */
 
-static int is_index_map(int m) { return m == 0 || m == 1; } /* I_TO_I, S_TO_S */
+static int is_index_map(int m) { return m == 0 || m == 1; } /* I_TO_I, S_TO_S: their values are indices */
+/* I_TO_I, S_TO_S and I_TO_R, G, B, A: tables an index addresses, whose
+ * size must be a power of two (3.6.3) */
+static int is_index_addressed(int m) { return m >= 0 && m <= 5; }
 
 /* The map's number, or -1 */
 static int map_number(GLenum map)
@@ -77,7 +80,7 @@ static void pixel_map(GLenum map, GLsizei size, const GLfloat *values)
 {
     IL_GET_CONTEXT();
     int m = map_number(map);
-    int valid = m >= 0 && size >= 1 && size <= IL_MAX_PIXEL_MAP && !(is_index_map(m) && (size & (size - 1)));
+    int valid = m >= 0 && size >= 1 && size <= IL_MAX_PIXEL_MAP && !(is_index_addressed(m) && (size & (size - 1)));
     if (il_recording(ctx)) {
         /* a call that will fail when executed is recorded without reading its values */
         GLfloat *copy = NULL;
@@ -118,7 +121,7 @@ static void pixel_map_integers(GLenum map, GLsizei size, const GLuint *ui, const
 {
     GLfloat v[IL_MAX_PIXEL_MAP];
     int m = map_number(map);
-    int valid = m >= 0 && size >= 1 && size <= IL_MAX_PIXEL_MAP && !(is_index_map(m) && (size & (size - 1)));
+    int valid = m >= 0 && size >= 1 && size <= IL_MAX_PIXEL_MAP && !(is_index_addressed(m) && (size & (size - 1)));
     GLsizei n = valid ? size : 0; /* the values of a call that fails are not read */
     const void *src = ui ? (const void *)ui : (const void *)us;
     for (GLsizei i = 0; src && i < n; i++) {

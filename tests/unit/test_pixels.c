@@ -272,6 +272,9 @@ int main(void)
     CHECK(sv[0] == (200 & 0x7f) && sv[1] == (255 & 0x7f), "MAP_STENCIL: %u %u", sv[0], sv[1]);
     /* errors, lists, PIXEL_MODE_BIT */
     glPixelMapfv(GL_PIXEL_MAP_S_TO_S, 3, ramp); CHECK_ERROR(GL_INVALID_VALUE); /* not a power of two */
+    /* the I_TO_* tables are addressed by an index too: a power of two (3.6.3) */
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 3, ramp); CHECK_ERROR(GL_INVALID_VALUE);
+    glPixelMapfv(GL_PIXEL_MAP_I_TO_A, 3, ramp); CHECK_ERROR(GL_INVALID_VALUE);
     glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 0, ramp); CHECK_ERROR(GL_INVALID_VALUE);
     glPixelMapfv(GL_PIXEL_MAP_R_TO_R, size + 1, ramp); CHECK_ERROR(GL_INVALID_VALUE);
     glPixelMapfv(GL_TEXTURE_2D, 1, ramp); CHECK_ERROR(GL_INVALID_ENUM);
