@@ -828,6 +828,97 @@ static void test_attachments(void)
     CHECK_ERROR(GL_NO_ERROR);
 }
 
+/* Texture images attached (drawn in place): level 1 of a 2D texture as
+ * destination and source; a depth texture to a 32-bit depth renderbuffer. */
+static void test_textures(void)
+{
+    enum { TH = 32 };
+    GLuint a = fbo(GL_RGBA8, GL_COLOR_ATTACHMENT0, 0, W, H), b = fbo(GL_RGBA8, GL_COLOR_ATTACHMENT0, 0, W, H);
+    GLuint t, ft;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 2 * W, 2 * TH, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL); /* powers of two */
+    glTexImage2D(GL_TEXTURE_2D, 1, GL_RGBA8, W, TH, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 1);
+    glGenFramebuffers(1, &ft);
+    glBindFramebuffer(GL_FRAMEBUFFER, ft);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 1);
+    CHECK(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE, "texture level 1 attached: 0x%x", glCheckFramebufferStatus(GL_FRAMEBUFFER));
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    color_case("into a texture's level 1", a, W, H, ft, W, TH, R(0, 0, 40, 30), R(W, 0, 0, TH), GL_LINEAR, NULL);
+    static unsigned char via_fb[W * TH * 4], via_tex[W * TH * 4];
+    read_rgba(ft, W, TH, via_fb);
+    glGetTexImage(GL_TEXTURE_2D, 1, GL_RGBA, GL_UNSIGNED_BYTE, via_tex);
+    CHECK(!memcmp(via_fb, via_tex, sizeof via_fb), "the texture holds what the blit wrote");
+    color_case("out of a texture's level 1", ft, W, TH, b, W, H, R(3, 4, 60, 30), R(0, 0, 30, 20), GL_NEAREST, NULL);
+    /* depth: a DEPTH_COMPONENT texture and a DEPTH_COMPONENT32 renderbuffer, 32 bits both on ilumina */
+    GLuint dt, fdt, rb32 = fbo(0, GL_COLOR_ATTACHMENT0, GL_DEPTH_COMPONENT32, W, H);
+    glGenTextures(1, &dt);
+    glBindTexture(GL_TEXTURE_2D, dt);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32, W, TH, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, NULL);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glGenFramebuffers(1, &fdt);
+    glBindFramebuffer(GL_FRAMEBUFFER, fdt);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, dt, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    CHECK(glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE, "depth texture attached: 0x%x", glCheckFramebufferStatus(GL_FRAMEBUFFER));
+    static float zf[W * TH];
+    static GLuint z0[W * TH], z1[W * H], zbefore[W * H];
+    for (int i = 0; i < W * TH; i++) zf[i] = (float)((i * 29) % 211) / 210.0f;
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    glWindowPos2i(0, 0);
+    glDrawPixels(W, TH, GL_DEPTH_COMPONENT, GL_FLOAT, zf);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_DEPTH_TEST);
+    glReadPixels(0, 0, W, TH, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z0);
+    GLint bits_t = 0, bits_r = 0;
+    glGetIntegerv(GL_DEPTH_BITS, &bits_t);
+    glBindFramebuffer(GL_FRAMEBUFFER, rb32);
+    glGetIntegerv(GL_DEPTH_BITS, &bits_r);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, zbefore);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fdt);
+    blit(0, 0, W, TH, 10, H, 40, 0, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    GLenum e = glGetError();
+    if (bits_t != bits_r) { /* Mesa's depth textures may have other bits: then the formats differ */
+        CHECK(e == GL_INVALID_OPERATION, "depth texture of %d bits, renderbuffer of %d: error 0x%x", bits_t, bits_r, e);
+    } else {
+        CHECK(e == GL_NO_ERROR, "depth texture to renderbuffer: error 0x%x", e);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, rb32);
+        glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, z1);
+        int bad = 0;
+        long long worst = 0;
+        for (int y = 0; y < H; y++)
+            for (int x = 0; x < W; x++) {
+                long long best = -1;
+                for (int v = 0; v < (mesa ? 4 : 1); v++) { /* Mesa: a tie read either side */
+                    tie_down = v & 1;
+                    struct tap tx = tap_of(x, 0, W, 10, 40, W, 0);
+                    tie_down = v >> 1 & 1;
+                    struct tap ty = tap_of(y, 0, TH, H, 0, TH, 0);
+                    tie_down = 0;
+                    GLuint want = x >= 10 && x < 40 && tx.ok && ty.ok ? z0[ty.i0 * W + tx.i0] : zbefore[y * W + x];
+                    long long d = (long long)z1[y * W + x] - (long long)want;
+                    d = d > 0 ? d : -d;
+                    best = best < 0 || d < best ? d : best;
+                }
+                if (best > worst) worst = best;
+                bad += best != 0;
+            }
+        CHECK(bad == 0, "depth texture to renderbuffer: %d pixels differ from the oracle", bad);
+        (void)worst;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    GLuint fs[5] = { a, b, ft, fdt, rb32 };
+    glDeleteFramebuffers(5, fs);
+    GLuint ts[2] = { t, dt };
+    glDeleteTextures(2, ts);
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
 /* ---- one framebuffer, overlapping rectangles: as if read first ---- */
 
 static void test_overlap(void)
@@ -1079,6 +1170,7 @@ int main(int argc, char **argv)
     test_ignored_state();
     test_depth_stencil();
     test_attachments();
+    test_textures();
     test_overlap();
     test_errors();
     test_lists();
