@@ -117,7 +117,7 @@ static void oracle_rgba8(const unsigned char *src, int sw, int sh, const unsigne
 {
     memcpy(want, before, (size_t)dw * dh * 4);
     /* "If the source and destination dimensions are identical, no filtering is applied" */
-    if (abs(s.x1 - s.x0) == abs(d.x1 - d.x0) && abs(s.y1 - s.y0) == abs(d.y1 - d.y0))
+    if (llabs((long long)s.x1 - s.x0) == llabs((long long)d.x1 - d.x0) && llabs((long long)s.y1 - s.y0) == llabs((long long)d.y1 - d.y0))
         linear = 0;
     for (int y = 0; y < dh; y++)
         for (int x = 0; x < dw; x++) {
