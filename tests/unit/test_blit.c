@@ -1080,6 +1080,42 @@ static void test_errors(void)
     CHECK_ERROR(GL_NO_ERROR);
 }
 
+/* Triangles still queued (or drawn on a pool thread) when the blit comes
+ * are drawn first: the blit reads what they drew. */
+static void test_after_drawing(void)
+{
+    GLuint a = fbo(GL_RGBA8, GL_COLOR_ATTACHMENT0, 0, W, H), b = fbo(GL_RGBA8, GL_COLOR_ATTACHMENT0, 0, W, H);
+    static unsigned char pa[W * H * 4], pb[W * H * 4];
+    glBindFramebuffer(GL_FRAMEBUFFER, a);
+    glViewport(0, 0, W, H);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, W, 0, H, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glBegin(GL_TRIANGLES); /* 2000 small triangles: more than one queue, handed to the pool */
+    for (int i = 0; i < 2000; i++) {
+        float x = (float)(i * 7 % W), y = (float)(i * 13 % H);
+        glColor3ub((GLubyte)(i * 3), (GLubyte)(i * 5), (GLubyte)(i * 11));
+        glVertex2f(x, y);
+        glVertex2f(x + 6.5f, y + 0.5f);
+        glVertex2f(x + 2.0f, y + 5.5f);
+    }
+    glEnd();
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, a);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, b);
+    blit(0, 0, W, H, 0, 0, W, H, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    CHECK_ERROR(GL_NO_ERROR);
+    read_rgba(a, W, H, pa);
+    read_rgba(b, W, H, pb);
+    CHECK(!memcmp(pa, pb, sizeof pa), "the blit reads what the queued triangles drew");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    GLuint fs[2] = { a, b };
+    glDeleteFramebuffers(2, fs);
+}
+
 /* ---- display lists: not compiled, executed at once (GL 3.0 5.4) ---- */
 
 static void test_lists(void)
@@ -1174,6 +1210,7 @@ int main(int argc, char **argv)
     test_overlap();
     test_errors();
     test_lists();
+    test_after_drawing();
 #ifndef BLIT_MESA
     test_explain();
 #endif
