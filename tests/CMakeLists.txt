@@ -42,13 +42,23 @@ target_link_options(test_stress PRIVATE ${shadow_wraps})
 # random sessions in every tree; the libFuzzer target is built in the
 # clang tree (-DILUMINA_FUZZ=ON, tools/test.sh), whose fuzz test fuzzes
 # for ILUMINA_FUZZ_SECONDS.
+# Mesa's libOSMesa, for the differential tests (and the fuzz table's
+# knowledge of what it exports)
+if(ILUMINA_MESA_TESTS)
+  find_library(ILUMINA_MESA_OSMESA NAMES libOSMesa.so.8 OSMesa
+               PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} /usr/lib64 /usr/lib NO_DEFAULT_PATH)
+endif()
 find_package(Python3 COMPONENTS Interpreter)
 find_file(ILUMINA_GLEXT_H GL/glext.h PATHS ${ILUMINA_SYSTEM_GL_INCLUDE} NO_DEFAULT_PATH)
 if(Python3_FOUND AND ILUMINA_GLEXT_H)
   set(fuzz_gen ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/gen_calls.py)
   set(gl_h ${ILUMINA_SYSTEM_GL_INCLUDE}/GL/gl.h)
+  set(fuzz_mesa)
+  if(ILUMINA_MESA_OSMESA)
+    set(fuzz_mesa --mesa ${ILUMINA_MESA_OSMESA})
+  endif()
   add_custom_command(OUTPUT calls_gen.inc
-                     COMMAND ${Python3_EXECUTABLE} ${fuzz_gen} ${ILUMINA_ENTRIES} ${gl_h}
+                     COMMAND ${Python3_EXECUTABLE} ${fuzz_gen} ${fuzz_mesa} ${ILUMINA_ENTRIES} ${gl_h}
                              ${ILUMINA_GLEXT_H} > calls_gen.inc
                      DEPENDS ${fuzz_gen} ${ILUMINA_ENTRIES})
   add_custom_command(OUTPUT enums_gen.inc
@@ -129,8 +139,6 @@ add_test(NAME no_plt COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_no_plt.sh
 # Differential tests against Mesa's libOSMesa: the same probe source built
 # twice, outputs compared by compare.c with the documented differences.
 if(ILUMINA_MESA_TESTS)
-  find_library(ILUMINA_MESA_OSMESA NAMES libOSMesa.so.8 OSMesa
-               PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} /usr/lib64 /usr/lib NO_DEFAULT_PATH)
   if(NOT ILUMINA_MESA_OSMESA OR NOT ILUMINA_SYSTEM_OSMESA_INCLUDE)
     if(ILUMINA_REQUIRE_MESA)
       message(FATAL_ERROR "Mesa's libOSMesa not found: apt-get install libosmesa6-dev")
@@ -272,6 +280,12 @@ if(TARGET probe_mesa)
   target_link_libraries(srgb_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
   add_test(NAME srgb_mesa COMMAND srgb_mesa 1)
   set_tests_properties(srgb_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
+  # glClipControl: the same checks on Mesa (which runs it at once in a list)
+  add_executable(clip_control_mesa unit/test_clip_control.c)
+  target_include_directories(clip_control_mesa PRIVATE ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
+  target_link_libraries(clip_control_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
+  add_test(NAME clip_control_mesa COMMAND clip_control_mesa mesa)
+  set_tests_properties(clip_control_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
   add_executable(fbo_mesa unit/test_fbo.c)
   target_include_directories(fbo_mesa PRIVATE ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
   target_link_libraries(fbo_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
@@ -439,6 +453,9 @@ foreach(n 1 2 3 5)
   add_test(NAME fbo_threads${n} COMMAND test_fbo)
   set_tests_properties(fbo_threads${n} PROPERTIES ENVIRONMENT "ILUMINA_THREADS=${n}")
 endforeach()
+add_executable(test_clip_control unit/test_clip_control.c)
+target_link_libraries(test_clip_control PRIVATE ilumina m)
+add_test(NAME clip_control COMMAND test_clip_control)
 add_executable(test_srgb unit/test_srgb.c)
 target_link_libraries(test_srgb PRIVATE ilumina m)
 add_test(NAME srgb COMMAND test_srgb)

@@ -213,6 +213,9 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_MATRIX_MODE: v[0] = s->transform.matrix_mode; return 1;
     case GL_CULL_FACE_MODE: v[0] = s->polygon.cull_mode; return 1;
     case GL_FRONT_FACE: v[0] = s->polygon.front_face; return 1;
+    /* ARB_clip_control */
+    case GL_CLIP_ORIGIN: v[0] = s->transform.clip_origin; return 1;
+    case GL_CLIP_DEPTH_MODE: v[0] = s->transform.clip_depth_mode; return 1;
     case GL_POLYGON_MODE: v[0] = s->polygon.mode[0]; v[1] = s->polygon.mode[1]; return 2;
     case GL_DEPTH_FUNC: v[0] = s->depth.func; return 1;
     case GL_PROVOKING_VERTEX: v[0] = s->lighting.provoking_vertex; return 1;
@@ -440,7 +443,7 @@ const GLubyte *il_glGetString(GLenum name)
     case GL_VERSION: /* api/version.h says which and why */
         return (const GLubyte *)(IL_GL_VERSION_STRING " ilumina " ILUMINA_VERSION_STRING);
     case GL_EXTENSIONS: /* exactly what is implemented, entry points included */
-        return (const GLubyte *)"GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_occlusion_query GL_ARB_point_parameters "
+        return (const GLubyte *)"GL_ARB_clip_control GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_occlusion_query GL_ARB_point_parameters "
                                 "GL_ARB_provoking_vertex GL_ARB_shadow GL_ARB_texture_border_clamp "
                                 "GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine "
                                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "

@@ -9,6 +9,7 @@
 
 #include "core/math.h"
 #include "vertex/light.h"
+#include "vertex/pipeline.h"
 #include "vertex/texgen.h"
 #include "vertex/transform.h"
 #include "vertex/validate.h"
@@ -28,8 +29,7 @@ static void raster_pos(float x, float y, float z, float w)
 
     /* 2.13: outside the clip volume, the raster position becomes invalid */
     double cw = clip[3];
-    if (!(clip[0] >= -cw && clip[0] <= cw && clip[1] >= -cw && clip[1] <= cw &&
-          clip[2] >= -cw && clip[2] <= cw)) {
+    if (!pipeline_in_volume(ctx, clip)) {
         cur->raster_valid = GL_FALSE;
         return;
     }
@@ -56,12 +56,11 @@ static void raster_pos(float x, float y, float z, float w)
         }
     }
 
-    const struct il_viewport_group *vp = &ctx->s.viewport;
-    double nd[3] = { clip[0] / cw, clip[1] / cw, clip[2] / cw };
-    cur->raster_position[0] = (float)((nd[0] + 1.0) * (0.5 * vp->width) + vp->x);
-    cur->raster_position[1] = (float)((nd[1] + 1.0) * (0.5 * vp->height) + vp->y);
-    cur->raster_position[2] = (float)(nd[2] * (0.5 * (vp->far_val - vp->near_val)) +
-                                      0.5 * (vp->far_val + vp->near_val));
+    double win[3];
+    pipeline_window(ctx, clip, win);
+    cur->raster_position[0] = (float)win[0];
+    cur->raster_position[1] = (float)win[1];
+    cur->raster_position[2] = (float)win[2];
     cur->raster_position[3] = (float)cw;
     cur->raster_distance = ctx->s.fog.coord_src == GL_FOG_COORD ? cur->fog_coord /* 2.13 */
                          : (float)il_sqrt(vx * vx + vy * vy + vz * vz);

@@ -1,4 +1,8 @@
-/* viewport.c: glViewport and glDepthRange (2.11.1), glScissor (4.1.2). */
+/* viewport.c: glViewport and glDepthRange (2.11.1), glScissor (4.1.2),
+ * and glClipControl (ARB_clip_control): where the clip volume's near plane
+ * lies (z_c >= -w_c, or z_c >= 0) and whether y_d is negated, both used by
+ * the vertex stage (vertex/pipeline.c's clip planes, facing and viewport
+ * transform, api/rasterpos.c). */
 #include "api/api.h"
 
 #include "api/lists.h"
@@ -30,6 +34,22 @@ void il_glDepthRange(GLclampd n, GLclampd f)
     IL_OUTSIDE_BEGIN_END();
     ctx->s.viewport.near_val = clamp01(n);
     ctx->s.viewport.far_val = clamp01(f);
+}
+
+/* ARB_clip_control. The state is TRANSFORM_BIT's (GL 4.5's table 23.10),
+ * and the command is compiled into display lists like glDepthRange: the
+ * spec does not list it among the commands executed at once. */
+void il_glClipControl(GLenum origin, GLenum depth)
+{
+    IL_GET_CONTEXT();
+    IL_OUTSIDE_BEGIN_END();
+    if ((origin != GL_LOWER_LEFT && origin != GL_UPPER_LEFT) ||
+        (depth != GL_NEGATIVE_ONE_TO_ONE && depth != GL_ZERO_TO_ONE)) {
+        il_error(ctx, GL_INVALID_ENUM);
+        return;
+    }
+    ctx->s.transform.clip_origin = origin;
+    ctx->s.transform.clip_depth_mode = depth;
 }
 
 void il_glScissor(GLint x, GLint y, GLsizei width, GLsizei height)

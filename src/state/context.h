@@ -106,6 +106,8 @@ struct il_transform_group {      /* TRANSFORM_BIT, table 6.7 */
     GLboolean rescale_normal;    /* RESCALE_NORMAL */
     double clip_plane[IL_MAX_CLIP_PLANES][4]; /* CLIP_PLANEi, eye coordinates */
     GLboolean clip_enabled[IL_MAX_CLIP_PLANES];
+    GLenum clip_origin;          /* CLIP_ORIGIN (ARB_clip_control): LOWER_LEFT, UPPER_LEFT */
+    GLenum clip_depth_mode;      /* CLIP_DEPTH_MODE: NEGATIVE_ONE_TO_ONE, ZERO_TO_ONE */
 };
 
 struct il_polygon_group {        /* POLYGON_BIT, table 6.14 */

@@ -118,6 +118,8 @@ void state_init_defaults(struct il_state *s)
     s->transform.matrix_mode = GL_MODELVIEW;      /* table 6.7 */
     s->transform.normalize = GL_FALSE;
     s->transform.rescale_normal = GL_FALSE;
+    s->transform.clip_origin = GL_LOWER_LEFT;     /* ARB_clip_control */
+    s->transform.clip_depth_mode = GL_NEGATIVE_ONE_TO_ONE;
 
     s->viewport.near_val = 0.0;                   /* the viewport itself is */
     s->viewport.far_val = 1.0;                    /* set at the first bind */

@@ -74,12 +74,12 @@ void pipeline_vertex_clip(struct il_context *ctx, size_t i, double clip[4]) { ba
 static double plane_distance(const struct stage *st, int p, const struct il_cvert *v)
 {
     const double *c = v->clip;
-    switch (p) { /* 2.12: -w <= x, y, z <= w */
+    switch (p) { /* 2.12: -w <= x, y, z <= w; ARB_clip_control's ZERO_TO_ONE: 0 <= z */
     case 0: return c[3] + c[0];
     case 1: return c[3] - c[0];
     case 2: return c[3] + c[1];
     case 3: return c[3] - c[1];
-    case 4: return c[3] + c[2];
+    case 4: return st->ctx->s.transform.clip_depth_mode == GL_ZERO_TO_ONE ? c[2] : c[3] + c[2];
     case 5: return c[3] - c[2];
     }
     p -= 6;
@@ -207,16 +207,36 @@ static float point_size(const struct il_context *ctx, const double eye[4])
     return s == s ? (float)s : pg->size;
 }
 
+int pipeline_in_volume(const struct il_context *ctx, const double c[4])
+{
+    double zmin = ctx->s.transform.clip_depth_mode == GL_ZERO_TO_ONE ? 0.0 : -c[3];
+    return c[0] >= -c[3] && c[0] <= c[3] && c[1] >= -c[3] && c[1] <= c[3] && c[2] >= zmin && c[2] <= c[3];
+}
+
+void pipeline_window(const struct il_context *ctx, const double clip[4], double win[3])
+{
+    const struct il_viewport_group *vp = &ctx->s.viewport;
+    double cw = clip[3];
+    double nx = clip[0] / cw, ny = clip[1] / cw, nz = clip[2] / cw;
+    if (ctx->s.transform.clip_origin == GL_UPPER_LEFT) /* ARB_clip_control: y_d = -y_c / w_c */
+        ny = -ny;
+    win[0] = (nx + 1.0) * (0.5 * vp->width) + vp->x;      /* 2.11.1 */
+    win[1] = (ny + 1.0) * (0.5 * vp->height) + vp->y;
+    if (ctx->s.transform.clip_depth_mode == GL_ZERO_TO_ONE) /* z_w = (f - n) z_d + n */
+        win[2] = nz * (vp->far_val - vp->near_val) + vp->near_val;
+    else
+        win[2] = nz * (0.5 * (vp->far_val - vp->near_val)) + 0.5 * (vp->far_val + vp->near_val);
+}
+
 /* The position part of pipeline_project: window x, y, z, w, fog, size. */
 static void project_position(const struct il_context *ctx, const struct il_cvert *c, struct il_wvert *w)
 {
-    const struct il_viewport_group *vp = &ctx->s.viewport;
-    double cw = c->clip[3];
-    double nx = c->clip[0] / cw, ny = c->clip[1] / cw, nz = c->clip[2] / cw;
-    w->x = (nx + 1.0) * (0.5 * vp->width) + vp->x;      /* 2.11.1 */
-    w->y = (ny + 1.0) * (0.5 * vp->height) + vp->y;
-    w->z = nz * (0.5 * (vp->far_val - vp->near_val)) + 0.5 * (vp->far_val + vp->near_val);
-    w->w = cw;
+    double win[3];
+    pipeline_window(ctx, c->clip, win);
+    w->x = win[0];
+    w->y = win[1];
+    w->z = win[2];
+    w->w = c->clip[3];
     /* 3.10: the eye-space distance, approximated by |z_e| as the spec
      * allows; or the fog coordinate given */
     double ez = c->eye[3] != 0.0 ? c->eye[2] / c->eye[3] : c->eye[2];
@@ -555,6 +575,8 @@ IL_INLINE void finish_polygon(struct stage *st, struct il_wvert *w, int n, const
         double area = 0.0;
         for (int i = 1; i + 1 < n; i++) /* relative to w[0], so small polygons far out keep their sign */
             area += (w[i].x - w[0].x) * (w[i + 1].y - w[0].y) - (w[i + 1].x - w[0].x) * (w[i].y - w[0].y);
+        if (ctx->s.transform.clip_origin == GL_UPPER_LEFT) /* ARB_clip_control negates it */
+            area = -area;
         int front = (area >= 0.0) == (pg->front_face == GL_CCW);
         int culled = pg->cull && (pg->cull_mode == GL_FRONT_AND_BACK ||
                                   (pg->cull_mode == GL_FRONT) == front);
@@ -676,12 +698,14 @@ static void setup_planes(struct stage *st)
     const struct il_viewport_group *vp = &ctx->s.viewport;
     st->guard_planes = 0;
     double hw = 0.5 * vp->width, hh = 0.5 * vp->height;
+    /* y_w = (s y_c / w_c + 1) hh + y, s = -1 for ARB_clip_control's UPPER_LEFT */
+    double sy = ctx->s.transform.clip_origin == GL_UPPER_LEFT ? -1.0 : 1.0;
     double lo_x = vp->x, hi_x = vp->x + (double)vp->width, lo_y = vp->y, hi_y = vp->y + (double)vp->height;
     double *q;
     if (lo_x < -GUARD_BAND) { q = st->planes[st->user_planes + st->guard_planes++]; q[0] = hw; q[1] = 0; q[2] = 0; q[3] = hw + vp->x + GUARD_BAND; }
     if (hi_x > GUARD_BAND) { q = st->planes[st->user_planes + st->guard_planes++]; q[0] = -hw; q[1] = 0; q[2] = 0; q[3] = GUARD_BAND - vp->x - hw; }
-    if (lo_y < -GUARD_BAND) { q = st->planes[st->user_planes + st->guard_planes++]; q[0] = 0; q[1] = hh; q[2] = 0; q[3] = hh + vp->y + GUARD_BAND; }
-    if (hi_y > GUARD_BAND) { q = st->planes[st->user_planes + st->guard_planes++]; q[0] = 0; q[1] = -hh; q[2] = 0; q[3] = GUARD_BAND - vp->y - hh; }
+    if (lo_y < -GUARD_BAND) { q = st->planes[st->user_planes + st->guard_planes++]; q[0] = 0; q[1] = sy * hh; q[2] = 0; q[3] = hh + vp->y + GUARD_BAND; }
+    if (hi_y > GUARD_BAND) { q = st->planes[st->user_planes + st->guard_planes++]; q[0] = 0; q[1] = -sy * hh; q[2] = 0; q[3] = GUARD_BAND - vp->y - hh; }
 }
 
 static void walk_draw(struct stage *st, GLenum mode, const uint32_t *el, size_t n);

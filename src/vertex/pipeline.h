@@ -104,6 +104,13 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
  * inspector's explain_origins compares with them). */
 void pipeline_vertex_clip(struct il_context *ctx, size_t i, double clip[4]);
 
+/* Whether clip coordinates lie in the clip volume (2.12; ARB_clip_control's
+ * ZERO_TO_ONE moves its near plane to z_c = 0), and their window x, y, z
+ * (2.11.1, with ARB_clip_control's origin and depth mode): the one place
+ * both are computed, for vertices and for the raster position (2.13). */
+int pipeline_in_volume(const struct il_context *ctx, const double clip[4]);
+void pipeline_window(const struct il_context *ctx, const double clip[4], double win[3]);
+
 /* Map one clip-space vertex to window coordinates. */
 void pipeline_project(const struct il_context *ctx, const struct il_cvert *c, int face,
                       struct il_wvert *w);

@@ -1436,9 +1436,6 @@ static const struct fz_entry fz_other_entries[] = {
 #endif
 };
 
-#ifdef FZ_MESA /* built against Mesa's libOSMesa, which has it under its GL 2.0 name */
-#define glBlendEquationSeparateEXT glBlendEquationSeparate
-#endif
 #include "calls_gen.inc" /* fz_gl_entries */
 
 #define NGL (int)(sizeof fz_gl_entries / sizeof fz_gl_entries[0])
