@@ -145,14 +145,13 @@ void texture_image_clear(struct il_teximage *im)
     im->internal_format = 1;
 }
 
-static int is_pow2(long long v) { return v > 0 && (v & (v - 1)) == 0; }
-
-/* 3.8.1: the size of each dimension, border included: 2^k + 2 border with
- * 2^k no larger than max. */
+/* 3.8.1 with ARB_texture_non_power_of_two (GL 2.0's rule): the size of
+ * each dimension, border included, is any w_t + 2 border with 1 <= w_t <=
+ * max; GL 1.5 asked w_t to be a power of two. 0 is an empty image. */
 static int size_ok(GLsizei s, GLint border, int max)
 {
     long long inner = (long long)s - 2LL * border;
-    return s >= 0 && (s == 0 || (is_pow2(inner) && inner <= max));
+    return s >= 0 && (s == 0 || (inner >= 1 && inner <= max));
 }
 
 static int max_size(int t)
@@ -231,7 +230,10 @@ static void define_image(struct il_context *ctx, int t, int face, int proxy, GLi
 
 /* Along one axis: the 1 or 2 texels (bordered indices) of a level of inner
  * size n that a texel (bordered index i) of the next level covers. The
- * border keeps to the border, halved along the edge with the rest. */
+ * border keeps to the border, halved along the edge with the rest. A
+ * level of odd size n > 1 has floor(n / 2) texels below it (3.8.8), each
+ * the box of texels 2k and 2k + 1: the last texel of the row is left out,
+ * as Mesa leaves it (the spec lets the filter be any). */
 static int parents(int i, int b, int n, int half, int out[2])
 {
     if (b && (i == 0 || i == half + 1)) {

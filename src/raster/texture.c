@@ -242,9 +242,9 @@ static inline __attribute__((always_inline)) void linear_index(GLenum mode, doub
     *a = u - fl;
     *i0 = (long)fl;
     *i1 = *i0 + 1;
-    if (mode == GL_REPEAT) { /* indices mod n: n is a power of two (3.8.1) */
-        *i0 &= n - 1;
-        *i1 &= n - 1;
+    if (mode == GL_REPEAT) { /* indices mod n: u is in [-0.5, n - 0.5), so only -1 and n wrap */
+        *i0 = *i0 < 0 ? n - 1 : *i0;
+        *i1 = *i1 >= n ? 0 : *i1;
     } else if (mode == GL_CLAMP_TO_EDGE || mode == GL_MIRRORED_REPEAT) {
         *i0 = *i0 < 0 ? 0 : *i0 >= n ? n - 1 : *i0;
         *i1 = *i1 < 0 ? 0 : *i1 >= n ? n - 1 : *i1;
