@@ -69,6 +69,8 @@ long long pixel_map_stencil(const struct il_context *ctx, long long s);
 /* pixels.c: the pixel transfer operations (3.6.5) */
 void pixel_transfer_rgba(const struct il_context *ctx, float c[4]);
 double pixel_transfer_depth(const struct il_context *ctx, double z);
+/* a stencil index: INDEX_SHIFT, INDEX_OFFSET, then MAP_STENCIL when on */
+long long pixel_transfer_stencil(const struct il_context *ctx, long long s);
 
 /* feedback.c: a BITMAP_TOKEN or DRAW_PIXEL_TOKEN at the raster position */
 void feedback_raster_token(struct il_context *ctx, GLenum token);

@@ -20,9 +20,13 @@
  *   reads 1); depth ones 16, 24 or 32 bits; every STENCIL_INDEX size is 8
  *   bits. DEPTH_COMPONENT and DEPTH24_STENCIL8 have 24 depth bits.
  * - A texture is colour-renderable when its base format is RGBA, depth-
- *   renderable when it is DEPTH_COMPONENT (32 bits). RGB textures, and
- *   depth textures with a border, are FRAMEBUFFER_UNSUPPORTED: their
- *   texels keep an alpha of 1 (RGB) or rows a plane cannot index.
+ *   renderable when it is DEPTH_COMPONENT (32 bits) or DEPTH_STENCIL (24
+ *   bits: EXT_packed_depth_stencil), stencil-renderable when it is
+ *   DEPTH_STENCIL, whose texels are a 24-bit depth plane and whose stencil
+ *   array (il_teximage.stencil) is an 8-bit stencil plane, each attached in
+ *   place. RGB textures, and depth textures with a border, are
+ *   FRAMEBUFFER_UNSUPPORTED: their texels keep an alpha of 1 (RGB) or rows
+ *   a plane cannot index.
  * - A texture image both attached to the draw framebuffer and sampled
  *   gives undefined values (4.4.3's feedback loop), never a crash: the
  *   texels are only read and written inside their storage. */
@@ -164,7 +168,8 @@ static int image_of(const struct il_attachment *a, struct image *im)
         int layer = t->target == IL_TEX_3D ? a->layer : 0;
         if (layer >= D - 2 * bd)
             return 1; /* a layer the image does not have */
-        uint8_t *at = ti->texels + 4 * (((size_t)(layer + bd) * (size_t)H + (size_t)bh) * (size_t)W + (size_t)b);
+        size_t first = ((size_t)(layer + bd) * (size_t)H + (size_t)bh) * (size_t)W + (size_t)b;
+        uint8_t *at = ti->texels + 4 * first;
         im->width = W - 2 * b;
         im->height = H - 2 * bh;
         im->row_length = W;
@@ -175,6 +180,11 @@ static int image_of(const struct il_attachment *a, struct image *im)
         } else if (ti->base == GL_DEPTH_COMPONENT) {
             im->depth = at;
             im->depth_bits = 32;
+            im->unsupported = b != 0;
+        } else if (ti->base == GL_DEPTH_STENCIL) { /* depth- and stencil-renderable */
+            im->depth = at;
+            im->depth_bits = 24;
+            im->stencil = ti->stencil + first;
             im->unsupported = b != 0;
         } else if (ti->base == GL_RGB) {
             im->format_id = GL_RGB8;

@@ -1,4 +1,9 @@
-/* pixelformat.c: see pixelformat.h. */
+/* pixelformat.c: see pixelformat.h.
+ *
+ * EXT_packed_depth_stencil's DEPTH_STENCIL groups (ARB_framebuffer_object
+ * 3.6.4, table 3.11's UNSIGNED_INT_24_8): one uint32_t a pixel, the depth
+ * the 24 high bits (c = (2^24 - 1) d), the stencil index the 8 low; the
+ * byte swap turns the whole word, the alignment pads rows of words. */
 #include "api/pixelformat.h"
 
 #include "api/api.h"
@@ -66,6 +71,8 @@ GLenum pixel_check_color(GLenum format, GLenum type)
 {
     int c[4];
     struct packing p;
+    if (type == GL_UNSIGNED_INT_24_8) /* a packed type of DEPTH_STENCIL only */
+        return format == GL_COLOR_INDEX || format_order(format, c) ? GL_INVALID_OPERATION : GL_INVALID_ENUM;
     if (format == GL_COLOR_INDEX) {
         if (type == GL_BITMAP || component_bytes(type))
             return 0;
@@ -85,7 +92,22 @@ GLenum pixel_check_color(GLenum format, GLenum type)
 GLenum pixel_check_depth(GLenum type)
 {
     struct packing p;
-    return component_bytes(type) ? 0 : packed(type, &p) ? GL_INVALID_OPERATION : GL_INVALID_ENUM;
+    return component_bytes(type) ? 0
+         : packed(type, &p) || type == GL_UNSIGNED_INT_24_8 ? GL_INVALID_OPERATION : GL_INVALID_ENUM;
+}
+
+GLenum pixel_check_depth_stencil(GLenum type)
+{
+    return type == GL_UNSIGNED_INT_24_8 ? 0 : GL_INVALID_ENUM;
+}
+
+GLenum pixel_check_format(GLenum format, GLenum type)
+{
+    switch (format) {
+    case GL_DEPTH_COMPONENT: return pixel_check_depth(type);
+    case GL_DEPTH_STENCIL: return pixel_check_depth_stencil(type);
+    default: return pixel_check_color(format, type);
+    }
 }
 
 void pixel_layout(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLenum format, GLenum type,
@@ -94,7 +116,8 @@ void pixel_layout(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLenum 
     int c[4];
     struct packing p;
     int n = format == GL_COLOR_INDEX || format == GL_DEPTH_COMPONENT ? 1 : format_order(format, c);
-    size_t elem = packed(type, &p) ? (size_t)p.bytes : (size_t)component_bytes(type);
+    int one_word = packed(type, &p) || type == GL_UNSIGNED_INT_24_8; /* a group is one element */
+    size_t elem = type == GL_UNSIGNED_INT_24_8 ? 4 : one_word ? (size_t)p.bytes : (size_t)component_bytes(type);
     if (type == GL_BITMAP) { /* 3.6.4: rows of bits, padded to the alignment in bytes */
         size_t row_bits = st->row_length > 0 ? (size_t)st->row_length : (size_t)w;
         size_t a = (size_t)st->alignment;
@@ -104,7 +127,7 @@ void pixel_layout(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLenum 
         l->skip = (size_t)st->skip_images * l->image + (size_t)st->skip_rows * l->row;
         return;
     }
-    l->group = packed(type, &p) ? elem : elem * (size_t)n;
+    l->group = one_word ? elem : elem * (size_t)n;
     size_t row_pixels = st->row_length > 0 ? (size_t)st->row_length : (size_t)w;
     size_t a = (size_t)st->alignment;
     l->row = row_pixels * l->group;
@@ -314,5 +337,52 @@ void pixel_pack_rgba(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLsi
                     for (int m = 0; m < n; m++)
                         store_component(q + (size_t)m * (size_t)size, type, v[m], sw);
                 }
+            }
+}
+
+void pixel_unpack_depth_stencil(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLsizei d, const void *src,
+                                float *out)
+{
+    struct il_image_layout l;
+    pixel_layout(st, w, h, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, &l);
+    const unsigned char *base = (const unsigned char *)src + l.skip;
+    for (GLsizei k = 0; k < d; k++)
+        for (GLsizei j = 0; j < h; j++)
+            for (GLsizei i = 0; i < w; i++) {
+                unsigned char b[4];
+                memcpy(b, base + (size_t)k * l.image + (size_t)j * l.row + (size_t)i * l.group, 4);
+                if (st->swap_bytes)
+                    swap(b, 4);
+                uint32_t e;
+                memcpy(&e, b, 4);
+                float *o = out + 4 * (((size_t)k * (size_t)h + (size_t)j) * (size_t)w + (size_t)i);
+                o[0] = (float)((e >> 8) / 16777215.0);
+                o[1] = (float)(e & 0xffu);
+                o[2] = 0.0f;
+                o[3] = 1.0f;
+            }
+}
+
+uint32_t pixel_depth_stencil_word(double depth, long long stencil)
+{
+    return to_unsigned(depth, 24) << 8 | (uint32_t)(stencil & 0xff);
+}
+
+void pixel_pack_depth_stencil(const struct il_pixel_store *st, GLsizei w, GLsizei h, GLsizei d, const float *in,
+                              void *dst)
+{
+    struct il_image_layout l;
+    pixel_layout(st, w, h, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, &l);
+    unsigned char *base = (unsigned char *)dst + l.skip;
+    for (GLsizei k = 0; k < d; k++)
+        for (GLsizei j = 0; j < h; j++)
+            for (GLsizei i = 0; i < w; i++) {
+                const float *s = in + 4 * (((size_t)k * (size_t)h + (size_t)j) * (size_t)w + (size_t)i);
+                uint32_t e = pixel_depth_stencil_word(s[0], (long long)s[1]);
+                unsigned char b[4];
+                memcpy(b, &e, 4);
+                if (st->swap_bytes)
+                    swap(b, 4);
+                memcpy(base + (size_t)k * l.image + (size_t)j * l.row + (size_t)i * l.group, b, 4);
             }
 }

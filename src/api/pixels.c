@@ -208,6 +208,14 @@ long long pixel_map_stencil(const struct il_context *ctx, long long s)
     return (long long)il_floor(p->map[m][s & (p->map_size[m] - 1)] + 0.5);
 }
 
+long long pixel_transfer_stencil(const struct il_context *ctx, long long s)
+{
+    const struct il_pixel_group *p = &ctx->s.pixel;
+    s = p->index_shift >= 0 ? s << (p->index_shift & 31) : s >> ((-p->index_shift) & 31);
+    s += p->index_offset;
+    return p->map_stencil ? pixel_map_stencil(ctx, s) : s;
+}
+
 double pixel_transfer_depth(const struct il_context *ctx, double z)
 {
     return il_clamp01(z * ctx->s.pixel.depth_scale + ctx->s.pixel.depth_bias);
@@ -266,6 +274,14 @@ static float *unpack_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum 
     float *img = malloc((size_t)w * (size_t)h * (size_t)out_c * sizeof *img + 1);
     if (!img)
         return NULL;
+    if (format == GL_DEPTH_STENCIL) { /* depth and index, kept 2 a pixel (draw_image) */
+        pixel_unpack_depth_stencil(&ctx->client.unpack, w, h, 1, pixels, img);
+        for (size_t k = 0; k < (size_t)w * (size_t)h; k++) {
+            img[2 * k] = img[4 * k];
+            img[2 * k + 1] = img[4 * k + 1];
+        }
+        return img;
+    }
     if (out_c == 4) { /* colour: every format and type of 1.2, packed ones included */
         pixel_unpack_rgba(&ctx->client.unpack, &ctx->s.pixel, w, h, 1, format, type, pixels, img);
         return img;
@@ -321,6 +337,13 @@ static void pixel_span(double start, double end, int64_t *a, int64_t *b)
     }
 }
 
+/* Floats a pixel of an unpacked image draw_image takes: RGBA 4, a depth
+ * or an index 1, DEPTH_STENCIL 2 (the depth, then the index). */
+static int pixel_floats(GLenum format)
+{
+    return format == GL_DEPTH_STENCIL ? 2 : format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX ? 1 : 4;
+}
+
 static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum format, const float *img,
                        enum il_explain_writer writer)
 {
@@ -337,7 +360,8 @@ static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum form
         return;
     }
     const struct il_planes *fb = &ctx->draw_planes;
-    if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil))
+    if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil) ||
+        (format == GL_DEPTH_STENCIL && (!fb->depth || !fb->stencil)))
         return;
     struct il_rect r = raster_bounds(ctx);
     double xr = cur->raster_position[0], yr = cur->raster_position[1];
@@ -359,14 +383,25 @@ static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum form
             pixel_span(xr + zx * i, xr + zx * (i + 1), &x0, &x1);
             if (x0 < r.x0) x0 = r.x0;
             if (x1 > r.x1) x1 = r.x1;
-            const float *px = img + ((size_t)j * (size_t)w + (size_t)i) * (format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX ? 1 : 4);
+            const float *px = img + ((size_t)j * (size_t)w + (size_t)i) * (size_t)pixel_floats(format);
             double z = cur->raster_position[2];
+            if (format == GL_DEPTH_STENCIL) {
+                /* ARB_framebuffer_object 4.3.1: the scissor (raster bounds), the
+                 * stencil writemask and DEPTH_WRITEMASK; no other test applies */
+                uint32_t zw = fb_depth_fixed(fb, pixel_transfer_depth(ctx, px[0]));
+                long long s = pixel_transfer_stencil(ctx, (long long)px[1]);
+                unsigned keep = ~ctx->s.stencil.writemask & 0xffu;
+                for (int64_t y = y0; y < y1; y++)
+                    for (int64_t x = x0; x < x1; x++) {
+                        uint8_t *sp = &fb->stencil[(size_t)y * (size_t)fb->width + (size_t)x];
+                        *sp = (uint8_t)((*sp & keep) | ((unsigned)s & 0xffu & ~keep));
+                        if (ctx->s.depth.mask)
+                            fb_depth_put(fb, (int)x, (int)y, zw);
+                    }
+                continue;
+            }
             if (format == GL_STENCIL_INDEX) {
-                long long s = (long long)px[0];
-                s = ctx->s.pixel.index_shift >= 0 ? s << (ctx->s.pixel.index_shift & 31) : s >> ((-ctx->s.pixel.index_shift) & 31);
-                s += ctx->s.pixel.index_offset;
-                if (ctx->s.pixel.map_stencil)
-                    s = pixel_map_stencil(ctx, s);
+                long long s = pixel_transfer_stencil(ctx, (long long)px[0]);
                 unsigned keep = ~ctx->s.stencil.writemask & 0xffu; /* 4.3.1: the writemask applies */
                 for (int64_t y = y0; y < y1; y++)
                     for (int64_t x = x0; x < x1; x++) {
@@ -406,7 +441,9 @@ void il_glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const voi
         return;
     }
     int depth_stencil = format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX;
-    GLenum e = depth_stencil ? (type_bytes(type) ? 0 : GL_INVALID_ENUM) : pixel_check_color(format, type);
+    GLenum e = format == GL_DEPTH_STENCIL ? pixel_check_depth_stencil(type)
+             : depth_stencil ? (type_bytes(type) ? 0 : type == GL_UNSIGNED_INT_24_8 ? GL_INVALID_OPERATION : GL_INVALID_ENUM)
+             : pixel_check_color(format, type);
     if (e) {
         il_error(ctx, e);
         return;
@@ -415,6 +452,10 @@ void il_glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const voi
         IL_OUTSIDE_BEGIN_END();
     if (!il_recording(ctx) && fbo_draw_error(ctx))
         return;
+    if (!il_recording(ctx) && format == GL_DEPTH_STENCIL && (!ctx->draw_planes.depth || !ctx->draw_planes.stencil)) {
+        il_error(ctx, GL_INVALID_OPERATION); /* 4.3.1: both buffers are needed */
+        return;
+    }
     if (!pixels || w == 0 || h == 0)
         return;
     float *img = unpack_image(ctx, w, h, format, type, pixels);
@@ -422,14 +463,15 @@ void il_glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const voi
         il_error(ctx, GL_OUT_OF_MEMORY);
         return;
     }
-    if (format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX && format != GL_COLOR_INDEX)
+    if (format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX && format != GL_COLOR_INDEX &&
+        format != GL_DEPTH_STENCIL)
         for (size_t k = 0; k < (size_t)w * (size_t)h; k++)
             pixel_transfer_rgba(ctx, img + 4 * k);
-    GLenum kind = format == GL_DEPTH_COMPONENT || format == GL_STENCIL_INDEX ? format : GL_RGBA;
+    GLenum kind = depth_stencil || format == GL_DEPTH_STENCIL ? format : GL_RGBA;
     union il_arg args[4] = { { .i = w }, { .i = h }, { .e = kind }, { .p = NULL } };
     if (!il_recording(ctx) ||
         !list_record_blob(ctx, OP_DRAWPIXELS, 4, args, 3, img,
-                          (size_t)w * (size_t)h * (kind == GL_RGBA ? 4 : 1) * sizeof(float)))
+                          (size_t)w * (size_t)h * (size_t)pixel_floats(kind) * sizeof(float)))
         draw_image(ctx, w, h, kind, img, IL_WRITER_DRAW_PIXELS);
     free(img);
 }
@@ -442,21 +484,25 @@ void il_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL) {
+    if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL && type != GL_DEPTH_STENCIL) {
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
     if (fbo_draw_error(ctx) || fbo_read_error(ctx))
         return;
     const struct il_planes *fb = &ctx->read_planes;
+    /* EXT_packed_depth_stencil: DEPTH_STENCIL copies need depth and stencil
+     * buffers in the read framebuffer and in the draw one (as Mesa) */
+    int ds = type == GL_DEPTH_STENCIL;
     if ((type == GL_DEPTH && !fb->depth) || (type == GL_STENCIL && !fb->stencil) ||
+        (ds && (!fb->depth || !fb->stencil || !ctx->draw_planes.depth || !ctx->draw_planes.stencil)) ||
         (type == GL_COLOR && ctx->read_fb->name && !fb->color)) { /* an object's READ_BUFFER NONE */
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
     if (w == 0 || h == 0 || !ctx->s.current.raster_valid)
         return;
-    int nc = type == GL_COLOR ? 4 : 1;
+    int nc = type == GL_COLOR ? 4 : ds ? 2 : 1;
     float *img = calloc((size_t)w * (size_t)h * (size_t)nc + 1, sizeof *img);
     if (!img) {
         il_error(ctx, GL_OUT_OF_MEMORY);
@@ -474,14 +520,17 @@ void il_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
             if (type == GL_COLOR) {
                 fb_read(fb, (int)wx, (int)wy, o);
                 pixel_transfer_rgba(ctx, o);
-            } else if (type == GL_DEPTH) {
+            } else if (type == GL_DEPTH || ds) {
                 o[0] = (float)(fb_depth_get(fb, (int)wx, (int)wy) / zmax);
+                if (ds)
+                    o[1] = fb->stencil[(size_t)wy * (size_t)fb->width + (size_t)wx];
             } else {
                 o[0] = fb->stencil[(size_t)wy * (size_t)fb->width + (size_t)wx];
             }
         }
-    draw_image(ctx, w, h, type == GL_COLOR ? GL_RGBA : type == GL_DEPTH ? GL_DEPTH_COMPONENT : GL_STENCIL_INDEX, img,
-               IL_WRITER_COPY_PIXELS);
+    draw_image(ctx, w, h,
+               type == GL_COLOR ? GL_RGBA : type == GL_DEPTH ? GL_DEPTH_COMPONENT : ds ? GL_DEPTH_STENCIL : GL_STENCIL_INDEX,
+               img, IL_WRITER_COPY_PIXELS);
     free(img);
 }
 

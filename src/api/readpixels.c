@@ -1,4 +1,5 @@
-/* readpixels.c: glPixelStore (3.6.1, 4.3.2) and glReadPixels (4.3.2).
+/* readpixels.c: glPixelStore (3.6.1, 4.3.2) and glReadPixels (4.3.2), with
+ * EXT_packed_depth_stencil's DEPTH_STENCIL / UNSIGNED_INT_24_8.
  *
  * Colours are read as [0,1] values from the framebuffer, then converted to
  * the requested type by table 4.7 (via 2.14.9's unsigned/signed maps) and
@@ -151,6 +152,40 @@ static void read_color(struct il_context *ctx, GLint x, GLint y, GLsizei width, 
     }
 }
 
+/* DEPTH_STENCIL (EXT_packed_depth_stencil 4.3.2): each pixel one
+ * UNSIGNED_INT_24_8 word of its depth (depth scale and bias, clamped,
+ * c = (2^24 - 1) d) and its stencil index (shift, offset, MAP_STENCIL,
+ * masked to 8 bits: table 4.6); outside the framebuffer left alone. */
+static void read_depth_stencil(struct il_context *ctx, GLint x, GLint y, GLsizei width, GLsizei height,
+                               void *pixels)
+{
+    const struct il_planes *fb = &ctx->read_planes;
+    const struct il_pixel_store *p = &ctx->client.pack;
+    struct il_image_layout l;
+    pixel_layout(p, width, height, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, &l);
+    double zmax = (double)fb_depth_max(fb);
+    for (GLsizei j = 0; j < height; j++) {
+        long long wy = (long long)y + j;
+        if (wy < 0 || wy >= fb->height)
+            continue;
+        for (GLsizei i = 0; i < width; i++) {
+            long long wx = (long long)x + i;
+            if (wx < 0 || wx >= fb->width)
+                continue;
+            double z = pixel_transfer_depth(ctx, fb_depth_get(fb, (int)wx, (int)wy) / zmax);
+            long long s = pixel_transfer_stencil(ctx, fb->stencil[(size_t)wy * (size_t)fb->width + (size_t)wx]);
+            uint32_t e = pixel_depth_stencil_word(z, s);
+            uint8_t b[4];
+            memcpy(b, &e, 4);
+            if (p->swap_bytes) {
+                uint8_t t = b[0]; b[0] = b[3]; b[3] = t;
+                t = b[1]; b[1] = b[2]; b[2] = t;
+            }
+            memcpy((uint8_t *)pixels + l.skip + (size_t)j * l.row + (size_t)i * l.group, b, 4);
+        }
+    }
+}
+
 void il_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format,
                                        GLenum type, void *pixels)
 {
@@ -158,8 +193,12 @@ void il_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum for
     IL_OUTSIDE_BEGIN_END();
     int comp[4];
     int ncomp = format_layout(format, comp), size = type_size(type);
-    int color = format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX;
-    GLenum e = color ? pixel_check_color(format, type) : (!ncomp || !size) ? GL_INVALID_ENUM : 0;
+    int ds = format == GL_DEPTH_STENCIL;
+    int color = format != GL_DEPTH_COMPONENT && format != GL_STENCIL_INDEX && !ds;
+    GLenum e = ds ? pixel_check_depth_stencil(type)
+             : color ? pixel_check_color(format, type)
+             : type == GL_UNSIGNED_INT_24_8 ? GL_INVALID_OPERATION /* DEPTH_STENCIL's packed type */
+             : (!ncomp || !size) ? GL_INVALID_ENUM : 0;
     if (!e && format == GL_COLOR_INDEX) /* 4.3.2: no indices to read in RGBA mode */
         e = GL_INVALID_OPERATION;
     if (e) {
@@ -174,6 +213,7 @@ void il_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum for
         return;
     const struct il_planes *fb = &ctx->read_planes;
     if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil) ||
+        (ds && (!fb->depth || !fb->stencil)) ||
         (color && ctx->read_fb->name && !fb->color)) { /* an object's READ_BUFFER NONE (GL 3.0 4.3.1) */
         il_error(ctx, GL_INVALID_OPERATION);
         return;
@@ -182,6 +222,10 @@ void il_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum for
         return;
     if (color) { /* read, transfer, then pack with every 1.2 format and type */
         read_color(ctx, x, y, width, height, format, type, pixels);
+        return;
+    }
+    if (ds) {
+        read_depth_stencil(ctx, x, y, width, height, pixels);
         return;
     }
     /* 4.3.2 / 3.6.1: the layout of the client's rectangle */

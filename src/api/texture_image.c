@@ -87,6 +87,8 @@ GLenum texture_base_format(GLenum internal)
         return GL_RGBA;
     case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT16: case GL_DEPTH_COMPONENT24: case GL_DEPTH_COMPONENT32:
         return GL_DEPTH_COMPONENT; /* GL 1.4 */
+    case GL_DEPTH_STENCIL: case GL_DEPTH24_STENCIL8:
+        return GL_DEPTH_STENCIL; /* EXT_packed_depth_stencil */
     default:
         return 0;
     }
@@ -94,11 +96,26 @@ GLenum texture_base_format(GLenum internal)
 
 static uint8_t unorm8(double v) { return (uint8_t)il_floor(il_clamp01(v) * 255.0 + 0.5); }
 
+/* A [0, 1] depth as an unsigned word of the image's depth resolution. */
+static uint32_t depth_word(GLenum base, double z)
+{
+    double max = texture_depth_max(base);
+    double v = il_floor(il_clamp01(z) * max + 0.5);
+    return v >= max ? (uint32_t)max : (uint32_t)v;
+}
+
 /* 3.8.1, table 3.15: an RGBA colour as the base format keeps it, expanded
- * back to RGBA the way the texture environments read it. */
-static void texel_store(GLenum base, const float c[4], uint8_t *t)
+ * back to RGBA the way the texture environments read it. A depth-stencil
+ * pixel group is c[0] the depth, c[1] the stencil index (pixelformat.h). */
+static void texel_store(GLenum base, const float c[4], uint8_t *t, uint8_t *stencil)
 {
     switch (base) {
+    case GL_DEPTH_STENCIL: { /* the depth in 24 bits; the index masked to 8 (3.8.1) */
+        uint32_t z = depth_word(base, c[0]);
+        memcpy(t, &z, 4);
+        *stencil = (uint8_t)((long long)c[1] & 0xff);
+        break;
+    }
     case GL_ALPHA: t[0] = t[1] = t[2] = 0; t[3] = unorm8(c[3]); break;
     case GL_LUMINANCE: t[0] = t[1] = t[2] = unorm8(c[0]); t[3] = 255; break;
     case GL_LUMINANCE_ALPHA: t[0] = t[1] = t[2] = unorm8(c[0]); t[3] = unorm8(c[3]); break;
@@ -114,14 +131,23 @@ static void texel_store(GLenum base, const float c[4], uint8_t *t)
     }
 }
 
-/* 6.1.4: a texel as glGetTexImage returns it (table 6.x: L and I in R) */
-static void texel_load(GLenum base, const uint8_t *t, float c[4])
+/* Texel i of an image (texels and, for DEPTH_STENCIL, stencil) */
+static void texel_put(struct il_teximage *im, size_t i, const float c[4])
 {
-    if (base == GL_DEPTH_COMPONENT) {
+    uint8_t none;
+    texel_store(im->base, c, im->texels + 4 * i, im->stencil ? im->stencil + i : &none);
+}
+
+/* 6.1.4: a texel as glGetTexImage returns it (table 6.x: L and I in R; a
+ * depth in R, with a depth-stencil texel's index in G) */
+static void texel_load(GLenum base, const uint8_t *t, const uint8_t *stencil, float c[4])
+{
+    if (texture_base_is_depth(base)) {
         uint32_t z;
         memcpy(&z, t, 4);
-        c[0] = (float)(z / 4294967295.0);
-        c[1] = c[2] = 0.0f;
+        c[0] = (float)(z / texture_depth_max(base));
+        c[1] = stencil ? (float)*stencil : 0.0f;
+        c[2] = 0.0f;
         c[3] = 1.0f;
         return;
     }
@@ -141,6 +167,7 @@ static void texel_load(GLenum base, const uint8_t *t, float c[4])
 void texture_image_clear(struct il_teximage *im)
 {
     free(im->texels);
+    free(im->stencil);
     memset(im, 0, sizeof *im);
     im->internal_format = 1;
 }
@@ -175,8 +202,8 @@ static GLenum check_image(int t, GLint level, GLint internal, GLsizei w, GLsizei
         return GL_INVALID_VALUE;
     if (t == IL_TEX_CUBE && w != h) /* 3.8.1: cube faces are square */
         return GL_INVALID_VALUE;
-    if (texture_base_format((GLenum)internal) == GL_DEPTH_COMPONENT && t != IL_TEX_1D && t != IL_TEX_2D)
-        return GL_INVALID_OPERATION; /* 3.8.1: depth textures are 1D or 2D */
+    if (texture_base_is_depth(texture_base_format((GLenum)internal)) && t != IL_TEX_1D && t != IL_TEX_2D)
+        return GL_INVALID_OPERATION; /* 3.8.1: depth and depth-stencil textures are 1D or 2D */
     return 0;
 }
 
@@ -207,10 +234,14 @@ static void define_image(struct il_context *ctx, int t, int face, int proxy, GLi
         return;
     }
     size_t n = (size_t)w * (size_t)h * (size_t)d;
-    uint8_t *texels = NULL;
+    GLenum base = texture_base_format((GLenum)internal);
+    uint8_t *texels = NULL, *stencil = NULL;
     if (n) {
         texels = calloc(n, 4);
-        if (!texels) {
+        stencil = base == GL_DEPTH_STENCIL ? calloc(n, 1) : NULL;
+        if (!texels || (base == GL_DEPTH_STENCIL && !stencil)) {
+            free(texels);
+            free(stencil);
             il_error(ctx, GL_OUT_OF_MEMORY);
             return;
         }
@@ -219,11 +250,12 @@ static void define_image(struct il_context *ctx, int t, int face, int proxy, GLi
     im->width = n ? w : 0; im->height = n ? h : 0; im->depth = n ? d : 0;
     im->border = border;
     im->internal_format = (GLenum)internal;
-    im->base = texture_base_format((GLenum)internal);
+    im->base = base;
     im->texels = texels;
+    im->stencil = stencil;
     if (rgba)
         for (size_t i = 0; i < n; i++)
-            texel_store(im->base, rgba + 4 * i, texels + 4 * i);
+            texel_put(im, i, rgba + 4 * i);
     fbo_texture_changed(ctx); /* the image may be attached to a bound framebuffer */
 }
 
@@ -249,7 +281,11 @@ static int parents(int i, int b, int n, int half, int out[2])
 }
 
 /* Levels base + 1 ... down to 1x1 from the base level of one face, each the
- * 2x2 (2x2x2) box filter of the one above, with its format and border. */
+ * 2x2 (2x2x2) box filter of the one above, with its format and border. A
+ * depth texel is one word (32- or 24-bit fixed point), averaged as the
+ * number it is; a stencil index (DEPTH_STENCIL) is no value to average:
+ * each texel takes its first parent's (GL 3.0 3.8.8 asks for no particular
+ * filter). */
 static void generate_mipmaps(struct il_context *ctx, struct il_texobj *o, int t, int face)
 {
     int base = o->p.base_level, nlev = texture_max_levels(t);
@@ -263,8 +299,12 @@ static void generate_mipmaps(struct il_context *ctx, struct il_texobj *o, int t,
         int w2 = w > 1 ? w / 2 : 1, h2 = h > 1 ? h / 2 : 1, d2 = d > 1 ? d / 2 : 1;
         int bh = t >= IL_TEX_2D ? b : 0, bd = t == IL_TEX_3D ? b : 0;
         int W = w2 + 2 * b, H = h2 + 2 * bh, D = d2 + 2 * bd;
+        int depth = texture_base_is_depth(src->base);
         uint8_t *texels = malloc((size_t)W * (size_t)H * (size_t)D * 4);
-        if (!texels) {
+        uint8_t *stencil = src->stencil ? malloc((size_t)W * (size_t)H * (size_t)D) : NULL;
+        if (!texels || (src->stencil && !stencil)) {
+            free(texels);
+            free(stencil);
             il_error(ctx, GL_OUT_OF_MEMORY);
             return;
         }
@@ -281,10 +321,27 @@ static void generate_mipmaps(struct il_context *ctx, struct il_texobj *o, int t,
                             for (int a = 0; a < ni; a++) {
                                 const uint8_t *s = src->texels + 4 * (((size_t)pk[c] * (size_t)src->height + (size_t)pj[bb]) *
                                                                       (size_t)src->width + (size_t)pi[a]);
+                                if (depth) {
+                                    uint32_t z;
+                                    memcpy(&z, s, 4);
+                                    sum[0] += z;
+                                    continue;
+                                }
                                 for (int q = 0; q < 4; q++) sum[q] += s[q];
                             }
-                    uint8_t *o8 = texels + 4 * (((size_t)k * (size_t)H + (size_t)j) * (size_t)W + (size_t)i);
+                    size_t at = ((size_t)k * (size_t)H + (size_t)j) * (size_t)W + (size_t)i;
+                    uint8_t *o8 = texels + 4 * at;
                     int n = ni * nj * nk;
+                    if (depth) {
+                        double z = il_floor(sum[0] / n + 0.5);
+                        uint32_t zw = z >= texture_depth_max(src->base) ? (uint32_t)texture_depth_max(src->base)
+                                                                          : (uint32_t)z;
+                        memcpy(o8, &zw, 4);
+                        if (stencil)
+                            stencil[at] = src->stencil[((size_t)pk[0] * (size_t)src->height + (size_t)pj[0]) *
+                                                       (size_t)src->width + (size_t)pi[0]];
+                        continue;
+                    }
                     for (int q = 0; q < 4; q++) o8[q] = (uint8_t)il_floor(sum[q] / n + 0.5);
                 }
         struct il_teximage *dst = &o->image[face][level + 1];
@@ -295,6 +352,7 @@ static void generate_mipmaps(struct il_context *ctx, struct il_texobj *o, int t,
         dst->internal_format = internal;
         dst->base = basefmt;
         dst->texels = texels;
+        dst->stencil = stencil;
         fbo_texture_changed(ctx);
     }
 }
@@ -366,6 +424,14 @@ static float *unpack(struct il_context *ctx, GLsizei w, GLsizei h, GLsizei d, GL
             img[4 * i] = (float)pixel_transfer_depth(ctx, img[4 * i]);
         return img;
     }
+    if (format == GL_DEPTH_STENCIL) { /* the depth as above; the index shifted, offset, mapped */
+        pixel_unpack_depth_stencil(&ctx->client.unpack, w, h, d, pixels, img);
+        for (size_t i = 0; i < n; i++) {
+            img[4 * i] = (float)pixel_transfer_depth(ctx, img[4 * i]);
+            img[4 * i + 1] = (float)(pixel_transfer_stencil(ctx, (long long)img[4 * i + 1]) & 0xff);
+        }
+        return img;
+    }
     pixel_unpack_rgba(&ctx->client.unpack, &ctx->s.pixel, w, h, d, format, type, pixels, img);
     for (size_t i = 0; format != GL_COLOR_INDEX && i < n; i++) /* an index has had its own */
         pixel_transfer_rgba(ctx, img + 4 * i);
@@ -379,7 +445,7 @@ static int unpack_checked(struct il_context *ctx, GLsizei w, GLsizei h, GLsizei 
                           const void *pixels, float **img)
 {
     *img = NULL;
-    GLenum e = format == GL_DEPTH_COMPONENT ? pixel_check_depth(type) : pixel_check_color(format, type);
+    GLenum e = pixel_check_format(format, type);
     if (e) {
         il_error(ctx, e);
         return 0;
@@ -429,10 +495,11 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internal, GLsi
     int compile = il_recording(ctx) && texture_image_target(target, dims, &face, &proxy) >= 0 && !proxy;
     if (!compile)
         IL_OUTSIDE_BEGIN_END();
-    /* GL 1.4: depth images for depth formats only, and the other way round */
+    /* GL 1.4: depth images for depth formats only, and the other way round;
+     * DEPTH_STENCIL counts as depth on both sides (EXT_packed_depth_stencil
+     * 3.8.1: either depth format fills either depth base format) */
     GLenum base = texture_base_format((GLenum)internal);
-    if (base && (base == GL_DEPTH_COMPONENT) != (format == GL_DEPTH_COMPONENT) &&
-        !(format == GL_DEPTH_COMPONENT ? pixel_check_depth(type) : pixel_check_color(format, type))) {
+    if (base && texture_base_is_depth(base) != texture_base_is_depth(format) && !pixel_check_format(format, type)) {
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
@@ -477,8 +544,7 @@ static void store_region(struct il_teximage *im, GLint x, GLint y, GLint z, GLsi
                 size_t at = (((size_t)(z + k + (im->depth > 1 ? b : 0)) * (size_t)im->height +
                               (size_t)(y + j + (im->height > 1 ? b : 0))) * (size_t)im->width +
                              (size_t)(x + i + b));
-                texel_store(im->base, rgba + 4 * (((size_t)k * (size_t)h + (size_t)j) * (size_t)w + (size_t)i),
-                            im->texels + 4 * at);
+                texel_put(im, at, rgba + 4 * (((size_t)k * (size_t)h + (size_t)j) * (size_t)w + (size_t)i));
             }
 }
 
@@ -543,9 +609,9 @@ static void tex_subimage(int dims, GLenum target, GLint level, GLint x, GLint y,
     if (!compile) { /* the image's kind must be the format's (GL 1.4) */
         int t, face;
         struct il_teximage *im;
-        GLenum fe = format == GL_DEPTH_COMPONENT ? pixel_check_depth(type) : pixel_check_color(format, type);
+        GLenum fe = pixel_check_format(format, type);
         if (!fe && !sub_target(ctx, dims, target, level, &t, &face, &im) &&
-            (im->base == GL_DEPTH_COMPONENT) != (format == GL_DEPTH_COMPONENT)) {
+            texture_base_is_depth(im->base) != texture_base_is_depth(format)) {
             il_error(ctx, GL_INVALID_OPERATION);
             return;
         }
@@ -579,7 +645,9 @@ void il_glTexSubImage3DEXT(GLenum target, GLint level, GLint x, GLint y, GLint z
 /* ---- copies from the framebuffer (3.8.2) ---- */
 
 /* The read buffer's w x h rectangle at (x, y) as RGBA floats, after the
- * pixel transfer operations; pixels outside the window read as 0. */
+ * pixel transfer operations; pixels outside the window read as 0. depth:
+ * 0 colour, 1 the depth buffer (in R), 2 depth and stencil (the index,
+ * transferred and masked to 8 bits, in G: as CopyPixels' DEPTH_STENCIL). */
 static float *read_rect(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLsizei h, int depth)
 {
     float *img = calloc((size_t)w * (size_t)h * 4 + 4, sizeof *img);
@@ -594,6 +662,9 @@ static float *read_rect(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLs
             int inside = wx >= 0 && wy >= 0 && wx < fb->width && wy < fb->height;
             if (depth) { /* a depth texture copies the depth buffer (GL 1.4) */
                 o[0] = inside ? (float)pixel_transfer_depth(ctx, fb_depth_get(fb, (int)wx, (int)wy) / zmax) : 0.0f;
+                if (depth == 2 && inside)
+                    o[1] = (float)(pixel_transfer_stencil(
+                                       ctx, fb->stencil[(size_t)wy * (size_t)fb->width + (size_t)wx]) & 0xff);
                 continue;
             }
             if (fb->color && inside)
@@ -604,12 +675,13 @@ static float *read_rect(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLs
 }
 
 /* read_rect for a copy into an image: a depth image needs a depth
- * buffer (INVALID_OPERATION); NULL with the error recorded. */
+ * buffer, a depth-stencil one a stencil buffer too (INVALID_OPERATION);
+ * NULL with the error recorded. */
 static float *read_for_copy(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLsizei h, int depth)
 {
     if (fbo_read_error(ctx)) /* an incomplete framebuffer object */
         return NULL;
-    if (depth && !ctx->read_planes.depth) {
+    if ((depth && !ctx->read_planes.depth) || (depth == 2 && !ctx->read_planes.stencil)) {
         il_error(ctx, GL_INVALID_OPERATION);
         return NULL;
     }
@@ -618,6 +690,9 @@ static float *read_for_copy(struct il_context *ctx, GLint x, GLint y, GLsizei w,
         il_error(ctx, GL_OUT_OF_MEMORY);
     return img;
 }
+
+/* What a copy into an image of this base format reads (read_rect's depth) */
+static int copy_kind(GLenum base) { return base == GL_DEPTH_STENCIL ? 2 : base == GL_DEPTH_COMPONENT ? 1 : 0; }
 
 void texture_copy_image(struct il_context *ctx, GLenum target, GLint level, GLenum internal, GLint x, GLint y,
                         GLsizei w, GLsizei h, GLint border)
@@ -630,7 +705,7 @@ void texture_copy_image(struct il_context *ctx, GLenum target, GLint level, GLen
         return;
     }
     GLsizei hh = dims == 2 ? h : 1;
-    float *img = read_for_copy(ctx, x, y, w, hh, texture_base_format(internal) == GL_DEPTH_COMPONENT);
+    float *img = read_for_copy(ctx, x, y, w, hh, copy_kind(texture_base_format(internal)));
     if (!img)
         return;
     define_image(ctx, t, face, 0, level, (GLint)internal, w, hh, 1, border, img);
@@ -651,7 +726,7 @@ void texture_copy_subimage(struct il_context *ctx, int dims, GLenum target, GLin
         il_error(ctx, e);
         return;
     }
-    float *img = read_for_copy(ctx, x, y, w, hh, im->base == GL_DEPTH_COMPONENT);
+    float *img = read_for_copy(ctx, x, y, w, hh, copy_kind(im->base));
     if (!img)
         return;
     store_region(im, xo, yo, zo, w, hh, 1, img);
@@ -780,15 +855,18 @@ void il_glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, vo
     int t, face;
     if (!query_target(ctx, target, level, &t, &face))
         return;
-    GLenum e = format == GL_COLOR_INDEX ? GL_INVALID_ENUM
-             : format == GL_DEPTH_COMPONENT ? pixel_check_depth(type) : pixel_check_color(format, type);
+    GLenum e = format == GL_COLOR_INDEX ? GL_INVALID_ENUM : pixel_check_format(format, type);
     if (e) {
         il_error(ctx, e);
         return;
     }
     const struct il_teximage *im = texture_image_of(ctx, t, face, 0, level);
-    if (im->base && (im->base == GL_DEPTH_COMPONENT) != (format == GL_DEPTH_COMPONENT)) {
-        il_error(ctx, GL_INVALID_OPERATION); /* 6.1.4, GL 1.4 */
+    /* 6.1.4 (GL 1.4; ARB_framebuffer_object): colour formats of colour
+     * images, DEPTH_COMPONENT of depth and depth-stencil ones, DEPTH_STENCIL
+     * of depth-stencil ones */
+    if (im->base && (texture_base_is_depth(im->base) != texture_base_is_depth(format) ||
+                     (format == GL_DEPTH_STENCIL && im->base != GL_DEPTH_STENCIL))) {
+        il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
     if (!im->texels || !pixels)
@@ -800,11 +878,14 @@ void il_glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type, vo
         return;
     }
     for (size_t i = 0; i < n; i++)
-        texel_load(im->base, im->texels + 4 * i, img + 4 * i);
+        texel_load(im->base, im->texels + 4 * i, im->stencil ? im->stencil + i : NULL, img + 4 * i);
     /* the whole image, border included, with the PACK modes; no pixel
      * transfer operations */
     /* a depth image packs as the single component it is: the layout of RED */
-    pixel_pack_rgba(&ctx->client.pack, im->width, im->height, im->depth, format == GL_DEPTH_COMPONENT ? GL_RED : format,
-                    type, img, pixels, 0);
+    if (format == GL_DEPTH_STENCIL)
+        pixel_pack_depth_stencil(&ctx->client.pack, im->width, im->height, im->depth, img, pixels);
+    else
+        pixel_pack_rgba(&ctx->client.pack, im->width, im->height, im->depth,
+                        format == GL_DEPTH_COMPONENT ? GL_RED : format, type, img, pixels, 0);
     free(img);
 }

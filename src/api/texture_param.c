@@ -201,7 +201,8 @@ static int get_level_parameter(GLenum target, GLint level, GLenum pname, double 
     case GL_TEXTURE_ALPHA_SIZE: v[0] = has_a ? 8 : 0; return 1;
     case GL_TEXTURE_LUMINANCE_SIZE: v[0] = has_l ? 8 : 0; return 1;
     case GL_TEXTURE_INTENSITY_SIZE: v[0] = has_i ? 8 : 0; return 1;
-    case GL_TEXTURE_DEPTH_SIZE: v[0] = b == GL_DEPTH_COMPONENT ? 32 : 0; return 1;
+    case GL_TEXTURE_DEPTH_SIZE: v[0] = b == GL_DEPTH_COMPONENT ? 32 : b == GL_DEPTH_STENCIL ? 24 : 0; return 1;
+    case GL_TEXTURE_STENCIL_SIZE: v[0] = b == GL_DEPTH_STENCIL ? 8 : 0; return 1; /* EXT_packed_depth_stencil */
     case GL_TEXTURE_COMPRESSED: v[0] = GL_FALSE; return 1;
     case GL_TEXTURE_COMPRESSED_IMAGE_SIZE:
         il_error(ctx, GL_INVALID_OPERATION); /* 6.1.4: not a compressed image */

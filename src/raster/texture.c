@@ -169,12 +169,12 @@ static void texel(const struct level *l, const struct il_texparams *p, long i, l
     const uint8_t *t = inside ? im->texels + 4 * (((size_t)(k + bk) * (size_t)im->height + (size_t)(j + bj)) *
                                                   (size_t)im->width + (size_t)(i + b))
                               : NULL;
-    if (im->base == GL_DEPTH_COMPONENT) {
+    if (texture_base_is_depth(im->base)) {
         double z = p->border_color[0];
         if (t) {
             uint32_t u;
             memcpy(&u, t, 4);
-            z = u / 4294967295.0;
+            z = u / texture_depth_max(im->base);
         }
         if (p->compare_mode == GL_COMPARE_R_TO_TEXTURE)
             z = compare(p->compare_func, ref, z) ? 1.0 : 0.0;
@@ -294,7 +294,7 @@ static void sample_level_path(const struct il_teximage *im, int target, const st
                               double s, double t, double r, double out[4], int general)
 {
     if (!general && filter == GL_LINEAR && target == IL_TEX_2D && im->border == 0 && p->wrap[0] == GL_REPEAT &&
-        p->wrap[1] == GL_REPEAT && im->base != GL_DEPTH_COMPONENT &&
+        p->wrap[1] == GL_REPEAT && !texture_base_is_depth(im->base) &&
         !texture_srgb(im->internal_format)) {
         sample_linear_2d_repeat(im, s, t, out);
         return;
@@ -449,7 +449,7 @@ static void sample(const struct il_texactive *a, const struct il_texcoord *tc, d
 {
     lookup(a, tc, out);
     const struct il_texobj *o = a->tex;
-    if (o->image[0][o->p.base_level].base != GL_DEPTH_COMPONENT)
+    if (!texture_base_is_depth(o->image[0][o->p.base_level].base))
         return;
     double v = out[0];
     switch (o->p.depth_mode) {
@@ -594,7 +594,7 @@ void texture_fragment(const struct il_context *ctx, const struct il_texcoord tc[
                 continue;
         } else {
             GLenum base = a->tex->image[0][a->tex->p.base_level].base;
-            if (base == GL_DEPTH_COMPONENT) /* the environment sees the depth mode's format */
+            if (texture_base_is_depth(base)) /* the environment sees the depth mode's format */
                 base = a->tex->p.depth_mode;
             env_classic(tu, base, prev, texels[u], out);
         }

@@ -25,6 +25,20 @@ static inline int texture_srgb(GLenum internal)
     return internal - GL_SRGB <= GL_COMPRESSED_SLUMINANCE_ALPHA - GL_SRGB;
 }
 
+/* Whether a base internal format is sampled as depth (3.8.14): DEPTH_COMPONENT,
+ * or EXT_packed_depth_stencil's DEPTH_STENCIL, whose stencil is ignored
+ * (ARB_framebuffer_object 3.8.10 "DEPTH_STENCIL Textures"). */
+static inline int texture_base_is_depth(GLenum base)
+{
+    return base == GL_DEPTH_COMPONENT || base == GL_DEPTH_STENCIL;
+}
+/* The largest depth word of such an image: DEPTH_COMPONENT texels are
+ * 32-bit fixed point, DEPTH_STENCIL ones 24-bit (context.h, il_teximage). */
+static inline double texture_depth_max(GLenum base)
+{
+    return base == GL_DEPTH_STENCIL ? 16777215.0 : 4294967295.0;
+}
+
 /* levels a unit samples from base_level, 0 if incomplete (3.8.10) */
 int texture_complete(const struct il_texobj *o, int target);
 

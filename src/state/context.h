@@ -429,6 +429,11 @@ struct il_teximage {
     GLenum internal_format;      /* TEXTURE_INTERNAL_FORMAT, as the program gave it */
     GLenum base;                 /* its base internal format (table 3.16) */
     uint8_t *texels;             /* owned; NULL for proxies and empty images */
+    /* base DEPTH_STENCIL (EXT_packed_depth_stencil): texels hold the depth
+     * as a 24-bit unsigned value in a uint32_t word (the layout of a 24-bit
+     * depth plane), and this the stencil indices, one byte a texel, in the
+     * same order (the layout of a stencil plane); owned, NULL otherwise */
+    uint8_t *stencil;
 };
 
 /* A texture object (3.8.12). */
