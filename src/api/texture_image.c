@@ -440,12 +440,17 @@ static float *unpack(struct il_context *ctx, GLsizei w, GLsizei h, GLsizei d, GL
 
 /* The client-side half of glTexImage and glTexSubImage: the format's and
  * size's errors, then the image unpacked (NULL for a NULL pointer). 0
- * with the error recorded if there is none to draw. */
+ * with the error recorded if there is none to draw. target_error is the
+ * command's own error (its target, level, size or region), which a
+ * command executed at once raises before anything of the client's image
+ * is read: a size the image does not have is never unpacked. */
 static int unpack_checked(struct il_context *ctx, GLsizei w, GLsizei h, GLsizei d, GLenum format, GLenum type,
-                          const void *pixels, float **img)
+                          const void *pixels, float **img, GLenum target_error)
 {
     *img = NULL;
     GLenum e = pixel_check_format(format, type);
+    if (!e)
+        e = target_error;
     if (e) {
         il_error(ctx, e);
         return 0;
@@ -503,8 +508,13 @@ static void tex_image(int dims, GLenum target, GLint level, GLint internal, GLsi
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
+    GLenum te = 0;
+    if (!compile) {
+        int t = texture_image_target(target, dims, &face, &proxy);
+        te = t < 0 ? GL_INVALID_ENUM : check_image(t, level, internal, w, h, d, border, dims, 0);
+    }
     float *img;
-    if (!unpack_checked(ctx, w, h, d, format, type, pixels, &img))
+    if (!unpack_checked(ctx, w, h, d, format, type, pixels, &img, te))
         return;
     union il_arg args[9] = { { .e = target }, { .i = level }, { .i = internal }, { .i = w }, { .i = h },
                              { .i = d }, { .i = border }, { .p = NULL }, { .i = dims } };
@@ -606,18 +616,21 @@ static void tex_subimage(int dims, GLenum target, GLint level, GLint x, GLint y,
     int compile = il_recording(ctx);
     if (!compile)
         IL_OUTSIDE_BEGIN_END();
+    GLenum te = 0;
     if (!compile) { /* the image's kind must be the format's (GL 1.4) */
         int t, face;
         struct il_teximage *im;
         GLenum fe = pixel_check_format(format, type);
-        if (!fe && !sub_target(ctx, dims, target, level, &t, &face, &im) &&
-            texture_base_is_depth(im->base) != texture_base_is_depth(format)) {
+        te = sub_target(ctx, dims, target, level, &t, &face, &im);
+        if (!fe && !te && texture_base_is_depth(im->base) != texture_base_is_depth(format)) {
             il_error(ctx, GL_INVALID_OPERATION);
             return;
         }
+        if (!te)
+            te = check_region(im, dims, x, y, z, w, h, d);
     }
     float *img;
-    if (!unpack_checked(ctx, w, h, d, format, type, pixels, &img))
+    if (!unpack_checked(ctx, w, h, d, format, type, pixels, &img, te))
         return;
     union il_arg args[10] = { { .e = target }, { .i = level }, { .i = x }, { .i = y }, { .i = z },
                               { .i = w }, { .i = h }, { .i = d }, { .p = NULL }, { .i = dims } };

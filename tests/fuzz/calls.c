@@ -326,6 +326,27 @@ static void *fz_image(struct fz *f, int ok, int pack, long w, long h, long d, in
 
 /* ---- the entry points written by hand ---- */
 
+/* An image's format and type; outside the careful run, now and then
+ * EXT_packed_depth_stencil's DEPTH_STENCIL with UNSIGNED_INT_24_8 (or
+ * with any type, or the type with any format), which the enum table
+ * rarely pairs by chance. */
+static void fz_pixel_format(struct fz *f, GLenum *format, GLenum *type)
+{
+    *format = fz_enum(f);
+    *type = fz_enum(f);
+    if (f->opt->safe)
+        return;
+    unsigned b = fz_byte(f);
+    if (b < 24) {
+        *format = GL_DEPTH_STENCIL;
+        *type = GL_UNSIGNED_INT_24_8;
+    } else if (b < 28) {
+        *format = GL_DEPTH_STENCIL;
+    } else if (b < 32) {
+        *type = GL_UNSIGNED_INT_24_8;
+    }
+}
+
 static void call_glPixelStore(struct fz *f, GLenum pname, double v, int is_float)
 {
     long *field = NULL;
@@ -381,7 +402,10 @@ static void call_teximage(struct fz *f, int dims, int sub, int ext)
     }
     if (!sub)
         border = fz_int(f);
-    GLenum format = fz_enum(f), type = fz_enum(f);
+    GLenum format, type;
+    fz_pixel_format(f, &format, &type);
+    if (!f->opt->safe && !sub && format == GL_DEPTH_STENCIL && fz_byte(f) < 128)
+        internal = GL_DEPTH24_STENCIL8;
     int ok = fz_dims(&w, &h, &d, (dims > 2 ? f->max_texture_3d : f->max_texture) + 2);
     const void *pixels = fz_image(f, ok, 0, w, h, d, type == GL_BITMAP, 1);
     GLsizei W = (GLsizei)w, H = (GLsizei)h, D = (GLsizei)d;
@@ -442,7 +466,8 @@ static void call_glGetTexImage(struct fz *f)
 {
     GLenum target = fz_enum(f);
     GLint level = fz_int(f);
-    GLenum format = fz_enum(f), type = fz_enum(f);
+    GLenum format, type;
+    fz_pixel_format(f, &format, &type);
     GLint w = 0, h = 0, d = 0;
     if ((target == GL_TEXTURE_1D || target == GL_TEXTURE_2D || target == GL_TEXTURE_3D) && level >= 0 && level < 16) {
         glGetTexLevelParameteriv(target, level, GL_TEXTURE_WIDTH, &w);
@@ -456,7 +481,8 @@ static void call_glGetTexImage(struct fz *f)
 static void call_glDrawPixels(struct fz *f)
 {
     long w = fz_int(f), h = fz_int(f), d = 1;
-    GLenum format = fz_enum(f), type = fz_enum(f);
+    GLenum format, type;
+    fz_pixel_format(f, &format, &type);
     int ok = fz_dims(&w, &h, &d, 0x7fffffff);
     glDrawPixels((GLsizei)w, (GLsizei)h, format, type, fz_image(f, ok, 0, w, h, 1, type == GL_BITMAP, 1));
 }
@@ -465,7 +491,8 @@ static void call_glReadPixels(struct fz *f)
 {
     GLint x = fz_int(f), y = fz_int(f);
     long w = fz_int(f), h = fz_int(f), d = 1;
-    GLenum format = fz_enum(f), type = fz_enum(f);
+    GLenum format, type;
+    fz_pixel_format(f, &format, &type);
     int ok = fz_dims(&w, &h, &d, 0x7fffffff);
     glReadPixels(x, y, (GLsizei)w, (GLsizei)h, format, type, fz_image(f, ok, 1, w, h, 1, type == GL_BITMAP, 1));
 }
@@ -741,9 +768,15 @@ static void fz_attach_texture(struct fz *f)
     GLsizei w = 1 << (fz_byte(f) % 7), h = 1 << (fz_byte(f) % 7);
     GLint level = (GLint)(fz_byte(f) % 3);
     int depth = a == GL_DEPTH_ATTACHMENT || a == GL_DEPTH_STENCIL_ATTACHMENT;
+    /* a depth-stencil texture (EXT_packed_depth_stencil) at any of the
+     * three, or now and then at a colour attachment */
+    int ds = !f->opt->safe && (depth || a == GL_STENCIL_ATTACHMENT || fz_byte(f) < 16) && fz_byte(f) < 160;
     glBindTexture(GL_TEXTURE_2D, t);
-    glTexImage2D(GL_TEXTURE_2D, level, depth ? GL_DEPTH_COMPONENT24 : GL_RGBA8, w, h, 0,
-                 depth ? GL_DEPTH_COMPONENT : GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    if (ds)
+        glTexImage2D(GL_TEXTURE_2D, level, GL_DEPTH24_STENCIL8, w, h, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, NULL);
+    else
+        glTexImage2D(GL_TEXTURE_2D, level, depth ? GL_DEPTH_COMPONENT24 : GL_RGBA8, w, h, 0,
+                     depth ? GL_DEPTH_COMPONENT : GL_RGBA, GL_UNSIGNED_BYTE, NULL);
     glFramebufferTexture2D(GL_FRAMEBUFFER, a, GL_TEXTURE_2D, t, level);
 }
 static void call_glBindFramebuffer(struct fz *f)
