@@ -8,7 +8,12 @@
  * position. A display list keeps the unpacked image, so the unpack modes at
  * compile time apply, as 5.4 says. COLOR_INDEX images (BITMAP type
  * included) become RGBA through INDEX_SHIFT, INDEX_OFFSET and the I_TO_*
- * maps, as an RGBA context converts them (3.6.5). */
+ * maps, as an RGBA context converts them (3.6.5). EXT_packed_depth_stencil's
+ * DEPTH_STENCIL images (UNSIGNED_INT_24_8) and glCopyPixels(DEPTH_STENCIL)
+ * write depth and stencil without fragments (ARB_framebuffer_object
+ * 4.3.1): the scissor and the stencil and depth write masks apply, every
+ * other test and the colour are bypassed; the depth takes DEPTH_SCALE and
+ * BIAS, the index INDEX_SHIFT, INDEX_OFFSET and MAP_STENCIL. */
 #include "api/api.h"
 
 #include "api/fbo.h"

@@ -9,7 +9,22 @@
  * listed, so glCompressedTexImage refuses every one). Images are specified
  * from every 1.2 client format and type (pixelformat.c), after the pixel
  * transfer operations of 3.6.5 (COLOR_INDEX images through the I_TO_*
- * maps). */
+ * maps).
+ *
+ * Depth images keep a 32-bit fixed-point depth in each texel's four bytes.
+ * EXT_packed_depth_stencil's DEPTH_STENCIL images (DEPTH_STENCIL and
+ * DEPTH24_STENCIL8, 1D and 2D like depth textures, ARB_framebuffer_object
+ * 3.8.1) keep a 24-bit depth there (the low 24 bits of the word: a 24-bit
+ * depth plane, which the rasterizer writes in place when the image is a
+ * framebuffer attachment) and their stencil indices in il_teximage.stencil,
+ * one byte a texel in the same order (a stencil plane). So a depth-only
+ * pass into a depth-stencil texture and the depth sampling of it touch the
+ * words alone, as for a depth texture. In the unpacked form every image
+ * takes (4 floats a texel, also in display lists) a depth-stencil group is
+ * the depth in [0] and the stencil index in [1] (pixelformat.h); DEPTH_STENCIL
+ * and DEPTH_COMPONENT client images each fill either depth base format
+ * (a stencil not given is 0), and glGetTexImage returns either from a
+ * depth-stencil image. */
 #include "api/api.h"
 
 #include "api/fbo.h"

@@ -299,6 +299,17 @@ static void test_draw_read(void)
     unsigned char rgba[4];
     glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
     CHECK(rgba[0] == 0 && rgba[3] == 0, "no colour written");
+    /* a zoomed image: each group fills zoom_x x zoom_y pixels (3.6.4) */
+    uint32_t pair[2] = { word(17, 0x51), word(34, 0x52) }, zoomed[8];
+    glPixelZoom(2.0f, 2.0f);
+    raster_pos(8, 10);
+    glDrawPixels(2, 1, GL_DEPTH_STENCIL_EXT, GL_UNSIGNED_INT_24_8_EXT, pair);
+    glPixelZoom(1.0f, 1.0f);
+    read_words(8, 10, 4, 2, zoomed);
+    for (int k = 0; k < 8; k++)
+        CHECK(same_word(zoomed[k], pair[(k % 4) / 2]), "zoomed %d: 0x%x", k, zoomed[k]);
+    read_words(12, 10, 1, 1, got);
+    CHECK_EQ_INT(got[0], word(0, 0));
     /* DEPTH_WRITEMASK off: the stencil alone */
     glDepthMask(GL_FALSE);
     raster_pos(0, 0);
