@@ -362,6 +362,37 @@ static void test_draw_read(void)
     CHECK_ERROR(GL_NO_ERROR);
 }
 
+/* ---- display lists keep the unpacked image (5.4) ---- */
+
+static void test_lists(void)
+{
+    uint32_t img[2] = { word(85, 0x11), word(170, 0x22) };
+    GLuint list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glDrawPixels(2, 1, GL_DEPTH_STENCIL_EXT, GL_UNSIGNED_INT_24_8_EXT, img);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8_EXT, 2, 1, 0, GL_DEPTH_STENCIL_EXT, GL_UNSIGNED_INT_24_8_EXT,
+                 img);
+    glEndList();
+    img[0] = img[1] = 0; /* the list holds its own copy */
+    glClearDepth(1.0);
+    glClearStencil(0);
+    glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    GLuint t;
+    glGenTextures(1, &t);
+    glBindTexture(GL_TEXTURE_2D, t);
+    raster_pos(4, 4);
+    glCallList(list);
+    CHECK_ERROR(GL_NO_ERROR);
+    uint32_t got[2];
+    read_words(4, 4, 2, 1, got);
+    CHECK(same_word(got[0], word(85, 0x11)) && same_word(got[1], word(170, 0x22)), "replayed 0x%x 0x%x", got[0],
+          got[1]);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_STENCIL_EXT, GL_UNSIGNED_INT_24_8_EXT, got);
+    CHECK(got[0] == word(85, 0x11) && got[1] == word(170, 0x22), "texture from the list 0x%x 0x%x", got[0], got[1]);
+    glDeleteTextures(1, &t);
+    glDeleteLists(list, 1);
+}
+
 /* ---- CopyPixels DEPTH_STENCIL ---- */
 
 static void test_copy_pixels(void)
@@ -802,6 +833,7 @@ int main(void)
     test_format_errors();
     test_draw_read();
     test_copy_pixels();
+    test_lists();
     test_textures();
     test_attachments();
     test_shadow_map();
