@@ -71,6 +71,8 @@ int main(void)
     /* 6.1.2: glIsEnabled of a value that is no capability */
     CHECK(glIsEnabled(GL_SAMPLE_COVERAGE_INVERT) == GL_FALSE, "glIsEnabled");
     CHECK_ERROR(GL_INVALID_ENUM);
+    glEnable(GL_SAMPLE_COVERAGE_INVERT); /* nor in glEnable (Mesa enables it) */
+    CHECK_ERROR(GL_INVALID_ENUM);
 
     /* 2.11.2: four matrix modes (with the imaging subset's colour matrix) */
     glMatrixMode(GL_TEXTURE1);
