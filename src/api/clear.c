@@ -70,7 +70,7 @@ static void clear_depth(struct il_context *ctx, struct il_rect r)
     if (!fb->depth || !ctx->s.depth.mask)
         return;
     uint32_t z = fb_depth_fixed(fb, ctx->s.clear.depth);
-    size_t n = (size_t)(r.x1 - r.x0), w = (size_t)fb->width;
+    size_t n = (size_t)(r.x1 - r.x0), w = (size_t)fb->depth_row_length;
     if (fb->depth_bits == 16) {
         uint16_t *first = (uint16_t *)fb->depth + (size_t)r.y0 * w + (size_t)r.x0;
         for (size_t i = 0; i < n; i++) first[i] = (uint16_t)z;
@@ -92,7 +92,7 @@ static void clear_stencil(struct il_context *ctx, struct il_rect r)
     uint8_t v = (uint8_t)(ctx->s.clear.stencil & 0xff); /* masked to the buffer's bits */
     uint8_t keep = (uint8_t)~(ctx->s.stencil.writemask & 0xff); /* 4.2.3: the writemask applies */
     for (int y = r.y0; y < r.y1; y++) {
-        uint8_t *p = fb->stencil + (size_t)y * (size_t)fb->width + (size_t)r.x0;
+        uint8_t *p = fb->stencil + (size_t)y * (size_t)fb->stencil_row_length + (size_t)r.x0;
         if (keep == 0)
             memset(p, v, (size_t)(r.x1 - r.x0));
         else

@@ -64,6 +64,9 @@ static void planes_take(struct il_planes *p, const struct il_framebuffer *fb, co
     p->depth = fb->depth.data;
     p->depth_bits = fb->depth.bits;
     p->stencil = fb->stencil.data;
+    /* framebuffer 0's are its width; an object's attachments keep theirs */
+    p->depth_row_length = fb->name ? fb->depth.row_length : fb->width;
+    p->stencil_row_length = fb->name ? fb->stencil.row_length : fb->width;
 }
 
 /* An object's colour plane a DRAW_BUFFER or READ_BUFFER names, or NULL. */

@@ -132,11 +132,13 @@ struct image {
     uint8_t *stencil;
     enum il_pixel_format format;
     int row_length, depth_bits;
-    GLenum format_id;            /* for FORMATS: the colour storage */
     int unsupported;
 };
 
-/* 0 when nothing is attached. */
+/* 0 when nothing is attached. A texture image is mapped as 4.4.6 says:
+ * window (x, y) is texel (x - b, y - b) of an image with border b, so the
+ * framebuffer has the border's rows and columns too, and a 3D layer counts
+ * the border slice as its first. */
 static int image_of(const struct il_attachment *a, struct image *im)
 {
     memset(im, 0, sizeof *im);
@@ -147,10 +149,9 @@ static int image_of(const struct il_attachment *a, struct image *im)
         im->color = rb->color;
         im->depth = rb->depth;
         im->stencil = rb->stencil;
-        im->format = rb->bits[3] ? IL_FMT_RGBA8 : IL_FMT_RGB8;
+        im->format = rb->format;
         im->row_length = rb->width;
         im->depth_bits = rb->bits[4];
-        im->format_id = rb->color ? (rb->bits[3] ? GL_RGBA8 : GL_RGB8) : 0;
         return 1;
     }
     if (a->type == GL_TEXTURE) {
@@ -158,28 +159,28 @@ static int image_of(const struct il_attachment *a, struct image *im)
         const struct il_teximage *ti = &t->image[a->face][a->level];
         if (!ti->texels)
             return 1; /* no image: width 0, incomplete */
-        int b = ti->border;
         int W = ti->width, H = ti->height, D = ti->depth;
-        int bh = t->target == IL_TEX_1D ? 0 : b, bd = t->target == IL_TEX_3D ? b : 0;
         int layer = t->target == IL_TEX_3D ? a->layer : 0;
-        if (layer >= D - 2 * bd)
+        if (layer >= D)
             return 1; /* a layer the image does not have */
-        uint8_t *at = ti->texels + 4 * (((size_t)(layer + bd) * (size_t)H + (size_t)bh) * (size_t)W + (size_t)b);
-        im->width = W - 2 * b;
-        im->height = H - 2 * bh;
+        uint8_t *at = ti->texels + 4 * (size_t)layer * (size_t)H * (size_t)W;
+        im->width = W;
+        im->height = H;
         im->row_length = W;
         if (ti->base == GL_RGBA) {
             im->color = at;
             im->format = IL_FMT_RGBA8;
-            im->format_id = GL_RGBA8;
         } else if (ti->base == GL_DEPTH_COMPONENT) {
             im->depth = at;
             im->depth_bits = 32;
-            im->unsupported = b != 0;
-        } else if (ti->base == GL_RGB) {
-            im->format_id = GL_RGB8;
+        } else if (ti->base == GL_RGB || ti->base == GL_ALPHA || ti->base == GL_LUMINANCE ||
+                   ti->base == GL_LUMINANCE_ALPHA || ti->base == GL_INTENSITY) {
+            /* colour-renderable, but the texels hold table 3.15's expansion
+             * (an RGB texel's alpha 1, a luminance one's L three times),
+             * which writes of a colour would not keep */
             im->unsupported = 1;
-            im->color = at; /* colour-renderable, but not here */
+            im->color = at;
+            im->format = IL_FMT_RGBA8;
         }
         return 1;
     }
@@ -196,23 +197,18 @@ static GLenum read_buffer_of(const struct il_context *ctx, const struct il_frame
     return fb == ctx->read_fb ? ctx->s.pixel.read_buffer : fb->read_buffer;
 }
 
+/* ARB_framebuffer_object's 4.4.4.2, in its order. Attachments may differ
+ * in size (the framebuffer is their intersection) and colour attachments
+ * in format: EXT's DIMENSIONS and FORMATS statuses are not returned. */
 static GLenum completeness(struct il_context *ctx, struct il_fbo *f, struct image color[], struct image *depth,
                            struct image *stencil)
 {
-    int any = 0, w = -1, h = -1, dims = 0, unsupported = 0, attach = 0;
-    GLenum fmt = 0;
-    int formats = 0;
+    int any = 0, unsupported = 0, attach = 0;
     struct image *all[IL_MAX_COLOR_ATTACHMENTS + 2];
     for (int i = 0; i < IL_MAX_COLOR_ATTACHMENTS; i++) {
         all[i] = image_of(&f->color[i], &color[i]) ? &color[i] : NULL;
-        if (all[i]) {
-            if (!color[i].color)
-                attach = 1; /* not colour-renderable */
-            else if (fmt && color[i].format_id != fmt)
-                formats = 1;
-            else
-                fmt = color[i].format_id;
-        }
+        if (all[i] && !color[i].color)
+            attach = 1; /* not colour-renderable */
     }
     all[IL_MAX_COLOR_ATTACHMENTS] = image_of(&f->depth, depth) ? depth : NULL;
     all[IL_MAX_COLOR_ATTACHMENTS + 1] = image_of(&f->stencil, stencil) ? stencil : NULL;
@@ -226,20 +222,12 @@ static GLenum completeness(struct il_context *ctx, struct il_fbo *f, struct imag
         any = 1;
         if (all[i]->width <= 0 || all[i]->height <= 0)
             attach = 1;
-        if (w >= 0 && (all[i]->width != w || all[i]->height != h))
-            dims = 1;
-        w = all[i]->width;
-        h = all[i]->height;
         unsupported |= all[i]->unsupported;
     }
     if (attach)
         return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
     if (!any)
         return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
-    if (dims)
-        return GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT;
-    if (formats)
-        return GL_FRAMEBUFFER_INCOMPLETE_FORMATS_EXT;
     int d = fbo_color_index(draw_buffer_of(ctx, &f->fb));
     if (draw_buffer_of(ctx, &f->fb) != GL_NONE && (d < 0 || d >= IL_MAX_COLOR_ATTACHMENTS || !all[d]))
         return GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER;
@@ -267,6 +255,22 @@ void fbo_refresh(struct il_context *ctx, struct il_framebuffer *fb)
     fb->width = fb->height = 0;
     if (!ok)
         return; /* no planes: nothing is drawn or read */
+    /* the size is the intersection of the attachments' (4.4.1): each plane
+     * keeps its own row length, and nothing reaches past the smallest */
+    int w = -1, h = -1;
+    for (int i = 0; i < IL_MAX_COLOR_ATTACHMENTS + 2; i++) {
+        const struct il_attachment *a = i < IL_MAX_COLOR_ATTACHMENTS ? &f->color[i]
+                                      : i == IL_MAX_COLOR_ATTACHMENTS ? &f->depth : &f->stencil;
+        const struct image *im = i < IL_MAX_COLOR_ATTACHMENTS ? &color[i] : i == IL_MAX_COLOR_ATTACHMENTS ? &depth : &stencil;
+        if (a->type == GL_NONE)
+            continue;
+        if (w < 0 || im->width < w)
+            w = im->width;
+        if (h < 0 || im->height < h)
+            h = im->height;
+    }
+    fb->width = w;
+    fb->height = h;
     for (int i = 0; i < IL_MAX_COLOR_ATTACHMENTS; i++) {
         struct il_plane *p = &fb->color[i];
         const struct image *im = &color[i];
@@ -275,24 +279,16 @@ void fbo_refresh(struct il_context *ctx, struct il_framebuffer *fb)
         p->y_up = 1;
         if (f->color[i].type != GL_NONE) {
             p->data = im->color;
-            p->width = im->width;
-            p->height = im->height;
-            fb->width = im->width;
-            fb->height = im->height;
+            p->width = w;
+            p->height = h;
         }
     }
-    if (f->depth.type != GL_NONE) {
-        fb->depth = (struct il_plane){ .data = depth.depth, .width = depth.width, .height = depth.height,
-                                       .row_length = depth.width, .y_up = 1, .bits = depth.depth_bits };
-        fb->width = depth.width;
-        fb->height = depth.height;
-    }
-    if (f->stencil.type != GL_NONE) {
-        fb->stencil = (struct il_plane){ .data = stencil.stencil, .width = stencil.width, .height = stencil.height,
-                                         .row_length = stencil.width, .y_up = 1, .bits = 8 };
-        fb->width = stencil.width;
-        fb->height = stencil.height;
-    }
+    if (f->depth.type != GL_NONE)
+        fb->depth = (struct il_plane){ .data = depth.depth, .width = w, .height = h,
+                                       .row_length = depth.row_length, .y_up = 1, .bits = depth.depth_bits };
+    if (f->stencil.type != GL_NONE)
+        fb->stencil = (struct il_plane){ .data = stencil.stencil, .width = w, .height = h,
+                                         .row_length = stencil.row_length, .y_up = 1, .bits = 8 };
 }
 
 GLenum fbo_status(struct il_context *ctx, struct il_framebuffer *fb)
@@ -424,7 +420,11 @@ void il_glGenRenderbuffers(GLsizei n, GLuint *names)
     generate_names(ctx, rb_names(ctx), n, names);
 }
 
-void il_glBindRenderbuffer(GLenum target, GLuint name)
+/* glBindRenderbuffer (ext 0) and glBindRenderbufferEXT (ext 1), which
+ * ARB_framebuffer_object says are not aliases: a name GenRenderbuffers did
+ * not return (never, or deleted since) is INVALID_OPERATION under ARB's
+ * name (4.4.2.1) and becomes a renderbuffer under EXT's. */
+static void bind_renderbuffer_named(GLenum target, GLuint name, int ext)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -434,7 +434,11 @@ void il_glBindRenderbuffer(GLenum target, GLuint name)
     }
     struct il_names *ns = rb_names(ctx);
     names_lock(ns);
-    /* a name never generated becomes one (EXT_framebuffer_object) */
+    if (name && !ext && !names_lookup(ns, name)) {
+        names_unlock(ns);
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
     struct il_named *o = names_obtain(ns, name);
     if (name && !o) {
         names_unlock(ns);
@@ -447,6 +451,8 @@ void il_glBindRenderbuffer(GLenum target, GLuint name)
     bind_renderbuffer(ctx, rb);
     names_unlock(ns);
 }
+
+void il_glBindRenderbuffer(GLenum target, GLuint name) { bind_renderbuffer_named(target, name, 0); }
 
 void il_glDeleteRenderbuffers(GLsizei n, const GLuint *names)
 {
@@ -490,19 +496,44 @@ GLboolean il_glIsRenderbuffer(GLuint name)
     return is;
 }
 
-/* The storage an internal format takes (bits of R, G, B, A, depth,
- * stencil), or 0 if it is not renderable (INVALID_ENUM). */
-static int renderbuffer_bits(GLenum f, int bits[6])
+/* The storage an internal format takes: the bits of R, G, B, A, depth
+ * and stencil RENDERBUFFER_*_SIZE reports, and the colour plane's format;
+ * 0 if it is not renderable (INVALID_ENUM). ARB_framebuffer_object's 4.4.4
+ * in a compatibility context: the base formats ALPHA, LUMINANCE,
+ * LUMINANCE_ALPHA, INTENSITY, RGB, RGBA and table 3.16's sized ones of
+ * those bases are colour-renderable, DEPTH_COMPONENT and its sized ones
+ * depth-renderable, STENCIL_INDEX and its sized ones stencil-renderable.
+ * Each colour component is stored in 8 bits (RGB8, RGBA8, and for the
+ * others L8, A8 or LA8: an intensity is stored as a luminance, and both
+ * read back as red, 4.3.2); the sizes reported are the components the
+ * base format has, so a luminance or intensity buffer reports no R, G, B
+ * or A bits (Mesa does the same). */
+static int renderbuffer_bits(GLenum f, int bits[6], enum il_pixel_format *format)
 {
     memset(bits, 0, 6 * sizeof *bits);
+    *format = IL_FMT_RGBA8;
     switch (f) {
     case GL_RGB: case GL_R3_G3_B2: case GL_RGB4: case GL_RGB5: case GL_RGB8: case GL_RGB10: case GL_RGB12:
     case GL_RGB16:
         bits[0] = bits[1] = bits[2] = 8;
+        *format = IL_FMT_RGB8;
         return 1;
     case GL_RGBA: case GL_RGBA2: case GL_RGBA4: case GL_RGB5_A1: case GL_RGBA8: case GL_RGB10_A2:
     case GL_RGBA12: case GL_RGBA16:
         bits[0] = bits[1] = bits[2] = bits[3] = 8;
+        return 1;
+    case GL_ALPHA: case GL_ALPHA4: case GL_ALPHA8: case GL_ALPHA12: case GL_ALPHA16:
+        bits[3] = 8;
+        *format = IL_FMT_A8;
+        return 1;
+    case GL_LUMINANCE: case GL_LUMINANCE4: case GL_LUMINANCE8: case GL_LUMINANCE12: case GL_LUMINANCE16:
+    case GL_INTENSITY: case GL_INTENSITY4: case GL_INTENSITY8: case GL_INTENSITY12: case GL_INTENSITY16:
+        *format = IL_FMT_L8;
+        return 1;
+    case GL_LUMINANCE_ALPHA: case GL_LUMINANCE4_ALPHA4: case GL_LUMINANCE6_ALPHA2: case GL_LUMINANCE8_ALPHA8:
+    case GL_LUMINANCE12_ALPHA4: case GL_LUMINANCE12_ALPHA12: case GL_LUMINANCE16_ALPHA16:
+        bits[3] = 8;
+        *format = IL_FMT_LA8;
         return 1;
     case GL_DEPTH_COMPONENT16: bits[4] = 16; return 1;
     case GL_DEPTH_COMPONENT: case GL_DEPTH_COMPONENT24: bits[4] = 24; return 1;
@@ -516,12 +547,21 @@ static int renderbuffer_bits(GLenum f, int bits[6])
     }
 }
 
+/* Whether the format is colour-renderable (its storage is a colour plane). */
+static int renderbuffer_has_color(GLenum f)
+{
+    int bits[6];
+    enum il_pixel_format fmt;
+    return renderbuffer_bits(f, bits, &fmt) && !bits[4] && !bits[5];
+}
+
 void il_glRenderbufferStorage(GLenum target, GLenum internal, GLsizei w, GLsizei h)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
     int bits[6];
-    if (target != GL_RENDERBUFFER || !renderbuffer_bits(internal, bits)) {
+    enum il_pixel_format format;
+    if (target != GL_RENDERBUFFER || !renderbuffer_bits(internal, bits, &format)) {
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
@@ -538,7 +578,8 @@ void il_glRenderbufferStorage(GLenum target, GLenum internal, GLsizei w, GLsizei
     void *color = NULL, *depth = NULL;
     uint8_t *stencil = NULL;
     int failed = 0;
-    if (n && bits[0]) failed |= !(color = calloc(n, bits[3] ? 4 : 3));
+    if (n && renderbuffer_has_color(internal))
+        failed |= !(color = calloc(n, (size_t)fb_bytes_per_pixel(format)));
     if (n && bits[4]) failed |= !(depth = calloc(n, bits[4] == 16 ? 2 : 4));
     if (n && bits[5]) failed |= !(stencil = calloc(n, 1));
     if (failed) {
@@ -556,6 +597,7 @@ void il_glRenderbufferStorage(GLenum target, GLenum internal, GLsizei w, GLsizei
     rb->width = w;
     rb->height = h;
     rb->internal_format = internal;
+    rb->format = format;
     memcpy(rb->bits, bits, sizeof bits);
     names_unlock(rb_names(ctx));
     framebuffer_select(ctx); /* it may be attached to a bound framebuffer */
@@ -619,7 +661,12 @@ static int targets_of(GLenum target)
     }
 }
 
-void il_glBindFramebuffer(GLenum target, GLuint name)
+/* glBindFramebuffer (ext 0) and glBindFramebufferEXT (ext 1): not
+ * aliases either (ARB_framebuffer_object, "Dependencies on
+ * EXT_framebuffer_object"). Under ARB's name a name GenFramebuffers did not
+ * return is INVALID_OPERATION (4.4.1); under EXT's it becomes a framebuffer
+ * object. Objects made by either are shared alike (api/fbo.h). */
+static void bind_framebuffer_named(GLenum target, GLuint name, int ext)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -630,7 +677,11 @@ void il_glBindFramebuffer(GLenum target, GLuint name)
     }
     struct il_names *ns = fb_names(ctx);
     names_lock(ns);
-    /* a name never generated becomes one (EXT_framebuffer_object) */
+    if (name && !ext && !names_lookup(ns, name)) {
+        names_unlock(ns);
+        il_error(ctx, GL_INVALID_OPERATION);
+        return;
+    }
     struct il_named *o = names_obtain(ns, name);
     if (name && !o) {
         names_unlock(ns);
@@ -648,6 +699,8 @@ void il_glBindFramebuffer(GLenum target, GLuint name)
     names_unlock(ns);
     framebuffer_select(ctx); /* viewport and scissor stay as they are */
 }
+
+void il_glBindFramebuffer(GLenum target, GLuint name) { bind_framebuffer_named(target, name, 0); }
 
 void il_glDeleteFramebuffers(GLsizei n, const GLuint *names)
 {
@@ -799,8 +852,13 @@ static void framebuffer_texture(int dims, GLenum target, GLenum attachment, GLen
     }
     if (dims == 3 && textarget == GL_TEXTURE_3D) t = IL_TEX_3D;
     if (name && dims && t < 0) {
-        il_error(ctx, dims == 2 && (textarget == GL_TEXTURE_1D || textarget == GL_TEXTURE_3D) ? GL_INVALID_OPERATION
-                                                                                          : GL_INVALID_ENUM);
+        /* a texture target, but not this command's (TEXTURE_CUBE_MAP
+         * itself included: a face is attached), is INVALID_OPERATION, as
+         * Mesa gives it; anything else INVALID_ENUM */
+        int known = textarget == GL_TEXTURE_1D || textarget == GL_TEXTURE_2D || textarget == GL_TEXTURE_3D ||
+                    textarget == GL_TEXTURE_CUBE_MAP ||
+                    (textarget >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && textarget <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z);
+        il_error(ctx, known ? GL_INVALID_OPERATION : GL_INVALID_ENUM);
         return;
     }
     struct il_names *ns = ctx->share->names[IL_NAMES_TEXTURES];
@@ -817,9 +875,11 @@ static void framebuffer_texture(int dims, GLenum target, GLenum attachment, GLen
             e = GL_INVALID_OPERATION; /* 4.4.2.3: textarget and the texture agree */
         else if (dims == 0)
             t = IL_TEX_3D;
-        if (!e && (level < 0 || level >= texture_max_levels(t)))
-            e = GL_INVALID_VALUE;
+        /* the layer (4.4.2.3: negative, or past MAX_3D_TEXTURE_SIZE - 1),
+         * then the level (past log2 of the target's largest size) */
         if (!e && t == IL_TEX_3D && (layer < 0 || layer >= IL_MAX_3D_TEXTURE_SIZE))
+            e = GL_INVALID_VALUE;
+        if (!e && (level < 0 || level >= texture_max_levels(t)))
             e = GL_INVALID_VALUE;
     }
     if (e) {
@@ -866,43 +926,169 @@ void il_glFramebufferTextureLayer(GLenum target, GLenum attachment, GLuint textu
     framebuffer_texture(0, target, attachment, 0, texture, level, layer);
 }
 
+/* What GetFramebufferAttachmentParameteriv says of an image: the bits of
+ * R, G, B, A, depth and stencil, and COMPONENT_TYPE. */
+struct image_info {
+    int bits[6];
+    GLenum component_type;
+};
+
+static void attachment_info(const struct il_attachment *a, int stencil_point, struct image_info *in)
+{
+    memset(in, 0, sizeof *in);
+    in->component_type = GL_UNSIGNED_NORMALIZED;
+    if (a->type == GL_RENDERBUFFER) {
+        memcpy(in->bits, a->rb->bits, sizeof in->bits);
+        if (stencil_point || (!in->bits[4] && in->bits[5]))
+            in->component_type = GL_INDEX; /* a stencil image's, or the stencil of a packed one */
+        return;
+    }
+    const struct il_teximage *ti = &a->tex->image[a->face][a->level];
+    GLenum b = ti->texels ? ti->base : GL_NONE;
+    /* as glGetTexLevelParameter reports the image's components */
+    int rgb = b == GL_RGB || b == GL_RGBA, alpha = b == GL_ALPHA || b == GL_LUMINANCE_ALPHA || b == GL_RGBA;
+    in->bits[0] = in->bits[1] = in->bits[2] = rgb ? 8 : 0;
+    in->bits[3] = alpha ? 8 : 0;
+    in->bits[4] = b == GL_DEPTH_COMPONENT ? 32 : 0;
+}
+
+/* Framebuffer 0's buffer an attachment names (ARB_framebuffer_object
+ * 6.1.15: FRONT_LEFT, FRONT_RIGHT, BACK_LEFT, BACK_RIGHT, AUXi, DEPTH,
+ * STENCIL): 1 with whether it exists and what it is, 0 if the name is
+ * none of those (INVALID_ENUM). ilumina's drawables have no right or aux
+ * buffers; a missing one is NONE. */
+static int default_buffer(const struct il_context *ctx, const struct il_framebuffer *fb, GLenum attachment,
+                          int *exists, struct image_info *in)
+{
+    memset(in, 0, sizeof *in);
+    in->component_type = GL_UNSIGNED_NORMALIZED;
+    int drawable = fb->color[IL_FB_FRONT].data != NULL;
+    const struct il_plane *color = NULL;
+    switch (attachment) {
+    case GL_FRONT_LEFT: color = &fb->color[IL_FB_FRONT]; break;
+    case GL_BACK_LEFT: color = ctx->doublebuffer && fb->color[IL_FB_BACK].data ? &fb->color[IL_FB_BACK] : NULL; break;
+    case GL_FRONT_RIGHT: case GL_BACK_RIGHT: break;
+    case GL_DEPTH:
+        *exists = drawable && fb->depth.bits > 0;
+        in->bits[4] = fb->depth.bits;
+        return 1;
+    case GL_STENCIL:
+        *exists = drawable && fb->stencil.bits > 0;
+        in->bits[5] = fb->stencil.bits;
+        in->component_type = GL_INDEX;
+        return 1;
+    default:
+        if (attachment >= GL_AUX0 && attachment <= GL_AUX3)
+            break;
+        return 0;
+    }
+    *exists = drawable && color;
+    if (*exists) {
+        fb_channel_bits(color->format, in->bits);
+        if (fb_is_float(color->format))
+            in->component_type = GL_FLOAT;
+    }
+    return 1;
+}
+
+/* ARB_framebuffer_object 6.1.15 (the EXT name is its alias). */
 void il_glGetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment, GLenum pname, GLint *v)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
-    struct il_fbo *f = target_object(ctx, target);
-    if (!f)
-        return;
-    struct il_attachment *a, *also;
-    GLenum err = 0;
-    if (!(a = attachment_point(f, attachment, &also, &err))) {
-        il_error(ctx, err);
+    int which = targets_of(target);
+    if (!which) {
+        il_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    if (also && (also->type != a->type || also->rb != a->rb || also->tex != a->tex)) {
-        il_error(ctx, GL_INVALID_OPERATION); /* depth and stencil differ: no one answer */
-        return;
-    }
-    GLint r;
     switch (pname) {
-    case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE: r = (GLint)a->type; break;
-    case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME:
-        r = a->type == GL_RENDERBUFFER ? (GLint)a->rb->name : a->type == GL_TEXTURE ? (GLint)a->tex->name : 0;
-        break;
-    case GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL:
-    case GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE:
-    case GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER: /* 3D_ZOFFSET */
-        if (a->type != GL_TEXTURE) {
-            il_error(ctx, GL_INVALID_ENUM);
-            return;
-        }
-        r = pname == GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL ? a->level
-          : pname == GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER ? a->layer
-          : a->tex->target == IL_TEX_CUBE ? (GLint)(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)a->face) : 0;
+    case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE: case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME:
+    case GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL: case GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE:
+    case GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER: /* = 3D_ZOFFSET */
+    case GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING: case GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE:
+    case GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE: case GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE:
+    case GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE: case GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE:
+    case GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE: case GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE:
         break;
     default:
         il_error(ctx, GL_INVALID_ENUM);
         return;
+    }
+    struct il_framebuffer *fb = which == 2 ? ctx->read_fb : ctx->draw_fb;
+    struct il_fbo *f = fbo_of(fb);
+    GLenum type; /* NONE, FRAMEBUFFER_DEFAULT, RENDERBUFFER or TEXTURE */
+    struct il_attachment *a = NULL, *also = NULL;
+    struct image_info in;
+    if (!f) {
+        int exists = 0;
+        if (!default_buffer(ctx, fb, attachment, &exists, &in)) {
+            il_error(ctx, GL_INVALID_ENUM);
+            return;
+        }
+        type = exists ? GL_FRAMEBUFFER_DEFAULT : GL_NONE;
+    } else {
+        GLenum err = 0;
+        if (!(a = attachment_point(f, attachment, &also, &err))) {
+            il_error(ctx, err);
+            return;
+        }
+        if (also && (also->type != a->type || also->rb != a->rb || also->tex != a->tex)) {
+            il_error(ctx, GL_INVALID_OPERATION); /* depth and stencil differ: no one answer */
+            return;
+        }
+        type = a->type;
+        if (type != GL_NONE)
+            attachment_info(a, attachment == GL_STENCIL_ATTACHMENT, &in);
+    }
+    if (pname == GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE) {
+        if (v)
+            *v = (GLint)type;
+        return;
+    }
+    if (type == GL_NONE) {
+        /* "querying OBJECT_NAME will return zero, and all other queries
+         * will generate an INVALID_OPERATION error" */
+        if (pname != GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME) {
+            il_error(ctx, GL_INVALID_OPERATION);
+            return;
+        }
+        if (v)
+            *v = 0;
+        return;
+    }
+    GLint r;
+    switch (pname) {
+    case GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME:
+        if (type == GL_FRAMEBUFFER_DEFAULT) {
+            il_error(ctx, GL_INVALID_ENUM); /* not described for FRAMEBUFFER_DEFAULT */
+            return;
+        }
+        r = type == GL_RENDERBUFFER ? (GLint)a->rb->name : (GLint)a->tex->name;
+        break;
+    case GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL:
+    case GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE:
+    case GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER:
+        if (type != GL_TEXTURE) {
+            il_error(ctx, GL_INVALID_ENUM);
+            return;
+        }
+        r = pname == GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL ? a->level
+          : pname == GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER ? (a->tex->target == IL_TEX_3D ? a->layer : 0)
+          : a->tex->target == IL_TEX_CUBE ? (GLint)(GL_TEXTURE_CUBE_MAP_POSITIVE_X + (GLenum)a->face) : 0;
+        break;
+    case GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING:
+        r = GL_LINEAR; /* no ARB_framebuffer_sRGB: never SRGB */
+        break;
+    case GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE:
+        if (attachment == GL_DEPTH_STENCIL_ATTACHMENT) {
+            il_error(ctx, GL_INVALID_OPERATION); /* two components of two types (GL 4.4 9.2.3) */
+            return;
+        }
+        r = (GLint)in.component_type;
+        break;
+    default: /* the sizes, in their order */
+        r = in.bits[pname - GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE];
+        break;
     }
     if (v)
         *v = r;
@@ -911,7 +1097,7 @@ void il_glGetFramebufferAttachmentParameteriv(GLenum target, GLenum attachment, 
 /* ---- the EXT names ---- */
 
 void il_glGenRenderbuffersEXT(GLsizei n, GLuint *names) { call_glGenRenderbuffers(n, names); }
-void il_glBindRenderbufferEXT(GLenum target, GLuint name) { call_glBindRenderbuffer(target, name); }
+void il_glBindRenderbufferEXT(GLenum target, GLuint name) { bind_renderbuffer_named(target, name, 1); }
 void il_glDeleteRenderbuffersEXT(GLsizei n, const GLuint *names) { call_glDeleteRenderbuffers(n, names); }
 GLboolean il_glIsRenderbufferEXT(GLuint name) { return call_glIsRenderbuffer(name); }
 void il_glRenderbufferStorageEXT(GLenum target, GLenum internal, GLsizei w, GLsizei h)
@@ -923,7 +1109,7 @@ void il_glGetRenderbufferParameterivEXT(GLenum target, GLenum pname, GLint *v)
     call_glGetRenderbufferParameteriv(target, pname, v);
 }
 void il_glGenFramebuffersEXT(GLsizei n, GLuint *names) { call_glGenFramebuffers(n, names); }
-void il_glBindFramebufferEXT(GLenum target, GLuint name) { call_glBindFramebuffer(target, name); }
+void il_glBindFramebufferEXT(GLenum target, GLuint name) { bind_framebuffer_named(target, name, 1); }
 void il_glDeleteFramebuffersEXT(GLsizei n, const GLuint *names) { call_glDeleteFramebuffers(n, names); }
 GLboolean il_glIsFramebufferEXT(GLuint name) { return call_glIsFramebuffer(name); }
 GLenum il_glCheckFramebufferStatusEXT(GLenum target) { return call_glCheckFramebufferStatus(target); }

@@ -17,9 +17,11 @@
 #define IL_MAX_COLOR_ATTACHMENTS 4   /* MAX_COLOR_ATTACHMENTS; glDrawBuffer draws to one */
 #define IL_MAX_RENDERBUFFER_SIZE 4096
 
-/* A renderbuffer (4.4.2.1). Colour is RGBA8 or RGB8 rows (y up), depth
- * uint16_t (16 bits) or uint32_t (24, 32), stencil uint8_t; a packed
- * depth-stencil one holds both, apart. */
+/* A renderbuffer (4.4.2.1). Colour is rows (y up) of RGBA8 or RGB8, or
+ * of L8, A8 or LA8 for the luminance, intensity and alpha formats
+ * ARB_framebuffer_object makes colour-renderable; depth uint16_t (16
+ * bits) or uint32_t (24, 32), stencil uint8_t; a packed depth-stencil one
+ * holds both, apart. */
 struct il_renderbuffer {
     GLuint name;
     struct il_named named;
@@ -27,6 +29,7 @@ struct il_renderbuffer {
     GLenum internal_format;      /* RENDERBUFFER_INTERNAL_FORMAT, as given */
     int width, height;
     int bits[6];                 /* RED, GREEN, BLUE, ALPHA, DEPTH, STENCIL _SIZE */
+    enum il_pixel_format format; /* the colour storage's (when bits has colour) */
     void *color, *depth;
     uint8_t *stencil;
 };

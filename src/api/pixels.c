@@ -370,7 +370,7 @@ static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum form
                 unsigned keep = ~ctx->s.stencil.writemask & 0xffu; /* 4.3.1: the writemask applies */
                 for (int64_t y = y0; y < y1; y++)
                     for (int64_t x = x0; x < x1; x++) {
-                        uint8_t *sp = &fb->stencil[(size_t)y * (size_t)fb->width + (size_t)x];
+                        uint8_t *sp = &fb->stencil[(size_t)y * (size_t)fb->stencil_row_length + (size_t)x];
                         *sp = (uint8_t)((*sp & keep) | ((unsigned)s & 0xffu & ~keep));
                     }
                 continue;
@@ -477,7 +477,7 @@ void il_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
             } else if (type == GL_DEPTH) {
                 o[0] = (float)(fb_depth_get(fb, (int)wx, (int)wy) / zmax);
             } else {
-                o[0] = fb->stencil[(size_t)wy * (size_t)fb->width + (size_t)wx];
+                o[0] = fb->stencil[(size_t)wy * (size_t)fb->stencil_row_length + (size_t)wx];
             }
         }
     draw_image(ctx, w, h, type == GL_COLOR ? GL_RGBA : type == GL_DEPTH ? GL_DEPTH_COMPONENT : GL_STENCIL_INDEX, img,

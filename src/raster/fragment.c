@@ -248,7 +248,7 @@ static inline int fragment_run(struct il_context *ctx, int x, int y, double z, d
 
     /* 4.1.5: with no stencil buffer the test always passes and nothing is written */
     const struct il_stencil_group *st = &ctx->s.stencil;
-    uint8_t *sp = st->test && fb->stencil ? &fb->stencil[(size_t)y * (size_t)fb->width + (size_t)x] : NULL;
+    uint8_t *sp = st->test && fb->stencil ? &fb->stencil[(size_t)y * (size_t)fb->stencil_row_length + (size_t)x] : NULL;
     if (sp) {
         uint32_t m = st->value_mask & 0xff;
         uint32_t ref = st->ref < 0 ? 0u : st->ref > 255 ? 255u : (uint32_t)st->ref;
@@ -339,7 +339,7 @@ static inline int fragment_plain_run(const struct il_context *ctx, int x, int y,
         double max = fb->depth_bits >= 32 ? 4294967295.0 : (double)((1ull << fb->depth_bits) - 1);
         double v = il_clamp01(z) * max + 0.5;
         uint32_t zi = v >= max ? (uint32_t)max : (uint32_t)v;
-        size_t i = (size_t)y * (size_t)fb->width + (size_t)x;
+        size_t i = (size_t)y * (size_t)fb->depth_row_length + (size_t)x;
         uint32_t stored = fb->depth_bits == 16 ? ((const uint16_t *)fb->depth)[i] : ((const uint32_t *)fb->depth)[i];
         int pass = fragment_compare(dg->func, zi, stored);
         if (rec) {

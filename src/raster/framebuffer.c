@@ -28,6 +28,8 @@ static const struct layout layouts[] = {
     [IL_FMT_RGB16] = { 2, RGB_, 6 },     [IL_FMT_BGR16] = { 2, BGR_, 6 },
     [IL_FMT_RGBA32F] = { 4, RGBA_, 16 }, [IL_FMT_BGRA32F] = { 4, BGRA_, 16 }, [IL_FMT_ARGB32F] = { 4, ARGB_, 16 },
     [IL_FMT_RGB32F] = { 4, RGB_, 12 },   [IL_FMT_BGR32F] = { 4, BGR_, 12 },
+    [IL_FMT_L8] = { 1, { 0, -1, -1, -1 }, 1 }, [IL_FMT_A8] = { 1, { -1, -1, -1, 0 }, 1 },
+    [IL_FMT_LA8] = { 1, { 0, -1, -1, 1 }, 2 },
 };
 #undef RGBA_
 #undef BGRA_
@@ -192,8 +194,8 @@ void fb_read_buffer_double(const struct il_planes *fb, const void *buffer, int x
     }
     const struct layout l = *layout_of(fb->format);
     for (int k = 0; k < 4; k++) {
-        if (l.where[k] < 0) {
-            c[k] = 1.0;
+        if (l.where[k] < 0) { /* not stored: 0 for a colour, 1 for alpha */
+            c[k] = k == 3 ? 1.0 : 0.0;
             continue;
         }
         const uint8_t *q = p + l.where[k] * l.size;

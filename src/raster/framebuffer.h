@@ -53,13 +53,13 @@ static inline uint32_t fb_depth_fixed(const struct il_planes *fb, double z) /* z
 
 static inline uint32_t fb_depth_get(const struct il_planes *fb, int x, int y)
 {
-    size_t i = (size_t)y * (size_t)fb->width + (size_t)x;
+    size_t i = (size_t)y * (size_t)fb->depth_row_length + (size_t)x;
     return fb->depth_bits == 16 ? ((const uint16_t *)fb->depth)[i] : ((const uint32_t *)fb->depth)[i];
 }
 
 static inline void fb_depth_put(const struct il_planes *fb, int x, int y, uint32_t z)
 {
-    size_t i = (size_t)y * (size_t)fb->width + (size_t)x;
+    size_t i = (size_t)y * (size_t)fb->depth_row_length + (size_t)x;
     if (fb->depth_bits == 16)
         ((uint16_t *)fb->depth)[i] = (uint16_t)z;
     else

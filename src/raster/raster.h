@@ -57,7 +57,7 @@ struct il_raster_state {
     int mask;
     double max;
     void *depth;
-    size_t width;
+    size_t width;                /* depth values between rows */
     uint8_t *color;
     size_t row_length;
     int height, y_up;

@@ -104,7 +104,7 @@ void raster_state_init(struct il_context *ctx, struct il_raster_state *rs)
     rs->mask = dg->mask;
     rs->max = fb->depth_bits >= 32 ? 4294967295.0 : (double)((1ull << fb->depth_bits) - 1);
     rs->depth = fb->depth;
-    rs->width = (size_t)fb->width;
+    rs->width = (size_t)fb->depth_row_length;
     rs->color = fb->color;
     rs->row_length = (size_t)fb->row_length;
     rs->height = fb->height;

@@ -64,7 +64,12 @@
 enum il_pixel_format {
     IL_FMT_RGBA8, IL_FMT_BGRA8, IL_FMT_ARGB8, IL_FMT_RGB8, IL_FMT_BGR8, IL_FMT_RGB565,
     IL_FMT_RGBA16, IL_FMT_BGRA16, IL_FMT_ARGB16, IL_FMT_RGB16, IL_FMT_BGR16,
-    IL_FMT_RGBA32F, IL_FMT_BGRA32F, IL_FMT_ARGB32F, IL_FMT_RGB32F, IL_FMT_BGR32F
+    IL_FMT_RGBA32F, IL_FMT_BGRA32F, IL_FMT_ARGB32F, IL_FMT_RGB32F, IL_FMT_BGR32F,
+    /* renderbuffers of base LUMINANCE or INTENSITY (L8: the value as red),
+     * ALPHA (A8) and LUMINANCE_ALPHA (LA8), 8 bits each: what is not
+     * stored reads 0 (red, green, blue) or 1 (alpha), as
+     * ARB_framebuffer_object's 4.3.2 says */
+    IL_FMT_L8, IL_FMT_A8, IL_FMT_LA8
 };
 /* The most bytes one pixel of any format takes (RGBA as four floats). */
 #define IL_PIXEL_BYTES_MAX 16
@@ -109,8 +114,8 @@ struct il_framebuffer {
  * (NULL for GL_NONE) or the one read, color_also the second one drawn to
  * (FRONT_AND_BACK), NULL for reads. The colour buffers of one framebuffer
  * share format and layout (framebuffer 0's do; EXT_framebuffer_object asks
- * the same), so one format, row_length and y_up serve both. Depth and
- * stencil are indexed y * width + x. */
+ * the same), so one format, row_length and y_up serve both. Depth is
+ * indexed y * depth_row_length + x, stencil y * stencil_row_length + x. */
 struct il_planes {
     void *color, *color_also;
     enum il_pixel_format format;
@@ -120,6 +125,10 @@ struct il_planes {
     void *depth;
     int depth_bits;
     uint8_t *stencil;
+    /* values between rows of depth and of stencil: width for framebuffer 0;
+     * an object's attachments may be larger than the framebuffer
+     * (ARB_framebuffer_object: it is their intersection) */
+    int depth_row_length, stencil_row_length;
 };
 
 /* Whether a framebuffer has pixels: framebuffer 0 once the platform has

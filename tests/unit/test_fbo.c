@@ -14,7 +14,7 @@
  * box filter. Built twice: against ilumina, and with argument "mesa"
  * against Mesa's libOSMesa, which runs the checks the specs decide (not
  * ilumina's own choices: MAX_COLOR_ATTACHMENTS, which formats are
- * unsupported, EXT's FORMATS status). */
+ * unsupported). ARB_framebuffer_object's own rules: test_arbfbo.c. */
 #define GL_GLEXT_PROTOTYPES 1
 #include "../common/check.h"
 
@@ -413,12 +413,8 @@ static void test_storage(void)
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, 5, 6);
     glRenderbufferStorage(GL_TEXTURE_2D, GL_RGBA8, 8, 8);
     CHECK_ERROR(GL_INVALID_ENUM);
-    if (!mesa) { /* EXT: not renderable; ARB's compatibility profile (Mesa) allows them */
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_LUMINANCE8, 8, 8);
-        CHECK_ERROR(GL_INVALID_ENUM);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_ALPHA, 8, 8);
-        CHECK_ERROR(GL_INVALID_ENUM);
-    }
+    /* (LUMINANCE8 and ALPHA are colour-renderable in ARB's compatibility
+     * profile: test_arbfbo) */
     glRenderbufferStorage(GL_RENDERBUFFER, GL_COLOR_INDEX8_EXT, 8, 8);
     CHECK_ERROR(GL_INVALID_ENUM);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, -1, 8);
@@ -471,16 +467,15 @@ static void test_completeness(void)
     /* an image of no size */
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, empty);
     CHECK_EQ_INT(status(), GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT);
-    /* sizes that differ: EXT's DIMENSIONS (GL 3.0 allows them) */
+    /* sizes that differ: EXT's DIMENSIONS, which ARB_framebuffer_object
+     * drops (the framebuffer is the intersection: test_arbfbo) */
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c4);
-    if (!mesa)
-        CHECK_EQ_INT(status(), GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT);
+    CHECK_EQ_INT(status(), GL_FRAMEBUFFER_COMPLETE);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c8);
     CHECK_EQ_INT(status(), GL_FRAMEBUFFER_COMPLETE);
-    /* colour attachments of two formats: EXT's FORMATS */
+    /* colour attachments of two formats: EXT's FORMATS, which ARB drops */
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, rgb);
-    if (!mesa)
-        CHECK_EQ_INT(status(), GL_FRAMEBUFFER_INCOMPLETE_FORMATS_EXT);
+    CHECK_EQ_INT(status(), GL_FRAMEBUFFER_COMPLETE);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, c8);
     CHECK_EQ_INT(status(), GL_FRAMEBUFFER_COMPLETE);
     /* the draw and read buffers name attachments with nothing attached */
@@ -527,8 +522,8 @@ static void test_completeness(void)
     /* a texture image made later or remade: completeness follows */
     glBindTexture(GL_TEXTURE_2D, t);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA8, 8, 8, 0, GL_ALPHA, GL_UNSIGNED_BYTE, NULL);
-    if (!mesa) /* ALPHA is not colour-renderable in EXT (it is in ARB's compatibility profile) */
-        CHECK_EQ_INT(status(), GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT);
+    if (!mesa) /* colour-renderable in ARB's compatibility profile; ilumina's UNSUPPORTED */
+        CHECK_EQ_INT(status(), GL_FRAMEBUFFER_UNSUPPORTED);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
     CHECK_EQ_INT(status(), GL_FRAMEBUFFER_COMPLETE);
     glBindTexture(GL_TEXTURE_2D, 0);
@@ -672,7 +667,7 @@ static void test_errors(void)
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
                                           GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &v);
-    CHECK_ERROR(mesa ? GL_INVALID_ENUM : GL_INVALID_OPERATION); /* EXT; GL 3.0 (Mesa): INVALID_ENUM */
+    CHECK_ERROR(GL_INVALID_ENUM); /* ARB: framebuffer 0 has no COLOR_ATTACHMENT0 (EXT: INVALID_OPERATION) */
     glDeleteFramebuffers(1, &fb);
     glDeleteRenderbuffers(1, &rb);
     glDeleteTextures(1, &t1d);
