@@ -13,7 +13,10 @@
  * COLOR_ATTACHMENTi is its color[i] plane, and DRAW_BUFFER and READ_BUFFER
  * name one of them or NONE (EXT_framebuffer_object 4.2.1, 4.3.2); the
  * window system's buffers are INVALID_OPERATION there, as the attachments
- * are on framebuffer 0. */
+ * are on framebuffer 0, and glDrawBuffer(COLOR_ATTACHMENTm) past the last
+ * is INVALID_VALUE (ARB_framebuffer_object 4.2.1). ARB_framebuffer_object's
+ * 4.3.2 lets framebuffer 0's READ_BUFFER be NONE (colour reads are then
+ * INVALID_OPERATION) or FRONT_AND_BACK (the front left buffer). */
 #include "api/api.h"
 
 #include "api/fbo.h"
@@ -104,7 +107,7 @@ void framebuffer_select(struct il_context *ctx)
     }
     if (!rfb->name) {
         const struct il_plane *source = plane_of(rfb, read > 0 ? read : BUF_FRONT);
-        planes_take(&ctx->read_planes, rfb, source, source->data, NULL);
+        planes_take(&ctx->read_planes, rfb, source, read > 0 ? source->data : NULL, NULL); /* NONE: none */
     }
     ctx->new_state |= IL_NEW_RASTER; /* the window systems call it too, with triangles queued */
 }
@@ -128,6 +131,8 @@ void il_glDrawBuffer(GLenum mode)
     int bufs = buffers_named(mode);
     if (ctx->draw_fb->name) {
         GLenum e = object_buffer_error(mode, 1);
+        if (e == GL_INVALID_OPERATION && fbo_color_index(mode) >= 0)
+            e = GL_INVALID_VALUE; /* ARB_framebuffer_object 4.2.1: COLOR_ATTACHMENTm, m >= MAX */
         if (e)
             il_error(ctx, e);
         else {
@@ -158,7 +163,7 @@ void il_glReadBuffer(GLenum mode)
     IL_OUTSIDE_BEGIN_END();
     int bufs = buffers_named(mode);
     if (ctx->read_fb->name) {
-        GLenum e = mode == GL_FRONT_AND_BACK ? GL_INVALID_ENUM : object_buffer_error(mode, 1);
+        GLenum e = object_buffer_error(mode, 1);
         if (e)
             il_error(ctx, e);
         else {
@@ -171,12 +176,14 @@ void il_glReadBuffer(GLenum mode)
         il_error(ctx, GL_INVALID_OPERATION); /* an attachment of framebuffer 0 */
         return;
     }
-    /* NONE and FRONT_AND_BACK are not sources (4.3.2) */
-    if (bufs < 0 || mode == GL_NONE || mode == GL_FRONT_AND_BACK) {
+    /* ARB_framebuffer_object's 4.3.2: table 4.4's names, "including NONE"
+     * (a read of colour is then INVALID_OPERATION), and FRONT_AND_BACK
+     * reads the front left buffer */
+    if (bufs < 0) {
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    if (!existing(ctx, bufs)) {
+    if (mode != GL_NONE && !existing(ctx, bufs)) {
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }

@@ -450,7 +450,7 @@ void il_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
         return;
     const struct il_planes *fb = &ctx->read_planes;
     if ((type == GL_DEPTH && !fb->depth) || (type == GL_STENCIL && !fb->stencil) ||
-        (type == GL_COLOR && ctx->read_fb->name && !fb->color)) { /* an object's READ_BUFFER NONE */
+        (type == GL_COLOR && ctx->s.pixel.read_buffer == GL_NONE)) { /* READ_BUFFER NONE */
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }

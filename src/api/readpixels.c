@@ -174,7 +174,7 @@ void il_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum for
         return;
     const struct il_planes *fb = &ctx->read_planes;
     if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil) ||
-        (color && ctx->read_fb->name && !fb->color)) { /* an object's READ_BUFFER NONE (GL 3.0 4.3.1) */
+        (color && ctx->s.pixel.read_buffer == GL_NONE)) { /* READ_BUFFER NONE (ARB_framebuffer_object 4.3.2) */
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }

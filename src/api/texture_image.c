@@ -609,7 +609,9 @@ static float *read_for_copy(struct il_context *ctx, GLint x, GLint y, GLsizei w,
 {
     if (fbo_read_error(ctx)) /* an incomplete framebuffer object */
         return NULL;
-    if (depth && !ctx->read_planes.depth) {
+    /* as CopyPixels would (ARB_framebuffer_object 3.8.2, 4.3.2): a depth
+     * image needs a depth buffer, a colour one a read buffer */
+    if (depth ? !ctx->read_planes.depth : ctx->s.pixel.read_buffer == GL_NONE) {
         il_error(ctx, GL_INVALID_OPERATION);
         return NULL;
     }

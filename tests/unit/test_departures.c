@@ -134,14 +134,13 @@ int main(void)
     glGetBooleanv(GL_CURRENT_RASTER_POSITION_VALID, &valid);
     CHECK(valid == GL_FALSE, "a NaN raster position is valid");
 
-    /* 4.2.1, 4.3.2: a buffer the context does not have; a source that is
-     * no buffer */
+    /* 4.2.1, 4.3.2: a buffer the context does not have (glReadBuffer's
+     * FRONT_AND_BACK is the front buffer since ARB_framebuffer_object's
+     * 4.3.2: test_drawbuffer) */
     glDrawBuffer(GL_FRONT_RIGHT);
     CHECK_ERROR(GL_INVALID_OPERATION);
     glReadBuffer(GL_FRONT_RIGHT);
     CHECK_ERROR(GL_INVALID_OPERATION);
-    glReadBuffer(GL_FRONT_AND_BACK);
-    CHECK_ERROR(GL_INVALID_ENUM);
 
     /* EXT_vertex_array: a negative count is GL_INVALID_VALUE */
     static const GLboolean edges[4] = { 1, 1, 1, 1 };

@@ -33,10 +33,44 @@ int main(void)
     CHECK_ERROR(GL_INVALID_ENUM);
     glReadBuffer(GL_AUX3 + 1);
     CHECK_ERROR(GL_INVALID_ENUM);
-    glReadBuffer(GL_NONE);
-    CHECK_ERROR(GL_INVALID_ENUM);
+    /* ARB_framebuffer_object's 4.3.2: NONE and FRONT_AND_BACK (the front
+     * left buffer) are read buffers of framebuffer 0; reading colour from
+     * NONE is INVALID_OPERATION, depth still reads */
     glReadBuffer(GL_FRONT_AND_BACK);
-    CHECK_ERROR(GL_INVALID_ENUM);
+    CHECK_ERROR(GL_NO_ERROR);
+    CHECK_EQ_INT(get_enum(GL_READ_BUFFER), GL_FRONT_AND_BACK);
+    {
+        GLubyte px[4] = { 7, 7, 7, 7 };
+        static const unsigned char known[4] = { 0x44, 0x33, 0x22, 0x11 };
+        memcpy(fixture_buffer, known, 4); /* pixel (0, 0): OSMesa's rows are y up */
+        glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        CHECK_ERROR(GL_NO_ERROR);
+        CHECK(px[0] == 0x44 && px[3] == 0x11, "FRONT_AND_BACK read %d %d %d %d", px[0], px[1], px[2], px[3]);
+        glReadBuffer(GL_NONE);
+        CHECK_ERROR(GL_NO_ERROR);
+        CHECK_EQ_INT(get_enum(GL_READ_BUFFER), GL_NONE);
+        glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        CHECK_ERROR(GL_INVALID_OPERATION);
+        glCopyPixels(0, 0, 1, 1, GL_COLOR);
+        CHECK_ERROR(GL_INVALID_OPERATION);
+        GLfloat z = -1;
+        glReadPixels(0, 0, 1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, &z);
+        CHECK_ERROR(GL_NO_ERROR);
+        CHECK(z >= 0 && z <= 1, "depth read with READ_BUFFER NONE: %g", z);
+        GLuint t;
+        glGenTextures(1, &t);
+        glBindTexture(GL_TEXTURE_2D, t);
+        glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, 2, 2, 0);
+        CHECK_ERROR(GL_INVALID_OPERATION);
+        GLint w = -1;
+        glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+        CHECK_EQ_INT(w, 0); /* nothing made */
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+        glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, 1, 1);
+        CHECK_ERROR(GL_INVALID_OPERATION);
+        glDeleteTextures(1, &t);
+        glReadBuffer(GL_FRONT);
+    }
     glBegin(GL_POINTS);
     glDrawBuffer(GL_FRONT);
     glEnd();

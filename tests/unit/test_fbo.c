@@ -593,8 +593,8 @@ static void test_errors(void)
     if (!mesa) {
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0 + 4, GL_RENDERBUFFER, rb);
         CHECK_ERROR(GL_INVALID_OPERATION);
-        glDrawBuffer(GL_COLOR_ATTACHMENT0 + 4);
-        CHECK_ERROR(GL_INVALID_OPERATION);
+        glDrawBuffer(GL_COLOR_ATTACHMENT0 + 4); /* ARB 4.2.1 (Mesa: INVALID_OPERATION) */
+        CHECK_ERROR(GL_INVALID_VALUE);
     }
     glDrawBuffer(GL_BACK);
     CHECK_ERROR(GL_INVALID_OPERATION);
