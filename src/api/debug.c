@@ -16,6 +16,7 @@
  * triangles first. */
 #include "api/api.h"
 #include "api/buffer.h"
+#include "api/fbo.h"
 
 #include "api/texture.h"
 #include "state/debug.h"
@@ -224,14 +225,20 @@ void il_glPopDebugGroup(void)
 
 /* The object name names in ns (lock held), or NULL: a generated texture
  * name is no object until first bound (3.8.12, as glAreTexturesResident
- * and Mesa have it), a generated query name none until its first
- * glBeginQuery (4.1.7). */
+ * and Mesa have it), nor a buffer, renderbuffer or framebuffer name
+ * (2.9, ARB_framebuffer_object 4.4.1, 4.4.2.1: they "acquire state and
+ * type only when they are first bound"), a generated query name none until
+ * its first glBeginQuery (4.1.7). */
 static struct il_named *label_object(struct il_names *ns, GLenum identifier, GLuint name)
 {
     struct il_named *o = name ? names_lookup(ns, name) : NULL;
     if (o && identifier == GL_BUFFER && !IL_CONTAINER_OF(o, struct il_buffer, named)->is_object)
         return NULL; /* the same for a buffer (GL 1.5 2.9) */
     if (o && identifier == GL_QUERY && !query_is_object(o)) /* a name only generated (4.1.7) */
+        return NULL;
+    if (o && identifier == GL_RENDERBUFFER && !IL_CONTAINER_OF(o, struct il_renderbuffer, named)->used)
+        return NULL;
+    if (o && identifier == GL_FRAMEBUFFER && !IL_CONTAINER_OF(o, struct il_fbo, named)->used)
         return NULL;
     return o && identifier == GL_TEXTURE && !texture_is_object(o) ? NULL : o;
 }
@@ -248,8 +255,10 @@ static struct il_names *label_names(struct il_context *ctx, GLenum identifier, G
     case GL_DISPLAY_LIST: return ctx->share->names[IL_NAMES_LISTS];
     case GL_BUFFER: return ctx->share->names[IL_NAMES_BUFFERS];
     case GL_QUERY: return ctx->queries; /* the context's own */
+    case GL_RENDERBUFFER: return ctx->share->names[IL_NAMES_RENDERBUFFERS];
+    case GL_FRAMEBUFFER: return ctx->share->names[IL_NAMES_FRAMEBUFFERS];
     case GL_SHADER: case GL_PROGRAM: case GL_VERTEX_ARRAY:
-    case GL_TRANSFORM_FEEDBACK: case GL_SAMPLER: case GL_RENDERBUFFER: case GL_FRAMEBUFFER:
+    case GL_TRANSFORM_FEEDBACK: case GL_SAMPLER:
         *error = GL_INVALID_VALUE;
         return NULL;
     default:

@@ -566,7 +566,8 @@ static void test_labels(void)
     glGetObjectLabel(GL_QUERY, query, sizeof buf, &len, buf);
     CHECK_ERROR(GL_INVALID_VALUE);
     /* the identifiers of objects ilumina does not have (and GL_BUFFER,
-     * with no buffer 1 here): no name names one */
+     * GL_RENDERBUFFER and GL_FRAMEBUFFER, with no object 1 here): no name
+     * names one */
     static const GLenum none[] = { GL_BUFFER, GL_SHADER, GL_PROGRAM, GL_VERTEX_ARRAY, GL_TRANSFORM_FEEDBACK,
                                    GL_SAMPLER, GL_RENDERBUFFER, GL_FRAMEBUFFER };
     for (unsigned i = 0; i < sizeof none / sizeof none[0]; i++) {
@@ -574,6 +575,53 @@ static void test_labels(void)
         CHECK_ERROR(GL_INVALID_VALUE);
         glGetObjectLabel(none[i], 1, sizeof buf, &len, buf);
         CHECK_ERROR(GL_INVALID_VALUE);
+    }
+    /* buffers, renderbuffers and framebuffers: a generated name is no
+     * object until first bound (GL 1.5 2.9, ARB_framebuffer_object 4.4.1,
+     * 4.4.2.1), a deleted one none again; a label is the object's */
+    {
+        GLuint b, rb, fb;
+        glGenBuffers(1, &b);
+        glGenRenderbuffers(1, &rb);
+        glGenFramebuffers(1, &fb);
+        const GLenum kinds[3] = { GL_BUFFER, GL_RENDERBUFFER, GL_FRAMEBUFFER };
+        const GLuint names[3] = { b, rb, fb };
+        static const char *const labels[3] = { "vertices", "colour target", "offscreen" };
+        for (int k = 0; k < 3; k++) {
+            glObjectLabel(kinds[k], names[k], -1, "early");
+            CHECK_ERROR(GL_INVALID_VALUE);
+            len = -1;
+            glGetObjectLabel(kinds[k], names[k], sizeof buf, &len, buf);
+            CHECK_ERROR(GL_INVALID_VALUE);
+            CHECK_EQ_INT(len, -1);
+        }
+        glBindBuffer(GL_ARRAY_BUFFER, b);
+        glBindRenderbuffer(GL_RENDERBUFFER, rb);
+        glBindFramebuffer(GL_FRAMEBUFFER, fb);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        for (int k = 0; k < 3; k++) {
+            len = -1;
+            glGetObjectLabel(kinds[k], names[k], sizeof buf, &len, buf);
+            CHECK(len == 0 && buf[0] == '\0', "kind 0x%x: a new object's label is empty (%d)", kinds[k], (int)len);
+            glObjectLabel(kinds[k], names[k], -1, labels[k]);
+            CHECK_ERROR(GL_NO_ERROR);
+            glGetObjectLabel(kinds[k], names[k], sizeof buf, &len, buf);
+            CHECK(strcmp(buf, labels[k]) == 0 && len == (GLsizei)strlen(labels[k]), "kind 0x%x labelled '%s' (%d)",
+                  kinds[k], buf, (int)len);
+            /* the kinds apart: the buffer's name is no framebuffer's */
+            glObjectLabel(kinds[k], names[k] + 1000, -1, "x");
+            CHECK_ERROR(GL_INVALID_VALUE);
+        }
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
+        glDeleteBuffers(1, &b);
+        glDeleteRenderbuffers(1, &rb);
+        glDeleteFramebuffers(1, &fb);
+        for (int k = 0; k < 3; k++) {
+            glGetObjectLabel(kinds[k], names[k], sizeof buf, &len, buf);
+            CHECK_ERROR(GL_INVALID_VALUE);
+            glObjectLabel(kinds[k], names[k], -1, "late");
+            CHECK_ERROR(GL_INVALID_VALUE);
+        }
     }
     glObjectLabel(GL_PROGRAM_PIPELINE, 1, -1, "x"); /* removed from the table without pipelines */
     CHECK_ERROR(GL_INVALID_ENUM);
