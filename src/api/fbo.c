@@ -955,8 +955,8 @@ static void attachment_info(const struct il_attachment *a, int stencil_point, st
 /* Framebuffer 0's buffer an attachment names (ARB_framebuffer_object
  * 6.1.15: FRONT_LEFT, FRONT_RIGHT, BACK_LEFT, BACK_RIGHT, AUXi, DEPTH,
  * STENCIL): 1 with whether it exists and what it is, 0 if the name is
- * none of those (INVALID_ENUM). ilumina's drawables have no right or aux
- * buffers; a missing one is NONE. */
+ * none of those (INVALID_ENUM). ilumina's drawables have no right buffers
+ * (a missing buffer is NONE) and AUX_BUFFERS is 0, so no AUXi is one. */
 static int default_buffer(const struct il_context *ctx, const struct il_framebuffer *fb, GLenum attachment,
                           int *exists, struct image_info *in)
 {
@@ -967,7 +967,7 @@ static int default_buffer(const struct il_context *ctx, const struct il_framebuf
     switch (attachment) {
     case GL_FRONT_LEFT: color = &fb->color[IL_FB_FRONT]; break;
     case GL_BACK_LEFT: color = ctx->doublebuffer && fb->color[IL_FB_BACK].data ? &fb->color[IL_FB_BACK] : NULL; break;
-    case GL_FRONT_RIGHT: case GL_BACK_RIGHT: break;
+    case GL_FRONT_RIGHT: case GL_BACK_RIGHT: break; /* none */
     case GL_DEPTH:
         *exists = drawable && fb->depth.bits > 0;
         in->bits[4] = fb->depth.bits;
@@ -978,8 +978,6 @@ static int default_buffer(const struct il_context *ctx, const struct il_framebuf
         in->component_type = GL_INDEX;
         return 1;
     default:
-        if (attachment >= GL_AUX0 && attachment <= GL_AUX3)
-            break;
         return 0;
     }
     *exists = drawable && color;
