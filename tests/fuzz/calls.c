@@ -680,10 +680,13 @@ static const GLenum fz_fb_targets[] = { GL_FRAMEBUFFER, GL_READ_FRAMEBUFFER, GL_
 static const GLenum fz_attachments[] = {
     GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT3, GL_COLOR_ATTACHMENT4,
     GL_COLOR_ATTACHMENT15, GL_DEPTH_ATTACHMENT, GL_STENCIL_ATTACHMENT, GL_DEPTH_STENCIL_ATTACHMENT, GL_FRONT,
+    /* framebuffer 0's buffers (ARB_framebuffer_object's queries) */
+    GL_FRONT_LEFT, GL_BACK_LEFT, GL_FRONT_RIGHT, GL_DEPTH, GL_STENCIL, GL_AUX0,
 };
 static const GLenum fz_rb_formats[] = {
     GL_RGBA8, GL_RGB8, GL_RGBA, GL_RGB5_A1, GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32,
     GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_STENCIL_INDEX8, GL_STENCIL_INDEX1, GL_ALPHA8, GL_LUMINANCE,
+    GL_LUMINANCE8_ALPHA8, GL_INTENSITY16, GL_ALPHA, GL_RGB10_A2, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX16,
 };
 static const GLenum fz_textargets[] = {
     GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_POSITIVE_X,
@@ -692,7 +695,10 @@ static const GLenum fz_textargets[] = {
 static const GLenum fz_attachment_pnames[] = {
     GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME,
     GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL, GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE,
-    GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_3D_ZOFFSET_EXT,
+    GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_3D_ZOFFSET_EXT, GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING,
+    GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE,
+    GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE,
+    GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE,
 };
 static const GLenum fz_rb_pnames[] = {
     GL_RENDERBUFFER_WIDTH, GL_RENDERBUFFER_HEIGHT, GL_RENDERBUFFER_INTERNAL_FORMAT, GL_RENDERBUFFER_RED_SIZE,
@@ -716,13 +722,18 @@ FZ_FB_ALIASES(GetRenderbufferParameteriv,
  * up into one): bind a framebuffer and a renderbuffer of small names, give
  * the renderbuffer storage and attach it, so that later calls draw into,
  * read from, resize and delete complete framebuffer objects. The same
- * with a texture image. Never in the careful run. */
+ * with a texture image, with or without a border, and with a 3D
+ * texture's layer. Sizes are drawn for each attachment apart, so that
+ * framebuffers of attachments of different sizes (ARB_framebuffer_object:
+ * the intersection) and formats are drawn to. The names are bound with
+ * the EXT commands, which make objects of names Gen never returned
+ * (ARB's refuse them). Never in the careful run. */
 static int fz_fb_scenario(struct fz *f)
 {
     if (f->opt->safe || fz_byte(f) >= 96)
         return 0;
     GLuint fb = 1 + fz_byte(f) % 4;
-    glBindFramebuffer(GL_FRAMEBUFFER, fb);
+    glBindFramebufferEXT(GL_FRAMEBUFFER, fb);
     return 1;
 }
 static void fz_attach_renderbuffer(struct fz *f)
@@ -730,7 +741,7 @@ static void fz_attach_renderbuffer(struct fz *f)
     GLuint rb = 1 + fz_byte(f) % 6;
     GLenum a = FZ_PICK(f, fz_attachments), i = FZ_PICK(f, fz_rb_formats);
     GLsizei w = 1 + (GLsizei)(fz_byte(f) % 64), h = 1 + (GLsizei)(fz_byte(f) % 64);
-    glBindRenderbuffer(GL_RENDERBUFFER, rb);
+    glBindRenderbufferEXT(GL_RENDERBUFFER, rb);
     glRenderbufferStorage(GL_RENDERBUFFER, i, w, h);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, a, GL_RENDERBUFFER, rb);
 }
@@ -739,22 +750,40 @@ static void fz_attach_texture(struct fz *f)
     GLuint t = 1 + fz_byte(f) % 6;
     GLenum a = FZ_PICK(f, fz_attachments);
     GLsizei w = 1 << (fz_byte(f) % 7), h = 1 << (fz_byte(f) % 7);
-    GLint level = (GLint)(fz_byte(f) % 3);
+    GLint level = (GLint)(fz_byte(f) % 3), border = fz_byte(f) < 64;
     int depth = a == GL_DEPTH_ATTACHMENT || a == GL_DEPTH_STENCIL_ATTACHMENT;
     glBindTexture(GL_TEXTURE_2D, t);
-    glTexImage2D(GL_TEXTURE_2D, level, depth ? GL_DEPTH_COMPONENT24 : GL_RGBA8, w, h, 0,
-                 depth ? GL_DEPTH_COMPONENT : GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    glTexImage2D(GL_TEXTURE_2D, level, depth ? GL_DEPTH_COMPONENT24 : GL_RGBA8, w + 2 * border, h + 2 * border,
+                 border, depth ? GL_DEPTH_COMPONENT : GL_RGBA, GL_UNSIGNED_BYTE, NULL);
     glFramebufferTexture2D(GL_FRAMEBUFFER, a, GL_TEXTURE_2D, t, level);
+}
+static void fz_attach_layer(struct fz *f)
+{
+    GLuint t = 11 + fz_byte(f) % 3;
+    GLenum a = FZ_PICK(f, fz_attachments);
+    GLsizei w = 1 << (fz_byte(f) % 6), h = 1 << (fz_byte(f) % 6), d = 1 << (fz_byte(f) % 4);
+    GLint level = (GLint)(fz_byte(f) % 2), layer = (GLint)(fz_byte(f) % 10) - 1, border = fz_byte(f) < 48;
+    glBindTexture(GL_TEXTURE_3D, t);
+    glTexImage3D(GL_TEXTURE_3D, level, GL_RGBA8, w + 2 * border, h + 2 * border, d + 2 * border, border, GL_RGBA,
+                 GL_UNSIGNED_BYTE, NULL);
+    if (fz_bool(f))
+        glFramebufferTextureLayer(GL_FRAMEBUFFER, a, t, level, layer);
+    else
+        glFramebufferTexture3D(GL_FRAMEBUFFER, a, GL_TEXTURE_3D, t, level, layer);
 }
 static void call_glBindFramebuffer(struct fz *f)
 {
-    if (fz_fb_scenario(f)) { /* a colour and a depth-stencil renderbuffer of one size */
+    if (fz_fb_scenario(f)) { /* a colour and a depth-stencil renderbuffer, of one size or two */
         GLuint c = 7 + fz_byte(f) % 2, d = 9;
         GLsizei w = 1 + (GLsizei)(fz_byte(f) % 96), h = 1 + (GLsizei)(fz_byte(f) % 96);
-        glBindRenderbuffer(GL_RENDERBUFFER, c);
+        glBindRenderbufferEXT(GL_RENDERBUFFER, c);
         glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c);
-        glBindRenderbuffer(GL_RENDERBUFFER, d);
+        glBindRenderbufferEXT(GL_RENDERBUFFER, d);
+        if (fz_bool(f)) { /* another size */
+            w = 1 + (GLsizei)(fz_byte(f) % 96);
+            h = 1 + (GLsizei)(fz_byte(f) % 96);
+        }
         glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, d);
         return;
@@ -812,6 +841,10 @@ static void call_glCheckFramebufferStatus(struct fz *f) { fz_result(f, glCheckFr
 static void call_glCheckFramebufferStatusEXT(struct fz *f) { fz_result(f, glCheckFramebufferStatusEXT(FZ_PICK(f, fz_fb_targets))); }
 static void call_glFramebufferTextureLayer(struct fz *f)
 {
+    if (fz_fb_scenario(f)) {
+        fz_attach_layer(f);
+        return;
+    }
     GLenum t = FZ_PICK(f, fz_fb_targets), a = FZ_PICK(f, fz_attachments);
     GLuint n = (GLuint)fz_int(f);
     GLint l = fz_int(f), z = fz_int(f);
@@ -978,9 +1011,16 @@ static void call_glGetDebugMessageLog(struct fz *f)
     GLchar *log = fz_out(f, size > 0 ? size : 1, FZ_UBYTE);
     fz_result(f, glGetDebugMessageLog(n, size, sources, types, ids, severities, lengths, log));
 }
+/* an identifier of table 20.4: a kind ilumina has, mostly */
+static GLenum fz_label_kind(struct fz *f)
+{
+    static const GLenum kinds[] = { GL_TEXTURE, GL_DISPLAY_LIST, GL_BUFFER, GL_QUERY, GL_RENDERBUFFER, GL_FRAMEBUFFER };
+    unsigned b = fz_byte(f);
+    return b < 192 && !f->opt->safe ? kinds[b % 6] : b < 192 ? kinds[b % 2] : fz_enum(f);
+}
 static void call_glObjectLabel(struct fz *f)
 {
-    GLenum id = fz_bool(f) ? (fz_bool(f) ? GL_TEXTURE : GL_DISPLAY_LIST) : fz_enum(f);
+    GLenum id = fz_label_kind(f);
     GLuint name = (GLuint)fz_int(f);
     GLsizei len;
     const char *b = fz_string(f, &len, 300);
@@ -988,7 +1028,7 @@ static void call_glObjectLabel(struct fz *f)
 }
 static void call_glGetObjectLabel(struct fz *f)
 {
-    GLenum id = fz_bool(f) ? (fz_bool(f) ? GL_TEXTURE : GL_DISPLAY_LIST) : fz_enum(f);
+    GLenum id = fz_label_kind(f);
     GLuint name = (GLuint)fz_int(f);
     GLsizei size = (GLsizei)fz_bound(fz_int(f), 400);
     glGetObjectLabel(id, name, size, fz_out(f, 1, FZ_INT), fz_out(f, size > 0 ? size : 1, FZ_UBYTE));

@@ -474,6 +474,18 @@ static void test_layers(void)
     glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, 0, -5, -7);
     CHECK_ERROR(GL_NO_ERROR);
     CHECK_EQ_INT(attachment_param(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE), GL_NONE);
+    /* a level past the base of a texture that is not mipmap complete: ARB
+     * asks only that the image exist (Mesa, as GL 4.5's 9.4.1, that the
+     * texture be mipmap complete) */
+    GLuint t3b;
+    glGenTextures(1, &t3b);
+    glBindTexture(GL_TEXTURE_3D, t3b);
+    glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA8, 4, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    glTexImage3D(GL_TEXTURE_3D, 1, GL_RGBA8, 2, 2, 2, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, t3b, 1, 1);
+    CHECK_EQ_INT(status(), mesa ? GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT : GL_FRAMEBUFFER_COMPLETE);
+    glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, 0, 0, 0);
+    glDeleteTextures(1, &t3b);
     /* framebuffer 0 takes none */
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, t3, 0, 0);
@@ -523,6 +535,10 @@ static void test_attachment_queries(void)
     CHECK_ERROR(GL_INVALID_ENUM);
     attachment_param(GL_FRAMEBUFFER, GL_FRONT_LEFT, GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL);
     CHECK_ERROR(GL_INVALID_ENUM);
+    /* FRONT and BACK are not in 6.1.15's list (GL 4.5 adds them; Mesa
+     * takes them) */
+    attachment_param(GL_FRAMEBUFFER, GL_FRONT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE);
+    CHECK_ERROR(mesa ? GL_NO_ERROR : GL_INVALID_ENUM);
     /* an object's attachment names are no buffers of framebuffer 0 */
     attachment_param(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE);
     CHECK_ERROR(GL_INVALID_ENUM);
