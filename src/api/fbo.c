@@ -1,8 +1,11 @@
 /* fbo.c: framebuffer objects and renderbuffers (EXT_framebuffer_object
- * 4.4; the same commands under ARB_framebuffer_object's names, GL 3.0
- * 4.4.1-4.4.4), with EXT_packed_depth_stencil's DEPTH24_STENCIL8
- * renderbuffers and EXT_framebuffer_blit's separate READ_ and
- * DRAW_FRAMEBUFFER bindings (the blit itself is not here).
+ * 4.4, and ARB_framebuffer_object's 4.4.1-4.4.6 and 6.1.15-6.1.16 in its
+ * compatibility form: names Gen did not return refused by ARB's binds,
+ * attachments of different sizes and formats, the compatibility
+ * profile's colour-renderable formats, ARB's attachment queries), with
+ * EXT_packed_depth_stencil's DEPTH24_STENCIL8 renderbuffers and
+ * EXT_framebuffer_blit's separate READ_ and DRAW_FRAMEBUFFER bindings (the
+ * blit itself is not here).
  *
  * The objects (api/fbo.h) are named in the share group; a binding and an
  * attachment each hold a reference, so an object deleted while another
@@ -17,12 +20,13 @@
  * Choices where the spec leaves room (README, docs/design.md):
  * - MAX_COLOR_ATTACHMENTS is 4; glDrawBuffer draws to one of them.
  * - Colour renderbuffers of base RGBA are RGBA8, of base RGB RGB8 (alpha
- *   reads 1); depth ones 16, 24 or 32 bits; every STENCIL_INDEX size is 8
- *   bits. DEPTH_COMPONENT and DEPTH24_STENCIL8 have 24 depth bits.
- * - A texture is colour-renderable when its base format is RGBA, depth-
- *   renderable when it is DEPTH_COMPONENT (32 bits). RGB textures, and
- *   depth textures with a border, are FRAMEBUFFER_UNSUPPORTED: their
- *   texels keep an alpha of 1 (RGB) or rows a plane cannot index.
+ *   reads 1), of base ALPHA, LUMINANCE, LUMINANCE_ALPHA and INTENSITY A8,
+ *   L8, LA8 and L8 (renderbuffer_bits); depth ones 16, 24 or 32 bits;
+ *   every STENCIL_INDEX size is 8 bits. DEPTH_COMPONENT and
+ *   DEPTH24_STENCIL8 have 24 depth bits.
+ * - A texture attachment is drawn into when its base format is RGBA or
+ *   DEPTH_COMPONENT (32 bits); the other colour-renderable bases are
+ *   FRAMEBUFFER_UNSUPPORTED (image_of).
  * - A texture image both attached to the draw framebuffer and sampled
  *   gives undefined values (4.4.3's feedback loop), never a crash: the
  *   texels are only read and written inside their storage. */

@@ -8,7 +8,8 @@
  * its completeness, which framebuffer_ready then reads. Both kinds are
  * named in the share group (EXT_framebuffer_object shares framebuffer
  * objects as well as renderbuffers; GL 3.0 would not share framebuffer
- * objects, and Mesa shares both: ilumina follows the EXT spec). */
+ * objects, nor ARB_framebuffer_object those its glBindFramebuffer made;
+ * Mesa shares all, and so does ilumina). */
 #ifndef IL_API_FBO_H
 #define IL_API_FBO_H
 
