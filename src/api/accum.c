@@ -85,7 +85,9 @@ void il_glAccum(GLenum op, GLfloat value)
     if (fbo_draw_error(ctx) || fbo_read_error(ctx))
         return;
     const struct il_plane *accum = &ctx->draw_fb->accum;
-    if (!accum->bits) { /* framebuffer objects have none */
+    /* framebuffer objects have none; and ARB_framebuffer_object's 4.2.4:
+     * the draw and read framebuffers must be one */
+    if (!accum->bits || ctx->draw_fb != ctx->read_fb) {
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }

@@ -13,7 +13,8 @@
  *   errors, FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER;
  * - 6.1.15: glGetFramebufferAttachmentParameteriv's pnames, framebuffer
  *   0's FRAMEBUFFER_DEFAULT buffers, and its errors;
- * - 4.3.2: READ_BUFFER NONE, on an object and on framebuffer 0.
+ * - 4.3.2: READ_BUFFER NONE, on an object and on framebuffer 0;
+ * - 4.2.4: glAccum with the draw and read framebuffers apart.
  * Built twice: against ilumina, and with argument "mesa" against Mesa's
  * libOSMesa, where the cases docs/mesa-differences.md lists check Mesa's
  * documented answer instead (so that the list stays true). */
@@ -697,6 +698,22 @@ static void test_read_none(void)
     GLuint rbs[2] = { c, d };
     glDeleteRenderbuffers(2, rbs);
     glDeleteTextures(1, &t);
+    /* glAccum with the draw and read framebuffers apart (4.2.4): an
+     * object read, framebuffer 0 (with its accumulation buffer) drawn */
+    {
+        GLuint rfb, rc = renderbuffer(GL_RGBA8, 4, 4);
+        glGenFramebuffers(1, &rfb);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, rfb);
+        glFramebufferRenderbuffer(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rc);
+        CHECK_EQ_INT(glCheckFramebufferStatus(GL_READ_FRAMEBUFFER), GL_FRAMEBUFFER_COMPLETE);
+        glAccum(GL_LOAD, 1.0f);
+        CHECK_ERROR(GL_INVALID_OPERATION);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+        glAccum(GL_LOAD, 1.0f);
+        CHECK_ERROR(GL_NO_ERROR);
+        glDeleteFramebuffers(1, &rfb);
+        glDeleteRenderbuffers(1, &rc);
+    }
     /* framebuffer 0: NONE is a read buffer too */
     glReadBuffer(GL_NONE);
     CHECK_ERROR(GL_NO_ERROR);
@@ -712,7 +729,7 @@ static void test_read_none(void)
 int main(int argc, char **argv)
 {
     mesa = argc > 1 && !strcmp(argv[1], "mesa");
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 16, NULL); /* with an accumulation buffer */
     CHECK(ctx != NULL, "OSMesaCreateContextExt");
     if (!ctx)
         return check_finish("arbfbo");
