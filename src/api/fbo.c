@@ -24,9 +24,10 @@
  *   L8, LA8 and L8 (renderbuffer_bits); depth ones 16, 24 or 32 bits;
  *   every STENCIL_INDEX size is 8 bits. DEPTH_COMPONENT and
  *   DEPTH24_STENCIL8 have 24 depth bits.
- * - A texture attachment is drawn into when its base format is RGBA or
- *   DEPTH_COMPONENT (32 bits); the other colour-renderable bases are
- *   FRAMEBUFFER_UNSUPPORTED (image_of).
+ * - A texture image is drawn into in place: RGBA8 texels, or for the
+ *   bases RGB, LUMINANCE, ALPHA, LUMINANCE_ALPHA and INTENSITY the same
+ *   texels written with table 3.15's expansion kept (IL_FMT_TEX_*), and
+ *   DEPTH_COMPONENT ones as 32-bit depth.
  * - A texture image both attached to the draw framebuffer and sampled
  *   gives undefined values (4.4.3's feedback loop), never a crash: the
  *   texels are only read and written inside their storage. */
@@ -177,14 +178,18 @@ static int image_of(const struct il_attachment *a, struct image *im)
         } else if (ti->base == GL_DEPTH_COMPONENT) {
             im->depth = at;
             im->depth_bits = 32;
-        } else if (ti->base == GL_RGB || ti->base == GL_ALPHA || ti->base == GL_LUMINANCE ||
-                   ti->base == GL_LUMINANCE_ALPHA || ti->base == GL_INTENSITY) {
-            /* colour-renderable, but the texels hold table 3.15's expansion
-             * (an RGB texel's alpha 1, a luminance one's L three times),
-             * which writes of a colour would not keep */
-            im->unsupported = 1;
-            im->color = at;
-            im->format = IL_FMT_RGBA8;
+        } else {
+            /* the other colour-renderable bases: texels that keep table
+             * 3.15's expansion as they are written (state/framebuffer.h) */
+            static const struct { GLenum base; enum il_pixel_format f; } tex[] = {
+                { GL_RGB, IL_FMT_TEX_RGB }, { GL_LUMINANCE, IL_FMT_TEX_L }, { GL_ALPHA, IL_FMT_TEX_A },
+                { GL_LUMINANCE_ALPHA, IL_FMT_TEX_LA }, { GL_INTENSITY, IL_FMT_TEX_I },
+            };
+            for (size_t k = 0; k < sizeof tex / sizeof *tex; k++)
+                if (ti->base == tex[k].base) {
+                    im->color = at;
+                    im->format = tex[k].f;
+                }
         }
         return 1;
     }

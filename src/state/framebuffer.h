@@ -69,7 +69,12 @@ enum il_pixel_format {
      * ALPHA (A8) and LUMINANCE_ALPHA (LA8), 8 bits each: what is not
      * stored reads 0 (red, green, blue) or 1 (alpha), as
      * ARB_framebuffer_object's 4.3.2 says */
-    IL_FMT_L8, IL_FMT_A8, IL_FMT_LA8
+    IL_FMT_L8, IL_FMT_A8, IL_FMT_LA8,
+    /* texture images of those bases and of base RGB, attached to a
+     * framebuffer object: RGBA8 texels holding table 3.15's expansion as
+     * the sampler reads it ((R, G, B, 1), (L, L, L, 1), (0, 0, 0, A),
+     * (L, L, L, A), (I, I, I, I)), read back as the renderbuffers above */
+    IL_FMT_TEX_RGB, IL_FMT_TEX_L, IL_FMT_TEX_A, IL_FMT_TEX_LA, IL_FMT_TEX_I
 };
 /* The most bytes one pixel of any format takes (RGBA as four floats). */
 #define IL_PIXEL_BYTES_MAX 16

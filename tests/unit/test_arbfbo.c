@@ -7,8 +7,9 @@
  * - 4.4.1, 4.4.4.2: attachments of different sizes (drawing, clearing and
  *   depth testing reach their intersection only) and formats are complete;
  * - 4.4.4: ALPHA, LUMINANCE, LUMINANCE_ALPHA and INTENSITY renderbuffers
- *   are colour-renderable, and 4.3.2 reads them back as (0, 0, 0, A),
- *   (L, 0, 0, 1), (L, 0, 0, A) and (I, 0, 0, 1);
+ *   and textures (and RGB textures) are colour-renderable, and 4.3.2 reads
+ *   them back as (0, 0, 0, A), (L, 0, 0, 1), (L, 0, 0, A) and
+ *   (I, 0, 0, 1); a texture drawn into samples as its base says;
  * - 4.4.2.3: glFramebufferTexture3D's and glFramebufferTextureLayer's
  *   errors, FRAMEBUFFER_ATTACHMENT_TEXTURE_LAYER;
  * - 6.1.15: glGetFramebufferAttachmentParameteriv's pnames, framebuffer
@@ -364,6 +365,85 @@ static void test_formats(void)
     }
     CHECK_EQ_INT(rb_param(GL_RENDERBUFFER_WIDTH), 2); /* unchanged */
     glDeleteRenderbuffers(1, &rb);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &fb);
+    glViewport(0, 0, W, H);
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
+/* Texture images of every colour-renderable base: drawn into, read back
+ * as 4.3.2 says (as the renderbuffers above), and sampled as 3.8.13's
+ * tables say of the base (MODULATE by white: (L, L, L, 1), (I, I, I, I),
+ * (1, 1, 1, A)...), so the texels keep the base's expansion. */
+static void test_texture_formats(void)
+{
+    static const struct {
+        GLenum internal, base;
+        int read[4], sampled[4];
+    } f[] = {
+        { GL_RGB8, GL_RGB, { 51, 102, 153, 255 }, { 51, 102, 153, 255 } },
+        { GL_LUMINANCE8, GL_LUMINANCE, { 51, 0, 0, 255 }, { 51, 51, 51, 255 } },
+        { GL_ALPHA8, GL_ALPHA, { 0, 0, 0, 204 }, { 255, 255, 255, 204 } },
+        { GL_LUMINANCE8_ALPHA8, GL_LUMINANCE_ALPHA, { 51, 0, 0, 204 }, { 51, 51, 51, 204 } },
+        { GL_INTENSITY8, GL_INTENSITY, { 51, 0, 0, 255 }, { 51, 51, 51, 51 } },
+        { GL_RGBA8, GL_RGBA, { 51, 102, 153, 204 }, { 51, 102, 153, 204 } },
+    };
+    GLuint fb, t;
+    glGenFramebuffers(1, &fb);
+    glGenTextures(1, &t);
+    glDisable(GL_SCISSOR_TEST);
+    for (size_t i = 0; i < sizeof f / sizeof *f; i++) {
+        glBindTexture(GL_TEXTURE_2D, t);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTexImage2D(GL_TEXTURE_2D, 0, f[i].internal, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+        glBindFramebuffer(GL_FRAMEBUFFER, fb);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
+        GLenum st = status();
+        CHECK(st == GL_FRAMEBUFFER_COMPLETE, "texture base 0x%x: status 0x%x", f[i].base, st);
+        if (st != GL_FRAMEBUFFER_COMPLETE)
+            continue;
+        /* a clear, then a quad with the green and blue channels masked
+         * off (a luminance texel's copies of L move with red) */
+        glClearColor(0.9f, 0.9f, 0.9f, 0.9f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glColorMask(GL_TRUE, GL_FALSE, GL_FALSE, GL_TRUE);
+        glClearColor(0.2f, 0.0f, 0.0f, 0.8f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        ortho(4, 4);
+        glColor4f(0.2f, 0.4f, 0.6f, 0.8f);
+        glColorMask(GL_FALSE, GL_TRUE, GL_TRUE, GL_FALSE);
+        quad(0, 0, 4, 4, 0);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        unsigned char px[4] = { 1, 2, 3, 4 };
+        glReadPixels(1, 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        CHECK(px[0] == f[i].read[0] && px[1] == f[i].read[1] && px[2] == f[i].read[2] && px[3] == f[i].read[3],
+              "texture base 0x%x reads %d %d %d %d, expected %d %d %d %d", f[i].base, px[0], px[1], px[2], px[3],
+              f[i].read[0], f[i].read[1], f[i].read[2], f[i].read[3]);
+        /* sampled into the window */
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        ortho(W, H);
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glEnable(GL_TEXTURE_2D);
+        glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        glColor4f(1, 1, 1, 1);
+        glBegin(GL_QUADS);
+        glTexCoord2f(0, 0); glVertex2f(0, 0);
+        glTexCoord2f(1, 0); glVertex2f(4, 0);
+        glTexCoord2f(1, 1); glVertex2f(4, 4);
+        glTexCoord2f(0, 1); glVertex2f(0, 4);
+        glEnd();
+        glDisable(GL_TEXTURE_2D);
+        glReadPixels(1, 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        CHECK(px[0] == f[i].sampled[0] && px[1] == f[i].sampled[1] && px[2] == f[i].sampled[2] &&
+                  px[3] == f[i].sampled[3],
+              "texture base 0x%x samples %d %d %d %d, expected %d %d %d %d", f[i].base, px[0], px[1], px[2], px[3],
+              f[i].sampled[0], f[i].sampled[1], f[i].sampled[2], f[i].sampled[3]);
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glDeleteTextures(1, &t);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glDeleteFramebuffers(1, &fb);
     glViewport(0, 0, W, H);
@@ -738,6 +818,7 @@ int main(int argc, char **argv)
     test_mixed_sizes();
     test_mixed_formats();
     test_formats();
+    test_texture_formats();
     test_layers();
     test_attachment_queries();
     test_read_none();

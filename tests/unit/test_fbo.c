@@ -505,11 +505,11 @@ static void test_completeness(void)
     CHECK_EQ_INT(get_int(GL_DRAW_BUFFER), GL_NONE);
     glDrawBuffer(GL_COLOR_ATTACHMENT0);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
-    /* an RGB texture: ilumina's UNSUPPORTED (its texels keep alpha 1) */
-    if (!mesa) {
+    /* an RGB texture: complete (drawn and sampled: test_arbfbo) */
+    {
         GLuint t = texture2d(GL_RGB8, GL_RGB, GL_UNSIGNED_BYTE, 8, 8);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, t, 0);
-        CHECK_EQ_INT(status(), GL_FRAMEBUFFER_UNSUPPORTED);
+        CHECK_EQ_INT(status(), GL_FRAMEBUFFER_COMPLETE);
         glDeleteTextures(1, &t);
         CHECK_EQ_INT(status(), GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT);
     }
@@ -522,8 +522,7 @@ static void test_completeness(void)
     /* a texture image made later or remade: completeness follows */
     glBindTexture(GL_TEXTURE_2D, t);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA8, 8, 8, 0, GL_ALPHA, GL_UNSIGNED_BYTE, NULL);
-    if (!mesa) /* colour-renderable in ARB's compatibility profile; ilumina's UNSUPPORTED */
-        CHECK_EQ_INT(status(), GL_FRAMEBUFFER_UNSUPPORTED);
+    CHECK_EQ_INT(status(), GL_FRAMEBUFFER_COMPLETE); /* colour-renderable in ARB's compatibility profile */
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
     CHECK_EQ_INT(status(), GL_FRAMEBUFFER_COMPLETE);
     glBindTexture(GL_TEXTURE_2D, 0);
