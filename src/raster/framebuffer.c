@@ -9,16 +9,11 @@
 /* A format's layout: bytes per component (1, 2, 4; 0 for 5/6/5), the
  * component slot each of R, G, B, A takes in a pixel (-1: not stored),
  * and the bytes of a pixel. A table by format, since every fragment
- * written asks it. The texture formats (expand) read as where says but
- * write every slot of their 8-bit RGBA texel: put[s] is the component slot
- * s gets, or PUT_0 / PUT_1 for a constant 0 or 1. */
-enum { PUT_0 = -1, PUT_1 = -2 };
+ * written asks it. */
 struct layout {
     int size;
     int where[4];
     int bpp;
-    int expand;
-    int put[4];
 };
 
 #define RGBA_ { 0, 1, 2, 3 }
@@ -35,12 +30,25 @@ static const struct layout layouts[] = {
     [IL_FMT_RGB32F] = { 4, RGB_, 12 },   [IL_FMT_BGR32F] = { 4, BGR_, 12 },
     [IL_FMT_L8] = { 1, { 0, -1, -1, -1 }, 1 }, [IL_FMT_A8] = { 1, { -1, -1, -1, 0 }, 1 },
     [IL_FMT_LA8] = { 1, { 0, -1, -1, 1 }, 2 },
-    [IL_FMT_TEX_RGB] = { 1, { 0, 1, 2, -1 }, 4, 1, { 0, 1, 2, PUT_1 } },
-    [IL_FMT_TEX_L] = { 1, { 0, -1, -1, -1 }, 4, 1, { 0, 0, 0, PUT_1 } },
-    [IL_FMT_TEX_A] = { 1, { -1, -1, -1, 3 }, 4, 1, { PUT_0, PUT_0, PUT_0, 3 } },
-    [IL_FMT_TEX_LA] = { 1, { 0, -1, -1, 3 }, 4, 1, { 0, 0, 0, 3 } },
-    [IL_FMT_TEX_I] = { 1, { 0, -1, -1, -1 }, 4, 1, { 0, 0, 0, 0 } },
+    [IL_FMT_TEX_RGB] = { 1, { 0, 1, 2, -1 }, 4 }, [IL_FMT_TEX_L] = { 1, { 0, -1, -1, -1 }, 4 },
+    [IL_FMT_TEX_A] = { 1, { -1, -1, -1, 3 }, 4 },  [IL_FMT_TEX_LA] = { 1, { 0, -1, -1, 3 }, 4 },
+    [IL_FMT_TEX_I] = { 1, { 0, -1, -1, -1 }, 4 },
 };
+
+/* The texture formats read as their layout says but write every byte of
+ * their RGBA8 texel: put[s] is the component byte s gets, or PUT_0 /
+ * PUT_1 for a constant 0 or 1 (table 3.15's expansion). NULL for the
+ * others. */
+enum { PUT_0 = -1, PUT_1 = -2 };
+static const int expansions[][4] = {
+    [IL_FMT_TEX_RGB - IL_FMT_TEX_RGB] = { 0, 1, 2, PUT_1 },   [IL_FMT_TEX_L - IL_FMT_TEX_RGB] = { 0, 0, 0, PUT_1 },
+    [IL_FMT_TEX_A - IL_FMT_TEX_RGB] = { PUT_0, PUT_0, PUT_0, 3 }, [IL_FMT_TEX_LA - IL_FMT_TEX_RGB] = { 0, 0, 0, 3 },
+    [IL_FMT_TEX_I - IL_FMT_TEX_RGB] = { 0, 0, 0, 0 },
+};
+static const int *expansion_of(enum il_pixel_format f)
+{
+    return f >= IL_FMT_TEX_RGB ? expansions[f - IL_FMT_TEX_RGB] : NULL;
+}
 #undef RGBA_
 #undef BGRA_
 #undef ARGB_
@@ -84,9 +92,10 @@ void fb_pack_double(enum il_pixel_format f, const double c[4], uint8_t out[IL_PI
 {
     memset(out, 0, IL_PIXEL_BYTES_MAX);
     const struct layout l = *layout_of(f);
-    if (l.expand) {
+    const int *put = expansion_of(f);
+    if (put) {
         for (int s = 0; s < 4; s++)
-            out[s] = l.put[s] == PUT_1 ? 255 : l.put[s] == PUT_0 ? 0 : (uint8_t)to_unorm(c[l.put[s]], 8);
+            out[s] = put[s] == PUT_1 ? 255 : put[s] == PUT_0 ? 0 : (uint8_t)to_unorm(c[put[s]], 8);
         return;
     }
     if (l.size == 0) { /* 5/6/5: each component rounded to its own bits */
@@ -142,12 +151,12 @@ static void write_one(const struct il_planes *fb, uint8_t *p, const uint8_t px[I
                       const GLboolean mask[4])
 {
     int bpp = fb_bytes_per_pixel(fb->format);
-    const struct layout *e = layout_of(fb->format);
-    if (e->expand) { /* each slot from its component, if written; the constants always */
+    const int *put = expansion_of(fb->format);
+    if (put) { /* each byte from its component, if written; the constants always */
         for (int s = 0; s < 4; s++)
-            if (e->put[s] < 0)
-                p[s] = e->put[s] == PUT_1 ? 255 : 0;
-            else if (mask[e->put[s]])
+            if (put[s] < 0)
+                p[s] = put[s] == PUT_1 ? 255 : 0;
+            else if (mask[put[s]])
                 p[s] = px[s];
         return;
     }
