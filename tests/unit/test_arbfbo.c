@@ -215,11 +215,12 @@ static void test_mixed_sizes(void)
         for (int x = 0; x < 8; x++)
             bad += fabs(z[y * 8 + x] - (x < 4 && y < 4 ? 1.0 : 0.25)) > 1e-6;
     CHECK(bad == 0, "a depth clear through a 4 x 4 colour image: %d depths outside the rule", bad);
-    /* a stencil image larger than the colour one, drawn into */
-    GLuint s8 = renderbuffer(GL_STENCIL_INDEX8, 12, 6);
+    /* a stencil image wider than the colour one (10 x 12): the framebuffer
+     * is 10 x 6, the stencil's rows 12 long */
+    GLuint s8 = renderbuffer(GL_STENCIL_INDEX8, 12, 6), c10 = renderbuffer(GL_RGBA8, 10, 12);
     glBindFramebuffer(GL_FRAMEBUFFER, fb);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, 0);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c16);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c10);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_RENDERBUFFER, s8);
     GLenum st = status();
     if (mesa && st == GL_FRAMEBUFFER_UNSUPPORTED) {
@@ -234,19 +235,35 @@ static void test_mixed_sizes(void)
         quad(0, 0, 16, 12, 0);
         quad(2, 0, 16, 12, 0);
         glDisable(GL_STENCIL_TEST);
-        GLubyte s[12 * 6];
-        glReadPixels(0, 0, 12, 6, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, s);
+        GLubyte s[10 * 6];
+        glPixelStorei(GL_PACK_ALIGNMENT, 1); /* rows of 10 bytes */
+        glReadPixels(0, 0, 10, 6, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, s);
         bad = 0;
         for (int y = 0; y < 6; y++)
-            for (int x = 0; x < 12; x++)
-                bad += s[y * 12 + x] != (x < 2 ? 1 : 2);
-        CHECK(bad == 0, "stencil of a 16 x 12 colour and a 12 x 6 stencil image: %d values wrong", bad);
+            for (int x = 0; x < 10; x++)
+                bad += s[y * 10 + x] != (x < 2 ? 1 : 2);
+        CHECK(bad == 0, "stencil of a 10 x 12 colour and a 12 x 6 stencil image: %d values wrong", bad);
+        /* blitted to the window's stencil buffer, by rows of the image's
+         * own length */
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+        glClear(GL_STENCIL_BUFFER_BIT);
+        glBlitFramebuffer(0, 0, 10, 6, 0, 0, 10, 6, GL_STENCIL_BUFFER_BIT, GL_NEAREST);
+        CHECK_ERROR(GL_NO_ERROR);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+        memset(s, 9, sizeof s);
+        glReadPixels(0, 0, 10, 6, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, s);
+        bad = 0;
+        for (int y = 0; y < 6; y++)
+            for (int x = 0; x < 10; x++)
+                bad += s[y * 10 + x] != (x < 2 ? 1 : 2);
+        CHECK(bad == 0, "the 12 x 6 stencil image blitted to the window: %d values wrong", bad);
+        glPixelStorei(GL_PACK_ALIGNMENT, 4);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glDeleteFramebuffers(1, &fb);
     glDeleteFramebuffers(1, &fb2);
-    GLuint rbs[4] = { c16, d8, c4, s8 };
-    glDeleteRenderbuffers(4, rbs);
+    GLuint rbs[5] = { c16, d8, c4, s8, c10 };
+    glDeleteRenderbuffers(5, rbs);
     glViewport(0, 0, W, H);
     CHECK_ERROR(GL_NO_ERROR);
 }
