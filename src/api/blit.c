@@ -282,6 +282,7 @@ static int blit_read_source(const struct il_context *ctx, GLbitfield mask, const
     size_t n = (size_t)w * (size_t)h;
     s->p = *r;
     s->p.width = s->p.row_length = w;
+    s->p.depth_row_length = s->p.stencil_row_length = w;
     s->p.height = h;
     s->p.y_up = 1;
     s->p.color = s->p.color_also = NULL;
@@ -308,7 +309,7 @@ static int blit_read_source(const struct il_context *ctx, GLbitfield mask, const
             if (s->copy_depth)
                 fb_depth_put(&s->p, i, j, fb_depth_get(r, x, y));
             if (s->copy_stencil)
-                s->copy_stencil[(size_t)j * (size_t)w + (size_t)i] = r->stencil[(size_t)y * (size_t)r->width + (size_t)x];
+                s->copy_stencil[(size_t)j * (size_t)w + (size_t)i] = r->stencil[(size_t)y * (size_t)r->stencil_row_length + (size_t)x];
         }
     }
     return 1;
@@ -385,8 +386,9 @@ static void put_pixels(struct il_context *ctx, GLbitfield mask, const struct sou
                              fb_depth_get(&s->p, src_x(s, ax->tap[2 * i]), src_y(s, ay->tap[2 * j])));
         if (mask & GL_STENCIL_BUFFER_BIT)
             for (int i = 0; i < ax->n; i++) {
-                size_t at = (size_t)src_y(s, ay->tap[2 * j]) * (size_t)s->p.width + (size_t)src_x(s, ax->tap[2 * i]);
-                d->stencil[(size_t)y * (size_t)d->width + (size_t)(ax->first + i)] = s->p.stencil[at];
+                size_t at = (size_t)src_y(s, ay->tap[2 * j]) * (size_t)s->p.stencil_row_length +
+                            (size_t)src_x(s, ax->tap[2 * i]);
+                d->stencil[(size_t)y * (size_t)d->stencil_row_length + (size_t)(ax->first + i)] = s->p.stencil[at];
             }
     }
     struct il_explain *e = ctx->explain;

@@ -413,7 +413,7 @@ static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum form
                 unsigned keep = ~ctx->s.stencil.writemask & 0xffu; /* 4.3.1: the writemask applies */
                 for (int64_t y = y0; y < y1; y++)
                     for (int64_t x = x0; x < x1; x++) {
-                        uint8_t *sp = &fb->stencil[(size_t)y * (size_t)fb->width + (size_t)x];
+                        uint8_t *sp = &fb->stencil[(size_t)y * (size_t)fb->stencil_row_length + (size_t)x];
                         *sp = (uint8_t)((*sp & keep) | ((unsigned)s & 0xffu & ~keep));
                     }
                 continue;
@@ -504,7 +504,7 @@ void il_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
     int ds = type == GL_DEPTH_STENCIL;
     if ((type == GL_DEPTH && !fb->depth) || (type == GL_STENCIL && !fb->stencil) ||
         (ds && (!fb->depth || !fb->stencil || !ctx->draw_planes.depth || !ctx->draw_planes.stencil)) ||
-        (type == GL_COLOR && ctx->read_fb->name && !fb->color)) { /* an object's READ_BUFFER NONE */
+        (type == GL_COLOR && ctx->s.pixel.read_buffer == GL_NONE)) { /* READ_BUFFER NONE */
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
@@ -533,7 +533,7 @@ void il_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
                 if (ds)
                     o[1] = fb->stencil[(size_t)wy * (size_t)fb->width + (size_t)wx];
             } else {
-                o[0] = fb->stencil[(size_t)wy * (size_t)fb->width + (size_t)wx];
+                o[0] = fb->stencil[(size_t)wy * (size_t)fb->stencil_row_length + (size_t)wx];
             }
         }
     draw_image(ctx, w, h,

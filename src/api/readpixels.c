@@ -214,7 +214,7 @@ void il_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum for
     const struct il_planes *fb = &ctx->read_planes;
     if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil) ||
         (ds && (!fb->depth || !fb->stencil)) ||
-        (color && ctx->read_fb->name && !fb->color)) { /* an object's READ_BUFFER NONE (GL 3.0 4.3.1) */
+        (color && ctx->s.pixel.read_buffer == GL_NONE)) { /* READ_BUFFER NONE (ARB_framebuffer_object 4.3.2) */
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
@@ -259,7 +259,7 @@ void il_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum for
                 switch (comp[k]) {
                 case 4: v = il_clamp01((double)c[0] + c[1] + c[2]); break;
                 case 5: v = pixel_transfer_depth(ctx, fb_depth_get(fb, (int)wx, (int)wy) / zmax); break;
-                case 6: v = fb->stencil[(size_t)wy * (size_t)fb->width + (size_t)wx]; idx = 1; break;
+                case 6: v = fb->stencil[(size_t)wy * (size_t)fb->stencil_row_length + (size_t)wx]; idx = 1; break;
                 default: v = c[comp[k]];
                 }
                 put_component(dst + (size_t)k * (size_t)size, type, v, idx, swap);

@@ -711,7 +711,11 @@ static float *read_for_copy(struct il_context *ctx, GLint x, GLint y, GLsizei w,
 {
     if (fbo_read_error(ctx)) /* an incomplete framebuffer object */
         return NULL;
-    if ((depth && !ctx->read_planes.depth) || (depth == 2 && !ctx->read_planes.stencil)) {
+    /* as CopyPixels would (ARB_framebuffer_object 3.8.2, 4.3.2): a depth
+     * image needs a depth buffer (a depth-stencil one a stencil buffer
+     * too), a colour one a read buffer */
+    if (depth ? !ctx->read_planes.depth || (depth == 2 && !ctx->read_planes.stencil)
+              : ctx->s.pixel.read_buffer == GL_NONE) {
         il_error(ctx, GL_INVALID_OPERATION);
         return NULL;
     }

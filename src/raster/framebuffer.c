@@ -28,7 +28,27 @@ static const struct layout layouts[] = {
     [IL_FMT_RGB16] = { 2, RGB_, 6 },     [IL_FMT_BGR16] = { 2, BGR_, 6 },
     [IL_FMT_RGBA32F] = { 4, RGBA_, 16 }, [IL_FMT_BGRA32F] = { 4, BGRA_, 16 }, [IL_FMT_ARGB32F] = { 4, ARGB_, 16 },
     [IL_FMT_RGB32F] = { 4, RGB_, 12 },   [IL_FMT_BGR32F] = { 4, BGR_, 12 },
+    [IL_FMT_L8] = { 1, { 0, -1, -1, -1 }, 1 }, [IL_FMT_A8] = { 1, { -1, -1, -1, 0 }, 1 },
+    [IL_FMT_LA8] = { 1, { 0, -1, -1, 1 }, 2 },
+    [IL_FMT_TEX_RGB] = { 1, { 0, 1, 2, -1 }, 4 }, [IL_FMT_TEX_L] = { 1, { 0, -1, -1, -1 }, 4 },
+    [IL_FMT_TEX_A] = { 1, { -1, -1, -1, 3 }, 4 },  [IL_FMT_TEX_LA] = { 1, { 0, -1, -1, 3 }, 4 },
+    [IL_FMT_TEX_I] = { 1, { 0, -1, -1, -1 }, 4 },
 };
+
+/* The texture formats read as their layout says but write every byte of
+ * their RGBA8 texel: put[s] is the component byte s gets, or PUT_0 /
+ * PUT_1 for a constant 0 or 1 (table 3.15's expansion). NULL for the
+ * others. */
+enum { PUT_0 = -1, PUT_1 = -2 };
+static const int expansions[][4] = {
+    [IL_FMT_TEX_RGB - IL_FMT_TEX_RGB] = { 0, 1, 2, PUT_1 },   [IL_FMT_TEX_L - IL_FMT_TEX_RGB] = { 0, 0, 0, PUT_1 },
+    [IL_FMT_TEX_A - IL_FMT_TEX_RGB] = { PUT_0, PUT_0, PUT_0, 3 }, [IL_FMT_TEX_LA - IL_FMT_TEX_RGB] = { 0, 0, 0, 3 },
+    [IL_FMT_TEX_I - IL_FMT_TEX_RGB] = { 0, 0, 0, 0 },
+};
+static const int *expansion_of(enum il_pixel_format f)
+{
+    return f >= IL_FMT_TEX_RGB ? expansions[f - IL_FMT_TEX_RGB] : NULL;
+}
 #undef RGBA_
 #undef BGRA_
 #undef ARGB_
@@ -72,6 +92,12 @@ void fb_pack_double(enum il_pixel_format f, const double c[4], uint8_t out[IL_PI
 {
     memset(out, 0, IL_PIXEL_BYTES_MAX);
     const struct layout l = *layout_of(f);
+    const int *put = expansion_of(f);
+    if (put) {
+        for (int s = 0; s < 4; s++)
+            out[s] = put[s] == PUT_1 ? 255 : put[s] == PUT_0 ? 0 : (uint8_t)to_unorm(c[put[s]], 8);
+        return;
+    }
     if (l.size == 0) { /* 5/6/5: each component rounded to its own bits */
         uint16_t v = (uint16_t)(to_unorm(c[0], 5) << 11 | to_unorm(c[1], 6) << 5 | to_unorm(c[2], 5));
         memcpy(out, &v, 2);
@@ -125,6 +151,15 @@ static void write_one(const struct il_planes *fb, uint8_t *p, const uint8_t px[I
                       const GLboolean mask[4])
 {
     int bpp = fb_bytes_per_pixel(fb->format);
+    const int *put = expansion_of(fb->format);
+    if (put) { /* each byte from its component, if written; the constants always */
+        for (int s = 0; s < 4; s++)
+            if (put[s] < 0)
+                p[s] = put[s] == PUT_1 ? 255 : 0;
+            else if (mask[put[s]])
+                p[s] = px[s];
+        return;
+    }
     if (mask[0] && mask[1] && mask[2] && mask[3]) {
         memcpy(p, px, (size_t)bpp);
         return;
@@ -192,8 +227,8 @@ void fb_read_buffer_double(const struct il_planes *fb, const void *buffer, int x
     }
     const struct layout l = *layout_of(fb->format);
     for (int k = 0; k < 4; k++) {
-        if (l.where[k] < 0) {
-            c[k] = 1.0;
+        if (l.where[k] < 0) { /* not stored: 0 for a colour, 1 for alpha */
+            c[k] = k == 3 ? 1.0 : 0.0;
             continue;
         }
         const uint8_t *q = p + l.where[k] * l.size;
