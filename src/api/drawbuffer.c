@@ -18,6 +18,7 @@
 
 #include "api/fbo.h"
 #include "api/lists.h"
+#include "raster/framebuffer.h"
 
 enum { BUF_FRONT = 1, BUF_BACK = 2 };
 
@@ -64,6 +65,13 @@ static void planes_take(struct il_planes *p, const struct il_framebuffer *fb, co
     p->depth = fb->depth.data;
     p->depth_bits = fb->depth.bits;
     p->stencil = fb->stencil.data;
+    /* a multisampled framebuffer's samples: whole planes one after the
+     * other (state/framebuffer.h) */
+    p->samples = fb->samples;
+    size_t pixels = (size_t)fb->width * (size_t)fb->height;
+    p->color_sample = fb->samples ? (size_t)layout->row_length * (size_t)fb->height * (size_t)fb_bytes_per_pixel(layout->format) : 0;
+    p->depth_sample = fb->samples ? pixels * (fb->depth.bits == 16 ? 2u : 4u) : 0;
+    p->stencil_sample = fb->samples ? pixels : 0;
 }
 
 /* An object's colour plane a DRAW_BUFFER or READ_BUFFER names, or NULL. */

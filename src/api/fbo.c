@@ -2,7 +2,9 @@
  * 4.4; the same commands under ARB_framebuffer_object's names, GL 3.0
  * 4.4.1-4.4.4), with EXT_packed_depth_stencil's DEPTH24_STENCIL8
  * renderbuffers and EXT_framebuffer_blit's separate READ_ and
- * DRAW_FRAMEBUFFER bindings (the blit itself is not here).
+ * DRAW_FRAMEBUFFER bindings (the blit itself is not here), and
+ * EXT_framebuffer_multisample's multisampled renderbuffers (GL 3.0
+ * 4.4.2.1's RenderbufferStorageMultisample; FRAMEBUFFER_INCOMPLETE_MULTISAMPLE).
  *
  * The objects (api/fbo.h) are named in the share group; a binding and an
  * attachment each hold a reference, so an object deleted while another
@@ -16,6 +18,9 @@
  *
  * Choices where the spec leaves room (README, docs/design.md):
  * - MAX_COLOR_ATTACHMENTS is 4; glDrawBuffer draws to one of them.
+ * - MAX_SAMPLES is 4, and a multisampled renderbuffer has 4 samples
+ *   whatever number from 1 to 4 is asked for (EXT_framebuffer_multisample
+ *   allows any count from the one asked for up to the next supported).
  * - Colour renderbuffers of base RGBA are RGBA8, of base RGB RGB8 (alpha
  *   reads 1); depth ones 16, 24 or 32 bits; every STENCIL_INDEX size is 8
  *   bits. DEPTH_COMPONENT and DEPTH24_STENCIL8 have 24 depth bits.
@@ -134,6 +139,7 @@ struct image {
     int row_length, depth_bits;
     GLenum format_id;            /* for FORMATS: the colour storage */
     int unsupported;
+    int samples;                 /* RENDERBUFFER_SAMPLES (a texture's: 0) */
 };
 
 /* 0 when nothing is attached. */
@@ -151,6 +157,7 @@ static int image_of(const struct il_attachment *a, struct image *im)
         im->row_length = rb->width;
         im->depth_bits = rb->bits[4];
         im->format_id = rb->color ? (rb->bits[3] ? GL_RGBA8 : GL_RGB8) : 0;
+        im->samples = rb->samples;
         return 1;
     }
     if (a->type == GL_TEXTURE) {
@@ -199,7 +206,7 @@ static GLenum read_buffer_of(const struct il_context *ctx, const struct il_frame
 static GLenum completeness(struct il_context *ctx, struct il_fbo *f, struct image color[], struct image *depth,
                            struct image *stencil)
 {
-    int any = 0, w = -1, h = -1, dims = 0, unsupported = 0, attach = 0;
+    int any = 0, w = -1, h = -1, dims = 0, unsupported = 0, attach = 0, samples = -1, mixed = 0;
     GLenum fmt = 0;
     int formats = 0;
     struct image *all[IL_MAX_COLOR_ATTACHMENTS + 2];
@@ -231,6 +238,9 @@ static GLenum completeness(struct il_context *ctx, struct il_fbo *f, struct imag
         w = all[i]->width;
         h = all[i]->height;
         unsupported |= all[i]->unsupported;
+        if (samples >= 0 && all[i]->samples != samples) /* EXT_framebuffer_multisample */
+            mixed = 1;
+        samples = all[i]->samples;
     }
     if (attach)
         return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
@@ -240,6 +250,8 @@ static GLenum completeness(struct il_context *ctx, struct il_fbo *f, struct imag
         return GL_FRAMEBUFFER_INCOMPLETE_DIMENSIONS_EXT;
     if (formats)
         return GL_FRAMEBUFFER_INCOMPLETE_FORMATS_EXT;
+    if (mixed) /* RENDERBUFFER_SAMPLES differs between the attached images */
+        return GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE;
     int d = fbo_color_index(draw_buffer_of(ctx, &f->fb));
     if (draw_buffer_of(ctx, &f->fb) != GL_NONE && (d < 0 || d >= IL_MAX_COLOR_ATTACHMENTS || !all[d]))
         return GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER;
@@ -265,14 +277,25 @@ void fbo_refresh(struct il_context *ctx, struct il_framebuffer *fb)
     memset(&fb->stencil, 0, sizeof fb->stencil);
     memset(&fb->accum, 0, sizeof fb->accum); /* objects have no accumulation buffer */
     fb->width = fb->height = 0;
+    fb->samples = 0;
     if (!ok)
         return; /* no planes: nothing is drawn or read */
+    int samples = 0; /* every attached image's (completeness) */
+    for (int i = 0; i < IL_MAX_COLOR_ATTACHMENTS; i++)
+        if (f->color[i].type != GL_NONE)
+            samples = color[i].samples;
+    if (f->depth.type != GL_NONE)
+        samples = depth.samples;
+    if (f->stencil.type != GL_NONE)
+        samples = stencil.samples;
+    fb->samples = samples;
     for (int i = 0; i < IL_MAX_COLOR_ATTACHMENTS; i++) {
         struct il_plane *p = &fb->color[i];
         const struct image *im = &color[i];
         p->format = im->format;
         p->row_length = im->row_length;
         p->y_up = 1;
+        p->samples = samples;
         if (f->color[i].type != GL_NONE) {
             p->data = im->color;
             p->width = im->width;
@@ -283,13 +306,15 @@ void fbo_refresh(struct il_context *ctx, struct il_framebuffer *fb)
     }
     if (f->depth.type != GL_NONE) {
         fb->depth = (struct il_plane){ .data = depth.depth, .width = depth.width, .height = depth.height,
-                                       .row_length = depth.width, .y_up = 1, .bits = depth.depth_bits };
+                                       .row_length = depth.width, .y_up = 1, .bits = depth.depth_bits,
+                                       .samples = samples };
         fb->width = depth.width;
         fb->height = depth.height;
     }
     if (f->stencil.type != GL_NONE) {
         fb->stencil = (struct il_plane){ .data = stencil.stencil, .width = stencil.width, .height = stencil.height,
-                                         .row_length = stencil.width, .y_up = 1, .bits = 8 };
+                                         .row_length = stencil.width, .y_up = 1, .bits = 8,
+                                         .samples = samples };
         fb->width = stencil.width;
         fb->height = stencil.height;
     }
@@ -516,7 +541,10 @@ static int renderbuffer_bits(GLenum f, int bits[6])
     }
 }
 
-void il_glRenderbufferStorage(GLenum target, GLenum internal, GLsizei w, GLsizei h)
+/* glRenderbufferStorageMultisample (GL 3.0 4.4.2.1, EXT_framebuffer_multisample);
+ * glRenderbufferStorage is the same with samples 0. A request of 1 to
+ * MAX_SAMPLES samples gets MAX_SAMPLES, each a whole image (fbo.h). */
+void il_glRenderbufferStorageMultisample(GLenum target, GLsizei samples, GLenum internal, GLsizei w, GLsizei h)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -525,7 +553,8 @@ void il_glRenderbufferStorage(GLenum target, GLenum internal, GLsizei w, GLsizei
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    if (w < 0 || h < 0 || w > IL_MAX_RENDERBUFFER_SIZE || h > IL_MAX_RENDERBUFFER_SIZE) {
+    if (w < 0 || h < 0 || w > IL_MAX_RENDERBUFFER_SIZE || h > IL_MAX_RENDERBUFFER_SIZE || samples < 0 ||
+        samples > IL_MAX_SAMPLES) {
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
@@ -534,7 +563,8 @@ void il_glRenderbufferStorage(GLenum target, GLenum internal, GLsizei w, GLsizei
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
-    size_t n = (size_t)w * (size_t)h;
+    int given = samples ? IL_MAX_SAMPLES : 0;
+    size_t n = (size_t)w * (size_t)h * (size_t)(given ? given : 1);
     void *color = NULL, *depth = NULL;
     uint8_t *stencil = NULL;
     int failed = 0;
@@ -555,10 +585,16 @@ void il_glRenderbufferStorage(GLenum target, GLenum internal, GLsizei w, GLsizei
     rb->stencil = stencil;
     rb->width = w;
     rb->height = h;
+    rb->samples = given;
     rb->internal_format = internal;
     memcpy(rb->bits, bits, sizeof bits);
     names_unlock(rb_names(ctx));
     framebuffer_select(ctx); /* it may be attached to a bound framebuffer */
+}
+
+void il_glRenderbufferStorage(GLenum target, GLenum internal, GLsizei w, GLsizei h)
+{
+    il_glRenderbufferStorageMultisample(target, 0, internal, w, h);
 }
 
 void il_glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint *v)
@@ -575,6 +611,7 @@ void il_glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint *v)
     case GL_RENDERBUFFER_WIDTH: case GL_RENDERBUFFER_HEIGHT: case GL_RENDERBUFFER_INTERNAL_FORMAT:
     case GL_RENDERBUFFER_RED_SIZE: case GL_RENDERBUFFER_GREEN_SIZE: case GL_RENDERBUFFER_BLUE_SIZE:
     case GL_RENDERBUFFER_ALPHA_SIZE: case GL_RENDERBUFFER_DEPTH_SIZE: case GL_RENDERBUFFER_STENCIL_SIZE:
+    case GL_RENDERBUFFER_SAMPLES:
         break;
     default:
         il_error(ctx, GL_INVALID_ENUM);
@@ -593,6 +630,7 @@ void il_glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint *v)
     case GL_RENDERBUFFER_BLUE_SIZE: r = rb->bits[2]; break;
     case GL_RENDERBUFFER_ALPHA_SIZE: r = rb->bits[3]; break;
     case GL_RENDERBUFFER_DEPTH_SIZE: r = rb->bits[4]; break;
+    case GL_RENDERBUFFER_SAMPLES: r = rb->samples; break;
     default: r = rb->bits[5]; break;
     }
     if (v)
@@ -917,6 +955,10 @@ GLboolean il_glIsRenderbufferEXT(GLuint name) { return call_glIsRenderbuffer(nam
 void il_glRenderbufferStorageEXT(GLenum target, GLenum internal, GLsizei w, GLsizei h)
 {
     call_glRenderbufferStorage(target, internal, w, h);
+}
+void il_glRenderbufferStorageMultisampleEXT(GLenum target, GLsizei samples, GLenum internal, GLsizei w, GLsizei h)
+{
+    call_glRenderbufferStorageMultisample(target, samples, internal, w, h);
 }
 void il_glGetRenderbufferParameterivEXT(GLenum target, GLenum pname, GLint *v)
 {

@@ -19,13 +19,16 @@
 
 /* A renderbuffer (4.4.2.1). Colour is RGBA8 or RGB8 rows (y up), depth
  * uint16_t (16 bits) or uint32_t (24, 32), stencil uint8_t; a packed
- * depth-stencil one holds both, apart. */
+ * depth-stencil one holds both, apart. A multisampled one
+ * (EXT_framebuffer_multisample: samples IL_MAX_SAMPLES) holds that many
+ * such images of each, one after the other (state/framebuffer.h). */
 struct il_renderbuffer {
     GLuint name;
     struct il_named named;
     int used;                    /* bound once: a renderbuffer (glIsRenderbuffer) */
     GLenum internal_format;      /* RENDERBUFFER_INTERNAL_FORMAT, as given */
     int width, height;
+    int samples;                 /* RENDERBUFFER_SAMPLES: 0 or IL_MAX_SAMPLES */
     int bits[6];                 /* RED, GREEN, BLUE, ALPHA, DEPTH, STENCIL _SIZE */
     void *color, *depth;
     uint8_t *stencil;

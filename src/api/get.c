@@ -277,7 +277,14 @@ static int state_values(struct il_context *ctx, GLenum pname, double *v, enum ki
     case GL_MAX_RENDERBUFFER_SIZE: v[0] = IL_MAX_RENDERBUFFER_SIZE; return 1;
     case GL_MAX_COLOR_ATTACHMENTS: v[0] = IL_MAX_COLOR_ATTACHMENTS; return 1;
     case GL_NUM_COMPRESSED_TEXTURE_FORMATS: v[0] = 0; return 1;
-    case GL_SAMPLE_BUFFERS: case GL_SAMPLES: v[0] = 0; return 1;
+    /* the draw framebuffer's (EXT_framebuffer_multisample): an object's
+     * when it is complete (fbo_refresh: 0 otherwise), framebuffer 0's 0 */
+    case GL_SAMPLE_BUFFERS: case GL_SAMPLES:
+        if (ctx->draw_fb->name) /* another context may have given an image new storage */
+            framebuffer_select(ctx);
+        v[0] = pname == GL_SAMPLES ? ctx->draw_fb->samples : ctx->draw_fb->samples > 0;
+        return 1;
+    case GL_MAX_SAMPLES: v[0] = IL_MAX_SAMPLES; return 1;
     case GL_MAX_ELEMENTS_VERTICES: case GL_MAX_ELEMENTS_INDICES: v[0] = 1 << 20; return 1; /* a hint (2.8) */
     case GL_MAX_TEXTURE_STACK_DEPTH: v[0] = IL_MAX_TEXTURE_DEPTH; return 1;
     case GL_SUBPIXEL_BITS: v[0] = 8; return 1;

@@ -69,13 +69,27 @@ enum il_pixel_format {
 /* The most bytes one pixel of any format takes (RGBA as four floats). */
 #define IL_PIXEL_BYTES_MAX 16
 
+/* MAX_SAMPLES (EXT_framebuffer_multisample): a multisampled renderbuffer
+ * has 4 samples a pixel, whatever number from 1 to 4 was asked for. */
+#define IL_MAX_SAMPLES 4
+
 /* One buffer of a framebuffer. Colour planes are in format, with rows
  * row_length pixels apart, window y = 0 the first row in memory with y_up
  * and the last without. Depth (bits 16: uint16_t; 24, 32: uint32_t) and
  * stencil (bits 8: uint8_t) are always y_up with row_length = width; the
  * accumulation buffer (bits 16) is RGBA as 16-bit signed fixed point,
  * v * 32767, y_up, width values a row. data NULL: the framebuffer has no
- * such buffer, or it is not made yet (bits still say what it will have). */
+ * such buffer, or it is not made yet (bits still say what it will have).
+ *
+ * A multisampled plane (samples IL_MAX_SAMPLES; only renderbuffers are:
+ * framebuffer 0 and textures have samples 0) holds its samples as that
+ * many single-sample planes one after the other: sample s of the plane is
+ * the plane of the layout above whose memory starts s whole planes (the
+ * bytes of height rows of row_length pixels) after data. Sample s of pixel
+ * (x, y) is thus at the single-sample place of (x, y) in plane s, and the
+ * sample positions (raster/coverage.h) are sample s's in every pixel. So
+ * anything that reads or writes one plane reads or writes one sample,
+ * given that plane's address (fb_sample_planes, raster/framebuffer.h). */
 struct il_plane {
     void *data;
     enum il_pixel_format format;   /* colour planes only */
@@ -83,6 +97,7 @@ struct il_plane {
     int row_length;                /* pixels between rows */
     int y_up;                      /* row 0 of memory is window y = 0 */
     int bits;                      /* depth, stencil, accumulation (per channel) */
+    int samples;                   /* 0, or IL_MAX_SAMPLES planes of samples (above) */
 };
 
 /* The colour planes. Framebuffer 0 has FRONT_LEFT always and BACK_LEFT
@@ -97,6 +112,8 @@ struct il_framebuffer {
     struct il_plane color[IL_FB_COLOR_PLANES];
     struct il_plane depth, stencil, accum;
     int complete;                  /* an object's completeness (api/fbo.c's fbo_refresh) */
+    int samples;                   /* SAMPLES: every plane's samples (0 for framebuffer 0, and
+                                    * for an object that is not complete) */
     /* DRAW_BUFFER and READ_BUFFER are each framebuffer's own (EXT_framebuffer_object):
      * the bound draw framebuffer's is ctx->s.color.draw_buffer, the bound read
      * framebuffer's ctx->s.pixel.read_buffer; these hold the values of one not
@@ -120,6 +137,13 @@ struct il_planes {
     void *depth;
     int depth_bits;
     uint8_t *stencil;
+    /* multisampled planes (samples IL_MAX_SAMPLES, else 0): every plane's
+     * samples one after the other, sample s of the colour buffers
+     * s * color_sample bytes after color (and color_also), of depth s *
+     * depth_sample after depth, of stencil s * stencil_sample after
+     * stencil. color, depth and stencil are then sample 0's planes. */
+    int samples;
+    size_t color_sample, depth_sample, stencil_sample;
 };
 
 /* Whether a framebuffer has pixels: framebuffer 0 once the platform has

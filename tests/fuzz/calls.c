@@ -696,7 +696,7 @@ static const GLenum fz_attachment_pnames[] = {
 };
 static const GLenum fz_rb_pnames[] = {
     GL_RENDERBUFFER_WIDTH, GL_RENDERBUFFER_HEIGHT, GL_RENDERBUFFER_INTERNAL_FORMAT, GL_RENDERBUFFER_RED_SIZE,
-    GL_RENDERBUFFER_ALPHA_SIZE, GL_RENDERBUFFER_DEPTH_SIZE, GL_RENDERBUFFER_STENCIL_SIZE,
+    GL_RENDERBUFFER_ALPHA_SIZE, GL_RENDERBUFFER_DEPTH_SIZE, GL_RENDERBUFFER_STENCIL_SIZE, GL_RENDERBUFFER_SAMPLES,
 };
 static GLsizei fz_rb_size(struct fz *f)
 {
@@ -710,6 +710,11 @@ FZ_FB_ALIASES(BindRenderbuffer, GLenum t = FZ_PICK(f, fz_fb_targets); GLuint n =
 FZ_FB_ALIASES(RenderbufferStorage,
               GLenum t = FZ_PICK(f, fz_fb_targets); GLenum i = FZ_PICK(f, fz_rb_formats); GLsizei w = fz_rb_size(f);
               GLsizei h = fz_rb_size(f), (t, i, w, h))
+/* samples around MAX_SAMPLES (4) and past it, negative ones too */
+FZ_FB_ALIASES(RenderbufferStorageMultisample,
+              GLenum t = FZ_PICK(f, fz_fb_targets); GLsizei s = (GLsizei)(fz_byte(f) % 8) - 1;
+              GLenum i = FZ_PICK(f, fz_rb_formats); GLsizei w = fz_rb_size(f); GLsizei h = fz_rb_size(f),
+              (t, s, i, w, h))
 FZ_FB_ALIASES(GetRenderbufferParameteriv,
               GLenum t = FZ_PICK(f, fz_fb_targets); GLenum q = FZ_PICK(f, fz_rb_pnames), (t, q, fz_out(f, 1, FZ_INT)))
 /* A whole attachment now and then (the fuzzer's random calls seldom line
