@@ -42,10 +42,11 @@ void il_glClearStencil(GLint s)
     ctx->s.clear.stencil = s;
 }
 
-/* 4.2.3: the colour, depth and stencil writemasks apply to glClear */
-static void clear_color(struct il_context *ctx, struct il_rect r)
+/* 4.2.3: the colour, depth and stencil writemasks apply to glClear. Each
+ * clears planes fb: the draw planes, or one sample's of a multisampled
+ * framebuffer (glClear clears every sample). */
+static void clear_color(struct il_context *ctx, const struct il_planes *fb, struct il_rect r)
 {
-    const struct il_planes *fb = &ctx->draw_planes;
     const GLboolean *m = ctx->s.color.mask;
     uint8_t px[IL_PIXEL_BYTES_MAX];
     fb_pack(fb->format, ctx->s.clear.color, px);
@@ -64,9 +65,8 @@ static void clear_color(struct il_context *ctx, struct il_rect r)
     }
 }
 
-static void clear_depth(struct il_context *ctx, struct il_rect r)
+static void clear_depth(struct il_context *ctx, const struct il_planes *fb, struct il_rect r)
 {
-    const struct il_planes *fb = &ctx->draw_planes;
     if (!fb->depth || !ctx->s.depth.mask)
         return;
     uint32_t z = fb_depth_fixed(fb, ctx->s.clear.depth);
@@ -84,9 +84,8 @@ static void clear_depth(struct il_context *ctx, struct il_rect r)
     }
 }
 
-static void clear_stencil(struct il_context *ctx, struct il_rect r)
+static void clear_stencil(struct il_context *ctx, const struct il_planes *fb, struct il_rect r)
 {
-    const struct il_planes *fb = &ctx->draw_planes;
     if (!fb->stencil)
         return;
     uint8_t v = (uint8_t)(ctx->s.clear.stencil & 0xff); /* masked to the buffer's bits */
@@ -115,9 +114,15 @@ void il_glClear(GLbitfield mask)
     struct il_rect r = raster_bounds(ctx);
     if (!framebuffer_ready(ctx->draw_fb) || r.x0 >= r.x1 || r.y0 >= r.y1)
         return;
-    if (mask & GL_COLOR_BUFFER_BIT) clear_color(ctx, r);
-    if (mask & GL_DEPTH_BUFFER_BIT) clear_depth(ctx, r);
-    if (mask & GL_STENCIL_BUFFER_BIT) clear_stencil(ctx, r);
+    const struct il_planes *fb = &ctx->draw_planes;
+    for (int s = 0; s < (fb->samples ? fb->samples : 1); s++) {
+        struct il_planes one = *fb;
+        if (fb->samples)
+            fb_sample_planes(fb, s, &one);
+        if (mask & GL_COLOR_BUFFER_BIT) clear_color(ctx, &one, r);
+        if (mask & GL_DEPTH_BUFFER_BIT) clear_depth(ctx, &one, r);
+        if (mask & GL_STENCIL_BUFFER_BIT) clear_stencil(ctx, &one, r);
+    }
     if (mask & GL_ACCUM_BUFFER_BIT) accum_clear(ctx, &r);
 }
 

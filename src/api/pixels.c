@@ -368,11 +368,13 @@ static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum form
                 if (ctx->s.pixel.map_stencil)
                     s = pixel_map_stencil(ctx, s);
                 unsigned keep = ~ctx->s.stencil.writemask & 0xffu; /* 4.3.1: the writemask applies */
-                for (int64_t y = y0; y < y1; y++)
-                    for (int64_t x = x0; x < x1; x++) {
-                        uint8_t *sp = &fb->stencil[(size_t)y * (size_t)fb->width + (size_t)x];
-                        *sp = (uint8_t)((*sp & keep) | ((unsigned)s & 0xffu & ~keep));
-                    }
+                for (int k = 0; k < (fb->samples ? fb->samples : 1); k++) /* every sample of the pixel */
+                    for (int64_t y = y0; y < y1; y++)
+                        for (int64_t x = x0; x < x1; x++) {
+                            uint8_t *sp = &fb->stencil[(size_t)k * fb->stencil_sample + (size_t)y * (size_t)fb->width +
+                                                       (size_t)x];
+                            *sp = (uint8_t)((*sp & keep) | ((unsigned)s & 0xffu & ~keep));
+                        }
                 continue;
             }
             if (format == GL_DEPTH_COMPONENT) {

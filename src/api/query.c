@@ -18,8 +18,9 @@
  * lines, points, bitmaps and the pixel rectangles of glDrawPixels and
  * glCopyPixels (raster/fragment.c, fragment_write). Cleared pixels are
  * no fragments; nor are the stencil indices glDrawPixels and glCopyPixels
- * write, which never meet the depth test (4.3.1). SAMPLE_BUFFERS is 0, so
- * each fragment counts one.
+ * write, which never meet the depth test (4.3.1). With SAMPLE_BUFFERS 0
+ * each fragment counts one; into a multisampled framebuffer object
+ * (SAMPLE_BUFFERS 1) each fragment counts the samples of it that pass.
  *
  * glEndQuery's prologue (IL_OUTSIDE_BEGIN_END) draws the queued triangles
  * and waits for the pool, so the counters are complete when it sums them:

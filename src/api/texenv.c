@@ -323,14 +323,14 @@ void il_glGetTexGeniv(GLenum coord, GLenum pname, GLint *params)
         params[k] = il_round_to_int(v[k]);
 }
 
-/* ---- multisample (3.2.1): there are no multisample buffers
- * (SAMPLE_BUFFERS 0), so this is state that changes no pixel ---- */
+/* ---- multisample (3.2.1, 4.1.3): the coverage value, which fragments
+ * of a multisampled draw framebuffer meet (raster/fragment.c) ---- */
 
 void il_glSampleCoverage(GLclampf value, GLboolean invert)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
-    ctx->s.multisample.coverage_value = (float)(value < 0 ? 0 : value > 1 ? 1 : value);
+    ctx->s.multisample.coverage_value = (float)il_clamp01(value); /* clamped to [0, 1] (NaN: 0) */
     ctx->s.multisample.coverage_invert = invert ? GL_TRUE : GL_FALSE;
 }
 

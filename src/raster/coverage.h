@@ -18,6 +18,32 @@
 double raster_snap(double v);
 int32_t raster_snap_fixed(double v);
 
+/* The sample positions of a multisampled framebuffer (3.2.1), the same
+ * in every pixel: sample s lies RASTER_SAMPLE_X[s], RASTER_SAMPLE_Y[s]
+ * sub-pixel units right of and above the pixel's lower left corner. They
+ * are the standard 4x pattern, llvmpipe's (lp_sample_pos_4x, measured
+ * from the top left of a framebuffer whose row 0 is GL's y = 0, so the
+ * same pixels): (0.375, 0.125), (0.875, 0.375), (0.125, 0.625) and
+ * (0.625, 0.875) of a pixel, each exact on the sub-pixel grid. The
+ * pixel's centre is (ONE / 2, ONE / 2). */
+#define RASTER_SAMPLES 4
+static const int32_t RASTER_SAMPLE_X[RASTER_SAMPLES] = { 96, 224, 32, 160 };
+static const int32_t RASTER_SAMPLE_Y[RASTER_SAMPLES] = { 32, 96, 160, 224 };
+#define RASTER_SAMPLE_MIN 32   /* the least and greatest offset, in x and in y */
+#define RASTER_SAMPLE_MAX 224
+
+/* The pixels some sample of which (p ONE + an offset in [RASTER_SAMPLE_MIN,
+ * RASTER_SAMPLE_MAX]) can lie in [min, max] (sub-pixel units): [*p0,
+ * *p1), cut to [lo, hi). raster_centre_range's rule for samples. */
+static inline void raster_sample_range(int64_t min, int64_t max, int lo, int hi, int64_t *p0, int64_t *p1)
+{
+    const int64_t one = (int64_t)1 << IL_SUBPIXEL_BITS;
+    int64_t a = (min - RASTER_SAMPLE_MAX + one - 1) >> IL_SUBPIXEL_BITS,
+            b = ((max - RASTER_SAMPLE_MIN) >> IL_SUBPIXEL_BITS) + 1;
+    *p0 = a < lo ? lo : a;
+    *p1 = b > hi ? hi : b;
+}
+
 /* The region fragments may land in (raster_bounds). */
 struct il_rect { int x0, y0, x1, y1; };
 

@@ -23,6 +23,11 @@ struct il_rect raster_bounds(const struct il_context *ctx)
     return r;
 }
 
+int raster_centres(const struct il_context *ctx)
+{
+    return !(ctx->draw_planes.samples && ctx->s.multisample.multisample);
+}
+
 static uint32_t unorm8(double v) { return (uint32_t)il_floor(il_clamp01(v) * 255.0 + 0.5); }
 
 /* 4.1.5: apply a stencil operation to the stored value, through the
@@ -121,10 +126,9 @@ static uint8_t logic(GLenum op, uint8_t s, uint8_t d)
 
 /* Blending or the logic op, then the masked write, into one colour
  * buffer; with rec, only what would be written is recorded. */
-static void write_buffer(const struct il_context *ctx, void *buffer, int x, int y, const double c[4],
-                         struct ilumina_fragment *rec)
+static inline void write_buffer(const struct il_context *ctx, const struct il_planes *fb, void *buffer, int x, int y,
+                                const double c[4], struct ilumina_fragment *rec)
 {
-    const struct il_planes *fb = &ctx->draw_planes;
     const struct il_color_buffer_group *cg = &ctx->s.color;
     uint8_t px[IL_PIXEL_BYTES_MAX];
     double out[4] = { c[0], c[1], c[2], c[3] };
@@ -203,29 +207,20 @@ static double fog_factor(const struct il_fog_group *fg, double c)
  * counts it), and it was (or would be) written to a colour buffer. */
 enum { FRAGMENT_PASSED = 1, FRAGMENT_WRITTEN = 2 };
 
-/* fragment_apply's body; with rec NULL (a constant) it inlines to the plain writes */
-static inline int fragment_run(struct il_context *ctx, int x, int y, double z, double fogc, const float colors[2][4],
-                               struct ilumina_fragment *rec)
+/* The fragment's colour from here on (3.9, 3.10), in double, rounded
+ * once when it is written: the colour sum, then fog. */
+static inline void fragment_shade(const struct il_context *ctx, double fogc, const float colors[2][4], double c[4],
+                                  struct ilumina_fragment *rec)
 {
-    const struct il_planes *fb = &ctx->draw_planes;
-    const struct il_color_buffer_group *cg = &ctx->s.color;
     const struct il_lighting_group *lg = &ctx->s.lighting;
-    if (rec) {
-        memset(rec, 0, sizeof *rec);
-        rec->z = z;
-        memcpy(rec->interpolated, colors, sizeof rec->interpolated);
-        memcpy(rec->textured_color, colors[0], sizeof rec->textured_color);
-        rec->alpha_test = rec->stencil_test = rec->depth_test = -1;
-        rec->fog_coord = fogc;
-    }
-    /* the colour from here on is double, rounded once when it is written */
-    double c[4] = { colors[0][0], colors[0][1], colors[0][2], colors[0][3] };
+    for (int k = 0; k < 4; k++)
+        c[k] = colors[0][k];
     if (ctx->s.fog.color_sum || (lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR)) {
         for (int k = 0; k < 3; k++) /* 3.9: the sum is clamped to [0,1] (and kept as a float) */
             c[k] = (float)il_clamp01(c[k] + colors[1][k]);
         if (rec) rec->color_sum = 1;
     }
-    if (rec) memcpy(rec->after_sum, c, sizeof c);
+    if (rec) memcpy(rec->after_sum, c, 4 * sizeof *c);
     const struct il_fog_group *fg = &ctx->s.fog;
     if (fg->enabled) { /* 3.10: after the colour sum; alpha is not fogged */
         double f = fog_factor(fg, fogc);
@@ -236,16 +231,27 @@ static inline int fragment_run(struct il_context *ctx, int x, int y, double z, d
             rec->fog_factor = f;
         }
     }
-    if (rec) memcpy(rec->after_fog, c, sizeof c);
+    if (rec) memcpy(rec->after_fog, c, 4 * sizeof *c);
+}
 
-    /* 4.1.4: alpha and reference compared as 8-bit fixed-point values */
-    if (cg->alpha_test) {
-        int pass = fragment_compare(cg->alpha_func, unorm8(c[3]), unorm8(cg->alpha_ref));
-        if (rec) rec->alpha_test = pass;
-        if (!pass)
-            return 0;
-    }
+/* 4.1.4: alpha and reference compared as 8-bit fixed-point values */
+static inline int fragment_alpha_passes(const struct il_context *ctx, const double c[4], struct ilumina_fragment *rec)
+{
+    const struct il_color_buffer_group *cg = &ctx->s.color;
+    if (!cg->alpha_test)
+        return 1;
+    int pass = fragment_compare(cg->alpha_func, unorm8(c[3]), unorm8(cg->alpha_ref));
+    if (rec) rec->alpha_test = pass;
+    return pass;
+}
 
+/* 4.1.5 - 4.1.10 in planes fb (the draw planes, or one sample's): the
+ * stencil and depth tests at depth z, then blending or the logic op and
+ * the masked writes of colour c. FRAGMENT_PASSED and FRAGMENT_WRITTEN. */
+static inline int fragment_tail(struct il_context *ctx, const struct il_planes *fb, int x, int y, double z,
+                                const double c[4], struct ilumina_fragment *rec)
+{
+    const struct il_color_buffer_group *cg = &ctx->s.color;
     /* 4.1.5: with no stencil buffer the test always passes and nothing is written */
     const struct il_stencil_group *st = &ctx->s.stencil;
     uint8_t *sp = st->test && fb->stencil ? &fb->stencil[(size_t)y * (size_t)fb->width + (size_t)x] : NULL;
@@ -287,10 +293,82 @@ static inline int fragment_run(struct il_context *ctx, int x, int y, double z, d
     if (!m[0] && !m[1] && !m[2] && !m[3])
         return FRAGMENT_PASSED;
     if (fb->color)
-        write_buffer(ctx, fb->color, x, y, c, rec);
+        write_buffer(ctx, fb, fb->color, x, y, c, rec);
     if (fb->color_also && !(rec && fb->color)) /* a record describes the first buffer, and writes neither */
-        write_buffer(ctx, fb->color_also, x, y, c, rec);
+        write_buffer(ctx, fb, fb->color_also, x, y, c, rec);
     return FRAGMENT_PASSED | (fb->color || fb->color_also ? FRAGMENT_WRITTEN : 0);
+}
+
+/* fragment_apply's body; with rec NULL (a constant) it inlines to the plain writes */
+static inline int fragment_run(struct il_context *ctx, int x, int y, double z, double fogc, const float colors[2][4],
+                               struct ilumina_fragment *rec)
+{
+    if (rec) {
+        memset(rec, 0, sizeof *rec);
+        rec->z = z;
+        memcpy(rec->interpolated, colors, sizeof rec->interpolated);
+        memcpy(rec->textured_color, colors[0], sizeof rec->textured_color);
+        rec->alpha_test = rec->stencil_test = rec->depth_test = -1;
+        rec->fog_coord = fogc;
+    }
+    double c[4];
+    fragment_shade(ctx, fogc, colors, c, rec);
+    if (!fragment_alpha_passes(ctx, c, rec))
+        return 0;
+    return fragment_tail(ctx, &ctx->draw_planes, x, y, z, c, rec);
+}
+
+/* ---- multisampled framebuffers (3.2.1, 4.1.3) ---- */
+
+/* 4.1.3, with MULTISAMPLE on: the samples mask keeps of the fragment's
+ * colour c, and its alpha (c[3]) after SAMPLE_ALPHA_TO_ONE. The masks are
+ * fixed, the same at every pixel (no dither), and llvmpipe's:
+ * - SAMPLE_ALPHA_TO_COVERAGE keeps sample s (0 .. 3) where alpha > s / 4,
+ *   so alpha 0 keeps none, (0, 1/4] sample 0, (1/4, 1/2] samples 0 and 1,
+ *   (1/2, 3/4] samples 0 to 2, above 3/4 all four;
+ * - SAMPLE_COVERAGE keeps the first floor(SAMPLE_COVERAGE_VALUE * 4)
+ *   samples (the value as a float times 4), or with SAMPLE_COVERAGE_INVERT
+ *   the others. */
+static unsigned multisample_mask(const struct il_context *ctx, double c[4], unsigned mask)
+{
+    const struct il_multisample_group *ms = &ctx->s.multisample;
+    if (ms->alpha_to_coverage) {
+        double a = il_clamp01(c[3]);
+        unsigned keep = 0;
+        for (int s = 0; s < IL_MAX_SAMPLES; s++)
+            if (a > s * (1.0 / IL_MAX_SAMPLES))
+                keep |= 1u << s;
+        mask &= keep;
+    }
+    if (ms->alpha_to_one)
+        c[3] = 1.0;
+    if (ms->coverage) {
+        unsigned n = (unsigned)(ms->coverage_value * (float)IL_MAX_SAMPLES); /* coverage_value is in [0, 1] */
+        unsigned keep = (1u << n) - 1;
+        mask &= ms->coverage_invert ? ~keep : keep;
+    }
+    return mask & ((1u << IL_MAX_SAMPLES) - 1);
+}
+
+int fragment_write_samples(struct il_context *ctx, int x, int y, unsigned mask, const double z[IL_MAX_SAMPLES],
+                           double fogc, const float colors[2][4])
+{
+    double c[4];
+    fragment_shade(ctx, fogc, colors, c, NULL);
+    if (ctx->s.multisample.multisample)
+        mask = multisample_mask(ctx, c, mask);
+    if (!mask || !fragment_alpha_passes(ctx, c, NULL))
+        return 0;
+    const struct il_planes *fb = &ctx->draw_planes;
+    int passed = 0;
+    for (int s = 0; s < IL_MAX_SAMPLES; s++) {
+        if (!(mask & (1u << s)))
+            continue;
+        struct il_planes one;
+        fb_sample_planes(fb, s, &one);
+        passed += fragment_tail(ctx, &one, x, y, z[s], c, NULL) & FRAGMENT_PASSED;
+    }
+    return passed;
 }
 
 int fragment_apply(struct il_context *ctx, int x, int y, double z, double fogc, const float colors[2][4],
@@ -308,6 +386,13 @@ void fragment_write(struct il_context *ctx, int x, int y, double z, double fogc,
 {
     if (explain_at(ctx, x, y))
         explain_fragment(ctx, x, y, z, fogc, colors);
+    if (ctx->draw_planes.samples) { /* a fragment of a line, a point or a pixel rectangle covers every sample */
+        const double zs[IL_MAX_SAMPLES] = { z, z, z, z };
+        int n = fragment_write_samples(ctx, x, y, (1u << IL_MAX_SAMPLES) - 1, zs, fogc, colors);
+        if (ctx->occlusion) /* 4.1.7: with SAMPLE_BUFFERS 1, the samples that pass */
+            ctx->samples[0].n += (uint64_t)n;
+        return;
+    }
     int r = fragment_run(ctx, x, y, z, fogc, colors, NULL);
     if ((r & FRAGMENT_PASSED) && ctx->occlusion) /* on the calling thread alone: its counter is 0 */
         ctx->samples[0].n++;
@@ -322,7 +407,7 @@ int fragment_plain(const struct il_context *ctx)
            !(lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR) && !cg->alpha_test &&
            !(ctx->s.stencil.test && fb->stencil) && !cg->blend && !cg->logic_op &&
            cg->mask[0] && cg->mask[1] && cg->mask[2] && cg->mask[3] && fb->color && !fb->color_also &&
-           (fb->format == IL_FMT_RGBA8 || fb->format == IL_FMT_BGRA8);
+           (fb->format == IL_FMT_RGBA8 || fb->format == IL_FMT_BGRA8) && !fb->samples;
 }
 
 static inline int fragment_plain_run(const struct il_context *ctx, int x, int y, double z, const uint8_t px[4],

@@ -38,6 +38,20 @@ void fb_load_buffer(const struct il_planes *fb, const void *buffer, int x, int y
  * alone: fragment.c). */
 int fb_is_float(enum il_pixel_format f);
 
+/* Sample s of multisampled planes fb (fb->samples, state/framebuffer.h's
+ * layout): the same planes, each address s whole planes on, as
+ * single-sample planes that every function here reads and writes. */
+static inline void fb_sample_planes(const struct il_planes *fb, int s, struct il_planes *one)
+{
+    *one = *fb;
+    one->samples = 0;
+    size_t k = (size_t)s;
+    if (fb->color) one->color = (uint8_t *)fb->color + k * fb->color_sample;
+    if (fb->color_also) one->color_also = (uint8_t *)fb->color_also + k * fb->color_sample;
+    if (fb->depth) one->depth = (uint8_t *)fb->depth + k * fb->depth_sample;
+    if (fb->stencil) one->stencil = fb->stencil + k * fb->stencil_sample;
+}
+
 /* The depth buffer, inline: every fragment tested asks them. */
 static inline uint32_t fb_depth_max(const struct il_planes *fb) /* 2^bits - 1 */
 {

@@ -200,6 +200,7 @@ const struct il_sink raster_sink = {
     .explained = 1,
     .end_draw = raster_end_draw,
     .bounds = raster_bounds,
+    .centres = raster_centres,
     .polygon_slot = raster_fan_slot,
     .polygon_commit = raster_fan_commit,
     .flush = raster_flush,

@@ -44,6 +44,10 @@ void raster_end_draw(struct il_context *ctx);
 void raster_discard(struct il_context *ctx);
 /* The region fragments may land in: the framebuffer, cut by the scissor. */
 struct il_rect raster_bounds(const struct il_context *ctx);
+/* Whether polygons cover pixels by their centres now (the sink's box
+ * test, vertex/pipeline.h): not while samples decide (a multisampled draw
+ * framebuffer with MULTISAMPLE on). */
+int raster_centres(const struct il_context *ctx);
 
 /* What the rasterizer reads from the state: the same for every triangle
  * drawn until the state changes, so read once (raster_state_init). */
@@ -70,6 +74,10 @@ struct il_raster_state {
      * test is on and the stencil test off, so a fragment it rejects
      * changes nothing, whichever test comes first */
     int early_depth;
+    /* a multisampled draw framebuffer: 2 with MULTISAMPLE on (coverage of
+     * each sample, 3.5.6), 1 with it off (the pixel centre's coverage,
+     * every sample written); 0 single-sampled. Not plain either way. */
+    int ms;
 };
 void raster_state_init(struct il_context *ctx, struct il_raster_state *rs);
 /* What the rasterizer reads of a vertex (il_sink.reads), as
@@ -113,11 +121,22 @@ int fragment_apply(struct il_context *ctx, int x, int y, double z, double fog, c
  * return 1 if the fragment passed the depth test (4.1.7), for their
  * caller to count. */
 int fragment_write_unexplained(struct il_context *ctx, int x, int y, double z, double fog, const float colors[2][4]);
+/* A fragment of a multisampled draw framebuffer (draw_planes.samples):
+ * covering the samples of mask (bit s: sample s, raster/coverage.h's
+ * positions), whose depths are z[s] (in [0, 1]). Its colour is computed
+ * once (the colour sum, fog); then, with MULTISAMPLE on, 4.1.3 (alpha to
+ * coverage, alpha to one, sample coverage); the alpha test; and for each
+ * sample left the stencil and depth tests, blending and the writes of
+ * 4.1.5 - 4.1.10 on that sample's planes. Returns the number of samples
+ * that passed the depth test (4.1.7 counts them), for the caller to
+ * count. */
+int fragment_write_samples(struct il_context *ctx, int x, int y, unsigned mask, const double z[IL_MAX_SAMPLES],
+                           double fog, const float colors[2][4]);
 
 /* The common case in one step: 1 if the state leaves a fragment only the
  * depth test and a write of its primary colour to one RGBA8 or BGRA8
  * buffer (no texture, colour sum, fog, alpha or stencil test, blending,
- * logic op, colour mask or second buffer). fragment_write_plain then does
+ * logic op, colour mask or second buffer; not multisampled). fragment_write_plain then does
  * exactly what fragment_write would, with the colour packed beforehand by
  * fragment_pack_plain (once, for a constant colour). */
 int fragment_plain(const struct il_context *ctx);

@@ -16,6 +16,7 @@
 #include "raster/span.h"
 #include "raster/texture.h"
 
+#include <float.h>
 #include <stdlib.h>
 #if defined(__x86_64__)
 #include <emmintrin.h>
@@ -112,6 +113,7 @@ void raster_state_init(struct il_context *ctx, struct il_raster_state *rs)
     rs->format = fb->format;
     rs->early_depth = !rs->plain && rs->depth_bits && !(ctx->s.stencil.test && fb->stencil);
     rs->samples = ctx->occlusion != NULL;
+    rs->ms = fb->samples ? (ctx->s.multisample.multisample ? 2 : 1) : 0;
 }
 
 /* Returns how many of the span's fragments passed the depth test. */
@@ -365,6 +367,201 @@ static void triangle_probe(struct il_context *ctx, const struct il_raster_state 
     explain_hit(ctx, tag, IL_WRITER_TRIANGLE, fan | (swapped ? EXPLAIN_SWAPPED : 0), lin, per, &rec);
 }
 
+/* ---- multisampled framebuffers (3.5.6) ---- */
+
+_Static_assert(RASTER_SAMPLES == IL_MAX_SAMPLES, "a multisampled pixel's samples");
+
+/* The columns [*s0, *s1) of [bx0, bx1) where each edge function, whose
+ * values at column bx0 are w (less nothing: the bias is applied here), is
+ * inside; in exact integers, as draw_triangle's rows find them. */
+static void row_span(const struct il_edge *const es[3], const int64_t w[3], int64_t bx0, int64_t bx1, int64_t *s0,
+                     int64_t *s1)
+{
+    int64_t a = bx0, b = bx1;
+    for (int k = 0; k < 3 && a < b; k++) {
+        int64_t step = es[k]->a * ONE, room = w[k] - es[k]->bias; /* room + step j >= 0 */
+        if (step > 0) {
+            int64_t j = room >= 0 ? 0 : floor_div(-room + step - 1, step, es[k]->inv);
+            if (bx0 + j > a) a = bx0 + j;
+        } else if (step < 0) {
+            if (room < 0) { b = a; break; }
+            int64_t j = floor_div(room, -step, es[k]->inv);
+            if (bx0 + j + 1 < b) b = bx0 + j + 1;
+        } else if (room < 0) {
+            b = a;
+        }
+    }
+    *s0 = a;
+    *s1 = b;
+}
+
+/* A triangle into a multisampled framebuffer (rs->ms), on its own scalar
+ * path. With MULTISAMPLE on (3.5.6) a sample is covered when its position
+ * (coverage.h) is inside by the same exact edge functions and top-left
+ * rule as a pixel centre; a pixel with a sample covered is a fragment.
+ * Its colour, texture coordinates and fog coordinate are interpolated once,
+ * at the pixel centre (3.2.1 allows any location in the pixel; llvmpipe
+ * takes the centre too), or at its first covered sample when the centre
+ * lies so far outside a steep perspective triangle that the
+ * interpolation's denominator is not positive there; its depth at each
+ * covered sample's position. With MULTISAMPLE off the pixel centres decide
+ * coverage, as single-sampled, and a fragment covers every sample at the
+ * centre's depth. fragment_write_samples does the rest, sample by sample.
+ * The rows are this thread's (rows), so every thread count writes the
+ * same bytes; there is no SIMD, so every level does. The inspector does
+ * not explain these pixels. */
+static void draw_triangle_ms(struct il_context *ctx, const struct il_raster_state *rs, const struct il_wvert *v0,
+                             const struct il_wvert *v1, const struct il_wvert *v2, const struct snapped *sn,
+                             double zoffset, struct rows rows)
+{
+    int64_t x0 = sn->x[0], y0 = sn->y[0], x1 = sn->x[1], y1 = sn->y[1], x2 = sn->x[2], y2 = sn->y[2];
+    int64_t area = sn->area;
+    const int per_sample = rs->ms == 2;
+    const struct il_rect r = rs->bounds;
+    int64_t minx = x0 < x1 ? (x0 < x2 ? x0 : x2) : (x1 < x2 ? x1 : x2);
+    int64_t maxx = x0 > x1 ? (x0 > x2 ? x0 : x2) : (x1 > x2 ? x1 : x2);
+    int64_t miny = y0 < y1 ? (y0 < y2 ? y0 : y2) : (y1 < y2 ? y1 : y2);
+    int64_t maxy = y0 > y1 ? (y0 > y2 ? y0 : y2) : (y1 > y2 ? y1 : y2);
+    int64_t bx0, bx1, by0, by1; /* the pixels whose samples (or centres) can lie inside */
+    if (per_sample) {
+        raster_sample_range(minx, maxx, r.x0, r.x1, &bx0, &bx1);
+        raster_sample_range(miny, maxy, r.y0, r.y1, &by0, &by1);
+    } else {
+        raster_centre_range(minx, maxx, r.x0, r.x1, &bx0, &bx1);
+        raster_centre_range(miny, maxy, r.y0, r.y1, &by0, &by1);
+    }
+    if (bx0 >= bx1 || by0 >= by1)
+        return;
+    if (rows.count > 1) { /* the first and last row of this thread's blocks there */
+        int64_t b0 = by0 >> ROW_BLOCK_SHIFT, b1 = (by1 - 1) >> ROW_BLOCK_SHIFT;
+        int64_t b = own_block_from(b0, rows);
+        if (b > b1)
+            return;
+        if (b > b0)
+            by0 = b << ROW_BLOCK_SHIFT;
+        int64_t d = raster_block_mod(b1, rows.count) - rows.index, last = b1 - (d < 0 ? d + rows.count : d);
+        if (last < b1)
+            by1 = (last + 1) << ROW_BLOCK_SHIFT;
+    }
+    int swapped = area < 0;
+    struct il_edge e0, e1, e2;
+    raster_triangle_edges(x0, y0, x1, y1, x2, y2, swapped, &e0, &e1, &e2);
+    if (swapped) {
+        const struct il_wvert *t = v1; v1 = v2; v2 = t;
+        area = -area;
+    }
+    for (struct il_edge *e = &e0; e; e = e == &e0 ? &e1 : e == &e1 ? &e2 : NULL)
+        if (e->a != 0) /* the rows' span bounds by reciprocals */
+            e->inv = 1.0 / (double)((e->a < 0 ? -e->a : e->a) * ONE);
+    const struct il_edge *const es[3] = { &e0, &e1, &e2 };
+    struct interp ti;
+    ti.v[0] = v0; ti.v[1] = v1; ti.v[2] = v2;
+    ti.iw[0] = 1.0 / v0->w; ti.iw[1] = 1.0 / v1->w; ti.iw[2] = 1.0 / v2->w;
+    ti.inv_area = 1.0 / (double)area;
+    ti.zoffset = zoffset;
+    ti.ncolors = rs->ncolors;
+    const int texturing = rs->texturing;
+    if (texturing) {
+        double dlx[3], dly[3];
+        for (int i = 0; i < 3; i++) {
+            dlx[i] = (double)(es[i]->a * ONE) * ti.inv_area;
+            dly[i] = (double)(es[i]->b * ONE) * ti.inv_area;
+        }
+        for (unsigned u = 0; u < IL_MAX_TEXTURE_UNITS; u++) {
+            if (!ctx->texactive[u].tex)
+                continue;
+            for (int k = 0; k < 4; k++) {
+                ti.tx[u].gx[k] = ti.tx[u].gy[k] = 0.0;
+                for (int i = 0; i < 3; i++) {
+                    ti.tx[u].a[i][k] = ti.v[i]->tex[u][k] * ti.iw[i];
+                    ti.tx[u].gx[k] += dlx[i] * ti.tx[u].a[i][k];
+                    ti.tx[u].gy[k] += dly[i] * ti.tx[u].a[i][k];
+                }
+            }
+        }
+    }
+    int constant = 1;
+    for (int c = 0; c < ti.ncolors; c++)
+        for (int k = 0; k < 4; k++)
+            constant &= v0->color[c][k] == v1->color[c][k] && v0->color[c][k] == v2->color[c][k];
+    ti.constant = constant;
+    const double dz1 = v1->z - v0->z, dz2 = v2->z - v0->z;
+    /* the positions coverage is taken at: the samples', or the centre's four times */
+    int32_t ox[RASTER_SAMPLES], oy[RASTER_SAMPLES];
+    for (int k = 0; k < RASTER_SAMPLES; k++) {
+        ox[k] = per_sample ? RASTER_SAMPLE_X[k] : ONE / 2;
+        oy[k] = per_sample ? RASTER_SAMPLE_Y[k] : ONE / 2;
+    }
+    const int positions = per_sample ? RASTER_SAMPLES : 1;
+    uint64_t passed = 0;
+    for (int64_t py = by0; py < by1; py++) {
+        if (rows.count > 1 && raster_block_mod(py >> ROW_BLOCK_SHIFT, rows.count) != rows.index) {
+            py = (own_block_from(py >> ROW_BLOCK_SHIFT, rows) << ROW_BLOCK_SHIFT) - 1;
+            continue;
+        }
+        /* each position's span in this row, and their union */
+        int64_t s0[RASTER_SAMPLES], s1[RASTER_SAMPLES], ws[RASTER_SAMPLES][3], u0 = bx1, u1 = bx0;
+        for (int k = 0; k < positions; k++) {
+            int64_t cx = bx0 * ONE + ox[k], cy = py * ONE + oy[k];
+            for (int i = 0; i < 3; i++)
+                ws[k][i] = es[i]->a * cx + es[i]->b * cy + es[i]->c;
+            row_span(es, ws[k], bx0, bx1, &s0[k], &s1[k]);
+            if (s0[k] < s1[k]) {
+                u0 = s0[k] < u0 ? s0[k] : u0;
+                u1 = s1[k] > u1 ? s1[k] : u1;
+            }
+        }
+        for (int64_t px = u0; px < u1; px++) {
+            unsigned mask = 0;
+            for (int k = 0; k < positions; k++)
+                if (px >= s0[k] && px < s1[k])
+                    mask |= 1u << k;
+            if (!mask)
+                continue;
+            if (!per_sample)
+                mask = (1u << RASTER_SAMPLES) - 1;
+            if (rs->stipple && !stipple_passes(ctx, px, py))
+                continue;
+            int64_t dx = px - bx0;
+            double z[RASTER_SAMPLES];
+            int first = -1;
+            for (int k = 0; k < RASTER_SAMPLES; k++) {
+                if (!(mask & (1u << k)))
+                    continue;
+                int kk = per_sample ? k : 0;
+                double l1 = (double)(ws[kk][1] + dx * es[1]->a * ONE) * ti.inv_area;
+                double l2 = (double)(ws[kk][2] + dx * es[2]->a * ONE) * ti.inv_area;
+                z[k] = il_clamp01(v0->z + l1 * dz1 + l2 * dz2 + zoffset);
+                if (first < 0)
+                    first = kk;
+            }
+            /* colour, texture and fog at the centre (or the first covered sample) */
+            int64_t cx = px * ONE + ONE / 2, cy = py * ONE + ONE / 2, wc[3];
+            for (int i = 0; i < 3; i++)
+                wc[i] = es[i]->a * cx + es[i]->b * cy + es[i]->c;
+            struct weights wt;
+            interp_weights(&ti, wc[0], wc[1], wc[2], &wt);
+            if (!(wt.r > 0.0 && wt.r <= DBL_MAX)) {
+                for (int i = 0; i < 3; i++)
+                    wc[i] = ws[first][i] + dx * es[i]->a * ONE;
+                interp_weights(&ti, wc[0], wc[1], wc[2], &wt);
+            }
+            float colors[2][4];
+            memcpy(colors, v0->color, sizeof colors);
+            interp_colors(&ti, &wt, colors);
+            if (texturing) {
+                struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
+                interp_texcoords(ctx, &ti, &wt, tc);
+                texture_fragment(ctx, tc, colors[0]);
+            }
+            passed += (uint64_t)fragment_write_samples(ctx, (int)px, (int)py, mask, z, interp_fog(&ti, &wt, rs->fogged),
+                                                       (const float (*)[4])colors);
+        }
+    }
+    if (rs->samples) /* this thread's own counter, as draw_triangle's */
+        ctx->samples[rows.index].n += passed;
+}
+
 static void draw_triangle(struct il_context *ctx, const struct il_raster_state *rs, const struct il_wvert *v0,
                           const struct il_wvert *v1, const struct il_wvert *v2, const struct snapped *sn,
                           double zoffset, struct rows rows, uint32_t tag, int fan)
@@ -375,6 +572,10 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
     int64_t area = sn->area;
     if (area == 0)
         return;
+    if (rs->ms) { /* a multisampled framebuffer: its own path */
+        draw_triangle_ms(ctx, rs, v0, v1, v2, sn, zoffset, rows);
+        return;
+    }
     const struct il_rect r = rs->bounds;
     int64_t minx = x0 < x1 ? (x0 < x2 ? x0 : x2) : (x1 < x2 ? x1 : x2);
     int64_t maxx = x0 > x1 ? (x0 > x2 ? x0 : x2) : (x1 > x2 ? x1 : x2);
@@ -577,11 +778,15 @@ void raster_part_polygon(struct il_context *ctx, const void *part, const struct 
 }
 
 /* The row blocks holding the pixel-centre rows inside r of a polygon
- * whose snapped vertices span miny .. maxy: [*b0, *b1]; 0 if none. */
-static int box_blocks(const struct il_rect *r, int64_t miny, int64_t maxy, int64_t *b0, int64_t *b1)
+ * whose snapped vertices span miny .. maxy (ms 2: the rows of its
+ * samples, rs->ms): [*b0, *b1]; 0 if none. */
+static int box_blocks(const struct il_rect *r, int64_t miny, int64_t maxy, int ms, int64_t *b0, int64_t *b1)
 {
     int64_t by0, by1;
-    raster_centre_range(miny, maxy, r->y0, r->y1, &by0, &by1);
+    if (ms == 2)
+        raster_sample_range(miny, maxy, r->y0, r->y1, &by0, &by1);
+    else
+        raster_centre_range(miny, maxy, r->y0, r->y1, &by0, &by1);
     if (by0 >= by1)
         return 0;
     *b0 = by0 >> ROW_BLOCK_SHIFT;
@@ -750,7 +955,7 @@ static void queue_bin(struct il_tri_queue *q)
             lo = y[k] < lo ? y[k] : lo;
             hi = y[k] > hi ? y[k] : hi;
         }
-        if (!box_blocks(&q->rs.bounds, lo, hi, &b0, &b1))
+        if (!box_blocks(&q->rs.bounds, lo, hi, q->rs.ms, &b0, &b1))
             continue;
         if (b1 - b0 + 1 >= q->threads)
             for (int k = 0; k < q->threads; k++) q->bin[k][q->nbin[k]++] = (uint16_t)i;

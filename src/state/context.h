@@ -228,8 +228,9 @@ struct il_texture_group {        /* TEXTURE_BIT */
     struct il_texunit unit[IL_MAX_TEXTURE_UNITS];
 };
 
-struct il_multisample_group {   /* MULTISAMPLE_BIT, table 6.15: state only, there
-                                  * are no multisample buffers */
+struct il_multisample_group {   /* MULTISAMPLE_BIT, table 6.15: what fragments of a
+                                  * multisampled framebuffer object meet (3.2.1,
+                                  * 4.1.3: raster/fragment.c) */
     GLboolean multisample;       /* MULTISAMPLE */
     GLboolean alpha_to_coverage, alpha_to_one, coverage; /* SAMPLE_ALPHA_TO_COVERAGE, ... */
     float coverage_value;        /* SAMPLE_COVERAGE_VALUE */

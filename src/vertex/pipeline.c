@@ -713,7 +713,8 @@ void pipeline_draw_indexed(struct il_context *ctx, GLenum mode, const uint32_t *
     st.need_fog = (reads & IL_SINK_READS_FOG) != 0;
     st.need_edges = (reads & IL_SINK_READS_EDGES) != 0;
     if (sink->bounds) {
-        st.reject_empty = ctx->s.polygon.mode[0] == GL_FILL && ctx->s.polygon.mode[1] == GL_FILL;
+        st.reject_empty = ctx->s.polygon.mode[0] == GL_FILL && ctx->s.polygon.mode[1] == GL_FILL &&
+                          (!sink->centres || sink->centres(ctx));
         st.bounds = sink->bounds(ctx);
         st.reject_uncovered = st.reject_empty && !ctx->explain;
         /* walk_job_run's parts turn it off */

@@ -62,6 +62,11 @@ struct il_sink {
      * there by raster/coverage.h's rule, before any setup, from the
      * vertices' snapped coordinates (raster_snap_fixed). */
     struct il_rect (*bounds)(const struct il_context *ctx);
+    /* Whether the box test holds now (NULL: always): 0 while the sink
+     * covers positions other than the pixel centres (the rasterizer into a
+     * multisampled framebuffer with MULTISAMPLE on, whose samples a
+     * polygon between the centres may cover); then nothing is dropped. */
+    int (*centres)(const struct il_context *ctx);
     /* A polygon slot: room in the sink's own storage for the window
      * vertices of a polygon of at most 4 (NULL: none now), which the
      * pipeline writes in place and then commits, with their snapped x and

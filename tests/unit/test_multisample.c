@@ -274,6 +274,503 @@ static void test_state(void)
     CHECK_ERROR(GL_NO_ERROR);
 }
 
+/* ---- coverage, counted by an occlusion query ----
+ *
+ * With SAMPLE_BUFFERS 1, SAMPLES_PASSED counts the samples that pass the
+ * depth test (4.1.7), so a query of a draw with no depth test counts the
+ * samples it covers: this oracle's count is made here, from 3.2.1's fixed
+ * positions (llvmpipe's 4x pattern) and the top-left rule, in exact
+ * integers of 1/256 pixel. Vertices lie on that grid, and the orthographic
+ * projection onto a power-of-two viewport keeps them there. */
+
+#define MW 64
+#define MH 32
+static const int sample_x[4] = { 96, 224, 32, 160 }, sample_y[4] = { 32, 96, 160, 224 }; /* in 1/256 */
+
+struct tri { long x[3], y[3]; }; /* in 1/256 pixel */
+
+/* Is the point (px, py) (1/256 units) inside: left of every edge of the
+ * counter-clockwise triangle, or on an edge that is a left edge (going
+ * down) or a top edge (horizontal, going left)? Mesa's llvmpipe, drawing
+ * into a framebuffer object, takes a point on a horizontal edge for the
+ * polygon above it instead (a bottom edge, going right): its top-left
+ * rule is in memory order, where an object's row 0 is GL's bottom row
+ * (docs/mesa-differences.md). */
+#ifdef MS_MESA
+static const int bottom_rule = 1;
+#else
+static const int bottom_rule = 0;
+#endif
+static int inside(const struct tri *t, long px, long py)
+{
+    long x[3] = { t->x[0], t->x[1], t->x[2] }, y[3] = { t->y[0], t->y[1], t->y[2] };
+    long long area = (long long)(x[1] - x[0]) * (y[2] - y[0]) - (long long)(x[2] - x[0]) * (y[1] - y[0]);
+    if (area == 0)
+        return 0;
+    if (area < 0) {
+        long tx = x[1], ty = y[1];
+        x[1] = x[2]; y[1] = y[2]; x[2] = tx; y[2] = ty;
+    }
+    for (int i = 0; i < 3; i++) {
+        long ax = x[i], ay = y[i], bx = x[(i + 1) % 3], by = y[(i + 1) % 3];
+        long long e = (long long)(bx - ax) * (py - ay) - (long long)(by - ay) * (px - ax);
+        if (e < 0)
+            return 0;
+        if (e == 0 && !(by < ay || (by == ay && (bottom_rule ? bx > ax : bx < ax))))
+            return 0;
+    }
+    return 1;
+}
+
+/* The samples (per_sample) or the pixel centres, times 4, it covers in
+ * the MW x MH framebuffer. */
+static long oracle_count(const struct tri *t, int per_sample)
+{
+    long n = 0;
+    for (int py = 0; py < MH; py++)
+        for (int px = 0; px < MW; px++) {
+            if (!per_sample) {
+                n += 4 * inside(t, px * 256L + 128, py * 256L + 128);
+                continue;
+            }
+            for (int s = 0; s < 4; s++)
+                n += inside(t, px * 256L + sample_x[s], py * 256L + sample_y[s]);
+        }
+    return n;
+}
+
+static GLuint query;
+
+static void begin_count(void) { glBeginQuery(GL_SAMPLES_PASSED, query); }
+
+static long end_count(void)
+{
+    glEndQuery(GL_SAMPLES_PASSED);
+    GLuint n = 0;
+    glGetQueryObjectuiv(query, GL_QUERY_RESULT, &n);
+    return (long)n;
+}
+
+/* the count, read once (a failed CHECK_EQ_INT evaluates its argument again) */
+#define CHECK_COUNT(want) do { long got_ = end_count(); CHECK_EQ_INT(got_, want); } while (0)
+#define CHECK_ALPHA_COUNT(alpha, want) do { long got_ = count_rect_alpha(alpha); CHECK_EQ_INT(got_, want); } while (0)
+
+/* Where Mesa's llvmpipe departs (docs/mesa-differences.md), the Mesa
+ * build checks what it measured: a fragment that covers every sample
+ * without per-sample rasterization (MULTISAMPLE off; bitmaps and pixel
+ * rectangles) counts one sample, not four; lines are rasterized with
+ * multisample coverage (ilumina's cover every sample of the pixels of
+ * single-sample rasterization); glDrawPixels(GL_STENCIL_INDEX) writes one
+ * sample of each pixel. */
+#ifdef MS_MESA
+#define ILUMINA_OR_MESA(il, mesa) (mesa)
+#else
+#define ILUMINA_OR_MESA(il, mesa) (il)
+#endif
+
+static void vertex256(long x, long y, float z) { glVertex3f((float)x / 256.0f, (float)y / 256.0f, z); }
+
+static void draw_tri(const struct tri *t, float z)
+{
+    glBegin(GL_TRIANGLES);
+    for (int i = 0; i < 3; i++)
+        vertex256(t->x[i], t->y[i], z);
+    glEnd();
+}
+
+static void draw_rect(float x0, float y0, float x1, float y1, float z)
+{
+    glBegin(GL_QUADS);
+    glVertex3f(x0, y0, z); glVertex3f(x1, y0, z); glVertex3f(x1, y1, z); glVertex3f(x0, y1, z);
+    glEnd();
+}
+
+static uint32_t rng = 12345;
+static long rnd(long n)
+{
+    rng = rng * 1664525u + 1013904223u;
+    return (long)((rng >> 8) % (uint32_t)n);
+}
+
+/* A multisampled framebuffer object of colour, depth and stencil, bound. */
+static GLuint ms_fb, ms_color, ms_depth;
+
+static void bind_ms_framebuffer(void)
+{
+    ms_color = renderbuffer_ms(4, GL_RGBA8, MW, MH);
+    ms_depth = renderbuffer_ms(4, GL_DEPTH24_STENCIL8, MW, MH);
+    glGenFramebuffers(1, &ms_fb);
+    glBindFramebuffer(GL_FRAMEBUFFER, ms_fb);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ms_color);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, ms_depth);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_RENDERBUFFER, ms_depth);
+    CHECK_EQ_INT(status(), GL_FRAMEBUFFER_COMPLETE);
+    glViewport(0, 0, MW, MH);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, MW, 0, MH, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glClearColor(0, 0, 0, 0);
+    glClearDepth(1.0);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+}
+
+static void unbind_ms_framebuffer(void)
+{
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &ms_fb);
+    GLuint rbs[2] = { ms_color, ms_depth };
+    glDeleteRenderbuffers(2, rbs);
+    glViewport(0, 0, W, H);
+}
+
+static void test_coverage(void)
+{
+    glGenQueries(1, &query);
+    bind_ms_framebuffer();
+    glDisable(GL_DEPTH_TEST);
+    glColor3f(1, 1, 1);
+    /* random triangles of both windings, some of them slivers */
+    int bad = 0, bad_centre = 0;
+    long total = 0;
+    for (int i = 0; i < 300; i++) {
+        struct tri t; /* inside the framebuffer: clipping would move the edges by its rounding */
+        for (int k = 0; k < 3; k++) {
+            t.x[k] = rnd(MW * 256L + 1);
+            t.y[k] = rnd(MH * 256L + 1);
+        }
+        if (i % 3 == 0) { /* thin: the third vertex near the first edge */
+            t.x[2] = (t.x[0] + t.x[1]) / 2 + rnd(64) - 32;
+            t.y[2] = (t.y[0] + t.y[1]) / 2 + rnd(64) - 32;
+        }
+        if (i % 7 == 0) { /* small: within a pixel or two */
+            t.x[0] = 256 + rnd(MW * 256L - 512); t.y[0] = 256 + rnd(MH * 256L - 512);
+            t.x[1] = t.x[0] + rnd(400) - 200; t.y[1] = t.y[0] + rnd(400) - 200;
+            t.x[2] = t.x[0] + rnd(400) - 200; t.y[2] = t.y[0] + rnd(400) - 200;
+        }
+        if (i % 11 == 0) { /* vertices on the sample grid (eighths of a pixel): many samples on edges */
+            for (int k = 0; k < 3; k++) {
+                t.x[k] &= ~31L;
+                t.y[k] &= ~31L;
+            }
+        }
+        for (int k = 0; k < 3; k++) {
+            t.x[k] = t.x[k] < 0 ? 0 : t.x[k] > MW * 256L ? MW * 256L : t.x[k];
+            t.y[k] = t.y[k] < 0 ? 0 : t.y[k] > MH * 256L ? MH * 256L : t.y[k];
+        }
+        long want = oracle_count(&t, 1);
+        begin_count();
+        draw_tri(&t, 0);
+        long got = end_count();
+        if (got != want && bad++ < 5)
+            fprintf(stderr, "triangle %d (%ld,%ld %ld,%ld %ld,%ld)/256: %ld samples covered, expected %ld\n", i, t.x[0],
+                    t.y[0], t.x[1], t.y[1], t.x[2], t.y[2], got, want);
+        total += want;
+        /* MULTISAMPLE off: single-sample coverage, every sample of the pixel */
+        glDisable(GL_MULTISAMPLE);
+        want = oracle_count(&t, 0) / ILUMINA_OR_MESA(1, 4);
+        begin_count();
+        draw_tri(&t, 0);
+        got = end_count();
+        glEnable(GL_MULTISAMPLE);
+        if (got != want && bad_centre++ < 5)
+            fprintf(stderr, "triangle %d, MULTISAMPLE off: %ld samples, expected %ld\n", i, got, want);
+    }
+    CHECK(bad == 0, "%d of 300 triangles covered other samples than the oracle's", bad);
+    CHECK(bad_centre == 0, "%d of 300 triangles, MULTISAMPLE off, covered other pixels", bad_centre);
+    CHECK(total > 20000, "the triangles covered %ld samples in all", total);
+
+    /* edges through the sample positions: a rectangle whose left edge
+     * passes through sample 0 of its pixels (x .375), bottom edge through
+     * sample 0 (y .125), right edge through sample 3 (x .625), top edge
+     * through sample 3 (y .875); as two triangles and as one quad */
+    struct tri a = { { 2 * 256 + 96, 10 * 256 + 160, 10 * 256 + 160 }, { 1 * 256 + 32, 1 * 256 + 32, 9 * 256 + 224 } };
+    struct tri b = { { 2 * 256 + 96, 10 * 256 + 160, 2 * 256 + 96 }, { 1 * 256 + 32, 9 * 256 + 224, 9 * 256 + 224 } };
+    long want = oracle_count(&a, 1) + oracle_count(&b, 1);
+    /* by hand: columns 2..10 and rows 1..9; on the edges, the left and top
+     * ones' samples are in, the right and bottom ones' out (Mesa: bottom in,
+     * top out) */
+    long by_hand = 0;
+    for (int py = 1; py <= 9; py++)
+        for (int px = 2; px <= 10; px++)
+            for (int s = 0; s < 4; s++) {
+                long sx = px * 256L + sample_x[s], sy = py * 256L + sample_y[s];
+                int in_x = sx >= 2 * 256 + 96 && sx < 10 * 256 + 160;
+                int in_y = bottom_rule ? sy >= 1 * 256 + 32 && sy < 9 * 256 + 224 : sy > 1 * 256 + 32 && sy <= 9 * 256 + 224;
+                by_hand += in_x && in_y;
+            }
+    CHECK_EQ_INT(by_hand, bottom_rule ? 289 : 288);
+    CHECK_EQ_INT(want, by_hand);
+    begin_count();
+    draw_tri(&a, 0);
+    draw_tri(&b, 0);
+    CHECK_COUNT(want);
+    begin_count();
+    draw_rect(2.375f, 1.125f, 10.625f, 9.875f, 0);
+    CHECK_COUNT(want);
+    /* a fan around a point on a sample: each sample once */
+    begin_count();
+    glBegin(GL_TRIANGLE_FAN);
+    glVertex2f(20.375f, 10.125f);
+    for (int k = 0; k <= 8; k++) {
+        static const float ring[9][2] = { { 4, 0 }, { 4, 4 }, { 0, 4 }, { -4, 4 }, { -4, 0 }, { -4, -4 }, { 0, -4 }, { 4, -4 }, { 4, 0 } };
+        glVertex2f(20.375f + ring[k][0], 10.125f + ring[k][1]);
+    }
+    glEnd();
+    CHECK_COUNT(8L * 8 * 4);
+    /* a sliver between the pixel centres still covers samples: the rows y
+     * 5.1 to 5.2 hold sample 0 (y 5.125) of every pixel it crosses */
+    begin_count();
+    draw_rect(4.0f, 5.1f, 12.0f, 5.2f, 0);
+    CHECK_COUNT(8);
+    glDisable(GL_MULTISAMPLE);
+    begin_count();
+    draw_rect(4.0f, 5.1f, 12.0f, 5.2f, 0);
+    CHECK_COUNT(0);
+    glEnable(GL_MULTISAMPLE);
+    unbind_ms_framebuffer();
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
+/* A draw large enough to be walked by every thread at once (8192 vertices
+ * and more): a grid of small triangles, many between the pixel centres. */
+static void test_large_draw(void)
+{
+    bind_ms_framebuffer();
+    glDisable(GL_DEPTH_TEST);
+    enum { N = 3000 };
+    static float v[N * 3][2];
+    long want = 0;
+    for (int i = 0; i < N; i++) {
+        struct tri t;
+        long cx = rnd(MW * 256L), cy = rnd(MH * 256L);
+        for (int k = 0; k < 3; k++) {
+            t.x[k] = cx + rnd(300) - 150;
+            t.y[k] = cy + rnd(300) - 150;
+            v[i * 3 + k][0] = (float)t.x[k] / 256.0f;
+            v[i * 3 + k][1] = (float)t.y[k] / 256.0f;
+        }
+        want += oracle_count(&t, 1);
+    }
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(2, GL_FLOAT, 0, v);
+    begin_count();
+    glDrawArrays(GL_TRIANGLES, 0, N * 3);
+    CHECK_COUNT(want);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    unbind_ms_framebuffer();
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
+/* ---- depth and stencil per sample ---- */
+
+static void test_depth_stencil(void)
+{
+    bind_ms_framebuffer();
+    const long all = 4L * MW * MH;
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    /* a plane at window depth 0.5, then one whose depth rises with x and
+     * meets it at x = 20.5, between sample columns: it passes at the
+     * samples left of there (columns 0..19, and samples 0 and 2 of
+     * column 20, at x offsets .375 and .125) */
+    draw_rect(0, 0, MW, MH, 0.0f); /* object z 0: window 0.5 */
+    glBegin(GL_QUADS); /* window z = 0.5 + (x - 20.5) / 128, object z = 1 - 2 window z */
+    glVertex3f(0, 0, 0.3203125f); glVertex3f(MW, 0, -0.6796875f);
+    glVertex3f(MW, MH, -0.6796875f); glVertex3f(0, MH, 0.3203125f);
+    glEnd();
+    begin_count();
+    glBegin(GL_QUADS);
+    glVertex3f(0, 0, 0.3203125f); glVertex3f(MW, 0, -0.6796875f);
+    glVertex3f(MW, MH, -0.6796875f); glVertex3f(0, MH, 0.3203125f);
+    glEnd();
+    CHECK_COUNT(0); /* LESS: equal depths do not pass */
+    glClear(GL_DEPTH_BUFFER_BIT);
+    draw_rect(0, 0, MW, MH, 0.0f);
+    begin_count();
+    glBegin(GL_QUADS);
+    glVertex3f(0, 0, 0.3203125f); glVertex3f(MW, 0, -0.6796875f);
+    glVertex3f(MW, MH, -0.6796875f); glVertex3f(0, MH, 0.3203125f);
+    glEnd();
+    CHECK_COUNT((20L * 4 + 2) * MH);
+    /* with MULTISAMPLE off every sample takes the centre's depth: columns 0..19 */
+    glDisable(GL_MULTISAMPLE);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    draw_rect(0, 0, MW, MH, 0.0f);
+    begin_count();
+    glBegin(GL_QUADS);
+    glVertex3f(0, 0, 0.3203125f); glVertex3f(MW, 0, -0.6796875f);
+    glVertex3f(MW, MH, -0.6796875f); glVertex3f(0, MH, 0.3203125f);
+    glEnd();
+    CHECK_COUNT(ILUMINA_OR_MESA(20L * 4 * MH, 20L * MH));
+    glEnable(GL_MULTISAMPLE);
+
+    /* glClear clears every sample, inside the scissor box */
+    glClearDepth(0.25);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(8, 4, 10, 6);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    begin_count();
+    draw_rect(0, 0, MW, MH, 0.0f); /* 0.5: passes where 1.0 was cleared */
+    CHECK_COUNT(4L * 10 * 6);
+    glClear(GL_DEPTH_BUFFER_BIT);
+
+    /* stencil per sample: a triangle's samples marked, then counted */
+    struct tri t = { { 5 * 256 + 17, 40 * 256 + 3, 22 * 256 + 200 }, { 3 * 256 + 9, 11 * 256 + 130, 29 * 256 + 77 } };
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    draw_tri(&t, 0);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glStencilFunc(GL_EQUAL, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    begin_count();
+    draw_rect(0, 0, MW, MH, 0.0f);
+    CHECK_COUNT(oracle_count(&t, 1));
+    glStencilFunc(GL_NOTEQUAL, 1, 0xff);
+    begin_count();
+    draw_rect(0, 0, MW, MH, 0.0f);
+    CHECK_COUNT(all - oracle_count(&t, 1));
+    /* glClear(STENCIL) clears every sample */
+    glClear(GL_STENCIL_BUFFER_BIT);
+    begin_count();
+    draw_rect(0, 0, MW, MH, 0.0f);
+    CHECK_COUNT(all);
+    /* glDrawPixels(GL_STENCIL_INDEX) writes every sample of its pixels */
+    GLubyte ones[6 * 3];
+    memset(ones, 1, sizeof ones);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glRasterPos2i(30, 20);
+    glDrawPixels(6, 3, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, ones);
+    CHECK_ERROR(GL_NO_ERROR);
+    glStencilFunc(GL_EQUAL, 1, 0xff);
+    begin_count();
+    draw_rect(0, 0, MW, MH, 0.0f);
+    CHECK_COUNT(ILUMINA_OR_MESA(4L * 6 * 3, 6L * 3));
+    glDisable(GL_STENCIL_TEST);
+    unbind_ms_framebuffer();
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
+/* ---- 4.1.3: sample coverage and alpha to coverage ---- */
+
+static long count_rect_alpha(float alpha)
+{
+    glColor4f(1, 1, 1, alpha);
+    begin_count();
+    draw_rect(0, 0, MW, MH, 0.0f);
+    return end_count();
+}
+
+static void test_sample_masks(void)
+{
+    bind_ms_framebuffer();
+    const long px = (long)MW * MH;
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_SAMPLE_COVERAGE);
+    static const struct { float value; GLboolean invert; long samples; } cov[] = {
+        { 1.0f, 0, 4 }, { 0.75f, 0, 3 }, { 0.5f, 0, 2 }, { 0.3f, 0, 1 }, { 0.2f, 0, 0 }, { 0.0f, 0, 0 },
+        { 0.5f, 1, 2 }, { 0.25f, 1, 3 }, { 1.0f, 1, 0 }, { 0.0f, 1, 4 }, { 0.99f, 0, 3 },
+    };
+    for (unsigned i = 0; i < sizeof cov / sizeof cov[0]; i++) {
+        glSampleCoverage(cov[i].value, cov[i].invert);
+        long got = count_rect_alpha(1.0f);
+        CHECK(got == cov[i].samples * px, "SAMPLE_COVERAGE_VALUE %g%s: %ld samples a pixel, expected %ld", cov[i].value,
+              cov[i].invert ? " inverted" : "", got / px, cov[i].samples);
+    }
+    /* the mask and its inverse are complementary: with depth, one pass
+     * each, every sample written once */
+    glEnable(GL_DEPTH_TEST);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glSampleCoverage(0.5f, GL_FALSE);
+    CHECK_ALPHA_COUNT(1.0f, 2 * px);
+    glSampleCoverage(0.5f, GL_TRUE);
+    CHECK_ALPHA_COUNT(1.0f, 2 * px); /* the other two samples: depth 1.0 there */
+    glDisable(GL_SAMPLE_COVERAGE);
+    CHECK_ALPHA_COUNT(1.0f, 0);      /* every sample at 0.5 now */
+    glDisable(GL_DEPTH_TEST);
+    glSampleCoverage(1.0f, GL_FALSE);
+
+    /* alpha to coverage: sample s kept where alpha > s / 4 */
+    glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    static const struct { float alpha; long samples; } a2c[] = {
+        { 1.0f, 4 }, { 0.8f, 4 }, { 0.75f, 3 }, { 0.6f, 3 }, { 0.5f, 2 }, { 0.3f, 2 }, { 0.25f, 1 }, { 0.1f, 1 }, { 0.0f, 0 },
+    };
+    for (unsigned i = 0; i < sizeof a2c / sizeof a2c[0]; i++) {
+        long got = count_rect_alpha(a2c[i].alpha);
+        CHECK(got == a2c[i].samples * px, "alpha %g to coverage: %ld samples a pixel, expected %ld", a2c[i].alpha,
+              got / px, a2c[i].samples);
+    }
+    /* with sample coverage too: the two masks ANDed */
+    glEnable(GL_SAMPLE_COVERAGE);
+    glSampleCoverage(0.5f, GL_TRUE); /* samples 2 and 3 */
+    CHECK_ALPHA_COUNT(0.6f, 1 * px); /* samples 0..2 and 2..3: sample 2 */
+    CHECK_ALPHA_COUNT(0.4f, 0);
+    glDisable(GL_SAMPLE_COVERAGE);
+    glSampleCoverage(1.0f, GL_FALSE);
+    /* MULTISAMPLE off: 4.1.3 does not apply */
+    glDisable(GL_MULTISAMPLE);
+    CHECK_ALPHA_COUNT(0.1f, ILUMINA_OR_MESA(4 * px, px));
+    glEnable(GL_MULTISAMPLE);
+    /* lines, points and pixel rectangles meet it too */
+    glColor4f(1, 1, 1, 0.3f);
+    begin_count();
+    glBegin(GL_POINTS);
+    glVertex2f(10.5f, 10.5f);
+    glEnd();
+    CHECK_COUNT(2);
+    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glColor4f(1, 1, 1, 1);
+    unbind_ms_framebuffer();
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
+/* ---- lines, points, bitmaps and pixel rectangles cover every sample of
+ * their pixels ---- */
+
+static void test_other_primitives(void)
+{
+    bind_ms_framebuffer();
+    glDisable(GL_DEPTH_TEST);
+    begin_count();
+    glBegin(GL_POINTS);
+    glVertex2f(3.5f, 4.5f);
+    glVertex2f(30.5f, 20.5f);
+    glEnd();
+    CHECK_COUNT(8);
+    CHECK_ERROR(GL_NO_ERROR);
+    begin_count();
+    glBegin(GL_LINES); /* x-major: one pixel a column, 20 columns */
+    glVertex2f(5.5f, 6.5f);
+    glVertex2f(25.5f, 9.5f);
+    glEnd();
+    CHECK_COUNT(ILUMINA_OR_MESA(4 * 20, 82));
+    CHECK_ERROR(GL_NO_ERROR);
+    static const GLubyte bits[2] = { 0xa5, 0xff }; /* 4 + 8 bits set */
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glRasterPos2i(10, 10);
+    begin_count();
+    glBitmap(8, 2, 0, 0, 0, 0, bits);
+    CHECK_COUNT(ILUMINA_OR_MESA(4 * 12, 12));
+    CHECK_ERROR(GL_NO_ERROR);
+    GLubyte img[5 * 4 * 4];
+    memset(img, 200, sizeof img);
+    glRasterPos2i(40, 2);
+    begin_count();
+    glDrawPixels(5, 4, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    CHECK_COUNT(ILUMINA_OR_MESA(4 * 20, 20));
+    CHECK_ERROR(GL_NO_ERROR);
+    unbind_ms_framebuffer();
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
 int main(void)
 {
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
@@ -284,6 +781,11 @@ int main(void)
     test_storage();
     test_completeness();
     test_state();
+    test_coverage();
+    test_large_draw();
+    test_depth_stencil();
+    test_sample_masks();
+    test_other_primitives();
     OSMesaDestroyContext(ctx);
 #ifdef MS_MESA
     return check_finish("multisample (Mesa)");
