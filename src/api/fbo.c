@@ -347,6 +347,14 @@ int fbo_draw_error(struct il_context *ctx) { return incomplete_error(ctx, 0); }
 
 int fbo_read_error(struct il_context *ctx) { return incomplete_error(ctx, 1); }
 
+int fbo_read_multisample_error(struct il_context *ctx)
+{
+    if (!ctx->read_fb->samples) /* framebuffer 0, single-sampled or incomplete objects */
+        return 0;
+    il_error(ctx, GL_INVALID_OPERATION);
+    return 1;
+}
+
 void fbo_texture_changed(struct il_context *ctx)
 {
     if (ctx->draw_fb->name || ctx->read_fb->name)

@@ -71,6 +71,11 @@ GLenum fbo_status(struct il_context *ctx, struct il_framebuffer *fb);
  * new storage). */
 int fbo_draw_error(struct il_context *ctx);
 int fbo_read_error(struct il_context *ctx);
+/* glReadPixels, glCopyPixels and glCopyTex[Sub]Image read pixels of the
+ * read framebuffer, which cannot be multisampled (GL 3.0 4.3.2, 4.3.3,
+ * 3.8.2: its samples are resolved by glBlitFramebuffer): 1, with
+ * INVALID_OPERATION recorded, when it is (after fbo_read_error). */
+int fbo_read_multisample_error(struct il_context *ctx);
 
 /* texture_image.c: a texture image got new storage; texture_object.c: t
  * is deleted (detached from the bound framebuffers, 4.4.2.3's rule). */

@@ -448,7 +448,7 @@ void il_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    if (fbo_draw_error(ctx) || fbo_read_error(ctx))
+    if (fbo_draw_error(ctx) || fbo_read_error(ctx) || fbo_read_multisample_error(ctx))
         return;
     const struct il_planes *fb = &ctx->read_planes;
     if ((type == GL_DEPTH && !fb->depth) || (type == GL_STENCIL && !fb->stencil) ||

@@ -170,7 +170,7 @@ void il_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum for
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    if (fbo_read_error(ctx))
+    if (fbo_read_error(ctx) || fbo_read_multisample_error(ctx))
         return;
     const struct il_planes *fb = &ctx->read_planes;
     if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil) ||

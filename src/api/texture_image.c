@@ -607,7 +607,7 @@ static float *read_rect(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLs
  * buffer (INVALID_OPERATION); NULL with the error recorded. */
 static float *read_for_copy(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLsizei h, int depth)
 {
-    if (fbo_read_error(ctx)) /* an incomplete framebuffer object */
+    if (fbo_read_error(ctx) || fbo_read_multisample_error(ctx)) /* an incomplete or a multisampled object */
         return NULL;
     if (depth && !ctx->read_planes.depth) {
         il_error(ctx, GL_INVALID_OPERATION);

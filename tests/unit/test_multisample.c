@@ -771,6 +771,62 @@ static void test_other_primitives(void)
     CHECK_ERROR(GL_NO_ERROR);
 }
 
+/* ---- reading a multisampled framebuffer: INVALID_OPERATION (GL 3.0
+ * 4.3.2, 4.3.3, 3.8.2); copying into one is drawing ---- */
+
+static void test_reads(void)
+{
+    bind_ms_framebuffer();
+    GLubyte px[4 * 4 * 4] = { 0 };
+    glReadPixels(0, 0, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    glReadPixels(0, 0, 2, 2, GL_DEPTH_COMPONENT, GL_FLOAT, px);
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    glReadPixels(0, 0, 2, 2, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, px);
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    glRasterPos2i(10, 10);
+    glCopyPixels(0, 0, 2, 2, GL_COLOR);
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    glCopyPixels(0, 0, 2, 2, GL_DEPTH);
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    glCopyPixels(0, 0, 2, 2, GL_STENCIL);
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    GLuint tex;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    GLubyte texels[4 * 4 * 4];
+    memset(texels, 77, sizeof texels);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glCopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 0, 0, 2, 2, 0);
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, 2, 2);
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    GLint w = 0;
+    glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+    CHECK_EQ_INT(w, 4); /* the image as it was */
+    /* only the read framebuffer counts: reading the window while drawing here */
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadPixels(0, 0, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK_ERROR(GL_NO_ERROR);
+    glDisable(GL_DEPTH_TEST);
+    begin_count();
+    glCopyPixels(0, 0, 3, 2, GL_COLOR); /* from the window into every sample here */
+    CHECK_COUNT(ILUMINA_OR_MESA(4 * 6, 6));
+    CHECK_ERROR(GL_NO_ERROR);
+    glCopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, 2, 2);
+    CHECK_ERROR(GL_NO_ERROR);
+    /* and reading here while drawing to the window */
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fb);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    glReadPixels(0, 0, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    glCopyPixels(0, 0, 2, 2, GL_COLOR);
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    glDeleteTextures(1, &tex);
+    unbind_ms_framebuffer();
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
 int main(void)
 {
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
@@ -786,6 +842,7 @@ int main(void)
     test_depth_stencil();
     test_sample_masks();
     test_other_primitives();
+    test_reads();
     OSMesaDestroyContext(ctx);
 #ifdef MS_MESA
     return check_finish("multisample (Mesa)");
