@@ -74,6 +74,15 @@ static void planes_take(struct il_planes *p, const struct il_framebuffer *fb, co
     p->stencil_sample = fb->samples ? pixels : 0;
 }
 
+/* Each sample's planes of the draw planes, for the fragments of a
+ * multisampled framebuffer (single-sampled ones: the draw planes four
+ * times, the strides being 0). */
+static void samples_take(struct il_context *ctx)
+{
+    for (int s = 0; s < IL_MAX_SAMPLES; s++)
+        fb_sample_planes(&ctx->draw_planes, s, &ctx->draw_samples[s]);
+}
+
 /* An object's colour plane a DRAW_BUFFER or READ_BUFFER names, or NULL. */
 static const struct il_plane *attachment_plane(const struct il_framebuffer *fb, GLenum mode)
 {
@@ -96,6 +105,7 @@ void framebuffer_select(struct il_context *ctx)
         if (rfb->name)
             planes_take(&ctx->read_planes, rfb, r ? r : &rfb->color[0], r ? r->data : NULL, NULL);
         if (dfb->name && rfb->name) {
+            samples_take(ctx);
             ctx->new_state |= IL_NEW_RASTER;
             return;
         }
@@ -111,6 +121,7 @@ void framebuffer_select(struct il_context *ctx)
         const struct il_plane *source = plane_of(rfb, read > 0 ? read : BUF_FRONT);
         planes_take(&ctx->read_planes, rfb, source, source->data, NULL);
     }
+    samples_take(ctx);
     ctx->new_state |= IL_NEW_RASTER; /* the window systems call it too, with triangles queued */
 }
 

@@ -245,13 +245,12 @@ static inline int fragment_alpha_passes(const struct il_context *ctx, const doub
     return pass;
 }
 
-/* 4.1.5 - 4.1.10 in planes fb (the draw planes, or one sample's): the
- * stencil and depth tests at depth z, then blending or the logic op and
- * the masked writes of colour c. FRAGMENT_PASSED and FRAGMENT_WRITTEN. */
-static inline int fragment_tail(struct il_context *ctx, const struct il_planes *fb, int x, int y, double z,
-                                const double c[4], struct ilumina_fragment *rec)
+/* 4.1.5 - 4.1.7 in planes fb (the draw planes, or one sample's): the
+ * stencil and depth tests at depth z, with their stencil operations and
+ * the depth write. 1 if the fragment passed the depth test. */
+static inline int fragment_tests(struct il_context *ctx, const struct il_planes *fb, int x, int y, double z,
+                                 struct ilumina_fragment *rec)
 {
-    const struct il_color_buffer_group *cg = &ctx->s.color;
     /* 4.1.5: with no stencil buffer the test always passes and nothing is written */
     const struct il_stencil_group *st = &ctx->s.stencil;
     uint8_t *sp = st->test && fb->stencil ? &fb->stencil[(size_t)y * (size_t)fb->width + (size_t)x] : NULL;
@@ -287,7 +286,18 @@ static inline int fragment_tail(struct il_context *ctx, const struct il_planes *
     }
     if (sp && !rec)
         stencil_apply(ctx, sp, st->zpass);
+    return 1;
+}
 
+/* 4.1.5 - 4.1.10 in planes fb: fragment_tests, then blending or the logic
+ * op and the masked writes of colour c. FRAGMENT_PASSED and
+ * FRAGMENT_WRITTEN. */
+static inline int fragment_tail(struct il_context *ctx, const struct il_planes *fb, int x, int y, double z,
+                                const double c[4], struct ilumina_fragment *rec)
+{
+    const struct il_color_buffer_group *cg = &ctx->s.color;
+    if (!fragment_tests(ctx, fb, x, y, z, rec))
+        return 0;
     /* 4.1.7: the fragment passed the depth test (whatever is written of it) */
     const GLboolean *m = cg->mask;
     if (!m[0] && !m[1] && !m[2] && !m[3])
@@ -359,14 +369,28 @@ int fragment_write_samples(struct il_context *ctx, int x, int y, unsigned mask, 
         mask = multisample_mask(ctx, c, mask);
     if (!mask || !fragment_alpha_passes(ctx, c, NULL))
         return 0;
-    const struct il_planes *fb = &ctx->draw_planes;
+    const struct il_color_buffer_group *cg = &ctx->s.color;
     int passed = 0;
+    if (cg->blend || cg->logic_op) { /* each sample's own destination */
+        for (int s = 0; s < IL_MAX_SAMPLES; s++)
+            if (mask & (1u << s))
+                passed += fragment_tail(ctx, &ctx->draw_samples[s], x, y, z[s], c, NULL) & FRAGMENT_PASSED;
+        return passed;
+    }
+    /* the same colour for every sample: packed once */
+    uint8_t px[IL_PIXEL_BYTES_MAX];
+    fb_pack_double(ctx->draw_planes.format, c, px);
+    const GLboolean *m = cg->mask;
+    const int writes = m[0] || m[1] || m[2] || m[3];
     for (int s = 0; s < IL_MAX_SAMPLES; s++) {
-        if (!(mask & (1u << s)))
+        const struct il_planes *one = &ctx->draw_samples[s];
+        if (!(mask & (1u << s)) || !fragment_tests(ctx, one, x, y, z[s], NULL))
             continue;
-        struct il_planes one;
-        fb_sample_planes(fb, s, &one);
-        passed += fragment_tail(ctx, &one, x, y, z[s], c, NULL) & FRAGMENT_PASSED;
+        passed++;
+        if (writes && one->color)
+            fb_write_buffer(one, one->color, x, y, px, m);
+        if (writes && one->color_also)
+            fb_write_buffer(one, one->color_also, x, y, px, m);
     }
     return passed;
 }
@@ -396,6 +420,20 @@ void fragment_write(struct il_context *ctx, int x, int y, double z, double fogc,
     int r = fragment_run(ctx, x, y, z, fogc, colors, NULL);
     if ((r & FRAGMENT_PASSED) && ctx->occlusion) /* on the calling thread alone: its counter is 0 */
         ctx->samples[0].n++;
+}
+
+int fragment_plain_samples(const struct il_context *ctx)
+{
+    const struct il_planes *fb = &ctx->draw_planes;
+    const struct il_color_buffer_group *cg = &ctx->s.color;
+    const struct il_lighting_group *lg = &ctx->s.lighting;
+    const struct il_multisample_group *ms = &ctx->s.multisample;
+    return fb->samples && !ctx->texturing && !ctx->s.fog.enabled && !ctx->s.fog.color_sum &&
+           !(lg->lighting && lg->color_control == GL_SEPARATE_SPECULAR_COLOR) && !cg->alpha_test &&
+           !(ctx->s.stencil.test && fb->stencil) && !cg->blend && !cg->logic_op &&
+           cg->mask[0] && cg->mask[1] && cg->mask[2] && cg->mask[3] && fb->color && !fb->color_also &&
+           (fb->format == IL_FMT_RGBA8 || fb->format == IL_FMT_BGRA8) &&
+           !(ms->multisample && (ms->alpha_to_coverage || ms->alpha_to_one || ms->coverage));
 }
 
 int fragment_plain(const struct il_context *ctx)

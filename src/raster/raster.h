@@ -78,6 +78,10 @@ struct il_raster_state {
      * each sample, 3.5.6), 1 with it off (the pixel centre's coverage,
      * every sample written); 0 single-sampled. Not plain either way. */
     int ms;
+    /* ... and the plain path's state but for that (fragment_plain's, and
+     * with MULTISAMPLE on none of 4.1.3's operations): each sample is only
+     * depth-tested and written, the colour packed once a pixel */
+    int ms_plain;
 };
 void raster_state_init(struct il_context *ctx, struct il_raster_state *rs);
 /* What the rasterizer reads of a vertex (il_sink.reads), as
@@ -140,6 +144,9 @@ int fragment_write_samples(struct il_context *ctx, int x, int y, unsigned mask, 
  * exactly what fragment_write would, with the colour packed beforehand by
  * fragment_pack_plain (once, for a constant colour). */
 int fragment_plain(const struct il_context *ctx);
+/* The same for a multisampled draw framebuffer, where fragment_plain is 0:
+ * also none of 4.1.3's operations (with MULTISAMPLE on). */
+int fragment_plain_samples(const struct il_context *ctx);
 /* The comparison of the alpha, stencil and depth tests: does value pass
  * against the stored (or reference) one? */
 static inline int fragment_compare(GLenum func, uint32_t value, uint32_t against)

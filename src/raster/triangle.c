@@ -114,6 +114,7 @@ void raster_state_init(struct il_context *ctx, struct il_raster_state *rs)
     rs->early_depth = !rs->plain && rs->depth_bits && !(ctx->s.stencil.test && fb->stencil);
     rs->samples = ctx->occlusion != NULL;
     rs->ms = fb->samples ? (ctx->s.multisample.multisample ? 2 : 1) : 0;
+    rs->ms_plain = rs->ms && fragment_plain_samples(ctx);
 }
 
 /* Returns how many of the span's fragments passed the depth test. */
@@ -493,6 +494,13 @@ static void draw_triangle_ms(struct il_context *ctx, const struct il_raster_stat
         oy[k] = per_sample ? RASTER_SAMPLE_Y[k] : ONE / 2;
     }
     const int positions = per_sample ? RASTER_SAMPLES : 1;
+    const int ms_plain = rs->ms_plain;
+    /* a constant colour on the plain path is packed once */
+    uint8_t packed[4] = { 0, 0, 0, 0 };
+    if (ms_plain && constant)
+        fragment_pack_plain(ctx, v0->color[0], packed);
+    const int64_t step[3] = { e0.a * ONE, e1.a * ONE, e2.a * ONE };
+    const double inv_area = ti.inv_area, zbase = v0->z + zoffset;
     uint64_t passed = 0;
     for (int64_t py = by0; py < by1; py++) {
         if (rows.count > 1 && raster_block_mod(py >> ROW_BLOCK_SHIFT, rows.count) != rows.index) {
@@ -511,44 +519,86 @@ static void draw_triangle_ms(struct il_context *ctx, const struct il_raster_stat
                 u1 = s1[k] > u1 ? s1[k] : u1;
             }
         }
+        if (u0 >= u1)
+            continue;
+        /* the edge values at the span's first pixel: at each position and at the centre */
+        int64_t wc[3];
+        for (int i = 0; i < 3; i++) {
+            for (int k = 0; k < positions; k++)
+                ws[k][i] += (u0 - bx0) * step[i];
+            wc[i] = es[i]->a * (u0 * ONE + ONE / 2) + es[i]->b * (py * ONE + ONE / 2) + es[i]->c;
+        }
+        const int row = rs->y_up ? (int)py : rs->height - 1 - (int)py;
         for (int64_t px = u0; px < u1; px++) {
+            if (px > u0)
+                for (int i = 0; i < 3; i++) {
+                    for (int k = 0; k < positions; k++)
+                        ws[k][i] += step[i];
+                    wc[i] += step[i];
+                }
             unsigned mask = 0;
             for (int k = 0; k < positions; k++)
-                if (px >= s0[k] && px < s1[k])
-                    mask |= 1u << k;
+                mask |= (unsigned)(px >= s0[k] && px < s1[k]) << k;
             if (!mask)
                 continue;
-            if (!per_sample)
-                mask = (1u << RASTER_SAMPLES) - 1;
             if (rs->stipple && !stipple_passes(ctx, px, py))
                 continue;
-            int64_t dx = px - bx0;
+            int first = 0;
+            while (!(mask & (1u << first)))
+                first++;
+            if (!per_sample)
+                mask = (1u << RASTER_SAMPLES) - 1;
             double z[RASTER_SAMPLES];
-            int first = -1;
-            for (int k = 0; k < RASTER_SAMPLES; k++) {
-                if (!(mask & (1u << k)))
+            for (int k = 0; k < RASTER_SAMPLES; k++)
+                if (mask & (1u << k)) {
+                    const int64_t *w = ws[per_sample ? k : 0];
+                    z[k] = il_clamp01(zbase + (double)w[1] * inv_area * dz1 + (double)w[2] * inv_area * dz2);
+                }
+            const size_t zi0 = (size_t)py * rs->width + (size_t)px;
+            if (ms_plain && rs->depth_bits) { /* the depth test per sample first, as the plain path does */
+                for (int k = 0; k < RASTER_SAMPLES; k++) {
+                    if (!(mask & (1u << k)))
+                        continue;
+                    double v = z[k] * rs->max + 0.5; /* fb_depth_fixed's value */
+                    uint32_t zi = v >= rs->max ? (uint32_t)rs->max : (uint32_t)v;
+                    void *d = ctx->draw_samples[k].depth;
+                    uint32_t stored = rs->depth_bits == 16 ? ((uint16_t *)d)[zi0] : ((uint32_t *)d)[zi0];
+                    if (!fragment_compare(rs->func, zi, stored)) {
+                        mask &= ~(1u << k);
+                        continue;
+                    }
+                    if (rs->mask) {
+                        if (rs->depth_bits == 16) ((uint16_t *)d)[zi0] = (uint16_t)zi;
+                        else ((uint32_t *)d)[zi0] = zi;
+                    }
+                }
+                if (!mask)
                     continue;
-                int kk = per_sample ? k : 0;
-                double l1 = (double)(ws[kk][1] + dx * es[1]->a * ONE) * ti.inv_area;
-                double l2 = (double)(ws[kk][2] + dx * es[2]->a * ONE) * ti.inv_area;
-                z[k] = il_clamp01(v0->z + l1 * dz1 + l2 * dz2 + zoffset);
-                if (first < 0)
-                    first = kk;
-            }
-            /* colour, texture and fog at the centre (or the first covered sample) */
-            int64_t cx = px * ONE + ONE / 2, cy = py * ONE + ONE / 2, wc[3];
-            for (int i = 0; i < 3; i++)
-                wc[i] = es[i]->a * cx + es[i]->b * cy + es[i]->c;
-            struct weights wt;
-            interp_weights(&ti, wc[0], wc[1], wc[2], &wt);
-            if (!(wt.r > 0.0 && wt.r <= DBL_MAX)) {
-                for (int i = 0; i < 3; i++)
-                    wc[i] = ws[first][i] + dx * es[i]->a * ONE;
-                interp_weights(&ti, wc[0], wc[1], wc[2], &wt);
             }
             float colors[2][4];
-            memcpy(colors, v0->color, sizeof colors);
-            interp_colors(&ti, &wt, colors);
+            struct weights wt;
+            if (!(ms_plain && constant)) {
+                /* colour, texture and fog at the centre (or the first covered sample) */
+                interp_weights(&ti, wc[0], wc[1], wc[2], &wt);
+                if (!(wt.r > 0.0 && wt.r <= DBL_MAX))
+                    interp_weights(&ti, ws[first][0], ws[first][1], ws[first][2], &wt);
+                memcpy(colors, v0->color, sizeof colors);
+                interp_colors(&ti, &wt, colors);
+            }
+            if (ms_plain) { /* packed once, written to the samples that passed */
+                uint8_t pk[4];
+                if (constant)
+                    memcpy(pk, packed, 4);
+                else
+                    fragment_pack_plain(ctx, colors[0], pk);
+                size_t at = ((size_t)row * rs->row_length + (size_t)px) * 4;
+                for (int k = 0; k < RASTER_SAMPLES; k++)
+                    if (mask & (1u << k)) {
+                        memcpy((uint8_t *)ctx->draw_samples[k].color + at, pk, 4);
+                        passed++;
+                    }
+                continue;
+            }
             if (texturing) {
                 struct il_texcoord tc[IL_MAX_TEXTURE_UNITS];
                 interp_texcoords(ctx, &ti, &wt, tc);

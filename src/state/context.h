@@ -632,6 +632,9 @@ struct il_context {
     struct il_framebuffer *draw_fb, *read_fb; /* an object's binding holds a reference (api/fbo.c) */
     struct il_renderbuffer *renderbuffer;    /* RENDERBUFFER_BINDING's object, or NULL (a reference) */
     struct il_planes draw_planes, read_planes;
+    /* a multisampled draw framebuffer's samples, each as single-sample
+     * planes (fb_sample_planes; framebuffer_select keeps them) */
+    struct il_planes draw_samples[IL_MAX_SAMPLES];
     GLboolean ever_current;                  /* viewport/scissor set on first bind */
     GLboolean doublebuffer;                  /* GL_DOUBLEBUFFER */
     const struct il_winsys *winsys;          /* NULL: nothing to do */

@@ -291,11 +291,10 @@ struct tri { long x[3], y[3]; }; /* in 1/256 pixel */
 
 /* Is the point (px, py) (1/256 units) inside: left of every edge of the
  * counter-clockwise triangle, or on an edge that is a left edge (going
- * down) or a top edge (horizontal, going left)? Mesa's llvmpipe, drawing
- * into a framebuffer object, takes a point on a horizontal edge for the
- * polygon above it instead (a bottom edge, going right): its top-left
- * rule is in memory order, where an object's row 0 is GL's bottom row
- * (docs/mesa-differences.md). */
+ * down) or a top edge (horizontal, going left)? Mesa's llvmpipe takes a
+ * point on a horizontal edge for the polygon above it instead (a bottom
+ * edge, going right), pixel centres as well as samples, in the window as
+ * in objects (docs/mesa-differences.md). */
 #ifdef MS_MESA
 static const int bottom_rule = 1;
 #else
