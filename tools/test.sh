@@ -47,7 +47,7 @@ for config in ${*:-release asan tsan fuzz}; do
     elif [ "$config" = tsan ]; then
         dir=build-tsan
         flags="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DILUMINA_TSAN=ON"
-        tests='^(paths|lists|raster|fork|stress|determinism|occlusion|osmesa|threads|glx_threads|explain)$'
+        tests='^(paths|lists|raster|fork|stress|determinism|occlusion|osmesa|threads|glx_threads|explain|multisample_threads3)$'
     elif [ "$config" = fuzz ]; then
         dir=build-fuzz
         flags="-DCMAKE_BUILD_TYPE=RelWithDebInfo -DILUMINA_FUZZ=ON -DCMAKE_C_COMPILER=clang"

@@ -753,14 +753,15 @@ static void fz_attach_texture(struct fz *f)
 }
 static void call_glBindFramebuffer(struct fz *f)
 {
-    if (fz_fb_scenario(f)) { /* a colour and a depth-stencil renderbuffer of one size */
+    if (fz_fb_scenario(f)) { /* a colour and a depth-stencil renderbuffer of one size, a third multisampled */
         GLuint c = 7 + fz_byte(f) % 2, d = 9;
         GLsizei w = 1 + (GLsizei)(fz_byte(f) % 96), h = 1 + (GLsizei)(fz_byte(f) % 96);
+        GLsizei samples = fz_byte(f) % 3 == 0 ? 4 : 0;
         glBindRenderbuffer(GL_RENDERBUFFER, c);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c);
         glBindRenderbuffer(GL_RENDERBUFFER, d);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, w, h);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, d);
         return;
     }
