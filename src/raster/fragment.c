@@ -377,20 +377,31 @@ int fragment_write_samples(struct il_context *ctx, int x, int y, unsigned mask, 
                 passed += fragment_tail(ctx, &ctx->draw_samples[s], x, y, z[s], c, NULL) & FRAGMENT_PASSED;
         return passed;
     }
-    /* the same colour for every sample: packed once */
+    /* the same colour for every sample: packed once, and with every
+     * component written, stored as it is */
+    const struct il_planes *fb = &ctx->draw_planes;
     uint8_t px[IL_PIXEL_BYTES_MAX];
-    fb_pack_double(ctx->draw_planes.format, c, px);
+    fb_pack_double(fb->format, c, px);
     const GLboolean *m = cg->mask;
-    const int writes = m[0] || m[1] || m[2] || m[3];
+    const int writes = m[0] || m[1] || m[2] || m[3], whole = m[0] && m[1] && m[2] && m[3];
+    const size_t bpp = (size_t)fb_bytes_per_pixel(fb->format);
+    const size_t at = ((size_t)(fb->y_up ? y : fb->height - 1 - y) * (size_t)fb->row_length + (size_t)x) * bpp;
     for (int s = 0; s < IL_MAX_SAMPLES; s++) {
         const struct il_planes *one = &ctx->draw_samples[s];
         if (!(mask & (1u << s)) || !fragment_tests(ctx, one, x, y, z[s], NULL))
             continue;
         passed++;
-        if (writes && one->color)
-            fb_write_buffer(one, one->color, x, y, px, m);
-        if (writes && one->color_also)
-            fb_write_buffer(one, one->color_also, x, y, px, m);
+        if (!writes)
+            continue;
+        void *bufs[2] = { one->color, one->color_also };
+        for (int b = 0; b < 2; b++) {
+            if (!bufs[b])
+                continue;
+            if (whole)
+                memcpy((uint8_t *)bufs[b] + at, px, bpp);
+            else
+                fb_write_buffer(one, bufs[b], x, y, px, m);
+        }
     }
     return passed;
 }
