@@ -478,6 +478,7 @@ target_link_libraries(test_multisample PRIVATE ilumina m)
 foreach(n 1 2 3 5)
   add_test(NAME multisample_threads${n} COMMAND test_multisample)
   set_tests_properties(multisample_threads${n} PROPERTIES ENVIRONMENT "ILUMINA_THREADS=${n}")
+endforeach()
 # glBlitFramebuffer against the test's own oracle, at two thread counts
 add_executable(test_blit unit/test_blit.c)
 target_link_libraries(test_blit PRIVATE ilumina m)

@@ -1,5 +1,5 @@
-/* blit.c: glBlitFramebuffer and its alias glBlitFramebufferEXT, for
- * single-sampled framebuffers: EXT_framebuffer_blit (its addition to
+/* blit.c: glBlitFramebuffer and its alias glBlitFramebufferEXT:
+ * EXT_framebuffer_blit (its addition to
  * 4.3.3, "BlitFramebufferEXT transfers a rectangle of pixel values...",
  * and its Errors), GL 3.0's 4.3.3 "Copying Pixels" (Blitting Pixel
  * Rectangles), whose text ARB_framebuffer_object gives under the name
@@ -251,28 +251,26 @@ static void source_free(struct source *s)
  * there before the blit; otherwise the read planes are read in place.
  *
  * Multisampled read framebuffers (EXT_framebuffer_multisample, GL 3.0
- * 4.3.3) are read here and nowhere else. Such a source must always be
- * copied, and this function must then resolve it: each copied colour
- * pixel the average of its samples (each sample read as [0, 1] values by
- * fb_read_buffer_double, summed in sample order in double, divided by the
- * sample count, then stored in the copy's format, or the copy made in a
- * float format so that the average is rounded once, by the destination's
- * packing), each depth and stencil pixel one sample's value (GL 3.0 says
- * only that the samples are "converted to a single sample"; sample 0, as
- * Mesa's llvmpipe does). Its errors belong in il_glBlitFramebuffer's
- * validation, at the place marked there. A multisampled draw framebuffer
- * instead needs the writes (put_pixels) to store each value in every
- * sample of the destination pixel ("replicated in each of the destination
- * samples"). */
-static int blit_read_source(const struct il_context *ctx, GLbitfield mask, const struct axis *ax,
-                            const struct axis *ay, struct source *s)
+ * 4.3.3) are read here and nowhere else (r is then the read planes, with
+ * samples; or one sample's planes, when r and d both are multisampled and
+ * il_glBlitFramebuffer copies sample by sample). Such a source is always
+ * copied, and resolved: each copied colour pixel the average of its
+ * samples (each sample read as [0, 1] values by fb_read_buffer_double,
+ * clamped, summed in sample order in double, divided by the sample count),
+ * kept in a float copy (RGBA32F) so that the destination's packing rounds
+ * it once; each depth and stencil pixel sample 0's value (GL 3.0 says only
+ * that the samples are "converted to a single sample"; sample 0, as Mesa's
+ * llvmpipe does). A multisampled draw framebuffer is written sample by
+ * sample (il_glBlitFramebuffer calls put_pixels with each sample's planes:
+ * "replicated in each of the destination samples"). */
+static int blit_read_source(const struct il_planes *r, const struct il_planes *d, GLbitfield mask,
+                            const struct axis *ax, const struct axis *ay, struct source *s)
 {
-    const struct il_planes *r = &ctx->read_planes, *d = &ctx->draw_planes;
     memset(s, 0, sizeof *s);
     int alias = ((mask & GL_COLOR_BUFFER_BIT) && (r->color == d->color || r->color == d->color_also)) ||
                 ((mask & GL_DEPTH_BUFFER_BIT) && r->depth == d->depth) ||
                 ((mask & GL_STENCIL_BUFFER_BIT) && r->stencil == d->stencil);
-    if (!alias) {
+    if (!alias && !r->samples) {
         s->p = *r;
         s->col = ax->used;
         s->row = ay->used;
@@ -287,7 +285,10 @@ static int blit_read_source(const struct il_context *ctx, GLbitfield mask, const
     s->p.color = s->p.color_also = NULL;
     s->p.depth = NULL;
     s->p.stencil = NULL;
-    size_t bpp = (size_t)fb_bytes_per_pixel(r->format), zb = r->depth_bits == 16 ? 2 : 4;
+    if (r->samples) /* the resolve: each pixel's average, kept as floats until the destination packs it */
+        s->p.format = IL_FMT_RGBA32F;
+    s->p.samples = 0;
+    size_t bpp = (size_t)fb_bytes_per_pixel(s->p.format), zb = r->depth_bits == 16 ? 2 : 4;
     int failed = 0;
     if (mask & GL_COLOR_BUFFER_BIT) failed |= !(s->copy_color = malloc(n * bpp + 1));
     if (mask & GL_DEPTH_BUFFER_BIT) failed |= !(s->copy_depth = malloc(n * zb + 1));
@@ -303,7 +304,20 @@ static int blit_read_source(const struct il_context *ctx, GLbitfield mask, const
         int y = ay->used[j];
         for (int i = 0; i < w; i++) {
             int x = ax->used[i];
-            if (s->copy_color)
+            if (s->copy_color && r->samples) { /* the samples summed in order, then divided */
+                double sum[4] = { 0, 0, 0, 0 };
+                for (int k = 0; k < r->samples; k++) {
+                    struct il_planes one;
+                    double c[4];
+                    fb_sample_planes(r, k, &one);
+                    fb_read_buffer_double(&one, one.color, x, y, c);
+                    for (int q = 0; q < 4; q++)
+                        sum[q] += il_clamp01(c[q]);
+                }
+                float *o = (float *)fb_address(&s->p, s->copy_color, i, j);
+                for (int q = 0; q < 4; q++)
+                    o[q] = (float)(sum[q] / r->samples);
+            } else if (s->copy_color)
                 memcpy(fb_address(&s->p, s->copy_color, i, j), fb_address(r, r->color, x, y), bpp);
             if (s->copy_depth)
                 fb_depth_put(&s->p, i, j, fb_depth_get(r, x, y));
@@ -355,10 +369,9 @@ static void blit_color(const struct source *s, enum il_pixel_format to, int raw,
 
 /* Every destination pixel of the axes: colour into every drawn buffer,
  * depth and stencil as stored. No mask, test or blending applies. */
-static void put_pixels(struct il_context *ctx, GLbitfield mask, const struct source *s, const struct axis *ax,
-                       const struct axis *ay, int linear)
+static void put_pixels(struct il_context *ctx, const struct il_planes *d, GLbitfield mask, const struct source *s,
+                       const struct axis *ax, const struct axis *ay, int linear)
 {
-    const struct il_planes *d = &ctx->draw_planes;
     static const GLboolean all[4] = { GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE };
     int raw = !linear && s->p.format == d->format;
     size_t bpp = (size_t)fb_bytes_per_pixel(d->format);
@@ -424,11 +437,22 @@ void il_glBlitFramebuffer(GLint sx0, GLint sy0, GLint sx1, GLint sy1, GLint dx0,
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
-    /* Multisampled framebuffers' errors go here (Mesa's order): SAMPLES of
-     * a multisampled read and a multisampled draw framebuffer differing,
-     * and with either multisampled, rectangles of different sizes
-     * (|X1 - X0| or |Y1 - Y0|), are INVALID_OPERATION (GL 3.0 4.3.3). */
+    /* Multisampled framebuffers (Mesa's order): SAMPLES of a multisampled
+     * read and a multisampled draw framebuffer differing, and with either
+     * multisampled, rectangles of different sizes (|X1 - X0| or |Y1 - Y0|)
+     * or, for colour, read and draw buffers of different formats, are
+     * INVALID_OPERATION (GL 3.0 4.3.3, ARB_framebuffer_object) */
     const struct il_planes *r = &ctx->read_planes, *d = &ctx->draw_planes;
+    if (r->samples || d->samples) {
+        long long aw = (long long)sx1 - sx0, ah = (long long)sy1 - sy0, bw = (long long)dx1 - dx0,
+                  bh = (long long)dy1 - dy0;
+        if ((r->samples && d->samples && r->samples != d->samples) || (aw < 0 ? -aw : aw) != (bw < 0 ? -bw : bw) ||
+            (ah < 0 ? -ah : ah) != (bh < 0 ? -bh : bh) ||
+            ((mask & GL_COLOR_BUFFER_BIT) && r->color && (d->color || d->color_also) && r->format != d->format)) {
+            il_error(ctx, GL_INVALID_OPERATION);
+            return;
+        }
+    }
     /* a buffer either framebuffer lacks: its bit is silently ignored */
     if (!r->color || (!d->color && !d->color_also))
         mask &= ~(GLbitfield)GL_COLOR_BUFFER_BIT;
@@ -456,10 +480,22 @@ void il_glBlitFramebuffer(GLint sx0, GLint sy0, GLint sx1, GLint sy1, GLint dx0,
     int ok = axis_map(&ax, sx0, sx1, dx0, dx1, r->width, clip.x0, clip.x1, linear);
     ok = axis_map(&ay, sy0, sy1, dy0, dy1, r->height, clip.y0, clip.y1, linear) && ok;
     if (ok && ax.n > 0 && ay.n > 0) {
-        ok = blit_read_source(ctx, mask, &ax, &ay, &s);
-        if (ok) {
-            put_pixels(ctx, mask, &s, &ax, &ay, linear);
-            source_free(&s);
+        /* a multisampled source into a single-sampled destination is
+         * resolved (blit_read_source); into a multisampled one (of as many
+         * samples) it is copied sample by sample; a single-sampled source
+         * is written to every sample of a multisampled destination */
+        int both = r->samples && d->samples;
+        for (int k = 0; k < (d->samples ? d->samples : 1) && ok; k++) {
+            struct il_planes from = *r, to = *d;
+            if (both)
+                fb_sample_planes(r, k, &from);
+            if (d->samples)
+                fb_sample_planes(d, k, &to);
+            ok = blit_read_source(&from, &to, mask, &ax, &ay, &s);
+            if (ok) {
+                put_pixels(ctx, &to, mask, &s, &ax, &ay, linear);
+                source_free(&s);
+            }
         }
     }
     axis_free(&ax);

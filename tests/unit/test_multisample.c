@@ -826,6 +826,153 @@ static void test_reads(void)
     CHECK_ERROR(GL_NO_ERROR);
 }
 
+/* ---- the resolve by glBlitFramebuffer (GL 3.0 4.3.3, EXT_framebuffer_
+ * multisample): each pixel the average of its samples; depth and stencil
+ * one sample's (sample 0's, here and on llvmpipe) ---- */
+
+static GLuint ss_fb, ss_color, ss_depth;
+
+static void make_single_framebuffer(GLenum color_format)
+{
+    ss_color = renderbuffer_ms(0, color_format, MW, MH);
+    ss_depth = renderbuffer_ms(0, GL_DEPTH24_STENCIL8, MW, MH);
+    glGenFramebuffers(1, &ss_fb);
+    glBindFramebuffer(GL_FRAMEBUFFER, ss_fb);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, ss_color);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, ss_depth);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT, GL_RENDERBUFFER, ss_depth);
+    CHECK_EQ_INT(status(), GL_FRAMEBUFFER_COMPLETE);
+    glClearColor(0.1f, 0.1f, 0.1f, 0.1f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glClearColor(0, 0, 0, 0);
+}
+
+static void free_single_framebuffer(void)
+{
+    glDeleteFramebuffers(1, &ss_fb);
+    GLuint rbs[2] = { ss_color, ss_depth };
+    glDeleteRenderbuffers(2, rbs);
+}
+
+/* ms_fb resolved into ss_fb, read back; ms_fb bound again */
+static void resolve_and_read(GLbitfield mask, GLenum filter, GLubyte *px, GLfloat *z)
+{
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fb);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ss_fb);
+    glBlitFramebuffer(0, 0, MW, MH, 0, 0, MW, MH, mask, filter);
+    CHECK_ERROR(GL_NO_ERROR);
+    glBindFramebuffer(GL_FRAMEBUFFER, ss_fb);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    if (px)
+        glReadPixels(0, 0, MW, MH, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    if (z)
+        glReadPixels(0, 0, MW, MH, GL_DEPTH_COMPONENT, GL_FLOAT, z);
+    glBindFramebuffer(GL_FRAMEBUFFER, ms_fb);
+}
+
+static void test_resolve(void)
+{
+    bind_ms_framebuffer();
+    make_single_framebuffer(GL_RGBA8);
+    glBindFramebuffer(GL_FRAMEBUFFER, ms_fb);
+    glDisable(GL_DEPTH_TEST);
+    static GLubyte px[MW * MH * 4];
+    static GLfloat z[MW * MH];
+    /* a flat colour over a triangle's samples: each channel stored as v
+     * (255, 128, 64, 255), the pixel round(v n / 4) for n samples covered */
+    struct tri t = { { 3 * 256 + 40, 57 * 256 + 11, 21 * 256 + 133 }, { 2 * 256 + 77, 9 * 256 + 200, 30 * 256 + 5 } };
+    glColor4f(1.0f, 0.5f, 0.25f, 1.0f);
+    draw_tri(&t, 0);
+    for (int pass = 0; pass < 2; pass++) {
+        resolve_and_read(GL_COLOR_BUFFER_BIT, pass ? GL_LINEAR : GL_NEAREST, px, NULL);
+        int bad = 0, partial = 0;
+        for (int y = 0; y < MH; y++)
+            for (int x = 0; x < MW; x++) {
+                int n = 0;
+                for (int s = 0; s < 4; s++)
+                    n += inside(&t, x * 256L + sample_x[s], y * 256L + sample_y[s]);
+                partial += n > 0 && n < 4;
+                static const int v[4] = { 255, 128, 64, 255 };
+                for (int k = 0; k < 4; k++) {
+                    int want = (int)floor(v[k] * n / 4.0 + 0.5), got = px[4 * (y * MW + x) + k];
+                    if (abs(got - want) > ILUMINA_OR_MESA(0, 1) && bad++ < 5)
+                        fprintf(stderr, "resolved pixel (%d, %d)[%d]: %d, expected %d (%d samples)\n", x, y, k, got, want, n);
+                }
+            }
+        CHECK(bad == 0, "%d resolved components differ from the samples' average", bad);
+        CHECK(partial > 50, "only %d pixels partly covered", partial);
+    }
+    /* depth: sample 0's. The plane rises with x: window z 0.5 + (x - 20.5) / 128 */
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    glBegin(GL_QUADS);
+    glVertex3f(0, 0, 0.3203125f); glVertex3f(MW, 0, -0.6796875f);
+    glVertex3f(MW, MH, -0.6796875f); glVertex3f(0, MH, 0.3203125f);
+    glEnd();
+    glDepthFunc(GL_LESS);
+    glDisable(GL_DEPTH_TEST);
+    resolve_and_read(GL_DEPTH_BUFFER_BIT, GL_NEAREST, NULL, z);
+    int bad = 0;
+    for (int y = 0; y < MH; y++)
+        for (int x = 0; x < MW; x++) {
+            double want = 0.5 + (x + 0.375 - 20.5) / 128.0;
+            if (fabs(z[y * MW + x] - want) > 2e-6 && bad++ < 5)
+                fprintf(stderr, "resolved depth (%d, %d): %.9g, expected sample 0's %.9g\n", x, y, z[y * MW + x], want);
+        }
+    CHECK(bad == 0, "%d resolved depths are not sample 0's", bad);
+
+    /* a single-sampled source into every sample of a multisampled destination */
+    glBindFramebuffer(GL_FRAMEBUFFER, ss_fb);
+    glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glClearColor(0, 0, 0, 0);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, ss_fb);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ms_fb);
+    glBlitFramebuffer(0, 0, MW, MH, 0, 0, MW, MH, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    CHECK_ERROR(GL_NO_ERROR);
+    glBindFramebuffer(GL_FRAMEBUFFER, ss_fb);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBindFramebuffer(GL_FRAMEBUFFER, ms_fb);
+    resolve_and_read(GL_COLOR_BUFFER_BIT, GL_NEAREST, px, NULL);
+    bad = 0;
+    for (int i = 0; i < MW * MH; i++)
+        bad += abs(px[4 * i] - 51) > 0 || abs(px[4 * i + 1] - 102) > 0 || abs(px[4 * i + 2] - 153) > 0 ||
+               abs(px[4 * i + 3] - 204) > 0;
+    CHECK(bad == 0, "%d pixels of a colour replicated in every sample, then resolved, are not that colour", bad);
+
+    /* the errors, each changing nothing */
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fb);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ss_fb);
+    glBlitFramebuffer(0, 0, MW, MH, 0, 0, MW / 2, MH, GL_COLOR_BUFFER_BIT, GL_NEAREST); /* scaled */
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    glBlitFramebuffer(0, 0, 8, 8, 0, 0, 8, 9, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    glBlitFramebuffer(0, 0, 8, 8, 4, 4, 12, 12, GL_COLOR_BUFFER_BIT, GL_NEAREST); /* offset, the same size: fine */
+    CHECK_ERROR(GL_NO_ERROR);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+    free_single_framebuffer();
+    make_single_framebuffer(GL_RGB8); /* another format */
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fb);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ss_fb);
+    glBlitFramebuffer(0, 0, MW, MH, 0, 0, MW, MH, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    CHECK_ERROR(ILUMINA_OR_MESA(GL_INVALID_OPERATION, GL_NO_ERROR)); /* Mesa resolves RGBA8 into RGB8 */
+    glBlitFramebuffer(0, 0, MW, MH, 0, 0, MW, MH, GL_DEPTH_BUFFER_BIT, GL_NEAREST); /* depth alone: fine */
+    CHECK_ERROR(GL_NO_ERROR);
+    /* multisampled into multisampled, as many samples: copied sample by sample */
+    GLuint c2 = renderbuffer_ms(4, GL_RGBA8, MW, MH), fb2;
+    glGenFramebuffers(1, &fb2);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fb2);
+    glFramebufferRenderbuffer(GL_DRAW_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c2);
+    glBlitFramebuffer(0, 0, MW, MH, 0, 0, MW, MH, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    CHECK_ERROR(GL_NO_ERROR);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glDeleteFramebuffers(1, &fb2);
+    glDeleteRenderbuffers(1, &c2);
+    free_single_framebuffer();
+    unbind_ms_framebuffer();
+    CHECK_ERROR(GL_NO_ERROR);
+}
+
 int main(void)
 {
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
@@ -842,6 +989,7 @@ int main(void)
     test_sample_masks();
     test_other_primitives();
     test_reads();
+    test_resolve();
     OSMesaDestroyContext(ctx);
 #ifdef MS_MESA
     return check_finish("multisample (Mesa)");
