@@ -311,6 +311,17 @@ if(TARGET probe_mesa)
   target_compile_definitions(blit_mesa PRIVATE BLIT_MESA)
   add_test(NAME blit_mesa COMMAND blit_mesa mesa)
   set_tests_properties(blit_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
+  # lit scenes drawn 4x multisampled and resolved, on both, held to the scenes' bounds
+  add_executable(ms_scenes_ilumina diff/ms_scenes.c)
+  target_link_libraries(ms_scenes_ilumina PRIVATE ilumina m)
+  add_executable(ms_scenes_mesa diff/ms_scenes.c)
+  target_include_directories(ms_scenes_mesa PRIVATE ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
+  target_link_libraries(ms_scenes_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
+  add_test(NAME multisample_images
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/diff/images.sh $<TARGET_FILE:ms_scenes_ilumina>
+                   $<TARGET_FILE:ms_scenes_mesa> $<TARGET_FILE:scenecmp>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/diff/known-differences.txt)
+  set_tests_properties(multisample_images PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
   # the same scenes, byte for byte, at every thread count and SIMD level
   add_test(NAME determinism COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/diff/determinism.sh
            $<TARGET_FILE:scenes_ilumina> $<TARGET_FILE:simd_level>)
