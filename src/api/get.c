@@ -450,13 +450,13 @@ const GLubyte *il_glGetString(GLenum name)
     case GL_VERSION: /* api/version.h says which and why */
         return (const GLubyte *)(IL_GL_VERSION_STRING " ilumina " ILUMINA_VERSION_STRING);
     case GL_EXTENSIONS: /* exactly what is implemented, entry points included */
-        return (const GLubyte *)"GL_ARB_clip_control GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_occlusion_query GL_ARB_point_parameters "
+        return (const GLubyte *)"GL_ARB_clip_control GL_ARB_depth_texture GL_ARB_multisample GL_ARB_multitexture GL_ARB_occlusion_query GL_ARB_point_parameters "
                                 "GL_ARB_provoking_vertex GL_ARB_shadow GL_ARB_texture_border_clamp "
                                 "GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine "
                                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
                                 "GL_ARB_texture_mirrored_repeat GL_ARB_texture_non_power_of_two GL_ARB_transpose_matrix GL_ARB_vertex_buffer_object GL_ARB_window_pos "
                                 "GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_equation_separate GL_EXT_blend_func_separate GL_EXT_blend_minmax "
-                                "GL_EXT_blend_subtract GL_EXT_fog_coord GL_EXT_framebuffer_blit GL_EXT_framebuffer_object GL_EXT_packed_pixels "
+                                "GL_EXT_blend_subtract GL_EXT_fog_coord GL_EXT_framebuffer_blit GL_EXT_framebuffer_multisample GL_EXT_framebuffer_object GL_EXT_packed_pixels "
                                 "GL_EXT_point_parameters GL_EXT_provoking_vertex "
                                 "GL_EXT_rescale_normal GL_EXT_separate_specular_color GL_EXT_shadow_funcs "
                                 "GL_EXT_stencil_wrap GL_EXT_texture3D GL_EXT_texture_edge_clamp "

@@ -235,7 +235,7 @@ int main(void)
           strstr(ext, "GL_ARB_multitexture") && strstr(ext, "GL_ARB_texture_env_combine") &&
           strstr(ext, "GL_ARB_depth_texture") && strstr(ext, "GL_EXT_fog_coord") &&
           strstr(ext, "GL_ARB_vertex_buffer_object") && !strstr(ext, "pixel_buffer_object") &&
-          !strstr(ext, "compression") && !strstr(ext, "multisample") &&
+          !strstr(ext, "compression") && strstr(ext, "GL_ARB_multisample") && strstr(ext, "GL_EXT_framebuffer_multisample") &&
           strstr(ext, "GL_ARB_occlusion_query") && strstr(ext, "GL_EXT_framebuffer_object"), "extensions: %s", ext ? ext : "");
     /* each claimed extension's entry points resolve */
     static const struct { const char *ext, *fn; } needs[] = {
@@ -246,6 +246,7 @@ int main(void)
         { "GL_EXT_vertex_array", "glColorPointerEXT" }, { "GL_EXT_fog_coord", "glFogCoordfEXT" },
         { "GL_EXT_fog_coord", "glFogCoordPointerEXT" }, { "GL_ARB_point_parameters", "glPointParameterfvARB" },
         { "GL_EXT_point_parameters", "glPointParameterfEXT" }, { "GL_EXT_blend_equation_separate", "glBlendEquationSeparateEXT" },
+        { "GL_ARB_multisample", "glSampleCoverageARB" }, { "GL_EXT_framebuffer_multisample", "glRenderbufferStorageMultisampleEXT" },
         { "GL_ARB_vertex_buffer_object", "glBindBufferARB" }, { "GL_ARB_vertex_buffer_object", "glMapBufferARB" },
         { "GL_ARB_vertex_buffer_object", "glGetBufferPointervARB" }, { "GL_ARB_vertex_buffer_object", "glGetBufferSubDataARB" },
         { "GL_ARB_occlusion_query", "glGenQueriesARB" }, { "GL_ARB_occlusion_query", "glDeleteQueriesARB" },
