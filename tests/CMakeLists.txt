@@ -309,6 +309,12 @@ if(TARGET probe_mesa)
   target_link_libraries(arbfbo_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
   add_test(NAME arbfbo_mesa COMMAND arbfbo_mesa mesa)
   set_tests_properties(arbfbo_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
+  add_executable(multisample_mesa unit/test_multisample.c)
+  target_include_directories(multisample_mesa PRIVATE ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
+  target_link_libraries(multisample_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
+  target_compile_definitions(multisample_mesa PRIVATE MS_MESA)
+  add_test(NAME multisample_mesa COMMAND multisample_mesa)
+  set_tests_properties(multisample_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
   # glBlitFramebuffer: the same blits on llvmpipe, held to the same oracle
   add_executable(blit_mesa unit/test_blit.c)
   target_include_directories(blit_mesa PRIVATE ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
@@ -316,6 +322,17 @@ if(TARGET probe_mesa)
   target_compile_definitions(blit_mesa PRIVATE BLIT_MESA)
   add_test(NAME blit_mesa COMMAND blit_mesa mesa)
   set_tests_properties(blit_mesa PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
+  # lit scenes drawn 4x multisampled and resolved, on both, held to the scenes' bounds
+  add_executable(ms_scenes_ilumina diff/ms_scenes.c)
+  target_link_libraries(ms_scenes_ilumina PRIVATE ilumina m)
+  add_executable(ms_scenes_mesa diff/ms_scenes.c)
+  target_include_directories(ms_scenes_mesa PRIVATE ${ILUMINA_SYSTEM_OSMESA_INCLUDE})
+  target_link_libraries(ms_scenes_mesa PRIVATE ${ILUMINA_MESA_OSMESA} m)
+  add_test(NAME multisample_images
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/diff/images.sh $<TARGET_FILE:ms_scenes_ilumina>
+                   $<TARGET_FILE:ms_scenes_mesa> $<TARGET_FILE:scenecmp>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/diff/known-differences.txt)
+  set_tests_properties(multisample_images PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0;LP_NUM_THREADS=1")
   # the same scenes, byte for byte, at every thread count and SIMD level
   add_test(NAME determinism COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/diff/determinism.sh
            $<TARGET_FILE:scenes_ilumina> $<TARGET_FILE:simd_level>)
@@ -488,6 +505,13 @@ endforeach()
 add_executable(test_arbfbo unit/test_arbfbo.c)
 target_link_libraries(test_arbfbo PRIVATE ilumina m)
 add_test(NAME arbfbo COMMAND test_arbfbo)
+# Multisampling (issue 20): state, errors, coverage, resolves, at several thread counts
+add_executable(test_multisample unit/test_multisample.c)
+target_link_libraries(test_multisample PRIVATE ilumina m)
+foreach(n 1 2 3 5)
+  add_test(NAME multisample_threads${n} COMMAND test_multisample)
+  set_tests_properties(multisample_threads${n} PROPERTIES ENVIRONMENT "ILUMINA_THREADS=${n}")
+endforeach()
 # glBlitFramebuffer against the test's own oracle, at two thread counts
 add_executable(test_blit unit/test_blit.c)
 target_link_libraries(test_blit PRIVATE ilumina m)

@@ -21,6 +21,7 @@
 
 #include "api/fbo.h"
 #include "api/lists.h"
+#include "raster/framebuffer.h"
 
 enum { BUF_FRONT = 1, BUF_BACK = 2 };
 
@@ -70,6 +71,21 @@ static void planes_take(struct il_planes *p, const struct il_framebuffer *fb, co
     /* framebuffer 0's are its width; an object's attachments keep theirs */
     p->depth_row_length = fb->name ? fb->depth.row_length : fb->width;
     p->stencil_row_length = fb->name ? fb->stencil.row_length : fb->width;
+    /* a multisampled framebuffer's samples: whole planes one after the
+     * other (state/framebuffer.h) */
+    p->samples = fb->samples;
+    p->color_sample = fb->samples ? layout->sample_stride : 0;
+    p->depth_sample = fb->samples ? fb->depth.sample_stride : 0;
+    p->stencil_sample = fb->samples ? fb->stencil.sample_stride : 0;
+}
+
+/* Each sample's planes of the draw planes, for the fragments of a
+ * multisampled framebuffer (single-sampled ones: the draw planes four
+ * times, the strides being 0). */
+static void samples_take(struct il_context *ctx)
+{
+    for (int s = 0; s < IL_MAX_SAMPLES; s++)
+        fb_sample_planes(&ctx->draw_planes, s, &ctx->draw_samples[s]);
 }
 
 /* An object's colour plane a DRAW_BUFFER or READ_BUFFER names, or NULL. */
@@ -94,6 +110,7 @@ void framebuffer_select(struct il_context *ctx)
         if (rfb->name)
             planes_take(&ctx->read_planes, rfb, r ? r : &rfb->color[0], r ? r->data : NULL, NULL);
         if (dfb->name && rfb->name) {
+            samples_take(ctx);
             ctx->new_state |= IL_NEW_RASTER;
             return;
         }
@@ -109,6 +126,7 @@ void framebuffer_select(struct il_context *ctx)
         const struct il_plane *source = plane_of(rfb, read > 0 ? read : BUF_FRONT);
         planes_take(&ctx->read_planes, rfb, source, read > 0 ? source->data : NULL, NULL); /* NONE: none */
     }
+    samples_take(ctx);
     ctx->new_state |= IL_NEW_RASTER; /* the window systems call it too, with triangles queued */
 }
 

@@ -5,7 +5,9 @@
  * profile's colour-renderable formats, ARB's attachment queries), with
  * EXT_packed_depth_stencil's DEPTH24_STENCIL8 renderbuffers and
  * EXT_framebuffer_blit's separate READ_ and DRAW_FRAMEBUFFER bindings (the
- * blit itself is not here).
+ * blit itself is not here), and EXT_framebuffer_multisample's
+ * multisampled renderbuffers (GL 3.0 4.4.2.1's
+ * RenderbufferStorageMultisample; FRAMEBUFFER_INCOMPLETE_MULTISAMPLE).
  *
  * The objects (api/fbo.h) are named in the share group; a binding and an
  * attachment each hold a reference, so an object deleted while another
@@ -19,6 +21,9 @@
  *
  * Choices where the spec leaves room (README, docs/design.md):
  * - MAX_COLOR_ATTACHMENTS is 4; glDrawBuffer draws to one of them.
+ * - MAX_SAMPLES is 4, and a multisampled renderbuffer has 4 samples
+ *   whatever number from 1 to 4 is asked for (EXT_framebuffer_multisample
+ *   allows any count from the one asked for up to the next supported).
  * - Colour renderbuffers of base RGBA are RGBA8, of base RGB RGB8 (alpha
  *   reads 1), of base ALPHA, LUMINANCE, LUMINANCE_ALPHA and INTENSITY A8,
  *   L8, LA8 and L8 (renderbuffer_bits); depth ones 16, 24 or 32 bits;
@@ -142,6 +147,7 @@ struct image {
     enum il_pixel_format format;
     int row_length, depth_bits;
     int unsupported;
+    int samples;                 /* RENDERBUFFER_SAMPLES (a texture's: 0) */
 };
 
 /* 0 when nothing is attached. A texture image is mapped as 4.4.6 says:
@@ -161,6 +167,7 @@ static int image_of(const struct il_attachment *a, struct image *im)
         im->format = rb->format;
         im->row_length = rb->width;
         im->depth_bits = rb->bits[4];
+        im->samples = rb->samples;
         return 1;
     }
     if (a->type == GL_TEXTURE) {
@@ -221,7 +228,7 @@ static GLenum read_buffer_of(const struct il_context *ctx, const struct il_frame
 static GLenum completeness(struct il_context *ctx, struct il_fbo *f, struct image color[], struct image *depth,
                            struct image *stencil)
 {
-    int any = 0, unsupported = 0, attach = 0;
+    int any = 0, unsupported = 0, attach = 0, samples = -1, mixed = 0;
     struct image *all[IL_MAX_COLOR_ATTACHMENTS + 2];
     for (int i = 0; i < IL_MAX_COLOR_ATTACHMENTS; i++) {
         all[i] = image_of(&f->color[i], &color[i]) ? &color[i] : NULL;
@@ -241,11 +248,16 @@ static GLenum completeness(struct il_context *ctx, struct il_fbo *f, struct imag
         if (all[i]->width <= 0 || all[i]->height <= 0)
             attach = 1;
         unsupported |= all[i]->unsupported;
+        if (samples >= 0 && all[i]->samples != samples) /* EXT_framebuffer_multisample */
+            mixed = 1;
+        samples = all[i]->samples;
     }
     if (attach)
         return GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT;
     if (!any)
         return GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT;
+    if (mixed) /* RENDERBUFFER_SAMPLES differs between the attached images */
+        return GL_FRAMEBUFFER_INCOMPLETE_MULTISAMPLE;
     int d = fbo_color_index(draw_buffer_of(ctx, &f->fb));
     if (draw_buffer_of(ctx, &f->fb) != GL_NONE && (d < 0 || d >= IL_MAX_COLOR_ATTACHMENTS || !all[d]))
         return GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER;
@@ -271,6 +283,7 @@ void fbo_refresh(struct il_context *ctx, struct il_framebuffer *fb)
     memset(&fb->stencil, 0, sizeof fb->stencil);
     memset(&fb->accum, 0, sizeof fb->accum); /* objects have no accumulation buffer */
     fb->width = fb->height = 0;
+    fb->samples = 0;
     if (!ok)
         return; /* no planes: nothing is drawn or read */
     /* the size is the intersection of the attachments' (4.4.1): each plane
@@ -289,24 +302,42 @@ void fbo_refresh(struct il_context *ctx, struct il_framebuffer *fb)
     }
     fb->width = w;
     fb->height = h;
+    int samples = 0; /* every attached image's (completeness) */
+    for (int i = 0; i < IL_MAX_COLOR_ATTACHMENTS; i++)
+        if (f->color[i].type != GL_NONE)
+            samples = color[i].samples;
+    if (f->depth.type != GL_NONE)
+        samples = depth.samples;
+    if (f->stencil.type != GL_NONE)
+        samples = stencil.samples;
+    fb->samples = samples;
     for (int i = 0; i < IL_MAX_COLOR_ATTACHMENTS; i++) {
         struct il_plane *p = &fb->color[i];
         const struct image *im = &color[i];
         p->format = im->format;
         p->row_length = im->row_length;
         p->y_up = 1;
+        p->samples = samples;
         if (f->color[i].type != GL_NONE) {
             p->data = im->color;
             p->width = w;
             p->height = h;
+            /* a multisampled renderbuffer's samples are whole images of its own size */
+            p->sample_stride = samples ? (size_t)im->row_length * (size_t)im->height *
+                                             (size_t)fb_bytes_per_pixel(im->format) : 0;
         }
     }
     if (f->depth.type != GL_NONE)
         fb->depth = (struct il_plane){ .data = depth.depth, .width = w, .height = h,
-                                       .row_length = depth.row_length, .y_up = 1, .bits = depth.depth_bits };
+                                       .row_length = depth.row_length, .y_up = 1, .bits = depth.depth_bits,
+                                       .samples = samples,
+                                       .sample_stride = samples ? (size_t)depth.row_length * (size_t)depth.height *
+                                                                      (depth.depth_bits == 16 ? 2u : 4u) : 0 };
     if (f->stencil.type != GL_NONE)
         fb->stencil = (struct il_plane){ .data = stencil.stencil, .width = w, .height = h,
-                                         .row_length = stencil.row_length, .y_up = 1, .bits = 8 };
+                                         .row_length = stencil.row_length, .y_up = 1, .bits = 8,
+                                         .samples = samples,
+                                         .sample_stride = samples ? (size_t)stencil.row_length * (size_t)stencil.height : 0 };
 }
 
 GLenum fbo_status(struct il_context *ctx, struct il_framebuffer *fb)
@@ -335,6 +366,14 @@ static int incomplete_error(struct il_context *ctx, int read)
 int fbo_draw_error(struct il_context *ctx) { return incomplete_error(ctx, 0); }
 
 int fbo_read_error(struct il_context *ctx) { return incomplete_error(ctx, 1); }
+
+int fbo_read_multisample_error(struct il_context *ctx)
+{
+    if (!ctx->read_fb->samples) /* framebuffer 0, single-sampled or incomplete objects */
+        return 0;
+    il_error(ctx, GL_INVALID_OPERATION);
+    return 1;
+}
 
 void fbo_texture_changed(struct il_context *ctx)
 {
@@ -573,7 +612,10 @@ static int renderbuffer_has_color(GLenum f)
     return renderbuffer_bits(f, bits, &fmt) && !bits[4] && !bits[5];
 }
 
-void il_glRenderbufferStorage(GLenum target, GLenum internal, GLsizei w, GLsizei h)
+/* glRenderbufferStorageMultisample (GL 3.0 4.4.2.1, EXT_framebuffer_multisample);
+ * glRenderbufferStorage is the same with samples 0. A request of 1 to
+ * MAX_SAMPLES samples gets MAX_SAMPLES, each a whole image (fbo.h). */
+void il_glRenderbufferStorageMultisample(GLenum target, GLsizei samples, GLenum internal, GLsizei w, GLsizei h)
 {
     IL_GET_CONTEXT();
     IL_OUTSIDE_BEGIN_END();
@@ -583,7 +625,8 @@ void il_glRenderbufferStorage(GLenum target, GLenum internal, GLsizei w, GLsizei
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    if (w < 0 || h < 0 || w > IL_MAX_RENDERBUFFER_SIZE || h > IL_MAX_RENDERBUFFER_SIZE) {
+    if (w < 0 || h < 0 || w > IL_MAX_RENDERBUFFER_SIZE || h > IL_MAX_RENDERBUFFER_SIZE || samples < 0 ||
+        samples > IL_MAX_SAMPLES) {
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
@@ -592,7 +635,8 @@ void il_glRenderbufferStorage(GLenum target, GLenum internal, GLsizei w, GLsizei
         il_error(ctx, GL_INVALID_OPERATION);
         return;
     }
-    size_t n = (size_t)w * (size_t)h;
+    int given = samples ? IL_MAX_SAMPLES : 0;
+    size_t n = (size_t)w * (size_t)h * (size_t)(given ? given : 1);
     void *color = NULL, *depth = NULL;
     uint8_t *stencil = NULL;
     int failed = 0;
@@ -614,11 +658,17 @@ void il_glRenderbufferStorage(GLenum target, GLenum internal, GLsizei w, GLsizei
     rb->stencil = stencil;
     rb->width = w;
     rb->height = h;
+    rb->samples = given;
     rb->internal_format = internal;
     rb->format = format;
     memcpy(rb->bits, bits, sizeof bits);
     names_unlock(rb_names(ctx));
     framebuffer_select(ctx); /* it may be attached to a bound framebuffer */
+}
+
+void il_glRenderbufferStorage(GLenum target, GLenum internal, GLsizei w, GLsizei h)
+{
+    il_glRenderbufferStorageMultisample(target, 0, internal, w, h);
 }
 
 void il_glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint *v)
@@ -635,6 +685,7 @@ void il_glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint *v)
     case GL_RENDERBUFFER_WIDTH: case GL_RENDERBUFFER_HEIGHT: case GL_RENDERBUFFER_INTERNAL_FORMAT:
     case GL_RENDERBUFFER_RED_SIZE: case GL_RENDERBUFFER_GREEN_SIZE: case GL_RENDERBUFFER_BLUE_SIZE:
     case GL_RENDERBUFFER_ALPHA_SIZE: case GL_RENDERBUFFER_DEPTH_SIZE: case GL_RENDERBUFFER_STENCIL_SIZE:
+    case GL_RENDERBUFFER_SAMPLES:
         break;
     default:
         il_error(ctx, GL_INVALID_ENUM);
@@ -653,6 +704,7 @@ void il_glGetRenderbufferParameteriv(GLenum target, GLenum pname, GLint *v)
     case GL_RENDERBUFFER_BLUE_SIZE: r = rb->bits[2]; break;
     case GL_RENDERBUFFER_ALPHA_SIZE: r = rb->bits[3]; break;
     case GL_RENDERBUFFER_DEPTH_SIZE: r = rb->bits[4]; break;
+    case GL_RENDERBUFFER_SAMPLES: r = rb->samples; break;
     default: r = rb->bits[5]; break;
     }
     if (v)
@@ -1119,6 +1171,10 @@ GLboolean il_glIsRenderbufferEXT(GLuint name) { return call_glIsRenderbuffer(nam
 void il_glRenderbufferStorageEXT(GLenum target, GLenum internal, GLsizei w, GLsizei h)
 {
     call_glRenderbufferStorage(target, internal, w, h);
+}
+void il_glRenderbufferStorageMultisampleEXT(GLenum target, GLsizei samples, GLenum internal, GLsizei w, GLsizei h)
+{
+    call_glRenderbufferStorageMultisample(target, samples, internal, w, h);
 }
 void il_glGetRenderbufferParameterivEXT(GLenum target, GLenum pname, GLint *v)
 {

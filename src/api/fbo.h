@@ -22,13 +22,16 @@
  * of L8, A8 or LA8 for the luminance, intensity and alpha formats
  * ARB_framebuffer_object makes colour-renderable; depth uint16_t (16
  * bits) or uint32_t (24, 32), stencil uint8_t; a packed depth-stencil one
- * holds both, apart. */
+ * holds both, apart. A multisampled one (EXT_framebuffer_multisample:
+ * samples IL_MAX_SAMPLES) holds that many such images of each, one after
+ * the other (state/framebuffer.h). */
 struct il_renderbuffer {
     GLuint name;
     struct il_named named;
     int used;                    /* bound once: a renderbuffer (glIsRenderbuffer) */
     GLenum internal_format;      /* RENDERBUFFER_INTERNAL_FORMAT, as given */
     int width, height;
+    int samples;                 /* RENDERBUFFER_SAMPLES: 0 or IL_MAX_SAMPLES */
     int bits[6];                 /* RED, GREEN, BLUE, ALPHA, DEPTH, STENCIL _SIZE */
     enum il_pixel_format format; /* the colour storage's (when bits has colour) */
     void *color, *depth;
@@ -72,6 +75,11 @@ GLenum fbo_status(struct il_context *ctx, struct il_framebuffer *fb);
  * new storage). */
 int fbo_draw_error(struct il_context *ctx);
 int fbo_read_error(struct il_context *ctx);
+/* glReadPixels, glCopyPixels and glCopyTex[Sub]Image read pixels of the
+ * read framebuffer, which cannot be multisampled (GL 3.0 4.3.2, 4.3.3,
+ * 3.8.2: its samples are resolved by glBlitFramebuffer): 1, with
+ * INVALID_OPERATION recorded, when it is (after fbo_read_error). */
+int fbo_read_multisample_error(struct il_context *ctx);
 
 /* texture_image.c: a texture image got new storage; texture_object.c: t
  * is deleted (detached from the bound framebuffers, 4.4.2.3's rule). */

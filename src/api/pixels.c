@@ -395,27 +395,34 @@ static void draw_image(struct il_context *ctx, GLsizei w, GLsizei h, GLenum form
             double z = cur->raster_position[2];
             if (format == GL_DEPTH_STENCIL) {
                 /* ARB_framebuffer_object 4.3.1: the scissor (raster bounds), the
-                 * stencil writemask and DEPTH_WRITEMASK; no other test applies */
+                 * stencil writemask and DEPTH_WRITEMASK; no other test applies;
+                 * every sample of the pixel */
                 uint32_t zw = fb_depth_fixed(fb, pixel_transfer_depth(ctx, px[0]));
                 long long s = pixel_transfer_stencil(ctx, (long long)px[1]);
                 unsigned keep = ~ctx->s.stencil.writemask & 0xffu;
-                for (int64_t y = y0; y < y1; y++)
-                    for (int64_t x = x0; x < x1; x++) {
-                        uint8_t *sp = &fb->stencil[(size_t)y * (size_t)fb->width + (size_t)x];
-                        *sp = (uint8_t)((*sp & keep) | ((unsigned)s & 0xffu & ~keep));
-                        if (ctx->s.depth.mask)
-                            fb_depth_put(fb, (int)x, (int)y, zw);
-                    }
+                for (int k = 0; k < (fb->samples ? fb->samples : 1); k++) {
+                    struct il_planes one;
+                    fb_sample_planes(fb, k, &one);
+                    for (int64_t y = y0; y < y1; y++)
+                        for (int64_t x = x0; x < x1; x++) {
+                            uint8_t *sp = &one.stencil[(size_t)y * (size_t)one.stencil_row_length + (size_t)x];
+                            *sp = (uint8_t)((*sp & keep) | ((unsigned)s & 0xffu & ~keep));
+                            if (ctx->s.depth.mask)
+                                fb_depth_put(&one, (int)x, (int)y, zw);
+                        }
+                }
                 continue;
             }
             if (format == GL_STENCIL_INDEX) {
                 long long s = pixel_transfer_stencil(ctx, (long long)px[0]);
                 unsigned keep = ~ctx->s.stencil.writemask & 0xffu; /* 4.3.1: the writemask applies */
-                for (int64_t y = y0; y < y1; y++)
-                    for (int64_t x = x0; x < x1; x++) {
-                        uint8_t *sp = &fb->stencil[(size_t)y * (size_t)fb->stencil_row_length + (size_t)x];
-                        *sp = (uint8_t)((*sp & keep) | ((unsigned)s & 0xffu & ~keep));
-                    }
+                for (int k = 0; k < (fb->samples ? fb->samples : 1); k++) /* every sample of the pixel */
+                    for (int64_t y = y0; y < y1; y++)
+                        for (int64_t x = x0; x < x1; x++) {
+                            uint8_t *sp = &fb->stencil[(size_t)k * fb->stencil_sample +
+                                                       (size_t)y * (size_t)fb->stencil_row_length + (size_t)x];
+                            *sp = (uint8_t)((*sp & keep) | ((unsigned)s & 0xffu & ~keep));
+                        }
                 continue;
             }
             if (format == GL_DEPTH_COMPONENT) {
@@ -496,7 +503,7 @@ void il_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
         il_error(ctx, GL_INVALID_ENUM);
         return;
     }
-    if (fbo_draw_error(ctx) || fbo_read_error(ctx))
+    if (fbo_draw_error(ctx) || fbo_read_error(ctx) || fbo_read_multisample_error(ctx))
         return;
     const struct il_planes *fb = &ctx->read_planes;
     /* EXT_packed_depth_stencil: DEPTH_STENCIL copies need depth and stencil
@@ -531,7 +538,7 @@ void il_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
             } else if (type == GL_DEPTH || ds) {
                 o[0] = (float)(fb_depth_get(fb, (int)wx, (int)wy) / zmax);
                 if (ds)
-                    o[1] = fb->stencil[(size_t)wy * (size_t)fb->width + (size_t)wx];
+                    o[1] = fb->stencil[(size_t)wy * (size_t)fb->stencil_row_length + (size_t)wx];
             } else {
                 o[0] = fb->stencil[(size_t)wy * (size_t)fb->stencil_row_length + (size_t)wx];
             }

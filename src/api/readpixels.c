@@ -173,7 +173,7 @@ static void read_depth_stencil(struct il_context *ctx, GLint x, GLint y, GLsizei
             if (wx < 0 || wx >= fb->width)
                 continue;
             double z = pixel_transfer_depth(ctx, fb_depth_get(fb, (int)wx, (int)wy) / zmax);
-            long long s = pixel_transfer_stencil(ctx, fb->stencil[(size_t)wy * (size_t)fb->width + (size_t)wx]);
+            long long s = pixel_transfer_stencil(ctx, fb->stencil[(size_t)wy * (size_t)fb->stencil_row_length + (size_t)wx]);
             uint32_t e = pixel_depth_stencil_word(z, s);
             uint8_t b[4];
             memcpy(b, &e, 4);
@@ -209,7 +209,7 @@ void il_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum for
         il_error(ctx, GL_INVALID_VALUE);
         return;
     }
-    if (fbo_read_error(ctx))
+    if (fbo_read_error(ctx) || fbo_read_multisample_error(ctx))
         return;
     const struct il_planes *fb = &ctx->read_planes;
     if ((format == GL_DEPTH_COMPONENT && !fb->depth) || (format == GL_STENCIL_INDEX && !fb->stencil) ||

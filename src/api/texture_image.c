@@ -694,7 +694,7 @@ static float *read_rect(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLs
                 o[0] = inside ? (float)pixel_transfer_depth(ctx, fb_depth_get(fb, (int)wx, (int)wy) / zmax) : 0.0f;
                 if (depth == 2 && inside)
                     o[1] = (float)(pixel_transfer_stencil(
-                                       ctx, fb->stencil[(size_t)wy * (size_t)fb->width + (size_t)wx]) & 0xff);
+                                       ctx, fb->stencil[(size_t)wy * (size_t)fb->stencil_row_length + (size_t)wx]) & 0xff);
                 continue;
             }
             if (fb->color && inside)
@@ -709,7 +709,7 @@ static float *read_rect(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLs
  * NULL with the error recorded. */
 static float *read_for_copy(struct il_context *ctx, GLint x, GLint y, GLsizei w, GLsizei h, int depth)
 {
-    if (fbo_read_error(ctx)) /* an incomplete framebuffer object */
+    if (fbo_read_error(ctx) || fbo_read_multisample_error(ctx)) /* an incomplete or a multisampled object */
         return NULL;
     /* as CopyPixels would (ARB_framebuffer_object 3.8.2, 4.3.2): a depth
      * image needs a depth buffer (a depth-stencil one a stencil buffer

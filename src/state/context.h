@@ -230,8 +230,9 @@ struct il_texture_group {        /* TEXTURE_BIT */
     struct il_texunit unit[IL_MAX_TEXTURE_UNITS];
 };
 
-struct il_multisample_group {   /* MULTISAMPLE_BIT, table 6.15: state only, there
-                                  * are no multisample buffers */
+struct il_multisample_group {   /* MULTISAMPLE_BIT, table 6.15: what fragments of a
+                                  * multisampled framebuffer object meet (3.2.1,
+                                  * 4.1.3: raster/fragment.c) */
     GLboolean multisample;       /* MULTISAMPLE */
     GLboolean alpha_to_coverage, alpha_to_one, coverage; /* SAMPLE_ALPHA_TO_COVERAGE, ... */
     float coverage_value;        /* SAMPLE_COVERAGE_VALUE */
@@ -638,6 +639,9 @@ struct il_context {
     struct il_framebuffer *draw_fb, *read_fb; /* an object's binding holds a reference (api/fbo.c) */
     struct il_renderbuffer *renderbuffer;    /* RENDERBUFFER_BINDING's object, or NULL (a reference) */
     struct il_planes draw_planes, read_planes;
+    /* a multisampled draw framebuffer's samples, each as single-sample
+     * planes (fb_sample_planes; framebuffer_select keeps them) */
+    struct il_planes draw_samples[IL_MAX_SAMPLES];
     GLboolean ever_current;                  /* viewport/scissor set on first bind */
     GLboolean doublebuffer;                  /* GL_DOUBLEBUFFER */
     const struct il_winsys *winsys;          /* NULL: nothing to do */

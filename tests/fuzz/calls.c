@@ -729,7 +729,7 @@ static const GLenum fz_attachment_pnames[] = {
 };
 static const GLenum fz_rb_pnames[] = {
     GL_RENDERBUFFER_WIDTH, GL_RENDERBUFFER_HEIGHT, GL_RENDERBUFFER_INTERNAL_FORMAT, GL_RENDERBUFFER_RED_SIZE,
-    GL_RENDERBUFFER_ALPHA_SIZE, GL_RENDERBUFFER_DEPTH_SIZE, GL_RENDERBUFFER_STENCIL_SIZE,
+    GL_RENDERBUFFER_ALPHA_SIZE, GL_RENDERBUFFER_DEPTH_SIZE, GL_RENDERBUFFER_STENCIL_SIZE, GL_RENDERBUFFER_SAMPLES,
 };
 static GLsizei fz_rb_size(struct fz *f)
 {
@@ -743,6 +743,11 @@ FZ_FB_ALIASES(BindRenderbuffer, GLenum t = FZ_PICK(f, fz_fb_targets); GLuint n =
 FZ_FB_ALIASES(RenderbufferStorage,
               GLenum t = FZ_PICK(f, fz_fb_targets); GLenum i = FZ_PICK(f, fz_rb_formats); GLsizei w = fz_rb_size(f);
               GLsizei h = fz_rb_size(f), (t, i, w, h))
+/* samples around MAX_SAMPLES (4) and past it, negative ones too */
+FZ_FB_ALIASES(RenderbufferStorageMultisample,
+              GLenum t = FZ_PICK(f, fz_fb_targets); GLsizei s = (GLsizei)(fz_byte(f) % 8) - 1;
+              GLenum i = FZ_PICK(f, fz_rb_formats); GLsizei w = fz_rb_size(f); GLsizei h = fz_rb_size(f),
+              (t, s, i, w, h))
 FZ_FB_ALIASES(GetRenderbufferParameteriv,
               GLenum t = FZ_PICK(f, fz_fb_targets); GLenum q = FZ_PICK(f, fz_rb_pnames), (t, q, fz_out(f, 1, FZ_INT)))
 /* A whole attachment now and then (the fuzzer's random calls seldom line
@@ -806,18 +811,19 @@ static void fz_attach_layer(struct fz *f)
 }
 static void call_glBindFramebuffer(struct fz *f)
 {
-    if (fz_fb_scenario(f)) { /* a colour and a depth-stencil renderbuffer, of one size or two */
+    if (fz_fb_scenario(f)) { /* a colour and a depth-stencil renderbuffer, of one size or two, a third multisampled */
         GLuint c = 7 + fz_byte(f) % 2, d = 9;
         GLsizei w = 1 + (GLsizei)(fz_byte(f) % 96), h = 1 + (GLsizei)(fz_byte(f) % 96);
+        GLsizei samples = fz_byte(f) % 3 == 0 ? 4 : 0;
         glBindRenderbufferEXT(GL_RENDERBUFFER, c);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, w, h);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, c);
         glBindRenderbufferEXT(GL_RENDERBUFFER, d);
         if (fz_bool(f)) { /* another size */
             w = 1 + (GLsizei)(fz_byte(f) % 96);
             h = 1 + (GLsizei)(fz_byte(f) % 96);
         }
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH24_STENCIL8, w, h);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, d);
         return;
     }
