@@ -15,6 +15,7 @@
 #include "api/pixelformat.h"
 
 #include "core/math.h"
+#include "core/threads.h"
 #include "explain/explain.h"
 #include "raster/framebuffer.h"
 #include "raster/raster.h"
@@ -460,7 +461,8 @@ void il_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
     if (w == 0 || h == 0 || !ctx->s.current.raster_valid)
         return;
     int nc = type == GL_COLOR ? 4 : 1;
-    float *img = calloc((size_t)w * (size_t)h * (size_t)nc + 1, sizeof *img);
+    size_t n = (size_t)w * (size_t)h * (size_t)nc;
+    float *img = n > memory_budget() / sizeof *img ? NULL : calloc(n + 1, sizeof *img);
     if (!img) {
         il_error(ctx, GL_OUT_OF_MEMORY);
         return;

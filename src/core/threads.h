@@ -11,10 +11,17 @@
 #ifndef IL_CORE_THREADS_H
 #define IL_CORE_THREADS_H
 
+#include <stddef.h>
+
 /* The most threads the pool has (ILUMINA_THREADS above it is this). */
 #define IL_MAX_THREADS 16
 
 /* The number of threads a job runs on (>= 1). */
+/* A quarter of the machine's memory (2^34 bytes where it cannot be
+ * told): the most one allocation made from a caller's sizes may take, so
+ * that a huge request is GL_OUT_OF_MEMORY rather than pages the system
+ * promised and cannot give (a vertex batch, a glCopyPixels image). */
+size_t memory_budget(void);
 int threads_count(void);
 
 /* Below how much work (pixels of bounding boxes) the rasterizer does not

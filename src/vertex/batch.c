@@ -104,13 +104,7 @@ static int grow1(void **p, size_t elem, size_t cap)
  * is GL_OUT_OF_MEMORY, rather than pages the system promised and cannot
  * give, which would kill the program. (ilumina does not stream a draw in
  * pieces: a primitive may span the whole draw.) */
-static size_t batch_budget(void)
-{
-    long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
-    if (pages <= 0 || size <= 0)
-        return (size_t)1 << 34;
-    return (size_t)pages / 4 * (size_t)size;
-}
+static size_t batch_budget(void) { return memory_budget(); }
 
 static int grow(struct il_batch *b)
 {

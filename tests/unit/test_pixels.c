@@ -275,6 +275,9 @@ int main(void)
     /* the I_TO_* tables are addressed by an index too: a power of two (3.6.3) */
     glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 3, ramp); CHECK_ERROR(GL_INVALID_VALUE);
     glPixelMapfv(GL_PIXEL_MAP_I_TO_A, 3, ramp); CHECK_ERROR(GL_INVALID_VALUE);
+    /* an image past a quarter of the machine's memory: GL_OUT_OF_MEMORY, nothing asked of the system */
+    glWindowPos2i(0, 0);
+    glCopyPixels(0, 0, 1 << 30, 1 << 30, GL_COLOR); CHECK_ERROR(GL_OUT_OF_MEMORY);
     glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 0, ramp); CHECK_ERROR(GL_INVALID_VALUE);
     glPixelMapfv(GL_PIXEL_MAP_R_TO_R, size + 1, ramp); CHECK_ERROR(GL_INVALID_VALUE);
     glPixelMapfv(GL_TEXTURE_2D, 1, ramp); CHECK_ERROR(GL_INVALID_ENUM);
