@@ -463,3 +463,46 @@ if(ILUMINA_HAVE_GLX AND ILUMINA_XVFB AND NOT ILUMINA_SANITIZE)
     set_tests_properties(program_${program} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
   endforeach()
 endif()
+
+# MuJoCo and dm_control from PyPI (issue 20, "Acceptance: MuJoCo"), from
+# .venv-mujoco (tools/test.sh makes it from python/requirements-mujoco.txt):
+# each test renders with MuJoCo's own Python renderers on ilumina and on
+# Mesa's llvmpipe, each side in its own process, and compares coverage
+# (segmentation), colour and depth with issue 6's bounds
+# (tests/mujoco/run.py). A test listed in tests/mujoco/known-failures.txt
+# exits 77 while it fails (skipped) and fails once it passes. The
+# mujoco_selftest_* tests draw on Mesa alone, one side perturbed, and pass
+# when exactly the checks that should fail do.
+if(Python3_FOUND)
+  set(mujoco_python ${CMAKE_SOURCE_DIR}/.venv-mujoco/bin/python)
+  set(mujoco_run sh ${CMAKE_CURRENT_SOURCE_DIR}/python/need.sh ${mujoco_python} ${mujoco_python}
+      ${CMAKE_CURRENT_SOURCE_DIR}/mujoco/run.py --python ${mujoco_python} --lib ${CMAKE_BINARY_DIR}/lib
+      --out ${CMAKE_BINARY_DIR}/mujoco)
+  set(mujoco_env "ASAN_OPTIONS=detect_leaks=0")
+  if(ILUMINA_SANITIZE) # python is not built with the runtimes the sanitized library needs
+    list(APPEND mujoco_env "LD_PRELOAD=${ILUMINA_SANITIZER_PRELOAD}")
+  endif()
+  if(ILUMINA_REQUIRE_MESA) # an absent .venv-mujoco fails a strict build
+    list(APPEND mujoco_env "NEED_STRICT=1")
+  endif()
+  set(mujoco_tests)
+  foreach(model shadows reflect fog mesh skin text)
+    add_test(NAME mujoco_${model} COMMAND ${mujoco_run} --name mujoco_${model} ${model})
+    list(APPEND mujoco_tests mujoco_${model})
+  endforeach()
+  add_test(NAME dm_control COMMAND ${mujoco_run} --name dm_control --dm-control --size 84x84
+           cartpole_swingup walker_walk)
+  list(APPEND mujoco_tests dm_control)
+  foreach(t shadow:colour znear:depth camera:colour,depth,segmentation)
+    string(REGEX REPLACE ":.*" "" perturb ${t})
+    add_test(NAME mujoco_selftest_${perturb} COMMAND ${mujoco_run} --self-test ${t} shadows)
+    list(APPEND mujoco_tests mujoco_selftest_${perturb})
+  endforeach()
+  if(ILUMINA_HAVE_GLX AND ILUMINA_XVFB)
+    add_test(NAME mujoco_glx COMMAND ${mujoco_run} --name mujoco_glx --gl glx shadows reflect)
+    add_test(NAME dm_control_glx COMMAND ${mujoco_run} --name dm_control_glx --gl glx --dm-control
+             --size 84x84 cartpole_swingup)
+    list(APPEND mujoco_tests mujoco_glx dm_control_glx)
+  endif()
+  set_tests_properties(${mujoco_tests} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${mujoco_env}")
+endif()

@@ -15,7 +15,9 @@
 # as users install it from PyPI (the version pinned in
 # tests/python/requirements-pyopengl4.txt) goes into .venv-pyopengl4, which
 # does not see Debian's, so that the pyopengl4_* tests run it and the
-# pyopengl_* tests Debian's 3.1.6.
+# pyopengl_* tests Debian's 3.1.6. MuJoCo and dm_control from PyPI (pinned
+# in tests/python/requirements-mujoco.txt) go into .venv-mujoco for the
+# mujoco_* and dm_control_* tests.
 set -eu
 cd "$(dirname "$0")/.."
 . tools/packages.sh
@@ -34,6 +36,12 @@ pyopengl4=$(sed -n 's/^PyOpenGL==//p' tests/python/requirements-pyopengl4.txt)
 if ! .venv-pyopengl4/bin/python -c "import OpenGL, sys; sys.exit(OpenGL.__version__ != '$pyopengl4')" 2>/dev/null; then
     { /usr/bin/python3 -m venv .venv-pyopengl4 && .venv-pyopengl4/bin/pip install -q -r tests/python/requirements-pyopengl4.txt; } ||
         echo "PyOpenGL $pyopengl4 could not be installed into .venv-pyopengl4: the pyopengl4_* tests will fail"
+fi
+mujoco=$(sed -n 's/^mujoco==//p' tests/python/requirements-mujoco.txt)
+dm_control=$(sed -n 's/^dm_control==//p' tests/python/requirements-mujoco.txt)
+if ! .venv-mujoco/bin/python -c "import sys, importlib.metadata as m; sys.exit(m.version('mujoco') != '$mujoco' or m.version('dm_control') != '$dm_control')" 2>/dev/null; then
+    { /usr/bin/python3 -m venv .venv-mujoco && .venv-mujoco/bin/pip install -q -r tests/python/requirements-mujoco.txt; } ||
+        echo "MuJoCo $mujoco and dm_control $dm_control could not be installed into .venv-mujoco (is PyPI reachable?): the mujoco_* and dm_control_* tests will fail"
 fi
 jobs=$(nproc)
 status=0
