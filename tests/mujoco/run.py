@@ -31,7 +31,7 @@ multisample count and mode:
   * depth: window depth (in [0, 1], the depth range) within 1e-4 on >= 99.5%
     of pixels.
 Each line printed gives the measured fraction, so that the results can be
-quoted. The images are written to DIR as PNG (NAME-SAMPLES-MODE-SIDE.png;
+quoted. The images are written to DIR/NAME (--name) as PNG (NAME-SAMPLES-MODE-SIDE.png;
 depth scaled to its range, segmentation in false colour).
 
 --self-test PERTURB:MODES tests the test: both sides draw on Mesa, one of
@@ -223,7 +223,7 @@ def main():
               "tests/python/requirements-mujoco.txt)" % a.python, file=sys.stderr)
         return 77
     a.lib = os.path.abspath(a.lib)
-    a.out = os.path.abspath(a.out)
+    a.out = os.path.join(os.path.abspath(a.out), a.name or "_".join(a.names))
     os.makedirs(a.out, exist_ok=True)
     w, h = (int(x) for x in a.size.split("x"))
     if a.dm_control:

@@ -3,7 +3,7 @@
 <mujoco model="fog">
   <visual>
     <quality shadowsize="1024"/>
-    <map fogstart="1" fogend="4"/>
+    <map fogstart="0.3" fogend="1.2"/>  <!-- in units of the model's extent (4.75 m) -->
     <rgba fog="0.6 0.65 0.7 1"/>
   </visual>
   <worldbody>
