@@ -493,7 +493,7 @@ if(Python3_FOUND)
   add_test(NAME dm_control COMMAND ${mujoco_run} --name dm_control --dm-control --size 84x84
            cartpole_swingup walker_walk)
   list(APPEND mujoco_tests dm_control)
-  foreach(t shadow:colour znear:depth camera:colour,depth,segmentation)
+  foreach(t shadow:colour znear:depth camera:colour,depth,segmentation samples0:colour)
     string(REGEX REPLACE ":.*" "" perturb ${t})
     add_test(NAME mujoco_selftest_${perturb} COMMAND ${mujoco_run} --name mujoco_selftest_${perturb} --self-test ${t} shadows)
     list(APPEND mujoco_tests mujoco_selftest_${perturb})

@@ -33,7 +33,9 @@ ILUMINA_MUJOCO_PERTURB (run.py --self-test) changes what is drawn, so that
 run.py can show that each of its checks fails when it should: "shadow" turns
 the scene's shadows off (colour changes), "znear" doubles the near plane
 (window depth changes, coverage does not), "camera" moves the camera by a few
-pixels (everything changes).
+pixels (everything changes); "samples0" draws every image without
+multisampling (the colour of the 4x images changes at the edges); "softpipe" is run.py's: that side draws on
+Mesa's softpipe.
 """
 import ctypes
 import json
@@ -123,6 +125,8 @@ def render_mujoco(job, images, info, backend):
         for samples in job["samples"]:
             model = mujoco.MjModel.from_xml_path(path)
             model.vis.quality.offsamples = samples
+            if PERTURB == "samples0":
+                model.vis.quality.offsamples = 0
             if PERTURB == "znear":
                 model.vis.map.znear *= 2
             elif PERTURB == "camera":

@@ -32,10 +32,12 @@ multisample count and mode:
     of pixels.
 Each line printed gives the measured fraction, so that the results can be
 quoted. The images are written to DIR/NAME (--name) as PNG (NAME-SAMPLES-MODE-SIDE.png;
-depth scaled to its range, segmentation in false colour).
+depth stretched over its drawn range, segmentation in false colour), and all of them
+in DIR/NAME/sheet.png, a row an image, ilumina's on the left.
 
 --self-test PERTURB:MODES tests the test: both sides draw on Mesa, one of
-them with child.py's perturbation PERTURB (shadow, znear or camera), and the
+them with child.py's perturbation PERTURB (shadow, znear, camera,
+samples0 or softpipe), and the
 run passes when exactly the checks of MODES (comma-separated: colour, depth,
 segmentation) fail, for some image, and every other check passes.
 
@@ -80,7 +82,12 @@ def write_png(path, img):
 
 def viewable(mode, img):
     if mode == "depth":
-        v = (np.clip(img, 0, 1) ** 0.25 * 255).astype(np.uint8)  # near is 1 (reversed Z)
+        # reversed Z: near is 1, the background 0; the drawn range stretched
+        # to 40..255, nearest brightest
+        d = img.astype(np.float64)
+        drawn = d > 0
+        lo, hi = (d[drawn].min(), d[drawn].max()) if drawn.any() else (0.0, 1.0)
+        v = np.where(drawn, 40 + 215 * (d - lo) / max(hi - lo, 1e-12), 0).astype(np.uint8)
         return np.repeat(v[:, :, None], 3, axis=2)
     if mode == "segmentation":
         ids = img[:, :, 0].astype(np.int64) * 7 + img[:, :, 1].astype(np.int64) * 131 + 1
@@ -88,6 +95,23 @@ def viewable(mode, img):
         out[img[:, :, 0] < 0] = 0
         return out
     return img
+
+
+def sheet(path, rows):
+    """rows: a list of lists of (h, w, 3) images; one image, rows stacked,
+    the images of a row side by side, 2 black pixels between them."""
+    gap = 2
+    width = max(sum(im.shape[1] for im in row) + gap * (len(row) - 1) for row in rows)
+    height = sum(max(im.shape[0] for im in row) for row in rows) + gap * (len(rows) - 1)
+    out = np.zeros((height, width, 3), np.uint8)
+    y = 0
+    for row in rows:
+        x = 0
+        for im in row:
+            out[y:y + im.shape[0], x:x + im.shape[1]] = im
+            x += im.shape[1] + gap
+        y += max(im.shape[0] for im in row) + gap
+    write_png(path, out)
 
 
 def compare(mode, a, b):
@@ -118,6 +142,8 @@ def side_env(side, lib, gl, display):
         env["LD_LIBRARY_PATH"] = lib
     else:
         env.update(LIBGL_ALWAYS_SOFTWARE="1", GALLIUM_DRIVER="llvmpipe")
+        if env.get("ILUMINA_MUJOCO_PERTURB") == "softpipe":  # Mesa's other software rasterizer
+            env["GALLIUM_DRIVER"] = "softpipe"
         # the sanitizer runtimes a sanitized ilumina needs are not Mesa's
         env.pop("LD_PRELOAD", None)
     if gl == "osmesa":
@@ -187,7 +213,7 @@ def check_library(side, res, lib):
             bad.append("ilumina is mapped in the Mesa run")
         if not has_mesa:
             bad.append("no Mesa library is mapped (%s)" % ", ".join(libs))
-        if renderer and "llvmpipe" not in renderer:
+        if renderer and "llvmpipe" not in renderer and "softpipe" not in renderer:
             bad.append("GL_RENDERER is %r, not llvmpipe" % renderer)
     return bad
 
@@ -272,6 +298,7 @@ def main():
     good = res["ilumina"]["ok"]
     failed_modes = set()
     keys = sorted(res["mesa"]["images"])
+    rows = []
     if res["ilumina"]["images"]:
         print("%-40s %10s %8s  %s" % ("image", "measured", "need", "max difference"))
     else:
@@ -289,6 +316,7 @@ def main():
             continue
         im = res["ilumina"]["images"][key]
         write_png(os.path.join(a.out, stem + "-ilumina.png"), viewable(mode, im))
+        rows.append([viewable(mode, im), viewable(mode, b)])
         frac, need, what, maxd = compare(mode, im, b)
         ok = need is not None and frac >= need
         print("%-40s %9.3f%% %7.1f%%  %s, %s %s%s" % (key, 100 * frac, 100 * (need or 1), what,
@@ -297,6 +325,9 @@ def main():
         good = good and ok
         if not ok:
             failed_modes.add("colour" if mode == "overlay" else mode)
+    if rows:
+        sheet(os.path.join(a.out, "sheet.png"), rows)
+        print("ilumina (left) and Mesa (right), every image: %s" % os.path.join(a.out, "sheet.png"))
     if a.self_test:
         right = res["ilumina"]["ok"] and failed_modes == expect_fail
         print("self-test %s: the checks that failed: %s; expected: %s: %s" % (
