@@ -8,7 +8,7 @@ Run by run.py in a subprocess of its own, once with ilumina (LD_LIBRARY_PATH
 naming ilumina's build/lib) and once with Mesa; MUJOCO_GL (osmesa, glx or
 glfw) is set by run.py before this file imports mujoco. JOB is a JSON object:
   {"kind": "mujoco", "models": [XML paths], "width": W, "height": H,
-   "samples": [4, 0]}
+   "samples": [4, 0], "shadowsize": N (optional: overrides the models')}
       every model through mujoco.Renderer, for each offscreen multisample
       count (visual/quality offsamples: 4 is MuJoCo's default, 0 is off), in
       colour, depth and segmentation; a model whose name starts with "fog"
@@ -16,7 +16,8 @@ glfw) is set by run.py before this file imports mujoco. JOB is a JSON object:
       also with labels (mjvOption.label) and overlay text drawn through the
       low-level mjr API (mjr_render, mjr_overlay, mjr_readPixels), which
       mujoco.Renderer does not draw;
-  {"kind": "dm_control", "tasks": [[domain, task]], "width": W, "height": H}
+  {"kind": "dm_control", "tasks": [[domain, task]], "width": W, "height": H,
+   "samples": N, "shadowsize": N (both optional: override the task's model)}
       each task of dm_control's suite through physics.render, in colour,
       depth and segmentation, and colour with a dm_control TextOverlay.
 Every image is saved under "MODEL/SAMPLES/MODE" (dm_control: "DOMAIN/-/MODE").
@@ -125,6 +126,8 @@ def render_mujoco(job, images, info, backend):
         for samples in job["samples"]:
             model = mujoco.MjModel.from_xml_path(path)
             model.vis.quality.offsamples = samples
+            if job.get("shadowsize") is not None:
+                model.vis.quality.shadowsize = job["shadowsize"]
             if PERTURB == "samples0":
                 model.vis.quality.offsamples = 0
             if PERTURB == "znear":
@@ -194,6 +197,11 @@ def render_dm_control(job, images, info, backend):
         env = suite.load(domain, task, task_kwargs={"random": 0})
         env.reset()
         physics = env.physics
+        # before the first render makes the context
+        if job.get("shadowsize") is not None:
+            physics.model.vis.quality.shadowsize = job["shadowsize"]
+        if job.get("samples") is not None:
+            physics.model.vis.quality.offsamples = job["samples"]
         key = "%s_%s/-/" % (domain, task)
         images[key + "colour"] = physics.render(h, w, camera_id=0)
         if gl is None:

@@ -3,7 +3,8 @@
 20, "Acceptance: MuJoCo").
 
     run.py --python VENV/bin/python --lib BUILD/lib --out DIR
-           [--gl osmesa|glx] [--size WxH] [--samples 4,0] [--expect FILE]
+           [--gl osmesa|glx] [--size WxH] [--samples 4,0] [--shadowsize N]
+           [--expect FILE]
            [--dm-control] NAME...
 
 NAME is a model of models/ (without .xml), or with --dm-control a suite task
@@ -237,7 +238,8 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--gl", default="osmesa", choices=("osmesa", "glx"))
     ap.add_argument("--size", default="160x120")
-    ap.add_argument("--samples", default="4,0")
+    ap.add_argument("--samples", help="offscreen multisample counts (default 4,0; dm_control: one count, default the task's)")
+    ap.add_argument("--shadowsize", type=int, help="every model's shadow map size (0: no shadows, no shadow framebuffer)")
     ap.add_argument("--expect", default=os.path.join(HERE, "known-failures.txt"))
     ap.add_argument("--dm-control", action="store_true")
     ap.add_argument("--self-test", metavar="PERTURB:MODES")
@@ -253,11 +255,13 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     w, h = (int(x) for x in a.size.split("x"))
     if a.dm_control:
-        job = {"kind": "dm_control", "tasks": [n.split("_", 1) for n in a.names], "width": w, "height": h}
+        job = {"kind": "dm_control", "tasks": [n.split("_", 1) for n in a.names], "width": w, "height": h,
+               "shadowsize": a.shadowsize, "samples": int(a.samples) if a.samples and "," not in a.samples else None}
         gl = "glfw" if a.gl == "glx" else "osmesa"
     else:
         job = {"kind": "mujoco", "models": [os.path.join(HERE, "models", n + ".xml") for n in a.names],
-               "width": w, "height": h, "samples": [int(s) for s in a.samples.split(",")]}
+               "width": w, "height": h, "samples": [int(s) for s in (a.samples or "4,0").split(",")],
+               "shadowsize": a.shadowsize}
         gl = a.gl
     label = a.name or " ".join(a.names) + ("" if a.gl == "osmesa" else "@" + a.gl)
     known = read_expect(a.expect)
