@@ -189,8 +189,11 @@ def render_mujoco(job, images, info, backend):
 
 
 def render_dm_control(job, images, info, backend):
+    import mujoco
     from dm_control import suite
     from dm_control.mujoco import engine
+    # dm_control sends MuJoCo's warnings to its log when it is imported
+    mujoco.set_mju_user_warning(lambda msg: info["warnings"].append(msg))
     w, h = job["width"], job["height"]
     gl = None
     for domain, task in job["tasks"]:

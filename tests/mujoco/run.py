@@ -31,7 +31,9 @@ multisample count and mode:
     with overlay text): every channel within +-8 on >= 99.5% of pixels;
   * depth: window depth (in [0, 1], the depth range) within 1e-4 on >= 99.5%
     of pixels.
-Each line printed gives the measured fraction, so that the results can be
+A GL error ilumina raises and Mesa does not (glGetError after each render,
+or MuJoCo's own "OpenGL error" warnings) fails the run too. Each line printed
+gives the measured fraction, so that the results can be
 quoted. The images are written to DIR/NAME (--name) as PNG (NAME-SAMPLES-MODE-SIDE.png;
 depth stretched over its drawn range, segmentation in false colour), and all of them
 in DIR/NAME/sheet.png, a row an image, ilumina's on the left.
@@ -296,6 +298,17 @@ def main():
         for c in complaints:
             print("  WRONG LIBRARY: " + c)
         r["ok"] = r["ok"] and not complaints
+    # a GL error on ilumina that Mesa does not raise is something missing
+    # (MuJoCo reports the errors it finds itself as warnings, "OpenGL error
+    # 0x500 in or before mjr_makeContext")
+    def gl_errors(info):
+        errs = set(e for v in info.get("errors", {}).values() for e in v)
+        errs.update(w for w in info.get("warnings", []) if "OpenGL error" in w)
+        return errs
+    extra = gl_errors(res["ilumina"]["info"]) - gl_errors(res["mesa"]["info"])
+    if extra:
+        print("ilumina raised GL errors Mesa does not: %s" % "; ".join(sorted(extra)))
+        res["ilumina"]["ok"] = False
     if not res["mesa"]["ok"]:
         print("FAIL: Mesa did not render %s: the test cannot compare" % label)
         return 1
