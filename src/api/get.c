@@ -450,7 +450,7 @@ const GLubyte *il_glGetString(GLenum name)
     case GL_VERSION: /* api/version.h says which and why */
         return (const GLubyte *)(IL_GL_VERSION_STRING " ilumina " ILUMINA_VERSION_STRING);
     case GL_EXTENSIONS: /* exactly what is implemented, entry points included */
-        return (const GLubyte *)"GL_ARB_clip_control GL_ARB_depth_texture GL_ARB_multisample GL_ARB_multitexture GL_ARB_occlusion_query GL_ARB_point_parameters "
+        return (const GLubyte *)"GL_ARB_clip_control GL_ARB_depth_texture GL_ARB_framebuffer_object GL_ARB_multisample GL_ARB_multitexture GL_ARB_occlusion_query GL_ARB_point_parameters "
                                 "GL_ARB_provoking_vertex GL_ARB_shadow GL_ARB_texture_border_clamp "
                                 "GL_ARB_texture_cube_map GL_ARB_texture_env_add GL_ARB_texture_env_combine "
                                 "GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
