@@ -259,7 +259,10 @@ void il_glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum for
                 switch (comp[k]) {
                 case 4: v = il_clamp01((double)c[0] + c[1] + c[2]); break;
                 case 5: v = pixel_transfer_depth(ctx, fb_depth_get(fb, (int)wx, (int)wy) / zmax); break;
-                case 6: v = fb->stencil[(size_t)wy * (size_t)fb->stencil_row_length + (size_t)wx]; idx = 1; break;
+                case 6: /* 4.3.2: the index arithmetic and MAP_STENCIL apply to stencil indices */
+                    v = (double)pixel_transfer_stencil(ctx, fb->stencil[(size_t)wy * (size_t)fb->stencil_row_length + (size_t)wx]);
+                    idx = 1;
+                    break;
                 default: v = c[comp[k]];
                 }
                 put_component(dst + (size_t)k * (size_t)size, type, v, idx, swap);

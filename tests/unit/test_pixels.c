@@ -270,6 +270,19 @@ int main(void)
     GLubyte sv[2];
     glReadPixels(4, 4, 2, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, sv);
     CHECK(sv[0] == (200 & 0x7f) && sv[1] == (255 & 0x7f), "MAP_STENCIL: %u %u", sv[0], sv[1]);
+    /* 4.3.2: read back, stencil indices are shifted, offset and mapped too
+     * (72 << 1 = 144, + 3 = 147; masked to the 4-entry map: 3 -> 255) */
+    glPixelTransferi(GL_INDEX_SHIFT, 1);
+    glPixelTransferi(GL_INDEX_OFFSET, 3);
+    glReadPixels(4, 4, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, sv);
+    CHECK(sv[0] == (((200 & 0x7f) << 1) + 3), "INDEX_SHIFT 1, INDEX_OFFSET 3 read back: %u, expected %u", sv[0],
+          ((200 & 0x7f) << 1) + 3);
+    glPixelTransferi(GL_MAP_STENCIL, GL_TRUE);
+    glReadPixels(4, 4, 1, 1, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, sv);
+    CHECK(sv[0] == 255, "and MAP_STENCIL: %u, expected smap[147 & 3] = 255", sv[0]);
+    glPixelTransferi(GL_MAP_STENCIL, GL_FALSE);
+    glPixelTransferi(GL_INDEX_SHIFT, 0);
+    glPixelTransferi(GL_INDEX_OFFSET, 0);
     /* errors, lists, PIXEL_MODE_BIT */
     glPixelMapfv(GL_PIXEL_MAP_S_TO_S, 3, ramp); CHECK_ERROR(GL_INVALID_VALUE); /* not a power of two */
     /* the I_TO_* tables are addressed by an index too: a power of two (3.6.3) */
