@@ -24,6 +24,7 @@ struct stage {
     struct il_batch *b;
     double planes[4 + IL_MAX_CLIP_PLANES][4];  /* user (eye space) and guard band (clip space) */
     int user_planes, guard_planes;
+    double near_w;  /* the near plane is z_c + near_w w_c >= 0: 1, or 0 for ARB_clip_control's ZERO_TO_ONE */
     int flat, first_convention;
     /* the units whose texture coordinates a sink reads: those that
      * texture, and unit 0 for feedback; the others are not computed */
@@ -79,7 +80,7 @@ static double plane_distance(const struct stage *st, int p, const struct il_cver
     case 1: return c[3] - c[0];
     case 2: return c[3] + c[1];
     case 3: return c[3] - c[1];
-    case 4: return st->ctx->s.transform.clip_depth_mode == GL_ZERO_TO_ONE ? c[2] : c[3] + c[2];
+    case 4: return c[2] + st->near_w * c[3];
     case 5: return c[3] - c[2];
     }
     p -= 6;
@@ -213,7 +214,9 @@ int pipeline_in_volume(const struct il_context *ctx, const double c[4])
     return c[0] >= -c[3] && c[0] <= c[3] && c[1] >= -c[3] && c[1] <= c[3] && c[2] >= zmin && c[2] <= c[3];
 }
 
-void pipeline_window(const struct il_context *ctx, const double clip[4], double win[3])
+/* pipeline_window's body, inlined where every vertex is projected */
+static inline __attribute__((always_inline)) void window_of(const struct il_context *ctx, const double clip[4],
+                                                            double win[3])
 {
     const struct il_viewport_group *vp = &ctx->s.viewport;
     double cw = clip[3];
@@ -228,11 +231,16 @@ void pipeline_window(const struct il_context *ctx, const double clip[4], double 
         win[2] = nz * (0.5 * (vp->far_val - vp->near_val)) + 0.5 * (vp->far_val + vp->near_val);
 }
 
+void pipeline_window(const struct il_context *ctx, const double clip[4], double win[3])
+{
+    window_of(ctx, clip, win);
+}
+
 /* The position part of pipeline_project: window x, y, z, w, fog, size. */
 static void project_position(const struct il_context *ctx, const struct il_cvert *c, struct il_wvert *w)
 {
     double win[3];
-    pipeline_window(ctx, c->clip, win);
+    window_of(ctx, c->clip, win);
     w->x = win[0];
     w->y = win[1];
     w->z = win[2];
@@ -690,6 +698,7 @@ IL_INLINE int polygon_of(GLenum mode, const uint32_t *el, size_t base, size_t k,
 static void setup_planes(struct stage *st)
 {
     struct il_context *ctx = st->ctx;
+    st->near_w = ctx->s.transform.clip_depth_mode == GL_ZERO_TO_ONE ? 0.0 : 1.0;
     st->user_planes = 0;
     for (int i = 0; i < IL_MAX_CLIP_PLANES; i++)
         if (ctx->s.transform.clip_enabled[i])
