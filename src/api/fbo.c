@@ -477,6 +477,30 @@ void il_glGenRenderbuffers(GLsizei n, GLuint *names)
     generate_names(ctx, rb_names(ctx), n, names);
 }
 
+/* The object glBindRenderbuffer or glBindFramebuffer names, made if the
+ * name was only reserved (names_obtain), with ns locked; *ok 0, ns
+ * unlocked and the error recorded when ARB's bind (ext 0) names what
+ * glGen* did not return (INVALID_OPERATION) or memory ran out. Name 0
+ * gives NULL with *ok 1. */
+static struct il_named *bind_obtain(struct il_context *ctx, struct il_names *ns, GLuint name, int ext, int *ok)
+{
+    *ok = 0;
+    names_lock(ns);
+    if (name && !ext && !names_lookup(ns, name)) {
+        names_unlock(ns);
+        il_error(ctx, GL_INVALID_OPERATION);
+        return NULL;
+    }
+    struct il_named *o = names_obtain(ns, name);
+    if (name && !o) {
+        names_unlock(ns);
+        il_error(ctx, GL_OUT_OF_MEMORY);
+        return NULL;
+    }
+    *ok = 1;
+    return o;
+}
+
 /* glBindRenderbuffer (ext 0) and glBindRenderbufferEXT (ext 1), which
  * ARB_framebuffer_object says are not aliases: a name GenRenderbuffers did
  * not return (never, or deleted since) is INVALID_OPERATION under ARB's
@@ -490,18 +514,10 @@ static void bind_renderbuffer_named(GLenum target, GLuint name, int ext)
         return;
     }
     struct il_names *ns = rb_names(ctx);
-    names_lock(ns);
-    if (name && !ext && !names_lookup(ns, name)) {
-        names_unlock(ns);
-        il_error(ctx, GL_INVALID_OPERATION);
+    int ok;
+    struct il_named *o = bind_obtain(ctx, ns, name, ext, &ok);
+    if (!ok)
         return;
-    }
-    struct il_named *o = names_obtain(ns, name);
-    if (name && !o) {
-        names_unlock(ns);
-        il_error(ctx, GL_OUT_OF_MEMORY);
-        return;
-    }
     struct il_renderbuffer *rb = o ? IL_CONTAINER_OF(o, struct il_renderbuffer, named) : NULL;
     if (rb)
         rb->used = 1;
@@ -746,18 +762,10 @@ static void bind_framebuffer_named(GLenum target, GLuint name, int ext)
         return;
     }
     struct il_names *ns = fb_names(ctx);
-    names_lock(ns);
-    if (name && !ext && !names_lookup(ns, name)) {
-        names_unlock(ns);
-        il_error(ctx, GL_INVALID_OPERATION);
+    int ok;
+    struct il_named *o = bind_obtain(ctx, ns, name, ext, &ok);
+    if (!ok)
         return;
-    }
-    struct il_named *o = names_obtain(ns, name);
-    if (name && !o) {
-        names_unlock(ns);
-        il_error(ctx, GL_OUT_OF_MEMORY);
-        return;
-    }
     struct il_fbo *f = o ? IL_CONTAINER_OF(o, struct il_fbo, named) : NULL;
     struct il_framebuffer *fb = f ? &f->fb : &ctx->winsys_fb;
     if (f)

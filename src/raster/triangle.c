@@ -65,6 +65,24 @@ static int64_t own_block_from(int64_t b, struct rows rows)
     return raster_own_block_from(b, rows.index, rows.count);
 }
 
+/* Rows [*y0, *y1) cut to the first and last row of the thread's blocks
+ * there (count > 1); 0 if it has none of them. */
+static inline __attribute__((always_inline)) int own_rows(struct rows rows, int64_t *y0, int64_t *y1)
+{
+    if (rows.count <= 1)
+        return 1;
+    int64_t b0 = *y0 >> ROW_BLOCK_SHIFT, b1 = (*y1 - 1) >> ROW_BLOCK_SHIFT;
+    int64_t b = own_block_from(b0, rows);
+    if (b > b1)
+        return 0;
+    if (b > b0)
+        *y0 = b << ROW_BLOCK_SHIFT;
+    int64_t d = raster_block_mod(b1, rows.count) - rows.index, last = b1 - (d < 0 ? d + rows.count : d);
+    if (last < b1)
+        *y1 = (last + 1) << ROW_BLOCK_SHIFT;
+    return 1;
+}
+
 
 /* The plain fragment path (fragment_plain) for a whole span, with what
  * fragment_write_plain reads from the state taken once per triangle: the
@@ -433,17 +451,8 @@ static void draw_triangle_ms(struct il_context *ctx, const struct il_raster_stat
     }
     if (bx0 >= bx1 || by0 >= by1)
         return;
-    if (rows.count > 1) { /* the first and last row of this thread's blocks there */
-        int64_t b0 = by0 >> ROW_BLOCK_SHIFT, b1 = (by1 - 1) >> ROW_BLOCK_SHIFT;
-        int64_t b = own_block_from(b0, rows);
-        if (b > b1)
-            return;
-        if (b > b0)
-            by0 = b << ROW_BLOCK_SHIFT;
-        int64_t d = raster_block_mod(b1, rows.count) - rows.index, last = b1 - (d < 0 ? d + rows.count : d);
-        if (last < b1)
-            by1 = (last + 1) << ROW_BLOCK_SHIFT;
-    }
+    if (!own_rows(rows, &by0, &by1))
+        return;
     int swapped = area < 0;
     struct il_edge e0, e1, e2;
     raster_triangle_edges(x0, y0, x1, y1, x2, y2, swapped, &e0, &e1, &e2);
@@ -636,17 +645,8 @@ static void draw_triangle(struct il_context *ctx, const struct il_raster_state *
     raster_centre_range(miny, maxy, r.y0, r.y1, &by0, &by1);
     if (bx0 >= bx1 || by0 >= by1)
         return;
-    if (rows.count > 1) { /* the first and last row of this thread's blocks there */
-        int64_t b0 = by0 >> ROW_BLOCK_SHIFT, b1 = (by1 - 1) >> ROW_BLOCK_SHIFT;
-        int64_t b = own_block_from(b0, rows);
-        if (b > b1)
-            return;
-        if (b > b0)
-            by0 = b << ROW_BLOCK_SHIFT;
-        int64_t d = raster_block_mod(b1, rows.count) - rows.index, last = b1 - (d < 0 ? d + rows.count : d);
-        if (last < b1)
-            by1 = (last + 1) << ROW_BLOCK_SHIFT;
-    }
+    if (!own_rows(rows, &by0, &by1))
+        return;
     int swapped = area < 0;
     struct il_edge e0, e1, e2; /* e0 is opposite v0, and so on */
     raster_triangle_edges(x0, y0, x1, y1, x2, y2, swapped, &e0, &e1, &e2);
