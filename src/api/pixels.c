@@ -468,8 +468,9 @@ void il_glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const voi
         IL_OUTSIDE_BEGIN_END();
     if (!il_recording(ctx) && fbo_draw_error(ctx))
         return;
-    if (!il_recording(ctx) && format == GL_DEPTH_STENCIL && (!ctx->draw_planes.depth || !ctx->draw_planes.stencil)) {
-        il_error(ctx, GL_INVALID_OPERATION); /* 4.3.1: both buffers are needed */
+    if (!il_recording(ctx) && ((format == GL_DEPTH_STENCIL && (!ctx->draw_planes.depth || !ctx->draw_planes.stencil)) ||
+                               (format == GL_STENCIL_INDEX && !ctx->draw_planes.stencil))) {
+        il_error(ctx, GL_INVALID_OPERATION); /* 4.3.1: no stencil buffer (for DEPTH_STENCIL, both are needed) */
         return;
     }
     if (!pixels || w == 0 || h == 0)
